@@ -1,0 +1,1 @@
+# The controller library lands with its issue; nothing to build yet.

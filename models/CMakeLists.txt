@@ -1,0 +1,18 @@
+# models/: the robot description (data) and the tools that generate files from it.
+
+# Visual mesh generator (std only): hyperdog_mesh_gen <out_dir> writes models/meshes/*.obj.
+add_executable(hyperdog_mesh_gen tools/mesh_gen.cpp)
+
+# Regenerate the committed meshes in the source tree (run after changing mesh_gen.cpp).
+add_custom_target(hyperdog_meshes_update
+  COMMAND hyperdog_mesh_gen ${CMAKE_CURRENT_SOURCE_DIR}/meshes
+  COMMENT "Regenerating models/meshes/*.obj"
+  VERBATIM)
+
+# The committed meshes must equal a fresh run of the generator (written into the build tree).
+add_test(NAME model.meshes_up_to_date
+  COMMAND ${CMAKE_COMMAND}
+    -DGENERATOR=$<TARGET_FILE:hyperdog_mesh_gen>
+    -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/meshes
+    -DCOMMITTED_DIR=${CMAKE_CURRENT_SOURCE_DIR}/meshes
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/compare_meshes.cmake)

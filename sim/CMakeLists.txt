@@ -1,0 +1,45 @@
+# sim/: model loading, Bullet world, actuator and sensor models, the run CLI.
+find_package(PkgConfig REQUIRED)
+set(HYPERDOG_BULLET_PC bullet-float64 CACHE STRING "pkg-config module of Bullet")
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET ${HYPERDOG_BULLET_PC})
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+find_package(tinyxml2 REQUIRED)
+find_package(assimp REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 QUIET)
+
+foreach(dir model actuators sensors)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+
+# URDF -> ModelSpec (urdfdom + tinyxml2) and mesh files (assimp).
+add_library(hyperdog_urdf STATIC model/urdf_model.cpp model/mesh.cpp)
+target_include_directories(hyperdog_urdf PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hyperdog_urdf PUBLIC Eigen3::Eigen PRIVATE PkgConfig::URDFDOM tinyxml2::tinyxml2 assimp::assimp)
+
+# The Bullet world and the ModelSpec -> btMultiBody builder.
+add_library(hyperdog_physics STATIC physics/world.cpp)
+target_include_directories(hyperdog_physics PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hyperdog_physics PUBLIC hyperdog_urdf PkgConfig::BULLET)
+
+# Scenario files (the format of scenarios/README.md).
+add_library(hyperdog_scenario STATIC scenario/scenario.cpp scenario/yaml_reader.cpp)
+target_include_directories(hyperdog_scenario PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hyperdog_scenario PUBLIC Eigen3::Eigen yaml-cpp)
+
+# The run loop: world + scenario + telemetry + summary.
+add_library(hyperdog_run STATIC run/runner.cpp run/telemetry.cpp)
+target_include_directories(hyperdog_run PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hyperdog_run PUBLIC hyperdog_physics hyperdog_scenario)
+
+# The `hyperdog` command.
+add_executable(hyperdog app/main.cpp app/model_info.cpp app/run.cpp app/bench.cpp)
+target_compile_definitions(hyperdog PRIVATE HYPERDOG_DEFAULT_MODEL="${HYPERDOG_MODEL_DIR}/hyperdog.urdf")
+target_link_libraries(hyperdog PRIVATE hyperdog_run)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(hyperdog PRIVATE CLI11::CLI11)
+endif()
+set_target_properties(hyperdog PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -1,0 +1,48 @@
+// hyperdog: the HyperDog Twin command line.
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "sim/app/commands.hpp"
+
+#ifndef HYPERDOG_DEFAULT_MODEL
+#define HYPERDOG_DEFAULT_MODEL "models/hyperdog.urdf"
+#endif
+
+int main(int argc, char** argv) {
+  using namespace hyperdog::sim;
+  CLI::App app{"HyperDog Twin: a physics-based digital twin of the HyperDog quadruped"};
+  app.require_subcommand(1);
+
+  // model-info
+  std::string urdf;
+  CLI::App* info = app.add_subcommand("model-info", "Print a model's links, joints, limits and masses");
+  info->add_option("URDF", urdf, "Model file")->required();
+
+  // run
+  RunArgs run;
+  CLI::App* run_cmd = app.add_subcommand("run", "Run one scenario headless and write summary.json and telemetry.csv");
+  run_cmd->add_option("SCENARIO", run.scenario, "Scenario file (YAML)")->required();
+  run_cmd->add_option("--out", run.out_dir, "Output folder (created if missing)")->required();
+  run_cmd->add_option("--telemetry-rate", run.telemetry_rate_Hz, "Telemetry rate [Hz] (default: the scenario's)")
+      ->check(CLI::PositiveNumber);
+
+  // bench
+  BenchArgs bench;
+  bench.model = HYPERDOG_DEFAULT_MODEL;
+  CLI::App* bench_cmd = app.add_subcommand("bench", "Print physics steps per second (one core) for standard workloads");
+  bench_cmd->add_option("--model", bench.model, "Model file")->capture_default_str();
+  bench_cmd->add_option("--seconds", bench.seconds, "Simulated seconds timed per repeat")->capture_default_str()->check(CLI::PositiveNumber);
+  bench_cmd->add_option("--repeat", bench.repeat, "Repeats (the median is reported)")->capture_default_str()->check(CLI::Range(1, 1000));
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kExitOk : kExitBadInput;
+  }
+  if (info->parsed()) return model_info_command(urdf);
+  if (run_cmd->parsed()) return run_command(run);
+  if (bench_cmd->parsed()) return bench_command(bench);
+  return kExitBadInput;
+}

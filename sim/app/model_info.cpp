@@ -1,0 +1,52 @@
+// hyperdog model-info: what a model file contains.
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "sim/app/commands.hpp"
+#include "sim/model/model_error.hpp"
+#include "sim/model/urdf_model.hpp"
+
+namespace hyperdog::sim {
+
+int model_info_command(const std::string& path) {
+  ModelSpec m;
+  try {
+    m = load_urdf(path);
+  } catch (const ModelError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitBadInput;
+  }
+  constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+  std::printf("model %s (%s)\n\n", m.name.c_str(), m.path.c_str());
+
+  // Links.
+  std::printf("%zu links\n  %-22s %9s  %-22s %s\n", m.links.size(), "link", "mass_kg", "parent joint", "collision/visual");
+  for (const LinkSpec& l : m.links)
+    std::printf("  %-22s %9.4f  %-22s %zu/%zu\n", l.name.c_str(), l.mass_kg,
+                l.parent_joint < 0 ? "(root)" : m.joints[l.parent_joint].name.c_str(), l.collisions.size(), l.visuals.size());
+
+  // Joints, with limits in degrees (revolute) or millimetres (prismatic).
+  std::printf("\n%zu joints\n  %-20s %-10s %-18s %-18s %21s %9s %9s\n", m.joints.size(), "joint", "type", "parent", "child",
+              "limits", "effort", "velocity");
+  for (const JointSpec& j : m.joints) {
+    char limits[64] = "-";
+    const bool linear = j.type == JointType::kPrismatic;
+    if (j.has_position_limits) {
+      const double s = linear ? 1000.0 : kRadToDeg;
+      std::snprintf(limits, sizeof limits, "%.1f..%.1f %s", j.lower * s, j.upper * s, linear ? "mm" : "deg");
+    }
+    std::printf("  %-20s %-10s %-18s %-18s %21s %7.2f%s %7.2f%s\n", j.name.c_str(), to_string(j.type),
+                m.links[j.parent_link].name.c_str(), m.links[j.child_link].name.c_str(), limits, j.effort,
+                linear ? "N " : "Nm", j.velocity, linear ? "m/s" : "r/s");
+  }
+
+  // Masses: total, and each subtree hanging from the root (the legs of a legged robot).
+  std::printf("\ntotal mass %.4f kg (root link %.4f kg)\n", m.total_mass_kg(), m.links[0].mass_kg);
+  for (int j : m.links[0].child_joints)
+    std::printf("  subtree %-20s %.4f kg\n", m.links[m.joints[j].child_link].name.c_str(), m.subtree_mass_kg(m.joints[j].child_link));
+  return kExitOk;
+}
+
+}  // namespace hyperdog::sim

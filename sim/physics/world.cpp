@@ -1,0 +1,478 @@
+// Bullet world and the generic ModelSpec -> btMultiBody builder.
+
+#include "sim/physics/world.hpp"
+
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
+#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
+#include <BulletCollision/CollisionShapes/btEmptyShape.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "sim/model/mesh.hpp"
+#include "sim/model/model_error.hpp"
+
+namespace hyperdog::sim {
+namespace {
+
+// Collision groups: the ground and terrain are static; each robot's links form one group.
+constexpr int kStaticGroup = btBroadphaseProxy::StaticFilter;
+constexpr int kDynamicGroup = btBroadphaseProxy::DefaultFilter;
+constexpr int kRobotGroup = 1 << 6;
+
+btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
+Eigen::Vector3d eig(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
+
+btMatrix3x3 bt(const Eigen::Matrix3d& m) {
+  return btMatrix3x3(m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2));
+}
+Eigen::Matrix3d eig(const btMatrix3x3& m) {
+  Eigen::Matrix3d r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r(i, j) = m[i][j];
+  return r;
+}
+btTransform bt(const Eigen::Isometry3d& t) { return btTransform(bt(Eigen::Matrix3d(t.linear())), bt(Eigen::Vector3d(t.translation()))); }
+Eigen::Isometry3d eig(const btTransform& t) {
+  Eigen::Isometry3d r = Eigen::Isometry3d::Identity();
+  r.linear() = eig(t.getBasis());
+  r.translation() = eig(t.getOrigin());
+  return r;
+}
+btQuaternion bt_quat(const Eigen::Matrix3d& m) {
+  const Eigen::Quaterniond q(m);
+  return btQuaternion(q.x(), q.y(), q.z(), q.w());
+}
+
+// Joint limits enter the solver only within this distance of a limit (plus two steps of travel).
+constexpr double kLimitMarginAngular_rad = 0.05;
+constexpr double kLimitMarginLinear_m = 0.002;
+
+// A joint limit that adds solver rows only when the joint is near one of its limits: far
+// from both it cannot become active within the step, and each row costs a pass over the tree.
+class NearLimitConstraint : public btMultiBodyJointLimitConstraint {
+ public:
+  NearLimitConstraint(btMultiBody* mb, int link, double lower, double upper, double margin, double dt_s)
+      : btMultiBodyJointLimitConstraint(mb, link, lower, upper), link_(link), margin_(margin), dt_s_(dt_s) {}
+
+  void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
+                            const btContactSolverInfo& info) override {
+    const double q = m_bodyA->getJointPos(link_);
+    const double reach = margin_ + 2.0 * std::abs(m_bodyA->getJointVel(link_)) * dt_s_;
+    if (q - m_lowerBound > reach && m_upperBound - q > reach) return;
+    btMultiBodyJointLimitConstraint::createConstraintRows(rows, data, info);
+  }
+
+ private:
+  int link_;
+  double margin_;
+  double dt_s_;
+};
+
+// Coulomb friction regularized below this joint speed (a steep linear ramp through zero).
+constexpr double kFrictionRegularization_radps = 0.02;
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// World
+
+struct World::Impl {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  btStaticPlaneShape ground_shape{btVector3(0, 0, 1), 0};
+  btCollisionObject ground;
+};
+
+World::World(const WorldParams& params) : params_(params), impl_(std::make_unique<Impl>()) {
+  btMultiBodyDynamicsWorld& w = impl_->world;
+  w.setGravity(bt(params.gravity_mps2));
+  btContactSolverInfo& info = w.getSolverInfo();
+  info.m_numIterations = params.solver_iterations;
+  info.m_leastSquaresResidualThreshold = params.solver_residual;
+  info.m_erp = params.joint_erp;
+  info.m_erp2 = params.contact_erp;
+  info.m_frictionERP = params.contact_erp;
+  info.m_globalCfm = 0.0;
+  info.m_restitution = params.ground_restitution;
+  // Warm starting speeds convergence; friction directions are cached per contact so a
+  // resting paw keeps one tangent basis (no jitter); the cone is implicit unless disabled.
+  info.m_solverMode = SOLVER_USE_WARMSTARTING | SOLVER_USE_2_FRICTION_DIRECTIONS |
+                      SOLVER_ENABLE_FRICTION_DIRECTION_CACHING;
+  if (!params.cone_friction) info.m_solverMode |= SOLVER_DISABLE_IMPLICIT_CONE_FRICTION;
+  info.m_splitImpulse = false;          // multibody contacts use Baumgarte (erp2) correction
+  info.m_minimumSolverBatchSize = 1;    // solve each island on its own, in a fixed order
+  if (params.ground_plane) {
+    Impl& i = *impl_;
+    i.ground.setCollisionShape(&i.ground_shape);
+    i.ground.setFriction(params.ground_friction);
+    i.ground.setRestitution(params.ground_restitution);
+    w.addCollisionObject(&i.ground, kStaticGroup, kDynamicGroup | kRobotGroup);
+  }
+}
+
+btMultiBodyDynamicsWorld& World::bullet() { return impl_->world; }
+
+// ---------------------------------------------------------------------------------------------
+// Robot
+
+// One rigid body of the multibody: a moving link with its fixed-joint descendants merged in.
+struct BodyFrame {
+  int anchor_link = 0;                                               // the moving link
+  Eigen::Isometry3d com_in_anchor = Eigen::Isometry3d::Identity();   // principal COM frame
+  double mass_kg = 0.0;
+  Eigen::Vector3d principal_inertia = Eigen::Vector3d::Zero();       // kg·m², in the COM frame
+};
+
+struct Robot::Impl {
+  btMultiBodyDynamicsWorld* world = nullptr;
+  double dt_s = 0.001;
+  std::unique_ptr<btMultiBody> mb;
+  std::vector<BodyFrame> bodies;                 // bodies[0] is the base; body b > 0 is Bullet link b-1
+  std::vector<int> body_of_link;                 // ModelSpec link -> body
+  std::vector<Eigen::Isometry3d> link_in_anchor; // ModelSpec link frame in its body's anchor frame
+  std::vector<int> body_of_joint;                // ModelSpec joint -> child body, -1 if fixed
+  std::vector<double> damping;                   // per ModelSpec joint [N·m·s/rad or N·s/m]
+  std::vector<double> friction;                  // per ModelSpec joint [N·m or N]
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
+  std::vector<Eigen::Vector3d> contact_force;    // per body, last step [N]
+  std::vector<char> contact;                     // per body, last step
+  // Scratch for forward kinematics, sized once.
+  mutable btAlignedObjectArray<btQuaternion> scratch_q;
+  mutable btAlignedObjectArray<btVector3> scratch_m;
+
+  int link_index(int body) const { return body - 1; }  // Bullet link index, -1 = base
+
+  // Link frames are computed on the first query after a step, not on every step.
+  mutable bool links_current = false;
+  Eigen::Isometry3d body_com_pose(int body) const {
+    if (body == 0) return eig(mb->getBaseWorldTransform());
+    if (!links_current) {
+      mb->forwardKinematics(scratch_q, scratch_m);
+      links_current = true;
+    }
+    return eig(mb->getLink(body - 1).m_cachedWorldTransform);
+  }
+};
+
+Robot::Robot(const ModelSpec& model, World& world, bool fixed_base) : model_(model), impl_(std::make_unique<Impl>()) {
+  Impl& r = *impl_;
+  r.world = &world.impl_->world;
+  r.dt_s = world.params().timestep_s;
+  const ModelSpec& m = model_;
+  const size_t nl = m.links.size();
+
+  // Bodies: every link reached through a non-fixed joint (and the root) starts one.
+  r.body_of_link.assign(nl, 0);
+  r.link_in_anchor.assign(nl, Eigen::Isometry3d::Identity());
+  r.body_of_joint.assign(m.joints.size(), -1);
+  r.bodies.push_back(BodyFrame{0});
+  for (size_t l = 1; l < nl; ++l) {
+    const JointSpec& j = m.joints[m.links[l].parent_joint];
+    if (j.type == JointType::kFixed) {
+      r.body_of_link[l] = r.body_of_link[j.parent_link];
+      r.link_in_anchor[l] = r.link_in_anchor[j.parent_link] * j.origin;
+    } else {
+      r.body_of_link[l] = static_cast<int>(r.bodies.size());
+      r.body_of_joint[m.links[l].parent_joint] = r.body_of_link[l];
+      r.bodies.push_back(BodyFrame{static_cast<int>(l)});
+    }
+  }
+
+  // Mass, COM and inertia of each body about its COM, in anchor axes, then principal axes.
+  std::vector<Eigen::Vector3d> first_moment(r.bodies.size(), Eigen::Vector3d::Zero());
+  for (size_t l = 0; l < nl; ++l) {
+    BodyFrame& b = r.bodies[r.body_of_link[l]];
+    b.mass_kg += m.links[l].mass_kg;
+    first_moment[r.body_of_link[l]] += m.links[l].mass_kg * (r.link_in_anchor[l] * m.links[l].inertial_origin).translation();
+  }
+  std::vector<Eigen::Matrix3d> inertia(r.bodies.size(), Eigen::Matrix3d::Zero());
+  for (size_t b = 0; b < r.bodies.size(); ++b) r.bodies[b].com_in_anchor.translation() = first_moment[b] / r.bodies[b].mass_kg;
+  for (size_t l = 0; l < nl; ++l) {
+    if (!m.links[l].has_inertial) continue;
+    const int b = r.body_of_link[l];
+    const Eigen::Isometry3d frame = r.link_in_anchor[l] * m.links[l].inertial_origin;
+    const Eigen::Matrix3d rot = frame.linear();
+    const Eigen::Vector3d d = frame.translation() - r.bodies[b].com_in_anchor.translation();
+    const double mass = m.links[l].mass_kg;
+    inertia[b] += rot * m.links[l].inertia_kgm2 * rot.transpose() +
+                  mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+  }
+  for (size_t b = 0; b < r.bodies.size(); ++b) {
+    const Eigen::Matrix3d& in = inertia[b];
+    const double off = std::abs(in(0, 1)) + std::abs(in(0, 2)) + std::abs(in(1, 2));
+    if (off <= 1e-12 * in.trace()) {
+      // Already principal: keep the anchor's axes (no arbitrary reordering).
+      r.bodies[b].principal_inertia = in.diagonal();
+    } else {
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(in);
+      Eigen::Matrix3d axes = es.eigenvectors();
+      if (axes.determinant() < 0) axes.col(2) = -axes.col(2);
+      r.bodies[b].com_in_anchor.linear() = axes;
+      r.bodies[b].principal_inertia = es.eigenvalues();
+    }
+  }
+
+  // The multibody: base, then one Bullet link per moving joint, parents first.
+  const BodyFrame& base = r.bodies[0];
+  r.mb = std::make_unique<btMultiBody>(static_cast<int>(r.bodies.size()) - 1, base.mass_kg, bt(base.principal_inertia),
+                                       fixed_base, /*canSleep=*/false);
+  for (size_t b = 1; b < r.bodies.size(); ++b) {
+    const BodyFrame& child = r.bodies[b];
+    const JointSpec& j = m.joints[m.links[child.anchor_link].parent_joint];
+    const int pb = r.body_of_link[j.parent_link];
+    const Eigen::Isometry3d joint_in_parent_anchor = r.link_in_anchor[j.parent_link] * j.origin;
+    const Eigen::Isometry3d& parent_com = r.bodies[pb].com_in_anchor;
+    const Eigen::Matrix3d child_com_rot = joint_in_parent_anchor.linear() * child.com_in_anchor.linear();
+    const btQuaternion rot_parent_to_this = bt_quat(child_com_rot.transpose() * parent_com.linear());
+    const btVector3 parent_com_to_pivot = bt(Eigen::Vector3d(parent_com.inverse() * joint_in_parent_anchor.translation()));
+    const btVector3 pivot_to_com = bt(Eigen::Vector3d(child.com_in_anchor.linear().transpose() * child.com_in_anchor.translation()));
+    const btVector3 axis = bt(Eigen::Vector3d(child.com_in_anchor.linear().transpose() * j.axis));
+    const int li = static_cast<int>(b) - 1;
+    if (j.type == JointType::kPrismatic)
+      r.mb->setupPrismatic(li, child.mass_kg, bt(child.principal_inertia), pb - 1, rot_parent_to_this, axis,
+                           parent_com_to_pivot, pivot_to_com, true);
+    else
+      r.mb->setupRevolute(li, child.mass_kg, bt(child.principal_inertia), pb - 1, rot_parent_to_this, axis,
+                          parent_com_to_pivot, pivot_to_com, true);
+  }
+  r.mb->finalizeMultiDof();
+  // No artificial damping: joint damping comes from the model, contact losses from the solver.
+  r.mb->setLinearDamping(0.0);
+  r.mb->setAngularDamping(0.0);
+  r.mb->setUseGyroTerm(true);
+  r.mb->setMaxCoordinateVelocity(1000.0);
+  r.mb->setHasSelfCollision(false);
+  r.mb->setBaseWorldTransform(bt(Eigen::Isometry3d(Eigen::Isometry3d::Identity() * base.com_in_anchor)));
+  r.world->addMultiBody(r.mb.get());
+  r.damping.assign(m.joints.size(), 0.0);
+  r.friction.assign(m.joints.size(), 0.0);
+  for (size_t j = 0; j < m.joints.size(); ++j) {
+    r.damping[j] = m.joints[j].damping;
+    r.friction[j] = m.joints[j].friction;
+  }
+  r.contact_force.assign(r.bodies.size(), Eigen::Vector3d::Zero());
+  r.contact.assign(r.bodies.size(), 0);
+}
+
+Robot::~Robot() {
+  Impl& r = *impl_;
+  if (!r.world) return;
+  for (auto& c : r.constraints) r.world->removeMultiBodyConstraint(c.get());
+  for (auto& c : r.colliders) r.world->removeCollisionObject(c.get());
+  r.world->removeMultiBody(r.mb.get());
+}
+
+Robot& World::add_robot(const ModelSpec& model, const RobotOptions& options) {
+  robots_.push_back(std::unique_ptr<Robot>(new Robot(model, *this, options.fixed_base)));
+  Robot& robot = *robots_.back();
+  Robot::Impl& r = *robot.impl_;
+  const ModelSpec& m = robot.model();
+
+  // Collision shapes, one collider per body with all its links' primitives.
+  std::map<std::string, btConvexHullShape*> hulls;
+  auto make_shape = [&](const ShapeSpec& s) -> btCollisionShape* {
+    switch (s.type) {
+      case ShapeType::kBox: r.shapes.push_back(std::make_unique<btBoxShape>(bt(Eigen::Vector3d(s.box_size_m / 2)))); break;
+      case ShapeType::kCylinder:
+        r.shapes.push_back(std::make_unique<btCylinderShapeZ>(btVector3(s.radius_m, s.radius_m, s.length_m / 2)));
+        break;
+      case ShapeType::kSphere: r.shapes.push_back(std::make_unique<btSphereShape>(s.radius_m)); break;
+      case ShapeType::kMesh: {
+        // Moving links collide through the convex hull of their mesh.
+        const TriangleMesh mesh = load_mesh(s.mesh_path, s.mesh_scale);
+        auto hull = std::make_unique<btConvexHullShape>();
+        for (const auto& v : mesh.vertices) hull->addPoint(btVector3(v.x(), v.y(), v.z()), false);
+        hull->recalcLocalAabb();
+        hull->optimizeConvexHull();
+        r.shapes.push_back(std::move(hull));
+        break;
+      }
+    }
+    return r.shapes.back().get();
+  };
+  const int mask = kStaticGroup | kDynamicGroup | (options.self_collision ? kRobotGroup : 0);
+  r.mb->setHasSelfCollision(options.self_collision);
+  for (size_t b = 0; b < r.bodies.size(); ++b) {
+    std::vector<std::pair<Eigen::Isometry3d, const ShapeSpec*>> parts;
+    for (size_t l = 0; l < m.links.size(); ++l)
+      if (r.body_of_link[l] == static_cast<int>(b))
+        for (const ShapeSpec& s : m.links[l].collisions)
+          parts.push_back({r.bodies[b].com_in_anchor.inverse() * r.link_in_anchor[l] * s.origin, &s});
+    // A body without geometry still gets a collider (empty, colliding with nothing): Bullet
+    // assigns constraints such as joint limits to islands through the link colliders.
+    btCollisionShape* shape = nullptr;
+    if (parts.empty()) {
+      r.shapes.push_back(std::make_unique<btEmptyShape>());
+      shape = r.shapes.back().get();
+    } else if (parts.size() == 1 && parts[0].first.isApprox(Eigen::Isometry3d::Identity(), 1e-12)) {
+      shape = make_shape(*parts[0].second);
+    } else {
+      auto compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false, static_cast<int>(parts.size()));
+      for (const auto& [pose, spec] : parts) compound->addChildShape(bt(pose), make_shape(*spec));
+      r.shapes.push_back(std::move(compound));
+      shape = r.shapes.back().get();
+    }
+    const int li = r.link_index(static_cast<int>(b));
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(r.mb.get(), li);
+    collider->setCollisionShape(shape);
+    collider->setFriction(options.friction);
+    collider->setRestitution(options.restitution);
+    r.world->addCollisionObject(collider.get(), parts.empty() ? 0 : kRobotGroup, parts.empty() ? 0 : mask);
+    if (li < 0)
+      r.mb->setBaseCollider(collider.get());
+    else
+      r.mb->getLink(li).m_collider = collider.get();
+    r.colliders.push_back(std::move(collider));
+  }
+
+  // Joint limits as unilateral constraints (rows only near a limit).
+  for (size_t j = 0; j < m.joints.size(); ++j) {
+    const JointSpec& js = m.joints[j];
+    const int b = r.body_of_joint[j];
+    if (b < 0) continue;
+    if (js.has_position_limits) {
+      const double margin = js.type == JointType::kPrismatic ? kLimitMarginLinear_m : kLimitMarginAngular_rad;
+      r.constraints.push_back(std::make_unique<NearLimitConstraint>(r.mb.get(), b - 1, js.lower, js.upper, margin, r.dt_s));
+      r.world->addMultiBodyConstraint(r.constraints.back().get());
+    }
+  }
+  robot.set_base_pose(options.base_pose);
+  return robot;
+}
+
+World::~World() {
+  robots_.clear();
+  if (params_.ground_plane) impl_->world.removeCollisionObject(&impl_->ground);
+}
+
+void World::step() {
+  // Joint damping and regularized Coulomb friction as explicit generalized forces.
+  for (auto& robot : robots_) {
+    Robot::Impl& r = *robot->impl_;
+    for (size_t j = 0; j < r.damping.size(); ++j) {
+      const int b = r.body_of_joint[j];
+      if (b <= 0 || (r.damping[j] == 0.0 && r.friction[j] == 0.0)) continue;
+      const double qd = r.mb->getJointVel(b - 1);
+      const double coulomb = r.friction[j] * std::clamp(qd / kFrictionRegularization_radps, -1.0, 1.0);
+      r.mb->addJointTorque(b - 1, -r.damping[j] * qd - coulomb);
+    }
+  }
+  impl_->world.stepSimulation(params_.timestep_s, 0, params_.timestep_s);
+  ++steps_;
+
+  // Contact forces per body from the solver's impulses.
+  btCollisionDispatcher& d = impl_->dispatcher;
+  for (auto& robot : robots_) {
+    Robot::Impl& r = *robot->impl_;
+    std::fill(r.contact_force.begin(), r.contact_force.end(), Eigen::Vector3d::Zero());
+    std::fill(r.contact.begin(), r.contact.end(), 0);
+    for (int i = 0; i < d.getNumManifolds(); ++i) {
+      const btPersistentManifold* pm = d.getManifoldByIndexInternal(i);
+      for (int side = 0; side < 2; ++side) {
+        const auto* col = btMultiBodyLinkCollider::upcast(side == 0 ? pm->getBody0() : pm->getBody1());
+        if (!col || col->m_multiBody != r.mb.get()) continue;
+        const int body = col->m_link + 1;
+        const double sign = side == 0 ? 1.0 : -1.0;  // the normal points from body1 to body0
+        for (int p = 0; p < pm->getNumContacts(); ++p) {
+          const btManifoldPoint& pt = pm->getContactPoint(p);
+          if (pt.getDistance() > 0.0 && pt.m_appliedImpulse == 0.0) continue;
+          const btVector3 impulse = pt.m_normalWorldOnB * pt.m_appliedImpulse +
+                                    pt.m_lateralFrictionDir1 * pt.m_appliedImpulseLateral1 +
+                                    pt.m_lateralFrictionDir2 * pt.m_appliedImpulseLateral2;
+          r.contact_force[body] += sign * eig(impulse) / params_.timestep_s;
+          r.contact[body] = 1;
+        }
+      }
+    }
+    r.links_current = false;
+  }
+}
+
+double Robot::joint_position(int joint) const {
+  const int b = impl_->body_of_joint[joint];
+  return b > 0 ? impl_->mb->getJointPos(b - 1) : 0.0;
+}
+
+double Robot::joint_velocity(int joint) const {
+  const int b = impl_->body_of_joint[joint];
+  return b > 0 ? impl_->mb->getJointVel(b - 1) : 0.0;
+}
+
+void Robot::set_joint_position(int joint, double q) {
+  const int b = impl_->body_of_joint[joint];
+  if (b <= 0) return;
+  impl_->mb->setJointPos(b - 1, q);
+  impl_->mb->setJointVel(b - 1, 0.0);
+  impl_->mb->forwardKinematics(impl_->scratch_q, impl_->scratch_m);
+  impl_->mb->updateCollisionObjectWorldTransforms(impl_->scratch_q, impl_->scratch_m);
+  impl_->links_current = true;
+}
+
+void Robot::add_joint_torque(int joint, double tau) {
+  const int b = impl_->body_of_joint[joint];
+  if (b > 0) impl_->mb->addJointTorque(b - 1, tau);
+}
+
+void Robot::add_link_force(int link, const Eigen::Vector3d& f, const Eigen::Vector3d& p) {
+  const int body = link < 0 ? 0 : impl_->body_of_link[link];
+  const Eigen::Vector3d com = impl_->body_com_pose(body).translation();
+  const btVector3 torque = bt(Eigen::Vector3d((p - com).cross(f)));
+  if (body == 0) {
+    impl_->mb->addBaseForce(bt(f));
+    impl_->mb->addBaseTorque(torque);
+  } else {
+    impl_->mb->addLinkForce(body - 1, bt(f));
+    impl_->mb->addLinkTorque(body - 1, torque);
+  }
+}
+
+Eigen::Isometry3d Robot::base_pose() const {
+  return impl_->body_com_pose(0) * impl_->bodies[0].com_in_anchor.inverse();
+}
+
+Eigen::Vector3d Robot::base_linear_velocity() const {
+  const Eigen::Vector3d w = eig(impl_->mb->getBaseOmega());
+  const Eigen::Vector3d com = impl_->body_com_pose(0).translation();
+  return eig(impl_->mb->getBaseVel()) + w.cross(base_pose().translation() - com);
+}
+
+Eigen::Vector3d Robot::base_angular_velocity() const { return eig(impl_->mb->getBaseOmega()); }
+
+void Robot::set_base_pose(const Eigen::Isometry3d& pose) {
+  impl_->mb->setBaseWorldTransform(bt(Eigen::Isometry3d(pose * impl_->bodies[0].com_in_anchor)));
+  impl_->mb->forwardKinematics(impl_->scratch_q, impl_->scratch_m);
+  impl_->mb->updateCollisionObjectWorldTransforms(impl_->scratch_q, impl_->scratch_m);
+  impl_->links_current = true;
+}
+
+void Robot::set_base_velocity(const Eigen::Vector3d& v, const Eigen::Vector3d& w) {
+  // The given linear velocity is the root link origin's; Bullet wants the COM's.
+  const Eigen::Vector3d com = impl_->body_com_pose(0).translation();
+  impl_->mb->setBaseVel(bt(Eigen::Vector3d(v + w.cross(com - base_pose().translation()))));
+  impl_->mb->setBaseOmega(bt(w));
+}
+
+Eigen::Isometry3d Robot::link_pose(int link) const {
+  const int b = impl_->body_of_link[link];
+  return impl_->body_com_pose(b) * impl_->bodies[b].com_in_anchor.inverse() * impl_->link_in_anchor[link];
+}
+
+Eigen::Vector3d Robot::contact_force(int link) const { return impl_->contact_force[impl_->body_of_link[link]]; }
+bool Robot::in_contact(int link) const { return impl_->contact[impl_->body_of_link[link]] != 0; }
+
+}  // namespace hyperdog::sim

@@ -1,0 +1,107 @@
+#pragma once
+// The Bullet world: a fixed-timestep btMultiBody simulation with a ground plane, holding
+// robots built from ModelSpecs. Nothing here knows about HyperDog.
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "sim/model/urdf_model.hpp"
+
+class btMultiBodyDynamicsWorld;
+
+namespace hyperdog::sim {
+
+/// Constant world settings. Each solver choice is explained in sim/README.md.
+struct WorldParams {
+  double timestep_s = 0.001;                                // fixed physics step (1 kHz)
+  Eigen::Vector3d gravity_mps2 = Eigen::Vector3d(0, 0, -9.81);
+  int solver_iterations = 10;                               // sequential-impulse sweeps per step (at most)
+  double solver_residual = 1e-6;                            // stop sweeping below this squared residual
+  double contact_erp = 0.2;                                 // contact penetration correction per step
+  double joint_erp = 0.2;                                   // joint-limit violation correction per step
+  bool cone_friction = true;                                // implicit friction cone, not a pyramid
+  double ground_friction = 1.0;                             // Coulomb coefficient of the ground
+  double ground_restitution = 0.0;                          // no bounce
+  bool ground_plane = true;                                 // add the z = 0 plane
+};
+
+/// Per-robot build options.
+struct RobotOptions {
+  Eigen::Isometry3d base_pose = Eigen::Isometry3d::Identity();  // root link frame in world at start
+  bool fixed_base = false;         // root link welded to the world (arms, pendulums, test rigs)
+  bool self_collision = false;     // collisions between the robot's own links (parent-child never)
+  double friction = 1.0;           // Coulomb coefficient of the robot's surfaces
+  double restitution = 0.0;
+};
+
+class World;
+
+/// One robot in a World. Joints are addressed by their ModelSpec index; fixed joints read 0.
+class Robot {
+ public:
+  const ModelSpec& model() const { return model_; }
+
+  /// Joint coordinate [rad or m] and rate [rad/s or m/s].
+  double joint_position(int joint) const;
+  double joint_velocity(int joint) const;
+  /// Places a joint (zero velocity); for initial states, before stepping.
+  void set_joint_position(int joint, double q);
+  /// Adds a generalized force [N·m or N] for the next step only.
+  void add_joint_torque(int joint, double tau);
+  /// Force [N] at a world point [m] on a link (-1 or the root link: the base), next step only.
+  void add_link_force(int link, const Eigen::Vector3d& force_world_N, const Eigen::Vector3d& point_world_m);
+
+  /// Root link frame in world, and the velocity of its origin and its angular velocity (world).
+  Eigen::Isometry3d base_pose() const;
+  Eigen::Vector3d base_linear_velocity() const;
+  Eigen::Vector3d base_angular_velocity() const;
+  void set_base_pose(const Eigen::Isometry3d& pose);
+  void set_base_velocity(const Eigen::Vector3d& linear_mps, const Eigen::Vector3d& angular_radps);
+
+  /// A link's frame in world (fixed-merged links included).
+  Eigen::Isometry3d link_pose(int link) const;
+  /// Sum of contact forces on a link's body during the last step [N, world frame].
+  Eigen::Vector3d contact_force(int link) const;
+  /// Whether the link's body touched anything during the last step.
+  bool in_contact(int link) const;
+
+  ~Robot();
+
+ private:
+  friend class World;
+  struct Impl;
+  Robot(const ModelSpec& model, World& world, bool fixed_base);
+  ModelSpec model_;
+  std::unique_ptr<Impl> impl_;
+};
+
+class World {
+ public:
+  explicit World(const WorldParams& params = {});
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// Builds a robot from a model; throws ModelError when a part cannot be built (a mesh).
+  Robot& add_robot(const ModelSpec& model, const RobotOptions& options = {});
+  /// Advances one fixed timestep.
+  void step();
+
+  const WorldParams& params() const { return params_; }
+  int64_t steps() const { return steps_; }
+  double time_s() const { return static_cast<double>(steps_) * params_.timestep_s; }
+  /// The Bullet world, for terrain and tools; stepping it directly bypasses the robots' forces.
+  btMultiBodyDynamicsWorld& bullet();
+
+ private:
+  friend class Robot;
+  struct Impl;
+  WorldParams params_;
+  int64_t steps_ = 0;
+  std::unique_ptr<Impl> impl_;
+  std::vector<std::unique_ptr<Robot>> robots_;
+};
+
+}  // namespace hyperdog::sim

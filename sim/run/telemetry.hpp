@@ -1,0 +1,41 @@
+#pragma once
+// Telemetry: one CSV row per sample, written while the run goes (a crash later keeps the rows).
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace hyperdog::sim {
+
+/// A CSV file with a fixed header; rows are filled column by column, then committed.
+class CsvWriter {
+ public:
+  CsvWriter() = default;
+  /// Opens (truncates) the file and writes the header. Returns false if it cannot.
+  bool open(const std::string& path, const std::vector<std::string>& columns);
+  bool is_open() const { return out_.is_open(); }
+  size_t columns() const { return columns_; }
+  /// Appends one value to the current row (shortest round-trip decimal form).
+  void add(double v) {
+    char buf[32];
+    if (col_++ > 0) line_ += ',';
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    line_.append(buf, r.ptr);
+  }
+  /// Writes the row; the number of values must match the header.
+  void end_row();
+  /// Flushes buffered rows to the file.
+  void flush() { out_.flush(); }
+  size_t rows() const { return rows_; }
+
+ private:
+  std::ofstream out_;
+  std::string line_;
+  size_t columns_ = 0;
+  size_t col_ = 0;
+  size_t rows_ = 0;
+};
+
+}  // namespace hyperdog::sim

@@ -1,0 +1,63 @@
+#pragma once
+// A scenario file: which model, how long, where the robot starts, what it is told to do.
+//
+// This is the format's first version (model, duration, initial pose, joint targets,
+// telemetry); scenarios/README.md documents it. Every problem is a ScenarioError naming
+// the file, the line and the key.
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hyperdog::sim {
+
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A joint-target rule: every joint whose name matches `pattern` (`*` matches any run of
+/// characters) gets `value` (rad for revolute joints, m for prismatic ones).
+struct JointValue {
+  std::string pattern;
+  double value = 0.0;     // rad (angular) or m (linear)
+  bool angular = true;    // given under a `_deg` key: applies to revolute joints only
+  int line = 0;           // 1-based line in the scenario file
+};
+
+struct Scenario {
+  std::string path;                 // the file (as given)
+  std::string name;                 // defaults to the file's stem
+  std::string description;
+  std::string model_path;           // resolved against the scenario's folder
+  bool self_collision = false;      // collisions between the robot's own links
+  double robot_friction = 1.0;      // Coulomb coefficient of the robot's surfaces
+  double ground_friction = 1.0;     // Coulomb coefficient of the ground
+  uint64_t seed = 1;
+  double duration_s = 0.0;
+  double timestep_s = 0.001;        // physics step
+  // Initial state.
+  Eigen::Vector3d base_position_m = Eigen::Vector3d(0, 0, 0.3);
+  Eigen::Vector3d base_rpy_rad = Eigen::Vector3d::Zero();  // roll, pitch, yaw
+  std::vector<JointValue> initial_joints;
+  // Joint-space hold (issue 2's PD): targets and gains.
+  std::vector<JointValue> joint_targets;
+  double hold_kp = 100.0;           // N·m/rad (N/m for prismatic)
+  double hold_kd = 1.0;             // N·m·s/rad
+  double prismatic_kp = 20000.0;    // N/m
+  double prismatic_kd = 20.0;       // N·s/m
+  // Outputs.
+  double telemetry_rate_Hz = 100.0;
+};
+
+/// Reads and validates a scenario file. Throws ScenarioError.
+Scenario load_scenario(const std::string& path);
+/// Same from text; `path` names it in messages and anchors relative paths.
+Scenario parse_scenario(const std::string& yaml, const std::string& path);
+
+/// Whether `name` matches a `*` pattern.
+bool matches(const std::string& pattern, const std::string& name);
+
+}  // namespace hyperdog::sim

@@ -1,0 +1,138 @@
+// The hyperdog command as a user runs it: exit codes, messages, output files.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code = -1;
+  std::string output;  // stdout and stderr
+};
+
+Result run(const std::string& args) {
+  Result r;
+  const std::string cmd = std::string(HYPERDOG_BIN) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  size_t n = 0;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("hyperdog_cli_test_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(Cli, HelpOnEverySubcommand) {
+  for (const char* sub : {"", "model-info ", "run ", "bench "}) {
+    const Result r = run(std::string(sub) + "--help");
+    EXPECT_EQ(r.code, 0) << sub << r.output;
+    EXPECT_NE(r.output.find("Usage"), std::string::npos) << sub;
+  }
+}
+
+TEST(Cli, ModelInfoListsJointsAndMasses) {
+  const Result r = run(std::string("model-info ") + HYPERDOG_MODEL);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("total mass 5.0000 kg"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("FR_lower_joint"), std::string::npos);
+  EXPECT_NE(r.output.find("30.0..130.0 deg"), std::string::npos);
+  EXPECT_NE(r.output.find("subtree BL_hip_link          0.9500 kg"), std::string::npos) << r.output;
+}
+
+TEST(Cli, MalformedUrdfExitsTwoNamingTheFile) {
+  const fs::path d = temp_dir("bad_urdf");
+  std::ofstream(d / "broken.urdf") << "<robot name=\"x\">\n  <link name=\"a\">\n</robot>\n";
+  const Result r = run("model-info " + (d / "broken.urdf").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("broken.urdf:"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("Segmentation"), std::string::npos);
+}
+
+TEST(Cli, RunWritesSummaryAndTelemetry) {
+  const fs::path d = temp_dir("run");
+  const Result r = run(std::string("run ") + HYPERDOG_SCENARIO_DIR "/stand_hold.yaml --out " + (d / "out").string() +
+                       " --telemetry-rate 50");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find((d / "out" / "summary.json").string()), std::string::npos) << r.output;
+  const std::string summary = read(d / "out" / "summary.json");
+  for (const char* key : {"\"scenario\": \"stand_hold\"", "\"sim_time_s\": 6", "\"wall_time_s\"", "\"steps\": 6000",
+                          "\"steps_per_second\"", "\"final_base_pose\"", "\"position_m\""})
+    EXPECT_NE(summary.find(key), std::string::npos) << key << "\n" << summary;
+  // Header plus one row per 20 ms, from t = 0 to 6 s.
+  std::ifstream csv(d / "out" / "telemetry.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  int rows = 0;
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_EQ(rows, 301);
+  for (const char* col : {"t_s", "base_z_m", "base_vx_mps", "FR_hip_joint_q", "BL_lower_joint_qd", "FL_upper_joint_tau", "BR_paw_link_fz_N"})
+    EXPECT_NE(header.find(col), std::string::npos) << col;
+}
+
+TEST(Cli, RunsAreBitIdentical) {
+  const fs::path d = temp_dir("determinism");
+  for (const char* out : {"a", "b"})
+    ASSERT_EQ(run(std::string("run ") + HYPERDOG_SCENARIO_DIR "/stand_hold.yaml --out " + (d / out).string()).code, 0);
+  EXPECT_EQ(read(d / "a" / "telemetry.csv"), read(d / "b" / "telemetry.csv"));
+}
+
+TEST(Cli, BadScenarioInputExitsTwo) {
+  const fs::path d = temp_dir("bad_scenario");
+  const std::string model = std::string("model: ") + HYPERDOG_MODEL + "\n";
+  const std::pair<const char*, std::string> cases[] = {
+      {"unknown key 'duraton_s'", model + "duraton_s: 1\n"},
+      {"key 'duration_s': must be a number", model + "duration_s: soon\n"},
+      {"key 'duration_s': must be finite", model + "duration_s: .nan\n"},
+      {"key 'duration_s': must be positive", model + "duration_s: -1\n"},
+      {"matches no moving joint", model + "duration_s: 1\ninitial:\n  joints_deg:\n    nope_*: 3\n"},
+      {"key 'model': model file not found", "model: missing.urdf\nduration_s: 1\n"},
+      {"malformed YAML", "model: [\n"},
+  };
+  int i = 0;
+  for (const auto& [expected, text] : cases) {
+    const fs::path f = d / ("case" + std::to_string(i++) + ".yaml");
+    std::ofstream(f) << text;
+    const Result r = run("run " + f.string() + " --out " + (d / "out").string());
+    EXPECT_EQ(r.code, 2) << text << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << expected << " in: " << r.output;
+    EXPECT_NE(r.output.find(f.filename().string()) , std::string::npos) << r.output;
+  }
+}
+
+TEST(Cli, UnwritableOutputExitsTwo) {
+  const Result r = run(std::string("run ") + HYPERDOG_SCENARIO_DIR "/stand_hold.yaml --out /proc/hyperdog/out");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("cannot create the output folder"), std::string::npos) << r.output;
+}
+
+TEST(Cli, BadCommandLineExitsTwo) {
+  EXPECT_EQ(run("run").code, 2);
+  EXPECT_EQ(run("frobnicate").code, 2);
+  EXPECT_EQ(run("bench --seconds -3").code, 2);
+}
+
+}  // namespace

@@ -1,0 +1,181 @@
+// URDF loader: structure, merging inputs, and one clear error per malformed input.
+
+#include "sim/model/urdf_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "sim/model/model_error.hpp"
+
+namespace hyperdog::sim {
+namespace {
+
+constexpr char kInertia[] = R"(<inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>)";
+
+std::string link(const std::string& name, const std::string& inertial = kInertia, const std::string& extra = "") {
+  return "<link name=\"" + name + "\">" + inertial + extra + "</link>\n";
+}
+std::string joint(const std::string& name, const std::string& type, const std::string& parent, const std::string& child,
+                  const std::string& extra = R"(<limit lower="-1" upper="1" effort="1" velocity="1"/>)") {
+  return "<joint name=\"" + name + "\" type=\"" + type + "\"><parent link=\"" + parent + "\"/><child link=\"" + child +
+         "\"/>" + extra + "</joint>\n";
+}
+std::string robot(const std::string& body) { return "<robot name=\"t\">\n" + body + "</robot>\n"; }
+
+// The message of the ModelError that parsing throws; fails the test if none is thrown.
+std::string error_of(const std::string& xml, const std::string& path = "bad.urdf") {
+  try {
+    parse_urdf(xml, path);
+  } catch (const ModelError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no ModelError for:\n" << xml;
+  return "";
+}
+
+TEST(UrdfModel, ParsesTreeInDepthFirstOrder) {
+  const ModelSpec m = parse_urdf(robot(link("base") + link("a") + link("b") + link("c") + joint("ja", "revolute", "base", "a") +
+                                       joint("jc", "continuous", "base", "c") + joint("jb", "prismatic", "a", "b")),
+                                 "t.urdf");
+  ASSERT_EQ(m.links.size(), 4u);
+  EXPECT_EQ(m.links[0].name, "base");
+  EXPECT_EQ(m.links[1].name, "a");
+  EXPECT_EQ(m.links[2].name, "b");
+  EXPECT_EQ(m.links[3].name, "c");
+  EXPECT_EQ(m.joints[m.find_joint("jb")].type, JointType::kPrismatic);
+  EXPECT_EQ(m.joints[m.find_joint("jc")].type, JointType::kContinuous);
+  EXPECT_FALSE(m.joints[m.find_joint("jc")].has_position_limits);
+  EXPECT_DOUBLE_EQ(m.total_mass_kg(), 4.0);
+  EXPECT_DOUBLE_EQ(m.subtree_mass_kg(m.find_link("a")), 2.0);
+}
+
+TEST(UrdfModel, ReadsOffDiagonalInertiaAndDynamics) {
+  const ModelSpec m = parse_urdf(
+      robot(link("base", R"(<inertial><origin xyz="0.1 0 0" rpy="0 0 0.5"/><mass value="2"/>
+            <inertia ixx="0.02" iyy="0.03" izz="0.04" ixy="0.001" ixz="-0.002" iyz="0.003"/></inertial>)") +
+            link("a") + joint("j", "revolute", "base", "a", R"(<limit lower="-1" upper="2" effort="7" velocity="6"/>
+            <dynamics damping="0.1" friction="0.2"/><axis xyz="0 0 2"/>)")),
+      "t.urdf");
+  const LinkSpec& b = m.links[0];
+  EXPECT_DOUBLE_EQ(b.inertia_kgm2(0, 1), 0.001);
+  EXPECT_DOUBLE_EQ(b.inertia_kgm2(2, 0), -0.002);
+  EXPECT_DOUBLE_EQ(b.inertia_kgm2(1, 2), 0.003);
+  EXPECT_NEAR(b.inertial_origin.translation().x(), 0.1, 1e-12);
+  const JointSpec& j = m.joints[0];
+  EXPECT_DOUBLE_EQ(j.damping, 0.1);
+  EXPECT_DOUBLE_EQ(j.friction, 0.2);
+  EXPECT_DOUBLE_EQ(j.effort, 7.0);
+  EXPECT_NEAR(j.axis.z(), 1.0, 1e-12);  // normalized
+}
+
+TEST(UrdfModel, ResolvesRelativeAndPackageMeshPaths) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "hyperdog_urdf_test" / "mypkg";
+  fs::create_directories(dir / "meshes");
+  std::ofstream(dir / "meshes" / "m.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  const std::string geom_rel = R"(<visual><geometry><mesh filename="meshes/m.obj"/></geometry></visual>)";
+  const std::string geom_pkg = R"(<collision><geometry><mesh filename="package://mypkg/meshes/m.obj" scale="2 2 2"/></geometry></collision>)";
+  const ModelSpec m = parse_urdf(robot(link("base", kInertia, geom_rel + geom_pkg)), (dir / "r.urdf").string());
+  EXPECT_EQ(fs::path(m.links[0].visuals[0].shape.mesh_path), fs::path(dir / "meshes" / "m.obj"));
+  EXPECT_TRUE(fs::equivalent(m.links[0].collisions[0].mesh_path, dir / "meshes" / "m.obj"));
+  EXPECT_DOUBLE_EQ(m.links[0].collisions[0].mesh_scale.x(), 2.0);
+}
+
+TEST(UrdfModel, MasslessFrameOnFixedJointIsAllowed) {
+  const ModelSpec m = parse_urdf(robot(link("base") + link("imu", "") + joint("f", "fixed", "base", "imu", "")), "t.urdf");
+  EXPECT_FALSE(m.links[1].has_inertial);
+}
+
+// Each malformed input: one message naming the file, the line and the element.
+TEST(UrdfModelErrors, MalformedXml) {
+  const std::string e = error_of("<robot name=\"t\">\n<link name=\"a\">\n</robot>");
+
+  EXPECT_NE(e.find("bad.urdf:"), std::string::npos) << e;
+  EXPECT_NE(e.find("malformed XML"), std::string::npos) << e;
+}
+
+TEST(UrdfModelErrors, MissingParentLink) {
+  const std::string e = error_of(robot(link("base") + link("a") + joint("j", "revolute", "nothere", "a")));
+  EXPECT_NE(e.find("bad.urdf:4"), std::string::npos) << e;
+  EXPECT_NE(e.find("joint 'j'"), std::string::npos) << e;
+  EXPECT_NE(e.find("'nothere' does not exist"), std::string::npos) << e;
+}
+
+TEST(UrdfModelErrors, MissingChildElement) {
+  const std::string e = error_of(robot(link("base") + R"(<joint name="j" type="fixed"><parent link="base"/></joint>)" "\n"));
+  EXPECT_NE(e.find("joint 'j'"), std::string::npos) << e;
+  EXPECT_NE(e.find("missing <child"), std::string::npos) << e;
+}
+
+TEST(UrdfModelErrors, Cycle) {
+  const std::string e = error_of(robot(link("base") + link("a") + link("b") + joint("j0", "revolute", "base", "a") +
+                                       joint("j1", "revolute", "a", "b") + joint("j2", "revolute", "b", "a")));
+  EXPECT_NE(e.find("bad.urdf:"), std::string::npos) << e;
+  EXPECT_NE(e.find("link 'a' has two parent joints"), std::string::npos) << e;
+  const std::string loop = error_of(robot(link("a") + link("b") + joint("j1", "revolute", "a", "b") + joint("j2", "revolute", "b", "a")));
+  EXPECT_NE(loop.find("cycle"), std::string::npos) << loop;
+}
+
+TEST(UrdfModelErrors, TwoRoots) {
+  const std::string e = error_of(robot(link("base") + link("other")));
+  EXPECT_NE(e.find("bad.urdf:3"), std::string::npos) << e;
+  EXPECT_NE(e.find("two root links"), std::string::npos) << e;
+}
+
+TEST(UrdfModelErrors, NanOrNonPositiveMass) {
+  for (const char* mass : {"nan", "0", "-1"}) {
+    const std::string inertial = std::string(R"(<inertial><mass value=")") + mass +
+                                 R"("/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>)";
+    const std::string e = error_of(robot(link("base") + link("leg", inertial) + joint("j", "revolute", "base", "leg")));
+    EXPECT_NE(e.find("bad.urdf"), std::string::npos) << mass << ": " << e;
+    EXPECT_NE(e.find("leg"), std::string::npos) << mass << ": " << e;
+    EXPECT_NE(e.find("mass"), std::string::npos) << mass << ": " << e;
+  }
+}
+
+TEST(UrdfModelErrors, NonPositiveDefiniteOrImpossibleInertia) {
+  const std::string npd = error_of(robot(
+      link("base") + link("leg", R"(<inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="-0.01" ixy="0" ixz="0" iyz="0"/></inertial>)") +
+      joint("j", "revolute", "base", "leg")));
+  EXPECT_NE(npd.find("bad.urdf:3: link 'leg': inertia matrix is not positive definite"), std::string::npos) << npd;
+  const std::string tri = error_of(robot(
+      link("base", R"(<inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.05" ixy="0" ixz="0" iyz="0"/></inertial>)")));
+  EXPECT_NE(tri.find("link 'base': principal moments of inertia violate the triangle inequality"), std::string::npos) << tri;
+}
+
+TEST(UrdfModelErrors, LowerAboveUpper) {
+  const std::string e = error_of(
+      robot(link("base") + link("a") + joint("knee", "revolute", "base", "a", R"(<limit lower="1" upper="-1" effort="1" velocity="1"/>)")));
+  EXPECT_NE(e.find("bad.urdf:4: joint 'knee': lower limit"), std::string::npos) << e;
+}
+
+TEST(UrdfModelErrors, MissingMeshFile) {
+  const std::string e = error_of(robot(link("base", kInertia, R"(<visual><geometry><mesh filename="meshes/none.obj"/></geometry></visual>)")));
+  EXPECT_NE(e.find("bad.urdf:2: link 'base' visual: mesh file 'meshes/none.obj' not found"), std::string::npos) << e;
+}
+
+TEST(UrdfModelErrors, MovingLinkWithoutMass) {
+  const std::string e = error_of(robot(link("base") + link("a", "") + joint("j", "revolute", "base", "a")));
+  EXPECT_NE(e.find("link 'a' moves but has no mass"), std::string::npos) << e;
+}
+
+TEST(UrdfModelErrors, RejectedByUrdfdomStillNamesTheFile) {
+  // A revolute joint without <limit> is invalid URDF.
+  const std::string e = error_of(robot(link("base") + link("a") + joint("j", "revolute", "base", "a", "")));
+  EXPECT_EQ(e.rfind("bad.urdf", 0), 0u) << e;
+}
+
+TEST(UrdfModelErrors, UnreadableFile) {
+  try {
+    load_urdf("/nonexistent/robot.urdf");
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/robot.urdf: cannot open"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace hyperdog::sim

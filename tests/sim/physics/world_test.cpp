@@ -1,0 +1,244 @@
+// The Bullet world against analytic oracles: free fall, a pendulum, a two-link chain.
+
+#include "sim/physics/world.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <numbers>
+
+namespace hyperdog::sim {
+namespace {
+
+constexpr double kG = 9.81;
+
+// A fixed-base chain: link0 (base) -> j1 about y at the base -> link1 (rod along -z, length L)
+// -> j2 about y at the rod's end -> link2. Masses concentrated at each rod's end.
+std::string chain_urdf(double length_m, double mass_kg, bool two_links, double tip_inertia = 1e-6) {
+  auto inertial = [&](double z) {
+    return "<inertial><origin xyz=\"0 0 " + std::to_string(z) + "\"/><mass value=\"" + std::to_string(mass_kg) +
+           "\"/><inertia ixx=\"" + std::to_string(tip_inertia) + "\" iyy=\"" + std::to_string(tip_inertia) + "\" izz=\"" +
+           std::to_string(tip_inertia) + "\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>";
+  };
+  std::string s = "<robot name=\"chain\"><link name=\"base\">" + inertial(0) + "</link>";
+  s += "<link name=\"l1\">" + inertial(-length_m) + "</link>";
+  s += "<joint name=\"j1\" type=\"continuous\"><parent link=\"base\"/><child link=\"l1\"/><axis xyz=\"0 1 0\"/></joint>";
+  if (two_links) {
+    s += "<link name=\"l2\">" + inertial(-length_m) + "</link>";
+    s += "<joint name=\"j2\" type=\"continuous\"><parent link=\"l1\"/><child link=\"l2\"/><origin xyz=\"0 0 " +
+         std::to_string(-length_m) + "\"/><axis xyz=\"0 1 0\"/></joint>";
+  }
+  return s + "</robot>";
+}
+
+TEST(World, FreeFallFollowsHalfGTSquared) {
+  const ModelSpec m = parse_urdf(R"(<robot name="ball"><link name="b"><inertial><mass value="2"/>
+      <inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial></link></robot>)",
+                                 "ball.urdf");
+  WorldParams p;
+  p.ground_plane = false;
+  World w(p);
+  Robot& r = w.add_robot(m);
+  const double t = 2.0;
+  for (int k = 0; k < 2000; ++k) w.step();
+  const double fallen = -r.base_pose().translation().z();
+  EXPECT_NEAR(fallen, 0.5 * kG * t * t, 0.001 * 0.5 * kG * t * t);
+  EXPECT_NEAR(r.base_linear_velocity().z(), -kG * t, 1e-9);
+  EXPECT_NEAR(w.time_s(), t, 1e-12);
+}
+
+TEST(World, PendulumPeriodAndEnergy) {
+  const double L = 0.5, mass = 1.0;
+  const ModelSpec m = parse_urdf(chain_urdf(L, mass, false), "pendulum.urdf");
+  WorldParams p;
+  p.ground_plane = false;
+  World w(p);
+  RobotOptions o;
+  o.fixed_base = true;
+  Robot& r = w.add_robot(m, o);
+  const int j = m.find_joint("j1");
+  const double theta0 = 5.0 * std::numbers::pi / 180.0;
+  r.set_joint_position(j, theta0);
+
+  // Energy (potential about the pivot + kinetic) of the bob.
+  const double inertia = mass * L * L + 1e-6;
+  auto energy = [&] {
+    const double q = r.joint_position(j), qd = r.joint_velocity(j);
+    return 0.5 * inertia * qd * qd + mass * kG * L * (1.0 - std::cos(q));
+  };
+  const double e0 = energy();
+  // Period from successive downward zero crossings over 10 s.
+  std::vector<double> crossings;
+  double max_drift = 0.0, prev = r.joint_position(j);
+  for (int k = 0; k < 10000; ++k) {
+    w.step();
+    const double q = r.joint_position(j);
+    if (prev > 0.0 && q <= 0.0) crossings.push_back(w.time_s() - p.timestep_s * q / (q - prev));
+    prev = q;
+    max_drift = std::max(max_drift, std::abs(energy() - e0) / e0);
+  }
+  ASSERT_GE(crossings.size(), 5u);
+  const double period = (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+  const double analytic = 2.0 * std::numbers::pi * std::sqrt(inertia / (mass * kG * L));
+  EXPECT_NEAR(period, analytic, 0.01 * analytic);
+  EXPECT_LT(max_drift, 0.01);
+}
+
+TEST(World, TwoLinkChainMatchesForwardKinematics) {
+  const double L = 0.3;
+  const ModelSpec m = parse_urdf(chain_urdf(L, 0.5, true, 1e-4), "chain.urdf");
+  WorldParams p;
+  p.ground_plane = false;
+  World w(p);
+  RobotOptions o;
+  o.fixed_base = true;
+  Robot& r = w.add_robot(m, o);
+  for (double q1 : {-1.0, 0.0, 0.4, 2.0})
+    for (double q2 : {-0.7, 0.0, 1.3}) {
+      r.set_joint_position(m.find_joint("j1"), q1);
+      r.set_joint_position(m.find_joint("j2"), q2);
+      // Rotation about +y by q maps (0,0,-L) to (-L sin q, 0, -L cos q).
+      const Eigen::Vector3d elbow(-L * std::sin(q1), 0, -L * std::cos(q1));
+      const Eigen::Isometry3d l2 = r.link_pose(m.find_link("l2"));
+      EXPECT_NEAR((l2.translation() - elbow).norm(), 0.0, 1e-9);
+      const Eigen::Vector3d tip = l2 * Eigen::Vector3d(0, 0, -L);
+      const Eigen::Vector3d expected = elbow + Eigen::Vector3d(-L * std::sin(q1 + q2), 0, -L * std::cos(q1 + q2));
+      EXPECT_NEAR((tip - expected).norm(), 0.0, 1e-9) << q1 << " " << q2;
+    }
+}
+
+TEST(World, FixedChildrenMergeIntoParent) {
+  // A body made of two 1 kg boxes joined by a fixed joint falls like one 2 kg body, and its
+  // merged collision shape rests on the ground with the right total contact force.
+  const ModelSpec m = parse_urdf(R"(<robot name="m">
+      <link name="a"><inertial><mass value="1"/><inertia ixx="0.001" iyy="0.001" izz="0.001" ixy="0" ixz="0" iyz="0"/></inertial>
+        <collision><geometry><box size="0.1 0.1 0.1"/></geometry></collision></link>
+      <link name="b"><inertial><mass value="1"/><inertia ixx="0.001" iyy="0.001" izz="0.001" ixy="0" ixz="0" iyz="0"/></inertial>
+        <collision><geometry><box size="0.1 0.1 0.1"/></geometry></collision></link>
+      <joint name="f" type="fixed"><parent link="a"/><child link="b"/><origin xyz="0.1 0 0"/></joint></robot>)",
+                                 "m.urdf");
+  World w;
+  RobotOptions o;
+  o.base_pose.translation() = Eigen::Vector3d(0, 0, 0.1);
+  Robot& r = w.add_robot(m, o);
+  for (int k = 0; k < 2000; ++k) w.step();
+  EXPECT_NEAR(r.base_pose().translation().z(), 0.05, 2e-3);
+  EXPECT_NEAR(r.contact_force(m.find_link("a")).z(), 2.0 * kG, 0.05);
+  EXPECT_NEAR((r.link_pose(m.find_link("b")).translation() - r.base_pose().translation()).norm(), 0.1, 1e-9);
+}
+
+TEST(World, OffDiagonalInertiaKeepsTheFreeBodyRotationalEnergy) {
+  // A free body with a full inertia tensor spinning in zero gravity conserves its energy and
+  // angular momentum; a wrong principal-axes transform would break both.
+  const ModelSpec m = parse_urdf(R"(<robot name="spin"><link name="b"><inertial><origin xyz="0.02 -0.01 0.03" rpy="0.3 0.2 0.1"/>
+      <mass value="1"/><inertia ixx="0.02" iyy="0.03" izz="0.04" ixy="0.002" ixz="-0.001" iyz="0.003"/></inertial></link></robot>)",
+                                 "spin.urdf");
+  WorldParams p;
+  p.ground_plane = false;
+  p.gravity_mps2.setZero();
+  World w(p);
+  Robot& r = w.add_robot(m);
+  r.set_base_velocity(Eigen::Vector3d::Zero(), Eigen::Vector3d(0.5, 1.0, -0.7));
+  // World inertia about the COM from the file's tensor.
+  const LinkSpec& l = m.links[0];
+  auto momentum = [&] {
+    const Eigen::Matrix3d rot = (r.base_pose() * l.inertial_origin).linear();
+    return Eigen::Vector3d(rot * l.inertia_kgm2 * rot.transpose() * r.base_angular_velocity());
+  };
+  const Eigen::Vector3d h0 = momentum();
+  for (int k = 0; k < 3000; ++k) w.step();
+  EXPECT_NEAR((momentum() - h0).norm() / h0.norm(), 0.0, 0.01);
+}
+
+TEST(World, SameInputsGiveBitIdenticalResults) {
+  const ModelSpec m = parse_urdf(chain_urdf(0.3, 0.5, true, 1e-4), "chain.urdf");
+  auto run = [&] {
+    World w;
+    RobotOptions o;
+    o.base_pose.translation() = Eigen::Vector3d(0, 0, 1.0);
+    Robot& r = w.add_robot(m, o);
+    r.set_joint_position(1, 0.7);
+    std::vector<double> state;
+    for (int k = 0; k < 1500; ++k) {
+      r.add_joint_torque(0, 0.1 * std::sin(0.01 * k));
+      w.step();
+    }
+    const Eigen::Isometry3d p = r.base_pose();
+    for (int i = 0; i < 16; ++i) state.push_back(p.matrix().data()[i]);
+    state.push_back(r.joint_position(0));
+    state.push_back(r.joint_velocity(1));
+    return state;
+  };
+  const auto a = run(), b = run();
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
+}
+
+TEST(World, JointLimitsHold) {
+  const ModelSpec m = parse_urdf(R"(<robot name="c"><link name="base"><inertial><mass value="1"/>
+      <inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial></link>
+      <link name="l"><inertial><origin xyz="0 0 -0.2"/><mass value="1"/>
+      <inertia ixx="0.001" iyy="0.001" izz="0.001" ixy="0" ixz="0" iyz="0"/></inertial></link>
+      <joint name="j" type="revolute"><parent link="base"/><child link="l"/><axis xyz="0 1 0"/>
+      <limit lower="-0.5" upper="0.3" effort="10" velocity="10"/></joint></robot>)",
+                                 "lim.urdf");
+  WorldParams p;
+  p.ground_plane = false;
+  World w(p);
+  RobotOptions o;
+  o.fixed_base = true;
+  Robot& r = w.add_robot(m, o);
+  double max_q = -1e9, min_q = 1e9;
+  for (int k = 0; k < 2000; ++k) {
+    r.add_joint_torque(0, k < 1000 ? 5.0 : -5.0);
+    w.step();
+    max_q = std::max(max_q, r.joint_position(0));
+    min_q = std::min(min_q, r.joint_position(0));
+  }
+  EXPECT_LT(max_q, 0.3 + 0.01);
+  EXPECT_GT(min_q, -0.5 - 0.01);
+  EXPECT_NEAR(r.joint_position(0), -0.5, 0.01);
+}
+
+}  // namespace
+}  // namespace hyperdog::sim
+
+namespace hyperdog::sim {
+namespace {
+
+// A two-box chain whose second box swings into the first: self-collision decides whether
+// they touch.
+TEST(World, SelfCollisionIsOffByDefaultAndOnPerRobot) {
+  const ModelSpec m = parse_urdf(R"(<robot name="fold">
+      <link name="a"><inertial><mass value="1"/><inertia ixx="0.001" iyy="0.001" izz="0.001" ixy="0" ixz="0" iyz="0"/></inertial>
+        <collision><geometry><box size="0.1 0.1 0.1"/></geometry></collision></link>
+      <link name="m"><inertial><origin xyz="0.1 0 0"/><mass value="0.1"/><inertia ixx="0.0001" iyy="0.0001" izz="0.0001" ixy="0" ixz="0" iyz="0"/></inertial>
+        <collision><origin xyz="0.1 0 0"/><geometry><box size="0.02 0.02 0.02"/></geometry></collision></link>
+      <link name="b"><inertial><origin xyz="0.1 0 0"/><mass value="0.1"/><inertia ixx="0.0001" iyy="0.0001" izz="0.0001" ixy="0" ixz="0" iyz="0"/></inertial>
+        <collision><origin xyz="0.1 0 0"/><geometry><box size="0.05 0.05 0.05"/></geometry></collision></link>
+      <joint name="j1" type="continuous"><parent link="a"/><child link="m"/><origin xyz="0.05 0 0"/><axis xyz="0 0 1"/></joint>
+      <joint name="j2" type="continuous"><parent link="m"/><child link="b"/><origin xyz="0.2 0 0"/><axis xyz="0 0 1"/></joint>
+      </robot>)",
+                                 "fold.urdf");
+  for (bool self : {false, true}) {
+    WorldParams p;
+    p.ground_plane = false;
+    p.gravity_mps2.setZero();
+    World w(p);
+    RobotOptions o;
+    o.fixed_base = true;
+    o.self_collision = self;
+    Robot& r = w.add_robot(m, o);
+    bool touched = false;
+    for (int k = 0; k < 2000; ++k) {
+      r.add_joint_torque(m.find_joint("j2"), 0.05);  // folds b back towards a
+      w.step();
+      touched = touched || r.in_contact(m.find_link("b"));
+    }
+    EXPECT_EQ(touched, self);
+  }
+}
+
+}  // namespace
+}  // namespace hyperdog::sim
