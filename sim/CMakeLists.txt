@@ -20,6 +20,26 @@ add_library(hyperdog_urdf STATIC model/urdf_model.cpp model/mesh.cpp)
 target_include_directories(hyperdog_urdf PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hyperdog_urdf PUBLIC Eigen3::Eigen PRIVATE PkgConfig::URDFDOM tinyxml2::tinyxml2 assimp::assimp)
 
+# The controller's parameters from the model, at run time and as a generated header.
+add_library(hyperdog_controller_params STATIC model/controller_params.cpp)
+target_include_directories(hyperdog_controller_params PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hyperdog_controller_params PUBLIC hyperdog_urdf hyperdog_twin_spec hyperdog_controller)
+add_executable(hyperdog_gen_params app/gen_params.cpp)
+target_link_libraries(hyperdog_gen_params PRIVATE hyperdog_controller_params)
+set(HYPERDOG_GENERATED_DIR ${PROJECT_BINARY_DIR}/generated)
+set(HYPERDOG_MODEL_PARAMS_HEADER ${HYPERDOG_GENERATED_DIR}/hyperdog/model/model_params.hpp)
+add_custom_command(OUTPUT ${HYPERDOG_MODEL_PARAMS_HEADER}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${HYPERDOG_GENERATED_DIR}/hyperdog/model
+  COMMAND hyperdog_gen_params ${HYPERDOG_MODEL_DIR}/hyperdog.urdf ${HYPERDOG_MODEL_PARAMS_HEADER}
+  DEPENDS hyperdog_gen_params ${HYPERDOG_MODEL_DIR}/hyperdog.urdf
+  COMMENT "Generating the controller's model parameters from models/hyperdog.urdf")
+add_custom_target(hyperdog_model_params_header DEPENDS ${HYPERDOG_MODEL_PARAMS_HEADER})
+# `#include "hyperdog/model/model_params.hpp"`: hyperdog::model::controller_params().
+add_library(hyperdog_model_params INTERFACE)
+target_include_directories(hyperdog_model_params INTERFACE ${HYPERDOG_GENERATED_DIR})
+target_link_libraries(hyperdog_model_params INTERFACE hyperdog_controller)
+add_dependencies(hyperdog_model_params hyperdog_model_params_header)
+
 # The Bullet world and the ModelSpec -> btMultiBody builder.
 add_library(hyperdog_physics STATIC physics/world.cpp)
 target_include_directories(hyperdog_physics PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,209 @@
+// The controller step: input checks, failsafes, teleop, gait, feedback, planner, IK, servos.
+#include "hyperdog/controller/controller.hpp"
+
+#include <cmath>
+
+namespace hyperdog::controller {
+namespace {
+
+template <std::size_t N>
+bool all_finite(const std::array<float, N>& v) {
+  for (float x : v) {
+    if (!std::isfinite(x)) return false;
+  }
+  return true;
+}
+
+bool imu_finite(const Imu& imu) {
+  return std::isfinite(imu.roll_rad) && std::isfinite(imu.pitch_rad) &&
+         std::isfinite(imu.yaw_rad) && all_finite(imu.gyro_radps) && all_finite(imu.accel_mps2);
+}
+
+// Pose over the paws -> IK -> joint, servo and pulse outputs.
+void solve_legs(const ControllerParams& p, const BodyPose& pose, const GaitOutput& gait,
+                ControllerOutput& out) {
+  body_paw_targets(p, pose, gait, out.paw_target_body_m);
+  for (int i = 0; i < kNumLegs; ++i) {
+    const LegIkResult ik = leg_ik(p.leg[i], &p.joint_limit[3 * i], out.paw_target_body_m[i]);
+    out.ik_clamped[i] = ik.clamped;
+    for (int k = 0; k < 3; ++k) out.joint_angle_rad[3 * i + k] = ik.joint_rad[k];
+  }
+  out.servo_angle_rad = servo_from_joint(out.joint_angle_rad);
+  for (int c = 0; c < kNumJoints; ++c) {
+    out.pulse_us[c] = pulse_us_from_servo_angle(p.servo[c], out.servo_angle_rad[c]);
+  }
+}
+
+// Pose with the IMU levelling correction added.
+BodyPose levelled(const BodyPose& pose, const AttitudeState& a) {
+  BodyPose b = pose;
+  b.roll_rad += a.roll_correction_rad;
+  b.pitch_rad += a.pitch_correction_rad;
+  return b;
+}
+
+}  // namespace
+
+void init(const ControllerParams& p, ControllerState& s) {
+  s = ControllerState{};
+  teleop_init(p.teleop, s.teleop);
+  gait_init(s.gait);
+  s.pose.height_m = s.teleop.cmd.height_m;
+
+  // Start-up output: standing at the default height.
+  const GaitOutput gait{};
+  s.last.body_pose = s.pose;
+  s.last.command = s.teleop.cmd;
+  s.last.servos_enabled = true;
+  solve_legs(p, s.pose, gait, s.last);
+}
+
+void step(const ControllerParams& p, ControllerState& s, const ControllerInput& in,
+          ControllerOutput& out) {
+  bool rejected = false;
+
+  // Time: the first step sets the origin of the link timer; time never runs backwards.
+  uint64_t t_us = in.time_us;
+  if (!s.started) {
+    s.started = true;
+    s.last_time_us = t_us;
+    s.last_message_us = t_us;
+    s.gait.last_us = t_us;
+  }
+  if (t_us < s.last_time_us) {
+    rejected = true;
+    t_us = s.last_time_us;
+  }
+  const float dt_s = static_cast<float>(t_us - s.last_time_us) * 1e-6f;
+  s.last_time_us = t_us;
+
+  // Gamepad: a message with a non-finite axis is dropped as if it never came.
+  bool message = in.gamepad_message;
+  if (message && !all_finite(in.gamepad.axes)) {
+    message = false;
+    rejected = true;
+  }
+  if (message) s.last_message_us = t_us;
+
+  // IMU: used only when valid and finite.
+  const Imu& imu = in.sensors.imu;
+  const bool imu_ok = imu.valid && imu_finite(imu);
+  if (imu.valid && !imu_ok) rejected = true;
+
+  // Fall: tilt above the threshold for the fall time; latched until righted + Start.
+  if (imu_ok) {
+    const float cos_tilt = std::cos(imu.roll_rad) * std::cos(imu.pitch_rad);
+    const bool over = cos_tilt < std::cos(p.failsafe.fall_tilt_rad);
+    if (over && !s.tilted) s.tilted_since_us = t_us;
+    s.tilted = over;
+    if (over && t_us - s.tilted_since_us >= p.failsafe.fall_time_us) s.fallen = true;
+  }
+  if (s.fallen) {
+    const bool start = message && in.gamepad.buttons[kButtonStart] != 0;
+    const bool start_edge = start && !s.fall_start_prev;
+    if (message) s.fall_start_prev = start;
+    if (!(start_edge && !s.tilted)) {
+      out = s.last;
+      out.servos_enabled = false;
+      out.fall_detected = true;
+      out.failsafe = FailsafeState::kFallen;
+      out.input_rejected = rejected;
+      out.walking = false;
+      out.vx_mps = out.vy_mps = out.yaw_rate_radps = 0.0f;
+      s.failsafe = FailsafeState::kFallen;
+      s.last = out;
+      return;
+    }
+    // Righted and Start pressed: restart inactive, standing, gait stopped.
+    s.fallen = false;
+    teleop_init(p.teleop, s.teleop);
+    s.teleop.prev_pressed[0] = 1;  // this Start press is used up by the reset
+    gait_init(s.gait);
+    s.gait.last_us = t_us;
+    message = false;
+  }
+
+  // Teleop: one update per received message.
+  if (message) teleop_message(p.teleop, s.teleop, in.gamepad, t_us);
+
+  // Link failsafe: hold after link_hold_us, lower and stop after link_lost_us.
+  const uint64_t silent_us = t_us - s.last_message_us;
+  if (silent_us > p.failsafe.link_lost_us) {
+    s.failsafe = FailsafeState::kLinkLost;
+    teleop_force_stop(p.teleop, s.teleop, p.failsafe.link_lost_height_m);
+  } else if (silent_us > p.failsafe.link_hold_us) {
+    s.failsafe = FailsafeState::kLinkHold;
+  } else {
+    s.failsafe = FailsafeState::kNormal;
+  }
+  const TeleopCommands& cmd = s.teleop.cmd;
+  const bool normal = s.failsafe == FailsafeState::kNormal;
+
+  // Gait: runs only while active, walking and the link is fine.
+  GaitCommand gc;
+  gc.walk = cmd.active && cmd.walk && normal;
+  gc.gait_type = cmd.gait_type;
+  gc.step_x_m = normal ? cmd.step_x_m : 0.0f;
+  gc.step_y_m = normal ? cmd.step_y_m : 0.0f;
+  gc.swing_height_m = cmd.swing_height_m;
+  gc.side_rotation = cmd.side_rotation;
+  std::array<std::array<float, 2>, kNumLegs> neutral_xy_m{};
+  for (int i = 0; i < kNumLegs; ++i) {
+    const Vec3f n = neutral_paw_m(p, i, cmd.height_m);
+    neutral_xy_m[i] = {n[0], n[1]};
+  }
+  GaitOutput gait;
+  gait_step(p.gait, s.gait, gc, neutral_xy_m, t_us, gait);
+
+  // Body pose target: teleop commands; held on link hold; level and low on link loss.
+  BodyPose target{cmd.height_m, cmd.roll_rad, cmd.pitch_rad, cmd.yaw_rad, cmd.slant_x_m,
+                  cmd.slant_y_m};
+  if (s.failsafe == FailsafeState::kLinkHold) {
+    target = s.pose;
+  } else if (s.failsafe == FailsafeState::kLinkLost) {
+    target = BodyPose{cmd.height_m, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
+  }
+  pose_follow(p.planner, s.pose, target, dt_s);
+
+  // Feedback: paw contact from the servos, IMU levelling toward the commanded attitude.
+  if (!contact_step(p, s.contact, in.sensors.servo_angle_rad, in.sensors.servo_current_A,
+                    s.last.servo_angle_rad)) {
+    rejected = true;
+  }
+  attitude_step(p.feedback, s.attitude, imu_ok && normal, imu.roll_rad, imu.pitch_rad,
+                s.pose.roll_rad, s.pose.pitch_rad, dt_s);
+
+  // Planner + IK + servo map.
+  out.body_pose = levelled(s.pose, s.attitude);
+  solve_legs(p, out.body_pose, gait, out);
+
+  // Last line of defence: never a non-finite servo command (hold the previous one).
+  if (!all_finite(out.servo_angle_rad) || !all_finite(out.pulse_us)) {
+    rejected = true;
+    out.servo_angle_rad = s.last.servo_angle_rad;
+    out.joint_angle_rad = s.last.joint_angle_rad;
+    out.pulse_us = s.last.pulse_us;
+  }
+
+  // Status.
+  out.servos_enabled = true;
+  out.contact = s.contact.contact;
+  out.in_swing = gait.in_swing;
+  out.active = cmd.active;
+  out.walking = gait.walking;
+  out.gait_type = cmd.gait_type;
+  out.failsafe = s.failsafe;
+  out.fall_detected = false;
+  out.input_rejected = rejected;
+  out.vx_mps = gait.vx_mps;
+  out.vy_mps = gait.vy_mps;
+  out.yaw_rate_radps = gait.yaw_rate_radps;
+  out.shift_x_m = gait.shift_x_m;
+  out.shift_y_m = gait.shift_y_m;
+  out.roll_correction_rad = s.attitude.roll_correction_rad;
+  out.pitch_correction_rad = s.attitude.pitch_correction_rad;
+  out.command = cmd;
+  s.last = out;
+}
+
+}  // namespace hyperdog::controller

@@ -1,0 +1,267 @@
+// Gait generator. Each leg runs linear segments (swing: lift-off point -> +stride/2 with a
+// sine lift; stance: touch-down point -> -stride/2); a new segment always starts where the
+// paw is, so starting, stopping and gait changes never jump. Phase = integer microseconds.
+#include "hyperdog/controller/gait.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hyperdog::controller {
+namespace {
+
+constexpr float kPi = 3.14159265f;
+constexpr float kReachedTolerance_m = 1e-5f;
+
+float clampf(float v, float lo, float hi) { return std::min(std::max(v, lo), hi); }
+
+// Move `v` toward `target` by at most `max_step`.
+float approach(float v, float target, float max_step) {
+  return v + clampf(target - v, -max_step, max_step);
+}
+
+// Phase within the cycle of the running gait [us].
+uint32_t cycle_phase_us(const GaitSchedule& sch, uint64_t t0_us, uint64_t time_us) {
+  return static_cast<uint32_t>((time_us - t0_us + sch.start_phase_us) % sch.cycle_us);
+}
+
+// Walk gait: sideways body shift for a phase (toward the left legs while right legs swing).
+float walk_lean_m(const GaitParams& p, uint32_t phase_us) {
+  const uint32_t slot_us = p.walk_base_cycle_us / 4;
+  const uint32_t lean_us = p.walk_lean_us;
+  const float a = p.walk_lean_m;
+  if (phase_us < lean_us) return -a * std::cos(kPi * static_cast<float>(phase_us) / lean_us);
+  if (phase_us < lean_us + 2 * slot_us) return a;
+  if (phase_us < 2 * lean_us + 2 * slot_us) {
+    const uint32_t t_us = phase_us - lean_us - 2 * slot_us;
+    return a * std::cos(kPi * static_cast<float>(t_us) / lean_us);
+  }
+  return -a;
+}
+
+// Stride vector of a leg: straight, sideways, or tangential (turning on the spot).
+std::array<float, 2> stride_m(const GaitCommand& cmd, const std::array<float, 2>& n,
+                              float yaw_per_stride_rad) {
+  if (!cmd.side_rotation) return {cmd.step_x_m, cmd.step_y_m};
+  return {cmd.step_x_m - yaw_per_stride_rad * n[1], yaw_per_stride_rad * n[0]};
+}
+
+// Position of a leg's segment at `time_us` (z from the swing's sine lift).
+Vec3f eval_segment(const GaitLegState& l, uint64_t time_us) {
+  if (!l.moving) return {l.start_m[0], l.start_m[1], 0.0f};
+  float u = 1.0f;
+  if (l.end_us > l.begin_us && time_us < l.end_us) {
+    u = static_cast<float>(time_us - l.begin_us) / static_cast<float>(l.end_us - l.begin_us);
+  }
+  const float x = l.start_m[0] + (l.target_m[0] - l.start_m[0]) * u;
+  const float y = l.start_m[1] + (l.target_m[1] - l.start_m[1]) * u;
+  const float z = (l.in_swing && u < 1.0f) ? l.lift_m * std::sin(kPi * u) : 0.0f;
+  return {x, y, z};
+}
+
+// Freeze a leg where it is (no further motion until a new segment starts).
+void hold_leg(GaitLegState& l) {
+  l.start_m = {l.offset_m[0], l.offset_m[1]};
+  l.offset_m[2] = 0.0f;
+  l.moving = false;
+  l.in_swing = false;
+}
+
+// Cyclic gaits: start segments on schedule changes.
+void step_cyclic_legs(const GaitParams& p, GaitState& s, const GaitCommand& cmd,
+                      const std::array<std::array<float, 2>, kNumLegs>& neutral_xy_m,
+                      float yaw_per_stride_rad, uint64_t time_us) {
+  const GaitSchedule sch = gait_schedule(p, s.gait_type);
+  const uint32_t phase_us = cycle_phase_us(sch, s.t0_us, time_us);
+  for (int i = 0; i < kNumLegs; ++i) {
+    GaitLegState& l = s.leg[i];
+    const uint32_t rel_us = (phase_us + sch.cycle_us - sch.swing_start_us[i]) % sch.cycle_us;
+    const bool want_swing = rel_us < sch.swing_us;
+    const Vec3f now_m = eval_segment(l, time_us);
+    if (!l.moving || want_swing != l.in_swing) {
+      const std::array<float, 2> stride = stride_m(cmd, neutral_xy_m[i], yaw_per_stride_rad);
+      const float sign = want_swing ? 0.5f : -0.5f;
+      const uint32_t left_us = want_swing ? sch.swing_us - rel_us : sch.cycle_us - rel_us;
+      l.in_swing = want_swing;
+      l.moving = true;
+      l.begin_us = time_us;
+      l.end_us = time_us + left_us;
+      l.start_m = {now_m[0], now_m[1]};
+      l.target_m = {sign * stride[0], sign * stride[1]};
+      l.lift_m = cmd.swing_height_m;
+    }
+    l.offset_m = eval_segment(l, time_us);
+  }
+}
+
+// Stopping: swinging legs finish their swing, then hold; stance legs already hold.
+void step_stopping_legs(GaitState& s, uint64_t time_us) {
+  for (GaitLegState& l : s.leg) {
+    l.offset_m = eval_segment(l, time_us);
+    if (l.in_swing && time_us >= l.end_us) hold_leg(l);
+  }
+}
+
+// Give hand: shift the body off FR, then FR follows the stride command in the air.
+void step_give_hand(const GaitParams& p, GaitState& s, const GaitCommand& cmd, float dt_s) {
+  GaitLegState& fr = s.leg[kLegFR];
+  const bool giving = s.mode == GaitMode::kGiveHand;
+  const float hand_x = fr.start_m[0], hand_y = fr.start_m[1];
+  const bool paw_home = std::fabs(fr.offset_m[0] - hand_x) < kReachedTolerance_m &&
+                        std::fabs(fr.offset_m[1] - hand_y) < kReachedTolerance_m &&
+                        fr.offset_m[2] < kReachedTolerance_m;
+
+  // Body shift: toward the give-hand lean while giving, back to 0 once the paw is home.
+  const float gx = (giving || !paw_home) ? p.give_hand_shift_x_m : 0.0f;
+  const float gy = (giving || !paw_home) ? p.give_hand_shift_y_m : 0.0f;
+  const float max_shift_m = p.shift_return_rate_mps * dt_s;
+  s.shift_x_m = approach(s.shift_x_m, gx, max_shift_m);
+  s.shift_y_m = approach(s.shift_y_m, gy, max_shift_m);
+  const bool shifted = std::fabs(s.shift_x_m - p.give_hand_shift_x_m) < kReachedTolerance_m &&
+                       std::fabs(s.shift_y_m - p.give_hand_shift_y_m) < kReachedTolerance_m;
+
+  // FR paw: follows the stride command once the body is shifted, else goes home.
+  Vec3f target = {hand_x, hand_y, 0.0f};
+  if (giving && shifted) {
+    target = {hand_x + p.give_hand_reach * cmd.step_x_m, hand_y + p.give_hand_reach * cmd.step_y_m,
+              p.give_hand_lift_m};
+  }
+  const float dx = target[0] - fr.offset_m[0], dy = target[1] - fr.offset_m[1];
+  const float dz = target[2] - fr.offset_m[2];
+  const float dist_m = std::sqrt(dx * dx + dy * dy + dz * dz);
+  const float max_move_m = p.give_hand_paw_rate_mps * dt_s;
+  const float k = dist_m > max_move_m ? max_move_m / dist_m : 1.0f;
+  fr.offset_m = {fr.offset_m[0] + k * dx, fr.offset_m[1] + k * dy, fr.offset_m[2] + k * dz};
+  fr.in_swing = dist_m > kReachedTolerance_m || fr.offset_m[2] > kReachedTolerance_m;
+
+  // Done: paw home and body back.
+  if (!giving && paw_home && s.shift_x_m == 0.0f && s.shift_y_m == 0.0f) {
+    fr.offset_m = target;
+    fr.in_swing = false;
+    s.mode = GaitMode::kStopped;
+  }
+}
+
+}  // namespace
+
+GaitSchedule gait_schedule(const GaitParams& p, GaitType type) {
+  GaitSchedule sch;
+  if (type == GaitType::kWalk) {
+    const uint32_t slot_us = p.walk_base_cycle_us / 4;
+    const uint32_t lean_us = p.walk_lean_us;
+    sch.cycle_us = p.walk_base_cycle_us + 2 * lean_us;
+    sch.swing_us = p.walk_swing_us;
+    // BR, FR after the first lean; BL, FL after the second.
+    sch.swing_start_us[kLegBR] = lean_us;
+    sch.swing_start_us[kLegFR] = lean_us + slot_us;
+    sch.swing_start_us[kLegBL] = 2 * lean_us + 2 * slot_us;
+    sch.swing_start_us[kLegFL] = 2 * lean_us + 3 * slot_us;
+    sch.start_phase_us = lean_us / 2;  // mid first lean: the shift profile is 0 there
+    return sch;
+  }
+  const bool short_swing = type == GaitType::kShortTrot;
+  sch.cycle_us = short_swing ? p.short_trot_cycle_us : p.trot_cycle_us;
+  sch.swing_us = short_swing ? p.short_trot_swing_us : p.trot_swing_us;
+  // FR + BL, then FL + BR half a cycle later.
+  sch.swing_start_us = {0, sch.cycle_us / 2, sch.cycle_us / 2, 0};
+  sch.start_phase_us = 0;
+  return sch;
+}
+
+void gait_init(GaitState& s) { s = GaitState{}; }
+
+void gait_step(const GaitParams& p, GaitState& s, const GaitCommand& cmd_in,
+               const std::array<std::array<float, 2>, kNumLegs>& neutral_xy_m, uint64_t time_us,
+               GaitOutput& out) {
+  // The walk gait's strides stay where its lean keeps the centre of mass supported.
+  GaitCommand cmd = cmd_in;
+  if (s.gait_type == GaitType::kWalk || (s.mode == GaitMode::kStopped && cmd.gait_type == GaitType::kWalk)) {
+    cmd.step_x_m = clampf(cmd.step_x_m, -p.walk_max_step_back_m, p.walk_max_step_fwd_m);
+    cmd.step_y_m = clampf(cmd.step_y_m, -p.walk_max_step_y_m, p.walk_max_step_y_m);
+  }
+  const float dt_s = time_us > s.last_us ? static_cast<float>(time_us - s.last_us) * 1e-6f : 0.0f;
+  s.last_us = time_us;
+  const bool want_cyclic = cmd.walk && cmd.gait_type != GaitType::kGiveHand;
+  const bool want_hand = cmd.walk && cmd.gait_type == GaitType::kGiveHand;
+
+  // Turning on the spot: yaw per stride so that the mean paw moves by step_y.
+  float r_sum_m = 0.0f;
+  for (const auto& n : neutral_xy_m) r_sum_m += std::sqrt(n[0] * n[0] + n[1] * n[1]);
+  const float yaw_per_stride_rad = r_sum_m > 0.0f ? cmd.step_y_m / (r_sum_m / kNumLegs) : 0.0f;
+
+  // Mode transitions.
+  switch (s.mode) {
+    case GaitMode::kStopped:
+      if (want_cyclic) {
+        s.mode = GaitMode::kWalking;
+        s.gait_type = cmd.gait_type;
+        s.t0_us = time_us;
+        for (GaitLegState& l : s.leg) hold_leg(l);
+      } else if (want_hand) {
+        s.mode = GaitMode::kGiveHand;
+        s.gait_type = GaitType::kGiveHand;
+        for (GaitLegState& l : s.leg) hold_leg(l);
+      }
+      break;
+    case GaitMode::kWalking:
+      if (!want_cyclic || cmd.gait_type != s.gait_type) {
+        s.mode = GaitMode::kStopping;
+        for (GaitLegState& l : s.leg) {
+          if (!l.in_swing) hold_leg(l);
+        }
+      }
+      break;
+    case GaitMode::kGiveHand:
+      if (!want_hand) s.mode = GaitMode::kGiveHandEnd;
+      break;
+    case GaitMode::kGiveHandEnd:
+      if (want_hand) s.mode = GaitMode::kGiveHand;
+      break;
+    case GaitMode::kStopping:
+      break;
+  }
+
+  // Legs.
+  bool any_swing = false;
+  if (s.mode == GaitMode::kWalking) {
+    step_cyclic_legs(p, s, cmd, neutral_xy_m, yaw_per_stride_rad, time_us);
+  } else if (s.mode == GaitMode::kStopping) {
+    step_stopping_legs(s, time_us);
+  } else if (s.mode == GaitMode::kGiveHand || s.mode == GaitMode::kGiveHandEnd) {
+    step_give_hand(p, s, cmd, dt_s);
+  }
+  for (const GaitLegState& l : s.leg) any_swing = any_swing || l.in_swing;
+  if (s.mode == GaitMode::kStopping && !any_swing) s.mode = GaitMode::kStopped;
+
+  // Body shift of the cyclic gaits: the walk gait's lean; back to 0 otherwise.
+  const bool hand = s.mode == GaitMode::kGiveHand || s.mode == GaitMode::kGiveHandEnd;
+  if (!hand) {
+    const float max_return_m = p.shift_return_rate_mps * dt_s;
+    s.shift_x_m = approach(s.shift_x_m, 0.0f, max_return_m);
+    if (s.mode == GaitMode::kWalking && s.gait_type == GaitType::kWalk) {
+      const GaitSchedule sch = gait_schedule(p, s.gait_type);
+      const float lean_m = walk_lean_m(p, cycle_phase_us(sch, s.t0_us, time_us));
+      s.shift_y_m = approach(s.shift_y_m, lean_m, p.walk_lean_rate_mps * dt_s);
+    } else if (!(s.mode == GaitMode::kStopping && any_swing)) {
+      s.shift_y_m = approach(s.shift_y_m, 0.0f, max_return_m);
+    }
+  }
+
+  // Output.
+  for (int i = 0; i < kNumLegs; ++i) {
+    out.paw_offset_m[i] = s.leg[i].offset_m;
+    out.in_swing[i] = s.leg[i].in_swing;
+  }
+  out.shift_x_m = s.shift_x_m;
+  out.shift_y_m = s.shift_y_m;
+  out.walking = s.mode == GaitMode::kWalking;
+  out.vx_mps = out.vy_mps = out.yaw_rate_radps = 0.0f;
+  if (out.walking) {
+    const GaitSchedule sch = gait_schedule(p, s.gait_type);
+    const float stance_s = static_cast<float>(sch.cycle_us - sch.swing_us) * 1e-6f;
+    out.vx_mps = cmd.step_x_m / stance_s;
+    out.vy_mps = cmd.side_rotation ? 0.0f : cmd.step_y_m / stance_s;
+    out.yaw_rate_radps = cmd.side_rotation ? yaw_per_stride_rad / stance_s : 0.0f;
+  }
+}
+
+}  // namespace hyperdog::controller

@@ -1,0 +1,299 @@
+// Gait timing (swing and stance durations, which legs swing when) from passed-in time;
+// side-walk modes; starting, stopping and gait changes without jumps; give hand.
+#include "hyperdog/controller/gait.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "test_driver.hpp"
+#include "test_params.hpp"
+
+namespace hyperdog::controller {
+namespace {
+
+using test::Driver;
+
+// A swing interval [first, last] of sampled in_swing == true, times in us.
+struct Interval {
+  uint64_t begin_us, end_us;  // end = last swinging sample + 1 step
+};
+
+// Records swing intervals per leg from a 1 kHz run.
+struct SwingLog {
+  std::array<std::vector<Interval>, kNumLegs> swings;
+  std::array<bool, kNumLegs> prev{};
+  int max_simultaneous = 0;
+  void add(uint64_t t_us, const std::array<bool, kNumLegs>& in_swing, uint64_t period_us) {
+    int n = 0;
+    for (int i = 0; i < kNumLegs; ++i) {
+      n += in_swing[i] ? 1 : 0;
+      if (in_swing[i] && !prev[i]) swings[i].push_back({t_us, t_us + period_us});
+      if (in_swing[i]) swings[i].back().end_us = t_us + period_us;
+      prev[i] = in_swing[i];
+    }
+    max_simultaneous = std::max(max_simultaneous, n);
+  }
+};
+
+SwingLog run_gait(Driver& d, int gait_button, int ms) {
+  d.start_walking(gait_button);
+  SwingLog log;
+  for (int i = 0; i < ms; ++i) {
+    const uint64_t t = d.t_us;
+    d.step_once();
+    log.add(t, d.out.in_swing, d.period_us);
+  }
+  return log;
+}
+
+// Full intervals only (drop the first and the last, which may be cut by the window).
+void expect_durations(const SwingLog& log, int leg, uint64_t swing_us, uint64_t cycle_us) {
+  const auto& s = log.swings[leg];
+  ASSERT_GE(s.size(), 3u) << "leg " << leg;
+  for (size_t k = 1; k + 1 < s.size(); ++k) {
+    EXPECT_EQ(s[k].end_us - s[k].begin_us, swing_us) << "leg " << leg << " swing " << k;
+    EXPECT_EQ(s[k + 1].begin_us - s[k].begin_us, cycle_us) << "leg " << leg;
+    EXPECT_EQ(s[k + 1].begin_us - s[k].end_us, cycle_us - swing_us) << "stance, leg " << leg;
+  }
+}
+
+// Swing begin of leg `a` minus that of leg `b`, modulo the cycle.
+uint64_t lag_us(const SwingLog& log, int a, int b, uint64_t cycle_us) {
+  return (log.swings[a][1].begin_us + cycle_us - log.swings[b][1].begin_us) % cycle_us;
+}
+
+TEST(Gait, TrotTiming) {
+  Driver d;
+  d.pad.axes[kAxisRightY] = 0.4f;
+  const SwingLog log = run_gait(d, kButtonB, 5000);
+  for (int leg = 0; leg < kNumLegs; ++leg) expect_durations(log, leg, 400000, 800000);
+  EXPECT_EQ(lag_us(log, kLegBL, kLegFR, 800000), 0u);       // FR + BL together
+  EXPECT_EQ(lag_us(log, kLegBR, kLegFL, 800000), 0u);       // FL + BR together
+  EXPECT_EQ(lag_us(log, kLegFL, kLegFR, 800000), 400000u);  // half a cycle later
+  EXPECT_EQ(log.max_simultaneous, 2);
+}
+
+TEST(Gait, ShortTrotTimingWithFourLegStance) {
+  Driver d;
+  d.pad.axes[kAxisRightY] = 0.4f;
+  const SwingLog log = run_gait(d, kButtonY, 5000);
+  for (int leg = 0; leg < kNumLegs; ++leg) expect_durations(log, leg, 200000, 800000);
+  EXPECT_EQ(lag_us(log, kLegBL, kLegFR, 800000), 0u);
+  EXPECT_EQ(lag_us(log, kLegBR, kLegFL, 800000), 0u);
+  EXPECT_EQ(lag_us(log, kLegFL, kLegFR, 800000), 400000u);
+  // Four-leg stance of 200 ms between the pairs.
+  const Interval fr = log.swings[kLegFR][1];
+  for (const Interval& fl : log.swings[kLegFL]) {
+    if (fl.begin_us > fr.end_us) {
+      EXPECT_EQ(fl.begin_us - fr.end_us, 200000u);
+      break;
+    }
+  }
+}
+
+TEST(Gait, WalkTimingOrderAndLean) {
+  Driver d;
+  d.pad.axes[kAxisRightY] = 0.3f;
+  d.start_walking(kButtonX);
+  SwingLog log;
+  float min_lean_right_swing = 1, max_lean_left_swing = -1;
+  for (int i = 0; i < 10000; ++i) {
+    const uint64_t t = d.t_us;
+    d.step_once();
+    log.add(t, d.out.in_swing, d.period_us);
+    if (i < 2000) continue;  // after the first cycle
+    if (d.out.in_swing[kLegBR] || d.out.in_swing[kLegFR]) min_lean_right_swing = std::min(min_lean_right_swing, d.out.shift_y_m);
+    if (d.out.in_swing[kLegBL] || d.out.in_swing[kLegFL]) max_lean_left_swing = std::max(max_lean_left_swing, d.out.shift_y_m);
+  }
+  const uint64_t cycle = 2500000;  // 1.5 s + 2 x 0.5 s lean
+  for (int leg = 0; leg < kNumLegs; ++leg) expect_durations(log, leg, 300000, cycle);
+  EXPECT_EQ(log.max_simultaneous, 1);
+  // Order BR, FR, (lean), BL, FL; a 375 ms slot per leg, 500 ms per lean.
+  EXPECT_EQ(lag_us(log, kLegFR, kLegBR, cycle), 375000u);
+  EXPECT_EQ(lag_us(log, kLegBL, kLegBR, cycle), 375000u * 2 + 500000u);
+  EXPECT_EQ(lag_us(log, kLegFL, kLegBR, cycle), 375000u * 3 + 500000u);
+  // The body leans 50 mm toward the side that stays on the ground.
+  EXPECT_NEAR(min_lean_right_swing, 0.050f, 1e-4f);
+  EXPECT_NEAR(max_lean_left_swing, -0.050f, 1e-4f);
+}
+
+// The schedule follows the passed-in time, even with irregular steps and a large time base.
+TEST(Gait, TimingFromPassedInTimeWithJitter) {
+  const GaitParams p;
+  const ControllerParams cp = test::model_params();
+  std::array<std::array<float, 2>, kNumLegs> neutral{};
+  for (int i = 0; i < kNumLegs; ++i) neutral[i] = {cp.leg[i].hip_pos_body_m[0], cp.leg[i].hip_pos_body_m[1]};
+  for (GaitType type : {GaitType::kTrot, GaitType::kWalk, GaitType::kShortTrot}) {
+    GaitState s;
+    gait_init(s);
+    GaitCommand cmd;
+    cmd.walk = true;
+    cmd.gait_type = type;
+    cmd.step_x_m = 0.1f;
+    cmd.swing_height_m = 0.04f;
+    GaitOutput out;
+    const uint64_t t_start = 7777777777777ull;  // ~90 days of run time
+    s.last_us = t_start;
+    gait_step(p, s, cmd, neutral, t_start, out);
+    const GaitSchedule sch = gait_schedule(p, type);
+    std::mt19937 rng(7);
+    std::uniform_int_distribution<int> jitter(100, 3000);
+    uint64_t t = t_start;
+    int checked = 0;
+    while (t < t_start + 3 * static_cast<uint64_t>(sch.cycle_us)) {
+      t += jitter(rng);
+      gait_step(p, s, cmd, neutral, t, out);
+      const uint64_t phase = (t - t_start + sch.start_phase_us) % sch.cycle_us;
+      for (int i = 0; i < kNumLegs; ++i) {
+        const uint64_t rel = (phase + sch.cycle_us - sch.swing_start_us[i]) % sch.cycle_us;
+        EXPECT_EQ(out.in_swing[i], rel < sch.swing_us) << "type " << static_cast<int>(type) << " leg " << i;
+      }
+      ++checked;
+    }
+    EXPECT_GT(checked, 1000);
+  }
+}
+
+// Sideways: all stance paws move the same way in y; turning: tangentially about the centre.
+TEST(Gait, SideWalkModes) {
+  for (bool rotation : {false, true}) {
+    Driver d;
+    d.pad.axes[kAxisRightX] = -1.0f / 3.0f;  // step_y = +50 mm
+    d.tap(kButtonStart);
+    if (rotation) d.tap(kButtonRightStick);
+    d.tap(kButtonB);
+    d.tap(kButtonBack);
+    d.run_ms(1000);
+    // Stance paw displacement over 100 ms, per leg.
+    std::array<Vec3f, kNumLegs> before{};
+    std::array<bool, kNumLegs> stance{};
+    for (int i = 0; i < kNumLegs; ++i) { before[i] = d.out.paw_target_body_m[i]; stance[i] = !d.out.in_swing[i]; }
+    d.run_ms(100);
+    for (int i = 0; i < kNumLegs; ++i) {
+      if (!stance[i] || d.out.in_swing[i]) continue;
+      const float dx = d.out.paw_target_body_m[i][0] - before[i][0];
+      const float dy = d.out.paw_target_body_m[i][1] - before[i][1];
+      const Vec3f& p = before[i];
+      if (!rotation) {
+        EXPECT_LT(dy, -0.005f) << "leg " << i;   // body moves +y, paws -y
+        EXPECT_NEAR(dx, 0.0f, 1e-4f);
+      } else {
+        // CCW body yaw: a fixed paw moves by -w x p = (w p_y, -w p_x) in the body frame.
+        EXPECT_GT(dx * p[1], 0.0f) << "leg " << i;
+        EXPECT_LT(dy * p[0], 0.0f) << "leg " << i;
+        EXPECT_NEAR(dx * p[0] + dy * p[1], 0.0f, 2e-4f);  // tangential
+      }
+    }
+    if (!rotation) {
+      EXPECT_NEAR(d.out.vy_mps, 0.05f / 0.4f, 1e-5f);
+      EXPECT_FLOAT_EQ(d.out.yaw_rate_radps, 0.0f);
+    } else {
+      EXPECT_FLOAT_EQ(d.out.vy_mps, 0.0f);
+      EXPECT_GT(d.out.yaw_rate_radps, 0.1f);
+    }
+  }
+}
+
+// Start and stop at many moments in every gait: no jump; every swing runs its full time
+// (a swinging leg finishes its swing); all paws end down; a gait change goes through a stop.
+TEST(Gait, StartStopAndGaitChangeWithoutJumps) {
+  const std::array<uint64_t, 4> swing_us = {0, 400000, 300000, 200000};  // by gait type
+  for (int gait_button : {kButtonA, kButtonB, kButtonX, kButtonY}) {
+    Driver d;
+    d.pad.axes[kAxisRightY] = 0.4f;   // step x 100 mm
+    d.pad.axes[kAxisRightX] = -0.2f;  // step y 30 mm
+    d.tap(kButtonStart);
+    d.tap(gait_button);
+    ControllerOutput prev = d.out;
+    float max_jump_m = 0, max_joint_jump_rad = 0;
+    SwingLog log;
+    bool logging = true;
+    const auto watch = [&](const ControllerOutput& o) {
+      for (int i = 0; i < kNumLegs; ++i) {
+        for (int k = 0; k < 3; ++k) {
+          max_jump_m = std::max(max_jump_m, std::fabs(o.paw_target_body_m[i][k] - prev.paw_target_body_m[i][k]));
+        }
+      }
+      for (int c = 0; c < kNumJoints; ++c) {
+        max_joint_jump_rad = std::max(max_joint_jump_rad, std::fabs(o.joint_angle_rad[c] - prev.joint_angle_rad[c]));
+      }
+      if (logging) log.add(d.in.time_us, o.in_swing, d.period_us);
+      prev = o;
+    };
+    // Holds a button over one gamepad message, watching every step.
+    const auto press = [&](int button) {
+      d.pad.buttons[button] = 1;
+      do { d.step_once(); watch(d.out); } while (!d.in.gamepad_message);
+      d.pad.buttons[button] = 0;
+    };
+    std::mt19937 rng(gait_button);
+    std::uniform_int_distribution<int> walk_ms(310, 3000);  // > toggle debounce
+    for (int round = 0; round < 8; ++round) {
+      press(kButtonBack);  // walk on
+      d.run_ms(walk_ms(rng), watch);
+      press(kButtonBack);  // walk off
+      d.run_ms(1500, watch);
+      for (int i = 0; i < kNumLegs; ++i) {
+        EXPECT_FALSE(d.out.in_swing[i]);
+        EXPECT_NEAR(d.out.paw_target_body_m[i][2], -d.out.body_pose.height_m, 1e-5f) << "paw not down";
+      }
+      EXPECT_FALSE(d.out.walking);
+    }
+    if (gait_button != kButtonA) {
+      int swings = 0;
+      for (const auto& leg_swings : log.swings) {
+        for (const Interval& iv : leg_swings) {
+          EXPECT_EQ(iv.end_us - iv.begin_us, swing_us[gait_button]) << "swing cut short";
+          ++swings;
+        }
+      }
+      EXPECT_GT(swings, 16);
+    }
+    // Gait change while walking goes through a stop.
+    logging = false;
+    d.run_ms(400, watch);
+    press(kButtonBack);
+    d.run_ms(1000, watch);
+    press(gait_button == kButtonX ? kButtonB : kButtonX);
+    d.run_ms(4000, watch);
+    EXPECT_TRUE(d.out.walking);
+    EXPECT_EQ(d.out.gait_type, gait_button == kButtonX ? GaitType::kTrot : GaitType::kWalk);
+    EXPECT_LT(max_jump_m, 0.0015f) << "gait button " << gait_button;
+    EXPECT_LT(max_joint_jump_rad, 0.03f) << "gait button " << gait_button;
+  }
+}
+
+TEST(Gait, GiveHand) {
+  Driver d;
+  d.start_walking(kButtonA);  // active, give hand, walk on
+  bool lifted_before_shift = false;
+  const ControllerParams& p = d.params;
+  for (int i = 0; i < 1500; ++i) {
+    d.step_once();
+    const bool shifted = std::fabs(d.out.shift_y_m - p.gait.give_hand_shift_y_m) < 1e-4f;
+    const float fr_z = d.out.paw_target_body_m[kLegFR][2] + d.out.body_pose.height_m;
+    if (!shifted && fr_z > 1e-4f) lifted_before_shift = true;
+    EXPECT_FALSE(d.out.in_swing[kLegFL] || d.out.in_swing[kLegBR] || d.out.in_swing[kLegBL]);
+  }
+  EXPECT_FALSE(lifted_before_shift);
+  EXPECT_TRUE(d.out.in_swing[kLegFR]);
+  EXPECT_NEAR(d.out.paw_target_body_m[kLegFR][2] + d.out.body_pose.height_m, p.gait.give_hand_lift_m, 1e-4f);
+  // The paw follows the right stick.
+  const float x0 = d.out.paw_target_body_m[kLegFR][0];
+  d.pad.axes[kAxisRightY] = 0.4f;  // step x 100 mm -> paw +50 mm
+  d.run_ms(1000);
+  EXPECT_NEAR(d.out.paw_target_body_m[kLegFR][0] - x0, 0.5f * 0.1f, 1e-4f);
+  // Walk off: paw down, body back, stopped.
+  d.pad.axes[kAxisRightY] = 0.0f;
+  d.tap(kButtonBack);
+  d.run_ms(2000);
+  EXPECT_FALSE(d.out.in_swing[kLegFR]);
+  EXPECT_NEAR(d.out.shift_y_m, 0.0f, 1e-6f);
+  EXPECT_NEAR(d.out.paw_target_body_m[kLegFR][2], -d.out.body_pose.height_m, 1e-5f);
+}
+
+}  // namespace
+}  // namespace hyperdog::controller
