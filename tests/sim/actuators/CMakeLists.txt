@@ -1,0 +1,10 @@
+# Tests of sim/actuators/: one executable per model, plus the zero-allocation check.
+foreach(name pwm servo battery linkage paw_spring actuators_alloc)
+  add_executable(sim_${name}_test ${name}_test.cpp)
+  target_link_libraries(sim_${name}_test PRIVATE hyperdog_actuators GTest::gtest_main)
+  gtest_discover_tests(sim_${name}_test TEST_PREFIX "sim." PROPERTIES LABELS sim)
+endforeach()
+
+# The linkage and servo tests check agreement with the controller's servo map (header only).
+target_link_libraries(sim_linkage_test PRIVATE hyperdog_controller)
+target_link_libraries(sim_servo_test PRIVATE hyperdog_controller)
