@@ -31,6 +31,10 @@ set(HYPERDOG_SCENARIO_DIR ${CMAKE_CURRENT_SOURCE_DIR}/scenarios)
 enable_testing()
 find_package(GTest REQUIRED)
 
-foreach(dir controller models sim tests)
-  add_subdirectory(${dir})
+# HYPERDOG_SKIP: folders to leave out of this build tree (e.g. "render;firmware").
+set(HYPERDOG_SKIP "" CACHE STRING "Top-level folders to leave out of the build")
+foreach(dir controller models sim firmware render tests)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND NOT dir IN_LIST HYPERDOG_SKIP)
+    add_subdirectory(${dir})
+  endif()
 endforeach()

@@ -102,7 +102,7 @@
     <parent link="FR_hip_link"/>
     <child link="FR_upper_link"/>
     <origin xyz="0 -0.104 0" rpy="0 0 0"/>
-    <axis xyz="0 -1 0"/>
+    <axis xyz="0 1 0"/>
     <limit lower="-1.2217305" upper="2.9670597" effort="7.0" velocity="6.981"/>
     <dynamics damping="0.005" friction="0.01"/>
   </joint>
@@ -131,7 +131,7 @@
     <parent link="FR_upper_link"/>
     <child link="FR_lower_link"/>
     <origin xyz="0 0 -0.150" rpy="0 0 0"/>
-    <axis xyz="0 -1 0"/>
+    <axis xyz="0 1 0"/>
     <limit lower="0.5235988" upper="2.2689280" effort="7.0" velocity="6.981"/>
     <dynamics damping="0.005" friction="0.01"/>
   </joint>
@@ -219,7 +219,7 @@
     <parent link="FL_hip_link"/>
     <child link="FL_upper_link"/>
     <origin xyz="0 0.104 0" rpy="0 0 0"/>
-    <axis xyz="0 -1 0"/>
+    <axis xyz="0 1 0"/>
     <limit lower="-1.2217305" upper="2.9670597" effort="7.0" velocity="6.981"/>
     <dynamics damping="0.005" friction="0.01"/>
   </joint>
@@ -248,7 +248,7 @@
     <parent link="FL_upper_link"/>
     <child link="FL_lower_link"/>
     <origin xyz="0 0 -0.150" rpy="0 0 0"/>
-    <axis xyz="0 -1 0"/>
+    <axis xyz="0 1 0"/>
     <limit lower="0.5235988" upper="2.2689280" effort="7.0" velocity="6.981"/>
     <dynamics damping="0.005" friction="0.01"/>
   </joint>
@@ -336,7 +336,7 @@
     <parent link="BR_hip_link"/>
     <child link="BR_upper_link"/>
     <origin xyz="0 -0.104 0" rpy="0 0 0"/>
-    <axis xyz="0 -1 0"/>
+    <axis xyz="0 1 0"/>
     <limit lower="-1.2217305" upper="2.9670597" effort="7.0" velocity="6.981"/>
     <dynamics damping="0.005" friction="0.01"/>
   </joint>
@@ -365,7 +365,7 @@
     <parent link="BR_upper_link"/>
     <child link="BR_lower_link"/>
     <origin xyz="0 0 -0.150" rpy="0 0 0"/>
-    <axis xyz="0 -1 0"/>
+    <axis xyz="0 1 0"/>
     <limit lower="0.5235988" upper="2.2689280" effort="7.0" velocity="6.981"/>
     <dynamics damping="0.005" friction="0.01"/>
   </joint>
@@ -453,7 +453,7 @@
     <parent link="BL_hip_link"/>
     <child link="BL_upper_link"/>
     <origin xyz="0 0.104 0" rpy="0 0 0"/>
-    <axis xyz="0 -1 0"/>
+    <axis xyz="0 1 0"/>
     <limit lower="-1.2217305" upper="2.9670597" effort="7.0" velocity="6.981"/>
     <dynamics damping="0.005" friction="0.01"/>
   </joint>
@@ -482,7 +482,7 @@
     <parent link="BL_upper_link"/>
     <child link="BL_lower_link"/>
     <origin xyz="0 0 -0.150" rpy="0 0 0"/>
-    <axis xyz="0 -1 0"/>
+    <axis xyz="0 1 0"/>
     <limit lower="0.5235988" upper="2.2689280" effort="7.0" velocity="6.981"/>
     <dynamics damping="0.005" friction="0.01"/>
   </joint>
@@ -540,7 +540,7 @@
            upper -70..170 deg       -> 611..2389 us
            knee  servo angle upper + lower; the travel covers -45..225 deg; the joint box
                  gives -40..300 deg, of which the part above 225 deg (upper leg swung far
-                 forward with a strongly bent knee) is outside the servo's travel. Every
+                 back with a strongly bent knee) is outside the servo's travel. Every
                  reachable paw target 0.08..0.26 m below the upper-leg axis and within
                  +-0.20 m fore-aft (all stance and swing poses) needs -26..118 deg
                  -> 644..1706 us (test KneeServoCoversTheWorkspace). -->

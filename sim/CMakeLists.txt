@@ -46,14 +46,19 @@ target_include_directories(hyperdog_physics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hyperdog_physics PUBLIC hyperdog_urdf PkgConfig::BULLET)
 
 # Scenario files (the format of scenarios/README.md).
-add_library(hyperdog_scenario STATIC scenario/scenario.cpp scenario/yaml_reader.cpp)
+add_library(hyperdog_scenario STATIC scenario/scenario.cpp scenario/yaml_reader.cpp scenario/gamepad.cpp)
 target_include_directories(hyperdog_scenario PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hyperdog_scenario PUBLIC Eigen3::Eigen yaml-cpp)
+target_link_libraries(hyperdog_scenario PUBLIC Eigen3::Eigen yaml-cpp hyperdog_controller)
+
+# The HyperDog's actuators and sensors around a Robot.
+add_library(hyperdog_twin STATIC twin/hyperdog_twin.cpp)
+target_include_directories(hyperdog_twin PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hyperdog_twin PUBLIC hyperdog_physics hyperdog_actuators hyperdog_sensors hyperdog_controller)
 
 # The run loop: world + scenario + telemetry + summary.
-add_library(hyperdog_run STATIC run/runner.cpp run/telemetry.cpp)
+add_library(hyperdog_run STATIC run/scenario_sim.cpp run/runner.cpp run/telemetry.cpp)
 target_include_directories(hyperdog_run PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hyperdog_run PUBLIC hyperdog_physics hyperdog_scenario)
+target_link_libraries(hyperdog_run PUBLIC hyperdog_physics hyperdog_scenario hyperdog_twin hyperdog_controller_params PRIVATE tinyxml2::tinyxml2)
 
 # The `hyperdog` command.
 add_executable(hyperdog app/main.cpp app/model_info.cpp app/run.cpp app/bench.cpp)

@@ -1,4 +1,5 @@
-// hyperdog bench: physics steps per second on one core, for fixed workloads.
+// hyperdog bench: steps per second on one core for fixed workloads, and what the twin's
+// actuator and sensor models cost inside a step.
 
 #include <algorithm>
 #include <chrono>
@@ -9,33 +10,41 @@
 
 #include "sim/app/commands.hpp"
 #include "sim/model/model_error.hpp"
-#include "sim/run/runner.hpp"
+#include "sim/run/scenario_sim.hpp"
 
 namespace hyperdog::sim {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-// The standing pose of the bench: knees bent 90 deg, paws just above the ground.
-Scenario stand_scenario(const std::string& model_path, const ModelSpec& model) {
+// The standing pose: knees bent 90 deg, paws 5 mm above the ground.
+Scenario stand_scenario(const std::string& model_path, bool actuator_models) {
   Scenario s;
   s.path = "(bench)";
   s.model_path = model_path;
   s.duration_s = 1.0;
+  s.drop_m = 0.005;
+  s.actuator_models = actuator_models;
   s.initial_joints = {{"*_upper_joint", -45 * kDeg, true, 0}, {"*_lower_joint", 90 * kDeg, true, 0}};
-  // Lowest paw point at the standing pose sets the start height (5 mm drop).
-  std::vector<double> q = resolve_joint_values(model, s.initial_joints, std::vector<double>(model.joints.size(), 0.0), s.path);
-  double lowest = 0.0;
-  for (int l : contact_links(model))
-    for (const ShapeSpec& c : model.links[l].collisions)
-      lowest = std::min(lowest, (model.link_pose_in_root(l, &q) * c.origin).translation().z() - c.radius_m);
-  s.base_position_m = Eigen::Vector3d(0, 0, -lowest + 0.005);
+  return s;
+}
+
+// Trot forward with the controller: Start, Back (walk), right stick forward.
+Scenario trot_scenario(const std::string& model_path) {
+  Scenario s;
+  s.path = "(bench)";
+  s.model_path = model_path;
+  s.duration_s = 1000.0;
+  s.drive = Drive::kController;
+  using K = GamepadEvent::Kind;
+  s.gamepad.events = {{0.1, K::kTap, 7, 0, 0, 0}, {0.5, K::kTap, 6, 0, 0, 0}, {0.6, K::kSet, 4, 0.4, 0, 0}};
   return s;
 }
 
 struct Workload {
   const char* name;
-  std::function<void(ScenarioWorld&, double t_s)> targets;  // updates joint targets per step
+  Scenario scenario;
+  std::function<void(ScenarioSim&)> targets;  // updates the hold's joint targets per step
 };
 
 double median(std::vector<double> v) {
@@ -53,7 +62,6 @@ int bench_command(const BenchArgs& args) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitBadInput;
   }
-  const Scenario s = stand_scenario(args.model, model);
 
   // Open-loop stepping in place: diagonal pairs lift in turn (0.5 s cycle), knees +30 deg.
   std::vector<int> upper, lower;
@@ -64,44 +72,73 @@ int bench_command(const BenchArgs& args) {
     if (matches("*_upper_joint", n)) upper.push_back(static_cast<int>(j)), phase.push_back(diagonal_a ? 0.0 : std::numbers::pi);
     if (matches("*_lower_joint", n)) lower.push_back(static_cast<int>(j));
   }
-  const Workload workloads[] = {
-      {"stand (4 paws, joints held)", [](ScenarioWorld&, double) {}},
-      {"step in place (open-loop trajectory)",
-       [&](ScenarioWorld& w, double t) {
-         for (size_t i = 0; i < upper.size(); ++i) {
-           const double lift = std::max(0.0, std::sin(2 * std::numbers::pi * t / 0.5 + phase[i]));
-           w.hold.target[upper[i]] = (-45 - 15 * lift) * kDeg;
-           if (i < lower.size()) w.hold.target[lower[i]] = (90 + 30 * lift) * kDeg;
-         }
-       }},
+  const auto step_in_place = [&](ScenarioSim& sim) {
+    const double t = sim.world().time_s();
+    for (size_t i = 0; i < upper.size() && i < lower.size(); ++i) {
+      const double lift = std::max(0.0, std::sin(2 * std::numbers::pi * t / 0.5 + phase[i]));
+      sim.hold().target[upper[i]] = (-45 - 15 * lift) * kDeg;
+      sim.hold().target[lower[i]] = (90 + 30 * lift) * kDeg;
+    }
   };
+  const auto none = [](ScenarioSim&) {};
+  const bool twin = has_twin_element(args.model);
+  std::vector<Workload> workloads = {
+      {"physics: stand (PD hold)", stand_scenario(args.model, false), none},
+      {"physics: step in place (PD, open loop)", stand_scenario(args.model, false), step_in_place},
+  };
+  if (twin) {
+    workloads.push_back({"twin: stand (servo models hold)", stand_scenario(args.model, true), none});
+    workloads.push_back({"twin: step in place (servos, open loop)", stand_scenario(args.model, true), step_in_place});
+    workloads.push_back({"twin: trot (controller + servos)", trot_scenario(args.model), none});
+  }
 
-  std::printf("hyperdog bench: %s, %.0f Hz physics, %.1f s simulated x %d repeats, one core\n", model.name.c_str(),
-              1.0 / s.timestep_s, args.seconds, args.repeat);
-  for (const Workload& wl : workloads) {
+  std::printf("hyperdog bench: %s, %.0f Hz physics, %.1f s simulated x %d repeats, one core (medians)\n",
+              model.name.c_str(), 1000.0, args.seconds, args.repeat);
+  for (Workload& wl : workloads) {
     std::vector<double> rates;
     double final_z = 0.0;
-    for (int r = 0; r < args.repeat; ++r) {
-      ScenarioWorld w = build_scenario_world(s, model);
-      std::vector<double> torque(model.joints.size(), 0.0);
-      // Settle for 1 s untimed, then time the workload.
-      for (int k = 0; k < 1000; ++k) {
-        w.hold.apply(*w.robot, torque);
-        w.world->step();
+    try {
+      for (int r = 0; r < args.repeat; ++r) {
+        ScenarioSim sim(wl.scenario, model);
+        // Settle for 1 s untimed, then time the workload.
+        for (int k = 0; k < 1000; ++k) sim.step();
+        const auto steps = static_cast<int64_t>(std::llround(args.seconds / wl.scenario.timestep_s));
+        const auto t0 = std::chrono::steady_clock::now();
+        for (int64_t k = 0; k < steps; ++k) {
+          wl.targets(sim);
+          sim.step();
+        }
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        rates.push_back(static_cast<double>(steps) / wall);
+        final_z = sim.robot().base_pose().translation().z();
       }
-      const auto steps = static_cast<int64_t>(std::llround(args.seconds / s.timestep_s));
-      const auto t0 = std::chrono::steady_clock::now();
-      for (int64_t k = 0; k < steps; ++k) {
-        wl.targets(w, w.world->time_s());
-        w.hold.apply(*w.robot, torque);
-        w.world->step();
-      }
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      rates.push_back(static_cast<double>(steps) / wall);
-      final_z = w.robot->base_pose().translation().z();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      return kExitBadInput;
     }
-    std::printf("  %-40s %10.0f steps/s (median; min %.0f, max %.0f; final base z %.3f m)\n", wl.name, median(rates),
-                *std::min_element(rates.begin(), rates.end()), *std::max_element(rates.begin(), rates.end()), final_z);
+    std::printf("  %-42s %8.0f steps/s  %6.1f us/step  (min %.0f, max %.0f; base z %.3f m)\n", wl.name, median(rates),
+                1e6 / median(rates), *std::min_element(rates.begin(), rates.end()),
+                *std::max_element(rates.begin(), rates.end()), final_z);
+  }
+
+  // The twin's own cost: servo, paw, battery and sensor models alone, per step, against a
+  // standing robot (the same calls ScenarioSim makes around each physics step).
+  if (twin) {
+    ScenarioSim sim(stand_scenario(args.model, true), model);
+    for (int k = 0; k < 1000; ++k) sim.step();
+    HyperdogTwin models(sim.twin()->params(), sim.robot(), 1);
+    std::vector<double> per_step_us;
+    for (int r = 0; r < args.repeat; ++r) {
+      constexpr int kCalls = 200000;
+      const auto t0 = std::chrono::steady_clock::now();
+      for (int k = 0; k < kCalls; ++k) {
+        models.apply_actuators();
+        models.update_sensors();
+      }
+      per_step_us.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / kCalls * 1e6);
+    }
+    std::printf("  %-42s %8.2f us/step (median; the robot is not stepped here)\n",
+                "twin models alone (servos+paws+battery+sensors)", median(per_step_us));
   }
   return kExitOk;
 }

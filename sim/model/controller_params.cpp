@@ -7,6 +7,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "hyperdog/controller/body_planner.hpp"
+#include "hyperdog/controller/ik.hpp"
 #include "sim/model/model_error.hpp"
 
 namespace hyperdog::sim {
@@ -43,6 +45,27 @@ std::string d(double v) {
   std::string s(buf, r.ptr);
   if (s.find_first_of(".e") == std::string::npos) s += ".0";
   return s;
+}
+
+// Fore-aft body shift that puts the centre of mass over the middle of the neutral paw points
+// at the start-up height: the model's masses at the joint angles the controller's own IK
+// gives there; the shifted body carries everything above the paws with it (one correction).
+double balance_shift_x(const ModelSpec& m, const TwinSpec& twin, const controller::ControllerParams& p) {
+  std::vector<double> q(m.joints.size(), 0.0);
+  double support_x = 0.0;
+  for (int i = 0; i < controller::kNumLegs; ++i) {
+    const controller::Vec3f n = controller::neutral_paw_m(p, i, p.teleop.default_height_m);
+    support_x += n[0] / controller::kNumLegs;
+    const controller::LegIkResult ik = controller::leg_ik(p.leg[i], &p.joint_limit[3 * i], n);
+    const LegSpec& leg = twin.legs[i];
+    q[m.find_joint(leg.hip_joint)] = ik.joint_rad[0];
+    q[m.find_joint(leg.upper_joint)] = ik.joint_rad[1];
+    q[m.find_joint(leg.lower_joint)] = ik.joint_rad[2];
+  }
+  double com_x = 0.0;
+  for (size_t l = 0; l < m.links.size(); ++l)
+    com_x += m.links[l].mass_kg * (m.link_pose_in_root(static_cast<int>(l), &q) * m.links[l].inertial_origin).translation().x();
+  return support_x - com_x / m.total_mass_kg();
 }
 
 }  // namespace
@@ -94,6 +117,7 @@ controller::ControllerParams controller_params_from(const ModelSpec& m, const Tw
     cal.max_us = static_cast<float>(s.max_us);
   }
   if (!twin.servo_types.empty()) p.feedback.servo_idle_current_A = static_cast<float>(twin.servo_types[0].idle_current_A);
+  p.gait.balance_shift_x_m = static_cast<float>(balance_shift_x(m, twin, p));
   return p;
 }
 
@@ -133,7 +157,8 @@ std::string controller_params_header(const controller::ControllerParams& p, cons
     o << "  p.servo[" << c << "] = {" << f(s.center_us) << ", " << f(s.us_per_rad) << ", " << f(s.center_rad) << ", "
       << f(s.direction) << ", " << f(s.min_us) << ", " << f(s.max_us) << "};\n";
   }
-  o << "  p.feedback.servo_idle_current_A = " << f(p.feedback.servo_idle_current_A) << ";\n  return p;\n}\n\n"
+  o << "  p.feedback.servo_idle_current_A = " << f(p.feedback.servo_idle_current_A) << ";\n";
+  o << "  p.gait.balance_shift_x_m = " << f(p.gait.balance_shift_x_m) << ";\n  return p;\n}\n\n"
     << "/// Link masses [kg]: body, and per leg hip link, upper, lower, paw (all legs alike).\n"
     << "struct LegMasses {\n  double body_kg, hip_link_kg, upper_kg, lower_kg, paw_kg;\n};\n"
     << "inline constexpr LegMasses kLegMasses{" << d(m.body_kg) << ", " << d(m.hip_link_kg) << ", " << d(m.upper_kg) << ", "

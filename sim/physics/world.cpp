@@ -110,7 +110,7 @@ World::World(const WorldParams& params) : params_(params), impl_(std::make_uniqu
   // Warm starting speeds convergence; friction directions are cached per contact so a
   // resting paw keeps one tangent basis (no jitter); the cone is implicit unless disabled.
   info.m_solverMode = SOLVER_USE_WARMSTARTING | SOLVER_USE_2_FRICTION_DIRECTIONS |
-                      SOLVER_ENABLE_FRICTION_DIRECTION_CACHING;
+                      SOLVER_ENABLE_FRICTION_DIRECTION_CACHING | SOLVER_USE_ARTICULATED_WARMSTARTING;
   if (!params.cone_friction) info.m_solverMode |= SOLVER_DISABLE_IMPLICIT_CONE_FRICTION;
   info.m_splitImpulse = false;          // multibody contacts use Baumgarte (erp2) correction
   info.m_minimumSolverBatchSize = 1;    // solve each island on its own, in a fixed order
@@ -149,9 +149,11 @@ struct Robot::Impl {
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
+  std::vector<NearLimitConstraint*> limit;       // per ModelSpec joint, null without limits
   std::vector<Eigen::Vector3d> contact_force;    // per body, last step [N]
   std::vector<char> contact;                     // per body, last step
   // Scratch for forward kinematics, sized once.
+  mutable std::vector<btVector3> scratch_omega, scratch_vel;  // per body, local frames
   mutable btAlignedObjectArray<btQuaternion> scratch_q;
   mutable btAlignedObjectArray<btVector3> scratch_m;
 
@@ -265,6 +267,9 @@ Robot::Robot(const ModelSpec& model, World& world, bool fixed_base) : model_(mod
     r.damping[j] = m.joints[j].damping;
     r.friction[j] = m.joints[j].friction;
   }
+  r.limit.assign(m.joints.size(), nullptr);
+  r.scratch_omega.resize(r.bodies.size());
+  r.scratch_vel.resize(r.bodies.size());
   r.contact_force.assign(r.bodies.size(), Eigen::Vector3d::Zero());
   r.contact.assign(r.bodies.size(), 0);
 }
@@ -347,7 +352,9 @@ Robot& World::add_robot(const ModelSpec& model, const RobotOptions& options) {
     if (b < 0) continue;
     if (js.has_position_limits) {
       const double margin = js.type == JointType::kPrismatic ? kLimitMarginLinear_m : kLimitMarginAngular_rad;
-      r.constraints.push_back(std::make_unique<NearLimitConstraint>(r.mb.get(), b - 1, js.lower, js.upper, margin, r.dt_s));
+      auto limit = std::make_unique<NearLimitConstraint>(r.mb.get(), b - 1, js.lower, js.upper, margin, r.dt_s);
+      r.limit[j] = limit.get();
+      r.constraints.push_back(std::move(limit));
       r.world->addMultiBodyConstraint(r.constraints.back().get());
     }
   }
@@ -428,6 +435,13 @@ void Robot::add_joint_torque(int joint, double tau) {
   if (b > 0) impl_->mb->addJointTorque(b - 1, tau);
 }
 
+void Robot::set_joint_limits(int joint, double lower, double upper) {
+  if (NearLimitConstraint* c = impl_->limit[joint]) {
+    c->setLowerBound(lower);
+    c->setUpperBound(upper);
+  }
+}
+
 void Robot::add_link_force(int link, const Eigen::Vector3d& f, const Eigen::Vector3d& p) {
   const int body = link < 0 ? 0 : impl_->body_of_link[link];
   const Eigen::Vector3d com = impl_->body_com_pose(body).translation();
@@ -470,6 +484,22 @@ void Robot::set_base_velocity(const Eigen::Vector3d& v, const Eigen::Vector3d& w
 Eigen::Isometry3d Robot::link_pose(int link) const {
   const int b = impl_->body_of_link[link];
   return impl_->body_com_pose(b) * impl_->bodies[b].com_in_anchor.inverse() * impl_->link_in_anchor[link];
+}
+
+Eigen::Vector3d Robot::link_angular_velocity(int link) const {
+  const int b = impl_->body_of_link[link];
+  impl_->mb->compTreeLinkVelocities(impl_->scratch_omega.data(), impl_->scratch_vel.data());
+  // Bullet returns each body's rates in its own (COM) frame.
+  return impl_->body_com_pose(b).linear() * eig(impl_->scratch_omega[b]);
+}
+
+Eigen::Vector3d Robot::link_point_velocity(int link, const Eigen::Vector3d& p) const {
+  const int b = impl_->body_of_link[link];
+  impl_->mb->compTreeLinkVelocities(impl_->scratch_omega.data(), impl_->scratch_vel.data());
+  const Eigen::Isometry3d com = impl_->body_com_pose(b);
+  const Eigen::Vector3d w = com.linear() * eig(impl_->scratch_omega[b]);
+  const Eigen::Vector3d v = com.linear() * eig(impl_->scratch_vel[b]);
+  return v + w.cross(p - com.translation());
 }
 
 Eigen::Vector3d Robot::contact_force(int link) const { return impl_->contact_force[impl_->body_of_link[link]]; }

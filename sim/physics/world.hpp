@@ -50,6 +50,9 @@ class Robot {
   void set_joint_position(int joint, double q);
   /// Adds a generalized force [N·m or N] for the next step only.
   void add_joint_torque(int joint, double tau);
+  /// Replaces a joint's position limits (rad or m), e.g. where an actuator model provides a
+  /// stop itself.
+  void set_joint_limits(int joint, double lower, double upper);
   /// Force [N] at a world point [m] on a link (-1 or the root link: the base), next step only.
   void add_link_force(int link, const Eigen::Vector3d& force_world_N, const Eigen::Vector3d& point_world_m);
 
@@ -62,6 +65,10 @@ class Robot {
 
   /// A link's frame in world (fixed-merged links included).
   Eigen::Isometry3d link_pose(int link) const;
+  /// Velocity [m/s, world] of a world point [m] moving with a link, and the link's angular
+  /// velocity [rad/s, world].
+  Eigen::Vector3d link_point_velocity(int link, const Eigen::Vector3d& point_world_m) const;
+  Eigen::Vector3d link_angular_velocity(int link) const;
   /// Sum of contact forces on a link's body during the last step [N, world frame].
   Eigen::Vector3d contact_force(int link) const;
   /// Whether the link's body touched anything during the last step.

@@ -1,4 +1,5 @@
-// The headless run loop.
+// The headless run loop: a ScenarioSim stepped for the scenario's duration, telemetry
+// streamed as it goes, the summary at the end.
 
 #include "sim/run/runner.hpp"
 
@@ -15,98 +16,146 @@ namespace {
 
 namespace fs = std::filesystem;
 
-Eigen::Isometry3d pose_from(const Eigen::Vector3d& p, const Eigen::Vector3d& rpy) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-                Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
-  t.translation() = p;
-  return t;
-}
-
 // Roll, pitch, yaw (R = Rz·Ry·Rx) of a rotation.
 Eigen::Vector3d rpy_of(const Eigen::Matrix3d& r) {
   return Eigen::Vector3d(std::atan2(r(2, 1), r(2, 2)), std::asin(std::clamp(-r(2, 0), -1.0, 1.0)), std::atan2(r(1, 0), r(0, 0)));
 }
 
-bool moving(const JointSpec& j) { return j.type != JointType::kFixed; }
+// The telemetry row layout and how to fill it from the simulation.
+class TelemetryLayout {
+ public:
+  explicit TelemetryLayout(const ScenarioSim& sim) {
+    const ModelSpec& m = sim.model();
+    columns_ = {"t_s", "base_x_m", "base_y_m", "base_z_m", "base_roll_rad", "base_pitch_rad", "base_yaw_rad",
+                "base_vx_mps", "base_vy_mps", "base_vz_mps", "base_wx_radps", "base_wy_radps", "base_wz_radps"};
+    for (size_t j = 0; j < m.joints.size(); ++j)
+      if (m.joints[j].type != JointType::kFixed) joints_.push_back(static_cast<int>(j));
+    for (int j : joints_)
+      for (const char* q : {"_q", "_qd", "_tau"}) columns_.push_back(m.joints[j].name + q);
+    feet_ = contact_links(m);
+    for (int l : feet_)
+      for (const char* f : {"_x_m", "_y_m", "_z_m", "_fx_N", "_fy_N", "_fz_N"}) columns_.push_back(m.links[l].name + f);
+    if (const HyperdogTwin* twin = sim.twin()) {
+      for (int c = 0; c < kNumServos; ++c) {
+        const std::string n = "servo" + std::to_string(c) + "_" + m.joints[twin->params().servo_joint[c]].name;
+        for (const char* q : {"_pulse_us", "_target_rad", "_torque_Nm", "_current_A"}) columns_.push_back(n + q);
+      }
+      for (int l = 0; l < kNumLegs; ++l) columns_.push_back(m.links[twin->params().paw_link[l]].name + "_compression_m");
+      for (const char* c : {"battery_V", "battery_soc", "battery_current_A", "energy_J"}) columns_.push_back(c);
+    }
+    if (sim.controller_output())
+      for (const char* c : {"cmd_vx_mps", "cmd_vy_mps", "cmd_wz_radps", "gait", "active", "walking", "failsafe", "fallen",
+                            "swing_FR", "swing_FL", "swing_BR", "swing_BL", "contact_est_FR", "contact_est_FL",
+                            "contact_est_BR", "contact_est_BL", "ik_clamped"})
+        columns_.push_back(c);
+  }
+
+  const std::vector<std::string>& columns() const { return columns_; }
+
+  void write(const ScenarioSim& sim, CsvWriter& csv) const {
+    const Robot& robot = sim.robot();
+    const Eigen::Isometry3d pose = robot.base_pose();
+    const Eigen::Vector3d rpy = rpy_of(pose.linear()), v = robot.base_linear_velocity(), w = robot.base_angular_velocity();
+    csv.add(sim.world().time_s());
+    for (int i = 0; i < 3; ++i) csv.add(pose.translation()[i]);
+    for (int i = 0; i < 3; ++i) csv.add(rpy[i]);
+    for (int i = 0; i < 3; ++i) csv.add(v[i]);
+    for (int i = 0; i < 3; ++i) csv.add(w[i]);
+    for (int j : joints_) {
+      csv.add(robot.joint_position(j));
+      csv.add(robot.joint_velocity(j));
+      csv.add(sim.joint_torque()[j]);
+    }
+    for (int l : feet_) {
+      const Eigen::Vector3d p = robot.link_pose(l).translation(), f = robot.contact_force(l);
+      for (int i = 0; i < 3; ++i) csv.add(p[i]);
+      for (int i = 0; i < 3; ++i) csv.add(f[i]);
+    }
+    if (const HyperdogTwin* twin = sim.twin()) {
+      const TwinReadout& r = twin->readout();
+      for (int c = 0; c < kNumServos; ++c) {
+        csv.add(r.pulse_us[c]);
+        csv.add(r.target_rad[c]);
+        csv.add(r.torque_Nm[c]);
+        csv.add(r.current_A[c]);
+      }
+      for (int l = 0; l < kNumLegs; ++l) csv.add(r.paw_compression_m[l]);
+      csv.add(r.battery_V);
+      csv.add(r.battery_soc);
+      csv.add(r.battery_current_A);
+      csv.add(r.energy_J);
+    }
+    if (const controller::ControllerOutput* o = sim.controller_output()) {
+      csv.add(o->vx_mps);
+      csv.add(o->vy_mps);
+      csv.add(o->yaw_rate_radps);
+      csv.add(static_cast<int>(o->gait_type));
+      csv.add(o->active);
+      csv.add(o->walking);
+      csv.add(static_cast<int>(o->failsafe));
+      csv.add(o->fall_detected);
+      for (bool b : o->in_swing) csv.add(b);
+      for (bool b : o->contact) csv.add(b);
+      csv.add(std::count(o->ik_clamped.begin(), o->ik_clamped.end(), true));
+    }
+    csv.end_row();
+  }
+
+ private:
+  std::vector<std::string> columns_;
+  std::vector<int> joints_;
+  std::vector<int> feet_;
+};
+
+// Stance slip of each ground-contact link: the tangential speed of its lowest point (the
+// contact point of a sphere on the ground) integrated over each stance phase. Rolling moves
+// a paw's centre but not its contact point, so only true sliding counts.
+class StanceSlip {
+ public:
+  explicit StanceSlip(const ModelSpec& m) : feet_(contact_links(m)) {
+    for (int l : feet_) {
+      double r = 0.0;
+      for (const ShapeSpec& c : m.links[l].collisions)
+        if (c.type == ShapeType::kSphere) r = std::max(r, c.radius_m);
+      radius_.push_back(r);
+    }
+    in_stance_.assign(feet_.size(), false);
+    current_.assign(feet_.size(), 0.0);
+    speed_.assign(feet_.size(), 0.0);
+  }
+
+  // After each physics step.
+  void update(const Robot& robot, double dt_s) {
+    for (size_t i = 0; i < feet_.size(); ++i) {
+      const bool contact = robot.contact_force(feet_[i]).z() > kContactThreshold_N;
+      if (contact) {
+        const Eigen::Vector3d p = robot.link_pose(feet_[i]).translation() - radius_[i] * Eigen::Vector3d::UnitZ();
+        speed_[i] = robot.link_point_velocity(feet_[i], p).head<2>().norm();
+        current_[i] += speed_[i] * dt_s;
+      } else {
+        speed_[i] = 0.0;
+        if (in_stance_[i]) slips_.push_back(current_[i]);
+        current_[i] = 0.0;
+      }
+      in_stance_[i] = contact;
+    }
+  }
+
+  const std::vector<double>& slips() const { return slips_; }  // completed stance phases [m]
+  double speed(size_t foot) const { return speed_[foot]; }     // slip speed now [m/s]
+  size_t feet() const { return feet_.size(); }
+
+ private:
+  static constexpr double kContactThreshold_N = 1.0;
+  std::vector<int> feet_;
+  std::vector<double> radius_;
+  std::vector<bool> in_stance_;
+  std::vector<double> current_;
+  std::vector<double> speed_;
+  std::vector<double> slips_;
+};
 
 }  // namespace
-
-std::vector<double> resolve_joint_values(const ModelSpec& model, const std::vector<JointValue>& rules,
-                                         const std::vector<double>& fallback, const std::string& path) {
-  std::vector<double> out = fallback;
-  for (const JointValue& rule : rules) {
-    bool any = false;
-    for (size_t j = 0; j < model.joints.size(); ++j) {
-      const JointSpec& js = model.joints[j];
-      if (!moving(js) || !matches(rule.pattern, js.name)) continue;
-      if (rule.angular == (js.type == JointType::kPrismatic))
-        throw ScenarioError(path + ":" + std::to_string(rule.line) + ": joint pattern '" + rule.pattern + "' matches " +
-                            to_string(js.type) + " joint '" + js.name + "': use " +
-                            (rule.angular ? "a _m key for prismatic joints" : "a _deg key for revolute joints"));
-      out[j] = rule.value;
-      any = true;
-    }
-    if (!any)
-      throw ScenarioError(path + ":" + std::to_string(rule.line) + ": joint pattern '" + rule.pattern +
-                          "' matches no moving joint of model '" + model.name + "'");
-  }
-  return out;
-}
-
-void JointHold::apply(Robot& robot, std::vector<double>& torque) const {
-  for (size_t j = 0; j < target.size(); ++j) {
-    if (kp[j] == 0.0 && kd[j] == 0.0) {
-      torque[j] = 0.0;
-      continue;
-    }
-    const int ji = static_cast<int>(j);
-    double tau = kp[j] * (target[j] - robot.joint_position(ji)) - kd[j] * robot.joint_velocity(ji);
-    if (effort[j] > 0.0) tau = std::clamp(tau, -effort[j], effort[j]);
-    robot.add_joint_torque(ji, tau);
-    torque[j] = tau;
-  }
-}
-
-ScenarioWorld build_scenario_world(const Scenario& s, const ModelSpec& model) {
-  ScenarioWorld sw;
-  WorldParams wp;
-  wp.timestep_s = s.timestep_s;
-  wp.ground_friction = s.ground_friction;
-  sw.world = std::make_unique<World>(wp);
-  RobotOptions ro;
-  ro.base_pose = pose_from(s.base_position_m, s.base_rpy_rad);
-  ro.self_collision = s.self_collision;
-  ro.friction = s.robot_friction;
-  sw.robot = &sw.world->add_robot(model, ro);
-
-  // Initial joints, then targets (defaulting to the initial joints).
-  const size_t nj = model.joints.size();
-  const std::vector<double> q0 = resolve_joint_values(model, s.initial_joints, std::vector<double>(nj, 0.0), s.path);
-  for (size_t j = 0; j < nj; ++j) sw.robot->set_joint_position(static_cast<int>(j), q0[j]);
-  JointHold& h = sw.hold;
-  h.target = resolve_joint_values(model, s.joint_targets, q0, s.path);
-  h.kp.assign(nj, 0.0);
-  h.kd.assign(nj, 0.0);
-  h.effort.assign(nj, 0.0);
-  for (size_t j = 0; j < nj; ++j) {
-    const JointSpec& js = model.joints[j];
-    if (!moving(js)) continue;
-    const bool linear = js.type == JointType::kPrismatic;
-    h.kp[j] = linear ? s.prismatic_kp : s.hold_kp;
-    h.kd[j] = linear ? s.prismatic_kd : s.hold_kd;
-    h.effort[j] = js.effort;
-  }
-  return sw;
-}
-
-std::vector<int> contact_links(const ModelSpec& model) {
-  std::vector<int> out;
-  for (size_t l = 0; l < model.links.size(); ++l)
-    if (model.links[l].child_joints.empty() && !model.links[l].collisions.empty()) out.push_back(static_cast<int>(l));
-  return out;
-}
 
 RunResult run_scenario(const Scenario& s, const RunOptions& options) {
   // Outputs first: an unwritable folder fails before any simulation.
@@ -116,9 +165,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
     throw RunError(options.out_dir + ": cannot create the output folder" + (ec ? ": " + ec.message() : ""));
 
   const ModelSpec model = load_urdf(s.model_path);
-  ScenarioWorld sw = build_scenario_world(s, model);
-  World& world = *sw.world;
-  Robot& robot = *sw.robot;
+  ScenarioSim sim(s, model);
 
   // Sample times are whole numbers of physics steps.
   const double rate = options.telemetry_rate_Hz > 0.0 ? options.telemetry_rate_Hz : s.telemetry_rate_Hz;
@@ -128,60 +175,48 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
     throw RunError(s.path + ": telemetry rate " + std::to_string(rate) + " Hz is not the physics rate divided by a whole number");
   const auto total_steps = static_cast<int64_t>(std::llround(s.duration_s / s.timestep_s));
 
-  // Telemetry columns.
   RunResult res;
   res.scenario = s.name;
   res.telemetry_path = (fs::path(options.out_dir) / "telemetry.csv").string();
   res.summary_path = (fs::path(options.out_dir) / "summary.json").string();
-  std::vector<std::string> cols = {"t_s", "base_x_m", "base_y_m", "base_z_m", "base_roll_rad", "base_pitch_rad", "base_yaw_rad",
-                                   "base_vx_mps", "base_vy_mps", "base_vz_mps", "base_wx_radps", "base_wy_radps", "base_wz_radps"};
-  std::vector<int> joints;
-  for (size_t j = 0; j < model.joints.size(); ++j)
-    if (moving(model.joints[j])) joints.push_back(static_cast<int>(j));
-  for (int j : joints)
-    for (const char* q : {"_q", "_qd", "_tau"}) cols.push_back(model.joints[j].name + q);
-  const std::vector<int> feet = contact_links(model);
-  for (int l : feet)
-    for (const char* f : {"_fx_N", "_fy_N", "_fz_N"}) cols.push_back(model.links[l].name + f);
+  const TelemetryLayout layout(sim);
   CsvWriter csv;
-  if (!csv.open(res.telemetry_path, cols)) throw RunError(res.telemetry_path + ": cannot write telemetry");
+  if (!csv.open(res.telemetry_path, layout.columns())) throw RunError(res.telemetry_path + ": cannot write telemetry");
 
-  std::vector<double> torque(model.joints.size(), 0.0);
-  auto sample = [&] {
-    const Eigen::Isometry3d pose = robot.base_pose();
-    const Eigen::Vector3d rpy = rpy_of(pose.linear()), v = robot.base_linear_velocity(), w = robot.base_angular_velocity();
-    csv.add(world.time_s());
-    for (int i = 0; i < 3; ++i) csv.add(pose.translation()[i]);
-    for (int i = 0; i < 3; ++i) csv.add(rpy[i]);
-    for (int i = 0; i < 3; ++i) csv.add(v[i]);
-    for (int i = 0; i < 3; ++i) csv.add(w[i]);
-    for (int j : joints) {
-      csv.add(robot.joint_position(j));
-      csv.add(robot.joint_velocity(j));
-      csv.add(torque[j]);
-    }
-    for (int l : feet) {
-      const Eigen::Vector3d f = robot.contact_force(l);
-      for (int i = 0; i < 3; ++i) csv.add(f[i]);
-    }
-    csv.end_row();
-  };
-
-  // The loop: control, physics, telemetry; simulated time only.
+  // The loop: simulated time only; the wall clock is only measured.
+  StanceSlip slip(model);
+  const Eigen::Vector3d start = sim.robot().base_pose().translation();
   const auto t0 = std::chrono::steady_clock::now();
-  sample();
+  layout.write(sim, csv);
   for (int64_t k = 1; k <= total_steps; ++k) {
-    sw.hold.apply(robot, torque);
-    world.step();
-    if (k % steps_per_sample == 0) sample();
+    sim.step();
+    slip.update(sim.robot(), s.timestep_s);
+    if (k % steps_per_sample == 0) layout.write(sim, csv);
   }
   csv.flush();
   res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  res.steps = world.steps();
-  res.sim_time_s = world.time_s();
+  res.steps = sim.world().steps();
+  res.sim_time_s = sim.world().time_s();
   res.steps_per_s = res.wall_time_s > 0.0 ? static_cast<double>(res.steps) / res.wall_time_s : 0.0;
-  res.final_base_pose = robot.base_pose();
+  res.final_base_pose = sim.robot().base_pose();
   res.telemetry_rows = csv.rows();
+  res.distance_m = (res.final_base_pose.translation() - start).head<2>().norm();
+  res.displacement_m = res.final_base_pose.translation() - start;
+  res.stance_phases = slip.slips().size();
+  for (double d : slip.slips()) {
+    res.mean_slip_m += d / static_cast<double>(res.stance_phases);
+    res.max_slip_m = std::max(res.max_slip_m, d);
+  }
+  if (const HyperdogTwin* twin = sim.twin()) {
+    // Energy, and the runtime a full battery gives at this run's mean current.
+    const TwinReadout& r = twin->readout();
+    const BatteryParams& b = twin->params().battery;
+    res.has_battery = true;
+    res.energy_J = r.energy_J;
+    res.mean_power_W = r.energy_J / res.sim_time_s;
+    res.mean_current_A = (b.initial_soc - r.battery_soc) * b.capacity_Ah * 3600.0 / res.sim_time_s;
+    res.projected_runtime_min = res.mean_current_A > 0.0 ? b.capacity_Ah / res.mean_current_A * 60.0 : 0.0;
+  }
 
   // Summary.
   std::ofstream out(res.summary_path, std::ios::binary | std::ios::trunc);
@@ -190,6 +225,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
   JsonWriter j(out);
   j.begin_object();
   j.key("scenario").value(s.name).key("scenario_file").value(s.path).key("model").value(s.model_path);
+  j.key("drive").value(s.drive == Drive::kController ? "controller" : (sim.twin() ? "servo hold" : "PD hold"));
   j.key("seed").value(s.seed).key("timestep_s").value(s.timestep_s);
   j.key("sim_time_s").value(res.sim_time_s).key("wall_time_s").value(res.wall_time_s);
   j.key("steps").value(res.steps).key("steps_per_second").value(res.steps_per_s);
@@ -198,6 +234,17 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
   j.key("position_m").numbers({p.x(), p.y(), p.z()});
   j.key("rpy_rad").numbers({rpy.x(), rpy.y(), rpy.z()});
   j.end_object();
+  j.key("motion").begin_object();
+  j.key("displacement_m").numbers({res.displacement_m.x(), res.displacement_m.y(), res.displacement_m.z()});
+  j.key("stance_phases").value(static_cast<int64_t>(res.stance_phases));
+  j.key("mean_stance_slip_m").value(res.mean_slip_m).key("max_stance_slip_m").value(res.max_slip_m);
+  j.end_object();
+  if (res.has_battery) {
+    j.key("energy").begin_object();
+    j.key("energy_J").value(res.energy_J).key("mean_power_W").value(res.mean_power_W);
+    j.key("mean_current_A").value(res.mean_current_A).key("projected_runtime_min").value(res.projected_runtime_min);
+    j.end_object();
+  }
   j.key("telemetry").value(res.telemetry_path).key("telemetry_rows").value(static_cast<int64_t>(res.telemetry_rows));
   j.key("telemetry_rate_Hz").value(rate);
   j.end_object();

@@ -10,6 +10,7 @@
 
 #include "sim/model/urdf_model.hpp"
 #include "sim/physics/world.hpp"
+#include "sim/run/scenario_sim.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace hyperdog::sim {
@@ -35,37 +36,21 @@ struct RunResult {
   std::string summary_path;
   std::string telemetry_path;
   size_t telemetry_rows = 0;
+  // Motion: base displacement and the slip of ground-contact links per stance phase.
+  Eigen::Vector3d displacement_m = Eigen::Vector3d::Zero();
+  double distance_m = 0.0;          // horizontal
+  size_t stance_phases = 0;
+  double mean_slip_m = 0.0;
+  double max_slip_m = 0.0;
+  // Energy (models with a battery): drawn from the battery, and the runtime it projects.
+  bool has_battery = false;
+  double energy_J = 0.0;
+  double mean_power_W = 0.0;
+  double mean_current_A = 0.0;
+  double projected_runtime_min = 0.0;   // full battery at this run's mean current
 };
-
-/// Per-joint PD hold: targets and gains resolved from the scenario's patterns.
-struct JointHold {
-  std::vector<double> target;       // per ModelSpec joint [rad or m]
-  std::vector<double> kp;           // N·m/rad or N/m; 0 for fixed joints
-  std::vector<double> kd;           // N·m·s/rad or N·s/m
-  std::vector<double> effort;       // torque limit [N·m or N]; 0 = none
-
-  /// Torques for the current state, clamped to the effort limits, added to the robot.
-  void apply(Robot& robot, std::vector<double>& torque_out) const;
-};
-
-/// Values for every joint from `*` patterns (later rules win); joints no rule matches get
-/// `fallback`. A rule that matches no joint, or a `_deg` rule on a prismatic joint, is a
-/// ScenarioError naming the scenario file and line.
-std::vector<double> resolve_joint_values(const ModelSpec& model, const std::vector<JointValue>& rules,
-                                         const std::vector<double>& fallback, const std::string& scenario_path);
-
-/// The world and robot of a scenario at its initial state, plus its joint hold.
-struct ScenarioWorld {
-  std::unique_ptr<World> world;
-  Robot* robot = nullptr;
-  JointHold hold;
-};
-ScenarioWorld build_scenario_world(const Scenario& scenario, const ModelSpec& model);
 
 /// Runs a scenario, writing into options.out_dir. Throws ModelError, ScenarioError, RunError.
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options);
-
-/// Links that touch the ground in telemetry: leaf links with collision geometry.
-std::vector<int> contact_links(const ModelSpec& model);
 
 }  // namespace hyperdog::sim

@@ -31,6 +31,95 @@ void read_joint_values(YamlMap& parent, const std::string& key, bool angular, st
   m.finish();
 }
 
+bool read_bool(YamlMap& m, const std::string& key) {
+  const YAML::Node n = m.take(key);
+  bool v = false;
+  if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) m.fail(n, key, "must be true or false");
+  return v;
+}
+
+// A button or axis given by name or raw index.
+int input_index(YamlMap& m, const YAML::Node& n, const std::string& key, bool axis) {
+  const int count = axis ? kGamepadAxes : kGamepadButtons;
+  int index = -1;
+  if (n.IsScalar() && YAML::convert<int>::decode(n, index)) {
+    if (index < 0 || index >= count)
+      m.fail(n, key, (axis ? "axis index must be 0.." : "button index must be 0..") + std::to_string(count - 1));
+    return index;
+  }
+  index = n.IsScalar() ? (axis ? axis_index(n.Scalar()) : button_index(n.Scalar())) : -1;
+  if (index < 0)
+    m.fail(n, key, std::string("unknown ") + (axis ? "axis" : "button") + " '" + (n.IsScalar() ? n.Scalar() : "?") +
+                       (axis ? "' (left_x, left_y, lt, right_x, right_y, rt, dpad_x, dpad_y or 0..7)"
+                             : "' (a, b, x, y, lb, rb, back, start, guide, left_stick, right_stick or 0..10)"));
+  return index;
+}
+
+// gamepad: { rate_Hz, events: [...], link_loss: [{from_s, to_s}] }
+void read_gamepad(YamlMap& top, GamepadTimeline& g, double duration_s) {
+  YamlMap gm = top.map("gamepad");
+  gm.allow({"rate_Hz", "events", "link_loss"});
+  g.rate_Hz = gm.number("rate_Hz", g.rate_Hz);
+  if (!(g.rate_Hz > 0.0 && g.rate_Hz <= 1000.0)) gm.fail("rate_Hz", "must be in (0, 1000] Hz");
+  if (gm.has("events")) {
+    const YAML::Node list = gm.take("events");
+    if (!list.IsSequence()) gm.fail(list, "events", "must be a list of events");
+    double last_t = 0.0;
+    for (size_t i = 0; i < list.size(); ++i) {
+      YamlMap e(list[i], gm.file(), gm.full("events[" + std::to_string(i) + "]"));
+      e.allow({"t", "tap", "hold", "for", "press", "release", "axis", "value", "ramp_to", "over"});
+      GamepadEvent ev;
+      ev.line = list[i].Mark().line + 1;
+      ev.t_s = e.required_number("t");
+      if (ev.t_s < 0.0) e.fail("t", "must be >= 0");
+      if (ev.t_s < last_t) e.fail("t", "events must be in time order (" + std::to_string(ev.t_s) + " s after " + std::to_string(last_t) + " s)");
+      if (ev.t_s > duration_s) e.fail("t", "is after the end of the run (duration_s " + std::to_string(duration_s) + ")");
+      last_t = ev.t_s;
+      int kinds = 0;
+      for (const auto& [key, kind] : {std::pair{"tap", GamepadEvent::Kind::kTap}, {"hold", GamepadEvent::Kind::kHold},
+                                      {"press", GamepadEvent::Kind::kPress}, {"release", GamepadEvent::Kind::kRelease}}) {
+        if (!e.has(key)) continue;
+        ++kinds;
+        ev.kind = kind;
+        ev.index = input_index(e, e.take(key), key, false);
+      }
+      if (e.has("axis")) {
+        ++kinds;
+        ev.index = input_index(e, e.take("axis"), "axis", true);
+        if (e.has("value") == e.has("ramp_to")) e.fail("axis", "needs exactly one of value or ramp_to");
+        const char* vkey = e.has("value") ? "value" : "ramp_to";
+        ev.kind = e.has("value") ? GamepadEvent::Kind::kSet : GamepadEvent::Kind::kRamp;
+        ev.value = e.required_number(vkey);
+        if (ev.value < -1.0 || ev.value > 1.0) e.fail(vkey, "axis values must be in [-1, 1]");
+        if (ev.kind == GamepadEvent::Kind::kRamp) {
+          ev.duration_s = e.required_number("over");
+          if (!(ev.duration_s > 0.0)) e.fail("over", "must be positive");
+        }
+      }
+      if (kinds != 1) throw ScenarioError(where(gm.file(), list[i]) + "key '" + gm.full("events[" + std::to_string(i) + "]") + "': an event needs exactly one of tap, hold, press, release, axis");
+      if (ev.kind == GamepadEvent::Kind::kHold) {
+        ev.duration_s = e.required_number("for");
+        if (!(ev.duration_s > 0.0)) e.fail("for", "must be positive");
+      }
+      e.finish();
+      g.events.push_back(ev);
+    }
+  }
+  if (gm.has("link_loss")) {
+    const YAML::Node list = gm.take("link_loss");
+    if (!list.IsSequence()) gm.fail(list, "link_loss", "must be a list of {from_s, to_s}");
+    for (size_t i = 0; i < list.size(); ++i) {
+      YamlMap w(list[i], gm.file(), gm.full("link_loss[" + std::to_string(i) + "]"));
+      w.allow({"from_s", "to_s"});
+      LinkLoss l{w.required_number("from_s"), w.required_number("to_s")};
+      if (l.from_s < 0.0 || l.to_s <= l.from_s) w.fail("to_s", "needs 0 <= from_s < to_s");
+      w.finish();
+      g.link_loss.push_back(l);
+    }
+  }
+  gm.finish();
+}
+
 }  // namespace
 
 bool matches(const std::string& pattern, const std::string& name) {
@@ -75,7 +164,8 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path) {
   const fs::path dir = fs::path(path).parent_path();
   try {
     YamlMap top(root, path, "");
-    top.allow({"name", "description", "seed", "duration_s", "timestep_s", "model", "initial", "hold", "telemetry"});
+    top.allow({"name", "description", "seed", "duration_s", "timestep_s", "model", "drive", "initial", "hold", "gamepad",
+               "controller", "telemetry"});
     s.name = top.string("name", fs::path(path).stem().string());
     s.description = top.string("description");
     s.seed = top.unsigned_integer("seed", 1);
@@ -87,12 +177,11 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path) {
     std::string model;
     if (top.has("model") && top.take("model").IsMap()) {
       YamlMap mm = top.map("model");
-      mm.allow({"file", "self_collision", "friction", "ground_friction"});
+      mm.allow({"file", "fixed_base", "self_collision", "actuator_models", "friction", "ground_friction"});
       model = mm.string("file");
-      if (mm.has("self_collision")) {
-        const YAML::Node n = mm.take("self_collision");
-        if (!n.IsScalar() || !YAML::convert<bool>::decode(n, s.self_collision)) mm.fail(n, "self_collision", "must be true or false");
-      }
+      if (mm.has("self_collision")) s.self_collision = read_bool(mm, "self_collision");
+      if (mm.has("actuator_models")) s.actuator_models = read_bool(mm, "actuator_models");
+      if (mm.has("fixed_base")) s.fixed_base = read_bool(mm, "fixed_base");
       s.robot_friction = mm.number("friction", s.robot_friction);
       s.ground_friction = mm.number("ground_friction", s.ground_friction);
       if (s.robot_friction < 0.0) mm.fail("friction", "must be >= 0");
@@ -108,10 +197,16 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path) {
     // Initial state.
     if (top.has("initial")) {
       YamlMap init = top.map("initial");
-      init.allow({"base_position_m", "base_rpy_deg", "joints_deg", "joints_m"});
+      init.allow({"base_position_m", "base_rpy_deg", "joints_deg", "joints_m", "drop_m"});
       if (init.has("base_position_m")) {
         const auto p = init.numbers("base_position_m", 3);
         s.base_position_m = Eigen::Vector3d(p[0], p[1], p[2]);
+        s.base_height_given = true;
+      }
+      if (init.has("drop_m")) {
+        if (s.base_height_given) init.fail("drop_m", "give either base_position_m or drop_m, not both");
+        s.drop_m = init.number("drop_m", 0.0);
+        if (s.drop_m < 0.0 || s.drop_m > 5.0) init.fail("drop_m", "must be in [0, 5] m");
       }
       if (init.has("base_rpy_deg")) {
         const auto r = init.numbers("base_rpy_deg", 3);
@@ -136,6 +231,24 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path) {
       read_joint_values(hold, "targets_deg", true, s.joint_targets);
       read_joint_values(hold, "targets_m", false, s.joint_targets);
       hold.finish();
+    }
+
+    // Scripted gamepad and the controller.
+    if (top.has("gamepad")) {
+      s.drive = Drive::kController;
+      read_gamepad(top, s.gamepad, s.duration_s);
+    }
+    if (top.has("controller")) {
+      YamlMap c = top.map("controller");
+      c.allow({"attitude_feedback"});
+      if (c.has("attitude_feedback")) s.attitude_feedback = read_bool(c, "attitude_feedback");
+      c.finish();
+    }
+    if (top.has("drive")) {
+      const std::string d = top.string("drive");
+      if (d == "hold") s.drive = Drive::kHold;
+      else if (d == "controller") s.drive = Drive::kController;
+      else top.fail("drive", "must be 'hold' or 'controller', got '" + d + "'");
     }
 
     // Outputs.

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/scenario/gamepad.hpp"
+
 namespace hyperdog::sim {
 
 class ScenarioError : public std::runtime_error {
@@ -27,18 +29,27 @@ struct JointValue {
   int line = 0;           // 1-based line in the scenario file
 };
 
+/// What commands the robot: joint targets held by the servos (or a PD for models without
+/// a <twin> element), or the controller library driven by the scripted gamepad.
+enum class Drive { kHold, kController };
+
 struct Scenario {
   std::string path;                 // the file (as given)
   std::string name;                 // defaults to the file's stem
   std::string description;
   std::string model_path;           // resolved against the scenario's folder
   bool self_collision = false;      // collisions between the robot's own links
+  bool fixed_base = false;          // root link welded to the world (test rigs)
+  bool actuator_models = true;      // servo/paw/battery/sensor models when the model has <twin>
   double robot_friction = 1.0;      // Coulomb coefficient of the robot's surfaces
   double ground_friction = 1.0;     // Coulomb coefficient of the ground
   uint64_t seed = 1;
   double duration_s = 0.0;
   double timestep_s = 0.001;        // physics step
+  Drive drive = Drive::kHold;       // default: kController when there is a `gamepad` section
   // Initial state.
+  bool base_height_given = false;   // false: paws placed drop_m above the ground
+  double drop_m = 0.0;              // initial paw clearance when the height is not given [m]
   Eigen::Vector3d base_position_m = Eigen::Vector3d(0, 0, 0.3);
   Eigen::Vector3d base_rpy_rad = Eigen::Vector3d::Zero();  // roll, pitch, yaw
   std::vector<JointValue> initial_joints;
@@ -48,6 +59,9 @@ struct Scenario {
   double hold_kd = 1.0;             // N·m·s/rad
   double prismatic_kp = 20000.0;    // N/m
   double prismatic_kd = 20.0;       // N·s/m
+  // Controller drive.
+  GamepadTimeline gamepad;
+  bool attitude_feedback = true;    // the controller's IMU levelling
   // Outputs.
   double telemetry_rate_Hz = 100.0;
 };

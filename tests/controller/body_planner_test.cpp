@@ -46,10 +46,10 @@ TEST(BodyPlanner, NeutralPawPoints) {
 TEST(BodyPlanner, AttitudeAndSlantWithPawsFixed) {
   const ControllerParams p = test::model_params();
   const std::array<std::array<float, 6>, 5> poses = {
-      std::array<float, 6>{0.21f, 0.15f, 0.1f, 0.2f, 0.0f, 0.0f},
-      std::array<float, 6>{0.20f, -0.2f, 0.1f, -0.15f, -0.03f, -0.02f},
-      std::array<float, 6>{0.20f, 0.0f, 0.12f, 0.0f, -0.03f, 0.0f},
-      std::array<float, 6>{0.21f, 0.1f, 0.05f, 0.12f, 0.0f, 0.03f},
+      std::array<float, 6>{0.21f, 0.15f, 0.05f, 0.1f, 0.0f, 0.0f},
+      std::array<float, 6>{0.20f, -0.2f, 0.05f, -0.15f, -0.03f, -0.02f},
+      std::array<float, 6>{0.22f, 0.0f, 0.06f, 0.0f, 0.02f, 0.0f},
+      std::array<float, 6>{0.21f, 0.1f, -0.05f, 0.12f, 0.0f, 0.03f},
       std::array<float, 6>{0.20f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f}};
   GaitOutput gait{};
   gait.shift_x_m = -0.01f;

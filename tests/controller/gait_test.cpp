@@ -176,7 +176,8 @@ TEST(Gait, SideWalkModes) {
       if (!stance[i] || d.out.in_swing[i]) continue;
       const float dx = d.out.paw_target_body_m[i][0] - before[i][0];
       const float dy = d.out.paw_target_body_m[i][1] - before[i][1];
-      const Vec3f& p = before[i];
+      // Ground-frame paw point (the body is shifted over it by the gait's shift).
+      const Vec3f p = {before[i][0] + d.out.shift_x_m, before[i][1] + d.out.shift_y_m, before[i][2]};
       if (!rotation) {
         EXPECT_LT(dy, -0.005f) << "leg " << i;   // body moves +y, paws -y
         EXPECT_NEAR(dx, 0.0f, 1e-4f);

@@ -98,8 +98,8 @@ TEST(Ik, CartesianGridAndReachFlag) {
   EXPECT_GT(clamped, 100);
 }
 
-// Standing: upper leg back-down, knee behind the hip, lower leg forward-down (README).
-TEST(Ik, KneeBehindHipBranch) {
+// Standing: upper leg forward-down, knee ahead of the hip, lower leg back-down (README).
+TEST(Ik, KneeAheadOfHipBranch) {
   const ControllerParams p = test::model_params();
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const LegGeometry& g = p.leg[leg];
@@ -111,7 +111,7 @@ TEST(Ik, KneeBehindHipBranch) {
     EXPECT_NEAR(r.joint_rad[2], 90 * kDeg, 0.01);
     const test::LegFrames f = test::leg_frames(g, {r.joint_rad[0], r.joint_rad[1], r.joint_rad[2]});
     const Eigen::Vector3d knee = f.lower.translation();
-    EXPECT_LT(knee.x(), g.hip_pos_body_m[0] - 0.05);
+    EXPECT_GT(knee.x(), g.hip_pos_body_m[0] + 0.05);
   }
 }
 

@@ -268,9 +268,9 @@ TEST(HyperdogUrdf, JointsFollowReadmeTable) {
         {"_hip_joint", "base_link", "_hip_link", urdf::Joint::REVOLUTE,
          {f * kHipX_m, s * kHipY_m, 0}, {1, 0, 0}, -90 * kDeg_rad, 90 * kDeg_rad},
         {"_upper_joint", "_hip_link", "_upper_link", urdf::Joint::REVOLUTE,
-         {0, s * kHipLink_m, 0}, {0, -1, 0}, -70 * kDeg_rad, 170 * kDeg_rad},
+         {0, s * kHipLink_m, 0}, {0, 1, 0}, -70 * kDeg_rad, 170 * kDeg_rad},
         {"_lower_joint", "_upper_link", "_lower_link", urdf::Joint::REVOLUTE,
-         {0, 0, -kUpper_m}, {0, -1, 0}, 30 * kDeg_rad, 130 * kDeg_rad},
+         {0, 0, -kUpper_m}, {0, 1, 0}, 30 * kDeg_rad, 130 * kDeg_rad},
         {"_paw_joint", "_lower_link", "_paw_link", urdf::Joint::PRISMATIC,
          {0, 0, -kLower_m}, {0, 0, 1}, 0.0, kPawTravel_m},
     };
@@ -323,17 +323,17 @@ TEST(HyperdogUrdf, JointSignsFollowConventions) {
     const std::string paw = leg_name(leg, "_paw_link");
     const std::string lower = leg_name(leg, "_lower_link");
     const Eigen::Vector3d zero_m = link_in_root(*m, paw, {}).translation();
-    // Positive upper-leg angle swings the paw forward.
+    // Positive upper-leg angle swings the paw backward.
     const Eigen::Vector3d swung_m =
         link_in_root(*m, paw, {{leg_name(leg, "_upper_joint"), 0.3}}).translation();
-    EXPECT_GT(swung_m.x(), zero_m.x() + 0.05) << kLegs[leg];
-    // Standing pose (upper -45 deg, knee +90 deg): knee behind the hip, paw ahead of the knee.
+    EXPECT_LT(swung_m.x(), zero_m.x() - 0.05) << kLegs[leg];
+    // Standing pose (upper -45 deg, knee +90 deg): knee ahead of the hip, paw behind the knee.
     const std::map<std::string, double> stand{{leg_name(leg, "_upper_joint"), -kPi / 4},
                                               {leg_name(leg, "_lower_joint"), kPi / 2}};
     const Eigen::Vector3d knee_m = link_in_root(*m, lower, stand).translation();
     const Eigen::Vector3d stand_paw_m = link_in_root(*m, paw, stand).translation();
-    EXPECT_LT(knee_m.x(), zero_m.x() - 0.1) << kLegs[leg];
-    EXPECT_GT(stand_paw_m.x(), knee_m.x() + 0.1) << kLegs[leg];
+    EXPECT_GT(knee_m.x(), zero_m.x() + 0.1) << kLegs[leg];
+    EXPECT_LT(stand_paw_m.x(), knee_m.x() - 0.1) << kLegs[leg];
     EXPECT_NEAR(stand_paw_m.z(), -2 * kUpper_m * std::cos(kPi / 4), 1e-9) << kLegs[leg];
     // Paw compression moves the paw toward the knee.
     const Eigen::Vector3d pressed_m =
@@ -542,12 +542,12 @@ TEST(HyperdogUrdf, KneeServoCoversTheWorkspace) {
       for (int iz = 8; iz <= 26; ++iz) {
         const double x_m = 0.01 * ix;
         const double z_m = -0.01 * iz;
-        // Planar 2-link IK, knee bent forward (positive): x = a sin q1 + b sin(q1 + q2).
+        // Planar 2-link IK about +y (knee ahead of the hip): x = -(a sin q1 + b sin(q1 + q2)).
         const double cos_q2 = (x_m * x_m + z_m * z_m - kUpper_m * kUpper_m - kLower_m * kLower_m) /
                               (2 * kUpper_m * kLower_m);
         if (std::fabs(cos_q2) > 1.0) continue;
         const double q2 = std::acos(cos_q2);
-        const double q1 = std::atan2(x_m, -z_m) -
+        const double q1 = std::atan2(-x_m, -z_m) -
                           std::atan2(kLower_m * std::sin(q2), kUpper_m + kLower_m * std::cos(q2));
         if (q1 < upper->limits->lower || q1 > upper->limits->upper) continue;
         if (q2 < lower->limits->lower || q2 > lower->limits->upper) continue;

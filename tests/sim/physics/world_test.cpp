@@ -242,3 +242,44 @@ TEST(World, SelfCollisionIsOffByDefaultAndOnPerRobot) {
 
 }  // namespace
 }  // namespace hyperdog::sim
+
+namespace hyperdog::sim {
+namespace {
+
+// Link velocities against finite differences of link poses.
+TEST(World, LinkPointVelocityMatchesFiniteDifferences) {
+  const std::string urdf = R"(<robot name="c"><link name="base"><inertial><mass value="1"/>
+      <inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial></link>
+      <link name="a"><inertial><origin xyz="0 0 -0.2"/><mass value="0.5"/>
+      <inertia ixx="0.001" iyy="0.002" izz="0.001" ixy="0" ixz="0" iyz="0"/></inertial></link>
+      <link name="b"><inertial><origin xyz="0 0 -0.1"/><mass value="0.2"/>
+      <inertia ixx="0.0005" iyy="0.0005" izz="0.0002" ixy="0" ixz="0" iyz="0"/></inertial></link>
+      <joint name="j1" type="continuous"><parent link="base"/><child link="a"/><axis xyz="0 1 0"/></joint>
+      <joint name="j2" type="continuous"><parent link="a"/><child link="b"/><origin xyz="0 0 -0.3"/><axis xyz="1 0 0"/></joint>
+      </robot>)";
+  const ModelSpec m = parse_urdf(urdf, "c.urdf");
+  WorldParams p;
+  p.ground_plane = false;
+  World w(p);
+  Robot& r = w.add_robot(m);
+  r.set_base_velocity(Eigen::Vector3d(0.3, -0.2, 0.5), Eigen::Vector3d(0.4, 0.1, -0.6));
+  r.set_joint_position(0, 0.5);
+  for (int k = 0; k < 50; ++k) w.step();
+  const int b = m.find_link("b");
+  const Eigen::Vector3d local(0.02, -0.01, -0.15);
+  const Eigen::Isometry3d before = r.link_pose(b);
+  const Eigen::Vector3d v = r.link_point_velocity(b, before * local);
+  w.step();
+  const Eigen::Vector3d omega = r.link_angular_velocity(b);
+  const Eigen::Isometry3d after = r.link_pose(b);
+  // Semi-implicit Euler moves positions with the new velocities: compare with those.
+  const Eigen::Vector3d v_new = r.link_point_velocity(b, after * local);
+  const Eigen::Vector3d fd = (after * local - before * local) / p.timestep_s;
+  EXPECT_LT((fd - v_new).norm(), 0.01 * v.norm()) << v_new.transpose() << " vs " << fd.transpose();
+  EXPECT_GT((v_new - v).norm(), 0.005);  // gravity and the joint motion changed it
+  const Eigen::AngleAxisd d(after.linear() * before.linear().transpose());
+  EXPECT_LT((d.axis() * d.angle() / p.timestep_s - omega).norm(), 0.01 * omega.norm() + 1e-3);
+}
+
+}  // namespace
+}  // namespace hyperdog::sim

@@ -58,27 +58,29 @@ TEST(HyperdogModel, ZeroPosePawsInTheBuiltWorldMatchTheSpec) {
   }
 }
 
-TEST(HyperdogStand, SettlesLevelOnFourPawsAndDoesNotSlide) {
+// Dropped from 5 cm with the joints held (by the servo models, or by a plain PD when the
+// actuator models are off): settles on four paws, level within 1 deg, then moves < 1 mm in 5 s.
+class HyperdogStand : public ::testing::TestWithParam<bool> {};
+
+TEST_P(HyperdogStand, SettlesLevelOnFourPawsAndDoesNotSlide) {
   Scenario s = load_scenario(HYPERDOG_SCENARIO_DIR "/stand_hold.yaml");
+  s.actuator_models = GetParam();
   const ModelSpec m = load_urdf(s.model_path);
-  ScenarioWorld sw = build_scenario_world(s, m);
-  Robot& r = *sw.robot;
-  std::vector<double> torque(m.joints.size());
+  ScenarioSim sim(s, m);
+  EXPECT_EQ(sim.twin() != nullptr, GetParam());
+  Robot& r = sim.robot();
   auto run = [&](double seconds) {
-    for (int k = 0; k < static_cast<int>(seconds * 1000); ++k) {
-      sw.hold.apply(r, torque);
-      sw.world->step();
-    }
+    for (int k = 0; k < static_cast<int>(seconds * 1000); ++k) sim.step();
   };
   // Settle for 2 s after the 5 cm drop.
   run(2.0);
+  double total_fz = 0.0;
   for (const char* leg : kLegs) {
     const int paw = m.find_link(std::string(leg) + "_paw_link");
     EXPECT_TRUE(r.in_contact(paw)) << leg;
     EXPECT_GT(r.contact_force(paw).z(), 5.0) << leg;
+    total_fz += r.contact_force(paw).z();
   }
-  double total_fz = 0.0;
-  for (const char* leg : kLegs) total_fz += r.contact_force(m.find_link(std::string(leg) + "_paw_link")).z();
   EXPECT_NEAR(total_fz, 5.0 * 9.81, 0.5);
   const Eigen::Matrix3d rot = r.base_pose().linear();
   const double tilt = std::acos(std::clamp(rot(2, 2), -1.0, 1.0));
@@ -94,6 +96,9 @@ TEST(HyperdogStand, SettlesLevelOnFourPawsAndDoesNotSlide) {
     EXPECT_LT(d.head<2>().norm(), 1e-3) << kLegs[i];
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(HoldBy, HyperdogStand, ::testing::Values(true, false),
+                         [](const auto& info) { return info.param ? "ServoModels" : "JointPd"; });
 
 }  // namespace
 }  // namespace hyperdog::sim

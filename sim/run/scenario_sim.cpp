@@ -1,0 +1,214 @@
+// One scenario as a running simulation.
+
+#include "sim/run/scenario_sim.hpp"
+
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/model/controller_params.hpp"
+#include "sim/model/model_error.hpp"
+
+namespace hyperdog::sim {
+namespace {
+
+Eigen::Isometry3d pose_from(const Eigen::Vector3d& p, const Eigen::Vector3d& rpy) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  t.translation() = p;
+  return t;
+}
+
+bool moving(const JointSpec& j) { return j.type != JointType::kFixed; }
+
+// A rate as a whole number of physics steps, or a ScenarioError naming the key.
+int64_t steps_of(double period_s, double dt_s, const Scenario& s, const std::string& what) {
+  const double n = period_s / dt_s;
+  const auto steps = static_cast<int64_t>(std::llround(n));
+  if (steps < 1 || std::abs(n - static_cast<double>(steps)) > 1e-6)
+    throw ScenarioError(s.path + ": " + what + " (" + std::to_string(1.0 / period_s) +
+                        " Hz) is not the physics rate divided by a whole number");
+  return steps;
+}
+
+// Lowest point of the ground-contact geometry at joint positions q, in the root link frame.
+double lowest_contact_z(const ModelSpec& m, const std::vector<double>& q) {
+  double lowest = 0.0;
+  for (int l : contact_links(m))
+    for (const ShapeSpec& c : m.links[l].collisions) {
+      const double r = c.type == ShapeType::kSphere ? c.radius_m : 0.0;
+      lowest = std::min(lowest, (m.link_pose_in_root(l, &q) * c.origin).translation().z() - r);
+    }
+  return lowest;
+}
+
+}  // namespace
+
+bool has_twin_element(const std::string& urdf_path) {
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(urdf_path.c_str()) != tinyxml2::XML_SUCCESS) return false;
+  const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
+  return robot && robot->FirstChildElement("twin");
+}
+
+std::vector<double> resolve_joint_values(const ModelSpec& model, const std::vector<JointValue>& rules,
+                                         const std::vector<double>& fallback, const std::string& path) {
+  std::vector<double> out = fallback;
+  for (const JointValue& rule : rules) {
+    bool any = false;
+    for (size_t j = 0; j < model.joints.size(); ++j) {
+      const JointSpec& js = model.joints[j];
+      if (!moving(js) || !matches(rule.pattern, js.name)) continue;
+      if (rule.angular == (js.type == JointType::kPrismatic))
+        throw ScenarioError(path + ":" + std::to_string(rule.line) + ": joint pattern '" + rule.pattern + "' matches " +
+                            to_string(js.type) + " joint '" + js.name + "': use " +
+                            (rule.angular ? "a _m key for prismatic joints" : "a _deg key for revolute joints"));
+      out[j] = rule.value;
+      any = true;
+    }
+    if (!any)
+      throw ScenarioError(path + ":" + std::to_string(rule.line) + ": joint pattern '" + rule.pattern +
+                          "' matches no moving joint of model '" + model.name + "'");
+  }
+  return out;
+}
+
+std::vector<int> contact_links(const ModelSpec& model) {
+  std::vector<int> out;
+  for (size_t l = 0; l < model.links.size(); ++l)
+    if (model.links[l].child_joints.empty() && !model.links[l].collisions.empty()) out.push_back(static_cast<int>(l));
+  return out;
+}
+
+void JointHold::apply(Robot& robot, std::vector<double>& torque) const {
+  for (size_t j = 0; j < target.size(); ++j) {
+    if (kp[j] == 0.0 && kd[j] == 0.0) {
+      torque[j] = 0.0;
+      continue;
+    }
+    const int ji = static_cast<int>(j);
+    double tau = kp[j] * (target[j] - robot.joint_position(ji)) - kd[j] * robot.joint_velocity(ji);
+    if (effort[j] > 0.0) tau = std::clamp(tau, -effort[j], effort[j]);
+    robot.add_joint_torque(ji, tau);
+    torque[j] = tau;
+  }
+}
+
+ScenarioSim::ScenarioSim(const Scenario& s, const ModelSpec& model) : scenario_(s) {
+  WorldParams wp;
+  wp.timestep_s = s.timestep_s;
+  wp.ground_friction = s.ground_friction;
+  world_ = std::make_unique<World>(wp);
+  const size_t nj = model.joints.size();
+  joint_torque_.assign(nj, 0.0);
+
+  // Rates of the tick.
+  rates_.dt_us = static_cast<uint64_t>(std::llround(s.timestep_s * 1e6));
+  if (std::abs(static_cast<double>(rates_.dt_us) - s.timestep_s * 1e6) > 1e-6)
+    throw ScenarioError(s.path + ": timestep_s must be a whole number of microseconds");
+
+  // HyperDog's actuator and sensor models and the controller, when the model has them.
+  const bool twin = s.actuator_models && has_twin_element(model.path);
+  std::vector<double> q0(nj, 0.0);
+  if (twin) {
+    const TwinSpec spec = parse_twin_spec_file(model.path);
+    twin_params_ = make_twin_params(model, spec, wp);
+    const controller::ControllerParams cp = controller_params_from(model, spec);
+    calibration_ = cp.servo;
+    rates_.pwm_steps = steps_of(0.020, s.timestep_s, s, "the 50 Hz servo PWM");
+    if (s.drive == Drive::kController) {
+      controller_ = std::make_unique<Controller>();
+      controller_->params = cp;
+      controller_->params.feedback.attitude_enabled = s.attitude_feedback;
+      controller::init(controller_->params, controller_->state);
+      rates_.control_steps = steps_of(cp.control_period_us * 1e-6, s.timestep_s, s, "the controller rate");
+      rates_.message_steps = steps_of(1.0 / s.gamepad.rate_Hz, s.timestep_s, s, "gamepad.rate_Hz");
+      // The initial stance is the controller's own first command (no jump at t = 0).
+      controller::ControllerState probe = controller_->state;
+      controller::ControllerInput in;
+      in.gamepad = s.gamepad.state_at(0.0);
+      controller::ControllerOutput out;
+      controller::step(controller_->params, probe, in, out);
+      for (int c = 0; c < kNumServos; ++c) q0[twin_params_->servo_joint[c]] = out.joint_angle_rad[c];
+    }
+  } else if (s.drive == Drive::kController) {
+    throw ScenarioError(s.path + ": the controller drive needs the actuator models of a <twin> element (" + model.path +
+                        (s.actuator_models ? " has none)" : ": model.actuator_models is false)"));
+  }
+  q0 = resolve_joint_values(model, s.initial_joints, q0, s.path);
+
+  // The robot: on the ground at its initial joints unless a height is given.
+  RobotOptions ro;
+  Eigen::Vector3d base = s.base_position_m;
+  if (!s.base_height_given) base.z() = -lowest_contact_z(model, q0) + s.drop_m;
+  ro.base_pose = pose_from(base, s.base_rpy_rad);
+  ro.self_collision = s.self_collision;
+  ro.fixed_base = s.fixed_base;
+  ro.friction = s.robot_friction;
+  robot_ = &world_->add_robot(model, ro);
+  for (size_t j = 0; j < nj; ++j) robot_->set_joint_position(static_cast<int>(j), q0[j]);
+
+  // Hold targets (default: the initial joints) and PD gains for models without servos.
+  hold_.target = resolve_joint_values(model, s.joint_targets, q0, s.path);
+  hold_.kp.assign(nj, 0.0);
+  hold_.kd.assign(nj, 0.0);
+  hold_.effort.assign(nj, 0.0);
+  for (size_t j = 0; j < nj && !twin; ++j) {
+    const JointSpec& js = model.joints[j];
+    if (!moving(js)) continue;
+    const bool linear = js.type == JointType::kPrismatic;
+    hold_.kp[j] = linear ? s.prismatic_kp : s.hold_kp;
+    hold_.kd[j] = linear ? s.prismatic_kd : s.hold_kd;
+    hold_.effort[j] = js.effort;
+  }
+  if (twin) twin_ = std::make_unique<HyperdogTwin>(*twin_params_, *robot_, s.seed);
+}
+
+void ScenarioSim::apply_hold_pulses() {
+  // Joint-space targets -> servo space (knee linkage) -> pulses through the calibration.
+  std::array<float, kNumServos> joint{}, pulse{};
+  for (int c = 0; c < kNumServos; ++c) joint[c] = static_cast<float>(hold_.target[twin_params_->servo_joint[c]]);
+  const std::array<float, kNumServos> servo = controller::servo_from_joint(joint);
+  for (int c = 0; c < kNumServos; ++c) pulse[c] = controller::pulse_us_from_servo_angle(calibration_[c], servo[c]);
+  twin_->set_pulses(pulse);
+}
+
+void ScenarioSim::run_controller() {
+  Controller& c = *controller_;
+  const double t = static_cast<double>(step_) * scenario_.timestep_s;
+  c.input.time_us = static_cast<uint64_t>(step_) * rates_.dt_us;
+  c.input.gamepad_message = step_ % rates_.message_steps == 0 && !scenario_.gamepad.link_down(t);
+  if (c.input.gamepad_message) c.input.gamepad = scenario_.gamepad.state_at(t);
+  c.input.sensors = twin_->sensors();
+  controller::step(c.params, c.state, c.input, c.output);
+}
+
+void ScenarioSim::step() {
+  // Controller and PWM frames when they are due, then actuators, physics, sensors.
+  if (controller_ && step_ % rates_.control_steps == 0) run_controller();
+  if (twin_) {
+    if (step_ % rates_.pwm_steps == 0) {
+      if (controller_) {
+        std::array<float, kNumServos> pulse{};
+        if (controller_->output.servos_enabled) pulse = controller_->output.pulse_us;
+        twin_->set_pulses(pulse);
+      } else {
+        apply_hold_pulses();
+      }
+    }
+    twin_->apply_actuators();
+    const TwinReadout& r = twin_->readout();
+    for (int c = 0; c < kNumServos; ++c) joint_torque_[twin_params_->servo_joint[c]] = r.joint_torque_Nm[c];
+    for (int l = 0; l < kNumLegs; ++l) joint_torque_[twin_params_->paw_joint[l]] = r.paw_joint_force_N[l];
+  } else {
+    hold_.apply(*robot_, joint_torque_);
+  }
+  world_->step();
+  if (twin_) twin_->update_sensors();
+  ++step_;
+}
+
+}  // namespace hyperdog::sim

@@ -1,0 +1,103 @@
+#pragma once
+// One scenario as a running simulation: the world, the robot, and what drives it, stepped
+// one physics step at a time in lock-step with simulated time.
+//
+// One tick (design.md): gamepad state(t) -> controller::step (every control period) ->
+// PWM frame (every 20 ms) -> servo models -> joint torques + paw springs -> Bullet step ->
+// sensors -> next controller input. Models without a <twin> element get a joint-space PD.
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "hyperdog/controller/controller.hpp"
+#include "sim/model/twin_spec.hpp"
+#include "sim/model/urdf_model.hpp"
+#include "sim/physics/world.hpp"
+#include "sim/scenario/scenario.hpp"
+#include "sim/twin/hyperdog_twin.hpp"
+
+namespace hyperdog::sim {
+
+/// Per-joint PD hold (models without servo models): targets and gains from the scenario.
+struct JointHold {
+  std::vector<double> target;       // per ModelSpec joint [rad or m]
+  std::vector<double> kp;           // N·m/rad or N/m; 0 for fixed joints
+  std::vector<double> kd;           // N·m·s/rad or N·s/m
+  std::vector<double> effort;       // torque limit [N·m or N]; 0 = none
+
+  /// Torques for the current state, clamped to the effort limits, added to the robot.
+  void apply(Robot& robot, std::vector<double>& torque_out) const;
+};
+
+/// Rates of the tick, as whole numbers of physics steps.
+struct TickRates {
+  int64_t control_steps = 1;   // controller period (1 kHz)
+  int64_t pwm_steps = 20;      // servo PWM frame (50 Hz)
+  int64_t message_steps = 50;  // gamepad message (scenario's rate)
+  uint64_t dt_us = 1000;       // physics step [us]
+};
+
+class ScenarioSim {
+ public:
+  /// Builds everything at the initial state; throws ModelError or ScenarioError.
+  ScenarioSim(const Scenario& scenario, const ModelSpec& model);
+
+  /// One physics step with everything that is due in it.
+  void step();
+
+  World& world() { return *world_; }
+  const World& world() const { return *world_; }
+  Robot& robot() { return *robot_; }
+  const Robot& robot() const { return *robot_; }
+  const ModelSpec& model() const { return robot_->model(); }
+  const Scenario& scenario() const { return scenario_; }
+  const TickRates& rates() const { return rates_; }
+
+  /// The twin's parts (servos, paws, battery, sensors); null for models without <twin>.
+  const HyperdogTwin* twin() const { return twin_.get(); }
+  /// The controller's last output; null unless the scenario drives the controller.
+  const controller::ControllerOutput* controller_output() const { return controller_ ? &controller_->output : nullptr; }
+  /// Generalized force the drive applied to each joint in the last step (PD or servos).
+  const std::vector<double>& joint_torque() const { return joint_torque_; }
+  /// The joint-space targets of a hold (PD or servo hold).
+  JointHold& hold() { return hold_; }
+
+ private:
+  struct Controller {
+    controller::ControllerParams params;
+    controller::ControllerState state;
+    controller::ControllerInput input;
+    controller::ControllerOutput output;
+  };
+
+  void apply_hold_pulses();
+  void run_controller();
+
+  Scenario scenario_;
+  std::unique_ptr<World> world_;
+  Robot* robot_ = nullptr;
+  TickRates rates_;
+  JointHold hold_;
+  std::unique_ptr<HyperdogTwin> twin_;
+  std::optional<TwinParams> twin_params_;
+  std::unique_ptr<Controller> controller_;
+  std::array<controller::ServoCalibration, kNumServos> calibration_{};  // for servo holds
+  std::vector<double> joint_torque_;
+  int64_t step_ = 0;
+};
+
+/// Values for every joint from `*` patterns (later rules win); joints no rule matches get
+/// `fallback`. A rule that matches no joint, or a `_deg` rule on a prismatic joint, is a
+/// ScenarioError naming the scenario file and line.
+std::vector<double> resolve_joint_values(const ModelSpec& model, const std::vector<JointValue>& rules,
+                                         const std::vector<double>& fallback, const std::string& scenario_path);
+
+/// Links that touch the ground in telemetry: leaf links with collision geometry.
+std::vector<int> contact_links(const ModelSpec& model);
+
+/// Whether a URDF file has a <twin> extension element (so HyperDog's actuator models apply).
+bool has_twin_element(const std::string& urdf_path);
+
+}  // namespace hyperdog::sim

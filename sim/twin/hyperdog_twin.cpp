@@ -1,0 +1,158 @@
+// The HyperDog's actuators and sensors around a Robot.
+
+#include "sim/twin/hyperdog_twin.hpp"
+
+#include <cmath>
+
+#include "sim/actuators/actuator_params.hpp"
+#include "sim/actuators/linkage.hpp"
+#include "sim/model/model_error.hpp"
+
+namespace hyperdog::sim {
+namespace {
+
+// How far beyond the preload stop the paw joint may go before a rigid limit catches it [m].
+constexpr double kPawStopMargin_m = 0.02;
+
+int joint_index(const ModelSpec& m, const std::string& name, const SpecSource& where) {
+  const int j = m.find_joint(name);
+  if (j < 0) throw ModelError(where.prefix() + ": joint '" + name + "' is not in the URDF");
+  return j;
+}
+
+}  // namespace
+
+TwinParams make_twin_params(const ModelSpec& m, const TwinSpec& twin, const WorldParams& world) {
+  TwinParams p;
+  p.dt_s = world.timestep_s;
+  p.servo = servo_params_from(twin);
+  for (int c = 0; c < kNumServos; ++c) {
+    p.servo_joint[c] = joint_index(m, twin.servos[c].joint, twin.servos[c].source);
+    p.pot[c] = pot_params_from(twin.type_of(twin.servos[c]));
+  }
+  for (int l = 0; l < kNumLegs; ++l) {
+    const PawSpec& paw = twin.paws[l];
+    p.paw_joint[l] = joint_index(m, paw.joint, paw.source);
+    if (m.joints[p.paw_joint[l]].type != JointType::kPrismatic)
+      throw ModelError(paw.source.prefix() + ": joint '" + paw.joint + "' must be prismatic");
+    p.paw_link[l] = m.joints[p.paw_joint[l]].child_link;
+    // The stop and damping caps use the paw's reduced mass against the lower leg it slides in
+    // (what the joint's acceleration sees when the leg is light), not the paw's own mass.
+    const double m_paw = m.links[p.paw_link[l]].mass_kg;
+    const double m_leg = m.links[m.joints[p.paw_joint[l]].parent_link].mass_kg;
+    p.paw[l] = paw_params_from(paw, m_paw * m_leg / (m_paw + m_leg), p.dt_s);
+  }
+  p.battery = battery_params_from(twin.battery);
+  p.imu = imu_params_from(twin.imu, p.dt_s, world.gravity_mps2);
+  p.current_sensor = current_sensor_params_from(twin.current_sensor);
+  return p;
+}
+
+std::array<double, kNumServos> servo_angles_of(const TwinParams& p, const Robot& robot) {
+  ServoVec12d q{};
+  for (int c = 0; c < kNumServos; ++c) q[c] = robot.joint_position(p.servo_joint[c]);
+  return servo_from_joint(q);
+}
+
+HyperdogTwin::HyperdogTwin(const TwinParams& params, Robot& robot, uint64_t seed)
+    : params_(params), robot_(robot), battery_(battery_initial_state(params.battery)), imu_(imu_initial_state(seed)) {
+  for (int c = 0; c < kNumServos; ++c) {
+    pot_[c] = pot_initial_state(seed, c);
+    current_[c] = current_sensor_initial_state(seed, c);
+  }
+  supply_V_ = battery_terminal_V(params_.battery, battery_, 0.0);
+  // The paw's preload stop is the spring model's (a rigid joint limit there, with 148 N of
+  // preload pressing a 30 g paw into it, makes the contact solver chatter); the URDF's hard
+  // stop stays a joint limit.
+  for (int l = 0; l < kNumLegs; ++l) {
+    const JointSpec& paw = robot_.model().joints[params_.paw_joint[l]];
+    robot_.set_joint_limits(params_.paw_joint[l], paw.lower - kPawStopMargin_m, paw.upper);
+  }
+  last_velocity_ = robot_.base_linear_velocity();
+  update_sensors();
+}
+
+void HyperdogTwin::set_pulses(const std::array<float, kNumServos>& pulse_us) {
+  for (int c = 0; c < kNumServos; ++c) servo_set_pulse(params_.servo[c], servo_[c], pulse_us[c]);
+}
+
+void HyperdogTwin::apply_actuators() {
+  // Servo space state through the knee linkage.
+  ServoVec12d q{}, qd{};
+  for (int c = 0; c < kNumServos; ++c) {
+    q[c] = robot_.joint_position(params_.servo_joint[c]);
+    qd[c] = robot_.joint_velocity(params_.servo_joint[c]);
+  }
+  const ServoVec12d s = servo_from_joint(q), sd = servo_from_joint(qd);
+
+  // Servo torques at the battery's terminal voltage, back to joint space by virtual work.
+  ServoVec12d tau{};
+  double total_current_A = 0.0;
+  for (int c = 0; c < kNumServos; ++c) {
+    const ServoOutput o = servo_step(params_.servo[c], servo_[c], s[c], sd[c], supply_V_, params_.dt_s);
+    tau[c] = o.torque_Nm;
+    total_current_A += o.current_A;
+    readout_.target_rad[c] = o.target_rad;
+    readout_.torque_Nm[c] = o.torque_Nm;
+    readout_.current_A[c] = o.current_A;
+    readout_.angle_rad[c] = s[c];
+    readout_.pulse_us[c] = servo_[c].pulse_us;
+  }
+  const ServoVec12d joint_tau = joint_torque_from_servo(tau);
+  for (int c = 0; c < kNumServos; ++c) {
+    robot_.add_joint_torque(params_.servo_joint[c], joint_tau[c]);
+    readout_.joint_torque_Nm[c] = joint_tau[c];
+  }
+
+  // Paw spring-dampers: the whole force law, stops included, explicitly (paw_spring.hpp).
+  for (int l = 0; l < kNumLegs; ++l) {
+    const int j = params_.paw_joint[l];
+    const double c = robot_.joint_position(j);
+    const PawForce f = paw_force(params_.paw[l], c, robot_.joint_velocity(j));
+    robot_.add_joint_torque(j, f.joint_force_N);
+    readout_.paw_compression_m[l] = c;
+    readout_.paw_force_N[l] = f.spring_N;
+    readout_.paw_joint_force_N[l] = f.joint_force_N;
+  }
+
+  // The battery delivers this step's current; its voltage feeds the next step (1 ms lag).
+  readout_.battery_current_A = total_current_A;
+  readout_.battery_V = supply_V_;
+  readout_.energy_J += supply_V_ * total_current_A * params_.dt_s;
+  supply_V_ = battery_step(params_.battery, battery_, total_current_A, params_.dt_s);
+  readout_.battery_soc = battery_.soc;
+}
+
+void HyperdogTwin::update_sensors() {
+  // IMU: true attitude, body rates and the base's acceleration over the last step.
+  const Eigen::Isometry3d pose = robot_.base_pose();
+  const Eigen::Vector3d v = robot_.base_linear_velocity();
+  ImuTruth truth;
+  truth.orientation_world_body = Eigen::Quaterniond(pose.linear());
+  truth.angular_velocity_body_radps = pose.linear().transpose() * robot_.base_angular_velocity();
+  truth.linear_acceleration_world_mps2 = (v - last_velocity_) / params_.dt_s;
+  last_velocity_ = v;
+  const ImuReading imu = imu_step(params_.imu, imu_, truth);
+  controller::Imu& ci = sensors_.imu;
+  ci.roll_rad = static_cast<float>(imu.roll_rad);
+  ci.pitch_rad = static_cast<float>(imu.pitch_rad);
+  ci.yaw_rad = static_cast<float>(imu.yaw_rad);
+  for (int i = 0; i < 3; ++i) {
+    ci.gyro_radps[i] = static_cast<float>(imu.gyro_body_radps[i]);
+    ci.accel_mps2[i] = static_cast<float>(imu.accel_body_mps2[i]);
+  }
+  ci.valid = true;
+
+  // Potentiometers (servo space) and current sensors.
+  ServoVec12d q{};
+  for (int c = 0; c < kNumServos; ++c) q[c] = robot_.joint_position(params_.servo_joint[c]);
+  const ServoVec12d s = servo_from_joint(q);
+  for (int c = 0; c < kNumServos; ++c) {
+    sensors_.servo_angle_rad[c] = static_cast<float>(pot_read(params_.pot[c], pot_[c], s[c]));
+    sensors_.servo_current_A[c] = static_cast<float>(current_sensor_read(params_.current_sensor, current_[c], readout_.current_A[c]));
+  }
+  // Ground truth contact for tests and expectations.
+  for (int l = 0; l < kNumLegs; ++l) readout_.contact_force_N[l] = robot_.contact_force(params_.paw_link[l]).z();
+}
+
+}  // namespace hyperdog::sim
