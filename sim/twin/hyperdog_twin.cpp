@@ -48,10 +48,15 @@ TwinParams make_twin_params(const ModelSpec& m, const TwinSpec& twin, const Worl
   return p;
 }
 
-std::array<double, kNumServos> servo_angles_of(const TwinParams& p, const Robot& robot) {
-  ServoVec12d q{};
-  for (int c = 0; c < kNumServos; ++c) q[c] = robot.joint_position(p.servo_joint[c]);
-  return servo_from_joint(q);
+void release_preload_stop(Robot& robot, int paw_joint) {
+  const JointSpec& paw = robot.model().joints[paw_joint];
+  robot.set_joint_limits(paw_joint, paw.lower - kPawStopMargin_m, paw.upper);
+}
+
+PawForce apply_paw_spring(const PawParams& p, Robot& robot, int paw_joint) {
+  const PawForce f = paw_force(p, robot.joint_position(paw_joint), robot.joint_velocity(paw_joint));
+  robot.add_joint_torque(paw_joint, f.joint_force_N);
+  return f;
 }
 
 HyperdogTwin::HyperdogTwin(const TwinParams& params, Robot& robot, uint64_t seed)
@@ -61,13 +66,7 @@ HyperdogTwin::HyperdogTwin(const TwinParams& params, Robot& robot, uint64_t seed
     current_[c] = current_sensor_initial_state(seed, c);
   }
   supply_V_ = battery_terminal_V(params_.battery, battery_, 0.0);
-  // The paw's preload stop is the spring model's (a rigid joint limit there, with 148 N of
-  // preload pressing a 30 g paw into it, makes the contact solver chatter); the URDF's hard
-  // stop stays a joint limit.
-  for (int l = 0; l < kNumLegs; ++l) {
-    const JointSpec& paw = robot_.model().joints[params_.paw_joint[l]];
-    robot_.set_joint_limits(params_.paw_joint[l], paw.lower - kPawStopMargin_m, paw.upper);
-  }
+  for (int l = 0; l < kNumLegs; ++l) release_preload_stop(robot_, params_.paw_joint[l]);
   last_velocity_ = robot_.base_linear_velocity();
   update_sensors();
 }
@@ -106,11 +105,8 @@ void HyperdogTwin::apply_actuators() {
 
   // Paw spring-dampers: the whole force law, stops included, explicitly (paw_spring.hpp).
   for (int l = 0; l < kNumLegs; ++l) {
-    const int j = params_.paw_joint[l];
-    const double c = robot_.joint_position(j);
-    const PawForce f = paw_force(params_.paw[l], c, robot_.joint_velocity(j));
-    robot_.add_joint_torque(j, f.joint_force_N);
-    readout_.paw_compression_m[l] = c;
+    const PawForce f = apply_paw_spring(params_.paw[l], robot_, params_.paw_joint[l]);
+    readout_.paw_compression_m[l] = robot_.joint_position(params_.paw_joint[l]);
     readout_.paw_force_N[l] = f.spring_N;
     readout_.paw_joint_force_N[l] = f.joint_force_N;
   }

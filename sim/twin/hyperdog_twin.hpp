@@ -87,8 +87,12 @@ class HyperdogTwin {
   TwinReadout readout_{};
 };
 
-/// The joint-space joint index of each servo channel's lower/upper/hip joint, and the
-/// servo-space angles of a joint-space pose (for initial states and holds).
-std::array<double, kNumServos> servo_angles_of(const TwinParams& p, const Robot& robot);
+/// A paw spring on a prismatic joint of a robot: the joint's lower limit moves out of the way
+/// (the spring law's own preload stop holds the paw; a rigid limit there, with the preload
+/// pressing a light paw into it, makes the contact solver chatter), the URDF's upper limit
+/// stays the rigid hard stop.
+void release_preload_stop(Robot& robot, int paw_joint);
+/// Applies the paw law for the joint's current state; returns the force it applied.
+PawForce apply_paw_spring(const PawParams& p, Robot& robot, int paw_joint);
 
 }  // namespace hyperdog::sim

@@ -1,0 +1,73 @@
+# Firmware tests: drivers, protocol and main loop on the host against fakes and emulated
+# devices; the STM32 register-level drivers against plain register structs; the cross
+# build (flash/RAM report) and the QEMU boot of the ARM image.
+set(firmware_tests
+  pca9685_test
+  link_protocol_test
+  servo_output_test
+  imu_test
+  firmware_test
+  stm32_drivers_test)
+foreach(name ${firmware_tests})
+  add_executable(firmware_${name} ${name}.cpp)
+  target_link_libraries(firmware_${name} PRIVATE hyperdog_firmware_host hyperdog_model_params GTest::gtest_main)
+  target_include_directories(firmware_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_discover_tests(firmware_${name} TEST_PREFIX "firmware." DISCOVERY_TIMEOUT 30 PROPERTIES LABELS firmware)
+endforeach()
+target_link_libraries(firmware_stm32_drivers_test PRIVATE hyperdog_firmware_stm32_drivers)
+
+# The firmware's own constants against the model file's <twin> element.
+add_executable(firmware_model_consistency_test model_consistency_test.cpp)
+target_link_libraries(firmware_model_consistency_test PRIVATE
+  hyperdog_firmware_host hyperdog_model_params hyperdog_twin_spec GTest::gtest_main)
+target_compile_definitions(firmware_model_consistency_test PRIVATE HYPERDOG_MODEL="${HYPERDOG_MODEL_DIR}/hyperdog.urdf")
+gtest_discover_tests(firmware_model_consistency_test TEST_PREFIX "firmware." DISCOVERY_TIMEOUT 30 PROPERTIES LABELS firmware)
+
+# Host reference of the QEMU run: same firmware, host HAL, same link frames; also writes them.
+add_executable(firmware_qemu_reference qemu_reference.cpp)
+target_link_libraries(firmware_qemu_reference PRIVATE hyperdog_firmware_host hyperdog_model_params)
+
+# Cross build of the STM32F407 images (label `cross`); prints flash and RAM use.
+set(HYPERDOG_FW_CROSS_DIR ${CMAKE_CURRENT_BINARY_DIR}/cross)
+add_test(NAME firmware_cross_build
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/firmware
+    -DBINARY_DIR=${HYPERDOG_FW_CROSS_DIR}
+    -DTOOLCHAIN=${PROJECT_SOURCE_DIR}/cmake/arm-none-eabi.cmake
+    -DGENERATED_DIR=${PROJECT_BINARY_DIR}/generated
+    -P ${PROJECT_SOURCE_DIR}/firmware/cmake/cross_build_check.cmake)
+set_tests_properties(firmware_cross_build PROPERTIES LABELS "firmware;cross" TIMEOUT 400
+  FIXTURES_SETUP firmware_images)
+
+# The QEMU image boots on netduinoplus2, takes the link frames on USART3 and reports its
+# ticks and the controller's output on USART1; compared with the host reference.
+find_program(HYPERDOG_QEMU_ARM qemu-system-arm)
+if(HYPERDOG_QEMU_ARM)
+  add_test(NAME firmware_qemu_boot
+    COMMAND ${CMAKE_COMMAND}
+      -DQEMU=${HYPERDOG_QEMU_ARM}
+      -DELF=${HYPERDOG_FW_CROSS_DIR}/hyperdog_firmware_qemu.elf
+      -DREFERENCE=$<TARGET_FILE:firmware_qemu_reference>
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/qemu
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/qemu_check.cmake)
+  set_tests_properties(firmware_qemu_boot PROPERTIES LABELS "firmware;cross" TIMEOUT 60
+    FIXTURES_REQUIRED firmware_images)
+endif()
+
+# libFuzzer target for the frame decoder, when clang is there (optional: the deterministic
+# 10^6-byte test in link_protocol_test runs everywhere). Built with clang outside the GCC
+# toolchain of the project; CTest runs it for a bounded time from a fixed seed.
+find_program(HYPERDOG_CLANGXX NAMES clang++ clang++-14)
+if(HYPERDOG_CLANGXX AND NOT HYPERDOG_SANITIZE)
+  set(fuzzer ${CMAKE_CURRENT_BINARY_DIR}/link_fuzz)
+  add_custom_command(OUTPUT ${fuzzer}
+    COMMAND ${HYPERDOG_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined
+      -I${PROJECT_SOURCE_DIR}/firmware/include -I${PROJECT_SOURCE_DIR}/controller/include
+      ${CMAKE_CURRENT_SOURCE_DIR}/link_fuzz.cpp ${PROJECT_SOURCE_DIR}/firmware/src/link_protocol.cpp -o ${fuzzer}
+    DEPENDS link_fuzz.cpp ${PROJECT_SOURCE_DIR}/firmware/src/link_protocol.cpp
+      ${PROJECT_SOURCE_DIR}/firmware/include/hyperdog/firmware/link_protocol.hpp
+    COMMENT "Building the frame decoder fuzzer (clang, libFuzzer)")
+  add_custom_target(firmware_link_fuzzer ALL DEPENDS ${fuzzer})
+  add_test(NAME firmware_link_fuzz COMMAND ${fuzzer} -seed=1 -runs=2000000 -max_total_time=10 -max_len=512)
+  set_tests_properties(firmware_link_fuzz PROPERTIES LABELS firmware TIMEOUT 60)
+endif()

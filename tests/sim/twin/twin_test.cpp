@@ -1,0 +1,143 @@
+// The HyperDog's actuator and sensor models inside the Bullet world: paw spring under static
+// loads and a drop, standing heights held by the servo models, energy reported.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "hyperdog/controller/ik.hpp"
+#include "sim/actuators/actuator_params.hpp"
+#include "sim/model/controller_params.hpp"
+#include "sim/run/runner.hpp"
+
+namespace hyperdog::sim {
+namespace {
+
+constexpr double kG = 9.81;
+
+// A paw on the model's paw joint, below a welded lower leg: the model's paw spring carries a
+// static load pressed on the paw along the joint axis.
+double static_compression_m(double load_N) {
+  const ModelSpec hd = load_urdf(HYPERDOG_MODEL);
+  const TwinSpec twin = parse_twin_spec_file(HYPERDOG_MODEL);
+  const JointSpec& pj = hd.joints[hd.find_joint(twin.paws[0].joint)];
+  const LinkSpec& paw = hd.links[pj.child_link];
+  const LinkSpec& leg = hd.links[pj.parent_link];
+  auto num = [](double v) { return std::to_string(v); };
+  const std::string urdf =
+      "<robot name=\"rig\"><link name=\"leg\"><inertial><mass value=\"" + num(leg.mass_kg) +
+      "\"/><inertia ixx=\"1e-3\" iyy=\"1e-3\" izz=\"1e-3\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>"
+      "<link name=\"paw\"><inertial><mass value=\"" + num(paw.mass_kg) + "\"/><inertia ixx=\"" + num(paw.inertia_kgm2(0, 0)) +
+      "\" iyy=\"" + num(paw.inertia_kgm2(1, 1)) + "\" izz=\"" + num(paw.inertia_kgm2(2, 2)) +
+      "\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>"
+      "<joint name=\"p\" type=\"prismatic\"><parent link=\"leg\"/><child link=\"paw\"/><axis xyz=\"0 0 1\"/>"
+      "<limit lower=\"" + num(pj.lower) + "\" upper=\"" + num(pj.upper) + "\" effort=\"300\" velocity=\"5\"/></joint></robot>";
+  const ModelSpec rig = parse_urdf(urdf, "rig.urdf");
+  WorldParams wp;
+  wp.ground_plane = false;
+  wp.gravity_mps2.setZero();
+  World w(wp);
+  RobotOptions o;
+  o.fixed_base = true;
+  Robot& r = w.add_robot(rig, o);
+  const PawParams pp = paw_params_from(twin.paws[0], paw.mass_kg * leg.mass_kg / (paw.mass_kg + leg.mass_kg), wp.timestep_s);
+  release_preload_stop(r, 0);
+  for (int k = 0; k < 3000; ++k) {
+    apply_paw_spring(pp, r, 0);
+    r.add_joint_torque(0, load_N);  // the ground pushing the paw toward the knee
+    w.step();
+  }
+  return r.joint_position(0);
+}
+
+TEST(PawSpring, StaticLoadsCompressAsThePaperSays) {
+  // 0.1 mm/N above the 148 N preload: 200 N -> 5.2 mm; 100 N -> the unit stays on its stop.
+  EXPECT_NEAR(static_compression_m(200.0), 0.0052, 0.0003);
+  EXPECT_LE(static_compression_m(100.0), 0.0);
+  EXPECT_NEAR(static_compression_m(248.0), 0.010, 0.0003);
+  EXPECT_LE(static_compression_m(600.0), 0.010 + 0.0005);  // the hard stop holds
+}
+
+// A scenario of the HyperDog held by its servo models in the standing pose.
+Scenario stand(double drop_m) {
+  Scenario s;
+  s.path = "(test)";
+  s.model_path = HYPERDOG_MODEL;
+  s.duration_s = 1.0;
+  s.drop_m = drop_m;
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  s.initial_joints = {{"*_upper_joint", -45 * kDeg, true, 0}, {"*_lower_joint", 90 * kDeg, true, 0}};
+  return s;
+}
+
+TEST(PawSpring, HalfMetreDropCompressesWithinTheTravel) {
+  const ModelSpec m = load_urdf(HYPERDOG_MODEL);
+  ScenarioSim sim(stand(0.5), m);
+  double max_c = 0.0;
+  for (int k = 0; k < 1500; ++k) {
+    sim.step();
+    for (double c : sim.twin()->readout().paw_compression_m) max_c = std::max(max_c, c);
+  }
+  EXPECT_GT(max_c, 0.0) << "a 0.5 m drop must move the springs";
+  EXPECT_LE(max_c, 0.010 + 0.0005) << "never past the hard stop";
+  // ... and the robot is standing again afterwards, on its paws.
+  EXPECT_GT(sim.robot().base_pose().translation().z(), 0.15);
+}
+
+// Body heights across the range, held by the servo models: paw targets from the controller's
+// IK. Heights are hip axis to paw centre. The paper's 80 mm minimum is out of reach of its own
+// joint limits: the knee's 130 deg folds two 150 mm links no shorter than 127 mm, and a paw
+// moved fore or aft to lower the hip puts the knee below the ground or the upper leg past
+// -70 deg; so the low end here is 130 mm.
+TEST(ServoModels, HoldBodyHeightsAcrossTheRange) {
+  const ModelSpec m = load_urdf(HYPERDOG_MODEL);
+  const TwinSpec twin = parse_twin_spec_file(HYPERDOG_MODEL);
+  const controller::ControllerParams cp = controller_params_from(m, twin);
+  const double paw_radius = 0.020;
+  for (const auto& [height_m, dx_m] : {std::pair{0.13, 0.0}, {0.16, 0.0}, {0.24, 0.0}}) {
+    Scenario s = stand(0.002);
+    s.initial_joints.clear();
+    for (int i = 0; i < controller::kNumLegs; ++i) {
+      const controller::LegGeometry& g = cp.leg[i];
+      const controller::Vec3f target = {static_cast<float>(g.hip_pos_body_m[0] + dx_m), g.hip_pos_body_m[1] + g.hip_link_m,
+                                        static_cast<float>(-height_m)};
+      const controller::LegIkResult ik = controller::leg_ik(g, &cp.joint_limit[3 * i], target);
+      ASSERT_FALSE(ik.clamped) << height_m;
+      const LegSpec& leg = twin.legs[i];
+      s.initial_joints.push_back({leg.hip_joint, ik.joint_rad[0], true, 0});
+      s.initial_joints.push_back({leg.upper_joint, ik.joint_rad[1], true, 0});
+      s.initial_joints.push_back({leg.lower_joint, ik.joint_rad[2], true, 0});
+    }
+    ScenarioSim sim(s, m);
+    for (int k = 0; k < 3000; ++k) sim.step();
+    const Eigen::Isometry3d base = sim.robot().base_pose();
+    EXPECT_NEAR(base.translation().z() - paw_radius, height_m, 0.010) << height_m;
+    EXPECT_GT(base.linear()(2, 2), std::cos(2.0 * std::numbers::pi / 180.0)) << height_m;  // level within 2 deg
+    // Servo currents and battery power while standing: more than the electronics' idle draw,
+    // far below all servos stalled.
+    const TwinReadout& r = sim.twin()->readout();
+    const double idle_A = 12 * twin.servo_types[0].idle_current_A;
+    EXPECT_GT(r.battery_current_A, idle_A) << height_m;
+    EXPECT_LT(r.battery_current_A, 12 * 5.8 * 0.5) << height_m;
+    EXPECT_GT(r.battery_V * r.battery_current_A, idle_A * 8.0) << height_m;
+    EXPECT_LT(r.battery_soc, 1.0);
+  }
+}
+
+TEST(Energy, RunReportsEnergyAndProjectedRuntime) {
+  Scenario s = load_scenario(HYPERDOG_SCENARIO_DIR "/stand_hold.yaml");
+  RunOptions o;
+  o.out_dir = (std::filesystem::temp_directory_path() / "hyperdog_twin_test_energy").string();
+  const RunResult r = run_scenario(s, o);
+  ASSERT_TRUE(r.has_battery);
+  EXPECT_GT(r.energy_J, 0.0);
+  EXPECT_NEAR(r.mean_power_W, r.energy_J / r.sim_time_s, 1e-9);
+  // Runtime = capacity / mean current, against a hand computation from the summary's current.
+  EXPECT_NEAR(r.projected_runtime_min, 8.8 / r.mean_current_A * 60.0, 1e-6);
+  EXPECT_GT(r.projected_runtime_min, 10.0);
+}
+
+}  // namespace
+}  // namespace hyperdog::sim
