@@ -1,5 +1,10 @@
 # Tests of sim/actuators/: one executable per model, plus the zero-allocation check.
-foreach(name pwm servo battery linkage paw_spring actuators_alloc)
+set(actuator_tests pwm servo battery linkage paw_spring actuators_alloc)
+# The counting allocator replaces operator new, which the sanitizers own: skip it there.
+if(HYPERDOG_SANITIZE)
+  list(REMOVE_ITEM actuator_tests actuators_alloc)
+endif()
+foreach(name ${actuator_tests})
   add_executable(sim_${name}_test ${name}_test.cpp)
   target_link_libraries(sim_${name}_test PRIVATE hyperdog_actuators GTest::gtest_main)
   gtest_discover_tests(sim_${name}_test TEST_PREFIX "sim." PROPERTIES LABELS sim)
