@@ -56,9 +56,9 @@ target_include_directories(hyperdog_twin PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hyperdog_twin PUBLIC hyperdog_physics hyperdog_actuators hyperdog_sensors hyperdog_controller)
 
 # The run loop: world + scenario + telemetry + summary.
-add_library(hyperdog_run STATIC run/scenario_sim.cpp run/runner.cpp run/telemetry.cpp)
+add_library(hyperdog_run STATIC run/scenario_sim.cpp run/runner.cpp run/telemetry.cpp run/firmware_loop.cpp)
 target_include_directories(hyperdog_run PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hyperdog_run PUBLIC hyperdog_physics hyperdog_scenario hyperdog_twin hyperdog_controller_params PRIVATE tinyxml2::tinyxml2)
+target_link_libraries(hyperdog_run PUBLIC hyperdog_physics hyperdog_scenario hyperdog_twin hyperdog_controller_params hyperdog_firmware_host PRIVATE tinyxml2::tinyxml2)
 
 # The `hyperdog` command.
 add_executable(hyperdog app/main.cpp app/model_info.cpp app/run.cpp app/bench.cpp)

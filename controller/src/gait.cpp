@@ -236,15 +236,16 @@ void gait_step(const GaitParams& p, GaitState& s, const GaitCommand& cmd_in,
   const bool hand = s.mode == GaitMode::kGiveHand || s.mode == GaitMode::kGiveHandEnd;
   if (!hand) {
     const float max_return_m = p.shift_return_rate_mps * dt_s;
-    // Cyclic gaits carry the centre of mass over the middle of the support (fore-aft); the
-    // walk gait also leans it sideways before each pair of single-leg swings.
-    if (s.mode == GaitMode::kWalking) s.shift_x_m = approach(s.shift_x_m, p.balance_shift_x_m, max_return_m);
-    if (s.mode == GaitMode::kWalking && s.gait_type == GaitType::kWalk) {
+    // The walk gait (statically stable) carries the centre of mass over the middle of the
+    // support fore-aft and leans it sideways before each pair of single-leg swings.
+    const bool walk = s.mode == GaitMode::kWalking && s.gait_type == GaitType::kWalk;
+    if (walk) s.shift_x_m = approach(s.shift_x_m, p.balance_shift_x_m, max_return_m);
+    if (walk) {
       const GaitSchedule sch = gait_schedule(p, s.gait_type);
       const float lean_m = walk_lean_m(p, cycle_phase_us(sch, s.t0_us, time_us));
       s.shift_y_m = approach(s.shift_y_m, lean_m, p.walk_lean_rate_mps * dt_s);
     } else if (!(s.mode == GaitMode::kStopping && any_swing)) {
-      if (s.mode != GaitMode::kWalking) s.shift_x_m = approach(s.shift_x_m, 0.0f, max_return_m);
+      s.shift_x_m = approach(s.shift_x_m, 0.0f, max_return_m);
       s.shift_y_m = approach(s.shift_y_m, 0.0f, max_return_m);
     }
   }

@@ -16,6 +16,7 @@ struct RunArgs {
   std::string scenario;
   std::string out_dir;
   double telemetry_rate_Hz = 0.0;
+  bool firmware = false;  // firmware-in-the-loop
 };
 int run_command(const RunArgs& args);
 

@@ -26,6 +26,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--out", run.out_dir, "Output folder (created if missing)")->required();
   run_cmd->add_option("--telemetry-rate", run.telemetry_rate_Hz, "Telemetry rate [Hz] (default: the scenario's)")
       ->check(CLI::PositiveNumber);
+  run_cmd->add_flag("--firmware", run.firmware,
+                    "Firmware-in-the-loop: the firmware (host build) drives the twin through emulated chips");
 
   // bench
   BenchArgs bench;

@@ -14,6 +14,7 @@ int run_command(const RunArgs& args) {
     RunOptions o;
     o.out_dir = args.out_dir;
     o.telemetry_rate_Hz = args.telemetry_rate_Hz;
+    o.firmware_in_loop = args.firmware;
     const RunResult r = run_scenario(s, o);
     const Eigen::Vector3d p = r.final_base_pose.translation();
     std::printf("%s: %.3f s simulated in %.3f s wall (%.0f steps/s, %.0fx real time)\n", r.scenario.c_str(), r.sim_time_s,

@@ -165,7 +165,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
     throw RunError(options.out_dir + ": cannot create the output folder" + (ec ? ": " + ec.message() : ""));
 
   const ModelSpec model = load_urdf(s.model_path);
-  ScenarioSim sim(s, model);
+  ScenarioSim sim(s, model, options.firmware_in_loop);
 
   // Sample times are whole numbers of physics steps.
   const double rate = options.telemetry_rate_Hz > 0.0 ? options.telemetry_rate_Hz : s.telemetry_rate_Hz;
@@ -226,6 +226,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
   j.begin_object();
   j.key("scenario").value(s.name).key("scenario_file").value(s.path).key("model").value(s.model_path);
   j.key("drive").value(s.drive == Drive::kController ? "controller" : (sim.twin() ? "servo hold" : "PD hold"));
+  j.key("firmware_in_loop").value(options.firmware_in_loop);
   j.key("seed").value(s.seed).key("timestep_s").value(s.timestep_s);
   j.key("sim_time_s").value(res.sim_time_s).key("wall_time_s").value(res.wall_time_s);
   j.key("steps").value(res.steps).key("steps_per_second").value(res.steps_per_s);

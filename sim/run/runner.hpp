@@ -24,6 +24,7 @@ class RunError : public std::runtime_error {
 struct RunOptions {
   std::string out_dir;              // created if missing
   double telemetry_rate_Hz = 0.0;   // 0: the scenario's rate
+  bool firmware_in_loop = false;    // the firmware (host build) runs the controller drive
 };
 
 struct RunResult {

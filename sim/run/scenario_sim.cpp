@@ -97,7 +97,9 @@ void JointHold::apply(Robot& robot, std::vector<double>& torque) const {
   }
 }
 
-ScenarioSim::ScenarioSim(const Scenario& s, const ModelSpec& model) : scenario_(s) {
+ScenarioSim::ScenarioSim(const Scenario& s, const ModelSpec& model, bool firmware_in_loop) : scenario_(s) {
+  if (firmware_in_loop && s.drive != Drive::kController)
+    throw ScenarioError(s.path + ": firmware-in-the-loop needs the controller drive (a gamepad section)");
   WorldParams wp;
   wp.timestep_s = s.timestep_s;
   wp.ground_friction = s.ground_friction;
@@ -133,6 +135,12 @@ ScenarioSim::ScenarioSim(const Scenario& s, const ModelSpec& model) : scenario_(
       controller::ControllerOutput out;
       controller::step(controller_->params, probe, in, out);
       for (int c = 0; c < kNumServos; ++c) q0[twin_params_->servo_joint[c]] = out.joint_angle_rad[c];
+      // Firmware-in-the-loop: the firmware refreshes one leg per tick in ticks 0..3 of its
+      // 20 ms frame; the twin's PWM frame samples the registers after the last leg's write.
+      if (firmware_in_loop) {
+        firmware_ = std::make_unique<FirmwareInLoop>(controller_->params, *twin_params_);
+        rates_.pwm_phase_steps = (kNumLegs - 1) * rates_.control_steps;
+      }
     }
   } else if (s.drive == Drive::kController) {
     throw ScenarioError(s.path + ": the controller drive needs the actuator models of a <twin> element (" + model.path +
@@ -182,6 +190,10 @@ void ScenarioSim::run_controller() {
   c.input.time_us = static_cast<uint64_t>(step_) * rates_.dt_us;
   c.input.gamepad_message = step_ % rates_.message_steps == 0 && !scenario_.gamepad.link_down(t);
   if (c.input.gamepad_message) c.input.gamepad = scenario_.gamepad.state_at(t);
+  if (firmware_) {
+    firmware_->tick(c.input.time_us, c.input.gamepad_message, c.input.gamepad, *twin_, *robot_);
+    return;
+  }
   c.input.sensors = twin_->sensors();
   controller::step(c.params, c.state, c.input, c.output);
 }
@@ -190,8 +202,10 @@ void ScenarioSim::step() {
   // Controller and PWM frames when they are due, then actuators, physics, sensors.
   if (controller_ && step_ % rates_.control_steps == 0) run_controller();
   if (twin_) {
-    if (step_ % rates_.pwm_steps == 0) {
-      if (controller_) {
+    if (step_ >= rates_.pwm_phase_steps && (step_ - rates_.pwm_phase_steps) % rates_.pwm_steps == 0) {
+      if (firmware_) {
+        twin_->set_pulses(firmware_->pulses());
+      } else if (controller_) {
         std::array<float, kNumServos> pulse{};
         if (controller_->output.servos_enabled) pulse = controller_->output.pulse_us;
         twin_->set_pulses(pulse);

@@ -5,6 +5,8 @@
 // One tick (design.md): gamepad state(t) -> controller::step (every control period) ->
 // PWM frame (every 20 ms) -> servo models -> joint torques + paw springs -> Bullet step ->
 // sensors -> next controller input. Models without a <twin> element get a joint-space PD.
+// Firmware-in-the-loop (firmware_loop.hpp): the firmware's main loop on an emulated board
+// replaces controller::step, and the PWM frame samples the emulated PCA9685's registers.
 
 #include <array>
 #include <memory>
@@ -15,6 +17,7 @@
 #include "sim/model/twin_spec.hpp"
 #include "sim/model/urdf_model.hpp"
 #include "sim/physics/world.hpp"
+#include "sim/run/firmware_loop.hpp"
 #include "sim/scenario/scenario.hpp"
 #include "sim/twin/hyperdog_twin.hpp"
 
@@ -37,12 +40,15 @@ struct TickRates {
   int64_t pwm_steps = 20;      // servo PWM frame (50 Hz)
   int64_t message_steps = 50;  // gamepad message (scenario's rate)
   uint64_t dt_us = 1000;       // physics step [us]
+  int64_t pwm_phase_steps = 0; // PWM frames at steps = phase mod pwm_steps
 };
 
 class ScenarioSim {
  public:
   /// Builds everything at the initial state; throws ModelError or ScenarioError.
-  ScenarioSim(const Scenario& scenario, const ModelSpec& model);
+  /// `firmware_in_loop`: the firmware (host build) runs the controller drive; a scenario
+  /// without the controller drive is then a ScenarioError.
+  ScenarioSim(const Scenario& scenario, const ModelSpec& model, bool firmware_in_loop = false);
 
   /// One physics step with everything that is due in it.
   void step();
@@ -57,8 +63,14 @@ class ScenarioSim {
 
   /// The twin's parts (servos, paws, battery, sensors); null for models without <twin>.
   const HyperdogTwin* twin() const { return twin_.get(); }
-  /// The controller's last output; null unless the scenario drives the controller.
-  const controller::ControllerOutput* controller_output() const { return controller_ ? &controller_->output : nullptr; }
+  /// The controller's last output (in firmware-in-the-loop: the firmware's controller);
+  /// null unless the scenario drives the controller.
+  const controller::ControllerOutput* controller_output() const {
+    return firmware_ ? &firmware_->output() : controller_ ? &controller_->output : nullptr;
+  }
+  /// The firmware in the loop; null unless firmware_in_loop.
+  const FirmwareInLoop* firmware() const { return firmware_.get(); }
+  FirmwareInLoop* firmware() { return firmware_.get(); }
   /// Generalized force the drive applied to each joint in the last step (PD or servos).
   const std::vector<double>& joint_torque() const { return joint_torque_; }
   /// The joint-space targets of a hold (PD or servo hold).
@@ -82,7 +94,8 @@ class ScenarioSim {
   JointHold hold_;
   std::unique_ptr<HyperdogTwin> twin_;
   std::optional<TwinParams> twin_params_;
-  std::unique_ptr<Controller> controller_;
+  std::unique_ptr<Controller> controller_;      // parameters (and state, in-process)
+  std::unique_ptr<FirmwareInLoop> firmware_;    // firmware-in-the-loop
   std::array<controller::ServoCalibration, kNumServos> calibration_{};  // for servo holds
   std::vector<double> joint_torque_;
   int64_t step_ = 0;

@@ -129,6 +129,23 @@ TEST(Cli, UnwritableOutputExitsTwo) {
   EXPECT_NE(r.output.find("cannot create the output folder"), std::string::npos) << r.output;
 }
 
+TEST(Cli, FirmwareInTheLoopRunsAndNeedsTheGamepad) {
+  // A scenario without the controller drive: a clear error, exit code 2.
+  const fs::path d = temp_dir("firmware");
+  const Result bad = run(std::string("run ") + HYPERDOG_SCENARIO_DIR "/stand_hold.yaml --firmware --out " + (d / "bad").string());
+  EXPECT_EQ(bad.code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("stand_hold.yaml: firmware-in-the-loop needs the controller drive"), std::string::npos)
+      << bad.output;
+  // A short gamepad scenario runs through the firmware; the summary says so.
+  const fs::path f = d / "stand_up.yaml";
+  std::ofstream(f) << "model: " << HYPERDOG_MODEL << "\nduration_s: 1.0\ngamepad:\n  events:\n    - {t: 0.2, tap: start}\n";
+  const Result ok = run("run " + f.string() + " --firmware --out " + (d / "out").string());
+  ASSERT_EQ(ok.code, 0) << ok.output;
+  EXPECT_NE(read(d / "out" / "summary.json").find("\"firmware_in_loop\": true"), std::string::npos);
+  ASSERT_EQ(run("run " + f.string() + " --out " + (d / "ref").string()).code, 0);
+  EXPECT_NE(read(d / "ref" / "summary.json").find("\"firmware_in_loop\": false"), std::string::npos);
+}
+
 TEST(Cli, BadCommandLineExitsTwo) {
   EXPECT_EQ(run("run").code, 2);
   EXPECT_EQ(run("frobnicate").code, 2);

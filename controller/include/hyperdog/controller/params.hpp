@@ -142,7 +142,7 @@ struct GaitParams {
   uint32_t walk_lean_us = kWalkLean_us;
   float walk_lean_m = kWalkLean_m;
   // Model-derived (the loader fills it): fore-aft body shift that puts the centre of mass
-  // over the middle of the neutral support polygon, held while a cyclic gait runs [m].
+  // over the middle of the neutral support polygon, held while the walk gait runs [m].
   float balance_shift_x_m = 0;
   float walk_max_step_fwd_m = kWalkMaxStepFwd_m;
   float walk_max_step_back_m = kWalkMaxStepBack_m;

@@ -1,0 +1,79 @@
+#pragma once
+// What the renderer draws, independent of Bullet: the constant scene (model + terrain) and
+// one frame's state (link poses, HUD values). The run loop fills these from the world.
+
+#include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/model/urdf_model.hpp"
+
+namespace hyperdog::render {
+
+enum class TerrainKind { kPlane, kBox, kHeightfield };
+
+/// One piece of terrain. Use the make_* helpers below; fields not used by a kind are ignored.
+struct TerrainItem {
+  TerrainKind kind = TerrainKind::kPlane;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // plane: z = 0 of this frame is the ground;
+                                                           // box: its centre; heightfield: sample (0, 0)
+  Eigen::Vector3d size_m = Eigen::Vector3d::Zero();        // box full edge lengths
+  int rows = 0;                                            // heightfield samples along the frame's y
+  int cols = 0;                                            // heightfield samples along the frame's x
+  double cell_m = 0.0;                                     // heightfield sample spacing
+  std::vector<double> heights_m;  // heightfield, rows * cols, row-major (index = row * cols + col)
+  Eigen::Vector3d rgb = Eigen::Vector3d(0.62, 0.64, 0.60);  // base colour, 0..1
+  bool checker = true;                                      // 0.25 m world-aligned checker on top of the colour
+};
+
+/// The infinite ground z = 0 (drawn around the camera target out to the fog).
+TerrainItem make_ground();
+/// A box (step, stair tread, obstacle) centred at `pose` with full edge lengths `size_m`.
+TerrainItem make_box(const Eigen::Isometry3d& pose, const Eigen::Vector3d& size_m);
+/// A slope: a thin box whose top face passes through `start_m` rising along +x (world) at
+/// `angle_rad`, `length_m` long (along the incline), `width_m` wide, `thickness_m` thick.
+TerrainItem make_slope(const Eigen::Vector3d& start_m, double angle_rad, double length_m, double width_m,
+                       double thickness_m = 0.05);
+/// A heightfield of rows x cols samples `cell_m` apart; sample (0, 0) at `corner` (world).
+TerrainItem make_heightfield(const Eigen::Isometry3d& corner, int rows, int cols, double cell_m,
+                             std::vector<double> heights_m);
+
+/// The constant scene of a run. `model` must outlive the Renderer.
+struct SceneStatic {
+  const sim::ModelSpec* model = nullptr;  // the robot's visual elements come from here
+  std::vector<TerrainItem> terrain;       // usually make_ground() plus obstacles
+};
+
+/// Values the HUD shows (render/README.md: layout).
+struct Hud {
+  std::string scenario;                             // scenario name
+  double t_s = 0.0;                                 // simulated time
+  double cmd_vx = 0.0, cmd_vy = 0.0, cmd_wz = 0.0;  // commanded body velocity [m/s, m/s, rad/s]
+  double vx = 0.0, vy = 0.0, wz = 0.0;              // actual body velocity [m/s, m/s, rad/s]
+  int gait = 0;                                     // gait type number (controller::GaitType)
+  std::string gait_name;                            // shown instead of the number when not empty ("trot")
+  std::array<bool, 4> contact{};                    // paws in contact, FR FL BR BL
+  std::string status;                               // "running", "PASS" or "FAIL"
+};
+
+/// One frame's state, read from the world at the frame's step.
+struct FrameState {
+  double t_s = 0.0;                                             // simulated time of the frame
+  std::vector<Eigen::Isometry3d> link_poses;                    // per ModelSpec link, link frame in world
+  Eigen::Isometry3d base_pose = Eigen::Isometry3d::Identity();  // root link in world (camera target)
+  Hud hud;
+};
+
+/// An 8-bit RGB image, rows top first, 3 bytes per pixel, no padding.
+struct Image {
+  int width = 0;             // px
+  int height = 0;            // px
+  std::vector<uint8_t> rgb;  // width * height * 3
+
+  uint8_t* pixel(int x, int y) { return rgb.data() + (static_cast<size_t>(y) * width + x) * 3; }
+  const uint8_t* pixel(int x, int y) const { return rgb.data() + (static_cast<size_t>(y) * width + x) * 3; }
+};
+
+}  // namespace hyperdog::render

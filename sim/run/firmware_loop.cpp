@@ -1,0 +1,83 @@
+// Firmware-in-the-loop: the host-built firmware on an emulated board, driven by the twin.
+
+#include "sim/run/firmware_loop.hpp"
+
+#include <cmath>
+
+namespace hyperdog::sim {
+namespace {
+
+// The firmware's configuration: the controller's parameters, and the device constants the
+// twin's model file gives (PCA9685 oscillator, current-sensor scale), so both sides agree.
+firmware::FirmwareConfig make_config(const controller::ControllerParams& params, const TwinParams& twin) {
+  firmware::FirmwareConfig c = firmware::default_firmware_config(params);
+  c.pwm.oscillator_Hz = static_cast<float>(twin.servo[0].pwm.oscillator_Hz);
+  c.current_sense.range_A = static_cast<float>(twin.current_sensor.range_A);
+  c.current_sense.adc_bits = twin.current_sensor.adc_bits;
+  return c;
+}
+
+std::array<float, 3> to_float3(const Eigen::Vector3d& v) {
+  return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
+}
+
+// ISA barometric formula (troposphere) [Pa] at height z_m above sea level.
+double pressure_at_Pa(double z_m) { return kSeaLevelPressure_Pa * std::pow(1.0 - 2.25577e-5 * z_m, 5.25588); }
+
+}  // namespace
+
+FirmwareInLoop::FirmwareInLoop(const controller::ControllerParams& params, const TwinParams& twin)
+    : config_(make_config(params, twin)), board_(true, config_.pwm.oscillator_Hz), fw_(board_.hal, config_) {
+  // Boot before t = 0: the robot at rest, level (the emulated chips' power-on values).
+  board_.clock.set_us(0);
+  fw_.init();
+}
+
+void FirmwareInLoop::tick(uint64_t time_us, bool gamepad_message, const controller::Gamepad& pad,
+                          const HyperdogTwin& twin, const Robot& robot) {
+  board_.clock.set_us(time_us + kFirmwareBootLead_us);
+
+  // Link: one frame per gamepad message, as the teleop host sends it.
+  if (gamepad_message) {
+    firmware::GamepadFrame frame;
+    frame.sequence = sequence_++;
+    frame.pad = pad;
+    uint8_t bytes[firmware::kFrameLen];
+    firmware::encode_gamepad_frame(frame, bytes);
+    board_.link.push_rx(bytes, sizeof bytes);
+  }
+
+  // Current sensors: the servos' true supply currents through the sensor's transfer function.
+  const TwinReadout& r = twin.readout();
+  for (int ch = 0; ch < kNumServos; ++ch)
+    board_.adc.set_current(config_.current_sense, ch, static_cast<float>(r.current_A[ch]));
+
+  // IMU physics from the true base motion (as HyperdogTwin::update_sensors builds ImuTruth):
+  // specific force R^T (a - g) and body rates; acceleration from the velocity change since
+  // the previous tick.
+  const Eigen::Isometry3d pose = robot.base_pose();
+  const Eigen::Matrix3d world_from_body = pose.linear();
+  const Eigen::Vector3d v = robot.base_linear_velocity();
+  Eigen::Vector3d a_world = Eigen::Vector3d::Zero();
+  if (have_velocity_ && time_us > last_time_us_)
+    a_world = (v - last_velocity_) / (static_cast<double>(time_us - last_time_us_) * 1e-6);
+  last_velocity_ = v;
+  last_time_us_ = time_us;
+  have_velocity_ = true;
+  const Eigen::Vector3d accel_body = world_from_body.transpose() * (a_world - twin.params().imu.gravity_world_mps2);
+  const Eigen::Vector3d gyro_body = world_from_body.transpose() * robot.base_angular_velocity();
+  board_.mpu.set_motion(to_float3(accel_body), to_float3(gyro_body));
+  board_.mag.set_field(to_float3(world_from_body.transpose() * kEarthField_world_uT));
+  board_.baro.set_physical(static_cast<float>(kAirTemperature_C),
+                           static_cast<float>(pressure_at_Pa(pose.translation().z())));
+
+  fw_.tick();
+}
+
+std::array<float, kNumServos> FirmwareInLoop::pulses() const {
+  std::array<float, kNumServos> out{};
+  for (int ch = 0; ch < kNumServos; ++ch) out[ch] = board_.pca.pulse_us(ch);
+  return out;
+}
+
+}  // namespace hyperdog::sim

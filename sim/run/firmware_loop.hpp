@@ -1,0 +1,71 @@
+#pragma once
+// Firmware-in-the-loop: the firmware's own sources (main loop, drivers, link decoder, the
+// controller linked unchanged), built for the host, driven by the twin. One host board
+// (emulated PCA9685, GY-91 chips, ADC, link UART, clock) and one Firmware on it.
+//
+// Per controller tick (tick()):
+//   clock <- t + boot lead; gamepad frame (link protocol) -> link UART when a message is due;
+//   true servo currents -> ADC codes; true base motion -> MPU-9250 / AK8963 / BMP280 registers;
+//   Firmware::tick(); the servos' pulses are decoded from the PCA9685 registers (pulses()).
+
+#include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
+
+#include "host/host_hal.hpp"
+#include "hyperdog/controller/controller.hpp"
+#include "hyperdog/firmware/firmware.hpp"
+#include "sim/physics/world.hpp"
+#include "sim/twin/hyperdog_twin.hpp"
+
+namespace hyperdog::sim {
+
+/// The firmware boots this long before the scenario's t = 0 (PCA9685 set-up: its oscillator
+/// needs 500 us after wake), so its first tick at t = 0 can already energise the outputs [us].
+inline constexpr uint64_t kFirmwareBootLead_us = 1000;
+/// Earth's field at the robot, world frame (x north, z up): ~48 uT, 65 deg dip [uT].
+inline const Eigen::Vector3d kEarthField_world_uT{20.0, 0.0, -44.0};
+/// Barometer environment: ISA sea level at z = 0 and a constant air temperature.
+inline constexpr double kSeaLevelPressure_Pa = 101325.0;
+inline constexpr double kAirTemperature_C = 20.0;
+
+class FirmwareInLoop {
+ public:
+  /// `params`: the controller parameters the in-process controller would use (model file +
+  /// scenario); PWM oscillator and current-sensor scale come from the twin's parameters.
+  /// Boots the firmware (Firmware::init at -kFirmwareBootLead_us relative to t = 0).
+  FirmwareInLoop(const controller::ControllerParams& params, const TwinParams& twin);
+  FirmwareInLoop(const FirmwareInLoop&) = delete;
+  FirmwareInLoop& operator=(const FirmwareInLoop&) = delete;
+
+  /// One firmware tick at scenario time `time_us` (every controller period). With
+  /// `gamepad_message`, `pad` goes over the link as one encoded frame (sequence + 1).
+  /// Sensors come from the true state after the last physics step.
+  void tick(uint64_t time_us, bool gamepad_message, const controller::Gamepad& pad, const HyperdogTwin& twin,
+            const Robot& robot);
+
+  /// Pulse width of each servo channel decoded from the emulated PCA9685's registers [us]
+  /// (0 = full-off, servo limp).
+  std::array<float, kNumServos> pulses() const;
+
+  /// Replaces the firmware's servo current limit (a per-robot setting of FirmwareConfig;
+  /// tests and studies). Takes effect at the next tick.
+  void set_current_limit(const firmware::CurrentLimitParams& p) { config_.current_limit = p; }
+
+  /// The firmware's controller output (telemetry), status counters, and the board.
+  const controller::ControllerOutput& output() const { return fw_.output(); }
+  const firmware::FirmwareStatus& status() const { return fw_.status(); }
+  const firmware::Firmware& firmware() const { return fw_; }
+  const firmware::host::HostBoard& board() const { return board_; }
+
+ private:
+  firmware::FirmwareConfig config_;  // before fw_: Firmware keeps a reference
+  firmware::host::HostBoard board_;
+  firmware::Firmware fw_;
+  uint16_t sequence_ = 0;                                    // next link frame's number
+  bool have_velocity_ = false;
+  uint64_t last_time_us_ = 0;                                // previous tick [us]
+  Eigen::Vector3d last_velocity_ = Eigen::Vector3d::Zero();  // base, world, previous tick [m/s]
+};
+
+}  // namespace hyperdog::sim

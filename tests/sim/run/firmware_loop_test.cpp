@@ -1,0 +1,241 @@
+// Firmware-in-the-loop: the host-built firmware driving the twin through the emulated
+// PCA9685, ADC, IMU chips and the framed gamepad link gives the in-process controller's
+// outcome; outputs stay off until the first frame; a link loss engages its failsafe.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <vector>
+
+#include "sim/run/scenario_sim.hpp"
+
+#ifndef HYPERDOG_SCENARIO_DIR
+#error "HYPERDOG_SCENARIO_DIR must name scenarios/"
+#endif
+
+namespace hyperdog::sim {
+namespace {
+
+using controller::FailsafeState;
+
+Scenario trot() { return load_scenario(HYPERDOG_SCENARIO_DIR "/trot_forward.yaml"); }
+
+// A time as a whole number of physics steps.
+int64_t steps_of(const Scenario& s, double t_s) { return std::llround(t_s / s.timestep_s); }
+
+// One base sample.
+struct BaseSample {
+  Eigen::Vector3d p_m;  // position, world [m]
+  double yaw_rad;
+  double tilt_rad;  // angle between body z and world z
+};
+
+BaseSample sample(const ScenarioSim& sim) {
+  const Eigen::Isometry3d pose = sim.robot().base_pose();
+  const Eigen::Matrix3d r = pose.linear();
+  return {pose.translation(), std::atan2(r(1, 0), r(0, 0)), std::acos(std::clamp(r(2, 2), -1.0, 1.0))};
+}
+
+// The base trajectory every 10 ms over the whole scenario; with the firmware, its servo
+// current limit set to `current_limit_A`.
+std::vector<BaseSample> trajectory(const Scenario& s, bool firmware_in_loop, float current_limit_A = 2.5f) {
+  const ModelSpec model = load_urdf(s.model_path);
+  ScenarioSim sim(s, model, firmware_in_loop);
+  if (firmware_in_loop) sim.firmware()->set_current_limit({.limit_A = current_limit_A});
+  std::vector<BaseSample> out{sample(sim)};
+  const int64_t every = steps_of(s, 0.010), total = steps_of(s, s.duration_s);
+  for (int64_t k = 1; k <= total; ++k) {
+    sim.step();
+    if (k % every == 0) out.push_back(sample(sim));
+  }
+  if (firmware_in_loop) {
+    // The firmware really ran the loop: every tick, every frame accepted, every chip there.
+    const firmware::FirmwareStatus& st = sim.firmware()->status();
+    EXPECT_EQ(st.ticks, static_cast<uint32_t>(total));
+    EXPECT_EQ(st.link.frames_ok, static_cast<uint32_t>(std::llround(s.duration_s * s.gamepad.rate_Hz)));
+    EXPECT_EQ(st.link.crc_errors + st.link.format_errors + st.link.replayed, 0u);
+    EXPECT_EQ(st.i2c_errors, 0u);
+    EXPECT_TRUE(st.imu.mpu && st.imu.mag && st.imu.baro);
+    EXPECT_EQ(st.pwm_writes, static_cast<uint32_t>(total / 20 * kNumLegs));
+  }
+  return out;
+}
+
+double yaw_diff(const BaseSample& a, const BaseSample& b) { return std::abs(std::remainder(a.yaw_rad - b.yaw_rad, 2 * std::numbers::pi)); }
+
+// Horizontal path length [m].
+double path_m(const std::vector<BaseSample>& t) {
+  double d = 0;
+  for (size_t i = 1; i < t.size(); ++i) d += (t[i].p_m - t[i - 1].p_m).head<2>().norm();
+  return d;
+}
+
+TEST(FirmwareInLoop, TrotMatchesTheInProcessController) {
+  // The in-process path has no current limit: lift the firmware's (see the next test).
+  const Scenario s = trot();
+  const std::vector<BaseSample> a = trajectory(s, false), b = trajectory(s, true, 1e3f);
+  ASSERT_EQ(a.size(), b.size());
+
+  // Drop, stand-up and gait selection (t < 1.5 s, before the gait starts), sample by sample:
+  // differences are the 3 ms PWM phase at t = 0, the firmware's complementary filter vs the
+  // twin's attitude (levelling feedback on), current ADC steps (contact estimate only).
+  double early_m = 0, early_rad = 0;
+  for (size_t i = 0; i < 150; ++i) {
+    early_m = std::max(early_m, (a[i].p_m - b[i].p_m).norm());
+    early_rad = std::max({early_rad, std::abs(a[i].tilt_rad - b[i].tilt_rad), yaw_diff(a[i], b[i])});
+  }
+  EXPECT_LT(early_m, 0.002);
+  EXPECT_LT(early_rad, 0.010);
+
+  // The whole trot, sample by sample. Heading and position drift with the paws' slip, and
+  // the twin's trot is sensitive to any perturbation at that level (in-process alone: IMU
+  // noise seed 2 moves the path by 5.5 cm / 0.15 rad, ten seeds spread +-0.10 m / +-0.27 rad
+  // about their mean, the PWM frame 3 ms later 0.13 m / 0.47 rad), so xy and yaw bounds are that
+  // scale; height and tilt (gait, posture, no fall) are tight.
+  double max_xy = 0, max_z = 0, max_yaw = 0, max_tilt = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    max_xy = std::max(max_xy, (a[i].p_m - b[i].p_m).head<2>().norm());
+    max_z = std::max(max_z, std::abs(a[i].p_m.z() - b[i].p_m.z()));
+    max_yaw = std::max(max_yaw, yaw_diff(a[i], b[i]));
+    max_tilt = std::max(max_tilt, std::abs(a[i].tilt_rad - b[i].tilt_rad));
+  }
+  EXPECT_LT(max_z, 0.015);
+  EXPECT_LT(max_tilt, 0.2);
+  EXPECT_LT(max_xy, 0.30);
+  EXPECT_LT(max_yaw, 0.75);
+
+  // Outcome: the same gait at the same speed and height.
+  const double path_a = path_m(a), path_b = path_m(b);
+  EXPECT_NEAR(path_b / path_a, 1.0, 0.05);
+  double z_a = 0, z_b = 0;  // mean height while trotting (3..8 s)
+  for (size_t i = 300; i < 800; ++i) {
+    z_a += a[i].p_m.z() / 500;
+    z_b += b[i].p_m.z() / 500;
+  }
+  EXPECT_NEAR(z_a, z_b, 0.002);
+  const double fwd_a = a.back().p_m.x() - a.front().p_m.x(), fwd_b = b.back().p_m.x() - b.front().p_m.x();
+  EXPECT_GT(fwd_a, 0.5);
+  EXPECT_NEAR(fwd_b, fwd_a, 0.15);
+  std::printf("t < 1.5 s: max |dp| %.2f mm, %.1f mrad; whole run: |dxy| %.3f m, |dz| %.1f mm, |dyaw| %.3f rad, "
+              "|dtilt| %.3f rad; path %.3f / %.3f m; mean z %.4f / %.4f m; forward %.3f / %.3f m\n",
+              early_m * 1e3, early_rad * 1e3, max_xy, max_z * 1e3, max_yaw, max_tilt, path_a, path_b, z_a, z_b, fwd_a, fwd_b);
+}
+
+TEST(FirmwareInLoop, TrueServoCurrentsReachTheFirmwaresCurrentLatch) {
+  // The twin's true currents travel through the ADC codes into the firmware's limiter. The
+  // oracle: a channel trips when the current fed at each tick stays over 2.5 A for 100 ms.
+  // (Open point: trotting, the front knee servos draw > 2.5 A for longer than that, so with
+  // the firmware's real limit they latch off; the in-process controller has no limit.)
+  Scenario s = trot();
+  s.duration_s = 4.0;
+  const ModelSpec model = load_urdf(s.model_path);
+  ScenarioSim sim(s, model, true);
+  const firmware::CurrentLimitParams lim{};
+  std::array<int64_t, kNumServos> over_since{}, expected_trip{};
+  over_since.fill(-1);
+  expected_trip.fill(-1);
+  std::array<int64_t, kNumServos> tripped{};
+  tripped.fill(-1);
+  for (int64_t k = 0; k < steps_of(s, s.duration_s); ++k) {
+    const TwinReadout& r = sim.twin()->readout();  // what this step's tick reads
+    for (int c = 0; c < kNumServos; ++c) {
+      const bool over = std::abs(r.current_A[c]) > lim.limit_A;
+      if (!over) over_since[c] = -1;
+      else if (over_since[c] < 0) over_since[c] = k;
+      if (expected_trip[c] < 0 && over_since[c] >= 0 && k - over_since[c] >= lim.trip_time_us / 1000) expected_trip[c] = k;
+    }
+    sim.step();
+    for (int c = 0; c < kNumServos; ++c)
+      if (tripped[c] < 0 && (sim.firmware()->status().current_faults >> c & 1)) tripped[c] = k;
+  }
+  for (int c = 0; c < kNumServos; ++c) {
+    // Near 2.5 A the ADC's 4.9 mA steps can move the trip by a tick or two.
+    if (expected_trip[c] < 0) {
+      EXPECT_LT(tripped[c], 0) << c;
+    } else {
+      EXPECT_NEAR(static_cast<double>(tripped[c]), static_cast<double>(expected_trip[c]), 2.0) << c;
+    }
+  }
+  EXPECT_NE(sim.firmware()->status().current_faults, 0u);
+}
+
+TEST(FirmwareInLoop, OutputsStayOffUntilTheFirstFrame) {
+  // No link for the first 0.5 s: the firmware keeps every channel full-off (servos limp).
+  Scenario s = trot();
+  s.gamepad.link_loss.push_back({0.0, 0.5});
+  const ModelSpec model = load_urdf(s.model_path);
+  ScenarioSim sim(s, model, true);
+  const FirmwareInLoop& fil = *sim.firmware();
+  const int64_t first_frame = steps_of(s, 0.5);
+  for (int64_t k = 0; k < first_frame; ++k) {
+    sim.step();
+    ASSERT_FALSE(fil.status().armed) << "step " << k;
+    for (int c = 0; c < kNumServos; ++c) {
+      ASSERT_EQ(fil.pulses()[c], 0.0f) << "step " << k << " channel " << c;
+      ASSERT_EQ(sim.twin()->readout().pulse_us[c], 0.0) << "step " << k << " channel " << c;
+    }
+  }
+  // The first frame arms it; its 20 ms refresh writes the four legs in ticks 0..3, and the
+  // twin's PWM frame after the last one drives every servo.
+  sim.step();
+  EXPECT_TRUE(fil.status().armed);
+  EXPECT_EQ(fil.status().link.frames_ok, 1u);
+  for (int i = 0; i < kNumLegs - 1; ++i) sim.step();
+  for (int c = 0; c < kNumServos; ++c) {
+    EXPECT_GT(fil.pulses()[c], 500.0f) << c;
+    EXPECT_LT(fil.pulses()[c], 2500.0f) << c;
+    EXPECT_NEAR(sim.twin()->readout().pulse_us[c], fil.pulses()[c], 1e-3) << c;  // same PCA9685 count
+  }
+}
+
+TEST(FirmwareInLoop, LinkLossEngagesTheFirmwaresFailsafe) {
+  // Link down from 3 s to 6 s while trotting: hold after 0.5 s of silence, lost after 2 s;
+  // the in-process controller is the oracle for when.
+  Scenario s = trot();
+  s.duration_s = 7.0;
+  s.gamepad.link_loss.push_back({3.0, 6.0});
+  const ModelSpec model = load_urdf(s.model_path);
+  ScenarioSim fw(s, model, true), ref(s, model, false);
+  const FirmwareInLoop& fil = *fw.firmware();
+  uint32_t frames_before = 0;
+  bool saw_hold = false, saw_lost = false;
+  for (int64_t tick_ms = 0; tick_ms < 7000; ++tick_ms) {  // one step = one tick at tick_ms
+    fw.step();
+    ref.step();
+    const FailsafeState f = fw.controller_output()->failsafe, r = ref.controller_output()->failsafe;
+    ASSERT_EQ(f, fil.output().failsafe);
+    saw_hold = saw_hold || f == FailsafeState::kLinkHold;
+    saw_lost = saw_lost || f == FailsafeState::kLinkLost;
+    // During the window no frame is accepted; the outputs stay on (the failsafe holds the pose).
+    if (tick_ms == 2999) frames_before = fil.status().link.frames_ok;
+    if (tick_ms >= 3000 && tick_ms < 6000) {
+      ASSERT_EQ(fil.status().link.frames_ok, frames_before) << tick_ms;
+      ASSERT_TRUE(fil.status().outputs_on) << tick_ms;
+    }
+    // The in-process controller's failsafe, except when the link returns: after 2 s of silence
+    // the firmware's decoder takes the second of two consecutive frames (link_protocol.hpp),
+    // one 50 ms message period after the in-process controller got its first.
+    if (tick_ms < 6000 || tick_ms >= 6050) {
+      ASSERT_EQ(f, r) << tick_ms;
+    } else {
+      ASSERT_EQ(f, FailsafeState::kLinkLost) << tick_ms;
+    }
+  }
+  EXPECT_TRUE(saw_hold);
+  EXPECT_TRUE(saw_lost);
+  EXPECT_EQ(fw.controller_output()->failsafe, FailsafeState::kNormal);
+  EXPECT_EQ(fil.status().link.replayed, 1u);  // the first frame after the silence
+}
+
+TEST(FirmwareInLoop, NeedsTheControllerDrive) {
+  const Scenario s = load_scenario(HYPERDOG_SCENARIO_DIR "/stand_hold.yaml");
+  const ModelSpec model = load_urdf(s.model_path);
+  EXPECT_THROW(ScenarioSim(s, model, true), ScenarioError);
+  EXPECT_NO_THROW(ScenarioSim(s, model, false));
+}
+
+}  // namespace
+}  // namespace hyperdog::sim
