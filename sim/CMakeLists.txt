@@ -61,9 +61,9 @@ target_include_directories(hyperdog_run PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hyperdog_run PUBLIC hyperdog_physics hyperdog_scenario hyperdog_twin hyperdog_controller_params hyperdog_firmware_host PRIVATE tinyxml2::tinyxml2)
 
 # The `hyperdog` command.
-add_executable(hyperdog app/main.cpp app/model_info.cpp app/run.cpp app/bench.cpp)
+add_executable(hyperdog app/main.cpp app/model_info.cpp app/run.cpp app/bench.cpp app/video.cpp)
 target_compile_definitions(hyperdog PRIVATE HYPERDOG_DEFAULT_MODEL="${HYPERDOG_MODEL_DIR}/hyperdog.urdf")
-target_link_libraries(hyperdog PRIVATE hyperdog_run)
+target_link_libraries(hyperdog PRIVATE hyperdog_run hyperdog_render)
 if(TARGET CLI11::CLI11)
   target_link_libraries(hyperdog PRIVATE CLI11::CLI11)
 endif()

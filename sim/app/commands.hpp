@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include "sim/app/video.hpp"
+
 namespace hyperdog::sim {
 
 /// Exit codes shared by every subcommand.
@@ -17,6 +19,7 @@ struct RunArgs {
   std::string out_dir;
   double telemetry_rate_Hz = 0.0;
   bool firmware = false;  // firmware-in-the-loop
+  VideoArgs video;        // --video / --frames and their render options
 };
 int run_command(const RunArgs& args);
 

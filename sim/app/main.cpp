@@ -26,6 +26,12 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--out", run.out_dir, "Output folder (created if missing)")->required();
   run_cmd->add_option("--telemetry-rate", run.telemetry_rate_Hz, "Telemetry rate [Hz] (default: the scenario's)")
       ->check(CLI::PositiveNumber);
+  run_cmd->add_option("--video", run.video.video_path, "Write an H.264 MP4 of the run (off-screen, no display)");
+  run_cmd->add_option("--frames", run.video.frames_dir, "Write PNG frames into this folder");
+  run_cmd->add_option("--fps", run.video.render.fps, "Video frame rate, frames on simulated time")->capture_default_str();
+  run_cmd->add_option("--camera", run.video.render.camera, "Camera: follow, fixed, side, top")->capture_default_str();
+  run_cmd->add_option("--width", run.video.render.width, "Image width [px]")->capture_default_str();
+  run_cmd->add_option("--height", run.video.render.height, "Image height [px]")->capture_default_str();
   run_cmd->add_flag("--firmware", run.firmware,
                     "Firmware-in-the-loop: the firmware (host build) drives the twin through emulated chips");
 

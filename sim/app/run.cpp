@@ -1,9 +1,12 @@
 // hyperdog run: one scenario, headless.
 
 #include <cstdio>
+#include <filesystem>
+#include <memory>
 
 #include "sim/app/commands.hpp"
 #include "sim/model/model_error.hpp"
+#include "render/options.hpp"
 #include "sim/run/runner.hpp"
 
 namespace hyperdog::sim {
@@ -15,7 +18,24 @@ int run_command(const RunArgs& args) {
     o.out_dir = args.out_dir;
     o.telemetry_rate_Hz = args.telemetry_rate_Hz;
     o.firmware_in_loop = args.firmware;
+    // Video and frames: set up before the run, so bad options fail before any simulation.
+    std::unique_ptr<RunRecorder> recorder;
+    render::validate(args.video.render);  // a bad --camera or size is an error even without a video
+    if (args.video.wanted()) {
+      std::error_code ec;
+      std::filesystem::create_directories(args.out_dir, ec);  // videos often go next to the summary
+      recorder = std::make_unique<RunRecorder>(args.video, s);
+      o.observer = [&recorder](const ScenarioSim& sim, int64_t steps) { (*recorder)(sim, steps); };
+    }
     const RunResult r = run_scenario(s, o);
+    std::string video_error = r.observer_error;
+    if (recorder && video_error.empty()) {
+      try {
+        recorder->finish();
+      } catch (const std::exception& e) {
+        video_error = e.what();
+      }
+    }
     const Eigen::Vector3d p = r.final_base_pose.translation();
     std::printf("%s: %.3f s simulated in %.3f s wall (%.0f steps/s, %.0fx real time)\n", r.scenario.c_str(), r.sim_time_s,
                 r.wall_time_s, r.steps_per_s, r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0);
@@ -27,12 +47,22 @@ int run_command(const RunArgs& args) {
       std::printf("  energy: %.1f J, mean %.2f W at %.3f A; a full battery lasts %.0f min at this rate\n", r.energy_J,
                   r.mean_power_W, r.mean_current_A, r.projected_runtime_min);
     std::printf("  summary:   %s\n  telemetry: %s (%zu rows)\n", r.summary_path.c_str(), r.telemetry_path.c_str(), r.telemetry_rows);
+    if (recorder && video_error.empty()) {
+      if (!args.video.video_path.empty()) std::printf("  video:     %s (%lld frames)\n", args.video.video_path.c_str(), static_cast<long long>(recorder->frames()));
+      if (!args.video.frames_dir.empty()) std::printf("  frames:    %s/\n", args.video.frames_dir.c_str());
+    }
+    if (!video_error.empty()) {
+      std::fprintf(stderr, "error: video: %s (summary and telemetry are written)\n", video_error.c_str());
+      return kExitBadInput;
+    }
     return kExitOk;
   } catch (const ModelError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
   } catch (const ScenarioError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
   } catch (const RunError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+  } catch (const render::RenderError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
   }
   return kExitBadInput;

@@ -186,12 +186,23 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
   // The loop: simulated time only; the wall clock is only measured.
   StanceSlip slip(model);
   const Eigen::Vector3d start = sim.robot().base_pose().translation();
+  // The observer (video) must never cost the run its outputs.
+  auto observe = [&](int64_t steps_done) {
+    if (!options.observer || !res.observer_error.empty()) return;
+    try {
+      options.observer(sim, steps_done);
+    } catch (const std::exception& e) {
+      res.observer_error = e.what();
+    }
+  };
   const auto t0 = std::chrono::steady_clock::now();
   layout.write(sim, csv);
+  observe(0);
   for (int64_t k = 1; k <= total_steps; ++k) {
     sim.step();
     slip.update(sim.robot(), s.timestep_s);
     if (k % steps_per_sample == 0) layout.write(sim, csv);
+    observe(k);
   }
   csv.flush();
   res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -246,6 +257,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
     j.key("mean_current_A").value(res.mean_current_A).key("projected_runtime_min").value(res.projected_runtime_min);
     j.end_object();
   }
+  if (!res.observer_error.empty()) j.key("observer_error").value(res.observer_error);
   j.key("telemetry").value(res.telemetry_path).key("telemetry_rows").value(static_cast<int64_t>(res.telemetry_rows));
   j.key("telemetry_rate_Hz").value(rate);
   j.end_object();

@@ -3,6 +3,7 @@
 // writes telemetry.csv while it goes and summary.json at the end.
 
 #include <Eigen/Geometry>
+#include <functional>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -25,6 +26,10 @@ struct RunOptions {
   std::string out_dir;              // created if missing
   double telemetry_rate_Hz = 0.0;   // 0: the scenario's rate
   bool firmware_in_loop = false;    // the firmware (host build) runs the controller drive
+  /// Called with the state before the first step (0) and after every step (steps done), e.g.
+  /// to render video frames. An exception from it is reported in RunResult::observer_error
+  /// and the summary; the run, its telemetry and its summary go on without the observer.
+  std::function<void(const ScenarioSim&, int64_t steps_done)> observer;
 };
 
 struct RunResult {
@@ -49,6 +54,7 @@ struct RunResult {
   double mean_power_W = 0.0;
   double mean_current_A = 0.0;
   double projected_runtime_min = 0.0;   // full battery at this run's mean current
+  std::string observer_error;           // what the observer threw, empty if nothing
 };
 
 /// Runs a scenario, writing into options.out_dir. Throws ModelError, ScenarioError, RunError.

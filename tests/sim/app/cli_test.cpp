@@ -153,3 +153,30 @@ TEST(Cli, BadCommandLineExitsTwo) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, VideoAndFramesOnSimulatedTime) {
+  const fs::path d = temp_dir("video");
+  std::ofstream(d / "short.yaml") << "model: " << HYPERDOG_MODEL << "\nduration_s: 1.0\ninitial: {drop_m: 0.01}\n";
+  const Result r = run("run " + (d / "short.yaml").string() + " --out " + (d / "out").string() + " --video " +
+                       (d / "out" / "v.mp4").string() + " --frames " + (d / "png").string() + " --width 320 --height 240");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("(30 frames)"), std::string::npos) << r.output;
+  EXPECT_GT(fs::file_size(d / "out" / "v.mp4"), 1000u);
+  int pngs = 0;
+  for (const auto& e : fs::directory_iterator(d / "png")) pngs += e.path().extension() == ".png";
+  EXPECT_EQ(pngs, 30);  // 1 s at 30 fps
+}
+
+TEST(Cli, BadRenderOptionsFailBeforeTheRun) {
+  const fs::path d = temp_dir("video_bad");
+  for (const std::string& opt : {std::string("--camera orbit"), std::string("--width 7"),
+                                 "--video " + (d / "missing" / "v.mp4").string()}) {
+    const Result r = run(std::string("run ") + HYPERDOG_SCENARIO_DIR "/stand_hold.yaml --out " + (d / "out").string() + " " + opt);
+    EXPECT_EQ(r.code, 2) << opt << r.output;
+    EXPECT_FALSE(fs::exists(d / "out" / "telemetry.csv")) << opt;
+  }
+}
+
+}  // namespace

@@ -1,0 +1,93 @@
+// Video and PNG frames of a run.
+
+#include "sim/app/video.hpp"
+
+#include <optional>
+
+#include "render/frame_sampler.hpp"
+#include "render/image_io.hpp"
+#include "render/renderer.hpp"
+#include "render/video_writer.hpp"
+
+namespace hyperdog::sim {
+namespace {
+
+const char* gait_name(controller::GaitType g) {
+  switch (g) {
+    case controller::GaitType::kGiveHand: return "give hand";
+    case controller::GaitType::kTrot: return "trot";
+    case controller::GaitType::kWalk: return "walk";
+    case controller::GaitType::kShortTrot: return "short trot";
+  }
+  return "?";
+}
+
+}  // namespace
+
+struct RunRecorder::Impl {
+  ModelSpec model;                      // the renderer's scene points into it
+  std::string scenario_name;
+  double duration_s = 0.0;
+  render::FrameSampler sampler;
+  std::optional<render::Renderer> renderer;
+  std::optional<render::VideoWriter> video;
+  std::optional<render::PngSequenceWriter> pngs;
+  int64_t frame_limit = 0;
+  int64_t frames = 0;
+  render::FrameState state;
+
+  Impl(const VideoArgs& a, const Scenario& s)
+      : model(load_urdf(s.model_path)), scenario_name(s.name), duration_s(s.duration_s),
+        sampler(s.timestep_s, a.render.fps) {
+    render::validate(a.render);
+    renderer.emplace(render::SceneStatic{&model, {render::make_ground()}}, a.render);
+    if (!a.video_path.empty()) video.emplace(a.video_path, a.render.width, a.render.height, a.render.fps);
+    if (!a.frames_dir.empty()) pngs.emplace(a.frames_dir);
+    frame_limit = sampler.frame_count(duration_s);
+  }
+};
+
+RunRecorder::RunRecorder(const VideoArgs& args, const Scenario& scenario) : impl_(std::make_unique<Impl>(args, scenario)) {}
+RunRecorder::~RunRecorder() = default;
+
+void RunRecorder::operator()(const ScenarioSim& sim, int64_t steps_done) {
+  Impl& r = *impl_;
+  const int64_t k = r.sampler.frame_at_step(steps_done);
+  if (k < 0 || k >= r.frame_limit) return;
+  // The world's state at the frame's step: link poses and the HUD's numbers.
+  const Robot& robot = sim.robot();
+  render::FrameState& f = r.state;
+  f.t_s = sim.world().time_s();
+  f.link_poses.resize(robot.model().links.size());
+  for (size_t l = 0; l < f.link_poses.size(); ++l) f.link_poses[l] = robot.link_pose(static_cast<int>(l));
+  f.base_pose = robot.base_pose();
+  render::Hud& h = f.hud;
+  h.scenario = r.scenario_name;
+  h.t_s = f.t_s;
+  const Eigen::Vector3d v = f.base_pose.linear().transpose() * robot.base_linear_velocity();
+  h.vx = v.x();
+  h.vy = v.y();
+  h.wz = robot.base_angular_velocity().z();
+  h.status = "running";
+  if (const controller::ControllerOutput* o = sim.controller_output()) {
+    h.cmd_vx = o->vx_mps;
+    h.cmd_vy = o->vy_mps;
+    h.cmd_wz = o->yaw_rate_radps;
+    h.gait = static_cast<int>(o->gait_type);
+    h.gait_name = o->walking ? gait_name(o->gait_type) : "standing";
+  }
+  if (const HyperdogTwin* twin = sim.twin())
+    for (int l = 0; l < kNumLegs; ++l) h.contact[l] = twin->readout().contact_force_N[l] > 1.0;
+  const render::Image& img = r.renderer->render(f);
+  if (r.video) r.video->write(img);
+  if (r.pngs) r.pngs->write(img);
+  ++r.frames;
+}
+
+void RunRecorder::finish() {
+  if (impl_->video) impl_->video->close();
+}
+
+int64_t RunRecorder::frames() const { return impl_->frames; }
+
+}  // namespace hyperdog::sim
