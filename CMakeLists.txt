@@ -20,8 +20,9 @@ endif()
 # Sanitizer builds: -DHYPERDOG_SANITIZE=ON (the `asan` preset) adds ASan and UBSan.
 option(HYPERDOG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(HYPERDOG_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
-  add_link_options(-fsanitize=address,undefined)
+  # vptr checks need RTTI, which the controller and firmware are built without on purpose.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
 # Source and model locations, known to tests and tools.
