@@ -12,7 +12,10 @@ function(hyperdog_sim_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE hyperdog_run GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE ${HYPERDOG_TEST_DEFS})
-  gtest_discover_tests(${name} TEST_PREFIX "sim." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sim)
+  # `hyperdog run --video` brings up Mesa, whose own allocations live until exit: under
+  # LeakSanitizer they are suppressed by library, as in tests/render.
+  gtest_discover_tests(${name} TEST_PREFIX "sim." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sim
+                       ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp:print_suppressions=0")
 endfunction()
 
 hyperdog_sim_test(urdf_model_test model/urdf_model_test.cpp)
