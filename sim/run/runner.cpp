@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "sim/run/json.hpp"
+#include "sim/sensors/imu.hpp"
 #include "sim/run/telemetry.hpp"
 
 namespace hyperdog::sim {
@@ -16,10 +17,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Roll, pitch, yaw (R = Rz·Ry·Rx) of a rotation.
-Eigen::Vector3d rpy_of(const Eigen::Matrix3d& r) {
-  return Eigen::Vector3d(std::atan2(r(2, 1), r(2, 2)), std::asin(std::clamp(-r(2, 0), -1.0, 1.0)), std::atan2(r(1, 0), r(0, 0)));
-}
+// Roll, pitch, yaw (R = Rz·Ry·Rx) of a rotation: the IMU model's convention.
+Eigen::Vector3d rpy_of(const Eigen::Matrix3d& r) { return roll_pitch_yaw_from(Eigen::Quaterniond(r)); }
 
 // The telemetry row layout and how to fill it from the simulation.
 class TelemetryLayout {
@@ -169,10 +168,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
 
   // Sample times are whole numbers of physics steps.
   const double rate = options.telemetry_rate_Hz > 0.0 ? options.telemetry_rate_Hz : s.telemetry_rate_Hz;
-  const double steps_per_sample_f = 1.0 / (rate * s.timestep_s);
-  const auto steps_per_sample = static_cast<int64_t>(std::llround(steps_per_sample_f));
-  if (steps_per_sample < 1 || std::abs(steps_per_sample_f - static_cast<double>(steps_per_sample)) > 1e-6)
-    throw RunError(s.path + ": telemetry rate " + std::to_string(rate) + " Hz is not the physics rate divided by a whole number");
+  const int64_t steps_per_sample = steps_of(1.0 / rate, s.timestep_s, s, "the telemetry rate");
   const auto total_steps = static_cast<int64_t>(std::llround(s.duration_s / s.timestep_s));
 
   RunResult res;

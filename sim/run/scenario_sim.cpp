@@ -24,16 +24,6 @@ Eigen::Isometry3d pose_from(const Eigen::Vector3d& p, const Eigen::Vector3d& rpy
 
 bool moving(const JointSpec& j) { return j.type != JointType::kFixed; }
 
-// A rate as a whole number of physics steps, or a ScenarioError naming the key.
-int64_t steps_of(double period_s, double dt_s, const Scenario& s, const std::string& what) {
-  const double n = period_s / dt_s;
-  const auto steps = static_cast<int64_t>(std::llround(n));
-  if (steps < 1 || std::abs(n - static_cast<double>(steps)) > 1e-6)
-    throw ScenarioError(s.path + ": " + what + " (" + std::to_string(1.0 / period_s) +
-                        " Hz) is not the physics rate divided by a whole number");
-  return steps;
-}
-
 // Lowest point of the ground-contact geometry at joint positions q, in the root link frame.
 double lowest_contact_z(const ModelSpec& m, const std::vector<double>& q) {
   double lowest = 0.0;
@@ -46,6 +36,15 @@ double lowest_contact_z(const ModelSpec& m, const std::vector<double>& q) {
 }
 
 }  // namespace
+
+int64_t steps_of(double period_s, double dt_s, const Scenario& s, const std::string& what) {
+  const double n = period_s / dt_s;
+  const auto steps = static_cast<int64_t>(std::llround(n));
+  if (steps < 1 || std::abs(n - static_cast<double>(steps)) > 1e-6)
+    throw ScenarioError(s.path + ": " + what + " (" + std::to_string(1.0 / period_s) +
+                        " Hz) is not the physics rate divided by a whole number");
+  return steps;
+}
 
 bool has_twin_element(const std::string& urdf_path) {
   tinyxml2::XMLDocument doc;

@@ -107,6 +107,9 @@ class ScenarioSim {
 std::vector<double> resolve_joint_values(const ModelSpec& model, const std::vector<JointValue>& rules,
                                          const std::vector<double>& fallback, const std::string& scenario_path);
 
+/// A period [s] as a whole number of physics steps, or a ScenarioError naming `what`.
+int64_t steps_of(double period_s, double dt_s, const Scenario& scenario, const std::string& what);
+
 /// Links that touch the ground in telemetry: leaf links with collision geometry.
 std::vector<int> contact_links(const ModelSpec& model);
 
