@@ -46,7 +46,8 @@ target_include_directories(hyperdog_physics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hyperdog_physics PUBLIC hyperdog_urdf PkgConfig::BULLET)
 
 # Scenario files (the format of scenarios/README.md).
-add_library(hyperdog_scenario STATIC scenario/scenario.cpp scenario/yaml_reader.cpp scenario/gamepad.cpp)
+add_library(hyperdog_scenario STATIC scenario/scenario.cpp scenario/yaml_reader.cpp scenario/gamepad.cpp
+  scenario/terrain_yaml.cpp scenario/disturbance_yaml.cpp scenario/expectation_yaml.cpp)
 target_include_directories(hyperdog_scenario PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hyperdog_scenario PUBLIC Eigen3::Eigen yaml-cpp hyperdog_controller)
 
@@ -56,7 +57,8 @@ target_include_directories(hyperdog_twin PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hyperdog_twin PUBLIC hyperdog_physics hyperdog_actuators hyperdog_sensors hyperdog_controller)
 
 # The run loop: world + scenario + telemetry + summary.
-add_library(hyperdog_run STATIC run/scenario_sim.cpp run/runner.cpp run/telemetry.cpp run/firmware_loop.cpp)
+add_library(hyperdog_run STATIC run/scenario_sim.cpp run/runner.cpp run/telemetry.cpp run/firmware_loop.cpp
+  run/stance_slip.cpp run/expectations.cpp run/disturbance_player.cpp)
 target_include_directories(hyperdog_run PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hyperdog_run PUBLIC hyperdog_physics hyperdog_scenario hyperdog_twin hyperdog_controller_params hyperdog_firmware_host PRIVATE tinyxml2::tinyxml2)
 

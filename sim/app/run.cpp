@@ -51,11 +51,13 @@ int run_command(const RunArgs& args) {
       if (!args.video.video_path.empty()) std::printf("  video:     %s (%lld frames)\n", args.video.video_path.c_str(), static_cast<long long>(recorder->frames()));
       if (!args.video.frames_dir.empty()) std::printf("  frames:    %s/\n", args.video.frames_dir.c_str());
     }
+    for (const ExpectationResult& e : r.expectations)
+      std::printf("  %s %-24s %s\n", e.passed ? "pass" : "FAIL", e.name.c_str(), e.reason.c_str());
     if (!video_error.empty()) {
       std::fprintf(stderr, "error: video: %s (summary and telemetry are written)\n", video_error.c_str());
       return kExitBadInput;
     }
-    return kExitOk;
+    return r.passed ? kExitOk : kExitFailed;
   } catch (const ModelError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
   } catch (const ScenarioError& e) {

@@ -16,7 +16,9 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
+#include <stdexcept>
 
 #include "sim/model/mesh.hpp"
 #include "sim/model/model_error.hpp"
@@ -124,6 +126,22 @@ World::World(const WorldParams& params) : params_(params), impl_(std::make_uniqu
 }
 
 btMultiBodyDynamicsWorld& World::bullet() { return impl_->world; }
+
+// Placeholder terrain: the ground plane only (terrain pieces come with the terrain work).
+void World::add_terrain(const TerrainSpec& terrain) {
+  if (!terrain.boxes.empty() || !terrain.grids.empty()) throw std::invalid_argument("terrain pieces are not implemented yet");
+  if (params_.ground_plane) impl_->ground.setFriction(terrain.ground_friction);
+}
+
+double World::terrain_height(double, double) const {
+  return params_.ground_plane ? 0.0 : -std::numeric_limits<double>::infinity();
+}
+
+int World::set_surface_friction(const std::string& surface, double friction) {
+  if (!params_.ground_plane || (surface != "*" && surface != "ground")) return 0;
+  impl_->ground.setFriction(friction);
+  return 1;
+}
 
 // ---------------------------------------------------------------------------------------------
 // Robot

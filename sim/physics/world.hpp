@@ -5,9 +5,11 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "sim/model/urdf_model.hpp"
+#include "sim/physics/terrain.hpp"
 
 class btMultiBodyDynamicsWorld;
 
@@ -95,6 +97,16 @@ class World {
   Robot& add_robot(const ModelSpec& model, const RobotOptions& options = {});
   /// Advances one fixed timestep.
   void step();
+
+  /// Adds static terrain (boxes and height grids; the spec's ground plane settings replace
+  /// WorldParams' ground). Throws std::invalid_argument for an unusable piece.
+  void add_terrain(const TerrainSpec& terrain);
+  /// Height [m] of the highest terrain surface (ground included) above (x, y); -infinity
+  /// where there is none.
+  double terrain_height(double x_m, double y_m) const;
+  /// Sets the friction of the terrain surfaces named `surface` ("*": all of them, ground
+  /// included); returns how many surfaces changed.
+  int set_surface_friction(const std::string& surface, double friction);
 
   const WorldParams& params() const { return params_; }
   int64_t steps() const { return steps_; }

@@ -8,8 +8,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include "sim/run/expectations.hpp"
 #include "sim/run/json.hpp"
 #include "sim/sensors/imu.hpp"
+#include "sim/run/stance_slip.hpp"
 #include "sim/run/telemetry.hpp"
 
 namespace hyperdog::sim {
@@ -106,54 +108,6 @@ class TelemetryLayout {
   std::vector<int> feet_;
 };
 
-// Stance slip of each ground-contact link: the tangential speed of its lowest point (the
-// contact point of a sphere on the ground) integrated over each stance phase. Rolling moves
-// a paw's centre but not its contact point, so only true sliding counts.
-class StanceSlip {
- public:
-  explicit StanceSlip(const ModelSpec& m) : feet_(contact_links(m)) {
-    for (int l : feet_) {
-      double r = 0.0;
-      for (const ShapeSpec& c : m.links[l].collisions)
-        if (c.type == ShapeType::kSphere) r = std::max(r, c.radius_m);
-      radius_.push_back(r);
-    }
-    in_stance_.assign(feet_.size(), false);
-    current_.assign(feet_.size(), 0.0);
-    speed_.assign(feet_.size(), 0.0);
-  }
-
-  // After each physics step.
-  void update(const Robot& robot, double dt_s) {
-    for (size_t i = 0; i < feet_.size(); ++i) {
-      const bool contact = robot.contact_force(feet_[i]).z() > kContactThreshold_N;
-      if (contact) {
-        const Eigen::Vector3d p = robot.link_pose(feet_[i]).translation() - radius_[i] * Eigen::Vector3d::UnitZ();
-        speed_[i] = robot.link_point_velocity(feet_[i], p).head<2>().norm();
-        current_[i] += speed_[i] * dt_s;
-      } else {
-        speed_[i] = 0.0;
-        if (in_stance_[i]) slips_.push_back(current_[i]);
-        current_[i] = 0.0;
-      }
-      in_stance_[i] = contact;
-    }
-  }
-
-  const std::vector<double>& slips() const { return slips_; }  // completed stance phases [m]
-  double speed(size_t foot) const { return speed_[foot]; }     // slip speed now [m/s]
-  size_t feet() const { return feet_.size(); }
-
- private:
-  static constexpr double kContactThreshold_N = 1.0;
-  std::vector<int> feet_;
-  std::vector<double> radius_;
-  std::vector<bool> in_stance_;
-  std::vector<double> current_;
-  std::vector<double> speed_;
-  std::vector<double> slips_;
-};
-
 }  // namespace
 
 RunResult run_scenario(const Scenario& s, const RunOptions& options) {
@@ -181,6 +135,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
 
   // The loop: simulated time only; the wall clock is only measured.
   StanceSlip slip(model);
+  ExpectationTracker expectations(s, sim);
   const Eigen::Vector3d start = sim.robot().base_pose().translation();
   // The observer (video) must never cost the run its outputs.
   auto observe = [&](int64_t steps_done) {
@@ -197,6 +152,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
   for (int64_t k = 1; k <= total_steps; ++k) {
     sim.step();
     slip.update(sim.robot(), s.timestep_s);
+    expectations.update(sim, slip);
     if (k % steps_per_sample == 0) layout.write(sim, csv);
     observe(k);
   }
@@ -214,6 +170,8 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
     res.mean_slip_m += d / static_cast<double>(res.stance_phases);
     res.max_slip_m = std::max(res.max_slip_m, d);
   }
+  res.expectations = expectations.results();
+  res.passed = std::all_of(res.expectations.begin(), res.expectations.end(), [](const auto& e) { return e.passed; });
   if (const HyperdogTwin* twin = sim.twin()) {
     // Energy, and the runtime a full battery gives at this run's mean current.
     const TwinReadout& r = twin->readout();
@@ -232,6 +190,17 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
   JsonWriter j(out);
   j.begin_object();
   j.key("scenario").value(s.name).key("scenario_file").value(s.path).key("model").value(s.model_path);
+  j.key("description").value(s.description);
+  j.key("passed").value(res.passed);
+  j.key("expectations").begin_array();
+  for (const ExpectationResult& e : res.expectations) {
+    j.begin_object();
+    j.key("name").value(e.name).key("kind").value(e.kind).key("metric").value(e.metric);
+    j.key("value").value(e.value).key("unit").value(e.unit).key("passed").value(e.passed);
+    j.key("reason").value(e.reason).key("line").value(e.line);
+    j.end_object();
+  }
+  j.end_array();
   j.key("drive").value(s.drive == Drive::kController ? "controller" : (sim.twin() ? "servo hold" : "PD hold"));
   j.key("firmware_in_loop").value(options.firmware_in_loop);
   j.key("seed").value(s.seed).key("timestep_s").value(s.timestep_s);

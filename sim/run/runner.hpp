@@ -11,6 +11,7 @@
 
 #include "sim/model/urdf_model.hpp"
 #include "sim/physics/world.hpp"
+#include "sim/run/expectations.hpp"
 #include "sim/run/scenario_sim.hpp"
 #include "sim/scenario/scenario.hpp"
 
@@ -55,6 +56,9 @@ struct RunResult {
   double mean_current_A = 0.0;
   double projected_runtime_min = 0.0;   // full battery at this run's mean current
   std::string observer_error;           // what the observer threw, empty if nothing
+  // Expectations: each one's metric and verdict; passed when every one passed.
+  std::vector<ExpectationResult> expectations;
+  bool passed = true;
 };
 
 /// Runs a scenario, writing into options.out_dir. Throws ModelError, ScenarioError, RunError.

@@ -96,13 +96,21 @@ void JointHold::apply(Robot& robot, std::vector<double>& torque) const {
   }
 }
 
-ScenarioSim::ScenarioSim(const Scenario& s, const ModelSpec& model, bool firmware_in_loop) : scenario_(s) {
+ScenarioSim::ScenarioSim(const Scenario& s, const ModelSpec& unloaded, bool firmware_in_loop) : scenario_(s) {
+  // The controller's parameters come from the model as built; payloads are unknown to it.
+  const ModelSpec model = with_payloads(unloaded, s.disturbances.payloads);
   if (firmware_in_loop && s.drive != Drive::kController)
     throw ScenarioError(s.path + ": firmware-in-the-loop needs the controller drive (a gamepad section)");
   WorldParams wp;
   wp.timestep_s = s.timestep_s;
-  wp.ground_friction = s.ground_friction;
+  wp.ground_plane = s.terrain.ground_plane;
+  wp.ground_friction = s.terrain.ground_friction;
   world_ = std::make_unique<World>(wp);
+  try {
+    world_->add_terrain(s.terrain);
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(s.path + ": terrain: " + e.what());
+  }
   const size_t nj = model.joints.size();
   joint_torque_.assign(nj, 0.0);
 
@@ -117,7 +125,11 @@ ScenarioSim::ScenarioSim(const Scenario& s, const ModelSpec& model, bool firmwar
   if (twin) {
     const TwinSpec spec = parse_twin_spec_file(model.path);
     twin_params_ = make_twin_params(model, spec, wp);
-    const controller::ControllerParams cp = controller_params_from(model, spec);
+    controller::ControllerParams cp = controller_params_from(unloaded, spec);
+    if (!s.body_lean) {  // the walk gait without its balance shift and sideways lean
+      cp.gait.balance_shift_x_m = 0.0f;
+      cp.gait.walk_lean_m = 0.0f;
+    }
     calibration_ = cp.servo;
     rates_.pwm_steps = steps_of(0.020, s.timestep_s, s, "the 50 Hz servo PWM");
     if (s.drive == Drive::kController) {
@@ -147,10 +159,20 @@ ScenarioSim::ScenarioSim(const Scenario& s, const ModelSpec& model, bool firmwar
   }
   q0 = resolve_joint_values(model, s.initial_joints, q0, s.path);
 
-  // The robot: on the ground at its initial joints unless a height is given.
+  // The robot: on the terrain at its initial joints unless a height is given (the highest
+  // surface under its base and its contact links at the start pose).
   RobotOptions ro;
   Eigen::Vector3d base = s.base_position_m;
-  if (!s.base_height_given) base.z() = -lowest_contact_z(model, q0) + s.drop_m;
+  if (!s.base_height_given) {
+    const Eigen::Isometry3d start = pose_from(Eigen::Vector3d(base.x(), base.y(), 0.0), s.base_rpy_rad);
+    double ground = world_->terrain_height(base.x(), base.y());
+    for (int l : contact_links(model)) {
+      const Eigen::Vector3d p = start * model.link_pose_in_root(l, &q0).translation();
+      ground = std::max(ground, world_->terrain_height(p.x(), p.y()));
+    }
+    if (!std::isfinite(ground)) ground = 0.0;
+    base.z() = ground - lowest_contact_z(model, q0) + s.drop_m;
+  }
   ro.base_pose = pose_from(base, s.base_rpy_rad);
   ro.self_collision = s.self_collision;
   ro.fixed_base = s.fixed_base;
@@ -172,6 +194,7 @@ ScenarioSim::ScenarioSim(const Scenario& s, const ModelSpec& model, bool firmwar
     hold_.effort[j] = js.effort;
   }
   if (twin) twin_ = std::make_unique<HyperdogTwin>(*twin_params_, *robot_, s.seed);
+  disturbances_ = std::make_unique<DisturbancePlayer>(s.disturbances, s.path, *world_, *robot_, twin_.get());
 }
 
 void ScenarioSim::apply_hold_pulses() {
@@ -198,7 +221,8 @@ void ScenarioSim::run_controller() {
 }
 
 void ScenarioSim::step() {
-  // Controller and PWM frames when they are due, then actuators, physics, sensors.
+  // Disturbances, controller and PWM frames when they are due, then actuators, physics, sensors.
+  disturbances_->before_step(step_);
   if (controller_ && step_ % rates_.control_steps == 0) run_controller();
   if (twin_) {
     if (step_ >= rates_.pwm_phase_steps && (step_ - rates_.pwm_phase_steps) % rates_.pwm_steps == 0) {

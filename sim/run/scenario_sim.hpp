@@ -17,6 +17,7 @@
 #include "sim/model/twin_spec.hpp"
 #include "sim/model/urdf_model.hpp"
 #include "sim/physics/world.hpp"
+#include "sim/run/disturbance_player.hpp"
 #include "sim/run/firmware_loop.hpp"
 #include "sim/scenario/scenario.hpp"
 #include "sim/twin/hyperdog_twin.hpp"
@@ -45,13 +46,16 @@ struct TickRates {
 
 class ScenarioSim {
  public:
-  /// Builds everything at the initial state; throws ModelError or ScenarioError.
+  /// Builds everything at the initial state (payloads added to `model`, the robot placed on
+  /// the terrain); throws ModelError or ScenarioError.
   /// `firmware_in_loop`: the firmware (host build) runs the controller drive; a scenario
   /// without the controller drive is then a ScenarioError.
   ScenarioSim(const Scenario& scenario, const ModelSpec& model, bool firmware_in_loop = false);
 
   /// One physics step with everything that is due in it.
   void step();
+  /// Physics steps done.
+  int64_t steps() const { return step_; }
 
   World& world() { return *world_; }
   const World& world() const { return *world_; }
@@ -96,6 +100,7 @@ class ScenarioSim {
   std::optional<TwinParams> twin_params_;
   std::unique_ptr<Controller> controller_;      // parameters (and state, in-process)
   std::unique_ptr<FirmwareInLoop> firmware_;    // firmware-in-the-loop
+  std::unique_ptr<DisturbancePlayer> disturbances_;
   std::array<controller::ServoCalibration, kNumServos> calibration_{};  // for servo holds
   std::vector<double> joint_torque_;
   int64_t step_ = 0;

@@ -7,6 +7,9 @@
 #include <numbers>
 #include <sstream>
 
+#include "sim/scenario/disturbance_yaml.hpp"
+#include "sim/scenario/expectation_yaml.hpp"
+#include "sim/scenario/terrain_yaml.hpp"
 #include "sim/scenario/yaml_reader.hpp"
 
 namespace hyperdog::sim {
@@ -31,12 +34,7 @@ void read_joint_values(YamlMap& parent, const std::string& key, bool angular, st
   m.finish();
 }
 
-bool read_bool(YamlMap& m, const std::string& key) {
-  const YAML::Node n = m.take(key);
-  bool v = false;
-  if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) m.fail(n, key, "must be true or false");
-  return v;
-}
+bool read_bool(YamlMap& m, const std::string& key) { return m.boolean(key, false); }
 
 // A button or axis given by name or raw index.
 int input_index(YamlMap& m, const YAML::Node& n, const std::string& key, bool axis) {
@@ -165,7 +163,7 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path) {
   try {
     YamlMap top(root, path, "");
     top.allow({"name", "description", "seed", "duration_s", "timestep_s", "model", "drive", "initial", "hold", "gamepad",
-               "controller", "telemetry"});
+               "controller", "telemetry", "terrain", "disturbances", "expect"});
     s.name = top.string("name", fs::path(path).stem().string());
     s.description = top.string("description");
     s.seed = top.unsigned_integer("seed", 1);
@@ -240,8 +238,9 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path) {
     }
     if (top.has("controller")) {
       YamlMap c = top.map("controller");
-      c.allow({"attitude_feedback"});
+      c.allow({"attitude_feedback", "body_lean"});
       if (c.has("attitude_feedback")) s.attitude_feedback = read_bool(c, "attitude_feedback");
+      if (c.has("body_lean")) s.body_lean = read_bool(c, "body_lean");
       c.finish();
     }
     if (top.has("drive")) {
@@ -250,6 +249,11 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path) {
       else if (d == "controller") s.drive = Drive::kController;
       else top.fail("drive", "must be 'hold' or 'controller', got '" + d + "'");
     }
+
+    s.terrain.ground_friction = s.ground_friction;
+    read_terrain(top, s);
+    read_disturbances(top, s);
+    read_expectations(top, s);
 
     // Outputs.
     if (top.has("telemetry")) {

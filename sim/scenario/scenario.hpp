@@ -1,8 +1,8 @@
 #pragma once
 // A scenario file: which model, how long, where the robot starts, what it is told to do.
 //
-// This is the format's first version (model, duration, initial pose, joint targets,
-// telemetry); scenarios/README.md documents it. Every problem is a ScenarioError naming
+// scenarios/README.md documents the format: model, terrain, initial state, gamepad timeline,
+// disturbances and faults, expectations, telemetry. Every problem is a ScenarioError naming
 // the file, the line and the key.
 
 #include <Eigen/Geometry>
@@ -11,6 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "sim/physics/terrain.hpp"
+#include "sim/scenario/disturbance.hpp"
+#include "sim/scenario/expectation.hpp"
 #include "sim/scenario/gamepad.hpp"
 
 namespace hyperdog::sim {
@@ -62,6 +65,11 @@ struct Scenario {
   // Controller drive.
   GamepadTimeline gamepad;
   bool attitude_feedback = true;    // the controller's IMU levelling
+  bool body_lean = true;            // the walk gait's balance shift away from the swing leg
+  // The world around the robot, what happens to it, and what the run must show.
+  TerrainSpec terrain;              // default: the z = 0 plane with ground_friction
+  Disturbances disturbances;
+  std::vector<Expectation> expectations;
   // Outputs.
   double telemetry_rate_Hz = 100.0;
 };

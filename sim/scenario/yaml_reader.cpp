@@ -70,6 +70,14 @@ uint64_t YamlMap::unsigned_integer(const std::string& key, uint64_t fallback) {
   return v;
 }
 
+bool YamlMap::boolean(const std::string& key, bool fallback) {
+  if (!has(key)) return fallback;
+  const YAML::Node n = take(key);
+  bool v = false;
+  if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) fail(n, key, "must be true or false");
+  return v;
+}
+
 std::vector<double> YamlMap::numbers(const std::string& key, size_t count) {
   const YAML::Node n = take(key);
   if (!n.IsSequence() || n.size() != count) fail(n, key, "must be a list of " + std::to_string(count) + " numbers");

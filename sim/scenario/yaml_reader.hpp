@@ -24,6 +24,8 @@ class YamlMap {
   double number(const std::string& key, double fallback);
   double required_number(const std::string& key);
   uint64_t unsigned_integer(const std::string& key, uint64_t fallback);
+  /// true or false.
+  bool boolean(const std::string& key, bool fallback);
   /// A sequence of exactly n numbers.
   std::vector<double> numbers(const std::string& key, size_t n);
   /// A nested map.
