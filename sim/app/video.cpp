@@ -8,6 +8,7 @@
 #include "render/image_io.hpp"
 #include "render/renderer.hpp"
 #include "render/video_writer.hpp"
+#include "sim/app/terrain_scene.hpp"
 
 namespace hyperdog::sim {
 namespace {
@@ -40,7 +41,7 @@ struct RunRecorder::Impl {
       : model(load_urdf(s.model_path)), scenario_name(s.name), duration_s(s.duration_s),
         sampler(s.timestep_s, a.render.fps) {
     render::validate(a.render);
-    renderer.emplace(render::SceneStatic{&model, {render::make_ground()}}, a.render);
+    renderer.emplace(render::SceneStatic{&model, terrain_items(s.terrain)}, a.render);
     if (!a.video_path.empty()) video.emplace(a.video_path, a.render.width, a.render.height, a.render.fps);
     if (!a.frames_dir.empty()) pngs.emplace(a.frames_dir);
     frame_limit = sampler.frame_count(duration_s);

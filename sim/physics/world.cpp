@@ -2,9 +2,11 @@
 
 #include "sim/physics/world.hpp"
 
+#include <BulletCollision/CollisionDispatch/btManifoldResult.h>
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
 #include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 #include <BulletCollision/CollisionShapes/btEmptyShape.h>
+#include <BulletCollision/CollisionShapes/btHeightfieldTerrainShape.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
@@ -88,6 +90,18 @@ constexpr double kFrictionRegularization_radps = 0.02;
 // ---------------------------------------------------------------------------------------------
 // World
 
+namespace {
+
+// A static terrain piece in the world: its shape and collision object (a grid's shape reads
+// the heights of World::Impl::grids, which therefore never move).
+struct TerrainObject {
+  std::string surface;
+  std::unique_ptr<btCollisionShape> shape;
+  btCollisionObject object;
+};
+
+}  // namespace
+
 struct World::Impl {
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
@@ -96,6 +110,29 @@ struct World::Impl {
   btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
   btStaticPlaneShape ground_shape{btVector3(0, 0, 1), 0};
   btCollisionObject ground;
+  bool ground_added = false;
+  std::string ground_surface = "ground";
+  // Terrain pieces, in insertion order; boxes and grids as given, for the analytic heights.
+  std::vector<TerrainBox> boxes;
+  std::vector<std::unique_ptr<TerrainGrid>> grids;
+  std::vector<std::unique_ptr<TerrainObject>> objects;
+
+  void set_ground(bool on, int filter_mask) {
+    if (on == ground_added) return;
+    if (on)
+      world.addCollisionObject(&ground, kStaticGroup, filter_mask);
+    else
+      world.removeCollisionObject(&ground);
+    ground_added = on;
+  }
+  void add_static(std::unique_ptr<TerrainObject> o, const btTransform& pose, double friction, double restitution) {
+    o->object.setCollisionShape(o->shape.get());
+    o->object.setWorldTransform(pose);
+    o->object.setFriction(friction);
+    o->object.setRestitution(restitution);
+    world.addCollisionObject(&o->object, kStaticGroup, kDynamicGroup | kRobotGroup);
+    objects.push_back(std::move(o));
+  }
 };
 
 World::World(const WorldParams& params) : params_(params), impl_(std::make_unique<Impl>()) {
@@ -116,31 +153,91 @@ World::World(const WorldParams& params) : params_(params), impl_(std::make_uniqu
   if (!params.cone_friction) info.m_solverMode |= SOLVER_DISABLE_IMPLICIT_CONE_FRICTION;
   info.m_splitImpulse = false;          // multibody contacts use Baumgarte (erp2) correction
   info.m_minimumSolverBatchSize = 1;    // solve each island on its own, in a fixed order
-  if (params.ground_plane) {
-    Impl& i = *impl_;
-    i.ground.setCollisionShape(&i.ground_shape);
-    i.ground.setFriction(params.ground_friction);
-    i.ground.setRestitution(params.ground_restitution);
-    w.addCollisionObject(&i.ground, kStaticGroup, kDynamicGroup | kRobotGroup);
-  }
+  Impl& i = *impl_;
+  i.ground.setCollisionShape(&i.ground_shape);
+  i.ground.setFriction(params.ground_friction);
+  i.ground.setRestitution(params.ground_restitution);
+  i.set_ground(params.ground_plane, kDynamicGroup | kRobotGroup);
 }
 
 btMultiBodyDynamicsWorld& World::bullet() { return impl_->world; }
 
-// Placeholder terrain: the ground plane only (terrain pieces come with the terrain work).
+// Terrain: boxes, then grids, each a static object in the order given.
 void World::add_terrain(const TerrainSpec& terrain) {
-  if (!terrain.boxes.empty() || !terrain.grids.empty()) throw std::invalid_argument("terrain pieces are not implemented yet");
-  if (params_.ground_plane) impl_->ground.setFriction(terrain.ground_friction);
+  validate_terrain(terrain);
+  Impl& i = *impl_;
+  i.set_ground(terrain.ground_plane, kDynamicGroup | kRobotGroup);
+  params_.ground_plane = terrain.ground_plane;
+  params_.ground_friction = terrain.ground_friction;
+  i.ground.setFriction(terrain.ground_friction);
+  i.ground_surface = terrain.ground_surface;
+  for (const TerrainBox& b : terrain.boxes) {
+    auto o = std::make_unique<TerrainObject>();
+    o->surface = b.surface;
+    auto shape = std::make_unique<btBoxShape>(bt(Eigen::Vector3d(b.size_m / 2)));
+    // Bullet's box keeps its full extents but rounds its corners by the margin: at most a
+    // quarter of the thinnest half-extent (the default 4 cm would swallow a thin step).
+    shape->setMargin(std::min(shape->getMargin(), b.size_m.minCoeff() / 8));
+    o->shape = std::move(shape);
+    i.add_static(std::move(o), bt(b.pose), b.friction, params_.ground_restitution);
+    i.boxes.push_back(b);
+  }
+  for (const TerrainGrid& g : terrain.grids) {
+    i.grids.push_back(std::make_unique<TerrainGrid>(g));
+    const TerrainGrid& kept = *i.grids.back();
+    const auto [lo, hi] = std::minmax_element(kept.heights_m.begin(), kept.heights_m.end());
+    auto o = std::make_unique<TerrainObject>();
+    o->surface = g.surface;
+    // Columns along x, rows along y; the diagonal of each cell from (r, c) to (r + 1, c + 1).
+    auto shape = std::make_unique<btHeightfieldTerrainShape>(kept.cols, kept.rows, kept.heights_m.data(), *lo, *hi, 2,
+                                                             /*flipQuadEdges=*/true);
+    shape->setLocalScaling(btVector3(kept.cell_m, kept.cell_m, 1.0));
+    shape->buildAccelerator();
+    o->shape = std::move(shape);
+    // Bullet centres the shape on its bounding box: the middle of the grid, halfway between
+    // its lowest and highest heights.
+    const Eigen::Vector3d centre = kept.origin_m + Eigen::Vector3d((kept.cols - 1) * kept.cell_m / 2,
+                                                                   (kept.rows - 1) * kept.cell_m / 2, (*lo + *hi) / 2);
+    btTransform pose;
+    pose.setIdentity();
+    pose.setOrigin(bt(centre));
+    i.add_static(std::move(o), pose, g.friction, params_.ground_restitution);
+  }
 }
 
-double World::terrain_height(double, double) const {
-  return params_.ground_plane ? 0.0 : -std::numeric_limits<double>::infinity();
+double World::terrain_height(double x_m, double y_m) const {
+  const Impl& i = *impl_;
+  double h = i.ground_added ? 0.0 : -std::numeric_limits<double>::infinity();
+  for (const TerrainBox& b : i.boxes) h = std::max(h, box_top_height(b, x_m, y_m));
+  for (const auto& g : i.grids) h = std::max(h, grid_height(*g, x_m, y_m));
+  return h;
 }
 
 int World::set_surface_friction(const std::string& surface, double friction) {
-  if (!params_.ground_plane || (surface != "*" && surface != "ground")) return 0;
-  impl_->ground.setFriction(friction);
-  return 1;
+  if (!std::isfinite(friction) || friction < 0.0) throw std::invalid_argument("friction must be >= 0");
+  Impl& i = *impl_;
+  const bool all = surface == "*";
+  int changed = 0;
+  if (i.ground_added && (all || surface == i.ground_surface)) {
+    i.ground.setFriction(friction);
+    ++changed;
+  }
+  for (auto& o : i.objects)
+    if (all || o->surface == surface) {
+      o->object.setFriction(friction);
+      ++changed;
+    }
+  // Bullet combines the two surfaces' friction only when a contact point is created or
+  // replaced; persisting points (a resting box's corners) would keep the old coefficient.
+  if (changed > 0) {
+    btDispatcher& d = *i.world.getDispatcher();
+    for (int m = 0; m < d.getNumManifolds(); ++m) {
+      btPersistentManifold& manifold = *d.getManifoldByIndexInternal(m);
+      const btScalar mu = gCalculateCombinedFrictionCallback(manifold.getBody0(), manifold.getBody1());
+      for (int c = 0; c < manifold.getNumContacts(); ++c) manifold.getContactPoint(c).m_combinedFriction = mu;
+    }
+  }
+  return changed;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -382,7 +479,8 @@ Robot& World::add_robot(const ModelSpec& model, const RobotOptions& options) {
 
 World::~World() {
   robots_.clear();
-  if (params_.ground_plane) impl_->world.removeCollisionObject(&impl_->ground);
+  for (auto& o : impl_->objects) impl_->world.removeCollisionObject(&o->object);
+  impl_->set_ground(false, 0);
 }
 
 void World::step() {
