@@ -10,6 +10,8 @@
 // servo's angle is upper + knee (sim/actuators/linkage.hpp maps it to joint torques).
 // Numbers and their derivation: sim/actuators/README.md.
 
+#include <numbers>
+
 #include "sim/actuators/pwm.hpp"
 
 namespace hyperdog::sim {
@@ -56,6 +58,25 @@ struct ServoParams {
   double friction_smoothing_radps = kFrictionSmoothing_radps;  // friction = -f * w / (|w| + this) [rad/s]
 };
 
+/// A jammed gear train (ServoFaultMode::kStuck) holds the output at the jam angle like a stiff
+/// spring: this deflection under the stall torque (4x the position loop's stiffness, 108
+/// N·m/rad, so explicit integration at 1 ms stays stable on the knee's ~1.6 g·m²) ...
+inline constexpr double kStuckDeflectionAtStall_rad = 1.0 * std::numbers::pi / 180.0;
+/// ... up to this multiple of the stall torque (beyond it the horn spline or a tooth gives way).
+inline constexpr double kStuckTorqueLimitStalls = 3.0;
+
+/// Servo faults (scenario `servo_fault`). kNone is the healthy servo, bit-identical to one
+/// that never had a fault.
+enum class ServoFaultMode {
+  kNone,
+  kDead,   // unpowered (a broken supply wire or burnt driver): no drive, no current, the gear
+           // train's friction stays; pulses are ignored
+  kStuck,  // the gear train jammed at its angle at fault time: a bounded stiff hold; the motor,
+           // stalled behind the jam, still draws the current its position loop asks for
+  kWeak,   // winding path resistance R / torque_scale (a burnt winding, worn brushes, a bad
+           // connector): stall torque and stall current scale by torque_scale, no-load speed stays
+};
+
 /// Mutable state of one servo.
 struct ServoState {
   bool has_signal = false;  // false before the first pulse or after a 0 pulse: motor off, coasting
@@ -63,6 +84,9 @@ struct ServoState {
   float pulse_us = 0;       // pulse width the servo saw in the last frame [us]
   double target_rad = 0;    // servo-space target from the last pulse [rad]
   double energy_J = 0;      // electrical energy drawn since the start [J]
+  ServoFaultMode fault = ServoFaultMode::kNone;
+  double fault_torque_scale = 1.0;  // kWeak: fraction of the stall torque left, (0, 1)
+  double stuck_angle_rad = 0;       // kStuck: servo-space angle of the jam [rad]
 };
 
 /// What one physics step of a servo produces.
@@ -78,6 +102,10 @@ struct ServoOutput {
 /// Applies one PWM frame (call at the frame rate, 50 Hz). A pulse that quantizes to 0
 /// counts, is negative or non-finite means no signal: the servo stops driving.
 void servo_set_pulse(const ServoParams& p, ServoState& s, float pulse_us);
+
+/// Puts the servo into a fault mode (kNone: healthy again). `angle_rad` is the servo's
+/// angle now (the jam angle for kStuck); `torque_scale` in (0, 1] is used by kWeak.
+void servo_set_fault(ServoState& s, ServoFaultMode mode, double angle_rad, double torque_scale = 1.0);
 
 /// One physics step: the servo's torque for the current servo angle and velocity and the
 /// supply voltage at its terminals. Allocates nothing.

@@ -194,7 +194,7 @@ ScenarioSim::ScenarioSim(const Scenario& s, const ModelSpec& unloaded, bool firm
     hold_.effort[j] = js.effort;
   }
   if (twin) twin_ = std::make_unique<HyperdogTwin>(*twin_params_, *robot_, s.seed);
-  disturbances_ = std::make_unique<DisturbancePlayer>(s.disturbances, s.path, *world_, *robot_, twin_.get());
+  disturbances_ = std::make_unique<DisturbancePlayer>(s, *world_, *robot_, twin_.get(), firmware_in_loop);
 }
 
 void ScenarioSim::apply_hold_pulses() {

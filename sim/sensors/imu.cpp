@@ -32,6 +32,7 @@ Eigen::Vector3d roll_pitch_yaw_from(const Eigen::Quaterniond& orientation_world_
 ImuState imu_initial_state(uint64_t seed) {
   ImuState s;
   s.rng = make_rng_stream(seed, component_id("imu"));
+  s.fault_rng = make_rng_stream(seed, component_id("imu_fault"));
   return s;
 }
 
@@ -43,9 +44,16 @@ ImuReading imu_step(const ImuParams& p, ImuState& s, const ImuTruth& truth) {
     return s.held;
   }
   s.steps_to_sample = p.steps_per_sample - 1;
+  ImuReading& r = s.held;
+
+  // A stuck IMU: the sample arrives with every value as it was
+  if (s.fault.mode == ImuFaultMode::kStuck) {
+    ++r.sample_index;
+    r.fresh = true;
+    return r;
+  }
 
   // Accelerometer: specific force in the body frame; gyroscope: body rates
-  ImuReading& r = s.held;
   const Eigen::Matrix3d world_from_body = truth.orientation_world_body.normalized().toRotationMatrix();
   r.accel_body_mps2 = world_from_body.transpose() * (truth.linear_acceleration_world_mps2 - p.gravity_world_mps2);
   r.gyro_body_radps = truth.angular_velocity_body_radps;
@@ -54,10 +62,22 @@ ImuReading imu_step(const ImuParams& p, ImuState& s, const ImuTruth& truth) {
 
   // Orientation estimate of the board: true Euler angles plus noise
   const Eigen::Vector3d rpy = roll_pitch_yaw_from(truth.orientation_world_body);
-  r.roll_rad = wrap_angle(rpy[0] + p.orientation_noise_rad * rng_normal(s.rng));
-  r.pitch_rad = std::clamp(rpy[1] + p.orientation_noise_rad * rng_normal(s.rng), -std::numbers::pi / 2,
-                           std::numbers::pi / 2);
-  r.yaw_rad = wrap_angle(rpy[2] + p.orientation_noise_rad * rng_normal(s.rng));
+  double roll = rpy[0] + p.orientation_noise_rad * rng_normal(s.rng);
+  double pitch = rpy[1] + p.orientation_noise_rad * rng_normal(s.rng);
+  double yaw = rpy[2] + p.orientation_noise_rad * rng_normal(s.rng);
+
+  // A noisy IMU: extra white noise from the fault's stream
+  if (s.fault.mode == ImuFaultMode::kNoisy) {
+    const ImuFaultParams& f = s.fault;
+    for (int i = 0; i < 3; ++i) r.accel_body_mps2[i] += f.accel_noise_mps2 * rng_normal(s.fault_rng);
+    for (int i = 0; i < 3; ++i) r.gyro_body_radps[i] += f.gyro_noise_radps * rng_normal(s.fault_rng);
+    roll += f.orientation_noise_rad * rng_normal(s.fault_rng);
+    pitch += f.orientation_noise_rad * rng_normal(s.fault_rng);
+    yaw += f.orientation_noise_rad * rng_normal(s.fault_rng);
+  }
+  r.roll_rad = wrap_angle(roll);
+  r.pitch_rad = std::clamp(pitch, -std::numbers::pi / 2, std::numbers::pi / 2);
+  r.yaw_rad = wrap_angle(yaw);
 
   ++r.sample_index;
   r.fresh = true;

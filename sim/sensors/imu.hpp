@@ -39,15 +39,32 @@ struct ImuReading {
   bool fresh = false;      // true on the step that took this sample
 };
 
+/// IMU faults (scenario `imu_fault`). kNone is the healthy IMU, bit-identical to one that
+/// never had a fault.
+enum class ImuFaultMode {
+  kNone,
+  kStuck,  // every output keeps its last value (samples still arrive, unchanged)
+  kNoisy,  // extra white noise on top of the IMU's own, from the fault's own stream
+};
+
+struct ImuFaultParams {
+  ImuFaultMode mode = ImuFaultMode::kNone;
+  double accel_noise_mps2 = 0;       // kNoisy: extra 1 sigma per axis [m/s^2]
+  double gyro_noise_radps = 0;       // kNoisy: [rad/s]
+  double orientation_noise_rad = 0;  // kNoisy: per Euler angle [rad]
+};
+
 /// Mutable IMU state.
 struct ImuState {
   RngStream rng;              // the IMU's stream
   int steps_to_sample = 0;    // physics steps until the next sample (0: sample now)
   ImuReading held;            // the last sample
+  ImuFaultParams fault;       // a fault in effect (set by the scenario)
+  RngStream fault_rng;        // the fault noise's stream, apart from the IMU's own
 };
 
 /// The state at the start of a run: stream component_id("imu") of `seed`, first sample on
-/// the first step.
+/// the first step; the fault noise draws from stream component_id("imu_fault").
 ImuState imu_initial_state(uint64_t seed);
 
 /// Call once per physics step. Returns the held reading (fresh on sampling steps).

@@ -3,6 +3,8 @@
 #include "sim/twin/hyperdog_twin.hpp"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "sim/actuators/actuator_params.hpp"
 #include "sim/actuators/linkage.hpp"
@@ -74,6 +76,16 @@ HyperdogTwin::HyperdogTwin(const TwinParams& params, Robot& robot, uint64_t seed
 void HyperdogTwin::set_pulses(const std::array<float, kNumServos>& pulse_us) {
   for (int c = 0; c < kNumServos; ++c) servo_set_pulse(params_.servo[c], servo_[c], pulse_us[c]);
 }
+
+void HyperdogTwin::set_servo_fault(int channel, ServoFaultMode mode, double torque_scale) {
+  if (channel < 0 || channel >= kNumServos) throw std::out_of_range("servo channel " + std::to_string(channel));
+  // The servo-space angle now (the knee servo's is upper + knee): where a jam holds it.
+  ServoVec12d q{};
+  for (int c = 0; c < kNumServos; ++c) q[c] = robot_.joint_position(params_.servo_joint[c]);
+  servo_set_fault(servo_[channel], mode, servo_from_joint(q)[channel], torque_scale);
+}
+
+void HyperdogTwin::set_imu_fault(const ImuFaultParams& fault) { imu_.fault = fault; }
 
 void HyperdogTwin::apply_actuators() {
   // Servo space state through the knee linkage.

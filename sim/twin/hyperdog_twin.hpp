@@ -68,6 +68,13 @@ class HyperdogTwin {
   /// Battery, sensors and readout after a step.
   void update_sensors();
 
+  /// Puts a servo channel into a fault mode from the next step on (kNone: healthy again);
+  /// kStuck jams it at its present servo-space angle, kWeak keeps `torque_scale` (0, 1) of
+  /// its stall torque. Throws std::out_of_range for a channel outside 0..11.
+  void set_servo_fault(int channel, ServoFaultMode mode, double torque_scale = 1.0);
+  /// Puts the IMU into a fault mode from its next sample on (mode kNone: healthy again).
+  void set_imu_fault(const ImuFaultParams& fault);
+
   /// The controller's view of the sensors (noisy, quantized, sampled at their rates).
   const controller::Sensors& sensors() const { return sensors_; }
   const TwinReadout& readout() const { return readout_; }

@@ -288,5 +288,95 @@ TEST(Servo, BackdrivesOnceTheLoadPassesStallTorque) {
   EXPECT_NEAR(-lever.velocity_radps, w_term - lag, 0.01 * w_term);
 }
 
+// Faults. Dead: unpowered, so no drive and no current (not even idle) whatever the pulse;
+// only the gear friction is left: -f w / (|w| + 0.1).
+TEST(ServoFault, DeadGivesNoTorqueAndDrawsNothing) {
+  const ServoParams p = test::rds5160_params();
+  ServoState s;
+  command_deg(p, s, 30.0);
+  servo_set_fault(s, ServoFaultMode::kDead, 0.0);
+  ServoOutput out = servo_step(p, s, 0.0, 0.0, kSupply_V, 1e-3);
+  EXPECT_DOUBLE_EQ(out.torque_Nm, 0.0);
+  EXPECT_DOUBLE_EQ(out.current_A, 0.0);
+  EXPECT_DOUBLE_EQ(out.motor_current_A, 0.0);
+  out = servo_step(p, s, 0.0, 1.0, kSupply_V, 1e-3);
+  EXPECT_NEAR(out.torque_Nm, -kFriction_Nm * 1.0 / 1.1, 1e-12);
+  command_deg(p, s, -30.0);  // new pulses change nothing
+  EXPECT_DOUBLE_EQ(servo_step(p, s, 0.0, 0.0, kSupply_V, 1e-3).torque_Nm, 0.0);
+  EXPECT_DOUBLE_EQ(s.energy_J, 0.0);
+  // Healthy again: the full stall torque
+  servo_set_fault(s, ServoFaultMode::kNone, 0.0);
+  EXPECT_NEAR(servo_step(p, s, 0.0, 0.0, kSupply_V, 1e-3).torque_Nm, -7.0, 1e-9);
+}
+
+// Weak at 0.4: R / 0.4, so the stall torque is 0.4 * 7 = 2.8 N·m at 0.4 * 5.818 A (kt is
+// unchanged: torque = kt * current still), and the no-load speed stays w0.
+TEST(ServoFault, WeakCapsTorqueAtScaleTimesStallWithConsistentCurrent) {
+  const ServoParams p = test::rds5160_params();
+  ServoState s;
+  command_deg(p, s, 30.0);
+  servo_set_fault(s, ServoFaultMode::kWeak, 0.0, 0.4);
+  const ServoOutput stall = servo_step(p, s, 0.0, 0.0, kSupply_V, 1e-3);
+  EXPECT_NEAR(stall.torque_Nm, 0.4 * 7.0, 1e-9);
+  EXPECT_NEAR(stall.motor_current_A, 0.4 * kStallCurrent_A, 1e-5);
+  EXPECT_NEAR(stall.torque_Nm, kKt_Nm_per_A * stall.motor_current_A, 1e-5);
+  EXPECT_NEAR(stall.current_A, 0.4 * kStallCurrent_A + 0.15, 1e-5);
+  // Driven toward the target at any speed it never exceeds the cap (back-EMF only lowers it) ...
+  for (const double w : {0.5, 2.0, 6.0}) EXPECT_LT(servo_step(p, s, 0.0, w, kSupply_V, 1e-3).torque_Nm, 0.4 * 7.0) << w;
+  // ... and at the no-load speed the motor torque is zero, as for the healthy servo
+  EXPECT_NEAR(servo_step(p, s, 0.0, kW0_radps, kSupply_V, 1e-3).motor_current_A, 0.0, 1e-5);
+  // A load of 4 N·m, held by the healthy servo (test above), backdrives the weak one
+  command_deg(p, s, 0.0);
+  Lever lever;
+  lever.angle_rad = s.target_rad;
+  while (lever.time_s < 0.5) step_lever(p, s, lever, -4.0, 1e-4);
+  EXPECT_LT(lever.velocity_radps, -0.5);
+}
+
+// Stuck: the output holds the jam angle under a load the healthy servo cannot hold (10 N·m >
+// 7 N·m stall), deflecting by load / (7 N·m / 1 deg) = 1.43 deg; the motor, stalled behind
+// the jam and commanded 30 deg away, draws its stall current. Beyond 3 x stall the jam slips.
+TEST(ServoFault, StuckHoldsItsAngleUnderLoad) {
+  const ServoParams p = test::rds5160_params();
+  ServoState s;
+  command_deg(p, s, 0.0);
+  Lever lever;
+  lever.angle_rad = 20.0 * kDeg;
+  servo_set_fault(s, ServoFaultMode::kStuck, lever.angle_rad);
+  command_deg(p, s, -10.0);
+  while (lever.time_s < 1.0) step_lever(p, s, lever, -10.0, 1e-4);
+  EXPECT_NEAR(lever.angle_rad / kDeg, 20.0 - 10.0 / 7.0, 0.01);
+  EXPECT_NEAR(lever.velocity_radps, 0.0, 1e-6);
+  const ServoOutput out = servo_step(p, s, lever.angle_rad, 0.0, kSupply_V, 1e-3);
+  EXPECT_NEAR(out.torque_Nm, 10.0, 1e-6);
+  EXPECT_NEAR(out.motor_current_A, -kStallCurrent_A, 1e-5);
+  // The same servo healthy is backdriven by the load
+  ServoState healthy;
+  command_deg(p, healthy, 20.0);
+  Lever free_lever;
+  free_lever.angle_rad = healthy.target_rad;
+  while (free_lever.time_s < 1.0) step_lever(p, healthy, free_lever, -10.0, 1e-4);
+  EXPECT_LT(free_lever.angle_rad / kDeg, 0.0);
+  // The hold is bounded at 3 x stall
+  EXPECT_NEAR(servo_step(p, s, 30.0 * kDeg, 0.0, kSupply_V, 1e-3).torque_Nm, -kStuckTorqueLimitStalls * 7.0, 1e-9);
+}
+
+// No fault set, and a fault cleared, leave every output bit-identical to a fresh servo.
+TEST(ServoFault, NoneIsBitIdenticalToHealthy) {
+  const ServoParams p = test::rds5160_params(/*current_limit_enabled=*/true);
+  ServoState a, b;
+  command_deg(p, a, 12.0);
+  command_deg(p, b, 12.0);
+  servo_set_fault(b, ServoFaultMode::kWeak, 0.3, 0.5);
+  servo_set_fault(b, ServoFaultMode::kNone, 0.3);
+  for (const double w : {-2.0, 0.0, 0.7}) {
+    const ServoOutput x = servo_step(p, a, 0.1, w, kSupply_V, 1e-3), y = servo_step(p, b, 0.1, w, kSupply_V, 1e-3);
+    EXPECT_EQ(x.torque_Nm, y.torque_Nm);
+    EXPECT_EQ(x.current_A, y.current_A);
+    EXPECT_EQ(x.damping_Nms_per_rad, y.damping_Nms_per_rad);
+  }
+  EXPECT_EQ(a.energy_J, b.energy_J);
+}
+
 }  // namespace
 }  // namespace hyperdog::sim

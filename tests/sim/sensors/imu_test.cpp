@@ -128,5 +128,79 @@ TEST(Imu, ParamsNeedAWholeNumberOfPhysicsSteps) {
   }
 }
 
+// Stuck: every value stays at the last sample before the fault while the truth moves;
+// samples keep arriving.
+TEST(ImuFault, StuckFreezesEveryOutput) {
+  ImuParams p = noiseless(2);
+  p.accel_noise_mps2 = 0.02;
+  p.gyro_noise_radps = 0.002;
+  p.orientation_noise_rad = 0.002;
+  ImuState s = imu_initial_state(5);
+  ImuTruth truth;
+  truth.orientation_world_body = from_rpy(0.1, 0.2, 0.3);
+  truth.angular_velocity_body_radps = Eigen::Vector3d(0.5, 0, 0);
+  ImuReading before;
+  for (int i = 0; i < 4; ++i) before = imu_step(p, s, truth);
+  s.fault.mode = ImuFaultMode::kStuck;
+  for (int i = 0; i < 20; ++i) {
+    truth.orientation_world_body = from_rpy(0.1 + 0.05 * i, -0.2, 1.0);
+    truth.angular_velocity_body_radps = Eigen::Vector3d(0.5, i, -i);
+    truth.linear_acceleration_world_mps2 = Eigen::Vector3d(i, 0, 0);
+    const ImuReading r = imu_step(p, s, truth);
+    EXPECT_EQ(r.accel_body_mps2, before.accel_body_mps2) << i;
+    EXPECT_EQ(r.gyro_body_radps, before.gyro_body_radps) << i;
+    EXPECT_EQ(r.roll_rad, before.roll_rad) << i;
+    EXPECT_EQ(r.pitch_rad, before.pitch_rad) << i;
+    EXPECT_EQ(r.yaw_rad, before.yaw_rad) << i;
+    EXPECT_EQ(r.fresh, i % 2 == 0) << i;
+    EXPECT_EQ(r.sample_index, before.sample_index + static_cast<uint64_t>(i / 2 + 1)) << i;
+  }
+}
+
+// Noisy: the extra noise has the requested sigma on a noiseless IMU, comes from its own
+// stream (the IMU's own noise is unchanged by it) and is the same for the same seed.
+TEST(ImuFault, NoisyAddsTheRequestedSigmaReproducibly) {
+  ImuParams p = noiseless();
+  ImuFaultParams f;
+  f.mode = ImuFaultMode::kNoisy;
+  f.accel_noise_mps2 = 1.0;
+  f.gyro_noise_radps = 5.0 * kPi / 180;
+  f.orientation_noise_rad = 3.0 * kPi / 180;
+  ImuState s = imu_initial_state(9), same = imu_initial_state(9), other = imu_initial_state(10);
+  s.fault = same.fault = other.fault = f;
+  constexpr int kSamples = 20000;
+  double accel_sq = 0, gyro_sq = 0, roll_sq = 0, yaw_sq = 0;
+  int same_as_other = 0;
+  for (int i = 0; i < kSamples; ++i) {
+    const ImuReading r = imu_step(p, s, ImuTruth{});
+    const ImuReading q = imu_step(p, same, ImuTruth{});
+    ASSERT_EQ(r.gyro_body_radps, q.gyro_body_radps);
+    ASSERT_EQ(r.yaw_rad, q.yaw_rad);
+    same_as_other += r.gyro_body_radps.x() == imu_step(p, other, ImuTruth{}).gyro_body_radps.x();
+    accel_sq += (r.accel_body_mps2 - Eigen::Vector3d(0, 0, 9.81)).squaredNorm() / 3;
+    gyro_sq += r.gyro_body_radps.squaredNorm() / 3;
+    roll_sq += r.roll_rad * r.roll_rad;
+    yaw_sq += r.yaw_rad * r.yaw_rad;
+  }
+  EXPECT_EQ(same_as_other, 0);
+  EXPECT_NEAR(std::sqrt(accel_sq / kSamples), f.accel_noise_mps2, 0.05 * f.accel_noise_mps2);
+  EXPECT_NEAR(std::sqrt(gyro_sq / kSamples), f.gyro_noise_radps, 0.05 * f.gyro_noise_radps);
+  EXPECT_NEAR(std::sqrt(roll_sq / kSamples), f.orientation_noise_rad, 0.05 * f.orientation_noise_rad);
+  EXPECT_NEAR(std::sqrt(yaw_sq / kSamples), f.orientation_noise_rad, 0.05 * f.orientation_noise_rad);
+
+  // The IMU's own noise draws the same numbers with the fault on (its own stream untouched):
+  // own + extra minus the extra alone is the own noise.
+  ImuParams noisy = noiseless();
+  noisy.gyro_noise_radps = 0.002;
+  ImuState healthy = imu_initial_state(9), faulty = imu_initial_state(9), extra_only = imu_initial_state(9);
+  faulty.fault = extra_only.fault = f;
+  for (int i = 0; i < 100; ++i) {
+    const double own = imu_step(noisy, healthy, ImuTruth{}).gyro_body_radps.y();
+    const double both = imu_step(noisy, faulty, ImuTruth{}).gyro_body_radps.y();
+    const double extra = imu_step(p, extra_only, ImuTruth{}).gyro_body_radps.y();
+    ASSERT_NEAR(both - extra, own, 1e-15) << i;
+  }
+}
+
 }  // namespace
 }  // namespace hyperdog::sim
