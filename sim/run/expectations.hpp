@@ -1,6 +1,9 @@
 #pragma once
 // A scenario's expectations evaluated over its run: each gets a metric value and pass/fail
-// with the reason. The tracker reads the simulation after every physics step.
+// with the reason. The tracker reads the simulation after every physics step; the per-step
+// work is a pass over preallocated state (no allocation, no strings), the shared quantities
+// (base pose, tilt, yaw, height) computed once per step and only when some expectation reads
+// them. scenarios/README.md ("expect") documents every kind, metric and event.
 
 #include <memory>
 #include <string>
@@ -14,22 +17,26 @@ namespace hyperdog::sim {
 class ScenarioSim;
 
 struct ExpectationResult {
-  std::string name;        // the expectation's name (unique in the scenario)
-  std::string kind;        // its kind, as in the scenario file
-  std::string metric;      // what was measured, e.g. "max tilt [deg]"
-  double value = 0.0;      // the measured value
+  std::string name;    // the expectation's name (unique in the scenario)
+  std::string kind;    // its kind, as in the scenario file
+  std::string metric;  // what was measured, e.g. "max tilt"
+  double value = 0.0;  // the measured value, in `unit`; NaN (JSON null) for an event that never happened
   std::string unit;
   bool passed = false;
-  std::string reason;      // one line: value against bound, e.g. "max tilt 12.3 deg > 10 deg"
-  int line = 0;            // the expectation's line in the scenario file
+  std::string reason;  // one line: value against bound, e.g. "max tilt 12.3 deg > 10 deg (at t = 4.21 s)"
+  int line = 0;        // the expectation's line in the scenario file
+  double at_s = 0.0;   // when the value was reached (extremes, events) or the window's end [s]
 };
 
 class ExpectationTracker {
  public:
-  /// Before the first step (the initial state is the reference for distances and headings).
+  /// Before the first step (the initial state is the reference for distances and headings,
+  /// and counts as the window's first sample). Throws ScenarioError (file and line) for an
+  /// expectation the simulation cannot measure: servo current or paw compression without
+  /// the twin's actuator models, a controller signal without the controller drive.
   ExpectationTracker(const Scenario& scenario, const ScenarioSim& sim);
   ~ExpectationTracker();
-  /// After every physics step; `slip` has been updated for this step.
+  /// After every physics step; `slip` has been updated for this step. Allocates nothing.
   void update(const ScenarioSim& sim, const StanceSlip& slip);
   /// The results at the end of the run, in the scenario file's order.
   std::vector<ExpectationResult> results() const;
