@@ -41,7 +41,7 @@ target_link_libraries(hyperdog_model_params INTERFACE hyperdog_controller)
 add_dependencies(hyperdog_model_params hyperdog_model_params_header)
 
 # The Bullet world and the ModelSpec -> btMultiBody builder.
-add_library(hyperdog_physics STATIC physics/world.cpp)
+add_library(hyperdog_physics STATIC physics/world.cpp physics/terrain.cpp)
 target_include_directories(hyperdog_physics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hyperdog_physics PUBLIC hyperdog_urdf PkgConfig::BULLET)
 
@@ -49,7 +49,8 @@ target_link_libraries(hyperdog_physics PUBLIC hyperdog_urdf PkgConfig::BULLET)
 add_library(hyperdog_scenario STATIC scenario/scenario.cpp scenario/yaml_reader.cpp scenario/gamepad.cpp
   scenario/terrain_yaml.cpp scenario/disturbance_yaml.cpp scenario/expectation_yaml.cpp)
 target_include_directories(hyperdog_scenario PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hyperdog_scenario PUBLIC Eigen3::Eigen yaml-cpp hyperdog_controller)
+find_package(PNG REQUIRED)
+target_link_libraries(hyperdog_scenario PUBLIC Eigen3::Eigen yaml-cpp hyperdog_controller PRIVATE PNG::PNG)
 
 # The HyperDog's actuators and sensors around a Robot.
 add_library(hyperdog_twin STATIC twin/hyperdog_twin.cpp)
@@ -63,7 +64,8 @@ target_include_directories(hyperdog_run PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hyperdog_run PUBLIC hyperdog_physics hyperdog_scenario hyperdog_twin hyperdog_controller_params hyperdog_firmware_host PRIVATE tinyxml2::tinyxml2)
 
 # The `hyperdog` command.
-add_executable(hyperdog app/main.cpp app/model_info.cpp app/run.cpp app/bench.cpp app/video.cpp)
+add_executable(hyperdog app/main.cpp app/model_info.cpp app/run.cpp app/bench.cpp app/video.cpp app/terrain_scene.cpp
+  app/suite.cpp app/suite_report.cpp app/junit.cpp app/merge.cpp)
 target_compile_definitions(hyperdog PRIVATE HYPERDOG_DEFAULT_MODEL="${HYPERDOG_MODEL_DIR}/hyperdog.urdf")
 target_link_libraries(hyperdog PRIVATE hyperdog_run hyperdog_render)
 if(TARGET CLI11::CLI11)

@@ -2,6 +2,7 @@
 // The hyperdog CLI's subcommands; each returns the process exit code.
 
 #include <string>
+#include <vector>
 
 #include "sim/app/video.hpp"
 
@@ -19,9 +20,30 @@ struct RunArgs {
   std::string out_dir;
   double telemetry_rate_Hz = 0.0;
   bool firmware = false;  // firmware-in-the-loop
+  bool quiet = false;     // print nothing but errors
   VideoArgs video;        // --video / --frames and their render options
 };
 int run_command(const RunArgs& args);
+
+/// `hyperdog suite`: many scenarios, each `hyperdog run` in its own child process.
+struct SuiteArgs {
+  std::vector<std::string> inputs;  // scenario folders (their *.yaml, *.yml) and files
+  std::string out_dir;              // OUT/<scenario>/ per run, OUT/suite.json
+  std::string junit_path;           // empty: no JUnit file
+  int jobs = 0;                     // runs at once; 0: the cores this process may use
+  std::string shard = "1/1";        // K/N: the items i of the sorted selection with i % N == K - 1
+  bool video = false;               // OUT/<scenario>/video.mp4 per run
+  render::RenderOptions render;     // passed to every run's video
+};
+int suite_command(const SuiteArgs& args);
+
+/// `hyperdog merge`: the suite.json files of a sharded suite's shards into one report.
+struct MergeArgs {
+  std::vector<std::string> shard_dirs;  // each holds a suite.json (or is one)
+  std::string junit_path;               // empty: no JUnit file
+  std::string out_dir;                  // empty: no merged suite.json
+};
+int merge_command(const MergeArgs& args);
 
 struct BenchArgs {
   std::string model;

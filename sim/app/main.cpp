@@ -34,6 +34,31 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--height", run.video.render.height, "Image height [px]")->capture_default_str();
   run_cmd->add_flag("--firmware", run.firmware,
                     "Firmware-in-the-loop: the firmware (host build) drives the twin through emulated chips");
+  run_cmd->add_flag("--quiet,-q", run.quiet, "Print nothing but errors");
+
+  // suite
+  SuiteArgs suite;
+  CLI::App* suite_cmd = app.add_subcommand(
+      "suite", "Run many scenarios, each in its own process, in parallel: a table, OUT/suite.json, JUnit XML");
+  suite_cmd->add_option("SCENARIOS", suite.inputs, "Scenario folders (their *.yaml and *.yml files) and files")->required();
+  suite_cmd->add_option("--out", suite.out_dir, "Output folder: OUT/<scenario>/ per run, OUT/suite.json")->required();
+  suite_cmd->add_option("--junit", suite.junit_path, "Write a JUnit XML file, one testcase per scenario");
+  suite_cmd->add_option("--jobs,-j", suite.jobs, "Runs at once (default: the number of cores)")->check(CLI::Range(1, 4096));
+  suite_cmd->add_option("--shard", suite.shard,
+                        "K/N: run only items i (0-based, of the selection sorted by scenario name) with i % N == K-1")
+      ->capture_default_str();
+  suite_cmd->add_flag("--video", suite.video, "Record OUT/<scenario>/video.mp4 for every run");
+  suite_cmd->add_option("--fps", suite.render.fps, "Video frame rate, frames on simulated time")->capture_default_str();
+  suite_cmd->add_option("--camera", suite.render.camera, "Camera: follow, fixed, side, top")->capture_default_str();
+  suite_cmd->add_option("--width", suite.render.width, "Image width [px]")->capture_default_str();
+  suite_cmd->add_option("--height", suite.render.height, "Image height [px]")->capture_default_str();
+
+  // merge
+  MergeArgs merge;
+  CLI::App* merge_cmd = app.add_subcommand("merge", "Merge the shards of a sharded suite: one table, JUnit XML, suite.json");
+  merge_cmd->add_option("SHARDS", merge.shard_dirs, "Each shard's --out folder (or its suite.json)")->required();
+  merge_cmd->add_option("--junit", merge.junit_path, "Write the combined JUnit XML file");
+  merge_cmd->add_option("--out", merge.out_dir, "Write the merged suite.json into this folder");
 
   // bench
   BenchArgs bench;
@@ -51,6 +76,8 @@ int main(int argc, char** argv) {
   }
   if (info->parsed()) return model_info_command(urdf);
   if (run_cmd->parsed()) return run_command(run);
+  if (suite_cmd->parsed()) return suite_command(suite);
+  if (merge_cmd->parsed()) return merge_command(merge);
   if (bench_cmd->parsed()) return bench_command(bench);
   return kExitBadInput;
 }

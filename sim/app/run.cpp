@@ -11,6 +11,31 @@
 
 namespace hyperdog::sim {
 
+namespace {
+
+// What a run printed: times, final pose, motion, energy, outputs and each expectation.
+void print_report(const RunArgs& args, const RunResult& r, const RunRecorder* recorder, const std::string& video_error) {
+  const Eigen::Vector3d p = r.final_base_pose.translation();
+  std::printf("%s: %.3f s simulated in %.3f s wall (%.0f steps/s, %.0fx real time)\n", r.scenario.c_str(), r.sim_time_s,
+              r.wall_time_s, r.steps_per_s, r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0);
+  std::printf("  final base position [m]: %.4f %.4f %.4f\n", p.x(), p.y(), p.z());
+  if (r.stance_phases > 0)
+    std::printf("  moved %.3f m; %zu stance phases, slip per stance mean %.1f mm, max %.1f mm\n", r.distance_m,
+                r.stance_phases, r.mean_slip_m * 1000, r.max_slip_m * 1000);
+  if (r.has_battery)
+    std::printf("  energy: %.1f J, mean %.2f W at %.3f A; a full battery lasts %.0f min at this rate\n", r.energy_J,
+                r.mean_power_W, r.mean_current_A, r.projected_runtime_min);
+  std::printf("  summary:   %s\n  telemetry: %s (%zu rows)\n", r.summary_path.c_str(), r.telemetry_path.c_str(), r.telemetry_rows);
+  if (recorder && video_error.empty()) {
+    if (!args.video.video_path.empty()) std::printf("  video:     %s (%lld frames)\n", args.video.video_path.c_str(), static_cast<long long>(recorder->frames()));
+    if (!args.video.frames_dir.empty()) std::printf("  frames:    %s/\n", args.video.frames_dir.c_str());
+  }
+  for (const ExpectationResult& e : r.expectations)
+    std::printf("  %s %-24s %s\n", e.passed ? "pass" : "FAIL", e.name.c_str(), e.reason.c_str());
+}
+
+}  // namespace
+
 int run_command(const RunArgs& args) {
   try {
     const Scenario s = load_scenario(args.scenario);
@@ -36,23 +61,7 @@ int run_command(const RunArgs& args) {
         video_error = e.what();
       }
     }
-    const Eigen::Vector3d p = r.final_base_pose.translation();
-    std::printf("%s: %.3f s simulated in %.3f s wall (%.0f steps/s, %.0fx real time)\n", r.scenario.c_str(), r.sim_time_s,
-                r.wall_time_s, r.steps_per_s, r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0);
-    std::printf("  final base position [m]: %.4f %.4f %.4f\n", p.x(), p.y(), p.z());
-    if (r.stance_phases > 0)
-      std::printf("  moved %.3f m; %zu stance phases, slip per stance mean %.1f mm, max %.1f mm\n", r.distance_m,
-                  r.stance_phases, r.mean_slip_m * 1000, r.max_slip_m * 1000);
-    if (r.has_battery)
-      std::printf("  energy: %.1f J, mean %.2f W at %.3f A; a full battery lasts %.0f min at this rate\n", r.energy_J,
-                  r.mean_power_W, r.mean_current_A, r.projected_runtime_min);
-    std::printf("  summary:   %s\n  telemetry: %s (%zu rows)\n", r.summary_path.c_str(), r.telemetry_path.c_str(), r.telemetry_rows);
-    if (recorder && video_error.empty()) {
-      if (!args.video.video_path.empty()) std::printf("  video:     %s (%lld frames)\n", args.video.video_path.c_str(), static_cast<long long>(recorder->frames()));
-      if (!args.video.frames_dir.empty()) std::printf("  frames:    %s/\n", args.video.frames_dir.c_str());
-    }
-    for (const ExpectationResult& e : r.expectations)
-      std::printf("  %s %-24s %s\n", e.passed ? "pass" : "FAIL", e.name.c_str(), e.reason.c_str());
+    if (!args.quiet) print_report(args, r, recorder.get(), video_error);
     if (!video_error.empty()) {
       std::fprintf(stderr, "error: video: %s (summary and telemetry are written)\n", video_error.c_str());
       return kExitBadInput;

@@ -1,0 +1,113 @@
+// JUnit XML, as CI servers (Jenkins, GitLab, GitHub test reporters) read it.
+
+#include "sim/app/junit.hpp"
+
+#include <cstdio>
+#include <fstream>
+
+namespace hyperdog::sim {
+namespace {
+
+// Length of the valid UTF-8 sequence at s[i], or 0 if it is not one.
+size_t utf8_length(const std::string& s, size_t i) {
+  const auto b = [&](size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned char c = b(i);
+  size_t n = 0;
+  unsigned char lo = 0x80, hi = 0xBF;  // allowed range of the second byte
+  if (c >= 0xC2 && c <= 0xDF) n = 2;
+  else if (c >= 0xE0 && c <= 0xEF) {
+    n = 3;
+    if (c == 0xE0) lo = 0xA0;         // no overlong forms
+    if (c == 0xED) hi = 0x9F;         // no surrogates
+  } else if (c >= 0xF0 && c <= 0xF4) {
+    n = 4;
+    if (c == 0xF0) lo = 0x90;
+    if (c == 0xF4) hi = 0x8F;         // at most U+10FFFF
+  } else
+    return 0;
+  if (i + n > s.size() || b(i + 1) < lo || b(i + 1) > hi) return 0;
+  for (size_t k = 2; k < n; ++k)
+    if (b(i + k) < 0x80 || b(i + k) > 0xBF) return 0;
+  return n;
+}
+
+std::string seconds(double t_s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", t_s);
+  return buf;
+}
+
+}  // namespace
+
+std::string xml_escape(const std::string& text, bool attribute) {
+  std::string out;
+  out.reserve(text.size());
+  for (size_t i = 0; i < text.size();) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x80) {
+      const size_t n = utf8_length(text, i);
+      if (n == 0) {
+        out += '?';
+        ++i;
+      } else {
+        out.append(text, i, n);
+        i += n;
+      }
+      continue;
+    }
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      case '\n': out += attribute ? "&#10;" : "\n"; break;
+      case '\t': out += attribute ? "&#9;" : "\t"; break;
+      case '\r': out += "&#13;"; break;
+      default: out += c < 0x20 ? '?' : static_cast<char>(c);
+    }
+    ++i;
+  }
+  return out;
+}
+
+void write_junit(const SuiteReport& r, const std::string& path) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw SuiteError(path + ": cannot write the JUnit file");
+  const SuiteTotals t = totals(r);
+  const std::string counts = "tests=\"" + std::to_string(r.rows.size()) + "\" failures=\"" + std::to_string(t.failed) +
+                             "\" errors=\"" + std::to_string(t.errors) + "\"";
+  const auto a = [](const std::string& s) { return xml_escape(s, true); };
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  out << "<testsuites name=\"hyperdog\" " << counts << " time=\"" << seconds(r.wall_time_s) << "\">\n";
+  out << "  <testsuite name=\"hyperdog\" " << counts << " skipped=\"0\" time=\"" << seconds(r.wall_time_s) << "\">\n";
+  for (const SuiteRow& row : r.rows) {
+    out << "    <testcase classname=\"hyperdog.scenarios\" name=\"" << a(row.name) << "\" file=\"" << a(row.file)
+        << "\" time=\"" << seconds(row.wall_time_s) << "\"";
+    if (row.outcome == Outcome::kPass) {
+      out << "/>\n";
+      continue;
+    }
+    out << ">\n";
+    if (row.outcome == Outcome::kFail) {
+      // The message lists every failed expectation; the body has one per line.
+      std::string message, body;
+      for (const FailedExpectation& f : row.failures) {
+        message += (message.empty() ? "" : "; ") + f.name + ": " + f.reason;
+        body += f.name + ": " + f.reason + "\n";
+      }
+      if (row.failures.empty()) message = body = "an expectation failed";
+      out << "      <failure type=\"expectation\" message=\"" << a(message) << "\">" << xml_escape(body, false)
+          << "</failure>\n";
+    } else {
+      const char* type = row.signal != 0 ? "crash" : (row.exit_code == -1 ? "bad_scenario" : "run_error");
+      out << "      <error type=\"" << type << "\" message=\"" << a(row.error) << "\">"
+          << xml_escape(row.log_tail.empty() ? row.error : row.log_tail, false) << "</error>\n";
+    }
+    out << "    </testcase>\n";
+  }
+  out << "  </testsuite>\n</testsuites>\n";
+  if (!out.flush()) throw SuiteError(path + ": write failed");
+}
+
+}  // namespace hyperdog::sim

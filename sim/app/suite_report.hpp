@@ -1,0 +1,77 @@
+#pragma once
+// The result of a scenario suite (one shard, or shards merged): one row per scenario, the
+// summary table, suite.json (written by `hyperdog suite`, read by `hyperdog merge`) and JUnit.
+
+#include <cstdint>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hyperdog::sim {
+
+/// A suite.json that is missing, malformed or inconsistent; a bad suite command line.
+class SuiteError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class Outcome { kPass, kFail, kError };
+const char* to_string(Outcome o);  // "pass", "fail", "error"
+
+struct FailedExpectation {
+  std::string name;     // the expectation's name
+  std::string reason;   // its one-line reason from summary.json
+};
+
+/// One scenario of the suite.
+struct SuiteRow {
+  int64_t index = 0;              // position in the whole sorted selection (all shards)
+  std::string name;               // the scenario's name: its output folder and testcase name
+  std::string file;               // the scenario file, as given
+  Outcome outcome = Outcome::kError;
+  int exit_code = -1;             // of `hyperdog run`; -1: not run, or killed by a signal
+  int signal = 0;                 // the signal that killed the run (a crash), 0: none
+  double sim_time_s = 0.0;        // simulated time (0 without a summary)
+  double wall_time_s = 0.0;       // the run's process, start to exit
+  std::vector<FailedExpectation> failures;  // kFail: every failed expectation, file order
+  std::string error;              // kError: one line (bad scenario, crash, run error)
+  std::string log_tail;           // kError: the last lines of run.log (empty if not run)
+};
+
+/// A suite run or a merge of shards. Rows are sorted by index.
+struct SuiteReport {
+  int shard_index = 1;            // K of --shard K/N (a merge: 1)
+  int shard_count = 1;            // N (a merge: 1)
+  int64_t selection_size = 0;     // scenarios in the whole selection, every shard
+  int jobs = 1;                   // runs at once (a merge: the largest of the shards')
+  double wall_time_s = 0.0;       // first start to last exit (a merge: the shards' sum)
+  int shards_merged = 0;          // 0: a suite run; else the number of shard files merged
+  double longest_shard_wall_s = 0.0;  // a merge: the slowest shard's wall time
+  std::vector<SuiteRow> rows;
+};
+
+struct SuiteTotals {
+  int passed = 0;
+  int failed = 0;
+  int errors = 0;
+  double sim_time_s = 0.0;        // sum over the rows
+};
+SuiteTotals totals(const SuiteReport& r);
+
+/// 2 if any row is an error, else 1 if any failed, else 0.
+int exit_code_of(const SuiteReport& r);
+
+/// The first failed expectation's reason (kFail), the error (kError), or "".
+std::string first_reason(const SuiteRow& row);
+
+/// The table (scenario, result, sim time, wall time, x real time, reason) and the
+/// aggregate line: counts, total simulated and wall time, sum of sim time / suite wall time.
+void print_table(const SuiteReport& r, FILE* out);
+
+/// Writes suite.json (throws SuiteError if the file cannot be written).
+void write_suite_json(const SuiteReport& r, const std::string& path);
+/// Reads a suite.json written by write_suite_json; throws SuiteError naming the file.
+SuiteReport read_suite_json(const std::string& path);
+
+}  // namespace hyperdog::sim

@@ -1,0 +1,529 @@
+// `hyperdog suite` and `hyperdog merge` as a user runs them: exit codes, progress, the table,
+// JUnit, shards, crashes and interrupts, and bit-identical telemetry however the suite is split.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <tinyxml2.h>
+#include <unistd.h>
+
+#include <array>
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+const std::string kScenarios = HYPERDOG_SUITE_SCENARIOS;  // tests/sim/app/suite_scenarios
+
+struct Result {
+  int code = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The built hyperdog with `args`, stdout and stderr apart.
+Result hyperdog(const std::string& args) {
+  static int calls = 0;
+  const fs::path err = fs::temp_directory_path() /
+                       ("hyperdog_suite_test_stderr_" + std::to_string(getpid()) + "_" + std::to_string(calls++));
+  Result r;
+  const std::string cmd = std::string(HYPERDOG_BIN) + " " + args + " 2>" + err.string();
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  size_t n = 0;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.err = read(err);
+  fs::remove(err);
+  return r;
+}
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("hyperdog_suite_test_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+// FNV-1a, 64 bit, of a file's bytes.
+uint64_t hash_of(const fs::path& p) {
+  uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : read(p)) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+// Scenario name -> hash of its telemetry.csv, for every run folder under the suite's --out.
+std::map<std::string, uint64_t> telemetry_hashes(const fs::path& out) {
+  std::map<std::string, uint64_t> h;
+  for (const fs::directory_entry& e : fs::directory_iterator(out))
+    if (fs::exists(e.path() / "telemetry.csv")) h[e.path().filename().string()] = hash_of(e.path() / "telemetry.csv");
+  return h;
+}
+
+// A JUnit file read back with an XML parser.
+struct Case {
+  std::string name, classname, result, message, body;  // result: pass, failure, error
+  double time_s = -1.0;
+};
+struct Junit {
+  bool parsed = false;
+  int tests = -1, failures = -1, errors = -1;
+  std::vector<Case> cases;
+};
+Junit read_junit(const fs::path& p) {
+  Junit j;
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(p.string().c_str()) != tinyxml2::XML_SUCCESS) return j;
+  const tinyxml2::XMLElement* suites = doc.FirstChildElement("testsuites");
+  const tinyxml2::XMLElement* suite = suites ? suites->FirstChildElement("testsuite") : nullptr;
+  if (!suite || suite->NextSiblingElement("testsuite")) return j;
+  j.parsed = true;
+  j.tests = suite->IntAttribute("tests", -1);
+  j.failures = suite->IntAttribute("failures", -1);
+  j.errors = suite->IntAttribute("errors", -1);
+  EXPECT_EQ(suites->IntAttribute("tests", -2), j.tests);
+  for (const tinyxml2::XMLElement* c = suite->FirstChildElement("testcase"); c; c = c->NextSiblingElement("testcase")) {
+    Case k;
+    k.name = c->Attribute("name") ? c->Attribute("name") : "";
+    k.classname = c->Attribute("classname") ? c->Attribute("classname") : "";
+    k.time_s = c->DoubleAttribute("time", -1.0);
+    k.result = "pass";
+    for (const char* kind : {"failure", "error"})
+      if (const tinyxml2::XMLElement* f = c->FirstChildElement(kind)) {
+        k.result = kind;
+        k.message = f->Attribute("message") ? f->Attribute("message") : "";
+        k.body = f->GetText() ? f->GetText() : "";
+      }
+    j.cases.push_back(k);
+  }
+  return j;
+}
+
+// JUnit text without its time attributes: what must not depend on how the suite was split.
+std::string without_times(const std::string& xml) { return std::regex_replace(xml, std::regex(" time=\"[^\"]*\""), ""); }
+
+// The live (not zombie) child processes of `parent`.
+std::vector<pid_t> children_of(pid_t parent) {
+  std::vector<pid_t> pids;
+  for (const fs::directory_entry& e : fs::directory_iterator("/proc")) {
+    const std::string n = e.path().filename().string();
+    if (n.find_first_not_of("0123456789") != std::string::npos) continue;
+    // "pid (comm) state ppid ...": the fields after the last ')'.
+    const std::string stat = read(e.path() / "stat");
+    const size_t paren = stat.rfind(')');
+    if (paren == std::string::npos) continue;
+    std::istringstream rest(stat.substr(paren + 1));
+    char state = 0;
+    pid_t ppid = 0;
+    if (rest >> state >> ppid && ppid == parent && state != 'Z') pids.push_back(static_cast<pid_t>(std::stoi(n)));
+  }
+  return pids;
+}
+
+// `hyperdog suite ARGS...` started in the background, stdout and stderr into `log`.
+pid_t start_suite(const std::vector<std::string>& args, const fs::path& log) {
+  std::vector<const char*> argv = {HYPERDOG_BIN, "suite"};
+  for (const std::string& a : args) argv.push_back(a.c_str());
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (!freopen("/dev/null", "r", stdin) || !freopen(log.c_str(), "w", stdout) || dup2(1, 2) < 0) _exit(127);
+    execv(HYPERDOG_BIN, const_cast<char* const*>(argv.data()));
+    _exit(127);
+  }
+  return pid;
+}
+
+// Polls `ready` every 10 ms for at most 20 s.
+template <class F>
+bool wait_until(F ready) {
+  for (const auto t0 = Clock::now(); Clock::now() - t0 < std::chrono::seconds(20);) {
+    if (ready()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
+}
+
+// A scenario file: the robot standing for `duration_s`, or with `extra` lines.
+void write_scenario(const fs::path& f, double duration_s, const std::string& extra = "") {
+  std::ofstream(f) << "model: " << HYPERDOG_MODEL << "\nduration_s: " << duration_s << "\ninitial: {drop_m: 0.01}\n"
+                   << extra;
+}
+
+// ---------------------------------------------------------------------------------------
+// The bundled test scenarios, run each way a test needs (once per test process): --jobs 2,
+// --jobs 1, --jobs 2 again, and in two shards. By name: drop_seed2 (zz_drop.yaml),
+// hold_short, trot_short.
+class SuiteRuns : public testing::Test {
+ protected:
+  static const fs::path& dir() {
+    static const fs::path d = temp_dir("runs_" + std::to_string(getpid()));
+    return d;
+  }
+  static const Result& suite(const std::string& run) {
+    static std::map<std::string, Result> done;
+    const std::string d = dir().string();
+    const std::map<std::string, std::string> args = {
+        {"jobs2", "--jobs 2 --out " + d + "/jobs2 --junit " + d + "/jobs2.xml"},
+        {"jobs1", "--jobs 1 --out " + d + "/jobs1"},
+        {"again", "-j 2 --out " + d + "/again"},
+        {"s1", "--shard 1/2 --jobs 2 --out " + d + "/s1"},
+        {"s2", "--shard 2/2 --jobs 1 --out " + d + "/s2"},
+    };
+    if (!done.count(run)) done[run] = hyperdog("suite " + kScenarios + " " + args.at(run));
+    return done.at(run);
+  }
+  static void TearDownTestSuite() {
+    if (!testing::UnitTest::GetInstance()->current_test_suite()->Failed()) fs::remove_all(dir());
+  }
+  static inline const std::vector<std::string> kNames = {"drop_seed2", "hold_short", "trot_short"};
+};
+
+TEST_F(SuiteRuns, PassingSuiteExitsZeroWithProgressAndTable) {
+  const Result& jobs2 = suite("jobs2");
+  ASSERT_EQ(jobs2.code, 0) << jobs2.out << jobs2.err;
+  // Progress on stderr, one line per finished scenario.
+  EXPECT_TRUE(has(jobs2.err, "suite: 3 scenarios, 2 jobs")) << jobs2.err;
+  for (const char* n : {"[1/3] PASS ", "[2/3] PASS ", "[3/3] PASS "}) EXPECT_TRUE(has(jobs2.err, n)) << n << jobs2.err;
+  EXPECT_TRUE(std::regex_search(jobs2.err, std::regex("PASS +trot_short +2\\.0 s in [0-9.]+ s"))) << jobs2.err;
+  // The table on stdout, sorted by name, and the aggregate line.
+  EXPECT_TRUE(std::regex_search(jobs2.out, std::regex("scenario +result +sim \\[s\\] +wall \\[s\\] +x real time +reason")))
+      << jobs2.out;
+  size_t at = 0;
+  for (const std::string& n : kNames) {
+    const size_t p = jobs2.out.find(n + " ", at);
+    ASSERT_NE(p, std::string::npos) << n << jobs2.out;
+    EXPECT_TRUE(std::regex_search(jobs2.out.substr(p), std::regex("^" + n + " +PASS +[12]\\.00 +[0-9.]+ +[0-9.]+")))
+        << jobs2.out;
+    at = p;
+  }
+  EXPECT_TRUE(std::regex_search(jobs2.out, std::regex("3 passed, 0 failed, 0 errors of 3; 4\\.00 s simulated in "
+                                                       "[0-9.]+ s wall: [0-9.]+x real time \\(2 jobs\\)")))
+      << jobs2.out;
+  // Outputs: one folder per scenario, and suite.json.
+  for (const std::string& n : kNames)
+    for (const char* f : {"summary.json", "telemetry.csv", "run.log"})
+      EXPECT_TRUE(fs::exists(dir() / "jobs2" / n / f)) << n << "/" << f;
+  EXPECT_TRUE(has(read(dir() / "jobs2" / "suite.json"), "\"passed\": 3"));
+}
+
+TEST_F(SuiteRuns, JunitHasOneTestcasePerScenario) {
+  ASSERT_EQ(suite("jobs2").code, 0);
+  const Junit j = read_junit(dir() / "jobs2.xml");
+  ASSERT_TRUE(j.parsed) << read(dir() / "jobs2.xml");
+  EXPECT_EQ(j.tests, 3);
+  EXPECT_EQ(j.failures, 0);
+  EXPECT_EQ(j.errors, 0);
+  ASSERT_EQ(j.cases.size(), 3u);
+  for (size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(j.cases[i].name, kNames[i]);
+    EXPECT_EQ(j.cases[i].classname, "hyperdog.scenarios");
+    EXPECT_EQ(j.cases[i].result, "pass");
+    EXPECT_GT(j.cases[i].time_s, 0.0);
+  }
+}
+
+TEST_F(SuiteRuns, TelemetryIsBitIdenticalAcrossJobsRunsAndShards) {
+  for (const char* run : {"jobs2", "jobs1", "again", "s1", "s2"}) ASSERT_EQ(suite(run).code, 0) << run << suite(run).err;
+  const Result alone = hyperdog("run " + kScenarios + "/trot_short.yaml --out " + (dir() / "alone").string());
+  ASSERT_EQ(alone.code, 0) << alone.err;
+  const auto h2 = telemetry_hashes(dir() / "jobs2"), h1 = telemetry_hashes(dir() / "jobs1"),
+             again = telemetry_hashes(dir() / "again");
+  ASSERT_EQ(h2.size(), 3u);
+  EXPECT_NE(h2.at("hold_short"), h2.at("trot_short"));
+  EXPECT_EQ(h1, h2);     // --jobs 1 and --jobs 2
+  EXPECT_EQ(again, h2);  // the same run twice
+  auto shards = telemetry_hashes(dir() / "s1");
+  shards.merge(telemetry_hashes(dir() / "s2"));
+  EXPECT_EQ(shards, h2);  // two shards
+  EXPECT_EQ(hash_of(dir() / "alone" / "telemetry.csv"), h2.at("trot_short"));  // `hyperdog run` on its own
+}
+
+TEST_F(SuiteRuns, ShardsTakeEveryNthItemAndMergeToTheSingleRun) {
+  ASSERT_EQ(suite("jobs2").code, 0);
+  const Result &shard1 = suite("s1"), &shard2 = suite("s2");
+  ASSERT_EQ(shard1.code, 0) << shard1.err;
+  ASSERT_EQ(shard2.code, 0) << shard2.err;
+  // Items i with i % 2 == K - 1 of the sorted selection.
+  EXPECT_TRUE(has(shard1.err, "suite: 2 scenarios (shard 1/2 of 3)")) << shard1.err;
+  EXPECT_TRUE(has(shard1.out, "drop_seed2 ") && has(shard1.out, "trot_short ") && !has(shard1.out, "hold_short"))
+      << shard1.out;
+  EXPECT_TRUE(has(shard2.out, "hold_short ") && !has(shard2.out, "drop_seed2")) << shard2.out;
+  EXPECT_TRUE(has(shard1.out, "(2 jobs, shard 1/2 of 3)")) << shard1.out;
+  // Merged, in either order: the single run's JUnit but for times, and its table.
+  const std::string d = dir().string();
+  for (const std::string& order : {d + "/s1 " + d + "/s2", d + "/s2 " + d + "/s1/suite.json"}) {
+    const Result m = hyperdog("merge " + order + " --junit " + d + "/merged.xml --out " + d + "/merged");
+    ASSERT_EQ(m.code, 0) << m.out << m.err;
+    EXPECT_EQ(without_times(read(dir() / "merged.xml")), without_times(read(dir() / "jobs2.xml")));
+    EXPECT_TRUE(std::regex_search(m.out, std::regex("3 passed, 0 failed, 0 errors of 3; 4\\.00 s simulated in [0-9.]+ s "
+                                                    "wall summed over 2 shards \\(longest [0-9.]+ s\\): [0-9.]+x real time\\n")))
+        << m.out;
+    for (const std::string& n : kNames) EXPECT_TRUE(has(m.out, n + " ")) << m.out;
+  }
+  // The merged suite.json merges again, alone, to the same JUnit.
+  const Result again = hyperdog("merge " + d + "/merged --junit " + d + "/merged2.xml");
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_EQ(without_times(read(dir() / "merged2.xml")), without_times(read(dir() / "jobs2.xml")));
+}
+
+TEST_F(SuiteRuns, MergeRejectsMissingDuplicatedForeignOrCorruptShards) {
+  for (const char* run : {"jobs2", "s1", "s2"}) ASSERT_EQ(suite(run).code, 0) << run << suite(run).err;
+  const std::string d = dir().string();
+  fs::create_directories(dir() / "corrupt");
+  const std::string s2 = read(dir() / "s2" / "suite.json");
+  std::ofstream(dir() / "corrupt" / "suite.json") << s2.substr(0, s2.size() / 2);
+  fs::create_directories(dir() / "empty");
+  const std::pair<std::string, std::string> cases[] = {
+      {d + "/s1", "shard 2/2 missing"},
+      {d + "/s1 " + d + "/s1", "are both shard 1/2"},
+      {d + "/s1 " + d + "/s2 " + d + "/nope", d + "/nope: no such shard folder"},
+      {d + "/s1 " + d + "/empty", d + "/empty/suite.json: not found"},
+      {d + "/s1 " + d + "/corrupt", d + "/corrupt/suite.json: malformed JSON"},
+      {d + "/s1 " + d + "/jobs2", "are not shards of the same suite"},
+  };
+  for (const auto& [args, message] : cases) {
+    const Result r = hyperdog("merge " + args + " --junit " + d + "/bad.xml");
+    EXPECT_EQ(r.code, 2) << args << r.out << r.err;
+    EXPECT_TRUE(has(r.err, "error: ") && has(r.err, message)) << message << " in: " << r.err;
+  }
+  EXPECT_EQ(hyperdog("merge").code, 2);
+}
+
+// ---------------------------------------------------------------------------------------
+TEST(Suite, BadArgumentsExitTwoBeforeAnyRun) {
+  const fs::path d = temp_dir("bad_args");
+  write_scenario(d / "a.yaml", 0.1);
+  fs::create_directories(d / "dup");
+  write_scenario(d / "dup" / "one.yaml", 0.1, "name: same\n");
+  write_scenario(d / "dup" / "two.yaml", 0.1, "name: same\n");
+  fs::create_directories(d / "empty");
+  std::ofstream(d / "empty" / "notes.txt") << "no scenarios here\n";
+  const std::string a = (d / "a.yaml").string(), out = " --out " + (d / "out").string();
+  const std::pair<std::string, std::string> cases[] = {
+      {a + " --shard 3/2", "--shard 3/2: needs 1 <= K <= N"},
+      {a + " --shard 0/2", "--shard 0/2: needs 1 <= K <= N"},
+      {a + " --shard x", "--shard 'x': must be K/N"},
+      {a + " --shard 1/", "--shard '1/': must be K/N"},
+      {a + " --jobs 0", "--jobs"},
+      {(d / "missing").string(), (d / "missing").string() + ": no such file or folder"},
+      {(d / "empty").string(), (d / "empty").string() + ": no scenario files"},
+      {(d / "dup").string(), "duplicate scenario name 'same': " + (d / "dup" / "one.yaml").string() + " and " +
+                                 (d / "dup" / "two.yaml").string()},
+      {a + " " + a, "the same scenario file given twice"},
+      {a + " --camera orbit", "camera"},
+  };
+  for (const auto& [args, message] : cases) {
+    const Result r = hyperdog("suite " + args + out);
+    EXPECT_EQ(r.code, 2) << args << r.out << r.err;
+    EXPECT_TRUE(has(r.err, message)) << message << " in: " << r.err;
+    EXPECT_FALSE(fs::exists(d / "out" / "a")) << args;  // nothing ran
+  }
+  EXPECT_EQ(hyperdog("suite " + a).code, 2);  // --out is required
+}
+
+TEST(Suite, HelpAndRunQuiet) {
+  for (const char* sub : {"suite --help", "merge --help"}) {
+    const Result r = hyperdog(sub);
+    EXPECT_EQ(r.code, 0) << sub << r.err;
+    EXPECT_TRUE(has(r.out, "Usage")) << sub;
+  }
+  EXPECT_TRUE(has(hyperdog("suite --help").out, "--shard")) << "documents sharding";
+  // `run --quiet`: the outputs, nothing printed.
+  const fs::path d = temp_dir("quiet");
+  write_scenario(d / "q.yaml", 0.2);
+  const Result q = hyperdog("run " + (d / "q.yaml").string() + " --quiet --out " + (d / "out").string());
+  EXPECT_EQ(q.code, 0) << q.err;
+  EXPECT_EQ(q.out + q.err, "");
+  EXPECT_TRUE(fs::exists(d / "out" / "summary.json"));
+}
+
+TEST(Suite, BadScenariosAreErrorsAndTheOthersStillRun) {
+  const fs::path d = temp_dir("bad_scenario");
+  write_scenario(d / "good.yaml", 0.5);
+  write_scenario(d / "typo.yaml", 0.5, "duraton_s: 1\n");
+  write_scenario(d / "rate.yaml", 0.5, "telemetry: {rate_Hz: 300}\n");  // fails in the run, not the parser
+  const Result r = hyperdog("suite " + d.string() + " --jobs 2 --out " + (d / "out").string() + " --junit " +
+                            (d / "junit.xml").string());
+  EXPECT_EQ(r.code, 2) << r.out << r.err;
+  // The good one ran; the others are errors with their reasons.
+  EXPECT_TRUE(fs::exists(d / "out" / "good" / "telemetry.csv"));
+  EXPECT_TRUE(has(r.out, "1 passed, 0 failed, 2 errors of 3")) << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("typo +ERROR .*unknown key 'duraton_s'"))) << r.out;
+  EXPECT_TRUE(std::regex_search(r.err, std::regex("ERROR typo +.*typo\\.yaml:4: .*unknown key 'duraton_s'"))) << r.err;
+  const Junit j = read_junit(d / "junit.xml");
+  ASSERT_TRUE(j.parsed);
+  EXPECT_EQ(j.tests, 3);
+  EXPECT_EQ(j.failures, 0);
+  EXPECT_EQ(j.errors, 2);
+  ASSERT_EQ(j.cases.size(), 3u);
+  EXPECT_EQ(j.cases[0].name, "good");
+  EXPECT_EQ(j.cases[0].result, "pass");
+  EXPECT_EQ(j.cases[1].name, "rate");
+  EXPECT_EQ(j.cases[1].result, "error");
+  EXPECT_TRUE(has(j.cases[1].message, "telemetry rate")) << j.cases[1].message;
+  EXPECT_TRUE(has(j.cases[1].body, "error: ")) << j.cases[1].body;  // run.log's last lines
+  EXPECT_TRUE(has(read(d / "out" / "rate" / "run.log"), j.cases[1].message));
+  EXPECT_EQ(j.cases[2].name, "typo");
+  EXPECT_TRUE(has(j.cases[2].message, "typo.yaml:4: ")) << j.cases[2].message;
+}
+
+TEST(Suite, ACrashIsAnErrorForThatScenarioOnly) {
+  const fs::path d = temp_dir("crash");
+  write_scenario(d / "a_short.yaml", 0.5);
+  write_scenario(d / "b_long.yaml", 600.0);
+  write_scenario(d / "c_short.yaml", 0.5);
+  const fs::path out = d / "out";
+  const pid_t suite = start_suite({d.string(), "--jobs", "1", "--out", out.string()}, d / "log.txt");
+  ASSERT_GT(suite, 0);
+  // One run at a time, in name order: once b_long has started, the suite's one child is it.
+  std::vector<pid_t> kids;
+  ASSERT_TRUE(wait_until([&] {
+    kids = children_of(suite);
+    return fs::exists(out / "b_long" / "run.log") && kids.size() == 1;
+  }));
+  kill(kids[0], SIGSEGV);
+  int status = 0;
+  ASSERT_EQ(waitpid(suite, &status, 0), suite);
+  const std::string log = read(d / "log.txt");
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << status << log;
+  EXPECT_TRUE(std::regex_search(log, std::regex("b_long +ERROR .*crashed: signal 11 \\(Segmentation fault\\)"))) << log;
+  EXPECT_TRUE(has(log, "2 passed, 0 failed, 1 error of 3")) << log;
+  EXPECT_TRUE(fs::exists(out / "c_short" / "telemetry.csv"));  // the suite went on
+}
+
+TEST(Suite, InterruptStopsEveryRun) {
+  const fs::path d = temp_dir("interrupt");
+  write_scenario(d / "long_a.yaml", 600.0);
+  write_scenario(d / "long_b.yaml", 600.0);
+  const fs::path out = d / "out";
+  const pid_t suite = start_suite({d.string(), "--jobs", "2", "--out", out.string()}, d / "log.txt");
+  ASSERT_GT(suite, 0);
+  // Both runs going, then SIGINT to the suite alone: it stops both and writes no suite.json.
+  std::vector<pid_t> kids;
+  ASSERT_TRUE(wait_until([&] {
+    kids = children_of(suite);
+    return kids.size() == 2;
+  }));
+  const auto t_int = Clock::now();
+  kill(suite, SIGINT);
+  int status = 0;
+  ASSERT_EQ(waitpid(suite, &status, 0), suite);
+  EXPECT_LT(Clock::now() - t_int, std::chrono::seconds(5));
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 128 + SIGINT) << status;
+  for (pid_t k : kids) EXPECT_TRUE(kill(k, 0) == -1 && errno == ESRCH) << k << " still runs";
+  EXPECT_FALSE(fs::exists(out / "suite.json"));
+  EXPECT_TRUE(has(read(d / "log.txt"), "interrupted (Interrupt): stopped 2 running scenarios")) << read(d / "log.txt");
+}
+
+TEST(Suite, VideoPerScenarioOnRequest) {
+  const fs::path d = temp_dir("video");
+  write_scenario(d / "clip.yaml", 0.5);
+  const Result r = hyperdog("suite " + (d / "clip.yaml").string() + " --out " + (d / "out").string() +
+                            " --video --camera side --fps 10 --width 160 --height 120");
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_GT(fs::file_size(d / "out" / "clip" / "video.mp4"), 500u);
+  EXPECT_TRUE(has(read(d / "out" / "clip" / "run.log"), "(5 frames)")) << read(d / "out" / "clip" / "run.log");
+}
+
+// Needs the expectation kinds (scenarios/README.md, "expect"): skipped until they parse.
+TEST(Suite, FailedExpectationsFailTheSuiteWithTheirReasons) {
+  const fs::path d = temp_dir("expect");
+  const Result probe = hyperdog("run " + kScenarios + "/expect/hold_no_fall.yaml --out " + (d / "probe").string());
+  if (has(probe.err, "not implemented yet")) GTEST_SKIP() << "the `expect:` parser has not landed: " << probe.err;
+  const Result r = hyperdog("suite " + kScenarios + "/expect --out " + (d / "out").string() + " --junit " +
+                            (d / "junit.xml").string());
+  EXPECT_EQ(r.code, 1) << r.out << r.err;
+  EXPECT_TRUE(has(r.out, "1 passed, 1 failed, 0 errors of 2")) << r.out;
+  // The failure's reason is the one in the run's summary.json.
+  const std::string summary = read(d / "out" / "hold_must_walk" / "summary.json");
+  const Junit j = read_junit(d / "junit.xml");
+  ASSERT_TRUE(j.parsed);
+  EXPECT_EQ(j.failures, 1);
+  EXPECT_EQ(j.errors, 0);
+  ASSERT_EQ(j.cases.size(), 2u);
+  EXPECT_EQ(j.cases[0].name, "hold_must_walk");
+  EXPECT_EQ(j.cases[0].result, "failure");
+  const std::string prefix = "distance: ";
+  ASSERT_TRUE(j.cases[0].message.rfind(prefix, 0) == 0) << j.cases[0].message;
+  EXPECT_TRUE(has(summary, "\"reason\": \"" + j.cases[0].message.substr(prefix.size()) + "\"")) << summary;
+  EXPECT_TRUE(has(r.out, j.cases[0].message)) << r.out;  // the table's reason column
+  EXPECT_EQ(j.cases[1].result, "pass");
+}
+
+// ---------------------------------------------------------------------------------------
+// Merge on hand-written shard files: failures and errors, XML escaping, exit codes.
+TEST(Merge, CarriesFailuresAndErrorsEscaped) {
+  const fs::path d = temp_dir("merge_synthetic");
+  const auto row = [](int index, const char* name, const char* result, int code, const char* failures,
+                      const char* error) {
+    return std::string("{\"index\": ") + std::to_string(index) + ", \"name\": \"" + name + "\", \"file\": \"s/" + name +
+           ".yaml\", \"result\": \"" + result + "\", \"exit_code\": " + std::to_string(code) +
+           ", \"signal\": 0, \"sim_time_s\": 2.5, \"wall_time_s\": 0.5, \"failures\": [" + failures +
+           "], \"error\": \"" + error + "\", \"log_tail\": \"\"}";
+  };
+  const auto shard = [](int k, int n, const std::string& rows) {
+    return "{\"format\": \"hyperdog-suite-1\", \"shard\": {\"index\": " + std::to_string(k) + ", \"count\": " +
+           std::to_string(n) + "}, \"selection_size\": 3, \"jobs\": 2, \"shards_merged\": 0, "
+           "\"longest_shard_wall_s\": 0, \"results\": [" + rows + "], \"aggregate\": {\"wall_time_s\": 1.0}}\n";
+  };
+  const std::string reason = R"(moved 0.01 m < 1 m & \"fast\" <x> 'q')";
+  fs::create_directories(d / "a");
+  fs::create_directories(d / "b");
+  std::ofstream(d / "a" / "suite.json")
+      << shard(1, 2, row(0, "alpha", "fail", 1, ("{\"name\": \"distance\", \"reason\": \"" + reason + "\"}").c_str(), "") +
+                         ", " + row(2, "gamma", "error", 2, "", R"(gamma.yaml:3: bad \"x\"\nsecond line)"));
+  std::ofstream(d / "b" / "suite.json") << shard(2, 2, row(1, "beta", "pass", 0, "", ""));
+  const Result r = hyperdog("merge " + (d / "b").string() + " " + (d / "a").string() + " --junit " + (d / "j.xml").string());
+  EXPECT_EQ(r.code, 2) << r.out << r.err;
+  const Junit j = read_junit(d / "j.xml");
+  ASSERT_TRUE(j.parsed) << read(d / "j.xml");
+  EXPECT_EQ(j.tests, 3);
+  EXPECT_EQ(j.failures, 1);
+  EXPECT_EQ(j.errors, 1);
+  ASSERT_EQ(j.cases.size(), 3u);
+  EXPECT_EQ(j.cases[0].name, "alpha");
+  EXPECT_EQ(j.cases[0].result, "failure");
+  EXPECT_EQ(j.cases[0].message, "distance: moved 0.01 m < 1 m & \"fast\" <x> 'q'");
+  EXPECT_EQ(j.cases[1].result, "pass");
+  EXPECT_EQ(j.cases[2].result, "error");
+  EXPECT_EQ(j.cases[2].message, "gamma.yaml:3: bad \"x\"\nsecond line");
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("alpha +FAIL +2\\.50 +0\\.50 +5\\.0  distance: moved 0\\.01 m"))) << r.out;
+  EXPECT_TRUE(has(r.out, "1 passed, 1 failed, 1 error of 3; 7.50 s simulated in 2.00 s wall summed over 2 shards"))
+      << r.out;
+  // Without the error: exit code 1.
+  std::ofstream(d / "a" / "suite.json")
+      << shard(1, 2, row(0, "alpha", "fail", 1, "{\"name\": \"d\", \"reason\": \"r\"}", "") + ", " +
+                         row(2, "gamma", "pass", 0, "", ""));
+  EXPECT_EQ(hyperdog("merge " + (d / "a").string() + " " + (d / "b").string()).code, 1);
+  // A scenario in two shards.
+  std::ofstream(d / "b" / "suite.json") << shard(2, 2, row(1, "alpha", "pass", 0, "", ""));
+  const Result twice = hyperdog("merge " + (d / "a").string() + " " + (d / "b").string());
+  EXPECT_EQ(twice.code, 2);
+  EXPECT_TRUE(has(twice.err, "scenario 'alpha' appears in both")) << twice.err;
+}
+
+}  // namespace
