@@ -15,3 +15,11 @@ hold:
   kd: 1.0
 telemetry:
   rate_Hz: 100
+expect:
+  - no_fall: {}
+  - distance: {max_m: 0.005, from_s: 1}
+  - height: {min_m: 0.225, max_m: 0.24, from_s: 1}
+  - max_tilt: {max_deg: 1}
+  - max_tracking_error: {max_deg: 3, from_s: 1}
+  - max_servo_current: {max_A: 1.0, from_s: 1}
+  - event: {event: standing, within_s: 1.0}

@@ -17,3 +17,13 @@ gamepad:
     - {t: 9.0, tap: back}
 telemetry:
   rate_Hz: 100
+expect:
+  - no_fall: {}
+  - distance: {min_m: 0.85, max_m: 1.2, direction_deg: 0}
+  - heading_change: {min_deg: -10, max_deg: 10}
+  - max_tilt: {max_deg: 8}
+  - height: {min_m: 0.22, max_m: 0.25}
+  - max_stance_slip: {max_m: 0.025}
+  - max_tracking_error: {max_deg: 25}
+  - max_servo_current: {max_A: 10.0}   # above stall (5.8 A) only while back-driven
+  - event: {event: stopped, within_s: 1.5, after: 9.0}

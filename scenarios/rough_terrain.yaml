@@ -1,0 +1,19 @@
+# Procedural rough ground (value noise, +-15 mm) under a short-swing trot.
+name: rough_terrain
+description: Short-swing trot forward over seeded rough ground with 15 mm amplitude and 0.3 m wavelength.
+model: ../models/hyperdog.urdf
+seed: 13
+duration_s: 10.0
+initial:
+  drop_m: 0.005
+terrain:
+  pieces:
+    - rough: {amplitude_m: 0.015, wavelength_m: 0.3, cell_m: 0.04, size_m: [4, 2], origin_m: [-1, -1, 0], seed: 7}
+gamepad:
+  events:
+    - {t: 0.5, tap: start}
+    - {t: 1.0, tap: y}
+    - {t: 1.5, tap: back}
+    - {t: 2.0, axis: right_y, ramp_to: 0.4, over: 0.5}
+    - {t: 8.0, axis: right_y, ramp_to: 0.0, over: 0.5}
+    - {t: 9.0, tap: back}

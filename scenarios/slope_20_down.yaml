@@ -1,0 +1,19 @@
+# Short-swing trot from a plateau down a 20 deg ramp onto flat ground.
+name: slope_20_down
+description: Short-swing trot from a plateau down a 20 deg ramp onto flat ground.
+model: ../models/hyperdog.urdf
+seed: 11
+duration_s: 12.0
+initial:
+  drop_m: 0.002
+terrain:
+  pieces:
+    - slope: {angle_deg: 20, start_x_m: 0.35, length_m: 1.2, width_m: 1.5, plateau_m: 1.0, down: true, name: ramp}
+gamepad:
+  events:
+    - {t: 0.5, tap: start}
+    - {t: 1.0, tap: y}
+    - {t: 1.5, tap: back}
+    - {t: 2.0, axis: right_y, ramp_to: 0.4, over: 0.5}
+    - {t: 10.0, axis: right_y, ramp_to: 0.0, over: 0.5}
+    - {t: 11.0, tap: back}
