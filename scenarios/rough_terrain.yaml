@@ -17,3 +17,9 @@ gamepad:
     - {t: 2.0, axis: right_y, ramp_to: 0.4, over: 0.5}
     - {t: 8.0, axis: right_y, ramp_to: 0.0, over: 0.5}
     - {t: 9.0, tap: back}
+expect:
+  - no_fall: {}
+  - distance: {min_m: 0.8, direction_deg: 0}
+  - max_tilt: {max_deg: 8}
+  - height: {min_m: 0.2, max_m: 0.28, name: body_height_above_the_ground}
+  - heading_change: {min_deg: -10, max_deg: 10}

@@ -17,3 +17,10 @@ gamepad:
     - {t: 2.0, axis: right_y, ramp_to: 0.4, over: 0.5}
     - {t: 10.0, axis: right_y, ramp_to: 0.0, over: 0.5}
     - {t: 11.0, tap: back}
+expect:
+  - no_fall: {}
+  - distance: {min_m: 1.4, direction_deg: 0}
+  - signal: {signal: z_m, stat: final, max: 0.26, name: reached_the_bottom}
+  - signal: {signal: pitch_deg, stat: max, max: 6, name: body_kept_level}
+  - signal: {signal: pitch_deg, stat: min, min: -6, name: body_kept_level_min}
+  - max_tilt: {max_deg: 8}

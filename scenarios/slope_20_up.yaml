@@ -9,6 +9,11 @@ initial:
 terrain:
   pieces:
     - slope: {angle_deg: 20, start_x_m: 0.35, length_m: 1.2, width_m: 1.5, plateau_m: 1.5, name: ramp}
+controller:
+  # Levelling the body against gravity on 20 deg would ask the legs for more than they reach
+  # (the IK clamps two or three legs and the robot stalls at the ramp's foot); the body
+  # follows the slope instead.
+  attitude_feedback: false
 gamepad:
   events:
     - {t: 0.5, tap: start}
@@ -17,3 +22,9 @@ gamepad:
     - {t: 2.0, axis: right_y, ramp_to: 0.4, over: 0.5}
     - {t: 10.0, axis: right_y, ramp_to: 0.0, over: 0.5}
     - {t: 11.0, tap: back}
+expect:
+  - no_fall: {}
+  - distance: {min_m: 0.7, direction_deg: 0}
+  - signal: {signal: z_m, stat: final, min: 0.38, name: climbed}           # 0.14 m up the ramp
+  - signal: {signal: pitch_deg, stat: min, min: -27, name: body_along_the_slope}
+  - max_tilt: {max_deg: 25}

@@ -3,7 +3,7 @@ name: steps_4cm
 description: Short-swing trot up three 4 cm steps (30 cm run) onto a landing.
 model: ../models/hyperdog.urdf
 seed: 12
-duration_s: 12.0
+duration_s: 16.0
 initial:
   drop_m: 0.002
 terrain:
@@ -17,5 +17,11 @@ gamepad:
     - {t: 1.25, axis: dpad_y, value: 0}
     - {t: 1.5, tap: back}
     - {t: 2.0, axis: right_y, ramp_to: 0.4, over: 0.5}
-    - {t: 10.0, axis: right_y, ramp_to: 0.0, over: 0.5}
-    - {t: 11.0, tap: back}
+    - {t: 14.0, axis: right_y, ramp_to: 0.0, over: 0.5}
+    - {t: 15.0, tap: back}
+expect:
+  - no_fall: {}
+  - signal: {signal: z_m, stat: final, min: 0.35, name: climbed_three_steps}  # +0.12 m
+  - distance: {min_m: 1.0, direction_deg: 0}
+  - max_tilt: {max_deg: 12}
+  - heading_change: {min_deg: -20, max_deg: 20}

@@ -26,6 +26,11 @@ add_dependencies(cli_test hyperdog)
 hyperdog_sim_test(twin_test twin/twin_test.cpp)
 hyperdog_sim_test(firmware_loop_test run/firmware_loop_test.cpp)
 hyperdog_sim_test(trot_test run/trot_test.cpp)
+hyperdog_sim_test(bundled_scenarios_test run/bundled_scenarios_test.cpp)
+# The issue's check: the whole bundled suite passes, two runs at a time, with a JUnit report.
+add_test(NAME sim.BundledSuite COMMAND hyperdog suite ${HYPERDOG_SCENARIO_DIR} --jobs 2
+         --junit ${CMAKE_CURRENT_BINARY_DIR}/bundled_suite/report.xml --out ${CMAKE_CURRENT_BINARY_DIR}/bundled_suite)
+set_tests_properties(sim.BundledSuite PROPERTIES LABELS "sim;suite" PROCESSORS 2)
 hyperdog_sim_test(disturbance_yaml_test scenario/disturbance_yaml_test.cpp)
 hyperdog_sim_test(disturbance_test run/disturbance_test.cpp)
 hyperdog_sim_test(suite_test app/suite_test.cpp)
