@@ -111,6 +111,20 @@ TEST(Cli, BadScenarioInputExitsTwo) {
       {"matches no moving joint", model + "duration_s: 1\ninitial:\n  joints_deg:\n    nope_*: 3\n"},
       {"key 'model': model file not found", "model: missing.urdf\nduration_s: 1\n"},
       {"malformed YAML", "model: [\n"},
+      // The scenario format's sections: each error names the line and the key.
+      {":6: key 'gamepad.events[1].t': events must be in time order",
+       model + "duration_s: 5\ngamepad:\n  events:\n    - {t: 2, tap: start}\n    - {t: 1, tap: back}\n"},
+      {":5: key 'gamepad.events[0].t': must be >= 0", model + "duration_s: 5\ngamepad:\n  events:\n    - {t: -1, tap: start}\n"},
+      {":5: key 'gamepad.events[0].value': axis values must be in [-1, 1]",
+       model + "duration_s: 5\ngamepad:\n  events:\n    - {t: 1, axis: right_y, value: 1.5}\n"},
+      {":5: key 'gamepad.events[0].tap': unknown button 'jump'",
+       model + "duration_s: 5\ngamepad:\n  events:\n    - {t: 1, tap: jump}\n"},
+      {":4: key 'expect[0].max_tilt.max_degs': unknown key", model + "duration_s: 5\nexpect:\n  - max_tilt: {max_degs: 3}\n"},
+      {":4: key 'disturbances[0].push.t'", model + "duration_s: 5\ndisturbances:\n  - push: {t: .nan, impulse_Ns: [0, 1, 0]}\n"},
+      {":4: key 'disturbances[0].push.impulse_Ns'",
+       model + "duration_s: 5\ndisturbances:\n  - push: {t: 1, impulse_Ns: sideways}\n"},
+      {"missing.png", model + "duration_s: 5\nterrain:\n  pieces:\n    - heightfield: {file: missing.png, cell_m: 0.02, height_m: 0.05}\n"},
+      {":6: key 'terrain.pieces[0].slope.angle_deg': must be in (0, 60)", model + "duration_s: 5\nterrain:\n  pieces:\n    - slope:\n        angle_deg: 70\n        length_m: 1\n"},
   };
   int i = 0;
   for (const auto& [expected, text] : cases) {
@@ -121,6 +135,13 @@ TEST(Cli, BadScenarioInputExitsTwo) {
     EXPECT_NE(r.output.find(expected), std::string::npos) << expected << " in: " << r.output;
     EXPECT_NE(r.output.find(f.filename().string()) , std::string::npos) << r.output;
   }
+}
+
+TEST(Cli, MissingScenarioFileExitsTwo) {
+  const fs::path d = temp_dir("missing_scenario");
+  const Result r = run("run " + (d / "no_such.yaml").string() + " --out " + (d / "out").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("no_such.yaml: cannot open the scenario file"), std::string::npos) << r.output;
 }
 
 TEST(Cli, UnwritableOutputExitsTwo) {
