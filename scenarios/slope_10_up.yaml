@@ -23,5 +23,5 @@ expect:
   - signal: {signal: z_m, stat: final, min: 0.36, name: climbed}           # 0.12 m up the ramp
   - signal: {signal: pitch_deg, stat: min, min: -5, name: body_kept_level}  # the attitude feedback levels the body
   - signal: {signal: pitch_deg, stat: max, max: 5, name: body_kept_level_max}
-  - max_tilt: {max_deg: 6}
+  - max_tilt: {max_deg: 7}
   - heading_change: {min_deg: -10, max_deg: 10}

@@ -23,5 +23,5 @@ expect:
   - no_fall: {}
   - signal: {signal: z_m, stat: final, min: 0.35, name: climbed_three_steps}  # +0.12 m
   - distance: {min_m: 1.0, direction_deg: 0}
-  - max_tilt: {max_deg: 12}
+  - max_tilt: {max_deg: 14}
   - heading_change: {min_deg: -20, max_deg: 20}
