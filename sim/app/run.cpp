@@ -50,7 +50,9 @@ int run_command(const RunArgs& args) {
       std::error_code ec;
       std::filesystem::create_directories(args.out_dir, ec);  // videos often go next to the summary
       recorder = std::make_unique<RunRecorder>(args.video, s);
-      o.observer = [&recorder](const ScenarioSim& sim, int64_t steps) { (*recorder)(sim, steps); };
+      o.observer = [&recorder](const ScenarioSim& sim, int64_t steps, const ExpectationTracker& expectations) {
+        (*recorder)(sim, steps, expectations);
+      };
     }
     const RunResult r = run_scenario(s, o);
     std::string video_error = r.observer_error;

@@ -35,7 +35,16 @@ struct RunRecorder::Impl {
   std::optional<render::PngSequenceWriter> pngs;
   int64_t frame_limit = 0;
   int64_t frames = 0;
+  bool has_expectations = false;
+  bool failed = false;
   render::FrameState state;
+
+  // On the last frame (1/fps before the end) the verdict as it stands then.
+  static bool passes_at_end(const ExpectationTracker& e) {
+    for (const ExpectationResult& r : e.results())
+      if (!r.passed) return false;
+    return true;
+  }
 
   Impl(const VideoArgs& a, const Scenario& s)
       : model(load_urdf(s.model_path)), scenario_name(s.name), duration_s(s.duration_s),
@@ -45,13 +54,14 @@ struct RunRecorder::Impl {
     if (!a.video_path.empty()) video.emplace(a.video_path, a.render.width, a.render.height, a.render.fps);
     if (!a.frames_dir.empty()) pngs.emplace(a.frames_dir);
     frame_limit = sampler.frame_count(duration_s);
+    has_expectations = !s.expectations.empty();
   }
 };
 
 RunRecorder::RunRecorder(const VideoArgs& args, const Scenario& scenario) : impl_(std::make_unique<Impl>(args, scenario)) {}
 RunRecorder::~RunRecorder() = default;
 
-void RunRecorder::operator()(const ScenarioSim& sim, int64_t steps_done) {
+void RunRecorder::operator()(const ScenarioSim& sim, int64_t steps_done, const ExpectationTracker& expectations) {
   Impl& r = *impl_;
   const int64_t k = r.sampler.frame_at_step(steps_done);
   if (k < 0 || k >= r.frame_limit) return;
@@ -69,7 +79,11 @@ void RunRecorder::operator()(const ScenarioSim& sim, int64_t steps_done) {
   h.vx = v.x();
   h.vy = v.y();
   h.wz = robot.base_angular_velocity().z();
-  h.status = "running";
+  // FAIL from the frame on which an expectation has failed for good; PASS on the last frame
+  // when every expectation holds (a scenario without expectations stays "running").
+  if (!r.failed) r.failed = !r.has_expectations ? false : expectations.failed_so_far();
+  const bool last = k == r.frame_limit - 1;
+  h.status = r.failed ? "FAIL" : (last && r.has_expectations && r.passes_at_end(expectations)) ? "PASS" : "running";
   if (const controller::ControllerOutput* o = sim.controller_output()) {
     h.cmd_vx = o->vx_mps;
     h.cmd_vy = o->vy_mps;

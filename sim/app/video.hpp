@@ -24,7 +24,7 @@ class RunRecorder {
   RunRecorder(const VideoArgs& args, const Scenario& scenario);
   ~RunRecorder();
   /// Observer for RunOptions::observer.
-  void operator()(const ScenarioSim& sim, int64_t steps_done);
+  void operator()(const ScenarioSim& sim, int64_t steps_done, const ExpectationTracker& expectations);
   /// Closes the video (flushes the encoder); throws RenderError on failure.
   void finish();
   int64_t frames() const;

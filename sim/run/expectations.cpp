@@ -127,6 +127,7 @@ struct ExpectationTracker::Impl {
   std::vector<double> pd_target_rad;
   double last_yaw_rad = 0.0;
   double yaw_unwrapped_rad = 0.0;
+  int64_t last_step = 0;  // the last step observed
 
   void observe(const ScenarioSim& sim, const StanceSlip* slip);
   void frame(const ScenarioSim& sim, Frame& f);
@@ -356,6 +357,7 @@ void ExpectationTracker::Impl::observe(const ScenarioSim& sim, const StanceSlip*
   Frame f;
   frame(sim, f);
   const int64_t k = f.step;
+  last_step = k;
   const double t = f.t_s;
   const TwinReadout* r = sim.twin() ? &sim.twin()->readout() : nullptr;
   const controller::ControllerOutput* c = sim.controller_output();
@@ -620,6 +622,37 @@ ExpectationResult ExpectationTracker::Impl::result(const Track& tr) const {
     }
   }
   return res;
+}
+
+bool ExpectationTracker::failed_so_far() const {
+  const Impl& m = *impl_;
+  for (const Track& tr : m.tracks) {
+    const Expectation& e = tr.e;
+    bool settled = false;  // the verdict can no longer change
+    switch (e.kind) {
+      case ExpectKind::kNoFall:
+      case ExpectKind::kHeight:
+      case ExpectKind::kMaxTilt:
+      case ExpectKind::kMaxStanceSlip:
+      case ExpectKind::kMaxTrackingError:
+      case ExpectKind::kMaxPawCompression:
+      case ExpectKind::kMaxServoCurrent:
+        settled = m.last_step >= tr.from_step;  // a bound once exceeded stays exceeded
+        break;
+      case ExpectKind::kSignal:  // a maximum above its max, or a minimum below its min
+        settled = m.last_step >= tr.from_step && ((e.stat == ExpectStat::kMax && e.has_max && !e.has_min) ||
+                                                  (e.stat == ExpectStat::kMin && e.has_min && !e.has_max));
+        break;
+      case ExpectKind::kEvent:  // the deadline has passed
+        settled = m.last_step > tr.deadline_step;
+        break;
+      default:
+        settled = m.last_step >= tr.to_step;
+        break;
+    }
+    if (settled && !m.result(tr).passed) return true;
+  }
+  return false;
 }
 
 std::vector<ExpectationResult> ExpectationTracker::results() const {

@@ -38,6 +38,10 @@ class ExpectationTracker {
   ~ExpectationTracker();
   /// After every physics step; `slip` has been updated for this step. Allocates nothing.
   void update(const ScenarioSim& sim, const StanceSlip& slip);
+  /// Whether an expectation has already failed for good (a maximum exceeded, a fall, an event
+  /// past its deadline), e.g. for a live pass/fail display; builds result strings, so call it
+  /// at frame rate, not every step.
+  bool failed_so_far() const;
   /// The results at the end of the run, in the scenario file's order.
   std::vector<ExpectationResult> results() const;
 

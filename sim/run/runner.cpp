@@ -141,7 +141,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
   auto observe = [&](int64_t steps_done) {
     if (!options.observer || !res.observer_error.empty()) return;
     try {
-      options.observer(sim, steps_done);
+      options.observer(sim, steps_done, expectations);
     } catch (const std::exception& e) {
       res.observer_error = e.what();
     }

@@ -30,7 +30,8 @@ struct RunOptions {
   /// Called with the state before the first step (0) and after every step (steps done), e.g.
   /// to render video frames. An exception from it is reported in RunResult::observer_error
   /// and the summary; the run, its telemetry and its summary go on without the observer.
-  std::function<void(const ScenarioSim&, int64_t steps_done)> observer;
+  /// The tracker tells how the expectations stand so far.
+  std::function<void(const ScenarioSim&, int64_t steps_done, const ExpectationTracker& expectations)> observer;
 };
 
 struct RunResult {

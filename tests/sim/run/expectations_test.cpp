@@ -254,6 +254,34 @@ TEST(Expectations, TrotAndLinkLoss) {
   RecordProperty("results", all(r));
 }
 
+// failed_so_far(), the live verdict (the video HUD's FAIL): settled failures only.
+std::vector<std::pair<double, bool>> live_verdicts(const std::string& yaml, const std::string& tag) {
+  const Scenario s = parse_scenario(yaml, "expectations_test_" + tag + ".yaml");
+  RunOptions o;
+  o.out_dir = (fs::temp_directory_path() / ("hyperdog_expectations_test_" + tag)).string();
+  std::vector<std::pair<double, bool>> seen;
+  o.observer = [&](const ScenarioSim& sim, int64_t steps, const ExpectationTracker& e) {
+    if (steps % 100 == 0) seen.emplace_back(sim.world().time_s(), e.failed_so_far());
+  };
+  run_scenario(s, o);
+  return seen;
+}
+
+TEST(Expectations, LiveVerdictFailsOnlyOnceSettled) {
+  // Standing: a minimum distance not yet reached is not a failure before the window ends.
+  const auto standing = live_verdicts(kStand + "gamepad:\n  events:\n    - {t: 0.1, tap: start}\n" +
+                                          "expect:\n"
+                                          "  - distance: {min_m: 0.1}\n"
+                                          "  - event: {event: walking, within_s: 1.0}\n",
+                                      "live_standing");
+  ASSERT_FALSE(standing.empty());
+  for (const auto& [t, failed] : standing) EXPECT_EQ(failed, t > 1.0 + 1e-9) << "t = " << t;  // the event's deadline
+  // Tilted from the start: max_tilt fails at once.
+  const auto tilted = live_verdicts(kTilted + "expect:\n  - max_tilt: {max_deg: 10}\n", "live_tilted");
+  ASSERT_FALSE(tilted.empty());
+  EXPECT_TRUE(tilted.front().second);
+}
+
 TEST(Expectations, PdHoldTrackingError) {
   const Results r = run("model: {file: " HYPERDOG_MODEL
                         ", actuator_models: false}\n"
