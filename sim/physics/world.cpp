@@ -92,6 +92,17 @@ constexpr double kFrictionRegularization_radps = 0.02;
 
 namespace {
 
+// Bullet's default pools hold 4096 manifolds and collision algorithms and are zeroed at
+// construction: 20 ms of page faults per world, as long as a whole short scenario's physics.
+// One robot on a few terrain pieces has some 20 overlapping pairs; beyond the pools Bullet
+// allocates from the heap, with the same results.
+btDefaultCollisionConstructionInfo small_pools() {
+  btDefaultCollisionConstructionInfo info;
+  info.m_defaultMaxPersistentManifoldPoolSize = 256;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = 256;
+  return info;
+}
+
 // A static terrain piece in the world: its shape and collision object (a grid's shape reads
 // the heights of World::Impl::grids, which therefore never move).
 struct TerrainObject {
@@ -103,7 +114,7 @@ struct TerrainObject {
 }  // namespace
 
 struct World::Impl {
-  btDefaultCollisionConfiguration config;
+  btDefaultCollisionConfiguration config{small_pools()};
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
   btMultiBodyConstraintSolver solver;
