@@ -37,6 +37,11 @@ hyperdog_sim_test(suite_test app/suite_test.cpp)
 add_dependencies(suite_test hyperdog)
 find_package(tinyxml2 CONFIG REQUIRED)
 target_link_libraries(suite_test PRIVATE tinyxml2::tinyxml2)
+if(HYPERDOG_SANITIZE)
+  # GCC 12 with -fsanitize warns inside libstdc++'s std::regex (std::function's members "may
+  # be used uninitialized"): a known false positive of the instrumented inliner.
+  target_compile_options(suite_test PRIVATE -Wno-maybe-uninitialized)
+endif()
 target_compile_definitions(suite_test PRIVATE HYPERDOG_SUITE_SCENARIOS="${CMAKE_CURRENT_SOURCE_DIR}/app/suite_scenarios")
 hyperdog_sim_test(terrain_test physics/terrain_test.cpp)
 hyperdog_sim_test(expectation_yaml_test scenario/expectation_yaml_test.cpp)
