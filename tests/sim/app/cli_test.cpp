@@ -190,6 +190,25 @@ TEST(Cli, VideoAndFramesOnSimulatedTime) {
   EXPECT_EQ(pngs, 30);  // 1 s at 30 fps
 }
 
+TEST(Cli, FramesShowTheScenarioTerrain) {
+  // The same short run on flat ground and with a tall box beside the robot: the side camera's
+  // first frame differs.
+  const fs::path d = temp_dir("terrain_frames");
+  const std::string head = "model: " + std::string(HYPERDOG_MODEL) + "\nduration_s: 0.1\ninitial: {drop_m: 0.01}\n";
+  std::ofstream(d / "flat.yaml") << head;
+  std::ofstream(d / "box.yaml") << head
+                                << "terrain:\n  pieces:\n    - box: {size_m: [0.3, 0.3, 0.4], position_m: [0.5, 0, 0.2]}\n";
+  for (const char* n : {"flat", "box"})
+    ASSERT_EQ(run("run " + (d / (std::string(n) + ".yaml")).string() + " --out " + (d / n).string() + " --frames " +
+                  (d / n / "png").string() + " --camera side --width 160 --height 120")
+                  .code,
+              0);
+  const std::string flat = read(d / "flat" / "png" / "frame_000000.png");
+  const std::string box = read(d / "box" / "png" / "frame_000000.png");
+  ASSERT_FALSE(flat.empty());
+  EXPECT_NE(flat, box);
+}
+
 TEST(Cli, BadRenderOptionsFailBeforeTheRun) {
   const fs::path d = temp_dir("video_bad");
   for (const std::string& opt : {std::string("--camera orbit"), std::string("--width 7"),
