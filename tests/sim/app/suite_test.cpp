@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <cstdlib>
 #include <sys/wait.h>
 #include <tinyxml2.h>
 #include <unistd.h>
@@ -397,6 +398,9 @@ TEST(Suite, ACrashIsAnErrorForThatScenarioOnly) {
   write_scenario(d / "b_long.yaml", 600.0);
   write_scenario(d / "c_short.yaml", 0.5);
   const fs::path out = d / "out";
+  // Under AddressSanitizer a SIGSEGV is the sanitizer's to report (it exits 1); the test wants
+  // the crash itself, as without sanitizers.
+  setenv("ASAN_OPTIONS", "handle_segv=0", 1);
   const pid_t suite = start_suite({d.string(), "--jobs", "1", "--out", out.string()}, d / "log.txt");
   ASSERT_GT(suite, 0);
   // One run at a time, in name order: once b_long has started, the suite's one child is it.

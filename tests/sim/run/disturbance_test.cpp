@@ -135,7 +135,8 @@ TEST(WithPayloads, CombinesMassComAndInertiaExactly) {
   // A massless root gets the point mass alone.
   ModelSpec massless = m;
   massless.links[0].has_inertial = false;
-  const LinkSpec& p = with_payloads(massless, {a}).links[0];
+  const ModelSpec loaded_massless = with_payloads(massless, {a});
+  const LinkSpec& p = loaded_massless.links[0];
   EXPECT_TRUE(p.has_inertial);
   EXPECT_EQ(p.mass_kg, 1.0);
   EXPECT_EQ(p.inertial_origin.translation(), a.offset_m);
