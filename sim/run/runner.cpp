@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -198,6 +199,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
     j.key("name").value(e.name).key("kind").value(e.kind).key("metric").value(e.metric);
     j.key("value").value(e.value).key("unit").value(e.unit).key("passed").value(e.passed);
     j.key("reason").value(e.reason).key("line").value(e.line);
+    if (std::isfinite(e.at_s)) j.key("at_s").value(e.at_s);
     j.end_object();
   }
   j.end_array();
