@@ -81,7 +81,7 @@ void RunRecorder::operator()(const ScenarioSim& sim, int64_t steps_done, const E
   h.wz = robot.base_angular_velocity().z();
   // FAIL from the frame on which an expectation has failed for good; PASS on the last frame
   // when every expectation holds (a scenario without expectations stays "running").
-  if (!r.failed) r.failed = !r.has_expectations ? false : expectations.failed_so_far();
+  if (r.has_expectations && !r.failed) r.failed = expectations.failed_so_far();
   const bool last = k == r.frame_limit - 1;
   h.status = r.failed ? "FAIL" : (last && r.has_expectations && r.passes_at_end(expectations)) ? "PASS" : "running";
   if (const controller::ControllerOutput* o = sim.controller_output()) {

@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "sim/run/scenario_sim.hpp"
+#include "sim/sensors/imu.hpp"
 
 namespace hyperdog::sim {
 namespace {
@@ -122,9 +123,8 @@ struct ExpectationTracker::Impl {
   std::vector<std::string> foot_names;
   std::vector<std::string> channel_names;  // "servo 4 (FL_upper_joint)" or "joint FL_upper_joint"
   std::vector<std::string> paw_names;
-  // PD models: hold targets of the revolute joints the PD drives (tracking error).
+  // PD models: the revolute joints the PD drives (tracking error against ScenarioSim::hold()).
   std::vector<int> pd_joints;
-  std::vector<double> pd_target_rad;
   double last_yaw_rad = 0.0;
   double yaw_unwrapped_rad = 0.0;
   int64_t last_step = 0;  // the last step observed
@@ -150,14 +150,9 @@ ExpectationTracker::ExpectationTracker(const Scenario& s, const ScenarioSim& sim
                                 ")");
     for (int l = 0; l < kNumLegs; ++l) m.paw_names.push_back(model.links[twin->params().paw_link[l]].name);
   } else {
-    // The PD's targets as ScenarioSim resolves them: hold targets over the initial joints over 0.
-    const std::vector<double> q0 =
-        resolve_joint_values(model, s.initial_joints, std::vector<double>(model.joints.size(), 0.0), s.path);
-    const std::vector<double> target = resolve_joint_values(model, s.joint_targets, q0, s.path);
     for (size_t j = 0; j < model.joints.size(); ++j)
       if (model.joints[j].type == JointType::kRevolute || model.joints[j].type == JointType::kContinuous) {
         m.pd_joints.push_back(static_cast<int>(j));
-        m.pd_target_rad.push_back(target[j]);
         m.channel_names.push_back("joint " + model.joints[j].name);
       }
   }
@@ -248,9 +243,7 @@ void ExpectationTracker::Impl::frame(const ScenarioSim& sim, Frame& f) {
   f.wz_radps = robot.base_angular_velocity().z();
   f.speed_mps = f.v_mps.head<2>().norm();
   f.tilt_deg = std::acos(std::clamp(r(2, 2), -1.0, 1.0)) * kRadToDeg;
-  if (needs.rpy)
-    f.rpy_rad = {std::atan2(r(2, 1), r(2, 2)), std::asin(std::clamp(-r(2, 0), -1.0, 1.0)),
-                 std::atan2(r(1, 0), r(0, 0))};
+  if (needs.rpy) f.rpy_rad = roll_pitch_yaw_from(Eigen::Quaterniond(r));
   if (needs.yaw) {
     const double yaw = std::atan2(r(1, 0), r(0, 0));
     yaw_unwrapped_rad += wrap(yaw - last_yaw_rad);
@@ -432,8 +425,9 @@ void ExpectationTracker::Impl::observe(const ScenarioSim& sim, const StanceSlip*
           for (int ch = 0; ch < kNumServos; ++ch)
             if (r->pulse_us[ch] > 0.0) tr.hi.offer(std::abs(r->target_rad[ch] - r->angle_rad[ch]) * kRadToDeg, t, ch);
         } else {
+          const std::vector<double>& target = sim.hold().target;
           for (size_t j = 0; j < pd_joints.size(); ++j)
-            tr.hi.offer(std::abs(pd_target_rad[j] - robot.joint_position(pd_joints[j])) * kRadToDeg, t,
+            tr.hi.offer(std::abs(target[pd_joints[j]] - robot.joint_position(pd_joints[j])) * kRadToDeg, t,
                         static_cast<int>(j));
         }
         break;

@@ -79,6 +79,7 @@ class ScenarioSim {
   const std::vector<double>& joint_torque() const { return joint_torque_; }
   /// The joint-space targets of a hold (PD or servo hold).
   JointHold& hold() { return hold_; }
+  const JointHold& hold() const { return hold_; }
 
  private:
   struct Controller {

@@ -34,8 +34,6 @@ void read_joint_values(YamlMap& parent, const std::string& key, bool angular, st
   m.finish();
 }
 
-bool read_bool(YamlMap& m, const std::string& key) { return m.boolean(key, false); }
-
 // A button or axis given by name or raw index.
 int input_index(YamlMap& m, const YAML::Node& n, const std::string& key, bool axis) {
   const int count = axis ? kGamepadAxes : kGamepadButtons;
@@ -177,9 +175,9 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path) {
       YamlMap mm = top.map("model");
       mm.allow({"file", "fixed_base", "self_collision", "actuator_models", "friction", "ground_friction"});
       model = mm.string("file");
-      if (mm.has("self_collision")) s.self_collision = read_bool(mm, "self_collision");
-      if (mm.has("actuator_models")) s.actuator_models = read_bool(mm, "actuator_models");
-      if (mm.has("fixed_base")) s.fixed_base = read_bool(mm, "fixed_base");
+      s.self_collision = mm.boolean("self_collision", s.self_collision);
+      s.actuator_models = mm.boolean("actuator_models", s.actuator_models);
+      s.fixed_base = mm.boolean("fixed_base", s.fixed_base);
       s.robot_friction = mm.number("friction", s.robot_friction);
       s.ground_friction = mm.number("ground_friction", s.ground_friction);
       if (s.robot_friction < 0.0) mm.fail("friction", "must be >= 0");
@@ -239,8 +237,8 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path) {
     if (top.has("controller")) {
       YamlMap c = top.map("controller");
       c.allow({"attitude_feedback", "body_lean"});
-      if (c.has("attitude_feedback")) s.attitude_feedback = read_bool(c, "attitude_feedback");
-      if (c.has("body_lean")) s.body_lean = read_bool(c, "body_lean");
+      s.attitude_feedback = c.boolean("attitude_feedback", s.attitude_feedback);
+      s.body_lean = c.boolean("body_lean", s.body_lean);
       c.finish();
     }
     if (top.has("drive")) {
