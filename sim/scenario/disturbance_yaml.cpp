@@ -153,12 +153,8 @@ void read_disturbances(YamlMap& top, Scenario& s) {
     // Each entry is a one-key map naming its kind.
     const std::string entry = top.full("disturbances[" + std::to_string(i) + "]");
     YamlMap e(list[i], top.file(), entry);
-    e.allow({"push", "payload", "friction", "servo_fault", "imu_fault"});
-    const std::vector<std::string> keys = e.keys();
-    if (keys.size() != 1)
-      throw ScenarioError(where(top.file(), list[i]) + "key '" + entry +
-                          "': an entry needs exactly one of push, payload, friction, servo_fault, imu_fault");
-    const std::string& kind = keys.front();
+    const std::string kind = e.only_key({"push", "payload", "friction", "servo_fault", "imu_fault"},
+                                        "an entry needs exactly one of push, payload, friction, servo_fault, imu_fault");
     YamlMap m = e.map(kind);
     const auto with_source = [&](auto v) {
       v.source = {entry + "." + kind, list[i].Mark().line + 1};

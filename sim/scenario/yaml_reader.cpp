@@ -96,6 +96,13 @@ void YamlMap::allow(std::initializer_list<const char*> known) const {
   }
 }
 
+std::string YamlMap::only_key(std::initializer_list<const char*> kinds, const std::string& what) const {
+  allow(kinds);
+  const std::vector<std::string> k = keys();
+  if (k.size() != 1) throw ScenarioError(where(file_, node_) + "key '" + prefix_ + "': " + what);
+  return k.front();
+}
+
 void YamlMap::finish() const {
   for (const auto& kv : node_) {
     const std::string key = kv.first.as<std::string>();

@@ -33,6 +33,9 @@ class YamlMap {
   /// Errors on the first key not in `known` (call first, so a typo is named before the
   /// key it was meant to be is reported missing).
   void allow(std::initializer_list<const char*> known) const;
+  /// A one-key map naming a kind (`- slope: {...}`): the key, which must be one of `kinds`;
+  /// more or fewer keys is the error "key 'PREFIX': <what>".
+  std::string only_key(std::initializer_list<const char*> kinds, const std::string& what) const;
   /// Errors on every key that was not read.
   void finish() const;
 
