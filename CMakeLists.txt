@@ -10,8 +10,9 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-# Warnings everywhere; errors when HYPERDOG_WERROR is on (CI and the test command turn it on).
-option(HYPERDOG_WERROR "Treat compiler warnings as errors" ON)
+# Warnings everywhere; errors when HYPERDOG_WERROR is on (the presets, and so CI and the test
+# command, turn it on; a plain build of your own does not fail on a new compiler's warning).
+option(HYPERDOG_WERROR "Treat compiler warnings as errors" OFF)
 add_compile_options(-Wall -Wextra)
 if(HYPERDOG_WERROR)
   add_compile_options(-Werror)
@@ -29,13 +30,18 @@ endif()
 set(HYPERDOG_MODEL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/models)
 set(HYPERDOG_SCENARIO_DIR ${CMAKE_CURRENT_SOURCE_DIR}/scenarios)
 
+# ccache, when installed, for faster rebuilds (HYPERDOG_CCACHE=OFF to build without it).
+find_program(HYPERDOG_CCACHE_PROGRAM ccache)
+option(HYPERDOG_CCACHE "Compile through ccache when it is installed" ON)
+if(HYPERDOG_CCACHE AND HYPERDOG_CCACHE_PROGRAM)
+  set(CMAKE_C_COMPILER_LAUNCHER ${HYPERDOG_CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${HYPERDOG_CCACHE_PROGRAM})
+endif()
+
 enable_testing()
 find_package(GTest REQUIRED)
 
-# HYPERDOG_SKIP: folders to leave out of this build tree (e.g. "render;firmware").
-set(HYPERDOG_SKIP "" CACHE STRING "Top-level folders to leave out of the build")
+# Every folder, each with its own CMakeLists.txt (the folder READMEs say who may use whom).
 foreach(dir controller models sim firmware render tests)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND NOT dir IN_LIST HYPERDOG_SKIP)
-    add_subdirectory(${dir})
-  endif()
+  add_subdirectory(${dir})
 endforeach()

@@ -2,8 +2,8 @@
 # Two ways in:
 #  - inside the project (host build): the portable core (drivers, protocol, main loop),
 #    the emulated devices and the host HAL, for tests and the twin's firmware-in-the-loop;
-#  - standalone with cmake/arm-none-eabi.cmake (cross build, run by the CTest
-#    firmware_cross_build): the same core plus hal/stm32/, linked into ELF + .bin images.
+#  - standalone with cmake/arm-none-eabi.cmake (cross build; the host build runs it into
+#    <build>/firmware-arm): the same core plus hal/stm32/, linked into ELF + .bin images.
 cmake_minimum_required(VERSION 3.25)
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   project(hyperdog_firmware LANGUAGES C CXX)
@@ -59,6 +59,28 @@ if(NOT CMAKE_CROSSCOMPILING)
   target_include_directories(hyperdog_firmware_stm32_drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/hal)
   target_link_libraries(hyperdog_firmware_stm32_drivers PUBLIC hyperdog_firmware_core)
   target_compile_options(hyperdog_firmware_stm32_drivers PRIVATE ${HYPERDOG_FW_FLAGS})
+
+  # The STM32F407 images, cross-built by the plain host build into firmware-arm/ (ELF, .bin,
+  # map, and the QEMU image): this same folder configured alone with the ARM toolchain, on the
+  # model header the host build generates.
+  option(HYPERDOG_FIRMWARE_IMAGES "Cross-build the STM32 firmware images with the host build" ON)
+  if(HYPERDOG_FIRMWARE_IMAGES)
+    include(ExternalProject)
+    set(HYPERDOG_FW_IMAGE_DIR ${PROJECT_BINARY_DIR}/firmware-arm CACHE INTERNAL "Cross-built firmware images")
+    ExternalProject_Add(hyperdog_firmware_images
+      SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}
+      BINARY_DIR ${HYPERDOG_FW_IMAGE_DIR}
+      CMAKE_ARGS
+        -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/cmake/arm-none-eabi.cmake
+        -DCMAKE_BUILD_TYPE=Release
+        -DHYPERDOG_GENERATED_DIR=${PROJECT_BINARY_DIR}/generated
+        -DHYPERDOG_FW_QEMU=ON
+      BUILD_ALWAYS ON
+      INSTALL_COMMAND ""
+      DEPENDS hyperdog_model_params_header
+      LOG_CONFIGURE ON LOG_BUILD ON LOG_OUTPUT_ON_FAILURE ON
+      BUILD_BYPRODUCTS ${HYPERDOG_FW_IMAGE_DIR}/hyperdog_firmware.elf ${HYPERDOG_FW_IMAGE_DIR}/hyperdog_firmware_qemu.elf)
+  endif()
   return()
 endif()
 

@@ -55,13 +55,15 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int bench_command(const BenchArgs& args) {
-  ModelSpec model;
+  LoadedModel file;
   try {
-    model = load_urdf(args.model);
+    file = load_model(args.model);
   } catch (const ModelError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitBadInput;
   }
+
+  const ModelSpec& model = file.spec;
 
   // Open-loop stepping in place: diagonal pairs lift in turn (0.5 s cycle), knees +30 deg.
   std::vector<int> upper, lower;
@@ -81,7 +83,7 @@ int bench_command(const BenchArgs& args) {
     }
   };
   const auto none = [](ScenarioSim&) {};
-  const bool twin = has_twin_element(args.model);
+  const bool twin = file.twin.has_value();
   std::vector<Workload> workloads = {
       {"physics: stand (PD hold)", stand_scenario(args.model, false), none},
       {"physics: step in place (PD, open loop)", stand_scenario(args.model, false), step_in_place},
@@ -99,7 +101,7 @@ int bench_command(const BenchArgs& args) {
     double final_z = 0.0;
     try {
       for (int r = 0; r < args.repeat; ++r) {
-        ScenarioSim sim(wl.scenario, model);
+        ScenarioSim sim(wl.scenario, file);
         // Settle for 1 s untimed, then time the workload.
         for (int k = 0; k < 1000; ++k) sim.step();
         const auto steps = static_cast<int64_t>(std::llround(args.seconds / wl.scenario.timestep_s));
@@ -124,7 +126,7 @@ int bench_command(const BenchArgs& args) {
   // The twin's own cost: servo, paw, battery and sensor models alone, per step, against a
   // standing robot (the same calls ScenarioSim makes around each physics step).
   if (twin) {
-    ScenarioSim sim(stand_scenario(args.model, true), model);
+    ScenarioSim sim(stand_scenario(args.model, true), file);
     for (int k = 0; k < 1000; ++k) sim.step();
     HyperdogTwin models(sim.twin()->params(), sim.robot(), 1);
     std::vector<double> per_step_us;

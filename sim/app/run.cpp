@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "sim/app/commands.hpp"
+#include "sim/app/firmware_loop.hpp"
 #include "sim/model/model_error.hpp"
 #include "render/options.hpp"
 #include "sim/run/runner.hpp"
@@ -42,19 +43,20 @@ int run_command(const RunArgs& args) {
     RunOptions o;
     o.out_dir = args.out_dir;
     o.telemetry_rate_Hz = args.telemetry_rate_Hz;
-    o.firmware_in_loop = args.firmware;
+    if (args.firmware) o.external_controller = firmware_in_loop();
     // Video and frames: set up before the run, so bad options fail before any simulation.
     std::unique_ptr<RunRecorder> recorder;
     render::validate(args.video.render);  // a bad --camera or size is an error even without a video
+    const LoadedModel model = load_model(s.model_path);  // the one read of the model file
     if (args.video.wanted()) {
       std::error_code ec;
       std::filesystem::create_directories(args.out_dir, ec);  // videos often go next to the summary
-      recorder = std::make_unique<RunRecorder>(args.video, s);
+      recorder = std::make_unique<RunRecorder>(args.video, s, model.spec);
       o.observer = [&recorder](const ScenarioSim& sim, int64_t steps, const ExpectationTracker& expectations) {
         (*recorder)(sim, steps, expectations);
       };
     }
-    const RunResult r = run_scenario(s, o);
+    const RunResult r = run_scenario(s, model, o);
     std::string video_error = r.observer_error;
     if (recorder && video_error.empty()) {
       try {

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "render/scene.hpp"
-#include "sim/physics/terrain.hpp"
+#include "sim/terrain/terrain.hpp"
 
 namespace hyperdog::sim {
 

@@ -46,8 +46,8 @@ struct RunRecorder::Impl {
     return true;
   }
 
-  Impl(const VideoArgs& a, const Scenario& s)
-      : model(load_urdf(s.model_path)), scenario_name(s.name), duration_s(s.duration_s),
+  Impl(const VideoArgs& a, const Scenario& s, const ModelSpec& m)
+      : model(m), scenario_name(s.name), duration_s(s.duration_s),
         sampler(s.timestep_s, a.render.fps) {
     render::validate(a.render);
     renderer.emplace(render::SceneStatic{&model, terrain_items(s.terrain)}, a.render);
@@ -58,7 +58,8 @@ struct RunRecorder::Impl {
   }
 };
 
-RunRecorder::RunRecorder(const VideoArgs& args, const Scenario& scenario) : impl_(std::make_unique<Impl>(args, scenario)) {}
+RunRecorder::RunRecorder(const VideoArgs& args, const Scenario& scenario, const ModelSpec& model)
+    : impl_(std::make_unique<Impl>(args, scenario, model)) {}
 RunRecorder::~RunRecorder() = default;
 
 void RunRecorder::operator()(const ScenarioSim& sim, int64_t steps_done, const ExpectationTracker& expectations) {

@@ -21,7 +21,8 @@ struct VideoArgs {
 /// render::RenderError here, before any simulation) and returns the run's observer.
 class RunRecorder {
  public:
-  RunRecorder(const VideoArgs& args, const Scenario& scenario);
+  /// `model`: the run's model (its visuals are drawn); copied.
+  RunRecorder(const VideoArgs& args, const Scenario& scenario, const ModelSpec& model);
   ~RunRecorder();
   /// Observer for RunOptions::observer.
   void operator()(const ScenarioSim& sim, int64_t steps_done, const ExpectationTracker& expectations);

@@ -35,7 +35,7 @@ constexpr int kPca9685Channels = 16;
 constexpr int kPca9685Counts = 4096;
 constexpr int kPca9685MinPrescale = 3;    // datasheet: PRE_SCALE register minimum
 constexpr int kPca9685MaxPrescale = 255;
-constexpr const char* kLegNames[kNumLegs] = {"FR", "FL", "BR", "BL"};
+using controller::kLegNames;
 
 // An allowed numeric range, for checks and for the message when a value is outside.
 struct Bound {
@@ -511,6 +511,15 @@ TwinSpec parse_twin_spec_file(const std::string& path) {
 TwinSpec parse_twin_spec_string(std::string_view xml, const std::string& file) {
   XMLDocument doc;
   doc.Parse(xml.data(), xml.size());
+  return parse_document(doc, file);
+}
+
+std::optional<TwinSpec> parse_twin_spec_if_present(std::string_view xml, const std::string& file) {
+  XMLDocument doc;
+  doc.Parse(xml.data(), xml.size());
+  const XMLElement* robot = doc.Error() ? nullptr : doc.RootElement();
+  if (robot && std::string_view(robot->Name()) == "robot" && robot->FirstChildElement("twin") == nullptr)
+    return std::nullopt;
   return parse_document(doc, file);
 }
 

@@ -7,19 +7,21 @@
 // Numbers keep the file's units (degrees where the attribute says _deg); the builders in
 // sim/actuators/ and sim/sensors/ convert them into the models' SI parameters.
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "hyperdog/controller/robot_layout.hpp"
 #include "sim/model/model_error.hpp"
 
 namespace hyperdog::sim {
 
-// The robot's layout (models/README.md): legs FR, FL, BR, BL; servo channel = 3 * leg + k,
-// k = 0 hip, 1 upper leg, 2 knee.
-inline constexpr int kNumLegs = 4;
-inline constexpr int kServosPerLeg = 3;
-inline constexpr int kNumServos = kNumLegs * kServosPerLeg;
+// The robot's layout (hyperdog/controller/robot_layout.hpp): legs FR, FL, BR, BL; servo
+// channel = 3 * leg + k, k = 0 hip, 1 upper leg, 2 knee.
+using controller::kNumLegs;
+inline constexpr int kServosPerLeg = controller::kJointsPerLeg;
+inline constexpr int kNumServos = controller::kNumJoints;
 
 /// The file's _deg attributes -> radians.
 inline constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
@@ -171,5 +173,9 @@ TwinSpec parse_twin_spec_file(const std::string& path);
 /// Parses the <twin> element of URDF text; `file` names it in error messages.
 /// Throws ModelError.
 TwinSpec parse_twin_spec_string(std::string_view xml, const std::string& file);
+
+/// The <twin> element of URDF text when the <robot> has one, else empty. Throws ModelError
+/// for malformed XML and for a <twin> element that does not validate.
+std::optional<TwinSpec> parse_twin_spec_if_present(std::string_view xml, const std::string& file);
 
 }  // namespace hyperdog::sim

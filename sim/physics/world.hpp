@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "sim/model/urdf_model.hpp"
-#include "sim/physics/terrain.hpp"
+#include "sim/terrain/terrain.hpp"
 
 class btMultiBodyDynamicsWorld;
 

@@ -111,15 +111,14 @@ class TelemetryLayout {
 
 }  // namespace
 
-RunResult run_scenario(const Scenario& s, const RunOptions& options) {
+RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOptions& options) {
   // Outputs first: an unwritable folder fails before any simulation.
   std::error_code ec;
   fs::create_directories(options.out_dir, ec);
   if (ec || !fs::is_directory(options.out_dir))
     throw RunError(options.out_dir + ": cannot create the output folder" + (ec ? ": " + ec.message() : ""));
 
-  const ModelSpec model = load_urdf(s.model_path);
-  ScenarioSim sim(s, model, options.firmware_in_loop);
+  ScenarioSim sim(s, model, options.external_controller);
 
   // Sample times are whole numbers of physics steps.
   const double rate = options.telemetry_rate_Hz > 0.0 ? options.telemetry_rate_Hz : s.telemetry_rate_Hz;
@@ -135,7 +134,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
   if (!csv.open(res.telemetry_path, layout.columns())) throw RunError(res.telemetry_path + ": cannot write telemetry");
 
   // The loop: simulated time only; the wall clock is only measured.
-  StanceSlip slip(model);
+  StanceSlip slip(model.spec);
   ExpectationTracker expectations(s, sim);
   const Eigen::Vector3d start = sim.robot().base_pose().translation();
   // The observer (video) must never cost the run its outputs.
@@ -204,7 +203,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
   }
   j.end_array();
   j.key("drive").value(s.drive == Drive::kController ? "controller" : (sim.twin() ? "servo hold" : "PD hold"));
-  j.key("firmware_in_loop").value(options.firmware_in_loop);
+  j.key("firmware_in_loop").value(static_cast<bool>(options.external_controller));
   j.key("seed").value(s.seed).key("timestep_s").value(s.timestep_s);
   j.key("sim_time_s").value(res.sim_time_s).key("wall_time_s").value(res.wall_time_s);
   j.key("steps").value(res.steps).key("steps_per_second").value(res.steps_per_s);

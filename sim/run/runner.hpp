@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/model/urdf_model.hpp"
+#include "sim/model/loaded_model.hpp"
 #include "sim/physics/world.hpp"
 #include "sim/run/expectations.hpp"
 #include "sim/run/scenario_sim.hpp"
@@ -26,7 +26,9 @@ class RunError : public std::runtime_error {
 struct RunOptions {
   std::string out_dir;              // created if missing
   double telemetry_rate_Hz = 0.0;   // 0: the scenario's rate
-  bool firmware_in_loop = false;    // the firmware (host build) runs the controller drive
+  /// Runs the controller drive instead of controller::step when set: the firmware in the
+  /// loop (sim/app/firmware_loop.hpp); the summary says `firmware_in_loop: true` then.
+  ExternalControllerFactory external_controller;
   /// Called with the state before the first step (0) and after every step (steps done), e.g.
   /// to render video frames. An exception from it is reported in RunResult::observer_error
   /// and the summary; the run, its telemetry and its summary go on without the observer.
@@ -62,7 +64,8 @@ struct RunResult {
   bool passed = true;
 };
 
-/// Runs a scenario, writing into options.out_dir. Throws ModelError, ScenarioError, RunError.
-RunResult run_scenario(const Scenario& scenario, const RunOptions& options);
+/// Runs a scenario on its model (load_model(scenario.model_path)), writing into
+/// options.out_dir. Throws ModelError, ScenarioError, RunError.
+RunResult run_scenario(const Scenario& scenario, const LoadedModel& model, const RunOptions& options);
 
 }  // namespace hyperdog::sim

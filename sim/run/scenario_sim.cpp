@@ -2,13 +2,11 @@
 
 #include "sim/run/scenario_sim.hpp"
 
-#include <tinyxml2.h>
-
 #include <algorithm>
 #include <cmath>
 
-#include "sim/model/controller_params.hpp"
 #include "sim/model/model_error.hpp"
+#include "sim/twin/controller_params.hpp"
 
 namespace hyperdog::sim {
 namespace {
@@ -44,13 +42,6 @@ int64_t steps_of(double period_s, double dt_s, const Scenario& s, const std::str
     throw ScenarioError(s.path + ": " + what + " (" + std::to_string(1.0 / period_s) +
                         " Hz) is not the physics rate divided by a whole number");
   return steps;
-}
-
-bool has_twin_element(const std::string& urdf_path) {
-  tinyxml2::XMLDocument doc;
-  if (doc.LoadFile(urdf_path.c_str()) != tinyxml2::XML_SUCCESS) return false;
-  const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
-  return robot && robot->FirstChildElement("twin");
 }
 
 std::vector<double> resolve_joint_values(const ModelSpec& model, const std::vector<JointValue>& rules,
@@ -96,11 +87,29 @@ void JointHold::apply(Robot& robot, std::vector<double>& torque) const {
   }
 }
 
-ScenarioSim::ScenarioSim(const Scenario& s, const ModelSpec& unloaded, bool firmware_in_loop) : scenario_(s) {
+ScenarioSim::ScenarioSim(const Scenario& s, const LoadedModel& file, const ExternalControllerFactory& external)
+    : scenario_(s) {
   // The controller's parameters come from the model as built; payloads are unknown to it.
-  const ModelSpec model = with_payloads(unloaded, s.disturbances.payloads);
-  if (firmware_in_loop && s.drive != Drive::kController)
-    throw ScenarioError(s.path + ": firmware-in-the-loop needs the controller drive (a gamepad section)");
+  const ModelSpec model = with_payloads(file.spec, s.disturbances.payloads);
+  check_drive(external);
+  const WorldParams wp = build_world();
+  joint_torque_.assign(model.joints.size(), 0.0);
+  derive_rates();
+  std::vector<double> q0 = set_up_controller(file, model, wp, external);
+  q0 = resolve_joint_values(model, s.initial_joints, q0, s.path);
+  place_robot(model, q0);
+  set_hold(model, q0);
+  attach_models(external != nullptr);
+}
+
+void ScenarioSim::check_drive(const ExternalControllerFactory& external) const {
+  if (external && scenario_.drive != Drive::kController)
+    throw ScenarioError(scenario_.path + ": firmware-in-the-loop needs the controller drive (a gamepad section)");
+}
+
+// The world: physics settings, the ground and the scenario's terrain.
+WorldParams ScenarioSim::build_world() {
+  const Scenario& s = scenario_;
   WorldParams wp;
   wp.timestep_s = s.timestep_s;
   wp.ground_plane = s.terrain.ground_plane;
@@ -111,56 +120,63 @@ ScenarioSim::ScenarioSim(const Scenario& s, const ModelSpec& unloaded, bool firm
   } catch (const std::invalid_argument& e) {
     throw ScenarioError(s.path + ": terrain: " + e.what());
   }
-  const size_t nj = model.joints.size();
-  joint_torque_.assign(nj, 0.0);
+  return wp;
+}
 
-  // Rates of the tick.
+// Rates of the tick that do not depend on the model.
+void ScenarioSim::derive_rates() {
+  const Scenario& s = scenario_;
   rates_.dt_us = static_cast<uint64_t>(std::llround(s.timestep_s * 1e6));
   if (std::abs(static_cast<double>(rates_.dt_us) - s.timestep_s * 1e6) > 1e-6)
     throw ScenarioError(s.path + ": timestep_s must be a whole number of microseconds");
+}
 
-  // HyperDog's actuator and sensor models and the controller, when the model has them.
-  const bool twin = s.actuator_models && has_twin_element(model.path);
-  std::vector<double> q0(nj, 0.0);
-  if (twin) {
-    const TwinSpec spec = parse_twin_spec_file(model.path);
-    twin_params_ = make_twin_params(model, spec, wp);
-    controller::ControllerParams cp = controller_params_from(unloaded, spec);
-    if (!s.body_lean) {  // the walk gait without its balance shift and sideways lean
-      cp.gait.balance_shift_x_m = 0.0f;
-      cp.gait.walk_lean_m = 0.0f;
-    }
-    calibration_ = cp.servo;
-    rates_.pwm_steps = steps_of(0.020, s.timestep_s, s, "the 50 Hz servo PWM");
-    if (s.drive == Drive::kController) {
-      controller_ = std::make_unique<Controller>();
-      controller_->params = cp;
-      controller_->params.feedback.attitude_enabled = s.attitude_feedback;
-      controller::init(controller_->params, controller_->state);
-      rates_.control_steps = steps_of(cp.control_period_us * 1e-6, s.timestep_s, s, "the controller rate");
-      rates_.message_steps = steps_of(1.0 / s.gamepad.rate_Hz, s.timestep_s, s, "gamepad.rate_Hz");
-      // The initial stance is the controller's own first command (no jump at t = 0).
-      controller::ControllerState probe = controller_->state;
-      controller::ControllerInput in;
-      in.gamepad = s.gamepad.state_at(0.0);
-      controller::ControllerOutput out;
-      controller::step(controller_->params, probe, in, out);
-      for (int c = 0; c < kNumServos; ++c) q0[twin_params_->servo_joint[c]] = out.joint_angle_rad[c];
-      // Firmware-in-the-loop: the firmware refreshes one leg per tick in ticks 0..3 of its
-      // 20 ms frame; the twin's PWM frame samples the registers after the last leg's write.
-      if (firmware_in_loop) {
-        firmware_ = std::make_unique<FirmwareInLoop>(controller_->params, *twin_params_);
-        rates_.pwm_phase_steps = (kNumLegs - 1) * rates_.control_steps;
-      }
-    }
-  } else if (s.drive == Drive::kController) {
-    throw ScenarioError(s.path + ": the controller drive needs the actuator models of a <twin> element (" + model.path +
-                        (s.actuator_models ? " has none)" : ": model.actuator_models is false)"));
+// HyperDog's actuator and sensor models and the controller, when the model file has them;
+// returns the initial joint positions (the controller's first command, else zeros).
+std::vector<double> ScenarioSim::set_up_controller(const LoadedModel& file, const ModelSpec& model,
+                                                   const WorldParams& wp, const ExternalControllerFactory& external) {
+  const Scenario& s = scenario_;
+  std::vector<double> q0(model.joints.size(), 0.0);
+  if (!(s.actuator_models && file.twin)) {
+    if (s.drive == Drive::kController)
+      throw ScenarioError(s.path + ": the controller drive needs the actuator models of a <twin> element (" +
+                          model.path + (s.actuator_models ? " has none)" : ": model.actuator_models is false)"));
+    return q0;
   }
-  q0 = resolve_joint_values(model, s.initial_joints, q0, s.path);
+  twin_params_ = make_twin_params(model, *file.twin, wp);
+  controller::ControllerParams cp = controller_params_from(file.spec, *file.twin);
+  if (!s.body_lean) {  // the walk gait without its balance shift and sideways lean
+    cp.gait.balance_shift_x_m = 0.0f;
+    cp.gait.walk_lean_m = 0.0f;
+  }
+  calibration_ = cp.servo;
+  rates_.pwm_steps = steps_of(0.020, s.timestep_s, s, "the 50 Hz servo PWM");
+  if (s.drive != Drive::kController) return q0;
 
-  // The robot: on the terrain at its initial joints unless a height is given (the highest
-  // surface under its base and its contact links at the start pose).
+  controller_ = std::make_unique<Controller>();
+  controller_->params = cp;
+  controller_->params.feedback.attitude_enabled = s.attitude_feedback;
+  controller::init(controller_->params, controller_->state);
+  rates_.control_steps = steps_of(cp.control_period_us * 1e-6, s.timestep_s, s, "the controller rate");
+  rates_.message_steps = steps_of(1.0 / s.gamepad.rate_Hz, s.timestep_s, s, "gamepad.rate_Hz");
+  // The initial stance is the controller's own first command (no jump at t = 0).
+  controller::ControllerState probe = controller_->state;
+  controller::ControllerInput in;
+  in.gamepad = s.gamepad.state_at(0.0);
+  controller::ControllerOutput out;
+  controller::step(controller_->params, probe, in, out);
+  for (int c = 0; c < kNumServos; ++c) q0[twin_params_->servo_joint[c]] = out.joint_angle_rad[c];
+  if (external) {
+    external_ = external(controller_->params, *twin_params_);
+    rates_.pwm_phase_steps = external_->pwm_phase_ticks() * rates_.control_steps;
+  }
+  return q0;
+}
+
+// The robot: on the terrain at its initial joints unless a height is given (the highest
+// surface under its base and its contact links at the start pose).
+void ScenarioSim::place_robot(const ModelSpec& model, const std::vector<double>& q0) {
+  const Scenario& s = scenario_;
   RobotOptions ro;
   Eigen::Vector3d base = s.base_position_m;
   if (!s.base_height_given) {
@@ -178,14 +194,18 @@ ScenarioSim::ScenarioSim(const Scenario& s, const ModelSpec& unloaded, bool firm
   ro.fixed_base = s.fixed_base;
   ro.friction = s.robot_friction;
   robot_ = &world_->add_robot(model, ro);
-  for (size_t j = 0; j < nj; ++j) robot_->set_joint_position(static_cast<int>(j), q0[j]);
+  for (size_t j = 0; j < q0.size(); ++j) robot_->set_joint_position(static_cast<int>(j), q0[j]);
+}
 
-  // Hold targets (default: the initial joints) and PD gains for models without servos.
+// Hold targets (default: the initial joints) and PD gains for models without servos.
+void ScenarioSim::set_hold(const ModelSpec& model, const std::vector<double>& q0) {
+  const Scenario& s = scenario_;
+  const size_t nj = model.joints.size();
   hold_.target = resolve_joint_values(model, s.joint_targets, q0, s.path);
   hold_.kp.assign(nj, 0.0);
   hold_.kd.assign(nj, 0.0);
   hold_.effort.assign(nj, 0.0);
-  for (size_t j = 0; j < nj && !twin; ++j) {
+  for (size_t j = 0; j < nj && !twin_params_; ++j) {
     const JointSpec& js = model.joints[j];
     if (!moving(js)) continue;
     const bool linear = js.type == JointType::kPrismatic;
@@ -193,8 +213,12 @@ ScenarioSim::ScenarioSim(const Scenario& s, const ModelSpec& unloaded, bool firm
     hold_.kd[j] = linear ? s.prismatic_kd : s.hold_kd;
     hold_.effort[j] = js.effort;
   }
-  if (twin) twin_ = std::make_unique<HyperdogTwin>(*twin_params_, *robot_, s.seed);
-  disturbances_ = std::make_unique<DisturbancePlayer>(s, *world_, *robot_, twin_.get(), firmware_in_loop);
+}
+
+// The twin's models on the built robot, and the disturbance player.
+void ScenarioSim::attach_models(bool external) {
+  if (twin_params_) twin_ = std::make_unique<HyperdogTwin>(*twin_params_, *robot_, scenario_.seed);
+  disturbances_ = std::make_unique<DisturbancePlayer>(scenario_, *world_, *robot_, twin_.get(), external);
 }
 
 void ScenarioSim::apply_hold_pulses() {
@@ -212,8 +236,8 @@ void ScenarioSim::run_controller() {
   c.input.time_us = static_cast<uint64_t>(step_) * rates_.dt_us;
   c.input.gamepad_message = step_ % rates_.message_steps == 0 && !scenario_.gamepad.link_down(t);
   if (c.input.gamepad_message) c.input.gamepad = scenario_.gamepad.state_at(t);
-  if (firmware_) {
-    firmware_->tick(c.input.time_us, c.input.gamepad_message, c.input.gamepad, *twin_, *robot_);
+  if (external_) {
+    external_->tick(c.input.time_us, c.input.gamepad_message, c.input.gamepad, *twin_, *robot_);
     return;
   }
   c.input.sensors = twin_->sensors();
@@ -226,8 +250,8 @@ void ScenarioSim::step() {
   if (controller_ && step_ % rates_.control_steps == 0) run_controller();
   if (twin_) {
     if (step_ >= rates_.pwm_phase_steps && (step_ - rates_.pwm_phase_steps) % rates_.pwm_steps == 0) {
-      if (firmware_) {
-        twin_->set_pulses(firmware_->pulses());
+      if (external_) {
+        twin_->set_pulses(external_->pulses());
       } else if (controller_) {
         std::array<float, kNumServos> pulse{};
         if (controller_->output.servos_enabled) pulse = controller_->output.pulse_us;

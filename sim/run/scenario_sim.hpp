@@ -5,8 +5,8 @@
 // One tick (design.md): gamepad state(t) -> controller::step (every control period) ->
 // PWM frame (every 20 ms) -> servo models -> joint torques + paw springs -> Bullet step ->
 // sensors -> next controller input. Models without a <twin> element get a joint-space PD.
-// Firmware-in-the-loop (firmware_loop.hpp): the firmware's main loop on an emulated board
-// replaces controller::step, and the PWM frame samples the emulated PCA9685's registers.
+// An external controller (external_controller.hpp; the firmware on an emulated board is one)
+// can replace controller::step; the PWM frame then samples its pulses.
 
 #include <array>
 #include <memory>
@@ -14,11 +14,10 @@
 #include <vector>
 
 #include "hyperdog/controller/controller.hpp"
-#include "sim/model/twin_spec.hpp"
-#include "sim/model/urdf_model.hpp"
+#include "sim/model/loaded_model.hpp"
 #include "sim/physics/world.hpp"
 #include "sim/run/disturbance_player.hpp"
-#include "sim/run/firmware_loop.hpp"
+#include "sim/run/external_controller.hpp"
 #include "sim/scenario/scenario.hpp"
 #include "sim/twin/hyperdog_twin.hpp"
 
@@ -46,11 +45,11 @@ struct TickRates {
 
 class ScenarioSim {
  public:
-  /// Builds everything at the initial state (payloads added to `model`, the robot placed on
-  /// the terrain); throws ModelError or ScenarioError.
-  /// `firmware_in_loop`: the firmware (host build) runs the controller drive; a scenario
-  /// without the controller drive is then a ScenarioError.
-  ScenarioSim(const Scenario& scenario, const ModelSpec& model, bool firmware_in_loop = false);
+  /// Builds everything at the initial state from the scenario and the loaded model file
+  /// (payloads added to the model, the robot placed on the terrain); throws ModelError or
+  /// ScenarioError. With `external`, the controller it makes runs the controller drive instead
+  /// of controller::step; a scenario without the controller drive is then a ScenarioError.
+  ScenarioSim(const Scenario& scenario, const LoadedModel& model, const ExternalControllerFactory& external = {});
 
   /// One physics step with everything that is due in it.
   void step();
@@ -67,14 +66,14 @@ class ScenarioSim {
 
   /// The twin's parts (servos, paws, battery, sensors); null for models without <twin>.
   const HyperdogTwin* twin() const { return twin_.get(); }
-  /// The controller's last output (in firmware-in-the-loop: the firmware's controller);
-  /// null unless the scenario drives the controller.
+  /// The controller's last output (with an external controller: its output); null unless
+  /// the scenario drives the controller.
   const controller::ControllerOutput* controller_output() const {
-    return firmware_ ? &firmware_->output() : controller_ ? &controller_->output : nullptr;
+    return external_ ? &external_->output() : controller_ ? &controller_->output : nullptr;
   }
-  /// The firmware in the loop; null unless firmware_in_loop.
-  const FirmwareInLoop* firmware() const { return firmware_.get(); }
-  FirmwareInLoop* firmware() { return firmware_.get(); }
+  /// The external controller; null unless one was given.
+  const ExternalController* external_controller() const { return external_.get(); }
+  ExternalController* external_controller() { return external_.get(); }
   /// Generalized force the drive applied to each joint in the last step (PD or servos).
   const std::vector<double>& joint_torque() const { return joint_torque_; }
   /// The joint-space targets of a hold (PD or servo hold).
@@ -89,6 +88,16 @@ class ScenarioSim {
     controller::ControllerOutput output;
   };
 
+  // The build, in order (the constructor calls them).
+  void check_drive(const ExternalControllerFactory& external) const;
+  WorldParams build_world();
+  void derive_rates();
+  std::vector<double> set_up_controller(const LoadedModel& file, const ModelSpec& model, const WorldParams& wp,
+                                        const ExternalControllerFactory& external);
+  void place_robot(const ModelSpec& model, const std::vector<double>& q0);
+  void set_hold(const ModelSpec& model, const std::vector<double>& q0);
+  void attach_models(bool external);
+
   void apply_hold_pulses();
   void run_controller();
 
@@ -100,7 +109,7 @@ class ScenarioSim {
   std::unique_ptr<HyperdogTwin> twin_;
   std::optional<TwinParams> twin_params_;
   std::unique_ptr<Controller> controller_;      // parameters (and state, in-process)
-  std::unique_ptr<FirmwareInLoop> firmware_;    // firmware-in-the-loop
+  std::unique_ptr<ExternalController> external_;  // replaces controller::step when given
   std::unique_ptr<DisturbancePlayer> disturbances_;
   std::array<controller::ServoCalibration, kNumServos> calibration_{};  // for servo holds
   std::vector<double> joint_torque_;
@@ -118,8 +127,5 @@ int64_t steps_of(double period_s, double dt_s, const Scenario& scenario, const s
 
 /// Links that touch the ground in telemetry: leaf links with collision geometry.
 std::vector<int> contact_links(const ModelSpec& model);
-
-/// Whether a URDF file has a <twin> extension element (so HyperDog's actuator models apply).
-bool has_twin_element(const std::string& urdf_path);
 
 }  // namespace hyperdog::sim

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/physics/terrain.hpp"
+#include "sim/terrain/terrain.hpp"
 #include "sim/scenario/disturbance.hpp"
 #include "sim/scenario/expectation.hpp"
 #include "sim/scenario/gamepad.hpp"

@@ -27,7 +27,16 @@ gtest_discover_tests(firmware_model_consistency_test TEST_PREFIX "firmware." DIS
 add_executable(firmware_qemu_reference qemu_reference.cpp)
 target_link_libraries(firmware_qemu_reference PRIVATE hyperdog_firmware_host hyperdog_model_params)
 
-# Cross build of the STM32F407 images (label `cross`); prints flash and RAM use.
+# The images the plain build cross-built (firmware/CMakeLists.txt, label `cross`).
+find_program(HYPERDOG_ARM_SIZE arm-none-eabi-size REQUIRED)
+add_test(NAME firmware_images
+  COMMAND ${CMAKE_COMMAND} -DIMAGE_DIR=${HYPERDOG_FW_IMAGE_DIR} -DSIZE=${HYPERDOG_ARM_SIZE}
+    -DPRINT_SIZE=${PROJECT_SOURCE_DIR}/firmware/cmake/print_size.cmake
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/images_check.cmake)
+set_tests_properties(firmware_images PROPERTIES LABELS "firmware;cross")
+
+# The firmware folder alone, configured and built from nothing with the ARM toolchain, as
+# firmware/README.md does by hand.
 set(HYPERDOG_FW_CROSS_DIR ${CMAKE_CURRENT_BINARY_DIR}/cross)
 add_test(NAME firmware_cross_build
   COMMAND ${CMAKE_COMMAND}
@@ -36,8 +45,7 @@ add_test(NAME firmware_cross_build
     -DTOOLCHAIN=${PROJECT_SOURCE_DIR}/cmake/arm-none-eabi.cmake
     -DGENERATED_DIR=${PROJECT_BINARY_DIR}/generated
     -P ${PROJECT_SOURCE_DIR}/firmware/cmake/cross_build_check.cmake)
-set_tests_properties(firmware_cross_build PROPERTIES LABELS "firmware;cross" TIMEOUT 400
-  FIXTURES_SETUP firmware_images)
+set_tests_properties(firmware_cross_build PROPERTIES LABELS "firmware;cross" TIMEOUT 400)
 
 # The QEMU image boots on netduinoplus2, takes the link frames on USART3 and reports its
 # ticks and the controller's output on USART1; compared with the host reference.
@@ -46,12 +54,11 @@ if(HYPERDOG_QEMU_ARM)
   add_test(NAME firmware_qemu_boot
     COMMAND ${CMAKE_COMMAND}
       -DQEMU=${HYPERDOG_QEMU_ARM}
-      -DELF=${HYPERDOG_FW_CROSS_DIR}/hyperdog_firmware_qemu.elf
+      -DELF=${HYPERDOG_FW_IMAGE_DIR}/hyperdog_firmware_qemu.elf
       -DREFERENCE=$<TARGET_FILE:firmware_qemu_reference>
       -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/qemu
       -P ${CMAKE_CURRENT_SOURCE_DIR}/qemu_check.cmake)
-  set_tests_properties(firmware_qemu_boot PROPERTIES LABELS "firmware;cross" TIMEOUT 60
-    FIXTURES_REQUIRED firmware_images)
+  set_tests_properties(firmware_qemu_boot PROPERTIES LABELS "firmware;cross" TIMEOUT 60)
 endif()
 
 # libFuzzer target for the frame decoder, when clang is there (optional: the deterministic

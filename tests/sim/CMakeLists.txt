@@ -1,8 +1,6 @@
 # Tests of sim/: one executable per folder, discovered by CTest.
 foreach(dir model actuators sensors)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+  add_subdirectory(${dir})
 endforeach()
 
 set(HYPERDOG_TEST_DEFS HYPERDOG_MODEL="${HYPERDOG_MODEL_DIR}/hyperdog.urdf" HYPERDOG_SCENARIO_DIR="${HYPERDOG_SCENARIO_DIR}"
@@ -24,15 +22,17 @@ hyperdog_sim_test(stand_test run/stand_test.cpp)
 hyperdog_sim_test(cli_test app/cli_test.cpp)
 add_dependencies(cli_test hyperdog)
 hyperdog_sim_test(twin_test twin/twin_test.cpp)
-hyperdog_sim_test(firmware_loop_test run/firmware_loop_test.cpp)
+hyperdog_sim_test(firmware_loop_test app/firmware_loop_test.cpp)
+target_link_libraries(firmware_loop_test PRIVATE hyperdog_app)
 hyperdog_sim_test(trot_test run/trot_test.cpp)
 hyperdog_sim_test(bundled_scenarios_test run/bundled_scenarios_test.cpp)
-# The issue's check: the whole bundled suite passes, two runs at a time, with a JUnit report.
+# The whole bundled suite passes through the CLI, two runs at a time, with a JUnit report.
 add_test(NAME sim.BundledSuite COMMAND hyperdog suite ${HYPERDOG_SCENARIO_DIR} --jobs 2
          --junit ${CMAKE_CURRENT_BINARY_DIR}/bundled_suite/report.xml --out ${CMAKE_CURRENT_BINARY_DIR}/bundled_suite)
 set_tests_properties(sim.BundledSuite PROPERTIES LABELS "sim;suite" PROCESSORS 2)
 hyperdog_sim_test(disturbance_yaml_test scenario/disturbance_yaml_test.cpp)
 hyperdog_sim_test(disturbance_test run/disturbance_test.cpp)
+target_link_libraries(disturbance_test PRIVATE hyperdog_app)
 hyperdog_sim_test(suite_test app/suite_test.cpp)
 add_dependencies(suite_test hyperdog)
 find_package(tinyxml2 CONFIG REQUIRED)

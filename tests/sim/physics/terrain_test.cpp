@@ -1,7 +1,7 @@
 // Terrain in the World against independent oracles: Bullet's own ray casts for the analytic
 // heights, bodies at rest for the collision geometry, Coulomb's law on an incline for friction.
 
-#include "sim/physics/terrain.hpp"
+#include "sim/terrain/terrain.hpp"
 
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <btBulletDynamicsCommon.h>

@@ -58,7 +58,7 @@ RunResult run_without(const std::string& name, const std::string& controller_key
   const Scenario s = parse_scenario(text, path);
   RunOptions o;
   o.out_dir = (fs::temp_directory_path() / ("hyperdog_bundled_" + name + "_" + controller_key)).string();
-  return run_scenario(s, o);
+  return run_scenario(s, load_model(s.model_path), o);
 }
 
 bool failed(const RunResult& r, const std::string& expectation) {

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <numbers>
 
+#include "sim/app/firmware_loop.hpp"
 #include "sim/run/scenario_sim.hpp"
 
 #ifndef HYPERDOG_MODEL
@@ -67,7 +68,7 @@ std::pair<Eigen::Vector2d, double> centre_of_pressure(const Robot& r) {
 // The ScenarioError message building `s` throws ("" if none).
 std::string construction_error(const Scenario& s, bool firmware_in_loop = false) {
   try {
-    ScenarioSim sim(s, load_urdf(s.model_path), firmware_in_loop);
+    ScenarioSim sim(s, load_model(s.model_path), firmware_in_loop ? sim::firmware_in_loop() : ExternalControllerFactory{});
   } catch (const ScenarioError& e) {
     return e.what();
   }
@@ -149,7 +150,7 @@ TEST(WithPayloads, CombinesMassComAndInertiaExactly) {
 TEST(Payload, StandingRobotsCentreOfPressureMovesAsPredicted) {
   const std::string payload = "disturbances:\n  - payload: {mass_kg: 2.0, offset_m: [0.05, 0.03, 0.05]}\n";
   const Scenario empty = standing(1.5, ""), loaded = standing(1.5, payload);
-  const ModelSpec m = load_urdf(HYPERDOG_MODEL);
+  const LoadedModel m = load_model(HYPERDOG_MODEL);
   ScenarioSim a(empty, m), b(loaded, m);
   run_to(a, 1.5);
   run_to(b, 1.5);
@@ -178,7 +179,7 @@ TEST(Push, ImpulseOnAFreeBodyChangesItsVelocityByJOverM) {
                                     "  - push: {t: 0.05, impulse_Ns: [0.5, 3.0, -1.0], point_m: [0.1, 0.05, 0.04]}\n"),
                      block_dir() + "/push.yaml");
   s.terrain.ground_plane = false;
-  ScenarioSim sim(s, load_urdf(s.model_path));
+  ScenarioSim sim(s, load_model(s.model_path));
   const Eigen::Vector3d g_dt(0, 0, -kG * s.timestep_s), impulse(0.5, 3.0, -1.0);
   const Eigen::Vector3d dw =
       Eigen::Vector3d(1 / 0.004, 1 / 0.004, 1 / 0.0067).cwiseProduct(Eigen::Vector3d(0.1, 0.05, 0.04).cross(impulse));
@@ -206,7 +207,7 @@ TEST(Push, ImpulseOnTheRobotChangesItsMomentumByJ) {
                         "disturbances:\n  - push: {t: 0.05, impulse_Ns: [0.5, 3.0, -1.0], point_m: [0.1, 0.05, 0.04]}\n"
                         "  - payload: {mass_kg: 1.5, offset_m: [0, 0, 0.04]}\n");
   s.terrain.ground_plane = false;
-  ScenarioSim sim(s, load_urdf(HYPERDOG_MODEL));
+  ScenarioSim sim(s, load_model(HYPERDOG_MODEL));
   const double mass = sim.model().total_mass_kg(), dt = s.timestep_s;
   ASSERT_NEAR(mass, 6.5, 0.06);
   const Eigen::Vector3d gravity_step = mass * Eigen::Vector3d(0, 0, -kG) * dt, impulse(0.5, 3.0, -1.0);
@@ -233,7 +234,7 @@ TEST(Push, ImpulseOnTheRobotChangesItsMomentumByJ) {
 // below the base origin (low, so it slides the robot rather than tipping it), moves the
 // standing robot ~10 cm sideways; a zero push leaves it bit-identical to no push.
 TEST(Push, ForcePushMovesAStandingRobotSidewaysAndAZeroPushDoesNot) {
-  const ModelSpec m = load_urdf(HYPERDOG_MODEL);
+  const LoadedModel m = load_model(HYPERDOG_MODEL);
   ScenarioSim none(standing(3.0, ""), m);
   ScenarioSim zero(standing(3.0, "disturbances:\n  - push: {t: 1.0, force_N: [0, 0, 0], duration_s: 0.25}\n"), m);
   ScenarioSim push(
@@ -269,7 +270,7 @@ disturbances:
   - friction: {t: 1.0, surface: ground, value: 0.1}
 )"),
                                     block_dir() + "/friction.yaml");
-  ScenarioSim sim(s, load_urdf(s.model_path));
+  ScenarioSim sim(s, load_model(s.model_path));
   run_to(sim, 1.0);
   EXPECT_LT(std::abs(sim.robot().base_pose().translation().x()), 1e-4);
   run_to(sim, 1.5);
@@ -315,7 +316,7 @@ TEST(ServoFaultRun, NeedsATwinAndAServoDrivenJoint) {
 // front of the robot sinks where the healthy robot stands still. By joint name and by channel
 // (FR_lower_joint and FL_lower_joint are channels 2 and 5) the same faults.
 TEST(ServoFaultRun, DeadKneesDrawNothingAndTheFrontSinks) {
-  const ModelSpec m = load_urdf(HYPERDOG_MODEL);
+  const LoadedModel m = load_model(HYPERDOG_MODEL);
   ScenarioSim healthy(standing(1.5, ""), m);
   ScenarioSim by_name(standing(1.5,
                                "disturbances:\n  - servo_fault: {t: 0.5, servo: FR_lower_joint, mode: dead}\n"
@@ -347,7 +348,7 @@ TEST(ServoFaultRun, DeadKneesDrawNothingAndTheFrontSinks) {
 // at rest again (1.5 s) with the servos at most at their scaled stall torque (plus gear
 // friction); at 0.6 (4.2 N·m) it still stands.
 TEST(ServoFaultRun, WeakServosLetTheRobotSag) {
-  const ModelSpec m = load_urdf(HYPERDOG_MODEL);
+  const LoadedModel m = load_model(HYPERDOG_MODEL);
   for (const double scale : {0.15, 0.6}) {
     std::string faults = "disturbances:\n";
     for (int c = 0; c < 12; ++c)
@@ -371,7 +372,7 @@ TEST(ServoFaultRun, WeakServosLetTheRobotSag) {
 // Stuck FR upper servo (channel 1) at 0.5 s, then a 4 N·s sideways and 2 N·s downward hit at
 // 0.8 s: the jammed servo's angle stays within its stiff hold's deflection (1 deg per 7 N·m).
 TEST(ServoFaultRun, StuckServoHoldsItsAngleThroughAHit) {
-  const ModelSpec m = load_urdf(HYPERDOG_MODEL);
+  const LoadedModel m = load_model(HYPERDOG_MODEL);
   ScenarioSim sim(standing(1.5,
                            "disturbances:\n  - servo_fault: {t: 0.5, servo: FR_upper_joint, mode: stuck}\n"
                            "  - push: {t: 0.8, impulse_Ns: [0, 4, -2]}\n"),
@@ -393,7 +394,7 @@ TEST(ServoFaultRun, StuckServoHoldsItsAngleThroughAHit) {
 
 // Stuck at 0.5 s, then an impulse spins the body: the controller's IMU inputs stop changing.
 TEST(ImuFaultRun, StuckReadingsDoNotChangeWhileTheBodyMoves) {
-  const ModelSpec m = load_urdf(HYPERDOG_MODEL);
+  const LoadedModel m = load_model(HYPERDOG_MODEL);
   ScenarioSim sim(standing(1.0,
                            "disturbances:\n  - imu_fault: {t: 0.5, mode: stuck}\n"
                            "  - push: {t: 0.6, impulse_Ns: [0, 3, 0], point_m: [0, 0, 0.1]}\n"),
@@ -424,7 +425,7 @@ TEST(ImuFaultRun, NoisyHasTheRequestedSpreadAndIsReproducible) {
   const std::string fault =
       "disturbances:\n  - imu_fault: {t: 0.2, mode: noisy, gyro_noise_dps: 5, accel_noise_mps2: 1, attitude_noise_deg: "
       "3}\n";
-  const ModelSpec m = load_urdf(HYPERDOG_MODEL);
+  const LoadedModel m = load_model(HYPERDOG_MODEL);
   ScenarioSim a(standing(2.2, fault, 7), m), b(standing(2.2, fault, 7), m), c(standing(2.2, fault, 8), m);
   for (ScenarioSim* sim : {&a, &b, &c}) run_to(*sim, 0.2);
   double gyro_sq = 0, accel_y_sq = 0, roll_sq = 0;

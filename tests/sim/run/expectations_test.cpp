@@ -74,7 +74,7 @@ Results run(const std::string& yaml, const std::string& tag, RunResult* out = nu
   RunOptions o;
   o.out_dir = (fs::temp_directory_path() / ("hyperdog_expectations_test_" + tag)).string();
   o.telemetry_rate_Hz = 10;
-  const RunResult r = run_scenario(s, o);
+  const RunResult r = run_scenario(s, load_model(s.model_path), o);
   Results m;
   for (const ExpectationResult& e : r.expectations) m[e.name] = e;
   EXPECT_EQ(m.size(), s.expectations.size());
@@ -263,7 +263,7 @@ std::vector<std::pair<double, bool>> live_verdicts(const std::string& yaml, cons
   o.observer = [&](const ScenarioSim& sim, int64_t steps, const ExpectationTracker& e) {
     if (steps % 100 == 0) seen.emplace_back(sim.world().time_s(), e.failed_so_far());
   };
-  run_scenario(s, o);
+  run_scenario(s, load_model(s.model_path), o);
   return seen;
 }
 
@@ -310,7 +310,7 @@ TEST(Expectations, UnmeasurableExpectationNamesFileAndLine) {
   e.to_s = 0.1;
   e.line = 7;
   s.expectations.push_back(e);
-  const ModelSpec m = load_urdf(s.model_path);
+  const LoadedModel m = load_model(s.model_path);
   ScenarioSim sim(s, m);
   try {
     ExpectationTracker t(s, sim);
@@ -337,7 +337,7 @@ TEST(Expectations, TrackerCostPerStepWithTenExpectations) {
                                         "  - event: {event: stopped, within_s: 1.5, after: link_loss}\n"
                                         "  - signal: {signal: roll_deg, stat: max, max: 10}\n",
                                     "cost.yaml");
-  const ModelSpec m = load_urdf(s.model_path);
+  const LoadedModel m = load_model(s.model_path);
   ScenarioSim sim(s, m);
   StanceSlip slip(m);
   ExpectationTracker tracker(s, sim);

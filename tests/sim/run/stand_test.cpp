@@ -65,7 +65,7 @@ class HyperdogStand : public ::testing::TestWithParam<bool> {};
 TEST_P(HyperdogStand, SettlesLevelOnFourPawsAndDoesNotSlide) {
   Scenario s = load_scenario(HYPERDOG_SCENARIO_DIR "/stand_hold.yaml");
   s.actuator_models = GetParam();
-  const ModelSpec m = load_urdf(s.model_path);
+  const LoadedModel m = load_model(s.model_path);
   ScenarioSim sim(s, m);
   EXPECT_EQ(sim.twin() != nullptr, GetParam());
   Robot& r = sim.robot();

@@ -12,7 +12,7 @@ namespace {
 
 TEST(Trot, ForwardAtThePredictedSpeedWithoutSlip) {
   const Scenario s = load_scenario(HYPERDOG_SCENARIO_DIR "/trot_forward.yaml");
-  const ModelSpec m = load_urdf(s.model_path);
+  const LoadedModel m = load_model(s.model_path);
   ScenarioSim sim(s, m);
   double x3 = 0, x8 = 0, predicted = 0;
   for (int k = 1; k <= 8000; ++k) {
@@ -31,7 +31,7 @@ TEST(Trot, StancePawsDoNotSlip) {
   const Scenario s = load_scenario(HYPERDOG_SCENARIO_DIR "/trot_forward.yaml");
   RunOptions o;
   o.out_dir = (std::filesystem::temp_directory_path() / "hyperdog_trot_test").string();
-  const RunResult r = run_scenario(s, o);
+  const RunResult r = run_scenario(s, load_model(s.model_path), o);
   EXPECT_GT(r.stance_phases, 20u);
   EXPECT_LT(r.mean_slip_m, 0.005);
   EXPECT_GT(r.displacement_m.x(), 0.5);

@@ -9,7 +9,7 @@
 
 #include "hyperdog/controller/ik.hpp"
 #include "sim/actuators/actuator_params.hpp"
-#include "sim/model/controller_params.hpp"
+#include "sim/twin/controller_params.hpp"
 #include "sim/run/runner.hpp"
 
 namespace hyperdog::sim {
@@ -73,7 +73,7 @@ Scenario stand(double drop_m) {
 }
 
 TEST(PawSpring, HalfMetreDropCompressesWithinTheTravel) {
-  const ModelSpec m = load_urdf(HYPERDOG_MODEL);
+  const LoadedModel m = load_model(HYPERDOG_MODEL);
   ScenarioSim sim(stand(0.5), m);
   double max_c = 0.0;
   for (int k = 0; k < 1500; ++k) {
@@ -92,7 +92,7 @@ TEST(PawSpring, HalfMetreDropCompressesWithinTheTravel) {
 // moved fore or aft to lower the hip puts the knee below the ground or the upper leg past
 // -70 deg; so the low end here is 130 mm.
 TEST(ServoModels, HoldBodyHeightsAcrossTheRange) {
-  const ModelSpec m = load_urdf(HYPERDOG_MODEL);
+  const LoadedModel m = load_model(HYPERDOG_MODEL);
   const TwinSpec twin = parse_twin_spec_file(HYPERDOG_MODEL);
   const controller::ControllerParams cp = controller_params_from(m, twin);
   const double paw_radius = 0.020;
@@ -130,7 +130,7 @@ TEST(Energy, RunReportsEnergyAndProjectedRuntime) {
   Scenario s = load_scenario(HYPERDOG_SCENARIO_DIR "/stand_hold.yaml");
   RunOptions o;
   o.out_dir = (std::filesystem::temp_directory_path() / "hyperdog_twin_test_energy").string();
-  const RunResult r = run_scenario(s, o);
+  const RunResult r = run_scenario(s, load_model(s.model_path), o);
   ASSERT_TRUE(r.has_battery);
   EXPECT_GT(r.energy_J, 0.0);
   EXPECT_NEAR(r.mean_power_W, r.energy_J / r.sim_time_s, 1e-9);

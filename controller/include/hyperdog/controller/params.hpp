@@ -5,15 +5,9 @@
 #include <array>
 #include <cstdint>
 
-namespace hyperdog::controller {
+#include "hyperdog/controller/robot_layout.hpp"
 
-// Leg order everywhere: FR, FL, BR, BL. Servo channel = 3 * leg + k (0 hip, 1 upper, 2 knee).
-inline constexpr int kNumLegs = 4;
-inline constexpr int kNumJoints = 12;
-inline constexpr int kLegFR = 0;
-inline constexpr int kLegFL = 1;
-inline constexpr int kLegBR = 2;
-inline constexpr int kLegBL = 3;
+namespace hyperdog::controller {
 
 using Vec3f = std::array<float, 3>;
 

@@ -1,6 +1,6 @@
 // Firmware-in-the-loop: the host-built firmware on an emulated board, driven by the twin.
 
-#include "sim/run/firmware_loop.hpp"
+#include "sim/app/firmware_loop.hpp"
 
 #include <cmath>
 
@@ -78,6 +78,17 @@ std::array<float, kNumServos> FirmwareInLoop::pulses() const {
   std::array<float, kNumServos> out{};
   for (int ch = 0; ch < kNumServos; ++ch) out[ch] = board_.pca.pulse_us(ch);
   return out;
+}
+
+ExternalControllerFactory firmware_in_loop() {
+  return [](const controller::ControllerParams& params, const TwinParams& twin) -> std::unique_ptr<ExternalController> {
+    return std::make_unique<FirmwareInLoop>(params, twin);
+  };
+}
+
+FirmwareInLoop* firmware_of(ScenarioSim& sim) { return dynamic_cast<FirmwareInLoop*>(sim.external_controller()); }
+const FirmwareInLoop* firmware_of(const ScenarioSim& sim) {
+  return dynamic_cast<const FirmwareInLoop*>(sim.external_controller());
 }
 
 }  // namespace hyperdog::sim

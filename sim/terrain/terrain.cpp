@@ -1,6 +1,6 @@
 // Terrain generators (slopes, stairs, rough ground) and the analytic surface heights.
 
-#include "sim/physics/terrain.hpp"
+#include "sim/terrain/terrain.hpp"
 
 #include <algorithm>
 #include <cmath>

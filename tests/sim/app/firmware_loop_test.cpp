@@ -10,6 +10,7 @@
 #include <numbers>
 #include <vector>
 
+#include "sim/app/firmware_loop.hpp"
 #include "sim/run/scenario_sim.hpp"
 
 #ifndef HYPERDOG_SCENARIO_DIR
@@ -42,9 +43,9 @@ BaseSample sample(const ScenarioSim& sim) {
 // The base trajectory every 10 ms over the whole scenario; with the firmware, its servo
 // current limit set to `current_limit_A`.
 std::vector<BaseSample> trajectory(const Scenario& s, bool firmware_in_loop, float current_limit_A = 2.5f) {
-  const ModelSpec model = load_urdf(s.model_path);
-  ScenarioSim sim(s, model, firmware_in_loop);
-  if (firmware_in_loop) sim.firmware()->set_current_limit({.limit_A = current_limit_A});
+  const LoadedModel model = load_model(s.model_path);
+  ScenarioSim sim(s, model, firmware_in_loop ? sim::firmware_in_loop() : ExternalControllerFactory{});
+  if (firmware_in_loop) firmware_of(sim)->set_current_limit({.limit_A = current_limit_A});
   std::vector<BaseSample> out{sample(sim)};
   const int64_t every = steps_of(s, 0.010), total = steps_of(s, s.duration_s);
   for (int64_t k = 1; k <= total; ++k) {
@@ -53,7 +54,7 @@ std::vector<BaseSample> trajectory(const Scenario& s, bool firmware_in_loop, flo
   }
   if (firmware_in_loop) {
     // The firmware really ran the loop: every tick, every frame accepted, every chip there.
-    const firmware::FirmwareStatus& st = sim.firmware()->status();
+    const firmware::FirmwareStatus& st = firmware_of(sim)->status();
     EXPECT_EQ(st.ticks, static_cast<uint32_t>(total));
     EXPECT_EQ(st.link.frames_ok, static_cast<uint32_t>(std::llround(s.duration_s * s.gamepad.rate_Hz)));
     EXPECT_EQ(st.link.crc_errors + st.link.format_errors + st.link.replayed, 0u);
@@ -131,8 +132,8 @@ TEST(FirmwareInLoop, TrueServoCurrentsReachTheFirmwaresCurrentLatch) {
   // the firmware's real limit they latch off; the in-process controller has no limit.)
   Scenario s = trot();
   s.duration_s = 4.0;
-  const ModelSpec model = load_urdf(s.model_path);
-  ScenarioSim sim(s, model, true);
+  const LoadedModel model = load_model(s.model_path);
+  ScenarioSim sim(s, model, firmware_in_loop());
   const firmware::CurrentLimitParams lim{};
   std::array<int64_t, kNumServos> over_since{}, expected_trip{};
   over_since.fill(-1);
@@ -149,7 +150,7 @@ TEST(FirmwareInLoop, TrueServoCurrentsReachTheFirmwaresCurrentLatch) {
     }
     sim.step();
     for (int c = 0; c < kNumServos; ++c)
-      if (tripped[c] < 0 && (sim.firmware()->status().current_faults >> c & 1)) tripped[c] = k;
+      if (tripped[c] < 0 && (firmware_of(sim)->status().current_faults >> c & 1)) tripped[c] = k;
   }
   for (int c = 0; c < kNumServos; ++c) {
     // Near 2.5 A the ADC's 4.9 mA steps can move the trip by a tick or two.
@@ -159,16 +160,16 @@ TEST(FirmwareInLoop, TrueServoCurrentsReachTheFirmwaresCurrentLatch) {
       EXPECT_NEAR(static_cast<double>(tripped[c]), static_cast<double>(expected_trip[c]), 2.0) << c;
     }
   }
-  EXPECT_NE(sim.firmware()->status().current_faults, 0u);
+  EXPECT_NE(firmware_of(sim)->status().current_faults, 0u);
 }
 
 TEST(FirmwareInLoop, OutputsStayOffUntilTheFirstFrame) {
   // No link for the first 0.5 s: the firmware keeps every channel full-off (servos limp).
   Scenario s = trot();
   s.gamepad.link_loss.push_back({0.0, 0.5});
-  const ModelSpec model = load_urdf(s.model_path);
-  ScenarioSim sim(s, model, true);
-  const FirmwareInLoop& fil = *sim.firmware();
+  const LoadedModel model = load_model(s.model_path);
+  ScenarioSim sim(s, model, firmware_in_loop());
+  const FirmwareInLoop& fil = *firmware_of(sim);
   const int64_t first_frame = steps_of(s, 0.5);
   for (int64_t k = 0; k < first_frame; ++k) {
     sim.step();
@@ -197,9 +198,9 @@ TEST(FirmwareInLoop, LinkLossEngagesTheFirmwaresFailsafe) {
   Scenario s = trot();
   s.duration_s = 7.0;
   s.gamepad.link_loss.push_back({3.0, 6.0});
-  const ModelSpec model = load_urdf(s.model_path);
-  ScenarioSim fw(s, model, true), ref(s, model, false);
-  const FirmwareInLoop& fil = *fw.firmware();
+  const LoadedModel model = load_model(s.model_path);
+  ScenarioSim fw(s, model, firmware_in_loop()), ref(s, model);
+  const FirmwareInLoop& fil = *firmware_of(fw);
   uint32_t frames_before = 0;
   bool saw_hold = false, saw_lost = false;
   for (int64_t tick_ms = 0; tick_ms < 7000; ++tick_ms) {  // one step = one tick at tick_ms
@@ -232,9 +233,9 @@ TEST(FirmwareInLoop, LinkLossEngagesTheFirmwaresFailsafe) {
 
 TEST(FirmwareInLoop, NeedsTheControllerDrive) {
   const Scenario s = load_scenario(HYPERDOG_SCENARIO_DIR "/stand_hold.yaml");
-  const ModelSpec model = load_urdf(s.model_path);
-  EXPECT_THROW(ScenarioSim(s, model, true), ScenarioError);
-  EXPECT_NO_THROW(ScenarioSim(s, model, false));
+  const LoadedModel model = load_model(s.model_path);
+  EXPECT_THROW(ScenarioSim(s, model, firmware_in_loop()), ScenarioError);
+  EXPECT_NO_THROW(ScenarioSim(s, model));
 }
 
 }  // namespace

@@ -16,6 +16,8 @@
 #include "hyperdog/controller/controller.hpp"
 #include "hyperdog/firmware/firmware.hpp"
 #include "sim/physics/world.hpp"
+#include "sim/run/external_controller.hpp"
+#include "sim/run/scenario_sim.hpp"
 #include "sim/twin/hyperdog_twin.hpp"
 
 namespace hyperdog::sim {
@@ -29,7 +31,7 @@ inline const Eigen::Vector3d kEarthField_world_uT{20.0, 0.0, -44.0};
 inline constexpr double kSeaLevelPressure_Pa = 101325.0;
 inline constexpr double kAirTemperature_C = 20.0;
 
-class FirmwareInLoop {
+class FirmwareInLoop final : public ExternalController {
  public:
   /// `params`: the controller parameters the in-process controller would use (model file +
   /// scenario); PWM oscillator and current-sensor scale come from the twin's parameters.
@@ -42,18 +44,22 @@ class FirmwareInLoop {
   /// `gamepad_message`, `pad` goes over the link as one encoded frame (sequence + 1).
   /// Sensors come from the true state after the last physics step.
   void tick(uint64_t time_us, bool gamepad_message, const controller::Gamepad& pad, const HyperdogTwin& twin,
-            const Robot& robot);
+            const Robot& robot) override;
 
   /// Pulse width of each servo channel decoded from the emulated PCA9685's registers [us]
   /// (0 = full-off, servo limp).
-  std::array<float, kNumServos> pulses() const;
+  std::array<float, kNumServos> pulses() const override;
+
+  /// The firmware refreshes one leg per tick in ticks 0..3 of its 20 ms frame: the twin's
+  /// PWM frame samples the registers after the last leg's write.
+  int pwm_phase_ticks() const override { return kNumLegs - 1; }
 
   /// Replaces the firmware's servo current limit (a per-robot setting of FirmwareConfig;
   /// tests and studies). Takes effect at the next tick.
   void set_current_limit(const firmware::CurrentLimitParams& p) { config_.current_limit = p; }
 
   /// The firmware's controller output (telemetry), status counters, and the board.
-  const controller::ControllerOutput& output() const { return fw_.output(); }
+  const controller::ControllerOutput& output() const override { return fw_.output(); }
   const firmware::FirmwareStatus& status() const { return fw_.status(); }
   const firmware::Firmware& firmware() const { return fw_; }
   const firmware::host::HostBoard& board() const { return board_; }
@@ -67,5 +73,12 @@ class FirmwareInLoop {
   uint64_t last_time_us_ = 0;                                // previous tick [us]
   Eigen::Vector3d last_velocity_ = Eigen::Vector3d::Zero();  // base, world, previous tick [m/s]
 };
+
+/// The factory ScenarioSim and RunOptions take to run the firmware in the loop.
+ExternalControllerFactory firmware_in_loop();
+
+/// The firmware in the loop of a simulation; null when it runs without one.
+FirmwareInLoop* firmware_of(ScenarioSim& sim);
+const FirmwareInLoop* firmware_of(const ScenarioSim& sim);
 
 }  // namespace hyperdog::sim

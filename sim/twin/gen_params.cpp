@@ -4,8 +4,9 @@
 #include <cstdio>
 #include <fstream>
 
-#include "sim/model/controller_params.hpp"
+#include "sim/model/loaded_model.hpp"
 #include "sim/model/model_error.hpp"
+#include "sim/twin/controller_params.hpp"
 
 int main(int argc, char** argv) {
   using namespace hyperdog::sim;
@@ -14,9 +15,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const ModelSpec model = load_urdf(argv[1]);
-    const TwinSpec twin = parse_twin_spec_file(argv[1]);
-    const std::string text = controller_params_header(controller_params_from(model, twin), leg_masses_from(model, twin), argv[1]);
+    const LoadedModel file = load_model(argv[1]);
+    if (!file.twin) {
+      std::fprintf(stderr, "error: %s: no <twin> element: the controller's parameters come from it\n", argv[1]);
+      return 2;
+    }
+    const std::string text = controller_params_header(controller_params_from(file.spec, *file.twin),
+                                                      leg_masses_from(file.spec, *file.twin), argv[1]);
     std::ofstream out(argv[2], std::ios::binary | std::ios::trunc);
     out << text;
     if (!out) {

@@ -1,6 +1,6 @@
 // ModelSpec + TwinSpec -> ControllerParams, and the generated header.
 
-#include "sim/model/controller_params.hpp"
+#include "sim/twin/controller_params.hpp"
 
 #include <charconv>
 #include <cmath>

@@ -1,0 +1,16 @@
+# sim/app/: the `hyperdog` command line, the one place that knows sim, render/ and the
+# firmware's host build: it adapts the model and terrain to the renderer and plugs the
+# firmware in as the run's external controller. May depend on everything above, CLI11.
+find_package(CLI11 REQUIRED)
+
+# The commands, as a library the CLI tests link too.
+add_library(hyperdog_app STATIC model_info.cpp run.cpp bench.cpp video.cpp terrain_scene.cpp suite.cpp
+  suite_report.cpp junit.cpp merge.cpp firmware_loop.cpp)
+target_include_directories(hyperdog_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hyperdog_app PUBLIC hyperdog_run hyperdog_render hyperdog_firmware_host)
+
+# The `hyperdog` command.
+add_executable(hyperdog main.cpp)
+target_compile_definitions(hyperdog PRIVATE HYPERDOG_DEFAULT_MODEL="${HYPERDOG_MODEL_DIR}/hyperdog.urdf")
+target_link_libraries(hyperdog PRIVATE hyperdog_app CLI11::CLI11)
+set_target_properties(hyperdog PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -1,0 +1,10 @@
+# sim/scenario/: the scenario file format (scenarios/README.md), strict, with file and line
+# in every error. May depend on: sim/terrain, controller/ (gamepad types), yaml-cpp, libpng
+# (heightfields). Never on physics or the run.
+find_package(yaml-cpp REQUIRED)
+find_package(PNG REQUIRED)
+
+add_library(hyperdog_scenario STATIC scenario.cpp yaml_reader.cpp gamepad.cpp terrain_yaml.cpp disturbance_yaml.cpp
+  expectation_yaml.cpp)
+target_include_directories(hyperdog_scenario PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hyperdog_scenario PUBLIC Eigen3::Eigen yaml-cpp hyperdog_terrain hyperdog_controller PRIVATE PNG::PNG)
