@@ -1,5 +1,5 @@
 # Tests mirror the source tree; each folder declares its own GoogleTest executables.
 include(GoogleTest)
-foreach(dir controller models sim firmware render)
+foreach(dir architecture controller models sim firmware render)
   add_subdirectory(${dir})
 endforeach()

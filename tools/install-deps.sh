@@ -13,6 +13,8 @@ packages=(
   libcli11-dev libyaml-cpp-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # formatting (the style.clang_format test)
+  clang-format
   # controller / firmware cross-build and emulation
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
   # off-screen rendering and video

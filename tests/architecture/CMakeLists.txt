@@ -1,0 +1,23 @@
+# Architecture: the folders' dependency rules hold on the real tree, and the check catches a
+# tree that breaks each of them (one violating file per rule in bad_tree/).
+add_test(NAME architecture.include_rules
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/include_rules.cmake)
+add_test(NAME architecture.include_rules_catch_violations
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/bad_tree -P ${CMAKE_CURRENT_SOURCE_DIR}/include_rules.cmake)
+set_tests_properties(architecture.include_rules PROPERTIES LABELS architecture)
+# Seven includes in bad_tree/ break a rule: all seven are found (and named in the output).
+set_tests_properties(architecture.include_rules_catch_violations PROPERTIES LABELS architecture
+  PASS_REGULAR_EXPRESSION "include rules: 7 violation\\(s\\)")
+
+# Formatting: every source as the committed .clang-format says; a misformatted file is caught.
+find_program(HYPERDOG_CLANG_FORMAT NAMES clang-format clang-format-14 REQUIRED)
+add_test(NAME style.clang_format
+  COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${HYPERDOG_CLANG_FORMAT} -DROOT=${PROJECT_SOURCE_DIR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/clang_format_check.cmake)
+add_test(NAME style.clang_format_catches_misformatting
+  COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${HYPERDOG_CLANG_FORMAT} -DROOT=${PROJECT_SOURCE_DIR}
+    -DFILES=${CMAKE_CURRENT_SOURCE_DIR}/format_fixture/misformatted.cc
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/clang_format_check.cmake)
+set_tests_properties(style.clang_format PROPERTIES LABELS style)
+set_tests_properties(style.clang_format_catches_misformatting PROPERTIES LABELS style
+  PASS_REGULAR_EXPRESSION "clang-format: 1 file\\(s\\) not formatted")

@@ -1,0 +1,2 @@
+#include "render/renderer.hpp"
+#include "hyperdog/firmware/firmware.hpp"
