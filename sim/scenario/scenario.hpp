@@ -56,7 +56,7 @@ struct Scenario {
   Eigen::Vector3d base_position_m = Eigen::Vector3d(0, 0, 0.3);
   Eigen::Vector3d base_rpy_rad = Eigen::Vector3d::Zero();  // roll, pitch, yaw
   std::vector<JointValue> initial_joints;
-  // Joint-space hold (issue 2's PD): targets and gains.
+  // Joint-space hold (models without servo models get a PD): targets and gains.
   std::vector<JointValue> joint_targets;
   double hold_kp = 100.0;           // N·m/rad (N/m for prismatic)
   double hold_kd = 1.0;             // N·m·s/rad
