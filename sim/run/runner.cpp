@@ -135,7 +135,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
   if (!csv.open(res.telemetry_path, layout.columns())) throw RunError(res.telemetry_path + ": cannot write telemetry");
 
   // The loop: simulated time only; the wall clock is only measured.
-  StanceSlip slip(model);
+  StanceSlip slip(model, total_steps);
   ExpectationTracker expectations(s, sim);
   const Eigen::Vector3d start = sim.robot().base_pose().translation();
   // The observer (video) must never cost the run its outputs.

@@ -3,6 +3,7 @@
 // contact point of a sphere on the ground) integrated over each stance phase. Rolling moves
 // a paw's centre but not its contact point, so only true sliding counts.
 
+#include <cstdint>
 #include <vector>
 
 #include "sim/model/urdf_model.hpp"
@@ -12,7 +13,10 @@ namespace hyperdog::sim {
 
 class StanceSlip {
  public:
-  explicit StanceSlip(const ModelSpec& m);
+  /// `max_steps`: the run's length in physics steps; room is reserved for every stance phase
+  /// that many steps can end (one per foot every two steps), so update() never allocates
+  /// within them. With 0, the list of phases grows as needed.
+  explicit StanceSlip(const ModelSpec& m, int64_t max_steps = 0);
 
   // After each physics step.
   void update(const Robot& robot, double dt_s);

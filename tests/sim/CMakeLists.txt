@@ -48,7 +48,10 @@ hyperdog_sim_test(expectation_yaml_test scenario/expectation_yaml_test.cpp)
 hyperdog_sim_test(expectations_test run/expectations_test.cpp)
 hyperdog_sim_test(terrain_yaml_test scenario/terrain_yaml_test.cpp)
 target_compile_definitions(terrain_yaml_test PRIVATE HYPERDOG_TERRAIN_DATA="${CMAKE_CURRENT_SOURCE_DIR}/scenario/data/terrain")
-# The counting allocator replaces operator new, which the sanitizers own: not there.
-if(NOT HYPERDOG_SANITIZE)
+# Zero-allocation tests: not under the sanitizers, where the guard is not built (tests/common).
+if(TARGET hyperdog_test_alloc)
   hyperdog_sim_test(disturbance_alloc_test run/disturbance_alloc_test.cpp)
+  hyperdog_sim_test(scenario_sim_alloc_test run/scenario_sim_alloc_test.cpp)
+  target_link_libraries(disturbance_alloc_test PRIVATE hyperdog_test_alloc)
+  target_link_libraries(scenario_sim_alloc_test PRIVATE hyperdog_test_alloc)
 endif()

@@ -1,0 +1,89 @@
+// A whole physics step of a trotting scenario allocates nothing once the first simulated
+// second is over: the twin (servo models, paws, battery, sensors), the in-process controller,
+// Bullet's contacts, and the per-step work of the runner's loop (stance slip, expectations).
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+
+#include "sim/run/expectations.hpp"
+#include "sim/run/scenario_sim.hpp"
+#include "sim/run/stance_slip.hpp"
+#include "tests/common/alloc_guard.hpp"
+
+namespace hyperdog::sim {
+namespace {
+
+constexpr int64_t kWarmupSteps = 1000;  // the first simulated second: Bullet's pools fill
+
+// trot_forward.yaml: Start at 0.5 s, the trot chosen at 1 s, walking from 1.5 s, the stick
+// ramped from 2 s, the stop at 8 to 9.5 s; every step after the first second is guarded.
+TEST(ScenarioSimAlloc, TrotStepAllocatesNothingAfterTheFirstSecond) {
+  const Scenario s = load_scenario(HYPERDOG_SCENARIO_DIR "/trot_forward.yaml");
+  const ModelSpec m = load_urdf(s.model_path);
+  ScenarioSim sim(s, m);
+  ASSERT_NE(sim.twin(), nullptr);
+  ASSERT_NE(sim.controller_output(), nullptr);
+  const auto total = static_cast<int64_t>(s.duration_s / s.timestep_s + 0.5);
+  for (int64_t k = 0; k < kWarmupSteps; ++k) sim.step();
+  bool walked = false;
+  {
+    hyperdog::test::LimitMalloc guard;
+    for (int64_t k = kWarmupSteps; k < total; ++k) {
+      sim.step();
+      walked = walked || sim.controller_output()->walking;
+    }
+  }
+  EXPECT_TRUE(walked);  // the guarded steps include the trot
+  EXPECT_EQ(sim.steps(), total);
+}
+
+// The runner's loop (sim/run/runner.cpp): step, stance slip, expectations, with a link loss
+// and ten expectations of every kind the run can measure.
+TEST(ScenarioSimAlloc, RunnerLoopWithSlipAndExpectationsAllocatesNothing) {
+  const Scenario s = parse_scenario(std::string("model: ") + HYPERDOG_MODEL +
+                                        "\n"
+                                        "duration_s: 5.5\n"
+                                        "initial: {drop_m: 0.002}\n"
+                                        "gamepad:\n"
+                                        "  events:\n"
+                                        "    - {t: 0.5, tap: start}\n"
+                                        "    - {t: 1.0, tap: y}\n"
+                                        "    - {t: 1.5, tap: back}\n"
+                                        "    - {t: 2.0, axis: right_y, ramp_to: 0.4, over: 0.5}\n"
+                                        "  link_loss:\n"
+                                        "    - {from_s: 4.0, to_s: 5.5}\n"
+                                        "expect:\n"
+                                        "  - no_fall: {}\n"
+                                        "  - distance: {min_m: 0.1, direction_deg: 0, from_s: 2}\n"
+                                        "  - heading_change: {min_deg: -30, max_deg: 30}\n"
+                                        "  - height: {min_m: 0.15, max_m: 0.35}\n"
+                                        "  - max_tilt: {max_deg: 10}\n"
+                                        "  - max_stance_slip: {max_m: 0.02}\n"
+                                        "  - max_tracking_error: {max_deg: 20}\n"
+                                        "  - max_servo_current: {max_A: 5}\n"
+                                        "  - event: {event: stopped, within_s: 1.5, after: link_loss}\n"
+                                        "  - signal: {signal: roll_deg, stat: max, max: 10}\n",
+                                    "loop.yaml");
+  const ModelSpec m = load_urdf(s.model_path);
+  ScenarioSim sim(s, m);
+  const auto total = static_cast<int64_t>(s.duration_s / s.timestep_s + 0.5);
+  StanceSlip slip(m, total);
+  ExpectationTracker expectations(s, sim);
+  const auto loop_step = [&] {
+    sim.step();
+    slip.update(sim.robot(), s.timestep_s);
+    expectations.update(sim, slip);
+  };
+  for (int64_t k = 0; k < kWarmupSteps; ++k) loop_step();
+  const size_t phases_before = slip.slips().size();
+  {
+    hyperdog::test::LimitMalloc guard;
+    for (int64_t k = kWarmupSteps; k < total; ++k) loop_step();
+  }
+  EXPECT_GT(slip.slips().size(), phases_before + 10);  // stance phases ended under the guard
+  EXPECT_EQ(expectations.results().size(), 10u);
+}
+
+}  // namespace
+}  // namespace hyperdog::sim
