@@ -10,7 +10,9 @@
 
 #include "sim/app/commands.hpp"
 #include "sim/model/model_error.hpp"
+#include "sim/run/expectations.hpp"
 #include "sim/run/scenario_sim.hpp"
+#include "sim/run/stance_slip.hpp"
 
 namespace hyperdog::sim {
 namespace {
@@ -40,6 +42,35 @@ Scenario trot_scenario(const std::string& model_path) {
   s.gamepad.events = {{0.1, K::kTap, 7, 0, 0, 0}, {0.5, K::kTap, 6, 0, 0, 0}, {0.6, K::kSet, 4, 0.4, 0, 0}};
   return s;
 }
+
+// A trot with a link loss and ten expectations, one of each kind a run can measure.
+std::string expectations_yaml(const std::string& model_path) {
+  return "model: " + model_path +
+         "\n"
+         "duration_s: 5.5\n"
+         "initial: {drop_m: 0.002}\n"
+         "gamepad:\n"
+         "  events:\n"
+         "    - {t: 0.5, tap: start}\n"
+         "    - {t: 1.0, tap: y}\n"
+         "    - {t: 1.5, tap: back}\n"
+         "    - {t: 2.0, axis: right_y, ramp_to: 0.4, over: 0.5}\n"
+         "  link_loss:\n"
+         "    - {from_s: 4.0, to_s: 5.5}\n"
+         "expect:\n"
+         "  - no_fall: {}\n"
+         "  - distance: {min_m: 0.1, direction_deg: 0, from_s: 2}\n"
+         "  - heading_change: {min_deg: -30, max_deg: 30}\n"
+         "  - height: {min_m: 0.15, max_m: 0.35}\n"
+         "  - max_tilt: {max_deg: 10}\n"
+         "  - max_stance_slip: {max_m: 0.02}\n"
+         "  - max_tracking_error: {max_deg: 20}\n"
+         "  - max_servo_current: {max_A: 5}\n"
+         "  - event: {event: stopped, within_s: 1.5, after: link_loss}\n"
+         "  - signal: {signal: roll_deg, stat: max, max: 10}\n";
+}
+
+constexpr int kUpdateRepeats = 10;  // calls per step when a per-step update is timed alone
 
 struct Workload {
   const char* name;
@@ -139,6 +170,39 @@ int bench_command(const BenchArgs& args) {
     }
     std::printf("  %-42s %8.2f us/step (median; the robot is not stepped here)\n",
                 "twin models alone (servos+paws+battery+sensors)", median(per_step_us));
+  }
+
+  // The runner's per-step work besides the step, on the ten-expectation trot: the stance slip
+  // update, then the expectation tracker's update, each timed over kUpdateRepeats calls per step.
+  if (twin) {
+    std::vector<double> slip_us, tracker_us;
+    try {
+      const Scenario s = parse_scenario(expectations_yaml(args.model), "(bench)");
+      const auto steps = static_cast<int64_t>(std::llround(s.duration_s / s.timestep_s));
+      for (int r = 0; r < args.repeat; ++r) {
+        ScenarioSim sim(s, model);
+        StanceSlip slip(model, steps * kUpdateRepeats);
+        ExpectationTracker tracker(s, sim);
+        double slip_s = 0.0, tracker_s = 0.0;
+        for (int64_t k = 0; k < steps; ++k) {
+          sim.step();
+          const auto t0 = std::chrono::steady_clock::now();
+          for (int i = 0; i < kUpdateRepeats; ++i) slip.update(sim.robot(), s.timestep_s);
+          const auto t1 = std::chrono::steady_clock::now();
+          for (int i = 0; i < kUpdateRepeats; ++i) tracker.update(sim, slip);
+          const auto t2 = std::chrono::steady_clock::now();
+          slip_s += std::chrono::duration<double>(t1 - t0).count();
+          tracker_s += std::chrono::duration<double>(t2 - t1).count();
+        }
+        slip_us.push_back(slip_s / static_cast<double>(steps * kUpdateRepeats) * 1e6);
+        tracker_us.push_back(tracker_s / static_cast<double>(steps * kUpdateRepeats) * 1e6);
+      }
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      return kExitBadInput;
+    }
+    std::printf("  %-42s %8.3f us/step (median)\n", "stance slip update (4 paws)", median(slip_us));
+    std::printf("  %-42s %8.3f us/step (median)\n", "expectation tracker update (10 expectations)", median(tracker_us));
   }
   return kExitOk;
 }

@@ -1,10 +1,10 @@
 // Expectations over real runs: for every kind a run where it passes and one where it fails,
 // with the metric checked against what the run's own state says (an independent reading of
-// the same run), and the tracker's cost and allocations per step.
+// the same run). The tracker's allocations per step: scenario_sim_alloc_test; its cost:
+// `hyperdog bench`.
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -13,22 +13,6 @@
 
 #include "sim/run/expectations.hpp"
 #include "sim/run/runner.hpp"
-
-#if defined(__SANITIZE_ADDRESS__)
-#define HYPERDOG_COUNT_ALLOCATIONS 0
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define HYPERDOG_COUNT_ALLOCATIONS 0
-#endif
-#endif
-#ifndef HYPERDOG_COUNT_ALLOCATIONS
-#define HYPERDOG_COUNT_ALLOCATIONS 1
-// The counter's operator new is malloc: GCC sees the inlined pair as mismatched.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#include "tests/sim/actuators/alloc_counter.hpp"
-#pragma GCC diagnostic pop
-#endif
 
 namespace hyperdog::sim {
 namespace {
@@ -321,52 +305,6 @@ TEST(Expectations, UnmeasurableExpectationNamesFileAndLine) {
               std::string::npos)
         << err.what();
   }
-}
-
-TEST(Expectations, TrackerCostPerStepWithTenExpectations) {
-  const Scenario s = parse_scenario(kTrot +
-                                        "expect:\n"
-                                        "  - no_fall: {}\n"
-                                        "  - distance: {min_m: 0.1, direction_deg: 0, from_s: 2}\n"
-                                        "  - heading_change: {min_deg: -30, max_deg: 30}\n"
-                                        "  - height: {min_m: 0.15, max_m: 0.35}\n"
-                                        "  - max_tilt: {max_deg: 10}\n"
-                                        "  - max_stance_slip: {max_m: 0.02}\n"
-                                        "  - max_tracking_error: {max_deg: 20}\n"
-                                        "  - max_servo_current: {max_A: 5}\n"
-                                        "  - event: {event: stopped, within_s: 1.5, after: link_loss}\n"
-                                        "  - signal: {signal: roll_deg, stat: max, max: 10}\n",
-                                    "cost.yaml");
-  const ModelSpec m = load_urdf(s.model_path);
-  ScenarioSim sim(s, m);
-  StanceSlip slip(m);
-  ExpectationTracker tracker(s, sim);
-  constexpr int kSteps = 3000, kRepeat = 10;  // each step's update timed over kRepeat calls
-  double tracker_s = 0.0, step_s = 0.0;
-  long allocations = 0;
-  for (int k = 0; k < kSteps; ++k) {
-    const auto t0 = std::chrono::steady_clock::now();
-    sim.step();
-    slip.update(sim.robot(), s.timestep_s);
-    const auto t1 = std::chrono::steady_clock::now();
-#if HYPERDOG_COUNT_ALLOCATIONS
-    const long before = test::allocation_count();
-#endif
-    for (int i = 0; i < kRepeat; ++i) tracker.update(sim, slip);
-#if HYPERDOG_COUNT_ALLOCATIONS
-    allocations += test::allocation_count() - before;
-#endif
-    const auto t2 = std::chrono::steady_clock::now();
-    step_s += std::chrono::duration<double>(t1 - t0).count();
-    tracker_s += std::chrono::duration<double>(t2 - t1).count() / kRepeat;
-  }
-  const double per_step_us = tracker_s / kSteps * 1e6;
-  std::printf("tracker: %.3f us per step with 10 expectations (sim step %.1f us)\n", per_step_us,
-              step_s / kSteps * 1e6);
-  RecordProperty("tracker_us_per_step", std::to_string(per_step_us));
-  EXPECT_EQ(allocations, 0);
-  EXPECT_LT(per_step_us, 10.0);  // generous: measured well under 1 us
-  EXPECT_EQ(tracker.results().size(), 10u);
 }
 
 }  // namespace
