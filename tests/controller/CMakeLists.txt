@@ -14,8 +14,8 @@ set(controller_tests
   failsafe_test
   alloc_test
   long_run_test)
-# The counting allocator replaces malloc, which the sanitizers own: skip it there.
-if(HYPERDOG_SANITIZE)
+# The allocation guard is not built under the sanitizers (tests/common): nor is alloc_test.
+if(NOT TARGET hyperdog_test_alloc)
   list(REMOVE_ITEM controller_tests alloc_test)
 endif()
 foreach(name ${controller_tests})
@@ -24,6 +24,9 @@ foreach(name ${controller_tests})
   target_include_directories(controller_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   gtest_discover_tests(controller_${name} TEST_PREFIX "controller." DISCOVERY_TIMEOUT 30)
 endforeach()
+if(TARGET controller_alloc_test)
+  target_link_libraries(controller_alloc_test PRIVATE hyperdog_test_alloc)
+endif()
 
 # The controller cross-built for the Cortex-M4F (label `cross`).
 add_test(NAME controller_cross_build

@@ -1,22 +1,15 @@
-// Every per-step actuator function allocates nothing (global operator new counted).
+// Every per-step actuator function allocates nothing (under the allocation guard).
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <vector>
 
 #include "actuator_fixture.hpp"
-#include "alloc_counter.hpp"
 #include "sim/actuators/linkage.hpp"
+#include "tests/common/alloc_guard.hpp"
 
 namespace hyperdog::sim {
 namespace {
-
-TEST(ActuatorsAlloc, CounterSeesAllocations) {
-  const long before = test::allocation_count();
-  std::vector<int> v(10);
-  EXPECT_GT(test::allocation_count(), before);
-}
 
 TEST(ActuatorsAlloc, StepsAllocateNothing) {
   const ServoParams servo = test::rds5160_params(true);
@@ -25,8 +18,8 @@ TEST(ActuatorsAlloc, StepsAllocateNothing) {
   ServoState servo_state;
   BatteryState battery_state = battery_initial_state(battery);
 
-  const long before = test::allocation_count();
   double sink = 0;
+  hyperdog::test::LimitMalloc guard;
   for (int i = 0; i < 1000; ++i) {
     if (i % 20 == 0) servo_set_pulse(servo, servo_state, 1000.0f + i);
     const double supply_V = battery_step(battery, battery_state, 2.0, 1e-3);
@@ -35,7 +28,6 @@ TEST(ActuatorsAlloc, StepsAllocateNothing) {
     const ServoVec12d all = joint_torque_from_servo(servo_from_joint(ServoVec12d{}));
     sink += q[1] + all[0] + paw_force(paw, 1e-5 * i, 0.01).joint_force_N;
   }
-  EXPECT_EQ(test::allocation_count(), before);
   EXPECT_TRUE(std::isfinite(sink));
 }
 

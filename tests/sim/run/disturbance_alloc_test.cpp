@@ -1,12 +1,12 @@
 // The disturbance player allocates nothing per step, whatever is due in it: pushes starting,
-// acting and ending, a friction change, servo and IMU faults (global operator new counted).
+// acting and ending, a friction change, servo and IMU faults (under the allocation guard).
 
 #include <gtest/gtest.h>
 
 #include "sim/run/disturbance_player.hpp"
 #include "sim/scenario/scenario.hpp"
 #include "sim/twin/hyperdog_twin.hpp"
-#include "tests/sim/actuators/alloc_counter.hpp"
+#include "tests/common/alloc_guard.hpp"
 
 #ifndef HYPERDOG_MODEL
 #error "HYPERDOG_MODEL must name models/hyperdog.urdf"
@@ -40,17 +40,16 @@ disturbances:
       parse_scenario(std::string("duration_s: 1.0\nmodel: ") + HYPERDOG_MODEL + "\n", "/tmp/none.yaml"), world, robot,
       &twin);
 
-  long in_player = 0;
   for (int64_t step = 0; step < 1000; ++step) {
-    const long before = test::allocation_count();
-    player.before_step(step);
-    nothing.before_step(step);
-    in_player += test::allocation_count() - before;
+    {
+      hyperdog::test::LimitMalloc guard;
+      player.before_step(step);
+      nothing.before_step(step);
+    }
     twin.apply_actuators();
     world.step();
     twin.update_sensors();
   }
-  EXPECT_EQ(in_player, 0);
 }
 
 }  // namespace

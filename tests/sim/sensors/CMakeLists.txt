@@ -1,8 +1,7 @@
-# Tests of sim/sensors/: one executable per model, plus the zero-allocation check
-# (sensors_alloc_test replaces the global operator new; the counter is shared with actuators).
+# Tests of sim/sensors/: one executable per model, plus the zero-allocation check.
 set(sensor_tests rng imu servo_feedback sensors_alloc)
-# The counting allocator replaces operator new, which the sanitizers own: skip it there.
-if(HYPERDOG_SANITIZE)
+# The allocation guard is not built under the sanitizers (tests/common): nor is sensors_alloc.
+if(NOT TARGET hyperdog_test_alloc)
   list(REMOVE_ITEM sensor_tests sensors_alloc)
 endif()
 foreach(name ${sensor_tests})
@@ -10,3 +9,6 @@ foreach(name ${sensor_tests})
   target_link_libraries(sim_${name}_test PRIVATE hyperdog_sensors GTest::gtest_main)
   gtest_discover_tests(sim_${name}_test TEST_PREFIX "sim." PROPERTIES LABELS sim)
 endforeach()
+if(TARGET sim_sensors_alloc_test)
+  target_link_libraries(sim_sensors_alloc_test PRIVATE hyperdog_test_alloc)
+endif()

@@ -1,4 +1,4 @@
-// Every per-step sensor function allocates nothing (global operator new counted).
+// Every per-step sensor function allocates nothing (under the allocation guard).
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 
 #include "sim/sensors/imu.hpp"
 #include "sim/sensors/servo_feedback.hpp"
-#include "tests/sim/actuators/alloc_counter.hpp"
+#include "tests/common/alloc_guard.hpp"
 
 namespace hyperdog::sim {
 namespace {
@@ -22,14 +22,13 @@ TEST(SensorsAlloc, StepsAllocateNothing) {
   SensorNoiseState current_state = current_sensor_initial_state(3, 0);
   ImuTruth truth;
 
-  const long before = test::allocation_count();
   double sink = 0;
+  hyperdog::test::LimitMalloc guard;
   for (int i = 0; i < 1000; ++i) {
     truth.angular_velocity_body_radps.x() = 0.001 * i;
     sink += imu_step(imu, imu_state, truth).accel_body_mps2.z();
     sink += pot_read(pot, pot_state, 0.01 * i) + current_sensor_read(current, current_state, 1.0);
   }
-  EXPECT_EQ(test::allocation_count(), before);
   EXPECT_TRUE(std::isfinite(sink));
 }
 
