@@ -1,16 +1,27 @@
 // STM32 register-level drivers on the host, against plain register structs: the register
 // values they program (RM0090 formulas), and that every wait on a flag that never comes
-// ends with a timeout instead of a hang.
+// ends with a timeout, after its spin count, instead of a hang.
 #include "stm32/drivers.hpp"
 
 #include <gtest/gtest.h>
-
-#include <chrono>
 
 namespace hyperdog::firmware::stm32 {
 namespace {
 
 constexpr uint32_t kSpins = 1000;
+
+TEST(Stm32Wait, EndsAfterTheSpinCount) {
+  // A flag that never comes: false after the polls. Zero polls: false even with the flag
+  // there, so the count, not the flag, bounds the wait.
+  Reg r = 0;
+  EXPECT_FALSE(wait_set(r, 0x4, kSpins));
+  r = 0x4;
+  EXPECT_TRUE(wait_set(r, 0x4, 1));
+  EXPECT_FALSE(wait_set(r, 0x4, 0));
+  EXPECT_FALSE(wait_clear(r, 0x4, kSpins));
+  EXPECT_TRUE(wait_clear(r, 0x2, 1));
+  EXPECT_FALSE(wait_clear(r, 0x2, 0));
+}
 
 TEST(Stm32I2c, InitProgramsFastMode400kHzFromA42MHzBus) {
   I2cRegs r{};
@@ -30,11 +41,9 @@ TEST(Stm32I2c, NoStartConditionTimesOutAndResetsThePeripheral) {
   Stm32I2c i2c(r, kSpins);
   i2c.init(42000000, 400000);
   const uint8_t tx[2] = {0x00, 0x21};
-  const auto t0 = std::chrono::steady_clock::now();
   EXPECT_EQ(i2c.write(0x40, tx, 2), I2cStatus::kTimeout);
   uint8_t rx[4];
   EXPECT_EQ(i2c.write_read(0x40, tx, 1, rx, 4), I2cStatus::kTimeout);
-  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(1));
   EXPECT_EQ(i2c.recoveries(), 2u);
   EXPECT_EQ(r.CR1, i2c::kCr1Pe);  // re-initialised after the reset
 }

@@ -432,13 +432,13 @@ TEST(Suite, InterruptStopsEveryRun) {
     kids = children_of(suite);
     return kids.size() == 2;
   }));
-  const auto t_int = Clock::now();
   kill(suite, SIGINT);
   int status = 0;
   ASSERT_EQ(waitpid(suite, &status, 0), suite);
-  EXPECT_LT(Clock::now() - t_int, std::chrono::seconds(5));
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 128 + SIGINT) << status;
   for (pid_t k : kids) EXPECT_TRUE(kill(k, 0) == -1 && errno == ESRCH) << k << " still runs";
+  // Stopped, not waited for: neither 600 s run got to write its summary.
+  for (const char* name : {"long_a", "long_b"}) EXPECT_FALSE(fs::exists(out / name / "summary.json")) << name;
   EXPECT_FALSE(fs::exists(out / "suite.json"));
   EXPECT_TRUE(has(read(d / "log.txt"), "interrupted (Interrupt): stopped 2 running scenarios")) << read(d / "log.txt");
 }
@@ -453,11 +453,8 @@ TEST(Suite, VideoPerScenarioOnRequest) {
   EXPECT_TRUE(has(read(d / "out" / "clip" / "run.log"), "(5 frames)")) << read(d / "out" / "clip" / "run.log");
 }
 
-// Needs the expectation kinds (scenarios/README.md, "expect"): skipped until they parse.
 TEST(Suite, FailedExpectationsFailTheSuiteWithTheirReasons) {
   const fs::path d = temp_dir("expect");
-  const Result probe = hyperdog("run " + kScenarios + "/expect/hold_no_fall.yaml --out " + (d / "probe").string());
-  if (has(probe.err, "not implemented yet")) GTEST_SKIP() << "the `expect:` parser has not landed: " << probe.err;
   const Result r = hyperdog("suite " + kScenarios + "/expect --out " + (d / "out").string() + " --junit " +
                             (d / "junit.xml").string());
   EXPECT_EQ(r.code, 1) << r.out << r.err;
