@@ -55,11 +55,30 @@ TEST(Hud, TextPixelsMatchTheGlyphArt) {
 }
 
 TEST(Hud, DrawingClipsAtTheBorder) {
-  Image img = blank(20, 10, 0);
-  draw_text(img, 15, 5, "WWWW", {255, 0, 0}, 2);
-  draw_text(img, -7, -3, "W", {255, 0, 0}, 2);
-  fill_rect(img, -5, -5, 100, 2, {1, 2, 3});
-  SUCCEED();  // no write outside the buffer (the sanitizer build checks)
+  // Text and rectangles across every border of a 20 x 10 image: the image is the same drawing
+  // made unclipped in a larger one, cropped (nothing wraps to another row), and guard bytes
+  // after its buffer are untouched.
+  constexpr int kW = 20, kH = 10, kOffset = 16, kGuardBytes = 64;
+  const auto draw = [](Image& img, int dx, int dy) {
+    draw_text(img, 15 + dx, 5 + dy, "WWWW", {255, 0, 0}, 2);
+    draw_text(img, -7 + dx, -3 + dy, "W", {255, 0, 0}, 2);
+    fill_rect(img, -5 + dx, -5 + dy, 100, 2, {1, 2, 3});
+    fill_rect(img, -5 + dx, 8 + dy, 100, 5, {1, 2, 3});
+  };
+  Image small = blank(kW, kH, 0);
+  small.rgb.resize(small.rgb.size() + kGuardBytes, 0xAB);
+  draw(small, 0, 0);
+  Image big = blank(128, 48, 0);
+  draw(big, kOffset, kOffset);
+  int lit = 0;
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW; ++x) {
+      for (int c = 0; c < 3; ++c) EXPECT_EQ(small.pixel(x, y)[c], big.pixel(x + kOffset, y + kOffset)[c]) << x << "," << y;
+      lit += small.pixel(x, y)[0] != 0;
+    }
+  }
+  EXPECT_GT(lit, 2 * kW);  // the bottom rectangle's two rows and text
+  for (size_t i = static_cast<size_t>(kW) * kH * 3; i < small.rgb.size(); ++i) ASSERT_EQ(small.rgb[i], 0xAB) << i;
 }
 
 TEST(Hud, PanelAndStatusBadge) {

@@ -228,9 +228,9 @@ TEST(TwinSpec, MissingFileIsAModelError) {
   EXPECT_THROW(parse_twin_spec_file("/nonexistent/hyperdog.urdf"), ModelError);
 }
 
-// The real model file, once models/hyperdog.urdf exists.
+// The real model file, models/hyperdog.urdf.
 TEST(TwinSpec, RealModelFileParses) {
-  if (!std::filesystem::exists(HYPERDOG_MODEL)) GTEST_SKIP() << "no " << HYPERDOG_MODEL;
+  ASSERT_TRUE(std::filesystem::exists(HYPERDOG_MODEL)) << "no " << HYPERDOG_MODEL;
   const TwinSpec spec = parse_twin_spec_file(HYPERDOG_MODEL);
   EXPECT_EQ(spec.servos.size(), 12u);
   EXPECT_EQ(spec.paws.size(), 4u);
