@@ -3,9 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "hyperdog/controller/ik.hpp"
 #include "sim/actuators/actuator_params.hpp"
@@ -126,16 +131,59 @@ TEST(ServoModels, HoldBodyHeightsAcrossTheRange) {
   }
 }
 
+// The telemetry's columns named in `names`, one vector per column, every row.
+std::vector<std::vector<double>> telemetry_columns(const std::string& path, const std::vector<std::string>& names) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  std::stringstream hs(line);
+  for (std::string cell; std::getline(hs, cell, ',');) header.push_back(cell);
+  std::vector<size_t> index;
+  for (const std::string& n : names) {
+    const auto it = std::find(header.begin(), header.end(), n);
+    EXPECT_NE(it, header.end()) << n;
+    index.push_back(static_cast<size_t>(it - header.begin()));
+  }
+  std::vector<std::vector<double>> out(names.size());
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ls(line);
+    for (std::string cell; std::getline(ls, cell, ',');) cells.push_back(cell);
+    for (size_t c = 0; c < index.size(); ++c) out[c].push_back(index[c] < cells.size() ? std::stod(cells[index[c]]) : NAN);
+  }
+  return out;
+}
+
 TEST(Energy, RunReportsEnergyAndProjectedRuntime) {
   Scenario s = load_scenario(HYPERDOG_SCENARIO_DIR "/stand_hold.yaml");
   RunOptions o;
   o.out_dir = (std::filesystem::temp_directory_path() / "hyperdog_twin_test_energy").string();
   const RunResult r = run_scenario(s, o);
   ASSERT_TRUE(r.has_battery);
-  EXPECT_GT(r.energy_J, 0.0);
-  EXPECT_NEAR(r.mean_power_W, r.energy_J / r.sim_time_s, 1e-9);
-  // Runtime = capacity / mean current, against a hand computation from the summary's current.
-  EXPECT_NEAR(r.projected_runtime_min, 8.8 / r.mean_current_A * 60.0, 1e-6);
+  // The oracle: the telemetry's battery voltage and current (100 Hz samples of the 1 kHz
+  // steps) integrated by the rectangle rule; standing, the draw is nearly constant, so the
+  // sampled integral agrees within 1 % with the twin's per-step sums.
+  const auto cols = telemetry_columns(r.telemetry_path, {"t_s", "battery_V", "battery_current_A"});
+  ASSERT_GT(cols[0].size(), 100u);
+  double energy_J = 0.0, charge_As = 0.0;
+  for (size_t k = 1; k < cols[0].size(); ++k) {
+    const double dt_s = cols[0][k] - cols[0][k - 1];
+    energy_J += cols[1][k] * cols[2][k] * dt_s;
+    charge_As += cols[2][k] * dt_s;
+  }
+  const double duration_s = cols[0].back() - cols[0].front();
+  EXPECT_NEAR(duration_s, s.duration_s, 1e-9);
+  EXPECT_NEAR(r.energy_J, energy_J, 0.01 * energy_J);
+  EXPECT_NEAR(r.mean_power_W, energy_J / duration_s, 0.01 * energy_J / duration_s);
+  const double mean_current_A = charge_As / duration_s;
+  EXPECT_NEAR(r.mean_current_A, mean_current_A, 0.01 * mean_current_A);
+  // Runtime: the model's 8.8 Ah battery at that current.
+  EXPECT_NEAR(r.projected_runtime_min, 8.8 / mean_current_A * 60.0, 0.01 * 8.8 / mean_current_A * 60.0);
+  // Bounds the physics implies: more than the twelve servos' idle draw (0.15 A each) from at
+  // least the empty voltage (6.4 V), less than all twelve stalled (5.8 A) at full (8.4 V).
+  EXPECT_GT(r.mean_power_W, 12 * 0.15 * 6.4);
+  EXPECT_LT(r.mean_power_W, 12 * 5.8 * 8.4);
   EXPECT_GT(r.projected_runtime_min, 10.0);
 }
 
