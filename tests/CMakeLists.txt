@@ -1,5 +1,6 @@
-# Tests mirror the source tree; each folder declares its own GoogleTest executables.
+# Tests mirror the source tree; each folder declares its own GoogleTest executables (common/:
+# helpers shared by them).
 include(GoogleTest)
-foreach(dir architecture controller models sim firmware render)
+foreach(dir architecture common controller models sim firmware render)
   add_subdirectory(${dir})
 endforeach()

@@ -154,14 +154,14 @@ TEST(Payload, StandingRobotsCentreOfPressureMovesAsPredicted) {
   ScenarioSim a(empty, m), b(loaded, m);
   run_to(a, 1.5);
   run_to(b, 1.5);
-  EXPECT_NEAR(b.model().total_mass_kg(), m.total_mass_kg() + 2.0, 1e-12);
+  EXPECT_NEAR(b.model().total_mass_kg(), m.spec.total_mass_kg() + 2.0, 1e-12);
   const auto [cop_a, fz_a] = centre_of_pressure(a.robot());
   const auto [cop_b, fz_b] = centre_of_pressure(b.robot());
-  EXPECT_NEAR(fz_a, m.total_mass_kg() * kG, 0.01 * fz_a);
-  EXPECT_NEAR(fz_b, (m.total_mass_kg() + 2.0) * kG, 0.01 * fz_b);
+  EXPECT_NEAR(fz_a, m.spec.total_mass_kg() * kG, 0.01 * fz_a);
+  EXPECT_NEAR(fz_b, (m.spec.total_mass_kg() + 2.0) * kG, 0.01 * fz_b);
   // The unloaded COP is the robot's COM (statics); the payload sits at base * offset.
   const Eigen::Vector2d p = (b.robot().base_pose() * Eigen::Vector3d(0.05, 0.03, 0.05)).head<2>();
-  const Eigen::Vector2d shift = 2.0 / (m.total_mass_kg() + 2.0) * (p - cop_a);
+  const Eigen::Vector2d shift = 2.0 / (m.spec.total_mass_kg() + 2.0) * (p - cop_a);
   EXPECT_GT(shift.norm(), 0.01);
   EXPECT_NEAR((cop_b - cop_a - shift).norm(), 0.0, 0.0015)
       << "measured " << (cop_b - cop_a).transpose() << ", predicted " << shift.transpose();
@@ -327,7 +327,7 @@ TEST(ServoFaultRun, DeadKneesDrawNothingAndTheFrontSinks) {
                                   "  - servo_fault: {t: 0.5, servo: 5, mode: dead}\n"),
                          m);
   for (ScenarioSim* sim : {&healthy, &by_name, &by_channel}) run_to(*sim, 0.5);
-  const int hip = m.find_link("FR_hip_link");
+  const int hip = m.spec.find_link("FR_hip_link");
   const double z0 = by_name.robot().link_pose(hip).translation().z();
   EXPECT_GT(by_name.twin()->readout().current_A[2], 0.1);  // powered up to the fault
   for (int k = 0; k < 1000; ++k) {
