@@ -51,7 +51,7 @@ void check(const char* what) {
   if (err != GL_NO_ERROR) throw RenderError(std::string("OpenGL error 0x") + std::to_string(err) + " in " + what);
 }
 
-GpuMesh upload(const sim::TriangleMesh& mesh) {
+GpuMesh upload(const Mesh& mesh) {
   // Interleave positions and normals.
   std::vector<float> data;
   data.reserve(mesh.vertices.size() * 6);

@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "sim/model/mesh.hpp"
+#include "render/mesh.hpp"
 
 namespace hyperdog::render::gl {
 
@@ -22,7 +22,7 @@ struct GpuMesh {
   GLuint vao = 0, vbo = 0, ibo = 0;
   GLsizei index_count = 0;
 };
-GpuMesh upload(const sim::TriangleMesh& mesh);
+GpuMesh upload(const Mesh& mesh);
 void destroy(GpuMesh& mesh);
 
 }  // namespace hyperdog::render::gl

@@ -10,7 +10,7 @@ namespace {
 using Vec3f = Eigen::Vector3f;
 
 // Appends a quad a-b-c-d (counter-clockwise seen from outside) with one normal.
-void add_quad(sim::TriangleMesh& m, const Vec3f& a, const Vec3f& b, const Vec3f& c, const Vec3f& d, const Vec3f& n) {
+void add_quad(Mesh& m, const Vec3f& a, const Vec3f& b, const Vec3f& c, const Vec3f& d, const Vec3f& n) {
   const unsigned base = static_cast<unsigned>(m.vertices.size());
   for (const Vec3f* v : {&a, &b, &c, &d}) {
     m.vertices.push_back(*v);
@@ -21,10 +21,10 @@ void add_quad(sim::TriangleMesh& m, const Vec3f& a, const Vec3f& b, const Vec3f&
 
 }  // namespace
 
-sim::TriangleMesh box_mesh(const Eigen::Vector3d& size_m) {
+Mesh box_mesh(const Eigen::Vector3d& size_m) {
   // Six faces; for face axis k and sign s the quad spans the other two axes (u, v) with u x v = s * e_k.
   const Vec3f h = (size_m / 2).cast<float>();
-  sim::TriangleMesh m;
+  Mesh m;
   for (int k = 0; k < 3; ++k) {
     for (float s : {1.0f, -1.0f}) {
       const int u = (k + 1) % 3, v = (k + 2) % 3;
@@ -43,9 +43,9 @@ sim::TriangleMesh box_mesh(const Eigen::Vector3d& size_m) {
   return m;
 }
 
-sim::TriangleMesh cylinder_mesh(double radius_m, double length_m, int segments) {
+Mesh cylinder_mesh(double radius_m, double length_m, int segments) {
   // Side wall: one ring of quads with smooth normals; then two flat caps as fans.
-  sim::TriangleMesh m;
+  Mesh m;
   const float r = static_cast<float>(radius_m), hz = static_cast<float>(length_m / 2);
   for (int i = 0; i < segments; ++i) {
     const double a0 = 2 * M_PI * i / segments, a1 = 2 * M_PI * (i + 1) / segments;
@@ -73,9 +73,9 @@ sim::TriangleMesh cylinder_mesh(double radius_m, double length_m, int segments) 
   return m;
 }
 
-sim::TriangleMesh sphere_mesh(double radius_m, int slices, int stacks) {
+Mesh sphere_mesh(double radius_m, int slices, int stacks) {
   // Latitude-longitude grid, (stacks + 1) x (slices + 1) vertices, poles duplicated.
-  sim::TriangleMesh m;
+  Mesh m;
   for (int i = 0; i <= stacks; ++i) {
     const double theta = M_PI * i / stacks;  // from +z
     for (int j = 0; j <= slices; ++j) {
@@ -95,16 +95,16 @@ sim::TriangleMesh sphere_mesh(double radius_m, int slices, int stacks) {
   return m;
 }
 
-sim::TriangleMesh plane_mesh(double half_m) {
-  sim::TriangleMesh m;
+Mesh plane_mesh(double half_m) {
+  Mesh m;
   const float h = static_cast<float>(half_m);
   add_quad(m, Vec3f(-h, -h, 0), Vec3f(h, -h, 0), Vec3f(h, h, 0), Vec3f(-h, h, 0), Vec3f::UnitZ());
   return m;
 }
 
-sim::TriangleMesh heightfield_mesh(int rows, int cols, double cell_m, const std::vector<double>& heights_m) {
+Mesh heightfield_mesh(int rows, int cols, double cell_m, const std::vector<double>& heights_m) {
   // Vertices on the grid; normals from central (one-sided at the border) differences.
-  sim::TriangleMesh m;
+  Mesh m;
   auto h = [&](int r, int c) {
     return heights_m[static_cast<size_t>(std::clamp(r, 0, rows - 1)) * cols + std::clamp(c, 0, cols - 1)];
   };

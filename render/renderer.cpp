@@ -215,9 +215,9 @@ void Renderer::Impl::read_back() {
 
 const Image& Renderer::render(const FrameState& frame) {
   Impl& m = *impl_;
-  if (frame.link_poses.size() != m.model->links.size()) {
-    throw RenderError("frame has " + std::to_string(frame.link_poses.size()) + " link poses, model " + m.model->name +
-                      " has " + std::to_string(m.model->links.size()) + " links");
+  if (frame.link_poses.size() != static_cast<size_t>(m.link_count)) {
+    throw RenderError("frame has " + std::to_string(frame.link_poses.size()) + " link poses, model " + m.robot_name +
+                      " has " + std::to_string(m.link_count) + " links");
   }
   m.make_current();
 

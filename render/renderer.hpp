@@ -12,8 +12,9 @@ namespace hyperdog::render {
 
 class Renderer {
  public:
-  /// Validates the options, creates the context and buffers, loads each visual mesh once
-  /// (sim::load_mesh) and builds the terrain. Throws RenderError naming the option or file.
+  /// Validates the options and the scene, creates the context and buffers, uploads each
+  /// robot mesh once and builds the primitives and terrain. Throws RenderError naming the
+  /// option, visual or terrain item.
   Renderer(const SceneStatic& scene, const RenderOptions& options);
   ~Renderer();
   Renderer(const Renderer&) = delete;

@@ -7,6 +7,7 @@
 
 #include <GL/osmesa.h>
 
+#include <string>
 #include <vector>
 
 #include "render/renderer.hpp"
@@ -29,7 +30,7 @@ enum class DrawKind { kRobot, kSolid, kGround };
 struct Drawable {
   DrawKind kind = DrawKind::kSolid;
   int mesh = 0;                                             // index into Impl::meshes (unused for the ground)
-  int link = -1;                                            // ModelSpec link (robot)
+  int link = -1;                                            // robot link (FrameState::link_poses)
   Eigen::Isometry3d local = Eigen::Isometry3d::Identity();  // in the link frame / world
   Eigen::Vector3f rgb = Eigen::Vector3f::Ones();
   bool checker = false;
@@ -38,8 +39,9 @@ struct Drawable {
 struct Renderer::Impl {
   RenderOptions options;
   CameraMode mode = CameraMode::kFollow;
-  const sim::ModelSpec* model = nullptr;
-  int msaa_samples = 0;  // 0: single-sampled rendering
+  std::string robot_name;  // named in frame errors
+  int link_count = 0;      // link poses a frame must carry
+  int msaa_samples = 0;    // 0: single-sampled rendering
   bool fxaa = false;
 
   // Context and its (unused) default framebuffer.
@@ -72,8 +74,8 @@ struct Renderer::Impl {
   void create_context();
   void create_programs();
   void create_framebuffers();
-  int add_mesh(const sim::TriangleMesh& mesh);
-  void add_robot();
+  int add_mesh(const Mesh& mesh);
+  void add_robot(const RobotScene& robot);
   void add_terrain(const std::vector<TerrainItem>& terrain);
   Eigen::Isometry3d world_pose(const Drawable& d, const FrameState& frame) const;
   void draw_mesh(const LitProgram& p, const Drawable& d, const Eigen::Isometry3d& pose) const;

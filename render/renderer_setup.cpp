@@ -2,12 +2,11 @@
 // scene (robot visuals, terrain) uploaded once.
 #include "render/renderer.hpp"
 
-#include <map>
+#include <algorithm>
+#include <string>
 
 #include "render/primitives.hpp"
 #include "render/renderer_impl.hpp"
-#include "sim/model/mesh.hpp"
-#include "sim/model/model_error.hpp"
 
 namespace hyperdog::render {
 
@@ -131,49 +130,58 @@ void Renderer::Impl::create_framebuffers() {
   gl::check("creating the framebuffers");
 }
 
-int Renderer::Impl::add_mesh(const sim::TriangleMesh& mesh) {
+int Renderer::Impl::add_mesh(const Mesh& mesh) {
   meshes.push_back(gl::upload(mesh));
   return static_cast<int>(meshes.size()) - 1;
 }
 
-void Renderer::Impl::add_robot() {
-  // Every visual of every link; a mesh file (with its scale) is loaded and uploaded once.
-  std::map<std::string, int> mesh_by_key;
-  for (size_t link = 0; link < model->links.size(); ++link) {
-    for (const sim::VisualSpec& v : model->links[link].visuals) {
-      Drawable d;
-      d.kind = DrawKind::kRobot;
-      d.link = static_cast<int>(link);
-      d.local = v.shape.origin;
-      d.rgb = v.rgba.head<3>().cast<float>();
-      switch (v.shape.type) {
-        case sim::ShapeType::kBox:
-          d.mesh = add_mesh(box_mesh(v.shape.box_size_m));
-          break;
-        case sim::ShapeType::kCylinder:
-          d.mesh = add_mesh(cylinder_mesh(v.shape.radius_m, v.shape.length_m));
-          break;
-        case sim::ShapeType::kSphere:
-          d.mesh = add_mesh(sphere_mesh(v.shape.radius_m));
-          break;
-        case sim::ShapeType::kMesh: {
-          const Eigen::Vector3d& s = v.shape.mesh_scale;
-          const std::string key = v.shape.mesh_path + "|" + std::to_string(s.x()) + "," + std::to_string(s.y()) + "," +
-                                  std::to_string(s.z());
-          auto it = mesh_by_key.find(key);
-          if (it == mesh_by_key.end()) {
-            try {
-              it = mesh_by_key.emplace(key, add_mesh(sim::load_mesh(v.shape.mesh_path, s))).first;
-            } catch (const sim::ModelError& e) {
-              throw RenderError("loading a visual mesh of link " + model->links[link].name + ": " + e.what());
-            }
-          }
-          d.mesh = it->second;
-          break;
-        }
-      }
-      drawables.push_back(d);
+void Renderer::Impl::add_robot(const RobotScene& robot) {
+  // Every visual in order; a shared mesh is checked and uploaded when first used.
+  std::vector<int> gpu_mesh(robot.meshes.size(), -1);
+  for (size_t i = 0; i < robot.visuals.size(); ++i) {
+    const RobotVisual& v = robot.visuals[i];
+    const std::string where = "robot visual " + std::to_string(i);
+    if (v.link < 0 || v.link >= robot.link_count) {
+      throw RenderError(where + ": link " + std::to_string(v.link) + " is not one of the " +
+                        std::to_string(robot.link_count) + " links");
     }
+    Drawable d;
+    d.kind = DrawKind::kRobot;
+    d.link = v.link;
+    d.local = v.origin;
+    d.rgb = v.rgba.head<3>().cast<float>();
+    switch (v.kind) {
+      case ShapeKind::kBox:
+        d.mesh = add_mesh(box_mesh(v.box_size_m));
+        break;
+      case ShapeKind::kCylinder:
+        d.mesh = add_mesh(cylinder_mesh(v.radius_m, v.length_m));
+        break;
+      case ShapeKind::kSphere:
+        d.mesh = add_mesh(sphere_mesh(v.radius_m));
+        break;
+      case ShapeKind::kMesh: {
+        if (v.mesh < 0 || static_cast<size_t>(v.mesh) >= robot.meshes.size()) {
+          throw RenderError(where + ": mesh " + std::to_string(v.mesh) + " is not one of the " +
+                            std::to_string(robot.meshes.size()) + " meshes");
+        }
+        int& g = gpu_mesh[v.mesh];
+        if (g < 0) {
+          const Mesh& mesh = robot.meshes[v.mesh];
+          const bool ok = mesh.normals.size() == mesh.vertices.size() && mesh.indices.size() % 3 == 0 &&
+                          std::all_of(mesh.indices.begin(), mesh.indices.end(),
+                                      [&](unsigned k) { return k < mesh.vertices.size(); });
+          if (!ok) {
+            throw RenderError(where + ": mesh " + std::to_string(v.mesh) +
+                              " needs one normal per vertex and three vertex indices per triangle");
+          }
+          g = add_mesh(mesh);
+        }
+        d.mesh = g;
+        break;
+      }
+    }
+    drawables.push_back(d);
   }
 }
 
@@ -208,11 +216,12 @@ void Renderer::Impl::add_terrain(const std::vector<TerrainItem>& terrain) {
 
 Renderer::Renderer(const SceneStatic& scene, const RenderOptions& options) : impl_(std::make_unique<Impl>()) {
   validate(options);
-  if (!scene.model) throw RenderError("render scene has no model");
+  if (scene.robot.link_count < 1) throw RenderError("render scene has no model (no robot links)");
   Impl& m = *impl_;
   m.options = options;
   m.mode = parse_camera_mode(options.camera);
-  m.model = scene.model;
+  m.robot_name = scene.robot.name;
+  m.link_count = scene.robot.link_count;
   const bool aa = options.samples > 1;
   m.msaa_samples = aa && options.antialias == "msaa" ? options.samples : 0;
   m.fxaa = aa && options.antialias == "fxaa";
@@ -224,7 +233,7 @@ Renderer::Renderer(const SceneStatic& scene, const RenderOptions& options) : imp
   m.create_programs();
   m.create_framebuffers();
   m.add_terrain(scene.terrain);
-  m.add_robot();
+  m.add_robot(scene.robot);
   gl::check("uploading the scene");
 }
 

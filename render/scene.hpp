@@ -1,6 +1,7 @@
 #pragma once
-// What the renderer draws, independent of Bullet: the constant scene (model + terrain) and
-// one frame's state (link poses, HUD values). The run loop fills these from the world.
+// What the renderer draws, independent of Bullet and of any model format: the constant scene
+// (robot visuals + terrain) and one frame's state (link poses, HUD values). The caller fills
+// these from its model and world (the CLI: sim/app/robot_scene.hpp, terrain_scene.hpp).
 
 #include <Eigen/Geometry>
 #include <array>
@@ -8,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/model/urdf_model.hpp"
+#include "render/mesh.hpp"
 
 namespace hyperdog::render {
 
@@ -40,10 +41,34 @@ TerrainItem make_slope(const Eigen::Vector3d& start_m, double angle_rad, double 
 TerrainItem make_heightfield(const Eigen::Isometry3d& corner, int rows, int cols, double cell_m,
                              std::vector<double> heights_m);
 
-/// The constant scene of a run. `model` must outlive the Renderer.
+/// Shape of a robot visual: URDF's box, cylinder, sphere, or a triangle mesh.
+enum class ShapeKind { kBox, kCylinder, kSphere, kMesh };
+
+/// One visual element of a robot link, drawn at `link_pose * origin`. Boxes, cylinders and
+/// spheres are generated (render/primitives.hpp); a mesh comes from RobotScene::meshes.
+struct RobotVisual {
+  int link = 0;                                              // index into FrameState::link_poses
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // visual frame in the link frame
+  ShapeKind kind = ShapeKind::kBox;
+  Eigen::Vector3d box_size_m = Eigen::Vector3d::Zero();  // box: full edge lengths
+  double radius_m = 0.0;                                 // cylinder, sphere
+  double length_m = 0.0;                                 // cylinder: along z of the visual frame
+  int mesh = -1;                                         // mesh: index into RobotScene::meshes
+  Eigen::Vector4d rgba = Eigen::Vector4d::Ones();        // colour 0..1 (alpha ignored)
+};
+
+/// The robot as drawn: its visuals and the meshes they share (each uploaded once).
+struct RobotScene {
+  std::string name;                  // named in errors
+  int link_count = 0;                // link poses in every FrameState (at least 1)
+  std::vector<Mesh> meshes;          // mesh visuals' triangles in their visual frame, loaded and scaled
+  std::vector<RobotVisual> visuals;  // drawn in this order
+};
+
+/// The constant scene of a run; the Renderer copies what it needs.
 struct SceneStatic {
-  const sim::ModelSpec* model = nullptr;  // the robot's visual elements come from here
-  std::vector<TerrainItem> terrain;       // usually make_ground() plus obstacles
+  RobotScene robot;                  // the robot's visual elements
+  std::vector<TerrainItem> terrain;  // usually make_ground() plus obstacles
 };
 
 /// Values the HUD shows (render/README.md: layout).
@@ -61,7 +86,7 @@ struct Hud {
 /// One frame's state, read from the world at the frame's step.
 struct FrameState {
   double t_s = 0.0;                                             // simulated time of the frame
-  std::vector<Eigen::Isometry3d> link_poses;                    // per ModelSpec link, link frame in world
+  std::vector<Eigen::Isometry3d> link_poses;                    // per robot link, link frame in world
   Eigen::Isometry3d base_pose = Eigen::Isometry3d::Identity();  // root link in world (camera target)
   Hud hud;
 };

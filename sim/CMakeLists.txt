@@ -63,12 +63,20 @@ add_library(hyperdog_run STATIC run/scenario_sim.cpp run/runner.cpp run/telemetr
 target_include_directories(hyperdog_run PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hyperdog_run PUBLIC hyperdog_physics hyperdog_scenario hyperdog_twin hyperdog_controller_params hyperdog_firmware_host PRIVATE tinyxml2::tinyxml2)
 
+# The model's visuals and a scenario's terrain as render/'s scene (the CLI, tools and tests).
+add_library(hyperdog_app_render STATIC app/robot_scene.cpp app/terrain_scene.cpp)
+target_include_directories(hyperdog_app_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hyperdog_app_render PUBLIC hyperdog_urdf hyperdog_physics hyperdog_render)
+
 # The `hyperdog` command.
-add_executable(hyperdog app/main.cpp app/model_info.cpp app/run.cpp app/bench.cpp app/video.cpp app/terrain_scene.cpp
+add_executable(hyperdog app/main.cpp app/model_info.cpp app/run.cpp app/bench.cpp app/video.cpp
   app/suite.cpp app/suite_report.cpp app/junit.cpp app/merge.cpp)
 target_compile_definitions(hyperdog PRIVATE HYPERDOG_DEFAULT_MODEL="${HYPERDOG_MODEL_DIR}/hyperdog.urdf")
-target_link_libraries(hyperdog PRIVATE hyperdog_run hyperdog_render)
+target_link_libraries(hyperdog PRIVATE hyperdog_run hyperdog_app_render)
 if(TARGET CLI11::CLI11)
   target_link_libraries(hyperdog PRIVATE CLI11::CLI11)
 endif()
 set_target_properties(hyperdog PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# Picture tool and render benchmark on the HyperDog model (app/tools/).
+add_subdirectory(app/tools)

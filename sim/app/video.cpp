@@ -8,6 +8,7 @@
 #include "render/image_io.hpp"
 #include "render/renderer.hpp"
 #include "render/video_writer.hpp"
+#include "sim/app/robot_scene.hpp"
 #include "sim/app/terrain_scene.hpp"
 
 namespace hyperdog::sim {
@@ -26,7 +27,7 @@ const char* gait_name(controller::GaitType g) {
 }  // namespace
 
 struct RunRecorder::Impl {
-  ModelSpec model;                      // the renderer's scene points into it
+  ModelSpec model;  // loaded first: a bad model is the first error
   std::string scenario_name;
   double duration_s = 0.0;
   render::FrameSampler sampler;
@@ -49,8 +50,9 @@ struct RunRecorder::Impl {
   Impl(const VideoArgs& a, const Scenario& s)
       : model(load_urdf(s.model_path)), scenario_name(s.name), duration_s(s.duration_s),
         sampler(s.timestep_s, a.render.fps) {
+    // Options, then the scene (mesh files loaded here): every error before any simulation.
     render::validate(a.render);
-    renderer.emplace(render::SceneStatic{&model, terrain_items(s.terrain)}, a.render);
+    renderer.emplace(render::SceneStatic{robot_scene(model), terrain_items(s.terrain)}, a.render);
     if (!a.video_path.empty()) video.emplace(a.video_path, a.render.width, a.render.height, a.render.fps);
     if (!a.frames_dir.empty()) pngs.emplace(a.frames_dir);
     frame_limit = sampler.frame_count(duration_s);

@@ -1,5 +1,6 @@
-# Tests of render/: pixels of known scenes, HUD and font, frame sampling, PNG and MP4 output
-# read back through libpng and the FFmpeg libraries, determinism.
+# Tests of render/ alone (it links nothing of ours): pixels of known scenes, HUD and font,
+# frame sampling, PNG and MP4 output read back through libpng and the FFmpeg libraries,
+# determinism. The HyperDog from its URDF: tests/sim/app/robot_render_test.cpp.
 find_package(PkgConfig REQUIRED)
 find_package(PNG REQUIRED)
 pkg_check_modules(FFMPEG_READ REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale)
@@ -13,8 +14,7 @@ endif()
 
 function(hyperdog_render_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE hyperdog_render_poses PkgConfig::FFMPEG_READ PNG::PNG GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE HYPERDOG_MODEL="${HYPERDOG_MODEL_DIR}/hyperdog.urdf")
+  target_link_libraries(${name} PRIVATE hyperdog_render PkgConfig::FFMPEG_READ PNG::PNG GTest::gtest_main)
   gtest_discover_tests(${name} TEST_PREFIX "render." DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS render ENVIRONMENT "${HYPERDOG_RENDER_TEST_ENV}")
 endfunction()

@@ -1,44 +1,67 @@
 #pragma once
-// Helpers shared by the render tests: the HyperDog model, small inline models, pixel maths.
+// Helpers shared by the render tests: a small robot of primitives, frames, pixel maths.
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 
 #include "render/scene.hpp"
-#include "sim/model/urdf_model.hpp"
 
 namespace hyperdog::render::test {
 
-/// The bundled model, loaded once.
-inline const sim::ModelSpec& hyperdog_model() {
-  static const sim::ModelSpec model = sim::load_urdf(HYPERDOG_MODEL);
-  return model;
-}
-
-/// A one-link model: a box, a cylinder and a sphere side by side along y (red, green, blue),
+/// A one-link robot: a box, a cylinder and a sphere side by side along y (red, green, blue),
 /// each 0.10 m, centred at y = -0.2, 0, +0.2 in the link frame.
-constexpr char kPrimitivesUrdf[] = R"(<robot name="primitives">
-  <material name="red"><color rgba="0.9 0.1 0.1 1"/></material>
-  <material name="green"><color rgba="0.1 0.8 0.1 1"/></material>
-  <material name="blue"><color rgba="0.1 0.2 0.9 1"/></material>
-  <link name="base">
-    <inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>
-    <visual><origin xyz="0 -0.2 0"/><geometry><box size="0.1 0.1 0.1"/></geometry><material name="red"/></visual>
-    <visual><origin xyz="0 0 0"/><geometry><cylinder radius="0.05" length="0.1"/></geometry><material name="green"/></visual>
-    <visual><origin xyz="0 0.2 0"/><geometry><sphere radius="0.05"/></geometry><material name="blue"/></visual>
-  </link>
-</robot>)";
-
-inline const sim::ModelSpec& primitives_model() {
-  static const sim::ModelSpec model = sim::parse_urdf(kPrimitivesUrdf, "primitives.urdf");
-  return model;
+inline RobotScene primitives_robot() {
+  RobotScene robot;
+  robot.name = "primitives";
+  robot.link_count = 1;
+  auto at_y = [](double y) {
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    t.translation() = Eigen::Vector3d(0, y, 0);
+    return t;
+  };
+  RobotVisual box;
+  box.origin = at_y(-0.2);
+  box.kind = ShapeKind::kBox;
+  box.box_size_m = Eigen::Vector3d(0.1, 0.1, 0.1);
+  box.rgba = Eigen::Vector4d(0.9, 0.1, 0.1, 1);
+  RobotVisual cylinder;
+  cylinder.origin = at_y(0.0);
+  cylinder.kind = ShapeKind::kCylinder;
+  cylinder.radius_m = 0.05;
+  cylinder.length_m = 0.1;
+  cylinder.rgba = Eigen::Vector4d(0.1, 0.8, 0.1, 1);
+  RobotVisual sphere;
+  sphere.origin = at_y(0.2);
+  sphere.kind = ShapeKind::kSphere;
+  sphere.radius_m = 0.05;
+  sphere.rgba = Eigen::Vector4d(0.1, 0.2, 0.9, 1);
+  robot.visuals = {box, cylinder, sphere};
+  return robot;
 }
 
-/// The one-link model's frame with its link at `base`.
-inline FrameState frame_at(const sim::ModelSpec& model, const Eigen::Isometry3d& base) {
+/// The robot's frame with every link at `base`.
+inline FrameState frame_at(const RobotScene& robot, const Eigen::Isometry3d& base) {
   FrameState f;
   f.base_pose = base;
-  f.link_poses.assign(model.links.size(), base);
+  f.link_poses.assign(robot.link_count, base);
+  return f;
+}
+
+/// The primitives robot moving at time t_s: along +x at 0.3 m/s, 0.1 m up, turning about z at
+/// 1 rad/s, with the HUD filled in (a moving picture for the video tests).
+inline FrameState moving_frame(const RobotScene& robot, double t_s) {
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.translation() = Eigen::Vector3d(0.3 * t_s, 0, 0.1);
+  base.linear() = Eigen::AngleAxisd(t_s, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  FrameState f = frame_at(robot, base);
+  f.t_s = t_s;
+  f.hud.scenario = "moving";
+  f.hud.t_s = t_s;
+  f.hud.cmd_vx = f.hud.vx = 0.3;
+  f.hud.wz = 1.0;
+  f.hud.gait_name = "trot";
+  f.hud.status = "running";
   return f;
 }
 

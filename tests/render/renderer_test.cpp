@@ -1,19 +1,18 @@
 // The renderer on known scenes: colours where the projection puts the parts, shadows darker
-// than the lit floor, images that are neither blank nor uniform, identical frames on
-// identical input, and clear errors for bad input.
+// than the lit floor, terrain colours, a mesh visual drawn as its primitive, and clear errors
+// for bad input. The HyperDog from its URDF: tests/sim/app/robot_render_test.cpp.
 #include <gtest/gtest.h>
 
 #include <set>
 
+#include "render/primitives.hpp"
 #include "render/renderer.hpp"
-#include "render/tools/stand_pose.hpp"
 #include "render_test_util.hpp"
 
 namespace hyperdog::render {
 namespace {
 
-using test::hyperdog_model;
-using test::primitives_model;
+using test::primitives_robot;
 
 // Small, quick images; HUD off so it cannot cover what a test looks at.
 RenderOptions small_options(const std::string& camera = "follow") {
@@ -34,10 +33,10 @@ Eigen::Isometry3d at(double x, double y, double z) {
 TEST(Renderer, PrimitivesAppearInTheirColoursWhereTheyProject) {
   // Top camera over box (red), cylinder (green), sphere (blue) floating at z = 0.3 m: the
   // pixel at each centre's projection is dominated by that colour; the floor between is grey.
-  const sim::ModelSpec& model = primitives_model();
-  SceneStatic scene{&model, {make_ground()}};
+  const RobotScene robot = primitives_robot();
+  SceneStatic scene{robot, {make_ground()}};
   Renderer r(scene, small_options("top"));
-  const Image& img = r.render(test::frame_at(model, at(0, 0, 0.3)));
+  const Image& img = r.render(test::frame_at(robot, at(0, 0, 0.3)));
   const struct {
     double y_m;
     int channel;
@@ -58,48 +57,14 @@ TEST(Renderer, PrimitivesAppearInTheirColoursWhereTheyProject) {
   EXPECT_LT(std::max({f[0], f[1], f[2]}) - std::min({f[0], f[1], f[2]}), 40);
 }
 
-TEST(Renderer, HyperDogLinksAreWhereTheirProjectionSays) {
-  // Oracle: the same view with the robot 50 m away. At the projection of the body and of
-  // each paw the image changes (and the paws are their blue); at the sky it does not.
-  const sim::ModelSpec& model = hyperdog_model();
-  SceneStatic scene{&model, {make_ground()}};
-  RenderOptions o = small_options("side");
-  Renderer with(scene, o);
-  const FrameState stand = tools::stand_frame(model);
-  const Image img = with.render(stand);
-  FrameState away = stand;
-  for (Eigen::Isometry3d& p : away.link_poses) p.translation() += Eigen::Vector3d(0, 50, 0);
-  Renderer without(scene, o);
-  // The second renderer must use the same camera: keep the base pose of `stand`.
-  const Image empty = without.render(away);
-  int checked = 0;
-  for (size_t i = 0; i < model.links.size(); ++i) {
-    const std::string& name = model.links[i].name;
-    const bool paw = name.find("_paw") != std::string::npos;
-    if (i != 0 && !paw) continue;
-    const Projected p = with.project(stand.link_poses[i].translation());
-    const int x = static_cast<int>(p.px.x()), y = static_cast<int>(p.px.y());
-    ASSERT_TRUE(p.in_front && x >= 0 && x < o.width && y >= 0 && y < o.height) << name;
-    int diff = 0;
-    for (int c = 0; c < 3; ++c) diff += std::abs(img.pixel(x, y)[c] - empty.pixel(x, y)[c]);
-    EXPECT_GT(diff, 60) << name;
-    if (paw) {
-      EXPECT_GT(img.pixel(x, y)[2], img.pixel(x, y)[0] + 30) << name;
-    }
-    ++checked;
-  }
-  EXPECT_EQ(checked, 5);
-  EXPECT_EQ(test::luma(img.pixel(o.width / 2, 2)), test::luma(empty.pixel(o.width / 2, 2)));
-}
-
 TEST(Renderer, ShadowIsDarkerThanTheLitFloor) {
   // A box floating at 0.4 m: where its centre projects along the sun onto the floor, the
   // floor is much darker with shadows on than off; far from it, shadows change nothing.
-  const sim::ModelSpec& model = primitives_model();
-  SceneStatic scene{&model, {make_ground()}};
+  const RobotScene robot = primitives_robot();
+  SceneStatic scene{robot, {make_ground()}};
   RenderOptions on = small_options("top"), off = on;
   off.shadows = false;
-  const FrameState frame = test::frame_at(model, at(0, 0, 0.4));
+  const FrameState frame = test::frame_at(robot, at(0, 0, 0.4));
   Renderer r_on(scene, on), r_off(scene, off);
   const Image lit_img = r_on.render(frame);
   const Image ref_img = r_off.render(frame);
@@ -116,89 +81,18 @@ TEST(Renderer, ShadowIsDarkerThanTheLitFloor) {
   EXPECT_NEAR(test::mean_luma(lit_img, qx, qy, 2), test::mean_luma(ref_img, qx, qy, 2), 2.0);
 }
 
-TEST(Renderer, ImageIsNeitherBlankNorUniform) {
-  const sim::ModelSpec& model = hyperdog_model();
-  SceneStatic scene{&model, {make_ground()}};
-  RenderOptions o = small_options();
-  o.hud = true;
-  Renderer r(scene, o);
-  const Image& img = r.render(tools::stand_frame(model));
-  ASSERT_EQ(img.width, 320);
-  ASSERT_EQ(img.height, 240);
-  ASSERT_EQ(img.rgb.size(), 320u * 240u * 3u);
-  // Many distinct colours, a spread of luma, a bluish sky at the top centre.
-  std::set<uint32_t> colours;
-  double sum = 0, sum2 = 0;
-  for (int i = 0; i < img.width * img.height; ++i) {
-    const uint8_t* p = &img.rgb[i * 3];
-    colours.insert(p[0] << 16 | p[1] << 8 | p[2]);
-    const double l = test::luma(p);
-    sum += l;
-    sum2 += l * l;
-  }
-  const double n = img.width * img.height, mean = sum / n;
-  EXPECT_GT(colours.size(), 500u);
-  EXPECT_GT(std::sqrt(sum2 / n - mean * mean), 20.0);
-  const uint8_t* sky = img.pixel(img.width / 2, 2);
-  EXPECT_GT(sky[2], sky[0]);
-}
-
-TEST(Renderer, SameInputGivesIdenticalFrames) {
-  // Two renderers (fresh state each) over the same trotting sequence: bit-identical images;
-  // the first frame again at the end matches too (no state carried from frame to frame).
-  const sim::ModelSpec& model = hyperdog_model();
-  SceneStatic scene{&model, {make_ground(), make_box(at(0.6, 0, 0.05), Eigen::Vector3d(0.2, 0.6, 0.1))}};
-  RenderOptions o = small_options("fixed");
-  o.hud = true;
-  std::vector<uint64_t> first, second;
-  for (std::vector<uint64_t>* hashes : {&first, &second}) {
-    Renderer r(scene, o);
-    for (int k = 0; k < 4; ++k) {
-      FrameState f = tools::trot_frame(model, k / 30.0);
-      hashes->push_back(test::hash(r.render(f)));
-    }
-    hashes->push_back(test::hash(r.render(tools::trot_frame(model, 0.0))));
-  }
-  EXPECT_EQ(first, second);
-  EXPECT_EQ(first.front(), first.back());
-  EXPECT_NE(first[0], first[1]);  // the robot moves
-}
-
-TEST(Renderer, CameraModesFrameTheRobot) {
-  // Every mode keeps the base in the image (follow, side and top near the centre), and the
-  // modes give different pictures.
-  const sim::ModelSpec& model = hyperdog_model();
-  SceneStatic scene{&model, {make_ground()}};
-  const FrameState f = tools::stand_frame(model, 0.5);
-  std::set<uint64_t> hashes;
-  for (const char* mode : {"follow", "fixed", "side", "top"}) {
-    Renderer r(scene, small_options(mode));
-    hashes.insert(test::hash(r.render(f)));
-    const Projected p = r.project(f.base_pose.translation());
-    EXPECT_TRUE(p.in_front) << mode;
-    EXPECT_GE(p.px.x(), 0) << mode;
-    EXPECT_LT(p.px.x(), 320) << mode;
-    EXPECT_GE(p.px.y(), 0) << mode;
-    EXPECT_LT(p.px.y(), 240) << mode;
-    if (std::string(mode) != "fixed") {
-      EXPECT_LT((p.px - Eigen::Vector2d(160, 120)).norm(), 2.0) << mode;
-    }
-  }
-  EXPECT_EQ(hashes.size(), 4u);
-}
-
 TEST(Renderer, TerrainBoxesSlopesAndHeightfields) {
-  // Top view over a box (step), a slope and a bumpy heightfield, the model's links far away
+  // Top view over a box (step), a slope and a bumpy heightfield, the robot's links far away
   // (the camera still follows the base at the origin): each shows its own colour.
-  const sim::ModelSpec& model = primitives_model();
+  const RobotScene robot = primitives_robot();
   std::vector<double> heights(8 * 8);
   for (int i = 0; i < 64; ++i) heights[i] = 0.02 * ((i * 7) % 5);
-  SceneStatic scene{&model,
+  SceneStatic scene{robot,
                     {make_ground(), make_box(at(0.35, 0, 0.05), Eigen::Vector3d(0.2, 0.2, 0.1)),
                      make_slope(Eigen::Vector3d(-0.5, -0.1, 0), 0.3, 0.3, 0.2),
                      make_heightfield(at(-0.1, 0.25, 0), 8, 8, 0.03, heights)}};
   Renderer r(scene, small_options("top"));
-  FrameState f = test::frame_at(model, at(100, 100, 0));
+  FrameState f = test::frame_at(robot, at(100, 100, 0));
   f.base_pose = at(0, 0, 0);
   const Image& img = r.render(f);
   const Projected box = r.project(Eigen::Vector3d(0.35, 0, 0.1));
@@ -212,26 +106,9 @@ TEST(Renderer, TerrainBoxesSlopesAndHeightfields) {
   EXPECT_GT(h[1], h[2] + 10) << "heightfield is green";
 }
 
-TEST(Renderer, MultisamplingAndNoAntialiasingAlsoWork) {
-  const sim::ModelSpec& model = hyperdog_model();
-  SceneStatic scene{&model, {make_ground()}};
-  const FrameState f = tools::stand_frame(model);
-  RenderOptions msaa = small_options(), none = small_options();
-  msaa.antialias = "msaa";
-  none.samples = 0;
-  Renderer a(scene, msaa), b(scene, none);
-  const Image& ia = a.render(f);
-  const Image& ib = b.render(f);
-  // Same scene, same camera: close overall, different at the edges.
-  double diff = 0;
-  for (size_t i = 0; i < ia.rgb.size(); ++i) diff += std::abs(ia.rgb[i] - ib.rgb[i]);
-  EXPECT_GT(diff, 0);
-  EXPECT_LT(diff / ia.rgb.size(), 3.0);
-}
-
 TEST(Renderer, BadInputIsAClearError) {
-  const sim::ModelSpec& model = hyperdog_model();
-  SceneStatic scene{&model, {make_ground()}};
+  const RobotScene robot = primitives_robot();
+  SceneStatic scene{robot, {make_ground()}};
   RenderOptions o = small_options();
   o.camera = "orbit";
   try {
@@ -242,17 +119,64 @@ TEST(Renderer, BadInputIsAClearError) {
   }
   EXPECT_THROW(Renderer(SceneStatic{}, small_options()), RenderError);
   // A heightfield with the wrong number of samples names the terrain item.
-  SceneStatic bad{&model, {make_ground(), make_heightfield(at(0, 0, 0), 3, 3, 0.1, {0, 0})}};
+  SceneStatic bad{robot, {make_ground(), make_heightfield(at(0, 0, 0), 3, 3, 0.1, {0, 0})}};
   try {
     Renderer r(bad, small_options());
     FAIL() << "no error";
   } catch (const RenderError& e) {
     EXPECT_NE(std::string(e.what()).find("terrain item 1"), std::string::npos) << e.what();
   }
-  // A frame that does not match the model.
+  // A frame that does not match the robot's link count.
   Renderer r(scene, small_options());
   FrameState f;
   EXPECT_THROW(r.render(f), RenderError);
+}
+
+TEST(Renderer, MeshVisualIsDrawnLikeItsPrimitive) {
+  // Oracle: the box primitive's own triangles given as a mesh visual (shared by two visuals,
+  // uploaded once) give the same pixels as the primitives themselves.
+  const RobotScene prims = primitives_robot();
+  RobotScene meshes = prims;
+  meshes.meshes = {box_mesh(Eigen::Vector3d(0.1, 0.1, 0.1))};
+  for (int i : {0, 1}) {
+    meshes.visuals[i].kind = ShapeKind::kMesh;
+    meshes.visuals[i].mesh = 0;
+  }
+  RobotScene boxes = prims;
+  boxes.visuals[1].kind = ShapeKind::kBox;
+  boxes.visuals[1].box_size_m = Eigen::Vector3d(0.1, 0.1, 0.1);
+  const FrameState f = test::frame_at(prims, at(0, 0, 0.3));
+  Renderer a(SceneStatic{meshes, {make_ground()}}, small_options("top"));
+  Renderer b(SceneStatic{boxes, {make_ground()}}, small_options("top"));
+  Renderer c(SceneStatic{prims, {make_ground()}}, small_options("top"));
+  const uint64_t h_mesh = test::hash(a.render(f)), h_boxes = test::hash(b.render(f)), h_prims = test::hash(c.render(f));
+  EXPECT_EQ(h_mesh, h_boxes);
+  EXPECT_NE(h_boxes, h_prims);  // the cylinder is a box now: the oracle sees the difference
+}
+
+TEST(Renderer, BadRobotVisualsNameTheVisual) {
+  auto error_of = [](const RobotScene& robot) -> std::string {
+    try {
+      Renderer r(SceneStatic{robot, {make_ground()}}, small_options());
+    } catch (const RenderError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  RobotScene link = primitives_robot();
+  link.visuals[2].link = 1;
+  EXPECT_NE(error_of(link).find("robot visual 2: link 1"), std::string::npos) << error_of(link);
+  RobotScene missing = primitives_robot();
+  missing.visuals[1].kind = ShapeKind::kMesh;
+  EXPECT_NE(error_of(missing).find("robot visual 1: mesh -1"), std::string::npos) << error_of(missing);
+  RobotScene broken = primitives_robot();
+  Mesh m = box_mesh(Eigen::Vector3d(0.1, 0.1, 0.1));
+  m.indices.back() = static_cast<unsigned>(m.vertices.size());
+  broken.meshes = {m};
+  broken.visuals[0].kind = ShapeKind::kMesh;
+  broken.visuals[0].mesh = 0;
+  EXPECT_NE(error_of(broken).find("robot visual 0: mesh 0"), std::string::npos) << error_of(broken);
+  EXPECT_EQ(error_of(primitives_robot()), "no error");
 }
 
 }  // namespace

@@ -14,7 +14,6 @@ extern "C" {
 
 #include "render/frame_sampler.hpp"
 #include "render/renderer.hpp"
-#include "render/tools/stand_pose.hpp"
 #include "render/video_writer.hpp"
 #include "render_test_util.hpp"
 
@@ -91,15 +90,15 @@ std::string temp_path(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("hyperdog_render_test_" + name)).string();
 }
 
-// Renders `duration_s` of the trotting robot at `fps`, sampled as the run loop would
+// Renders `duration_s` of the moving robot at `fps`, sampled as the run loop would
 // (1 kHz physics), into `path`; returns the first frame.
 Image record(const std::string& path, double duration_s, double fps, int w, int h) {
-  const sim::ModelSpec& model = test::hyperdog_model();
+  const RobotScene robot = test::primitives_robot();
   RenderOptions o;
   o.width = w;
   o.height = h;
   o.fps = fps;
-  Renderer r(SceneStatic{&model, {make_ground()}}, o);
+  Renderer r(SceneStatic{robot, {make_ground()}}, o);
   VideoWriter writer(path, w, h, fps);
   const FrameSampler sampler(0.001, fps);
   const int64_t n = sampler.frame_count(duration_s), steps = static_cast<int64_t>(std::llround(duration_s / 0.001));
@@ -107,7 +106,7 @@ Image record(const std::string& path, double duration_s, double fps, int w, int 
   for (int64_t step = 0; step <= steps; ++step) {
     const int64_t k = sampler.frame_at_step(step);
     if (k < 0 || k >= n) continue;
-    const Image& img = r.render(tools::trot_frame(model, step * 0.001));
+    const Image& img = r.render(test::moving_frame(robot, step * 0.001));
     if (k == 0) first = img;
     writer.write(img);
   }

@@ -52,3 +52,14 @@ target_compile_definitions(terrain_yaml_test PRIVATE HYPERDOG_TERRAIN_DATA="${CM
 if(NOT HYPERDOG_SANITIZE)
   hyperdog_sim_test(disturbance_alloc_test run/disturbance_alloc_test.cpp)
 endif()
+
+# The model's visuals through sim/app's adapter, and the HyperDog rendered (labels sim, render).
+add_executable(robot_render_test app/robot_scene_test.cpp app/robot_render_test.cpp)
+target_link_libraries(robot_render_test PRIVATE hyperdog_render_poses GTest::gtest_main)
+target_compile_definitions(robot_render_test PRIVATE HYPERDOG_MODEL="${HYPERDOG_MODEL_DIR}/hyperdog.urdf")
+gtest_discover_tests(robot_render_test TEST_PREFIX "sim." DISCOVERY_TIMEOUT 60
+                     PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp:print_suppressions=0")
+# gtest_discover_tests splits a list-valued property: both labels are set after discovery.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/robot_render_labels.cmake
+     "foreach(t IN LISTS robot_render_test_TESTS)\n  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"sim;render\")\nendforeach()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/robot_render_labels.cmake)

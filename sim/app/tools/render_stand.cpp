@@ -10,7 +10,8 @@
 
 #include "render/image_io.hpp"
 #include "render/renderer.hpp"
-#include "render/tools/stand_pose.hpp"
+#include "sim/app/robot_scene.hpp"
+#include "sim/app/tools/stand_pose.hpp"
 #include "sim/model/urdf_model.hpp"
 
 int main(int argc, char** argv) {
@@ -55,10 +56,11 @@ int main(int argc, char** argv) {
   // Model, scene, one frame.
   try {
     const sim::ModelSpec model = sim::load_urdf(model_path);
-    render::SceneStatic scene{&model, {render::make_ground()}};
+    render::validate(options);  // bad options before the mesh files are read
+    const render::SceneStatic scene{sim::robot_scene(model), {render::make_ground()}};
     render::Renderer renderer(scene, options);
     const render::FrameState frame =
-        trot_t_s >= 0 ? render::tools::trot_frame(model, trot_t_s) : render::tools::stand_frame(model);
+        trot_t_s >= 0 ? sim::tools::trot_frame(model, trot_t_s) : sim::tools::stand_frame(model);
     render::write_png(out, renderer.render(frame));
     std::printf("wrote %s (%dx%d, camera %s)\n", out.c_str(), options.width, options.height, options.camera.c_str());
   } catch (const std::exception& e) {

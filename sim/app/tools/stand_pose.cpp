@@ -1,10 +1,10 @@
-#include "render/tools/stand_pose.hpp"
+#include "sim/app/tools/stand_pose.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-namespace hyperdog::render::tools {
+namespace hyperdog::sim::tools {
 
 namespace {
 
@@ -23,7 +23,7 @@ int leg_of(const std::string& joint) {
 
 }  // namespace
 
-std::vector<double> stand_joints(const sim::ModelSpec& model, double upper_rad, double lower_rad) {
+std::vector<double> stand_joints(const ModelSpec& model, double upper_rad, double lower_rad) {
   std::vector<double> q(model.joints.size(), 0.0);
   for (size_t j = 0; j < model.joints.size(); ++j) {
     if (ends_with(model.joints[j].name, "_upper_joint")) q[j] = upper_rad;
@@ -32,28 +32,27 @@ std::vector<double> stand_joints(const sim::ModelSpec& model, double upper_rad, 
   return q;
 }
 
-std::vector<Eigen::Isometry3d> link_poses(const sim::ModelSpec& model, const Eigen::Isometry3d& base,
+std::vector<Eigen::Isometry3d> link_poses(const ModelSpec& model, const Eigen::Isometry3d& base,
                                           const std::vector<double>& q) {
   std::vector<Eigen::Isometry3d> poses(model.links.size());
   for (size_t i = 0; i < model.links.size(); ++i) poses[i] = base * model.link_pose_in_root(static_cast<int>(i), &q);
   return poses;
 }
 
-double stand_height_m(const sim::ModelSpec& model, const std::vector<double>& q) {
+double stand_height_m(const ModelSpec& model, const std::vector<double>& q) {
   double lowest_m = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < model.links.size(); ++i) {
     const Eigen::Isometry3d pose = model.link_pose_in_root(static_cast<int>(i), &q);
-    for (const sim::ShapeSpec& c : model.links[i].collisions) {
-      if (c.type == sim::ShapeType::kSphere)
-        lowest_m = std::min(lowest_m, (pose * c.origin).translation().z() - c.radius_m);
+    for (const ShapeSpec& c : model.links[i].collisions) {
+      if (c.type == ShapeType::kSphere) lowest_m = std::min(lowest_m, (pose * c.origin).translation().z() - c.radius_m);
     }
   }
   return std::isfinite(lowest_m) ? -lowest_m : 0.0;
 }
 
-FrameState stand_frame(const sim::ModelSpec& model, double x_m) {
+render::FrameState stand_frame(const ModelSpec& model, double x_m) {
   const std::vector<double> q = stand_joints(model);
-  FrameState f;
+  render::FrameState f;
   f.base_pose.translation() = Eigen::Vector3d(x_m, 0, stand_height_m(model, q));
   f.link_poses = link_poses(model, f.base_pose, q);
   f.hud.scenario = "stand";
@@ -63,7 +62,7 @@ FrameState stand_frame(const sim::ModelSpec& model, double x_m) {
   return f;
 }
 
-FrameState trot_frame(const sim::ModelSpec& model, double t_s, double speed_mps) {
+render::FrameState trot_frame(const ModelSpec& model, double t_s, double speed_mps) {
   // Diagonal pairs FR+BL and FL+BR in antiphase: upper joint swings, knee lifts in swing.
   constexpr double kStride_Hz = 2.0, kSwing_rad = 0.25, kLift_rad = 0.35;
   std::vector<double> q = stand_joints(model);
@@ -77,7 +76,7 @@ FrameState trot_frame(const sim::ModelSpec& model, double t_s, double speed_mps)
     if (ends_with(model.joints[j].name, "_upper_joint")) q[j] += kSwing_rad * std::cos(phase);
     if (ends_with(model.joints[j].name, "_lower_joint")) q[j] += kLift_rad * std::max(0.0, std::sin(phase));
   }
-  FrameState f;
+  render::FrameState f;
   f.t_s = t_s;
   f.base_pose.translation() = Eigen::Vector3d(speed_mps * t_s, 0, stand_height_m(model, q_stand));
   f.link_poses = link_poses(model, f.base_pose, q);
@@ -92,4 +91,4 @@ FrameState trot_frame(const sim::ModelSpec& model, double t_s, double speed_mps)
   return f;
 }
 
-}  // namespace hyperdog::render::tools
+}  // namespace hyperdog::sim::tools

@@ -16,8 +16,9 @@
 #include <vector>
 
 #include "render/renderer.hpp"
-#include "render/tools/stand_pose.hpp"
 #include "render/video_writer.hpp"
+#include "sim/app/robot_scene.hpp"
+#include "sim/app/tools/stand_pose.hpp"
 #include "sim/model/urdf_model.hpp"
 
 namespace {
@@ -107,7 +108,8 @@ int main(int argc, char** argv) {
   }
   try {
     const sim::ModelSpec model = sim::load_urdf(HYPERDOG_DEFAULT_MODEL);
-    render::SceneStatic scene{&model, {render::make_ground()}};
+    render::validate(options);  // bad options before the mesh files are read
+    const render::SceneStatic scene{sim::robot_scene(model), {render::make_ground()}};
     const char* lp = std::getenv("LP_NUM_THREADS");
     std::printf(
         "render_bench: %dx%d, shadows %s (%d px), samples %d (%s), LP_NUM_THREADS=%s, x264 preset %s "
@@ -118,12 +120,12 @@ int main(int argc, char** argv) {
     // Rendering alone: frames per second over repeats of a trotting robot, after a warm-up.
     {
       render::Renderer renderer(scene, options);
-      for (int k = 0; k < kWarmupFrames; ++k) renderer.render(render::tools::trot_frame(model, k / 30.0));
+      for (int k = 0; k < kWarmupFrames; ++k) renderer.render(sim::tools::trot_frame(model, k / 30.0));
       std::vector<double> fps, cpu_ms, others;  // others: cores busy with other processes
       for (int r = 0; r < repeats; ++r) {
         std::vector<render::FrameState> frames;
         for (int k = 0; k < kFramesPerRepeat; ++k) {
-          frames.push_back(render::tools::trot_frame(model, (r * kFramesPerRepeat + k) / 30.0));
+          frames.push_back(sim::tools::trot_frame(model, (r * kFramesPerRepeat + k) / 30.0));
         }
         const auto t0 = Clock::now();
         const double c0 = process_cpu_s(), m0 = machine_busy_s();
@@ -148,7 +150,7 @@ int main(int argc, char** argv) {
     const int n = static_cast<int>(kVideoDuration_s * options.fps);
     double render_s = 0, encode_s = 0;
     for (int k = 0; k < n; ++k) {
-      const render::FrameState f = render::tools::trot_frame(model, k / options.fps);
+      const render::FrameState f = sim::tools::trot_frame(model, k / options.fps);
       const auto t1 = Clock::now();
       const render::Image& image = renderer.render(f);
       const auto t2 = Clock::now();
