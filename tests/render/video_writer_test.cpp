@@ -2,6 +2,8 @@
 // code): H.264, yuv420p, the requested size, duration x fps frames, pictures like the input.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -87,7 +89,9 @@ VideoInfo read_video(const std::string& path) {
 }
 
 std::string temp_path(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("hyperdog_render_test_" + name)).string();
+  // Per process: other build trees on the machine run this test at the same time.
+  return (std::filesystem::temp_directory_path() / ("hyperdog_render_test_" + std::to_string(getpid()) + "_" + name))
+      .string();
 }
 
 // Renders `duration_s` of the moving robot at `fps`, sampled as the run loop would

@@ -4,6 +4,7 @@
 #include "sim/app/robot_scene.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -94,7 +95,7 @@ TEST(RobotScene, HyperDogMeshesAreLoadedOncePerFileAndScale) {
 }
 
 TEST(RobotScene, MeshThatDoesNotLoadNamesLinkAndFile) {
-  const fs::path dir = fs::temp_directory_path() / "hyperdog_robot_scene_test";
+  const fs::path dir = fs::temp_directory_path() / ("hyperdog_robot_scene_test_" + std::to_string(getpid()));
   fs::create_directories(dir);
   const fs::path bad = dir / "bad.obj";
   std::ofstream(bad) << "this is not a mesh\n";
