@@ -3,14 +3,22 @@
 # firmware in as the run's external controller. May depend on everything above, CLI11.
 find_package(CLI11 REQUIRED)
 
+# The model's visuals and a scenario's terrain as render/'s scene (the CLI, tools and tests).
+add_library(hyperdog_app_render STATIC robot_scene.cpp terrain_scene.cpp)
+target_include_directories(hyperdog_app_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hyperdog_app_render PUBLIC hyperdog_urdf hyperdog_terrain hyperdog_render)
+
 # The commands, as a library the CLI tests link too.
-add_library(hyperdog_app STATIC model_info.cpp run.cpp bench.cpp video.cpp terrain_scene.cpp suite.cpp
-  suite_report.cpp junit.cpp merge.cpp firmware_loop.cpp)
+add_library(hyperdog_app STATIC model_info.cpp run.cpp bench.cpp video.cpp suite.cpp suite_report.cpp junit.cpp
+  merge.cpp firmware_loop.cpp)
 target_include_directories(hyperdog_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hyperdog_app PUBLIC hyperdog_run hyperdog_render hyperdog_firmware_host)
+target_link_libraries(hyperdog_app PUBLIC hyperdog_run hyperdog_app_render hyperdog_firmware_host)
 
 # The `hyperdog` command.
 add_executable(hyperdog main.cpp)
 target_compile_definitions(hyperdog PRIVATE HYPERDOG_DEFAULT_MODEL="${HYPERDOG_MODEL_DIR}/hyperdog.urdf")
 target_link_libraries(hyperdog PRIVATE hyperdog_app CLI11::CLI11)
 set_target_properties(hyperdog PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# Picture tool and render benchmark on the HyperDog model.
+add_subdirectory(tools)
