@@ -7,6 +7,7 @@ find_package(tinyxml2 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 QUIET)
 
 foreach(dir model actuators sensors)
@@ -60,7 +61,10 @@ target_link_libraries(hyperdog_twin PUBLIC hyperdog_physics hyperdog_actuators h
 # The run loop: world + scenario + telemetry + summary.
 add_library(hyperdog_run STATIC run/scenario_sim.cpp run/runner.cpp run/telemetry.cpp run/firmware_loop.cpp
   run/stance_slip.cpp run/expectations.cpp run/disturbance_player.cpp)
+target_sources(hyperdog_run PRIVATE run/summary.cpp)
 target_include_directories(hyperdog_run PUBLIC ${PROJECT_SOURCE_DIR})
+# summary.json and suite.json (run/json_format.hpp).
+target_link_libraries(hyperdog_run PUBLIC nlohmann_json::nlohmann_json)
 target_link_libraries(hyperdog_run PUBLIC hyperdog_physics hyperdog_scenario hyperdog_twin hyperdog_controller_params hyperdog_firmware_host PRIVATE tinyxml2::tinyxml2)
 
 # The `hyperdog` command.

@@ -10,7 +10,7 @@ packages=(
   # physics and model loading
   libbullet-dev liburdfdom-dev liburdfdom-headers-dev libtinyxml2-dev libassimp-dev libeigen3-dev
   # CLI and scenarios
-  libcli11-dev libyaml-cpp-dev
+  libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # controller / firmware cross-build and emulation

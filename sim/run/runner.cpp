@@ -7,109 +7,15 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 
 #include "sim/run/expectations.hpp"
-#include "sim/run/json.hpp"
-#include "sim/sensors/imu.hpp"
 #include "sim/run/stance_slip.hpp"
+#include "sim/run/summary.hpp"
 #include "sim/run/telemetry.hpp"
 
 namespace hyperdog::sim {
-namespace {
 
 namespace fs = std::filesystem;
-
-// Roll, pitch, yaw (R = Rz·Ry·Rx) of a rotation: the IMU model's convention.
-Eigen::Vector3d rpy_of(const Eigen::Matrix3d& r) { return roll_pitch_yaw_from(Eigen::Quaterniond(r)); }
-
-// The telemetry row layout and how to fill it from the simulation.
-class TelemetryLayout {
- public:
-  explicit TelemetryLayout(const ScenarioSim& sim) {
-    const ModelSpec& m = sim.model();
-    columns_ = {"t_s", "base_x_m", "base_y_m", "base_z_m", "base_roll_rad", "base_pitch_rad", "base_yaw_rad",
-                "base_vx_mps", "base_vy_mps", "base_vz_mps", "base_wx_radps", "base_wy_radps", "base_wz_radps"};
-    for (size_t j = 0; j < m.joints.size(); ++j)
-      if (m.joints[j].type != JointType::kFixed) joints_.push_back(static_cast<int>(j));
-    for (int j : joints_)
-      for (const char* q : {"_q", "_qd", "_tau"}) columns_.push_back(m.joints[j].name + q);
-    feet_ = contact_links(m);
-    for (int l : feet_)
-      for (const char* f : {"_x_m", "_y_m", "_z_m", "_fx_N", "_fy_N", "_fz_N"}) columns_.push_back(m.links[l].name + f);
-    if (const HyperdogTwin* twin = sim.twin()) {
-      for (int c = 0; c < kNumServos; ++c) {
-        const std::string n = "servo" + std::to_string(c) + "_" + m.joints[twin->params().servo_joint[c]].name;
-        for (const char* q : {"_pulse_us", "_target_rad", "_torque_Nm", "_current_A"}) columns_.push_back(n + q);
-      }
-      for (int l = 0; l < kNumLegs; ++l) columns_.push_back(m.links[twin->params().paw_link[l]].name + "_compression_m");
-      for (const char* c : {"battery_V", "battery_soc", "battery_current_A", "energy_J"}) columns_.push_back(c);
-    }
-    if (sim.controller_output())
-      for (const char* c : {"cmd_vx_mps", "cmd_vy_mps", "cmd_wz_radps", "gait", "active", "walking", "failsafe", "fallen",
-                            "swing_FR", "swing_FL", "swing_BR", "swing_BL", "contact_est_FR", "contact_est_FL",
-                            "contact_est_BR", "contact_est_BL", "ik_clamped"})
-        columns_.push_back(c);
-  }
-
-  const std::vector<std::string>& columns() const { return columns_; }
-
-  void write(const ScenarioSim& sim, CsvWriter& csv) const {
-    const Robot& robot = sim.robot();
-    const Eigen::Isometry3d pose = robot.base_pose();
-    const Eigen::Vector3d rpy = rpy_of(pose.linear()), v = robot.base_linear_velocity(), w = robot.base_angular_velocity();
-    csv.add(sim.world().time_s());
-    for (int i = 0; i < 3; ++i) csv.add(pose.translation()[i]);
-    for (int i = 0; i < 3; ++i) csv.add(rpy[i]);
-    for (int i = 0; i < 3; ++i) csv.add(v[i]);
-    for (int i = 0; i < 3; ++i) csv.add(w[i]);
-    for (int j : joints_) {
-      csv.add(robot.joint_position(j));
-      csv.add(robot.joint_velocity(j));
-      csv.add(sim.joint_torque()[j]);
-    }
-    for (int l : feet_) {
-      const Eigen::Vector3d p = robot.link_pose(l).translation(), f = robot.contact_force(l);
-      for (int i = 0; i < 3; ++i) csv.add(p[i]);
-      for (int i = 0; i < 3; ++i) csv.add(f[i]);
-    }
-    if (const HyperdogTwin* twin = sim.twin()) {
-      const TwinReadout& r = twin->readout();
-      for (int c = 0; c < kNumServos; ++c) {
-        csv.add(r.pulse_us[c]);
-        csv.add(r.target_rad[c]);
-        csv.add(r.torque_Nm[c]);
-        csv.add(r.current_A[c]);
-      }
-      for (int l = 0; l < kNumLegs; ++l) csv.add(r.paw_compression_m[l]);
-      csv.add(r.battery_V);
-      csv.add(r.battery_soc);
-      csv.add(r.battery_current_A);
-      csv.add(r.energy_J);
-    }
-    if (const controller::ControllerOutput* o = sim.controller_output()) {
-      csv.add(o->vx_mps);
-      csv.add(o->vy_mps);
-      csv.add(o->yaw_rate_radps);
-      csv.add(static_cast<int>(o->gait_type));
-      csv.add(o->active);
-      csv.add(o->walking);
-      csv.add(static_cast<int>(o->failsafe));
-      csv.add(o->fall_detected);
-      for (bool b : o->in_swing) csv.add(b);
-      for (bool b : o->contact) csv.add(b);
-      csv.add(std::count(o->ik_clamped.begin(), o->ik_clamped.end(), true));
-    }
-    csv.end_row();
-  }
-
- private:
-  std::vector<std::string> columns_;
-  std::vector<int> joints_;
-  std::vector<int> feet_;
-};
-
-}  // namespace
 
 RunResult run_scenario(const Scenario& s, const RunOptions& options) {
   // Outputs first: an unwritable folder fails before any simulation.
@@ -185,50 +91,8 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
   }
 
   // Summary.
-  std::ofstream out(res.summary_path, std::ios::binary | std::ios::trunc);
-  if (!out) throw RunError(res.summary_path + ": cannot write the summary");
-  const Eigen::Vector3d p = res.final_base_pose.translation(), rpy = rpy_of(res.final_base_pose.linear());
-  JsonWriter j(out);
-  j.begin_object();
-  j.key("scenario").value(s.name).key("scenario_file").value(s.path).key("model").value(s.model_path);
-  j.key("description").value(s.description);
-  j.key("passed").value(res.passed);
-  j.key("expectations").begin_array();
-  for (const ExpectationResult& e : res.expectations) {
-    j.begin_object();
-    j.key("name").value(e.name).key("kind").value(e.kind).key("metric").value(e.metric);
-    j.key("value").value(e.value).key("unit").value(e.unit).key("passed").value(e.passed);
-    j.key("reason").value(e.reason).key("line").value(e.line);
-    if (std::isfinite(e.at_s)) j.key("at_s").value(e.at_s);
-    j.end_object();
-  }
-  j.end_array();
-  j.key("drive").value(s.drive == Drive::kController ? "controller" : (sim.twin() ? "servo hold" : "PD hold"));
-  j.key("firmware_in_loop").value(options.firmware_in_loop);
-  j.key("seed").value(s.seed).key("timestep_s").value(s.timestep_s);
-  j.key("sim_time_s").value(res.sim_time_s).key("wall_time_s").value(res.wall_time_s);
-  j.key("steps").value(res.steps).key("steps_per_second").value(res.steps_per_s);
-  j.key("realtime_factor").value(res.wall_time_s > 0.0 ? res.sim_time_s / res.wall_time_s : 0.0);
-  j.key("final_base_pose").begin_object();
-  j.key("position_m").numbers({p.x(), p.y(), p.z()});
-  j.key("rpy_rad").numbers({rpy.x(), rpy.y(), rpy.z()});
-  j.end_object();
-  j.key("motion").begin_object();
-  j.key("displacement_m").numbers({res.displacement_m.x(), res.displacement_m.y(), res.displacement_m.z()});
-  j.key("stance_phases").value(static_cast<int64_t>(res.stance_phases));
-  j.key("mean_stance_slip_m").value(res.mean_slip_m).key("max_stance_slip_m").value(res.max_slip_m);
-  j.end_object();
-  if (res.has_battery) {
-    j.key("energy").begin_object();
-    j.key("energy_J").value(res.energy_J).key("mean_power_W").value(res.mean_power_W);
-    j.key("mean_current_A").value(res.mean_current_A).key("projected_runtime_min").value(res.projected_runtime_min);
-    j.end_object();
-  }
-  if (!res.observer_error.empty()) j.key("observer_error").value(res.observer_error);
-  j.key("telemetry").value(res.telemetry_path).key("telemetry_rows").value(static_cast<int64_t>(res.telemetry_rows));
-  j.key("telemetry_rate_Hz").value(rate);
-  j.end_object();
-  if (!out) throw RunError(res.summary_path + ": write failed");
+  const char* drive = s.drive == Drive::kController ? "controller" : (sim.twin() ? "servo hold" : "PD hold");
+  write_summary(res.summary_path, res, s, {drive, options.firmware_in_loop, rate});
   return res;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
-// Telemetry: one CSV row per sample, written while the run goes (a crash later keeps the rows).
+// Telemetry: one CSV row per sample, written while the run goes (a crash later keeps the rows);
+// the row layout (TelemetryLayout) says which columns a simulation has and fills them.
 
 #include <charconv>
 #include <cmath>
@@ -36,6 +37,24 @@ class CsvWriter {
   size_t columns_ = 0;
   size_t col_ = 0;
   size_t rows_ = 0;
+};
+
+class ScenarioSim;
+
+/// The telemetry columns of one simulation, fixed at its start: time, base pose and twist,
+/// each moving joint's q, qd and tau, each contact link's position and contact force, and
+/// with the twin its servos, paws and battery, with the controller its output.
+class TelemetryLayout {
+ public:
+  explicit TelemetryLayout(const ScenarioSim& sim);
+  const std::vector<std::string>& columns() const { return columns_; }
+  /// Appends one row: the simulation's state now, one value per column.
+  void write(const ScenarioSim& sim, CsvWriter& csv) const;
+
+ private:
+  std::vector<std::string> columns_;
+  std::vector<int> joints_;   // ModelSpec indices of the moving joints
+  std::vector<int> feet_;     // ModelSpec indices of the contact links
 };
 
 }  // namespace hyperdog::sim

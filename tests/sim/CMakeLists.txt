@@ -52,3 +52,4 @@ target_compile_definitions(terrain_yaml_test PRIVATE HYPERDOG_TERRAIN_DATA="${CM
 if(NOT HYPERDOG_SANITIZE)
   hyperdog_sim_test(disturbance_alloc_test run/disturbance_alloc_test.cpp)
 endif()
+hyperdog_sim_test(summary_test run/summary_test.cpp)

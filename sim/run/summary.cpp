@@ -1,0 +1,81 @@
+// summary.json, written with nlohmann-json in a fixed key order.
+
+#include "sim/run/summary.hpp"
+
+#include <fstream>
+
+#include "sim/run/json_format.hpp"
+#include "sim/sensors/imu.hpp"
+
+namespace hyperdog::sim {
+namespace {
+
+OrderedJson numbers(std::initializer_list<double> values) {
+  OrderedJson a = OrderedJson::array();
+  for (double d : values) a.push_back(json_number(d));
+  return a;
+}
+
+}  // namespace
+
+void write_summary(const std::string& path, const RunResult& res, const Scenario& s, const SummaryRunInfo& info) {
+  // The scenario and its verdicts.
+  OrderedJson j = OrderedJson::object();
+  j["scenario"] = s.name;
+  j["scenario_file"] = s.path;
+  j["model"] = s.model_path;
+  j["description"] = s.description;
+  j["passed"] = res.passed;
+  OrderedJson expectations = OrderedJson::array();
+  for (const ExpectationResult& e : res.expectations) {
+    OrderedJson x = OrderedJson::object();
+    x["name"] = e.name;
+    x["kind"] = e.kind;
+    x["metric"] = e.metric;
+    x["value"] = json_number(e.value);
+    x["unit"] = e.unit;
+    x["passed"] = e.passed;
+    x["reason"] = e.reason;
+    x["line"] = e.line;
+    if (std::isfinite(e.at_s)) x["at_s"] = json_number(e.at_s);
+    expectations.push_back(std::move(x));
+  }
+  j["expectations"] = std::move(expectations);
+  // How it ran.
+  j["drive"] = info.drive;
+  j["firmware_in_loop"] = info.firmware_in_loop;
+  j["seed"] = s.seed;
+  j["timestep_s"] = json_number(s.timestep_s);
+  j["sim_time_s"] = json_number(res.sim_time_s);
+  j["wall_time_s"] = json_number(res.wall_time_s);
+  j["steps"] = res.steps;
+  j["steps_per_second"] = json_number(res.steps_per_s);
+  j["realtime_factor"] = json_number(res.wall_time_s > 0.0 ? res.sim_time_s / res.wall_time_s : 0.0);
+  // Where it ended and how it moved.
+  const Eigen::Vector3d p = res.final_base_pose.translation();
+  const Eigen::Vector3d rpy = roll_pitch_yaw_from(Eigen::Quaterniond(res.final_base_pose.linear()));
+  j["final_base_pose"] = {{"position_m", numbers({p.x(), p.y(), p.z()})},
+                          {"rpy_rad", numbers({rpy.x(), rpy.y(), rpy.z()})}};
+  const Eigen::Vector3d& d = res.displacement_m;
+  j["motion"] = {{"displacement_m", numbers({d.x(), d.y(), d.z()})},
+                 {"stance_phases", static_cast<int64_t>(res.stance_phases)},
+                 {"mean_stance_slip_m", json_number(res.mean_slip_m)},
+                 {"max_stance_slip_m", json_number(res.max_slip_m)}};
+  if (res.has_battery)
+    j["energy"] = {{"energy_J", json_number(res.energy_J)},
+                   {"mean_power_W", json_number(res.mean_power_W)},
+                   {"mean_current_A", json_number(res.mean_current_A)},
+                   {"projected_runtime_min", json_number(res.projected_runtime_min)}};
+  if (!res.observer_error.empty()) j["observer_error"] = res.observer_error;
+  // The outputs.
+  j["telemetry"] = res.telemetry_path;
+  j["telemetry_rows"] = static_cast<int64_t>(res.telemetry_rows);
+  j["telemetry_rate_Hz"] = json_number(info.telemetry_rate_Hz);
+
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw RunError(path + ": cannot write the summary");
+  out << json_text(j);
+  if (!out) throw RunError(path + ": write failed");
+}
+
+}  // namespace hyperdog::sim

@@ -1,0 +1,22 @@
+#pragma once
+// summary.json: one run's scenario, verdicts, timing, final pose, motion, energy and outputs.
+
+#include <string>
+
+#include "sim/run/runner.hpp"
+#include "sim/scenario/scenario.hpp"
+
+namespace hyperdog::sim {
+
+/// How the run was driven and sampled: what the summary tells beyond the RunResult.
+struct SummaryRunInfo {
+  std::string drive;               // "controller", "servo hold" or "PD hold"
+  bool firmware_in_loop = false;   // the firmware (host build) ran the controller drive
+  double telemetry_rate_Hz = 0.0;  // the rate the telemetry was sampled at
+};
+
+/// Writes (truncates) the summary of a finished run. Throws RunError if it cannot.
+void write_summary(const std::string& path, const RunResult& result, const Scenario& scenario,
+                   const SummaryRunInfo& info);
+
+}  // namespace hyperdog::sim

@@ -1,0 +1,150 @@
+// Tests of sim/run/summary: summary.json's key order and number forms, and strings with
+// control characters, quotes and backslashes read back equal by nlohmann-json and by an
+// independent parser (Python's json module).
+
+#include "sim/run/summary.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace hyperdog::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Every control character JSON must escape, quotes, backslashes, a slash, UTF-8.
+const std::string kNasty = std::string("line 1\nline 2\ttab\r\b\f\x01\x1f\x7f \"quoted\" back\\slash / ") +
+                           "\xc3\xa9 \xe2\x82\xac " + std::string(1, '\0') + " end";
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path temp_dir(const std::string& tag) {
+  const fs::path d = fs::temp_directory_path() / ("hyperdog_summary_test_" + tag);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// Python's json module reads `in` and writes it back as ASCII-only JSON (\u escapes) to
+// `out`. False if there is no python3.
+bool python_reencode(const fs::path& in, const fs::path& out) {
+  if (std::system("python3 -c pass >/dev/null 2>&1") != 0) return false;
+  const std::string cmd =
+      "python3 -c 'import json,sys; json.dump(json.load(open(sys.argv[1])), open(sys.argv[2], \"w\"), "
+      "ensure_ascii=True)' " +
+      in.string() + " " + out.string();
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << "python3 could not parse " << in;
+  return true;
+}
+
+RunResult result_with(const std::string& text) {
+  RunResult r;
+  r.scenario = text;
+  r.sim_time_s = 6.0;
+  r.wall_time_s = 0.25;
+  r.steps = 6000;
+  r.steps_per_s = 24000.0;
+  r.telemetry_path = "/tmp/" + text + "/telemetry.csv";
+  r.telemetry_rows = 601;
+  r.displacement_m = Eigen::Vector3d(0.1, -0.002, 0.0);
+  r.stance_phases = 12;
+  r.mean_slip_m = 1.5e-05;
+  r.max_slip_m = 0.001;
+  r.observer_error = text;
+  r.expectations.push_back({text, "no_fall", text, 10.25, text, false, text, 7, 5.295});
+  r.expectations.push_back({"never", "event", "delay", std::nan(""), "s", false, "never happened", 8, std::nan("")});
+  r.passed = false;
+  return r;
+}
+
+Scenario scenario_with(const std::string& text) {
+  Scenario s;
+  s.name = text;
+  s.path = text + ".yaml";
+  s.model_path = text + ".urdf";
+  s.description = text;
+  s.seed = 18446744073709551615ull;
+  return s;
+}
+
+void expect_strings(const nlohmann::json& j, const std::string& text, const std::string& from) {
+  SCOPED_TRACE(from);
+  EXPECT_EQ(j.at("scenario").get<std::string>(), text);
+  EXPECT_EQ(j.at("scenario_file").get<std::string>(), text + ".yaml");
+  EXPECT_EQ(j.at("model").get<std::string>(), text + ".urdf");
+  EXPECT_EQ(j.at("description").get<std::string>(), text);
+  EXPECT_EQ(j.at("observer_error").get<std::string>(), text);
+  EXPECT_EQ(j.at("telemetry").get<std::string>(), "/tmp/" + text + "/telemetry.csv");
+  const nlohmann::json& e = j.at("expectations").at(0);
+  for (const char* key : {"name", "metric", "unit", "reason"}) EXPECT_EQ(e.at(key).get<std::string>(), text) << key;
+}
+
+TEST(Summary, StringsRoundTripThroughTwoParsers) {
+  const fs::path d = temp_dir("strings");
+  const std::string path = (d / "summary.json").string();
+  write_summary(path, result_with(kNasty), scenario_with(kNasty), {"controller", false, 100.0});
+  expect_strings(nlohmann::json::parse(read(path)), kNasty, "nlohmann");
+  if (!python_reencode(path, d / "python.json")) GTEST_SKIP() << "no python3: only nlohmann-json read the file back";
+  expect_strings(nlohmann::json::parse(read(d / "python.json")), kNasty, "python3");
+}
+
+TEST(Summary, KeyOrderAndNumberForms) {
+  const fs::path d = temp_dir("numbers");
+  const std::string path = (d / "summary.json").string();
+  RunResult r = result_with("s");
+  r.has_battery = true;
+  r.energy_J = 120.0;
+  write_summary(path, r, scenario_with("s"), {"servo hold", true, 100.0});
+  const std::string text = read(path);
+  // The file's start, exactly: keys in the order written, two-space indentation.
+  const std::string start =
+      "{\n  \"scenario\": \"s\",\n  \"scenario_file\": \"s.yaml\",\n  \"model\": \"s.urdf\",\n"
+      "  \"description\": \"s\",\n  \"passed\": false,\n  \"expectations\": [\n    {\n      \"name\": \"s\",\n";
+  EXPECT_EQ(text.substr(0, start.size()), start);
+  EXPECT_EQ(text.back(), '\n');
+  // Whole numbers without ".0", the shortest decimal form otherwise, NaN as null; an
+  // expectation without a time has no at_s.
+  for (const char* line :
+       {"\"sim_time_s\": 6,", "\"steps\": 6000,", "\"steps_per_second\": 24000,", "\"wall_time_s\": 0.25,",
+        "\"realtime_factor\": 24,", "\"timestep_s\": 0.001,", "\"seed\": 18446744073709551615,", "\"value\": 10.25,",
+        "\"at_s\": 5.295\n", "\"value\": null,", "\"mean_stance_slip_m\": 1.5e-05,", "\"max_stance_slip_m\": 0.001\n",
+        "\"energy_J\": 120,", "\"telemetry_rate_Hz\": 100\n", "\"drive\": \"servo hold\",",
+        "\"firmware_in_loop\": true,", "    \"position_m\": [\n      0,\n      0,\n      0\n    ],",
+        "\"displacement_m\": [\n      0.1,\n      -0.002,\n      0\n    ],"})
+    EXPECT_NE(text.find(line), std::string::npos) << line << "\n" << text;
+  const nlohmann::json j = nlohmann::json::parse(text);
+  EXPECT_FALSE(j.at("expectations").at(1).contains("at_s"));
+  const std::vector<std::string> keys = {"scenario",       "scenario_file",    "model",           "description",
+                                         "passed",         "expectations",     "drive",           "firmware_in_loop",
+                                         "seed",           "timestep_s",       "sim_time_s",      "wall_time_s",
+                                         "steps",          "steps_per_second", "realtime_factor", "final_base_pose",
+                                         "motion",         "energy",           "observer_error",  "telemetry",
+                                         "telemetry_rows", "telemetry_rate_Hz"};
+  const nlohmann::ordered_json ordered = nlohmann::ordered_json::parse(text);
+  std::vector<std::string> got;
+  for (const auto& [k, v] : ordered.items()) got.push_back(k);
+  EXPECT_EQ(got, keys);
+}
+
+TEST(Summary, UnwritablePathIsARunError) {
+  try {
+    write_summary("/proc/hyperdog/summary.json", result_with("s"), scenario_with("s"), {"PD hold", false, 100.0});
+    FAIL() << "no error";
+  } catch (const RunError& e) {
+    EXPECT_EQ(std::string(e.what()), "/proc/hyperdog/summary.json: cannot write the summary");
+  }
+}
+
+}  // namespace
+}  // namespace hyperdog::sim
