@@ -15,9 +15,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
-#include <yaml-cpp/yaml.h>
 
 #include "render/options.hpp"
 #include "sim/app/commands.hpp"
@@ -145,17 +145,21 @@ std::string error_line(const std::string& log, int code) {
 // The verdict of a run that exited with 0 or 1, from its summary.json.
 void read_summary(const fs::path& path, int code, SuiteRow& row) {
   try {
-    const YAML::Node s = YAML::LoadFile(path.string());
-    const bool passed = s["passed"].as<bool>();
-    row.sim_time_s = s["sim_time_s"].as<double>();
-    for (const YAML::Node& e : s["expectations"])
-      if (!e["passed"].as<bool>()) row.failures.push_back({e["name"].as<std::string>(), e["reason"].as<std::string>()});
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw std::runtime_error("cannot open the file");
+    const nlohmann::json s = nlohmann::json::parse(in);
+    const bool passed = s.at("passed").get<bool>();
+    row.sim_time_s = s.at("sim_time_s").get<double>();
+    const nlohmann::json& expectations = s.at("expectations");
+    if (!expectations.is_array()) throw std::runtime_error("expectations: not an array");
+    for (const nlohmann::json& e : expectations)
+      if (!e.at("passed").get<bool>()) row.failures.push_back({e.at("name").get<std::string>(), e.at("reason").get<std::string>()});
     if (passed != (code == kExitOk)) {
       row.error = "exit code " + std::to_string(code) + " but summary.json says passed: " + (passed ? "true" : "false");
       return;
     }
     row.outcome = passed ? Outcome::kPass : Outcome::kFail;
-  } catch (const YAML::Exception& e) {
+  } catch (const std::exception& e) {  // nlohmann::json::exception, or the two above
     row.error = "exit code " + std::to_string(code) + " without a readable " + path.string() + ": " + e.what();
   }
 }

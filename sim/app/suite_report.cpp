@@ -2,12 +2,12 @@
 
 #include "sim/app/suite_report.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <fstream>
+#include <limits>
+#include <type_traits>
 
-#include "sim/run/json.hpp"
+#include "sim/run/json_format.hpp"
 
 namespace hyperdog::sim {
 namespace {
@@ -25,36 +25,48 @@ std::string one_line(std::string s, size_t n) {
 // Strict field access on a parsed suite.json: a missing key or a wrong type names the file.
 class Fields {
  public:
-  Fields(const YAML::Node& node, const std::string& path, std::string where)
+  Fields(const nlohmann::json& node, const std::string& path, std::string where)
       : node_(node), path_(path), where_(std::move(where)) {
-    if (!node_.IsMap()) fail("", "must be an object");
+    if (!node_.is_object()) fail("", "must be an object");
   }
-  YAML::Node get(const char* key) const {
-    const YAML::Node n = node_[key];
-    if (!n.IsDefined() || n.IsNull()) fail(key, "missing");
-    return n;
+  const nlohmann::json& get(const char* key) const {
+    const auto it = node_.find(key);
+    if (it == node_.end() || it->is_null()) fail(key, "missing");
+    return *it;
   }
   std::string string(const char* key) const {
-    const YAML::Node n = get(key);
-    if (!n.IsScalar()) fail(key, "must be a string");
-    return n.Scalar();
+    const nlohmann::json& n = get(key);
+    if (!n.is_string()) fail(key, "must be a string");
+    return n.get<std::string>();
   }
+  /// An integer field must hold an integer that fits T; a floating-point one any number.
   template <class T>
   T number(const char* key) const {
-    const YAML::Node n = get(key);
-    try {
-      if (n.IsScalar()) return n.as<T>();
-    } catch (const YAML::Exception&) {
+    const nlohmann::json& n = get(key);
+    if constexpr (std::is_integral_v<T>) {
+      using L = std::numeric_limits<T>;
+      if (n.is_number_unsigned() && n.get<uint64_t>() <= static_cast<uint64_t>(L::max())) return static_cast<T>(n.get<uint64_t>());
+      if (n.is_number_integer() && !n.is_number_unsigned() && n.get<int64_t>() >= L::min() && n.get<int64_t>() <= L::max())
+        return static_cast<T>(n.get<int64_t>());
+      fail(key, "must be an integer");
+    } else {
+      if (n.is_number()) return n.get<T>();
+      fail(key, "must be a number");
     }
-    fail(key, "must be a number");
+  }
+  const nlohmann::json& array(const char* key) const {
+    const nlohmann::json& n = get(key);
+    if (!n.is_array()) fail(key, "must be an array");
+    return n;
   }
   [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw SuiteError(path_ + ": " + where_ + (key.empty() ? "" : (where_.empty() ? "" : ".") + key) + ": " + what +
+    const std::string field = where_ + (key.empty() || where_.empty() ? "" : ".") + key;
+    throw SuiteError(path_ + ": " + (field.empty() ? "" : field + ": ") + what +
                      " (not a suite.json written by `hyperdog suite`?)");
   }
 
  private:
-  YAML::Node node_;
+  const nlohmann::json& node_;
   const std::string& path_;
   std::string where_;
 };
@@ -135,46 +147,55 @@ void print_table(const SuiteReport& r, FILE* out) {
 }
 
 void write_suite_json(const SuiteReport& r, const std::string& path) {
+  const SuiteTotals t = totals(r);
+  OrderedJson j = OrderedJson::object();
+  j["format"] = kFormat;
+  j["shard"] = {{"index", r.shard_index}, {"count", r.shard_count}};
+  j["selection_size"] = r.selection_size;
+  j["jobs"] = r.jobs;
+  j["shards_merged"] = r.shards_merged;
+  j["longest_shard_wall_s"] = json_number(r.longest_shard_wall_s);
+  OrderedJson results = OrderedJson::array();
+  for (const SuiteRow& row : r.rows) {
+    OrderedJson failures = OrderedJson::array();
+    for (const FailedExpectation& f : row.failures) failures.push_back({{"name", f.name}, {"reason", f.reason}});
+    OrderedJson x = OrderedJson::object();
+    x["index"] = row.index;
+    x["name"] = row.name;
+    x["file"] = row.file;
+    x["result"] = to_string(row.outcome);
+    x["exit_code"] = row.exit_code;
+    x["signal"] = row.signal;
+    x["sim_time_s"] = json_number(row.sim_time_s);
+    x["wall_time_s"] = json_number(row.wall_time_s);
+    x["failures"] = std::move(failures);
+    x["error"] = row.error;
+    x["log_tail"] = row.log_tail;
+    results.push_back(std::move(x));
+  }
+  j["results"] = std::move(results);
+  j["aggregate"] = {{"passed", t.passed},
+                    {"failed", t.failed},
+                    {"errors", t.errors},
+                    {"sim_time_s", json_number(t.sim_time_s)},
+                    {"wall_time_s", json_number(r.wall_time_s)},
+                    {"realtime_factor", json_number(r.wall_time_s > 0.0 ? t.sim_time_s / r.wall_time_s : 0.0)}};
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) throw SuiteError(path + ": cannot write");
-  const SuiteTotals t = totals(r);
-  JsonWriter j(out);
-  j.begin_object();
-  j.key("format").value(kFormat);
-  j.key("shard").begin_object().key("index").value(r.shard_index).key("count").value(r.shard_count).end_object();
-  j.key("selection_size").value(r.selection_size).key("jobs").value(r.jobs);
-  j.key("shards_merged").value(r.shards_merged).key("longest_shard_wall_s").value(r.longest_shard_wall_s);
-  j.key("results").begin_array();
-  for (const SuiteRow& row : r.rows) {
-    j.begin_object();
-    j.key("index").value(row.index).key("name").value(row.name).key("file").value(row.file);
-    j.key("result").value(to_string(row.outcome)).key("exit_code").value(row.exit_code).key("signal").value(row.signal);
-    j.key("sim_time_s").value(row.sim_time_s).key("wall_time_s").value(row.wall_time_s);
-    j.key("failures").begin_array();
-    for (const FailedExpectation& f : row.failures)
-      j.begin_object().key("name").value(f.name).key("reason").value(f.reason).end_object();
-    j.end_array();
-    j.key("error").value(row.error).key("log_tail").value(row.log_tail);
-    j.end_object();
-  }
-  j.end_array();
-  j.key("aggregate").begin_object();
-  j.key("passed").value(t.passed).key("failed").value(t.failed).key("errors").value(t.errors);
-  j.key("sim_time_s").value(t.sim_time_s).key("wall_time_s").value(r.wall_time_s);
-  j.key("realtime_factor").value(r.wall_time_s > 0.0 ? t.sim_time_s / r.wall_time_s : 0.0);
-  j.end_object();
-  j.end_object();
+  out << json_text(j);
   if (!out.flush()) throw SuiteError(path + ": write failed");
 }
 
 SuiteReport read_suite_json(const std::string& path) {
-  YAML::Node root;
-  try {
+  nlohmann::json root;
+  {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw SuiteError(path + ": not found (no suite.json: did that shard run?)");
-    root = YAML::Load(in);  // JSON is YAML
-  } catch (const YAML::Exception& e) {
-    throw SuiteError(path + ": malformed JSON: " + e.what());
+    try {
+      root = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::parse_error& e) {
+      throw SuiteError(path + ": malformed JSON: " + e.what());
+    }
   }
   const Fields top(root, path, "");
   if (top.string("format") != kFormat) top.fail("format", std::string("must be ") + kFormat);
@@ -188,8 +209,7 @@ SuiteReport read_suite_json(const std::string& path) {
   r.shards_merged = top.number<int>("shards_merged");
   r.longest_shard_wall_s = top.number<double>("longest_shard_wall_s");
   r.wall_time_s = Fields(top.get("aggregate"), path, "aggregate").number<double>("wall_time_s");
-  const YAML::Node results = top.get("results");
-  if (!results.IsSequence()) top.fail("results", "must be an array");
+  const nlohmann::json& results = top.array("results");
   for (size_t i = 0; i < results.size(); ++i) {
     const Fields f(results[i], path, "results[" + std::to_string(i) + "]");
     SuiteRow row;
@@ -202,8 +222,7 @@ SuiteReport read_suite_json(const std::string& path) {
     row.signal = f.number<int>("signal");
     row.sim_time_s = f.number<double>("sim_time_s");
     row.wall_time_s = f.number<double>("wall_time_s");
-    const YAML::Node failures = f.get("failures");
-    if (!failures.IsSequence()) f.fail("failures", "must be an array");
+    const nlohmann::json& failures = f.array("failures");
     for (size_t k = 0; k < failures.size(); ++k) {
       const Fields e(failures[k], path, "results[" + std::to_string(i) + "].failures[" + std::to_string(k) + "]");
       row.failures.push_back({e.string("name"), e.string("reason")});

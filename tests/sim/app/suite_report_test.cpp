@@ -1,0 +1,214 @@
+// Tests of sim/app/suite_report: suite.json written and read back equal (strings with control
+// characters, quotes and backslashes too, also through Python's json module), and strict
+// reading: a missing or wrongly typed field is an error naming the file and the field.
+
+#include "sim/app/suite_report.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace hyperdog::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Every control character JSON must escape, quotes, backslashes, a slash, UTF-8.
+const std::string kNasty = std::string("line 1\nline 2\ttab\r\b\f\x01\x1f\x7f \"quoted\" back\\slash / ") +
+                           "\xc3\xa9 \xe2\x82\xac " + std::string(1, '\0') + " end";
+
+fs::path temp_dir(const std::string& tag) {
+  const fs::path d = fs::temp_directory_path() / ("hyperdog_suite_report_test_" + tag);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+SuiteReport report_with(const std::string& text) {
+  SuiteReport r;
+  r.shard_index = 2;
+  r.shard_count = 3;
+  r.selection_size = 7;
+  r.jobs = 2;
+  r.wall_time_s = 1.25;
+  r.shards_merged = 0;
+  r.longest_shard_wall_s = 0.0;
+  SuiteRow pass;
+  pass.index = 1;
+  pass.name = "a" + text;
+  pass.file = text + ".yaml";
+  pass.outcome = Outcome::kPass;
+  pass.exit_code = 0;
+  pass.sim_time_s = 6.0;
+  pass.wall_time_s = 0.3125;
+  SuiteRow fail = pass;
+  fail.index = 4;
+  fail.outcome = Outcome::kFail;
+  fail.exit_code = 1;
+  fail.failures = {{text, text}, {"second", "moved 0.01 m < 1 m"}};
+  SuiteRow error = pass;
+  error.index = 6;
+  error.outcome = Outcome::kError;
+  error.exit_code = -1;
+  error.signal = 11;
+  error.sim_time_s = 0.0;
+  error.error = text;
+  error.log_tail = text + "\n" + text + "\n";
+  r.rows = {pass, fail, error};
+  return r;
+}
+
+void expect_equal(const SuiteReport& a, const SuiteReport& b) {
+  EXPECT_EQ(a.shard_index, b.shard_index);
+  EXPECT_EQ(a.shard_count, b.shard_count);
+  EXPECT_EQ(a.selection_size, b.selection_size);
+  EXPECT_EQ(a.jobs, b.jobs);
+  EXPECT_EQ(a.wall_time_s, b.wall_time_s);
+  EXPECT_EQ(a.shards_merged, b.shards_merged);
+  EXPECT_EQ(a.longest_shard_wall_s, b.longest_shard_wall_s);
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  for (size_t i = 0; i < a.rows.size(); ++i) {
+    SCOPED_TRACE("row " + std::to_string(i));
+    const SuiteRow &x = a.rows[i], &y = b.rows[i];
+    EXPECT_EQ(x.index, y.index);
+    EXPECT_EQ(x.name, y.name);
+    EXPECT_EQ(x.file, y.file);
+    EXPECT_EQ(x.outcome, y.outcome);
+    EXPECT_EQ(x.exit_code, y.exit_code);
+    EXPECT_EQ(x.signal, y.signal);
+    EXPECT_EQ(x.sim_time_s, y.sim_time_s);
+    EXPECT_EQ(x.wall_time_s, y.wall_time_s);
+    ASSERT_EQ(x.failures.size(), y.failures.size());
+    for (size_t k = 0; k < x.failures.size(); ++k) {
+      EXPECT_EQ(x.failures[k].name, y.failures[k].name);
+      EXPECT_EQ(x.failures[k].reason, y.failures[k].reason);
+    }
+    EXPECT_EQ(x.error, y.error);
+    EXPECT_EQ(x.log_tail, y.log_tail);
+  }
+}
+
+TEST(SuiteJson, RoundTripsStringsWithControlCharacters) {
+  const fs::path d = temp_dir("strings");
+  const std::string path = (d / "suite.json").string();
+  const SuiteReport r = report_with(kNasty);
+  write_suite_json(r, path);
+  expect_equal(read_suite_json(path), r);
+  // Written again from what was read: the same bytes.
+  write_suite_json(read_suite_json(path), (d / "again.json").string());
+  EXPECT_EQ(read(d / "again.json"), read(path));
+  // An independent parser: Python's json module reads it and writes it back as ASCII-only
+  // JSON (\u escapes), which reads back to the same report.
+  if (std::system("python3 -c pass >/dev/null 2>&1") != 0) GTEST_SKIP() << "no python3";
+  const std::string cmd =
+      "python3 -c 'import json,sys; json.dump(json.load(open(sys.argv[1])), open(sys.argv[2], \"w\"), "
+      "ensure_ascii=True)' " +
+      path + " " + (d / "python.json").string();
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << "python3 could not parse " << path;
+  expect_equal(read_suite_json((d / "python.json").string()), r);
+}
+
+TEST(SuiteJson, BytesThatAreNotUtf8BecomeReplacementCharacters) {
+  const fs::path d = temp_dir("utf8");
+  const std::string path = (d / "suite.json").string();
+  SuiteReport r = report_with("x");
+  r.rows[2].log_tail = "a crash wrote \xff\xfe here\n";
+  write_suite_json(r, path);
+  EXPECT_EQ(read_suite_json(path).rows[2].log_tail, "a crash wrote \xef\xbf\xbd\xef\xbf\xbd here\n");
+}
+
+TEST(SuiteJson, NumbersAndLayout) {
+  const fs::path d = temp_dir("layout");
+  const std::string path = (d / "suite.json").string();
+  write_suite_json(report_with("x"), path);
+  const std::string text = read(path);
+  const std::string start =
+      "{\n  \"format\": \"hyperdog-suite-1\",\n  \"shard\": {\n    \"index\": 2,\n    \"count\": 3\n"
+      "  },\n  \"selection_size\": 7,\n  \"jobs\": 2,\n  \"shards_merged\": 0,\n"
+      "  \"longest_shard_wall_s\": 0,\n  \"results\": [\n    {\n      \"index\": 1,\n";
+  EXPECT_EQ(text.substr(0, start.size()), start);
+  for (const char* line :
+       {"\"sim_time_s\": 6,", "\"wall_time_s\": 0.3125,", "\"failures\": [],", "\"exit_code\": -1,", "\"signal\": 11,",
+        "\"result\": \"error\",",
+        "  \"aggregate\": {\n    \"passed\": 1,\n    \"failed\": 1,\n    \"errors\": 1,\n"
+        "    \"sim_time_s\": 12,\n    \"wall_time_s\": 1.25,\n    \"realtime_factor\": 9.6\n  }\n}\n"})
+    EXPECT_NE(text.find(line), std::string::npos) << line << "\n" << text;
+}
+
+// The error of reading a suite.json whose first result's `key` is `value` (raw JSON text,
+// or "" to drop the key).
+std::string error_with(const std::string& key, const std::string& value) {
+  const fs::path d = temp_dir("strict");
+  const std::string path = (d / "suite.json").string();
+  write_suite_json(report_with("x"), path);
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(read(path));
+  if (value.empty())
+    j["results"][0].erase(key);
+  else
+    j["results"][0][key] = nlohmann::ordered_json::parse(value);
+  std::ofstream(path, std::ios::trunc) << j.dump(2);
+  try {
+    read_suite_json(path);
+  } catch (const SuiteError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(SuiteJson, StrictFieldsNameTheFileAndTheField) {
+  const std::string file = (fs::temp_directory_path() / "hyperdog_suite_report_test_strict" / "suite.json").string();
+  const std::string tail = " (not a suite.json written by `hyperdog suite`?)";
+  EXPECT_EQ(error_with("name", ""), file + ": results[0].name: missing" + tail);
+  EXPECT_EQ(error_with("name", "null"), file + ": results[0].name: missing" + tail);
+  EXPECT_EQ(error_with("name", "5"), file + ": results[0].name: must be a string" + tail);
+  EXPECT_EQ(error_with("index", "\"1\""), file + ": results[0].index: must be an integer" + tail);
+  EXPECT_EQ(error_with("index", "1.5"), file + ": results[0].index: must be an integer" + tail);
+  EXPECT_EQ(error_with("exit_code", "4294967296"), file + ": results[0].exit_code: must be an integer" + tail);
+  EXPECT_EQ(error_with("sim_time_s", "true"), file + ": results[0].sim_time_s: must be a number" + tail);
+  EXPECT_EQ(error_with("failures", "{}"), file + ": results[0].failures: must be an array" + tail);
+  EXPECT_EQ(error_with("result", "\"passed\""),
+            file + ": results[0].result: must be pass, fail or error, not 'passed'" + tail);
+  EXPECT_EQ(error_with("index", "9"), file + ": results[0].index: out of the selection's range" + tail);
+  // A whole number written as 2.0 or 2 reads as a double either way.
+  EXPECT_EQ(error_with("sim_time_s", "2"), "no error");
+  EXPECT_EQ(error_with("sim_time_s", "2.0"), "no error");
+}
+
+TEST(SuiteJson, MissingAndMalformedFiles) {
+  const fs::path d = temp_dir("files");
+  try {
+    read_suite_json((d / "none.json").string());
+    FAIL();
+  } catch (const SuiteError& e) {
+    EXPECT_EQ(std::string(e.what()), (d / "none.json").string() + ": not found (no suite.json: did that shard run?)");
+  }
+  std::ofstream(d / "bad.json") << "{\"format\": \"hyperdog-suite-1\", ";
+  try {
+    read_suite_json((d / "bad.json").string());
+    FAIL();
+  } catch (const SuiteError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind((d / "bad.json").string() + ": malformed JSON: ", 0), 0u) << e.what();
+  }
+  std::ofstream(d / "array.json") << "[]";
+  try {
+    read_suite_json((d / "array.json").string());
+    FAIL();
+  } catch (const SuiteError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              (d / "array.json").string() + ": must be an object (not a suite.json written by `hyperdog suite`?)");
+  }
+}
+
+}  // namespace
+}  // namespace hyperdog::sim
