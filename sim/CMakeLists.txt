@@ -70,6 +70,7 @@ target_link_libraries(hyperdog_run PUBLIC hyperdog_physics hyperdog_scenario hyp
 # The `hyperdog` command.
 add_executable(hyperdog app/main.cpp app/model_info.cpp app/run.cpp app/bench.cpp app/video.cpp app/terrain_scene.cpp
   app/suite.cpp app/suite_report.cpp app/junit.cpp app/merge.cpp)
+target_sources(hyperdog PRIVATE app/process_pool.cpp)
 target_compile_definitions(hyperdog PRIVATE HYPERDOG_DEFAULT_MODEL="${HYPERDOG_MODEL_DIR}/hyperdog.urdf")
 target_link_libraries(hyperdog PRIVATE hyperdog_run hyperdog_render)
 if(TARGET CLI11::CLI11)

@@ -3,15 +3,12 @@
 
 #include <fcntl.h>
 #include <sched.h>
-#include <signal.h>
-#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <charconv>
 #include <chrono>
-#include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -22,6 +19,7 @@
 #include "render/options.hpp"
 #include "sim/app/commands.hpp"
 #include "sim/app/junit.hpp"
+#include "sim/app/process_pool.hpp"
 #include "sim/app/suite_report.hpp"
 #include "sim/scenario/scenario.hpp"
 
@@ -190,123 +188,30 @@ int run_child(const RunArgs& run, const std::string& log) {
   return code;
 }
 
-// The child processes, at most --jobs at once.
-class Pool {
- public:
-  Pool(bool video, const render::RenderOptions& render) : video_(video), render_(render) {
-    sigemptyset(&wait_set_);
-    for (int s : {SIGCHLD, SIGINT, SIGTERM, SIGHUP}) sigaddset(&wait_set_, s);
-    // SIGCHLD gets a handler (it is never called: the signal stays blocked) so that an
-    // inherited SIG_IGN cannot make the kernel reap the children for us.
-    struct sigaction sa {};
-    sa.sa_handler = [](int) {};
-    sigaction(SIGCHLD, &sa, &old_chld_);
-    sigprocmask(SIG_BLOCK, &wait_set_, &old_mask_);
+// Starts a run in a child process: its output folder, emptied of a previous run's outputs,
+// then the fork. False (and row.error set) if it could not start.
+bool start_run(ProcessPool& pool, const SuiteArgs& args, const Item& item, const fs::path& out, SuiteRow& row,
+               size_t row_index) {
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (!fs::is_directory(out)) {
+    row.error = out.string() + ": cannot create the output folder" + (ec ? ": " + ec.message() : "");
+    return false;
   }
-  ~Pool() {
-    sigprocmask(SIG_SETMASK, &old_mask_, nullptr);
-    sigaction(SIGCHLD, &old_chld_, nullptr);
+  for (const char* f : {"summary.json", "telemetry.csv", "video.mp4"}) fs::remove(out / f, ec);  // no stale outputs
+  RunArgs run;
+  run.scenario = item.file;
+  run.out_dir = out.string();
+  if (args.video) {
+    run.video.video_path = (out / "video.mp4").string();
+    run.video.render = args.render;
   }
-
-  /// Starts a run; false (and row.error set) if it could not start.
-  bool start(const Item& item, const fs::path& out, SuiteRow& row, size_t row_index) {
-    std::error_code ec;
-    fs::create_directories(out, ec);
-    if (!fs::is_directory(out)) {
-      row.error = out.string() + ": cannot create the output folder" + (ec ? ": " + ec.message() : "");
-      return false;
-    }
-    for (const char* f : {"summary.json", "telemetry.csv", "video.mp4"}) fs::remove(out / f, ec);  // no stale outputs
-    RunArgs run;
-    run.scenario = item.file;
-    run.out_dir = out.string();
-    if (video_) {
-      run.video.video_path = (out / "video.mp4").string();
-      run.video.render = render_;
-    }
-    std::fflush(stdout);  // nothing buffered may be written twice
-    std::fflush(stderr);
-    const pid_t parent = getpid();
-    const pid_t pid = fork();
-    if (pid == 0) {
-      // The child: stops if the suite dies, signals as the suite found them, then the run.
-      prctl(PR_SET_PDEATHSIG, SIGTERM);
-      if (getppid() != parent) _exit(kExitBadInput);
-      sigaction(SIGCHLD, &old_chld_, nullptr);
-      sigprocmask(SIG_SETMASK, &old_mask_, nullptr);
-      _exit(run_child(run, (out / "run.log").string()));
-    }
-    if (pid < 0) {
-      row.error = std::string("cannot start the run: fork: ") + std::strerror(errno);
-      return false;
-    }
-    running_.push_back({pid, row_index, Clock::now()});
-    return true;
-  }
-
-  size_t running() const { return running_.size(); }
-
-  struct Done {
-    size_t row_index;
-    int status;         // waitpid's
-    double wall_time_s;
-  };
-  /// Waits until a run ends (returns them) or a termination signal arrives (returns it in
-  /// `signal`, nothing ended).
-  std::vector<Done> wait(int& signal) {
-    sigset_t stop_set;
-    sigemptyset(&stop_set);
-    for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&stop_set, s);
-    for (;;) {
-      // A stop first: after Ctrl-C the children die of the same SIGINT, and are not crashes.
-      const timespec now{0, 0};
-      signal = sigtimedwait(&stop_set, nullptr, &now);
-      if (signal > 0) return {};
-      signal = 0;
-      std::vector<Done> done;
-      for (size_t i = 0; i < running_.size();) {
-        int status = 0;
-        if (waitpid(running_[i].pid, &status, WNOHANG) == running_[i].pid) {
-          done.push_back({running_[i].row_index, status,
-                          std::chrono::duration<double>(Clock::now() - running_[i].start).count()});
-          running_.erase(running_.begin() + static_cast<std::ptrdiff_t>(i));
-        } else {
-          ++i;
-        }
-      }
-      if (!done.empty()) return done;
-      // Sleep until a child ends or we are told to stop; the timeout only bounds a lost wakeup.
-      const timespec timeout{1, 0};
-      const int s = sigtimedwait(&wait_set_, nullptr, &timeout);
-      if (s == SIGINT || s == SIGTERM || s == SIGHUP) {
-        signal = s;
-        return {};
-      }
-    }
-  }
-
-  /// Terminates and reaps every running child.
-  void kill_all() {
-    for (const Child& c : running_) kill(c.pid, SIGTERM);
-    for (const Child& c : running_) {
-      int status = 0;
-      waitpid(c.pid, &status, 0);
-    }
-    running_.clear();
-  }
-
- private:
-  struct Child {
-    pid_t pid;
-    size_t row_index;
-    Clock::time_point start;
-  };
-  bool video_;                      // OUT/<name>/video.mp4 for every run
-  render::RenderOptions render_;
-  std::vector<Child> running_;
-  sigset_t wait_set_{}, old_mask_{};
-  struct sigaction old_chld_ {};
-};
+  const std::string log = (out / "run.log").string();
+  std::string error;
+  if (pool.start(row_index, [&] { return run_child(run, log); }, error)) return true;
+  row.error = "cannot start the run: " + error;
+  return false;
+}
 
 // The verdict of a finished run.
 void finish(int status, const fs::path& out, SuiteRow& row) {
@@ -377,11 +282,11 @@ int suite_command(const SuiteArgs& args) {
     // The run loop: keep `jobs` children busy; bad scenarios are done at once.
     size_t done = 0;
     const auto t0 = Clock::now();
-    Pool pool(args.video, args.render);
+    ProcessPool pool(static_cast<size_t>(jobs));
     size_t next = 0;
     int stop_signal = 0;
     while (next < report.rows.size() || pool.running() > 0) {
-      while (pool.running() < static_cast<size_t>(jobs) && next < report.rows.size()) {
+      while (!pool.full() && next < report.rows.size()) {
         const size_t r = next++;
         SuiteRow& row = report.rows[r];
         const Item& item = all[static_cast<size_t>(row.index)];
@@ -390,11 +295,11 @@ int suite_command(const SuiteArgs& args) {
           print_progress(++done, report.rows.size(), name_width, row);
           continue;
         }
-        if (!pool.start(item, out_dir / row.name, row, r)) print_progress(++done, report.rows.size(), name_width, row);
+        if (!start_run(pool, args, item, out_dir / row.name, row, r)) print_progress(++done, report.rows.size(), name_width, row);
       }
       if (pool.running() == 0) continue;
-      for (const Pool::Done& d : pool.wait(stop_signal)) {
-        SuiteRow& row = report.rows[d.row_index];
+      for (const ProcessPool::Done& d : pool.wait(stop_signal)) {
+        SuiteRow& row = report.rows[d.id];
         row.wall_time_s = d.wall_time_s;
         finish(d.status, out_dir / row.name, row);
         print_progress(++done, report.rows.size(), name_width, row);
@@ -403,7 +308,7 @@ int suite_command(const SuiteArgs& args) {
     }
     if (stop_signal != 0) {
       const size_t killed = pool.running();
-      pool.kill_all();
+      pool.stop_all();
       std::fprintf(stderr, "interrupted (%s): stopped %zu running scenario%s, %zu of %zu finished; no suite.json written\n",
                    strsignal(stop_signal), killed, killed == 1 ? "" : "s", done, report.rows.size());
       return 128 + stop_signal;
@@ -418,6 +323,8 @@ int suite_command(const SuiteArgs& args) {
   } catch (const SuiteError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
   } catch (const render::RenderError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+  } catch (const ProcessPoolError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
   }
   return kExitBadInput;
