@@ -10,11 +10,13 @@ packages=(
   # physics and model loading
   libbullet-dev liburdfdom-dev liburdfdom-headers-dev libtinyxml2-dev libassimp-dev libeigen3-dev
   # CLI and scenarios
-  libcli11-dev libyaml-cpp-dev
+  libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # formatting (the style.clang_format test)
   clang-format
+  # an independent JSON reader for the summary tests
+  python3
   # controller / firmware cross-build and emulation
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
   # off-screen rendering and video

@@ -21,7 +21,7 @@ struct VideoArgs {
 /// render::RenderError here, before any simulation) and returns the run's observer.
 class RunRecorder {
  public:
-  /// `model`: the run's model (its visuals are drawn); copied.
+  /// `model`: the run's model (its visuals are drawn; the renderer keeps what it needs).
   RunRecorder(const VideoArgs& args, const Scenario& scenario, const ModelSpec& model);
   ~RunRecorder();
   /// Observer for RunOptions::observer.

@@ -66,3 +66,10 @@ gtest_discover_tests(robot_render_test TEST_PREFIX "sim." DISCOVERY_TIMEOUT 60
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/robot_render_labels.cmake
      "foreach(t IN LISTS robot_render_test_TESTS)\n  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"sim;render\")\nendforeach()\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/robot_render_labels.cmake)
+
+# summary.json, suite.json and the suite's process pool.
+hyperdog_sim_test(summary_test run/summary_test.cpp)
+hyperdog_sim_test(suite_report_test app/suite_report_test.cpp)
+target_link_libraries(suite_report_test PRIVATE hyperdog_app)
+hyperdog_sim_test(process_pool_test app/process_pool_test.cpp)
+target_link_libraries(process_pool_test PRIVATE hyperdog_app)
