@@ -17,6 +17,7 @@ function(hyperdog_sim_test name)
 endfunction()
 
 hyperdog_sim_test(urdf_model_test model/urdf_model_test.cpp)
+hyperdog_sim_test(loaded_model_test model/loaded_model_test.cpp)
 hyperdog_sim_test(world_test physics/world_test.cpp)
 hyperdog_sim_test(stand_test run/stand_test.cpp)
 hyperdog_sim_test(cli_test app/cli_test.cpp)
