@@ -70,7 +70,7 @@ TEST(LoadedModel, AnUnreadableFileIsAnErrorNotAModelWithoutTwin) {
 TEST(LoadedModel, AMalformedTwinElementIsAnErrorWithFileAndLine) {
   std::ifstream in(HYPERDOG_MODEL);
   std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const size_t at = xml.find("<twin");
+  const size_t at = xml.find("\n  <twin");
   ASSERT_NE(at, std::string::npos);
   xml.insert(xml.find('>', at) + 1, "\n<bogus/>");
   // Named beside the real file, so its relative mesh paths resolve.
