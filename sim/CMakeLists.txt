@@ -9,7 +9,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 QUIET)
 
-foreach(dir model actuators sensors)
+foreach(dir model actuators sensors expect)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
@@ -45,12 +45,17 @@ add_library(hyperdog_physics STATIC physics/world.cpp physics/terrain.cpp)
 target_include_directories(hyperdog_physics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hyperdog_physics PUBLIC hyperdog_urdf PkgConfig::BULLET)
 
+# Strict YAML maps with line numbers: below the expectation kinds (expect/) and the scenario files.
+add_library(hyperdog_yaml STATIC scenario/yaml_reader.cpp)
+target_include_directories(hyperdog_yaml PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hyperdog_yaml PUBLIC yaml-cpp)
+
 # Scenario files (the format of scenarios/README.md).
-add_library(hyperdog_scenario STATIC scenario/scenario.cpp scenario/yaml_reader.cpp scenario/gamepad.cpp
+add_library(hyperdog_scenario STATIC scenario/scenario.cpp scenario/gamepad.cpp
   scenario/terrain_yaml.cpp scenario/disturbance_yaml.cpp scenario/expectation_yaml.cpp)
 target_include_directories(hyperdog_scenario PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(PNG REQUIRED)
-target_link_libraries(hyperdog_scenario PUBLIC Eigen3::Eigen yaml-cpp hyperdog_controller PRIVATE PNG::PNG)
+target_link_libraries(hyperdog_scenario PUBLIC Eigen3::Eigen yaml-cpp hyperdog_yaml hyperdog_expect hyperdog_controller PRIVATE PNG::PNG)
 
 # The HyperDog's actuators and sensors around a Robot.
 add_library(hyperdog_twin STATIC twin/hyperdog_twin.cpp)

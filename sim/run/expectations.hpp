@@ -1,32 +1,22 @@
 #pragma once
 // A scenario's expectations evaluated over its run: each gets a metric value and pass/fail
-// with the reason. The tracker reads the simulation after every physics step; the per-step
-// work is a pass over preallocated state (no allocation, no strings), the shared quantities
-// (base pose, tilt, yaw, height) computed once per step and only when some expectation reads
-// them. scenarios/README.md ("expect") documents every kind, metric and event.
+// with the reason. The tracker reads the simulation after every physics step into one
+// Observation (sim/expect/observation.hpp), computing only what some expectation reads, and
+// hands it to each expectation's monitor (its kind's, sim/expect/kinds/); the per-step work
+// allocates nothing and builds no strings. scenarios/README.md ("expect") documents every
+// kind, metric and event.
 
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "sim/expect/expectation.hpp"
 #include "sim/run/stance_slip.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace hyperdog::sim {
 
 class ScenarioSim;
-
-struct ExpectationResult {
-  std::string name;    // the expectation's name (unique in the scenario)
-  std::string kind;    // its kind, as in the scenario file
-  std::string metric;  // what was measured, e.g. "max tilt"
-  double value = 0.0;  // the measured value, in `unit`; NaN (JSON null) for an event that never happened
-  std::string unit;
-  bool passed = false;
-  std::string reason;  // one line: value against bound, e.g. "max tilt 12.3 deg > 10 deg (at t = 4.21 s)"
-  int line = 0;        // the expectation's line in the scenario file
-  double at_s = 0.0;   // when the value was reached (extremes, events) or the window's end [s]
-};
 
 class ExpectationTracker {
  public:

@@ -7,21 +7,16 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "sim/expect/expectation.hpp"
 #include "sim/physics/terrain.hpp"
 #include "sim/scenario/disturbance.hpp"
-#include "sim/scenario/expectation.hpp"
 #include "sim/scenario/gamepad.hpp"
+#include "sim/scenario/scenario_error.hpp"
 
 namespace hyperdog::sim {
-
-class ScenarioError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 /// A joint-target rule: every joint whose name matches `pattern` (`*` matches any run of
 /// characters) gets `value` (rad for revolute joints, m for prismatic ones).

@@ -1,5 +1,5 @@
 # Tests of sim/: one executable per folder, discovered by CTest.
-foreach(dir model actuators sensors)
+foreach(dir model actuators sensors expect)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

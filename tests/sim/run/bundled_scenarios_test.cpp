@@ -43,7 +43,7 @@ TEST(BundledScenarios, AtLeastFifteenEachLoadsAndExpectsSomething) {
     EXPECT_FALSE(s.description.empty());
     EXPECT_GE(s.expectations.size(), 3u);
     const bool no_fall = std::any_of(s.expectations.begin(), s.expectations.end(),
-                                     [](const Expectation& e) { return e.kind == ExpectKind::kNoFall; });
+                                     [](const Expectation& e) { return e.kind_name() == "no_fall"; });
     EXPECT_TRUE(no_fall) << "every bundled scenario checks that the robot does not fall";
   }
 }

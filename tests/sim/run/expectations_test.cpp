@@ -11,6 +11,7 @@
 #include <map>
 #include <sstream>
 
+#include "sim/expect/kinds.hpp"
 #include "sim/run/expectations.hpp"
 #include "sim/run/runner.hpp"
 
@@ -303,10 +304,9 @@ TEST(Expectations, UnmeasurableExpectationNamesFileAndLine) {
   Scenario s =
       parse_scenario("model: {file: " HYPERDOG_MODEL ", actuator_models: false}\nduration_s: 0.1\n", "pd.yaml");
   Expectation e;
-  e.kind = ExpectKind::kMaxServoCurrent;
+  e.kind = find_expectation_kind("max_servo_current");
   e.name = "current";
-  e.has_max = true;
-  e.max = 1.0;
+  e.params = std::make_shared<MaxParams>(1.0);
   e.to_s = 0.1;
   e.line = 7;
   s.expectations.push_back(e);

@@ -4,7 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <typeinfo>
 
+#include "sim/expect/kinds/distance.hpp"
+#include "sim/expect/kinds/event.hpp"
+#include "sim/expect/kinds/no_fall.hpp"
+#include "sim/expect/kinds/signal.hpp"
 #include "sim/scenario/expectation_yaml.hpp"
 #include "sim/scenario/scenario.hpp"
 
@@ -68,47 +73,50 @@ TEST(ExpectationYaml, EveryKindOfTheSchemaParses) {
       kPadHead);
   ASSERT_EQ(s.expectations.size(), 14u);
   const auto& e = s.expectations;
-  EXPECT_EQ(e[0].kind, ExpectKind::kNoFall);
+  EXPECT_EQ(e[0].kind_name(), "no_fall");
   EXPECT_EQ(e[0].name, "no_fall");
   EXPECT_EQ(e[0].line, 10);
   EXPECT_EQ(e[0].from_s, 0.0);
   EXPECT_EQ(e[0].to_s, 10.0);  // the run's end
-  EXPECT_EQ(e[0].fall_tilt_deg, 60.0);
-  EXPECT_EQ(e[1].kind, ExpectKind::kDistance);
+  EXPECT_EQ(e[0].params_as<NoFallParams>().tilt_deg, 60.0);
+  EXPECT_EQ(e[1].kind_name(), "distance");
   EXPECT_EQ(e[1].name, "distance_1");  // repeated kind
-  EXPECT_TRUE(e[1].has_min && e[1].has_max && e[1].has_direction);
-  EXPECT_EQ(e[1].min, 0.8);
-  EXPECT_EQ(e[1].max, 2.0);
-  EXPECT_EQ(e[1].direction_deg, 90.0);
+  const auto& d1 = e[1].params_as<DistanceParams>();
+  EXPECT_TRUE(d1.bounds.has_min && d1.bounds.has_max && d1.has_direction);
+  EXPECT_EQ(d1.bounds.min, 0.8);
+  EXPECT_EQ(d1.bounds.max, 2.0);
+  EXPECT_EQ(d1.direction_deg, 90.0);
   EXPECT_EQ(e[1].from_s, 2.0);
   EXPECT_EQ(e[1].to_s, 8.0);
-  EXPECT_EQ(e[2].kind, ExpectKind::kHeadingChange);
-  EXPECT_EQ(e[3].kind, ExpectKind::kHeight);
+  EXPECT_EQ(e[2].kind_name(), "heading_change");
+  EXPECT_EQ(e[3].kind_name(), "height");
   EXPECT_EQ(e[3].from_s, 2.0);
-  EXPECT_EQ(e[4].kind, ExpectKind::kMaxTilt);
-  EXPECT_FALSE(e[4].has_min);
-  EXPECT_EQ(e[4].max, 10.0);
-  EXPECT_EQ(e[5].kind, ExpectKind::kMaxStanceSlip);
-  EXPECT_EQ(e[6].kind, ExpectKind::kMaxTrackingError);
-  EXPECT_EQ(e[7].kind, ExpectKind::kMaxPawCompression);
-  EXPECT_EQ(e[8].kind, ExpectKind::kMaxServoCurrent);
-  EXPECT_EQ(e[8].max, 2.5);
-  EXPECT_EQ(e[9].kind, ExpectKind::kEvent);
+  EXPECT_EQ(e[4].kind_name(), "max_tilt");
+  EXPECT_THROW(e[4].params_as<BoundsParams>(), std::bad_cast);  // a maximum only: no min
+  EXPECT_EQ(e[4].params_as<MaxParams>().max, 10.0);
+  EXPECT_EQ(e[5].kind_name(), "max_stance_slip");
+  EXPECT_EQ(e[6].kind_name(), "max_tracking_error");
+  EXPECT_EQ(e[7].kind_name(), "max_paw_compression");
+  EXPECT_EQ(e[8].kind_name(), "max_servo_current");
+  EXPECT_EQ(e[8].params_as<MaxParams>().max, 2.5);
+  EXPECT_EQ(e[9].kind_name(), "event");
   EXPECT_EQ(e[9].name, "event_1");
-  EXPECT_EQ(e[9].event, ExpectEvent::kStopped);
-  EXPECT_EQ(e[9].after, ExpectTrigger::kLinkLoss);
-  EXPECT_EQ(e[9].trigger_s, 6.0);  // the first link loss at or after from_s
-  EXPECT_EQ(e[9].within_s, 1.5);
-  EXPECT_EQ(e[10].kind, ExpectKind::kSignal);
-  EXPECT_EQ(e[10].signal, ExpectSignal::kRoll);
-  EXPECT_EQ(e[10].stat, ExpectStat::kMax);
-  EXPECT_TRUE(e[10].has_min && !e[10].has_max);
+  const auto& ev9 = e[9].params_as<EventParams>();
+  EXPECT_EQ(ev9.event, ExpectEvent::kStopped);
+  EXPECT_EQ(ev9.after, ExpectTrigger::kLinkLoss);
+  EXPECT_EQ(ev9.trigger_s, 6.0);  // the first link loss at or after from_s
+  EXPECT_EQ(ev9.within_s, 1.5);
+  EXPECT_EQ(e[10].kind_name(), "signal");
+  const auto& sig10 = e[10].params_as<SignalParams>();
+  EXPECT_EQ(sig10.signal, ExpectSignal::kRoll);
+  EXPECT_EQ(sig10.stat, ExpectStat::kMax);
+  EXPECT_TRUE(sig10.bounds.has_min && !sig10.bounds.has_max);
   EXPECT_EQ(e[11].name, "no_drift");
-  EXPECT_FALSE(e[11].has_direction);
-  EXPECT_EQ(e[12].trigger_s, 3.0);
-  EXPECT_EQ(e[12].event, ExpectEvent::kFailsafe);
-  EXPECT_EQ(e[13].after, ExpectTrigger::kTime);
-  EXPECT_EQ(e[13].trigger_s, 1.5);
+  EXPECT_FALSE(e[11].params_as<DistanceParams>().has_direction);
+  EXPECT_EQ(e[12].params_as<EventParams>().trigger_s, 3.0);
+  EXPECT_EQ(e[12].params_as<EventParams>().event, ExpectEvent::kFailsafe);
+  EXPECT_EQ(e[13].params_as<EventParams>().after, ExpectTrigger::kTime);
+  EXPECT_EQ(e[13].params_as<EventParams>().trigger_s, 1.5);
   EXPECT_EQ(e[13].name, "event_3");
 }
 
@@ -117,9 +125,9 @@ TEST(ExpectationYaml, NoParametersAndDefaults) {
       parse("  - no_fall:\n  - event: {event: stopped, within_s: 1}\n  - no_fall: {tilt_deg: 45, name: upright}\n");
   ASSERT_EQ(s.expectations.size(), 3u);
   EXPECT_EQ(s.expectations[0].name, "no_fall_1");
-  EXPECT_EQ(s.expectations[1].after, ExpectTrigger::kStart);
-  EXPECT_EQ(s.expectations[1].trigger_s, 0.0);
-  EXPECT_EQ(s.expectations[2].fall_tilt_deg, 45.0);
+  EXPECT_EQ(s.expectations[1].params_as<EventParams>().after, ExpectTrigger::kStart);
+  EXPECT_EQ(s.expectations[1].params_as<EventParams>().trigger_s, 0.0);
+  EXPECT_EQ(s.expectations[2].params_as<NoFallParams>().tilt_deg, 45.0);
   EXPECT_TRUE(parse_scenario(kHead, "exp.yaml").expectations.empty());
 }
 
@@ -146,8 +154,8 @@ TEST(ExpectationYaml, PushTriggerNeedsAPush) {
   YamlMap top(YAML::Load(text), "exp.yaml", "");
   read_expectations(top, s);
   ASSERT_EQ(s.expectations.size(), 1u);
-  EXPECT_EQ(s.expectations[0].after, ExpectTrigger::kPush);
-  EXPECT_EQ(s.expectations[0].trigger_s, 2.0);
+  EXPECT_EQ(s.expectations[0].params_as<EventParams>().after, ExpectTrigger::kPush);
+  EXPECT_EQ(s.expectations[0].params_as<EventParams>().trigger_s, 2.0);
 }
 
 TEST(ExpectationYaml, ListAndItemShape) {

@@ -1,0 +1,203 @@
+// `event`: metric the delay from the trigger to the event [s]. The event is watched from its
+// trigger until it has happened (held kStoppedHold_s for stopped and standing), also past the
+// deadline, to report how late.
+
+#include "sim/expect/kinds/event.hpp"
+
+#include <algorithm>
+
+#include "sim/expect/kind.hpp"
+#include "sim/expect/kinds/no_fall.hpp"
+
+namespace hyperdog::sim {
+namespace {
+
+class Monitor final : public ExpectationMonitor {
+ public:
+  Monitor(const Expectation& e, const RunSetup& run)
+      : ExpectationMonitor(e, run),
+        p_(e_.params_as<EventParams>()),
+        deadline_step_(std::min<int64_t>(std::llround((p_.trigger_s + p_.within_s) / run.dt_s), to_step_)),
+        hold_steps_(p_.event == ExpectEvent::kStopped || p_.event == ExpectEvent::kStanding
+                        ? std::llround(kStoppedHold_s / run.dt_s)
+                        : 0) {
+    from_step_ = std::llround(p_.trigger_s / run.dt_s);
+  }
+
+  void observe(const Observation& o) override {
+    // Before the first step the controller has not run: its output is not yet a state.
+    if ((o.initial && event_needs_controller(p_.event)) || done_ || o.step < from_step_) return;
+    if (now(o)) {
+      if (onset_step_ < 0) onset_step_ = o.step;
+      if (o.step - onset_step_ >= hold_steps_) {
+        event_step_ = onset_step_;
+        done_ = true;
+      }
+    } else {
+      onset_step_ = -1;
+    }
+  }
+  bool settled(int64_t last_step) const override { return last_step > deadline_step_; }
+  ExpectationResult result() const override {
+    ExpectationResult res = base_result("s");
+    const double dt_s = run_.dt_s;
+    const std::string ev = to_string(p_.event);
+    const std::string trig = p_.after == ExpectTrigger::kTime ? "t = " + fmt_t(p_.trigger_s) + " s"
+                                                              : trigger_text() + " at " + fmt_t(p_.trigger_s) + " s";
+    const std::string held = hold_steps_ > 0 ? " (held " + fmt_t(kStoppedHold_s) + " s)" : "";
+    res.metric = ev + " delay after " +
+                 (p_.after == ExpectTrigger::kTime ? "t = " + fmt_t(p_.trigger_s) + " s" : trigger_text());
+    const double deadline_s = static_cast<double>(deadline_step_) * dt_s;
+    if (event_step_ >= 0) {
+      res.at_s = static_cast<double>(event_step_) * dt_s;
+      res.value = res.at_s - p_.trigger_s;
+      res.passed = event_step_ <= deadline_step_;
+      res.reason =
+          ev + held + " at t = " + fmt_t(res.at_s) + " s, " + fmt_t(res.value) + " s after " + trig +
+          (res.passed ? " (within " : " (later than ") + fmt_t(p_.within_s) + " s" +
+          (deadline_s < p_.trigger_s + p_.within_s - 0.5 * dt_s ? "; window ends " + fmt_t(e_.to_s) + " s)" : ")");
+    } else {
+      res.value = kNaN;
+      res.at_s = kNaN;
+      res.passed = false;
+      res.reason = "no " + ev + held + " within " + fmt_t(p_.within_s) + " s after " + trig +
+                   (onset_step_ >= 0 ? " (" + ev + " from t = " + fmt_t(static_cast<double>(onset_step_) * dt_s) +
+                                           " s until the run ended, shorter than the hold)"
+                                     : " (never until the run's end)");
+    }
+    return res;
+  }
+
+ private:
+  // Whether the event's condition holds in this step (not yet held).
+  bool now(const Observation& o) const {
+    using controller::FailsafeState;
+    const controller::ControllerOutput* c = o.controller;
+    switch (p_.event) {
+      case ExpectEvent::kFailsafe:
+        return c->failsafe != FailsafeState::kNormal;
+      case ExpectEvent::kLinkHold:
+        return c->failsafe == FailsafeState::kLinkHold || c->failsafe == FailsafeState::kLinkLost;
+      case ExpectEvent::kLinkLost:
+        return c->failsafe == FailsafeState::kLinkLost;
+      case ExpectEvent::kFallDetected:
+        return c->fall_detected || c->failsafe == FailsafeState::kFallen;
+      case ExpectEvent::kServosOff:
+        return !c->servos_enabled;
+      case ExpectEvent::kActive:
+        return c->active;
+      case ExpectEvent::kWalking:
+        return c->walking;
+      case ExpectEvent::kNotWalking:
+        return !c->walking;
+      case ExpectEvent::kFallen:
+        return o.base_contact || o.tilt_deg > kFallTilt_deg;
+      case ExpectEvent::kStopped:
+        return stopped(o);
+      case ExpectEvent::kStanding:
+        return stopped(o) && paws_loaded(o) && !o.base_contact && o.tilt_deg < kStandingTilt_deg;
+    }
+    return false;
+  }
+  static bool stopped(const Observation& o) {
+    bool swinging = false;
+    if (const controller::ControllerOutput* c = o.controller)
+      swinging = std::any_of(c->in_swing.begin(), c->in_swing.end(), [](bool b) { return b; });
+    return o.speed_mps < kStoppedSpeed_mps && std::abs(o.wz_radps) < kStoppedYawRate_radps && !swinging;
+  }
+  static bool paws_loaded(const Observation& o) {
+    bool loaded = true;
+    for (double f_N : o.foot_force_z_N) loaded = loaded && f_N > kPawLoaded_N;
+    return loaded;
+  }
+  std::string trigger_text() const {
+    switch (p_.after) {
+      case ExpectTrigger::kStart:
+        return "the start";
+      case ExpectTrigger::kLinkLoss:
+        return "link loss";
+      case ExpectTrigger::kPush:
+        return "the push";
+      case ExpectTrigger::kTime:
+        break;
+    }
+    return "t";
+  }
+
+  const EventParams& p_;
+  const int64_t deadline_step_;  // the trigger + within_s, at most the window's end
+  const int64_t hold_steps_;     // how long the condition must hold
+  int64_t onset_step_ = -1;      // the condition holds since
+  int64_t event_step_ = -1;      // the event (its onset) happened
+  bool done_ = false;
+};
+
+// The trigger: start, link_loss, push or a time; link-loss windows and pushes are found at
+// or after from_s.
+void read_trigger(KindReader& r, EventParams& e) {
+  YamlMap& p = r.params;
+  const std::string after = p.has("after") ? p.string("after") : "start";
+  double t = 0.0;
+  if (after == "start") {
+    e.after = ExpectTrigger::kStart;
+    e.trigger_s = r.from_s;
+  } else if (after == "link_loss") {
+    e.after = ExpectTrigger::kLinkLoss;
+    const auto& w = r.scenario.link_loss_from_s;
+    auto it_w = std::find_if(w.begin(), w.end(), [&](double from_s) { return from_s >= r.from_s; });
+    if (it_w == w.end())
+      p.fail("after",
+             "'link_loss' needs a gamepad.link_loss window starting at or after from_s (" + num(r.from_s) + " s)");
+    e.trigger_s = *it_w;
+  } else if (after == "push") {
+    e.after = ExpectTrigger::kPush;
+    double best = -1.0;
+    for (double t_s : r.scenario.push_t_s)
+      if (t_s >= r.from_s && (best < 0.0 || t_s < best)) best = t_s;
+    if (best < 0.0) p.fail("after", "'push' needs a disturbances push at or after from_s (" + num(r.from_s) + " s)");
+    e.trigger_s = best;
+  } else if (YAML::convert<double>::decode(YAML::Node(after), t) && std::isfinite(t)) {
+    e.after = ExpectTrigger::kTime;
+    e.trigger_s = t;
+    if (t < r.from_s) p.fail("after", "must be at or after from_s (" + num(r.from_s) + " s), got " + num(t));
+  } else {
+    p.fail("after", "must be start, link_loss, push or a time in s, got '" + after + "'");
+  }
+  if (e.trigger_s >= r.to_s)
+    p.fail("after", "the trigger (" + num(e.trigger_s) + " s) must be before the window's end (" + num(r.to_s) + " s)");
+}
+
+std::shared_ptr<const ExpectationParams> parse(KindReader& r) {
+  YamlMap& p = r.params;
+  auto e = std::make_shared<EventParams>();
+  if (!p.has("event")) r.missing("needs event (" + join(kExpectEventNames) + ")");
+  const std::string ev = p.string("event");
+  const int ei = lookup(kExpectEventNames, ev);
+  if (ei < 0) p.fail("event", "unknown event '" + ev + "' (known: " + join(kExpectEventNames) + ")");
+  e->event = static_cast<ExpectEvent>(ei);
+  if (event_needs_controller(e->event) && !r.scenario.controller_drive)
+    p.fail("event", "event '" + ev +
+                        "' reads the controller's state: the scenario needs the controller drive (a gamepad section)");
+  e->within_s = r.required("within_s", "event needs within_s");
+  if (!(e->within_s > 0.0)) p.fail("within_s", "must be positive, got " + num(e->within_s));
+  read_trigger(r, *e);
+  return e;
+}
+
+std::unique_ptr<ExpectationMonitor> start(const Expectation& e, const RunSetup& run, ObservationNeeds& needs) {
+  const ExpectEvent ev = e.params_as<EventParams>().event;
+  if (event_needs_controller(ev) && !run.controller)
+    run.unmeasurable(e, std::string("event '") + to_string(ev) + "' needs the controller drive");
+  if (ev == ExpectEvent::kStanding) needs.foot_forces = true;
+  if (ev == ExpectEvent::kFallen || ev == ExpectEvent::kStanding) needs.contact = true;
+  return std::make_unique<Monitor>(e, run);
+}
+
+constexpr const char* kKeys[] = {"event", "within_s", "after"};
+
+}  // namespace
+
+extern const ExpectationKind kEventKind;
+constinit const ExpectationKind kEventKind = {"event", kKeys, parse, start};
+
+}  // namespace hyperdog::sim
