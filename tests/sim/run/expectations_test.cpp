@@ -12,8 +12,10 @@
 #include <sstream>
 
 #include "sim/expect/kinds.hpp"
+#include "sim/expect/kinds/peak.hpp"
 #include "sim/run/expectations.hpp"
 #include "sim/run/runner.hpp"
+#include "sim/scenario/expectation_yaml.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
 #define HYPERDOG_COUNT_ALLOCATIONS 0
@@ -321,6 +323,77 @@ TEST(Expectations, UnmeasurableExpectationNamesFileAndLine) {
               std::string::npos)
         << err.what();
   }
+}
+
+// A kind is one ExpectationKind row: this one, `max_speed`, lives in the test alone. Parsed
+// with the bundled kinds plus it, and run by the tracker, it gets its name, keys, errors,
+// window, live verdict and result without anything else knowing about it.
+class MaxSpeedMonitor final : public PeakMonitor {
+ public:
+  using PeakMonitor::PeakMonitor;
+  void observe(const Observation& o) override {
+    if (in_window(o)) hi_.offer(o.speed_mps, o.t_s, 0);
+  }
+  ExpectationResult result() const override { return peak_result("max speed", "m/s", {}); }
+};
+constexpr const char* kMaxSpeedKeys[] = {"max_mps"};
+const ExpectationKind kMaxSpeedKind = {
+    "max_speed", kMaxSpeedKeys, [](KindReader& r) { return parse_max(r, "max_mps"); },
+    [](const Expectation& e, const RunSetup& run, ObservationNeeds&) -> std::unique_ptr<ExpectationMonitor> {
+      return std::make_unique<MaxSpeedMonitor>(e, run);
+    }};
+
+TEST(Expectations, AKindIsOneRow) {
+  std::vector<const ExpectationKind*> kinds(expectation_kinds().begin(), expectation_kinds().end());
+  kinds.push_back(&kMaxSpeedKind);
+  Scenario s = parse_scenario(kTrot, "one_row.yaml");
+  const auto read = [&](const std::string& expect) {
+    YamlMap top(YAML::Load(expect), "one_row.yaml", "");
+    read_expectations(top, s, kinds);
+  };
+  try {
+    read("expect:\n  - max_speed: {max_mps: 1, max_m: 2}\n");
+    ADD_FAILURE() << "no error";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("one_row.yaml:2: key 'expect[0].max_speed.max_m': unknown key (max_speed "
+                                         "takes name, from_s, to_s, max_mps)"),
+              std::string::npos)
+        << e.what();
+  }
+  read("expect:\n  - max_speed: {max_mps: 0.5}\n  - max_speed: {max_mps: 0.1, from_s: 2}\n  - no_fall: {}\n");
+  ASSERT_EQ(s.expectations.size(), 3u);
+  EXPECT_EQ(s.expectations[1].name, "max_speed_2");
+
+  // The run, against the speed the robot reports (an independent reading of the same run).
+  const ModelSpec m = load_urdf(s.model_path);
+  ScenarioSim sim(s, m);
+  StanceSlip slip(m);
+  ExpectationTracker tracker(s, sim);
+  double max_speed_mps = 0.0, at_s = 0.0;
+  bool failed_live = false;
+  while (sim.world().steps() < std::llround(s.duration_s / s.timestep_s)) {
+    sim.step();
+    slip.update(sim.robot(), s.timestep_s);
+    tracker.update(sim, slip);
+    const double v = sim.robot().base_linear_velocity().head<2>().norm();
+    if (v > max_speed_mps) {
+      max_speed_mps = v;
+      at_s = sim.world().time_s();
+    }
+    if (sim.world().steps() % 100 == 0) failed_live = failed_live || tracker.failed_so_far();
+  }
+  const std::vector<ExpectationResult> r = tracker.results();
+  ASSERT_EQ(r.size(), 3u);
+  EXPECT_EQ(r[0].kind, "max_speed");
+  EXPECT_EQ(r[0].value, max_speed_mps);
+  EXPECT_NEAR(r[0].at_s, at_s, 1e-9);
+  EXPECT_TRUE(r[0].passed) << r[0].reason;
+  EXPECT_FALSE(r[1].passed) << r[1].reason;  // the trot is faster than 0.1 m/s
+  EXPECT_EQ(r[1].reason.rfind("max speed ", 0), 0u) << r[1].reason;
+  EXPECT_NE(r[1].reason.find(" m/s > 0.1 m/s (at t = "), std::string::npos) << r[1].reason;
+  EXPECT_NE(r[1].reason.find(") over [2, 5.5] s"), std::string::npos) << r[1].reason;
+  EXPECT_TRUE(failed_live);
+  EXPECT_TRUE(r[2].passed) << r[2].reason;
 }
 
 TEST(Expectations, TrackerCostPerStepWithTenExpectations) {
