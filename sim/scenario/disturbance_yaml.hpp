@@ -2,7 +2,7 @@
 // The scenario file's `disturbances` section -> Disturbances.
 
 #include "sim/scenario/scenario.hpp"
-#include "sim/scenario/yaml_reader.hpp"
+#include "sim/yaml/yaml_reader.hpp"
 
 namespace hyperdog::sim {
 

@@ -10,7 +10,7 @@
 #include "sim/scenario/disturbance_yaml.hpp"
 #include "sim/scenario/expectation_yaml.hpp"
 #include "sim/scenario/terrain_yaml.hpp"
-#include "sim/scenario/yaml_reader.hpp"
+#include "sim/yaml/yaml_reader.hpp"
 
 namespace hyperdog::sim {
 namespace {

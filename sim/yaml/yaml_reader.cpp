@@ -1,6 +1,6 @@
 // Strict YAML map reading with line numbers.
 
-#include "sim/scenario/yaml_reader.hpp"
+#include "sim/yaml/yaml_reader.hpp"
 
 #include <algorithm>
 
