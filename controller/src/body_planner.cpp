@@ -37,11 +37,10 @@ void pose_follow(const PlannerParams& p, BodyPose& pose, const BodyPose& target,
 void body_paw_targets(const ControllerParams& p, const BodyPose& pose, const GaitOutput& gait,
                       std::array<Vec3f, kNumLegs>& p_paw_body_m) {
   // Body attitude and translation over the level ground frame.
-  const Eigen::Matrix3f rot =
-      (Eigen::AngleAxisf(pose.yaw_rad, Eigen::Vector3f::UnitZ()) *
-       Eigen::AngleAxisf(pose.pitch_rad, Eigen::Vector3f::UnitY()) *
-       Eigen::AngleAxisf(pose.roll_rad, Eigen::Vector3f::UnitX()))
-          .toRotationMatrix();
+  const Eigen::Matrix3f rot = (Eigen::AngleAxisf(pose.yaw_rad, Eigen::Vector3f::UnitZ()) *
+                               Eigen::AngleAxisf(pose.pitch_rad, Eigen::Vector3f::UnitY()) *
+                               Eigen::AngleAxisf(pose.roll_rad, Eigen::Vector3f::UnitX()))
+                                  .toRotationMatrix();
   const Eigen::Vector3f t(pose.slant_x_m + gait.shift_x_m, pose.slant_y_m + gait.shift_y_m, 0.0f);
 
   // Each paw: fixed ground point seen from the moved body.

@@ -15,13 +15,12 @@ bool all_finite(const std::array<float, N>& v) {
 }
 
 bool imu_finite(const Imu& imu) {
-  return std::isfinite(imu.roll_rad) && std::isfinite(imu.pitch_rad) &&
-         std::isfinite(imu.yaw_rad) && all_finite(imu.gyro_radps) && all_finite(imu.accel_mps2);
+  return std::isfinite(imu.roll_rad) && std::isfinite(imu.pitch_rad) && std::isfinite(imu.yaw_rad) &&
+         all_finite(imu.gyro_radps) && all_finite(imu.accel_mps2);
 }
 
 // Pose over the paws -> IK -> joint, servo and pulse outputs.
-void solve_legs(const ControllerParams& p, const BodyPose& pose, const GaitOutput& gait,
-                ControllerOutput& out) {
+void solve_legs(const ControllerParams& p, const BodyPose& pose, const GaitOutput& gait, ControllerOutput& out) {
   body_paw_targets(p, pose, gait, out.paw_target_body_m);
   for (int i = 0; i < kNumLegs; ++i) {
     const LegIkResult ik = leg_ik(p.leg[i], &p.joint_limit[3 * i], out.paw_target_body_m[i]);
@@ -58,8 +57,7 @@ void init(const ControllerParams& p, ControllerState& s) {
   solve_legs(p, s.pose, gait, s.last);
 }
 
-void step(const ControllerParams& p, ControllerState& s, const ControllerInput& in,
-          ControllerOutput& out) {
+void step(const ControllerParams& p, ControllerState& s, const ControllerInput& in, ControllerOutput& out) {
   bool rejected = false;
 
   // Time: the first step sets the origin of the link timer; time never runs backwards.
@@ -156,8 +154,7 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   gait_step(p.gait, s.gait, gc, neutral_xy_m, t_us, gait);
 
   // Body pose target: teleop commands; held on link hold; level and low on link loss.
-  BodyPose target{cmd.height_m, cmd.roll_rad, cmd.pitch_rad, cmd.yaw_rad, cmd.slant_x_m,
-                  cmd.slant_y_m};
+  BodyPose target{cmd.height_m, cmd.roll_rad, cmd.pitch_rad, cmd.yaw_rad, cmd.slant_x_m, cmd.slant_y_m};
   if (s.failsafe == FailsafeState::kLinkHold) {
     target = s.pose;
   } else if (s.failsafe == FailsafeState::kLinkLost) {
@@ -166,12 +163,11 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   pose_follow(p.planner, s.pose, target, dt_s);
 
   // Feedback: paw contact from the servos, IMU levelling toward the commanded attitude.
-  if (!contact_step(p, s.contact, in.sensors.servo_angle_rad, in.sensors.servo_current_A,
-                    s.last.servo_angle_rad)) {
+  if (!contact_step(p, s.contact, in.sensors.servo_angle_rad, in.sensors.servo_current_A, s.last.servo_angle_rad)) {
     rejected = true;
   }
-  attitude_step(p.feedback, s.attitude, imu_ok && normal, imu.roll_rad, imu.pitch_rad,
-                s.pose.roll_rad, s.pose.pitch_rad, dt_s);
+  attitude_step(p.feedback, s.attitude, imu_ok && normal, imu.roll_rad, imu.pitch_rad, s.pose.roll_rad,
+                s.pose.pitch_rad, dt_s);
 
   // Planner + IK + servo map.
   out.body_pose = levelled(s.pose, s.attitude);

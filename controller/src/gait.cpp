@@ -12,7 +12,9 @@ namespace {
 constexpr float kPi = 3.14159265f;
 constexpr float kReachedTolerance_m = 1e-5f;
 
-float clampf(float v, float lo, float hi) { return std::min(std::max(v, lo), hi); }
+float clampf(float v, float lo, float hi) {
+  return std::min(std::max(v, lo), hi);
+}
 
 // Move `v` toward `target` by at most `max_step`.
 float approach(float v, float target, float max_step) {
@@ -39,8 +41,7 @@ float walk_lean_m(const GaitParams& p, uint32_t phase_us) {
 }
 
 // Stride vector of a leg: straight, sideways, or tangential (turning on the spot).
-std::array<float, 2> stride_m(const GaitCommand& cmd, const std::array<float, 2>& n,
-                              float yaw_per_stride_rad) {
+std::array<float, 2> stride_m(const GaitCommand& cmd, const std::array<float, 2>& n, float yaw_per_stride_rad) {
   if (!cmd.side_rotation) return {cmd.step_x_m, cmd.step_y_m};
   return {cmd.step_x_m - yaw_per_stride_rad * n[1], yaw_per_stride_rad * n[0]};
 }
@@ -68,8 +69,8 @@ void hold_leg(GaitLegState& l) {
 
 // Cyclic gaits: start segments on schedule changes.
 void step_cyclic_legs(const GaitParams& p, GaitState& s, const GaitCommand& cmd,
-                      const std::array<std::array<float, 2>, kNumLegs>& neutral_xy_m,
-                      float yaw_per_stride_rad, uint64_t time_us) {
+                      const std::array<std::array<float, 2>, kNumLegs>& neutral_xy_m, float yaw_per_stride_rad,
+                      uint64_t time_us) {
   const GaitSchedule sch = gait_schedule(p, s.gait_type);
   const uint32_t phase_us = cycle_phase_us(sch, s.t0_us, time_us);
   for (int i = 0; i < kNumLegs; ++i) {
@@ -122,8 +123,7 @@ void step_give_hand(const GaitParams& p, GaitState& s, const GaitCommand& cmd, f
   // FR paw: follows the stride command once the body is shifted, else goes home.
   Vec3f target = {hand_x, hand_y, 0.0f};
   if (giving && shifted) {
-    target = {hand_x + p.give_hand_reach * cmd.step_x_m, hand_y + p.give_hand_reach * cmd.step_y_m,
-              p.give_hand_lift_m};
+    target = {hand_x + p.give_hand_reach * cmd.step_x_m, hand_y + p.give_hand_reach * cmd.step_y_m, p.give_hand_lift_m};
   }
   const float dx = target[0] - fr.offset_m[0], dy = target[1] - fr.offset_m[1];
   const float dz = target[2] - fr.offset_m[2];
@@ -167,11 +167,12 @@ GaitSchedule gait_schedule(const GaitParams& p, GaitType type) {
   return sch;
 }
 
-void gait_init(GaitState& s) { s = GaitState{}; }
+void gait_init(GaitState& s) {
+  s = GaitState{};
+}
 
 void gait_step(const GaitParams& p, GaitState& s, const GaitCommand& cmd_in,
-               const std::array<std::array<float, 2>, kNumLegs>& neutral_xy_m, uint64_t time_us,
-               GaitOutput& out) {
+               const std::array<std::array<float, 2>, kNumLegs>& neutral_xy_m, uint64_t time_us, GaitOutput& out) {
   // The walk gait's strides stay where its lean keeps the centre of mass supported.
   GaitCommand cmd = cmd_in;
   if (s.gait_type == GaitType::kWalk || (s.mode == GaitMode::kStopped && cmd.gait_type == GaitType::kWalk)) {

@@ -15,8 +15,14 @@ namespace {
 constexpr float kPi = 3.14159265f;
 
 float clampf(float v, float lo, float hi, bool& clamped) {
-  if (v < lo) { clamped = true; return lo; }
-  if (v > hi) { clamped = true; return hi; }
+  if (v < lo) {
+    clamped = true;
+    return lo;
+  }
+  if (v > hi) {
+    clamped = true;
+    return hi;
+  }
   return v;
 }
 

@@ -8,7 +8,9 @@ namespace {
 
 enum Toggle { kToggleStart = 0, kToggleBack = 1, kToggleSide = 2 };
 
-float clampf(float v, float lo, float hi) { return std::min(std::max(v, lo), hi); }
+float clampf(float v, float lo, float hi) {
+  return std::min(std::max(v, lo), hi);
+}
 
 // +1 / -1 / 0 for an axis pushed past the threshold.
 float axis_sign(float v, float threshold) {

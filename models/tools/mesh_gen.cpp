@@ -60,20 +60,24 @@ constexpr Vec3 kX{1, 0, 0};
 constexpr Vec3 kY{0, 1, 0};
 constexpr Vec3 kZ{0, 0, 1};
 
-Frame along_z(Vec3 origin) { return {origin, kX, kY, kZ}; }
-Frame along_x(Vec3 origin) { return {origin, kY, kZ, kX}; }
-Frame along_y(Vec3 origin) { return {origin, kZ, kX, kY}; }
+Frame along_z(Vec3 origin) {
+  return {origin, kX, kY, kZ};
+}
+Frame along_x(Vec3 origin) {
+  return {origin, kY, kZ, kX};
+}
+Frame along_y(Vec3 origin) {
+  return {origin, kZ, kX, kY};
+}
 
 // Maps a section point (u, v) at height w into the mesh frame.
 Vec3 place(const Frame& f, Vec2 p, double w) {
-  return {f.origin.x + p.u * f.u.x + p.v * f.v.x + w * f.w.x,
-          f.origin.y + p.u * f.u.y + p.v * f.v.y + w * f.w.y,
+  return {f.origin.x + p.u * f.u.x + p.v * f.v.x + w * f.w.x, f.origin.y + p.u * f.u.y + p.v * f.v.y + w * f.w.y,
           f.origin.z + p.u * f.u.z + p.v * f.v.z + w * f.w.z};
 }
 
 // Rectangle with rounded corners (segments_per_corner = 1 gives a chamfer), CCW.
-std::vector<Vec2> rounded_rect(double half_u_m, double half_v_m, double radius_m,
-                               int segments_per_corner) {
+std::vector<Vec2> rounded_rect(double half_u_m, double half_v_m, double radius_m, int segments_per_corner) {
   std::vector<Vec2> out;
   const std::array<Vec2, 4> centres{{{half_u_m - radius_m, half_v_m - radius_m},
                                      {-half_u_m + radius_m, half_v_m - radius_m},
@@ -82,8 +86,7 @@ std::vector<Vec2> rounded_rect(double half_u_m, double half_v_m, double radius_m
   for (int corner = 0; corner < 4; ++corner) {
     for (int k = 0; k <= segments_per_corner; ++k) {
       const double a = (corner + static_cast<double>(k) / segments_per_corner) * kPi / 2;
-      out.push_back(
-          {centres[corner].u + radius_m * std::cos(a), centres[corner].v + radius_m * std::sin(a)});
+      out.push_back({centres[corner].u + radius_m * std::cos(a), centres[corner].v + radius_m * std::sin(a)});
     }
   }
   return out;
@@ -102,8 +105,8 @@ std::vector<Vec2> ellipse(double a_m, double b_m, int segments) {
 // Appends a closed loft: side quads between consecutive rings, and a triangle fan at each
 // end to an apex on the axis (cap_start_w_m below the first ring, cap_end_w_m above the
 // last; equal to the ring's w for a flat cap). All rings must have the same point count.
-void add_loft(Mesh& mesh, const std::string& name, const Frame& frame,
-              const std::vector<Ring>& rings, double cap_start_w_m, double cap_end_w_m) {
+void add_loft(Mesh& mesh, const std::string& name, const Frame& frame, const std::vector<Ring>& rings,
+              double cap_start_w_m, double cap_end_w_m) {
   mesh.objects.emplace_back(name, mesh.triangles.size());
   const std::size_t first = mesh.vertices.size();
   const std::size_t n = rings.front().outline.size();
@@ -138,26 +141,23 @@ void add_loft(Mesh& mesh, const std::string& name, const Frame& frame,
 }
 
 // Closed cylinder along the frame's w axis, from w0_m to w1_m.
-void add_cylinder(Mesh& mesh, const std::string& name, const Frame& frame, double radius_m,
-                  double w0_m, double w1_m, int segments) {
+void add_cylinder(Mesh& mesh, const std::string& name, const Frame& frame, double radius_m, double w0_m, double w1_m,
+                  int segments) {
   const std::vector<Vec2> c = ellipse(radius_m, radius_m, segments);
   add_loft(mesh, name, frame, {{w0_m, c}, {w1_m, c}}, w0_m, w1_m);
 }
 
 // Box with chamfered edges along w and tapered (chamfered) ends, w0_m..w1_m.
-void add_chamfered_box(Mesh& mesh, const std::string& name, const Frame& frame, double half_u_m,
-                       double half_v_m, double w0_m, double w1_m, double chamfer_m) {
+void add_chamfered_box(Mesh& mesh, const std::string& name, const Frame& frame, double half_u_m, double half_v_m,
+                       double w0_m, double w1_m, double chamfer_m) {
   const std::vector<Vec2> mid = rounded_rect(half_u_m, half_v_m, chamfer_m, 1);
-  const std::vector<Vec2> end =
-      rounded_rect(half_u_m - chamfer_m, half_v_m - chamfer_m, chamfer_m / 2, 1);
-  add_loft(mesh, name, frame,
-           {{w0_m, end}, {w0_m + chamfer_m, mid}, {w1_m - chamfer_m, mid}, {w1_m, end}}, w0_m,
-           w1_m);
+  const std::vector<Vec2> end = rounded_rect(half_u_m - chamfer_m, half_v_m - chamfer_m, chamfer_m / 2, 1);
+  add_loft(mesh, name, frame, {{w0_m, end}, {w0_m + chamfer_m, mid}, {w1_m - chamfer_m, mid}, {w1_m, end}}, w0_m, w1_m);
 }
 
 // UV sphere (optionally flattened: z semi-axis = radius * z_scale).
-void add_sphere(Mesh& mesh, const std::string& name, Vec3 centre, double radius_m, double z_scale,
-                int segments, int stacks) {
+void add_sphere(Mesh& mesh, const std::string& name, Vec3 centre, double radius_m, double z_scale, int segments,
+                int stacks) {
   std::vector<Ring> rings;
   for (int k = 1; k < stacks; ++k) {
     const double polar = kPi * (1.0 - static_cast<double>(k) / stacks);
@@ -184,13 +184,12 @@ bool write_obj(const Mesh& mesh, const std::string& path, const std::string& tit
     text += "v " + fmt(v.x) + " " + fmt(v.y) + " " + fmt(v.z) + "\n";
   }
   for (std::size_t obj = 0; obj < mesh.objects.size(); ++obj) {
-    const std::size_t end =
-        obj + 1 < mesh.objects.size() ? mesh.objects[obj + 1].second : mesh.triangles.size();
+    const std::size_t end = obj + 1 < mesh.objects.size() ? mesh.objects[obj + 1].second : mesh.triangles.size();
     text += "o " + mesh.objects[obj].first + "\n";
     for (std::size_t t = mesh.objects[obj].second; t < end; ++t) {
       const auto& tri = mesh.triangles[t];
-      text += "f " + std::to_string(tri[0] + 1) + " " + std::to_string(tri[1] + 1) + " " +
-              std::to_string(tri[2] + 1) + "\n";
+      text += "f " + std::to_string(tri[0] + 1) + " " + std::to_string(tri[1] + 1) + " " + std::to_string(tri[2] + 1) +
+              "\n";
     }
   }
   const bool ok = std::fwrite(text.data(), 1, text.size(), file) == text.size();
@@ -228,10 +227,8 @@ Mesh hip_mesh() {
 // Upper leg: a carbon plate, hip boss to knee boss, tapering toward the knee.
 Mesh upper_mesh() {
   Mesh m;
-  add_loft(
-      m, "plate", along_z({0, 0, 0}),
-      {{-0.160, rounded_rect(0.012, 0.005, 0.004, 3)}, {0.0, rounded_rect(0.020, 0.005, 0.004, 3)}},
-      -0.160, 0.0);
+  add_loft(m, "plate", along_z({0, 0, 0}),
+           {{-0.160, rounded_rect(0.012, 0.005, 0.004, 3)}, {0.0, rounded_rect(0.020, 0.005, 0.004, 3)}}, -0.160, 0.0);
   add_cylinder(m, "hip_boss", along_y({0, 0, 0}), 0.020, -0.006, 0.006, 20);
   add_cylinder(m, "knee_boss", along_y({0, 0, -0.150}), 0.013, -0.007, 0.007, 16);
   return m;
@@ -242,9 +239,8 @@ Mesh upper_mesh() {
 Mesh lower_mesh() {
   Mesh m;
   add_loft(m, "plate", along_z({0, 0, 0}),
-           {{-0.100, rounded_rect(0.008, 0.004, 0.003, 3)},
-            {0.012, rounded_rect(0.012, 0.004, 0.003, 3)}},
-           -0.100, 0.012);
+           {{-0.100, rounded_rect(0.008, 0.004, 0.003, 3)}, {0.012, rounded_rect(0.012, 0.004, 0.003, 3)}}, -0.100,
+           0.012);
   add_cylinder(m, "damper", along_z({0, 0, 0}), 0.011, -0.132, -0.090, 20);
   return m;
 }

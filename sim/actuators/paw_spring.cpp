@@ -42,8 +42,8 @@ PawParams paw_params_from(const PawSpec& spec, double effective_mass_kg, double 
   const double spring_index = spec.stiffness_N_per_m / stiff_unit;
   if (spring_index >= kPawStabilityBudget) {
     throw_model_error(spec.source, "stiffness_N_per_m " + std::to_string(spec.stiffness_N_per_m) +
-                                       " is too stiff for a " + std::to_string(effective_mass_kg) +
-                                       " kg paw at dt " + std::to_string(dt_s) + " s");
+                                       " is too stiff for a " + std::to_string(effective_mass_kg) + " kg paw at dt " +
+                                       std::to_string(dt_s) + " s");
   }
   p.damping_Ns_per_m = std::min(spec.damping_Ns_per_m, 0.5 * (kPawStabilityBudget - spring_index) * damp_unit);
 

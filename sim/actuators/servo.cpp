@@ -30,14 +30,14 @@ void servo_set_fault(ServoState& s, ServoFaultMode mode, double angle_rad, doubl
   s.stuck_angle_rad = angle_rad;
 }
 
-ServoOutput servo_step(const ServoParams& p, ServoState& s, double angle_rad, double velocity_radps,
-                       double supply_V, double dt_s) {
+ServoOutput servo_step(const ServoParams& p, ServoState& s, double angle_rad, double velocity_radps, double supply_V,
+                       double dt_s) {
   ServoOutput out;
   out.target_rad = s.target_rad;
   const double kt = p.torque_constant_Nm_per_A;
   // Faults: a weak servo's higher winding path resistance; a stuck one's motor stalled behind the jam
-  const double r = s.fault == ServoFaultMode::kWeak ? p.winding_resistance_ohm / s.fault_torque_scale
-                                                    : p.winding_resistance_ohm;
+  const double r =
+      s.fault == ServoFaultMode::kWeak ? p.winding_resistance_ohm / s.fault_torque_scale : p.winding_resistance_ohm;
   const double motor_velocity_radps = s.fault == ServoFaultMode::kStuck ? 0.0 : velocity_radps;
   const double supply = std::max(supply_V, 0.0);
 

@@ -33,28 +33,28 @@ MotorConstants derive_motor_constants(double stall_torque_Nm, double no_load_spe
 /// Constant parameters of one servo channel (built from the model by servo_params_from).
 struct ServoParams {
   // Command path
-  PwmParams pwm;                       // PCA9685 timing
-  double center_us = 0;                // pulse at center_rad [us]
-  double us_per_rad = 0;               // calibration slope, > 0 [us/rad]
-  double center_rad = 0;               // servo angle at center_us [rad]
-  int direction = 1;                   // +1 / -1: pulse increase turns the servo angle up / down
-  double min_us = 0;                   // accepted pulse range [us]; outside it the servo clamps
+  PwmParams pwm;          // PCA9685 timing
+  double center_us = 0;   // pulse at center_rad [us]
+  double us_per_rad = 0;  // calibration slope, > 0 [us/rad]
+  double center_rad = 0;  // servo angle at center_us [rad]
+  int direction = 1;      // +1 / -1: pulse increase turns the servo angle up / down
+  double min_us = 0;      // accepted pulse range [us]; outside it the servo clamps
   double max_us = 0;
   // Position loop
-  double deadband_rad = 0;             // no drive for |error| <= deadband [rad]
-  double full_drive_error_rad = 0;     // full drive for |error| >= this [rad]
+  double deadband_rad = 0;          // no drive for |error| <= deadband [rad]
+  double full_drive_error_rad = 0;  // full drive for |error| >= this [rad]
   // Motor at the output shaft
-  double nominal_voltage_V = 0;        // rating voltage [V]
-  double stall_torque_Nm = 0;          // at nominal_voltage_V [N·m]
-  double no_load_speed_radps = 0;      // at nominal_voltage_V [rad/s]
-  double torque_constant_Nm_per_A = 0; // kt = ke, derived [N·m/A]
-  double winding_resistance_ohm = 0;   // derived [ohm]
+  double nominal_voltage_V = 0;         // rating voltage [V]
+  double stall_torque_Nm = 0;           // at nominal_voltage_V [N·m]
+  double no_load_speed_radps = 0;       // at nominal_voltage_V [rad/s]
+  double torque_constant_Nm_per_A = 0;  // kt = ke, derived [N·m/A]
+  double winding_resistance_ohm = 0;    // derived [ohm]
   // Current
   double idle_current_A = 0;           // electronics, whenever powered [A]
   bool current_limit_enabled = false;  // clamp |motor current| to current_limit_A
   double current_limit_A = 0;          // [A]
   // Friction at the output: Coulomb, smoothed over friction_smoothing_radps
-  double gear_friction_Nm = 0;         // [N·m]
+  double gear_friction_Nm = 0;                                 // [N·m]
   double friction_smoothing_radps = kFrictionSmoothing_radps;  // friction = -f * w / (|w| + this) [rad/s]
 };
 
@@ -109,7 +109,7 @@ void servo_set_fault(ServoState& s, ServoFaultMode mode, double angle_rad, doubl
 
 /// One physics step: the servo's torque for the current servo angle and velocity and the
 /// supply voltage at its terminals. Allocates nothing.
-ServoOutput servo_step(const ServoParams& p, ServoState& s, double angle_rad, double velocity_radps,
-                       double supply_V, double dt_s);
+ServoOutput servo_step(const ServoParams& p, ServoState& s, double angle_rad, double velocity_radps, double supply_V,
+                       double dt_s);
 
 }  // namespace hyperdog::sim

@@ -102,7 +102,8 @@ int bench_command(const BenchArgs& args) {
   for (size_t j = 0; j < model.joints.size(); ++j) {
     const std::string& n = model.joints[j].name;
     const bool diagonal_a = n.rfind("FR", 0) == 0 || n.rfind("BL", 0) == 0;
-    if (matches("*_upper_joint", n)) upper.push_back(static_cast<int>(j)), phase.push_back(diagonal_a ? 0.0 : std::numbers::pi);
+    if (matches("*_upper_joint", n))
+      upper.push_back(static_cast<int>(j)), phase.push_back(diagonal_a ? 0.0 : std::numbers::pi);
     if (matches("*_lower_joint", n)) lower.push_back(static_cast<int>(j));
   }
   const auto step_in_place = [&](ScenarioSim& sim) {
@@ -168,7 +169,8 @@ int bench_command(const BenchArgs& args) {
         models.apply_actuators();
         models.update_sensors();
       }
-      per_step_us.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / kCalls * 1e6);
+      per_step_us.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / kCalls *
+                            1e6);
     }
     std::printf("  %-42s %8.2f us/step (median; the robot is not stepped here)\n",
                 "twin models alone (servos+paws+battery+sensors)", median(per_step_us));

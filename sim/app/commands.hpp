@@ -47,8 +47,8 @@ int merge_command(const MergeArgs& args);
 
 struct BenchArgs {
   std::string model;
-  double seconds = 5.0;   // simulated seconds timed per repeat
-  int repeat = 5;         // repeats; the median is reported
+  double seconds = 5.0;  // simulated seconds timed per repeat
+  int repeat = 5;        // repeats; the median is reported
 };
 int bench_command(const BenchArgs& args);
 

@@ -22,7 +22,9 @@ std::array<float, 3> to_float3(const Eigen::Vector3d& v) {
 }
 
 // ISA barometric formula (troposphere) [Pa] at height z_m above sea level.
-double pressure_at_Pa(double z_m) { return kSeaLevelPressure_Pa * std::pow(1.0 - 2.25577e-5 * z_m, 5.25588); }
+double pressure_at_Pa(double z_m) {
+  return kSeaLevelPressure_Pa * std::pow(1.0 - 2.25577e-5 * z_m, 5.25588);
+}
 
 }  // namespace
 
@@ -86,7 +88,9 @@ ExternalControllerFactory firmware_in_loop() {
   };
 }
 
-FirmwareInLoop* firmware_of(ScenarioSim& sim) { return dynamic_cast<FirmwareInLoop*>(sim.external_controller()); }
+FirmwareInLoop* firmware_of(ScenarioSim& sim) {
+  return dynamic_cast<FirmwareInLoop*>(sim.external_controller());
+}
 const FirmwareInLoop* firmware_of(const ScenarioSim& sim) {
   return dynamic_cast<const FirmwareInLoop*>(sim.external_controller());
 }

@@ -68,7 +68,7 @@ class FirmwareInLoop final : public ExternalController {
   firmware::FirmwareConfig config_;  // before fw_: Firmware keeps a reference
   firmware::host::HostBoard board_;
   firmware::Firmware fw_;
-  uint16_t sequence_ = 0;                                    // next link frame's number
+  uint16_t sequence_ = 0;  // next link frame's number
   bool have_velocity_ = false;
   uint64_t last_time_us_ = 0;                                // previous tick [us]
   Eigen::Vector3d last_velocity_ = Eigen::Vector3d::Zero();  // base, world, previous tick [m/s]

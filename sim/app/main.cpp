@@ -28,7 +28,8 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   run_cmd->add_option("--video", run.video.video_path, "Write an H.264 MP4 of the run (off-screen, no display)");
   run_cmd->add_option("--frames", run.video.frames_dir, "Write PNG frames into this folder");
-  run_cmd->add_option("--fps", run.video.render.fps, "Video frame rate, frames on simulated time")->capture_default_str();
+  run_cmd->add_option("--fps", run.video.render.fps, "Video frame rate, frames on simulated time")
+      ->capture_default_str();
   run_cmd->add_option("--camera", run.video.render.camera, "Camera: follow, fixed, side, top")->capture_default_str();
   run_cmd->add_option("--width", run.video.render.width, "Image width [px]")->capture_default_str();
   run_cmd->add_option("--height", run.video.render.height, "Image height [px]")->capture_default_str();
@@ -40,12 +41,15 @@ int main(int argc, char** argv) {
   SuiteArgs suite;
   CLI::App* suite_cmd = app.add_subcommand(
       "suite", "Run many scenarios, each in its own process, in parallel: a table, OUT/suite.json, JUnit XML");
-  suite_cmd->add_option("SCENARIOS", suite.inputs, "Scenario folders (their *.yaml and *.yml files) and files")->required();
+  suite_cmd->add_option("SCENARIOS", suite.inputs, "Scenario folders (their *.yaml and *.yml files) and files")
+      ->required();
   suite_cmd->add_option("--out", suite.out_dir, "Output folder: OUT/<scenario>/ per run, OUT/suite.json")->required();
   suite_cmd->add_option("--junit", suite.junit_path, "Write a JUnit XML file, one testcase per scenario");
-  suite_cmd->add_option("--jobs,-j", suite.jobs, "Runs at once (default: the number of cores)")->check(CLI::Range(1, 4096));
-  suite_cmd->add_option("--shard", suite.shard,
-                        "K/N: run only items i (0-based, of the selection sorted by scenario name) with i % N == K-1")
+  suite_cmd->add_option("--jobs,-j", suite.jobs, "Runs at once (default: the number of cores)")
+      ->check(CLI::Range(1, 4096));
+  suite_cmd
+      ->add_option("--shard", suite.shard,
+                   "K/N: run only items i (0-based, of the selection sorted by scenario name) with i % N == K-1")
       ->capture_default_str();
   suite_cmd->add_flag("--video", suite.video, "Record OUT/<scenario>/video.mp4 for every run");
   suite_cmd->add_option("--fps", suite.render.fps, "Video frame rate, frames on simulated time")->capture_default_str();
@@ -55,7 +59,8 @@ int main(int argc, char** argv) {
 
   // merge
   MergeArgs merge;
-  CLI::App* merge_cmd = app.add_subcommand("merge", "Merge the shards of a sharded suite: one table, JUnit XML, suite.json");
+  CLI::App* merge_cmd =
+      app.add_subcommand("merge", "Merge the shards of a sharded suite: one table, JUnit XML, suite.json");
   merge_cmd->add_option("SHARDS", merge.shard_dirs, "Each shard's --out folder (or its suite.json)")->required();
   merge_cmd->add_option("--junit", merge.junit_path, "Write the combined JUnit XML file");
   merge_cmd->add_option("--out", merge.out_dir, "Write the merged suite.json into this folder");
@@ -65,8 +70,12 @@ int main(int argc, char** argv) {
   bench.model = HYPERDOG_DEFAULT_MODEL;
   CLI::App* bench_cmd = app.add_subcommand("bench", "Print physics steps per second (one core) for standard workloads");
   bench_cmd->add_option("--model", bench.model, "Model file")->capture_default_str();
-  bench_cmd->add_option("--seconds", bench.seconds, "Simulated seconds timed per repeat")->capture_default_str()->check(CLI::PositiveNumber);
-  bench_cmd->add_option("--repeat", bench.repeat, "Repeats (the median is reported)")->capture_default_str()->check(CLI::Range(1, 1000));
+  bench_cmd->add_option("--seconds", bench.seconds, "Simulated seconds timed per repeat")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  bench_cmd->add_option("--repeat", bench.repeat, "Repeats (the median is reported)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
 
   try {
     app.parse(argc, argv);

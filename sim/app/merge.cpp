@@ -32,8 +32,8 @@ SuiteReport merge(const std::vector<std::string>& args) {
   std::map<int, std::string> seen;  // shard index -> its file
   for (const auto& [path, s] : shards) {
     if (s.shard_count != first.shard_count || s.selection_size != first.selection_size)
-      throw SuiteError(path + " (shard " + std::to_string(s.shard_index) + "/" + std::to_string(s.shard_count) + " of " +
-                       std::to_string(s.selection_size) + " scenarios) and " + first_path + " (shard " +
+      throw SuiteError(path + " (shard " + std::to_string(s.shard_index) + "/" + std::to_string(s.shard_count) +
+                       " of " + std::to_string(s.selection_size) + " scenarios) and " + first_path + " (shard " +
                        std::to_string(first.shard_index) + "/" + std::to_string(first.shard_count) + " of " +
                        std::to_string(first.selection_size) + ") are not shards of the same suite");
     const auto [it, fresh] = seen.emplace(s.shard_index, path);
@@ -43,8 +43,10 @@ SuiteReport merge(const std::vector<std::string>& args) {
   }
   std::string missing;
   for (int k = 1; k <= first.shard_count; ++k)
-    if (!seen.count(k)) missing += (missing.empty() ? "" : ", ") + std::to_string(k) + "/" + std::to_string(first.shard_count);
-  if (!missing.empty()) throw SuiteError("shard" + std::string(missing.find(',') == std::string::npos ? " " : "s ") + missing + " missing");
+    if (!seen.count(k))
+      missing += (missing.empty() ? "" : ", ") + std::to_string(k) + "/" + std::to_string(first.shard_count);
+  if (!missing.empty())
+    throw SuiteError("shard" + std::string(missing.find(',') == std::string::npos ? " " : "s ") + missing + " missing");
 
   // Rows by their index in the whole selection: the order of an unsharded run.
   SuiteReport m;

@@ -22,14 +22,16 @@ int model_info_command(const std::string& path) {
   std::printf("model %s (%s)\n\n", m.name.c_str(), m.path.c_str());
 
   // Links.
-  std::printf("%zu links\n  %-22s %9s  %-22s %s\n", m.links.size(), "link", "mass_kg", "parent joint", "collision/visual");
+  std::printf("%zu links\n  %-22s %9s  %-22s %s\n", m.links.size(), "link", "mass_kg", "parent joint",
+              "collision/visual");
   for (const LinkSpec& l : m.links)
     std::printf("  %-22s %9.4f  %-22s %zu/%zu\n", l.name.c_str(), l.mass_kg,
-                l.parent_joint < 0 ? "(root)" : m.joints[l.parent_joint].name.c_str(), l.collisions.size(), l.visuals.size());
+                l.parent_joint < 0 ? "(root)" : m.joints[l.parent_joint].name.c_str(), l.collisions.size(),
+                l.visuals.size());
 
   // Joints, with limits in degrees (revolute) or millimetres (prismatic).
-  std::printf("\n%zu joints\n  %-20s %-10s %-18s %-18s %21s %9s %9s\n", m.joints.size(), "joint", "type", "parent", "child",
-              "limits", "effort", "velocity");
+  std::printf("\n%zu joints\n  %-20s %-10s %-18s %-18s %21s %9s %9s\n", m.joints.size(), "joint", "type", "parent",
+              "child", "limits", "effort", "velocity");
   for (const JointSpec& j : m.joints) {
     char limits[64] = "-";
     const bool linear = j.type == JointType::kPrismatic;
@@ -45,7 +47,8 @@ int model_info_command(const std::string& path) {
   // Masses: total, and each subtree hanging from the root (the legs of a legged robot).
   std::printf("\ntotal mass %.4f kg (root link %.4f kg)\n", m.total_mass_kg(), m.links[0].mass_kg);
   for (int j : m.links[0].child_joints)
-    std::printf("  subtree %-20s %.4f kg\n", m.links[m.joints[j].child_link].name.c_str(), m.subtree_mass_kg(m.joints[j].child_link));
+    std::printf("  subtree %-20s %.4f kg\n", m.links[m.joints[j].child_link].name.c_str(),
+                m.subtree_mass_kg(m.joints[j].child_link));
   return kExitOk;
 }
 

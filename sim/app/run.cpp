@@ -4,10 +4,10 @@
 #include <filesystem>
 #include <memory>
 
+#include "render/options.hpp"
 #include "sim/app/commands.hpp"
 #include "sim/app/firmware_loop.hpp"
 #include "sim/model/model_error.hpp"
-#include "render/options.hpp"
 #include "sim/run/runner.hpp"
 
 namespace hyperdog::sim {
@@ -15,7 +15,8 @@ namespace hyperdog::sim {
 namespace {
 
 // What a run printed: times, final pose, motion, energy, outputs and each expectation.
-void print_report(const RunArgs& args, const RunResult& r, const RunRecorder* recorder, const std::string& video_error) {
+void print_report(const RunArgs& args, const RunResult& r, const RunRecorder* recorder,
+                  const std::string& video_error) {
   const Eigen::Vector3d p = r.final_base_pose.translation();
   std::printf("%s: %.3f s simulated in %.3f s wall (%.0f steps/s, %.0fx real time)\n", r.scenario.c_str(), r.sim_time_s,
               r.wall_time_s, r.steps_per_s, r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0);
@@ -26,9 +27,12 @@ void print_report(const RunArgs& args, const RunResult& r, const RunRecorder* re
   if (r.has_battery)
     std::printf("  energy: %.1f J, mean %.2f W at %.3f A; a full battery lasts %.0f min at this rate\n", r.energy_J,
                 r.mean_power_W, r.mean_current_A, r.projected_runtime_min);
-  std::printf("  summary:   %s\n  telemetry: %s (%zu rows)\n", r.summary_path.c_str(), r.telemetry_path.c_str(), r.telemetry_rows);
+  std::printf("  summary:   %s\n  telemetry: %s (%zu rows)\n", r.summary_path.c_str(), r.telemetry_path.c_str(),
+              r.telemetry_rows);
   if (recorder && video_error.empty()) {
-    if (!args.video.video_path.empty()) std::printf("  video:     %s (%lld frames)\n", args.video.video_path.c_str(), static_cast<long long>(recorder->frames()));
+    if (!args.video.video_path.empty())
+      std::printf("  video:     %s (%lld frames)\n", args.video.video_path.c_str(),
+                  static_cast<long long>(recorder->frames()));
     if (!args.video.frames_dir.empty()) std::printf("  frames:    %s/\n", args.video.frames_dir.c_str());
   }
   for (const ExpectationResult& e : r.expectations)
@@ -46,7 +50,7 @@ int run_command(const RunArgs& args) {
     if (args.firmware) o.external_controller = firmware_in_loop();
     // Video and frames: set up before the run, so bad options fail before any simulation.
     std::unique_ptr<RunRecorder> recorder;
-    render::validate(args.video.render);  // a bad --camera or size is an error even without a video
+    render::validate(args.video.render);                 // a bad --camera or size is an error even without a video
     const LoadedModel model = load_model(s.model_path);  // the one read of the model file
     if (args.video.wanted()) {
       std::error_code ec;

@@ -69,7 +69,8 @@ std::vector<Item> collect(const std::vector<std::string>& inputs) {
         if ((ext == ".yaml" || ext == ".yml") && e.is_regular_file(ec)) files.push_back(e.path());
       }
       if (ec) throw SuiteError(in + ": cannot list the folder: " + ec.message());
-      std::sort(files.begin(), files.end(), [](const fs::path& a, const fs::path& b) { return a.filename() < b.filename(); });
+      std::sort(files.begin(), files.end(),
+                [](const fs::path& a, const fs::path& b) { return a.filename() < b.filename(); });
       if (files.empty()) throw SuiteError(in + ": no scenario files (*.yaml, *.yml) in this folder");
       for (const fs::path& f : files) items.push_back({f.string(), "", ""});
     } else if (fs::exists(in, ec)) {
@@ -151,7 +152,8 @@ void read_summary(const fs::path& path, int code, SuiteRow& row) {
     const nlohmann::json& expectations = s.at("expectations");
     if (!expectations.is_array()) throw std::runtime_error("expectations: not an array");
     for (const nlohmann::json& e : expectations)
-      if (!e.at("passed").get<bool>()) row.failures.push_back({e.at("name").get<std::string>(), e.at("reason").get<std::string>()});
+      if (!e.at("passed").get<bool>())
+        row.failures.push_back({e.at("name").get<std::string>(), e.at("reason").get<std::string>()});
     if (passed != (code == kExitOk)) {
       row.error = "exit code " + std::to_string(code) + " but summary.json says passed: " + (passed ? "true" : "false");
       return;
@@ -208,7 +210,9 @@ bool start_run(ProcessPool& pool, const SuiteArgs& args, const Item& item, const
   }
   const std::string log = (out / "run.log").string();
   std::string error;
-  if (pool.start(row_index, [&] { return run_child(run, log); }, error)) return true;
+  if (pool.start(
+          row_index, [&] { return run_child(run, log); }, error))
+    return true;
   row.error = "cannot start the run: " + error;
   return false;
 }
@@ -222,15 +226,18 @@ void finish(int status, const fs::path& out, SuiteRow& row) {
     return;
   }
   row.exit_code = WEXITSTATUS(status);
-  if (row.exit_code == kExitOk || row.exit_code == kExitFailed) read_summary(out / "summary.json", row.exit_code, row);
-  else row.error = error_line(row.log_tail, row.exit_code);
+  if (row.exit_code == kExitOk || row.exit_code == kExitFailed)
+    read_summary(out / "summary.json", row.exit_code, row);
+  else
+    row.error = error_line(row.log_tail, row.exit_code);
   if (row.outcome != Outcome::kError) row.log_tail.clear();
 }
 
 void print_progress(size_t done, size_t total, size_t name_width, const SuiteRow& row) {
   const int digits = static_cast<int>(std::to_string(total).size());
   const char* result = row.outcome == Outcome::kPass ? "PASS" : (row.outcome == Outcome::kFail ? "FAIL" : "ERROR");
-  std::fprintf(stderr, "[%*zu/%zu] %-5s %-*s", digits, done, total, result, static_cast<int>(name_width), row.name.c_str());
+  std::fprintf(stderr, "[%*zu/%zu] %-5s %-*s", digits, done, total, result, static_cast<int>(name_width),
+               row.name.c_str());
   if (row.outcome != Outcome::kError || row.exit_code >= 0 || row.signal != 0)
     std::fprintf(stderr, " %6.1f s in %.2f s", row.sim_time_s, row.wall_time_s);
   const std::string why = first_reason(row);
@@ -250,7 +257,8 @@ int suite_command(const SuiteArgs& args) {
     std::vector<size_t> mine;
     for (size_t i = 0; i < all.size(); ++i)
       if (static_cast<int>(i % static_cast<size_t>(shard_n)) == shard_k - 1) mine.push_back(i);
-    const int jobs = std::max(1, std::min<int>(args.jobs > 0 ? args.jobs : default_jobs(), static_cast<int>(mine.size())));
+    const int jobs =
+        std::max(1, std::min<int>(args.jobs > 0 ? args.jobs : default_jobs(), static_cast<int>(mine.size())));
 
     // Outputs: the folder, no stale suite.json, a writable JUnit path.
     std::error_code ec;
@@ -295,7 +303,8 @@ int suite_command(const SuiteArgs& args) {
           print_progress(++done, report.rows.size(), name_width, row);
           continue;
         }
-        if (!start_run(pool, args, item, out_dir / row.name, row, r)) print_progress(++done, report.rows.size(), name_width, row);
+        if (!start_run(pool, args, item, out_dir / row.name, row, r))
+          print_progress(++done, report.rows.size(), name_width, row);
       }
       if (pool.running() == 0) continue;
       for (const ProcessPool::Done& d : pool.wait(stop_signal)) {
@@ -309,7 +318,8 @@ int suite_command(const SuiteArgs& args) {
     if (stop_signal != 0) {
       const size_t killed = pool.running();
       pool.stop_all();
-      std::fprintf(stderr, "interrupted (%s): stopped %zu running scenario%s, %zu of %zu finished; no suite.json written\n",
+      std::fprintf(stderr,
+                   "interrupted (%s): stopped %zu running scenario%s, %zu of %zu finished; no suite.json written\n",
                    strsignal(stop_signal), killed, killed == 1 ? "" : "s", done, report.rows.size());
       return 128 + stop_signal;
     }

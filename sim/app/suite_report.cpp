@@ -45,8 +45,10 @@ class Fields {
     const nlohmann::json& n = get(key);
     if constexpr (std::is_integral_v<T>) {
       using L = std::numeric_limits<T>;
-      if (n.is_number_unsigned() && n.get<uint64_t>() <= static_cast<uint64_t>(L::max())) return static_cast<T>(n.get<uint64_t>());
-      if (n.is_number_integer() && !n.is_number_unsigned() && n.get<int64_t>() >= L::min() && n.get<int64_t>() <= L::max())
+      if (n.is_number_unsigned() && n.get<uint64_t>() <= static_cast<uint64_t>(L::max()))
+        return static_cast<T>(n.get<uint64_t>());
+      if (n.is_number_integer() && !n.is_number_unsigned() && n.get<int64_t>() >= L::min() &&
+          n.get<int64_t>() <= L::max())
         return static_cast<T>(n.get<int64_t>());
       fail(key, "must be an integer");
     } else {
@@ -83,9 +85,12 @@ Outcome outcome_of(const Fields& f, const char* key) {
 
 const char* to_string(Outcome o) {
   switch (o) {
-    case Outcome::kPass: return "pass";
-    case Outcome::kFail: return "fail";
-    case Outcome::kError: return "error";
+    case Outcome::kPass:
+      return "pass";
+    case Outcome::kFail:
+      return "fail";
+    case Outcome::kError:
+      return "error";
   }
   return "error";
 }
@@ -125,7 +130,8 @@ void print_table(const SuiteReport& r, FILE* out) {
   for (const SuiteRow& row : r.rows) {
     const char* result = row.outcome == Outcome::kPass ? "PASS" : (row.outcome == Outcome::kFail ? "FAIL" : "ERROR");
     char rtf[32] = "-";
-    if (row.sim_time_s > 0.0 && row.wall_time_s > 0.0) std::snprintf(rtf, sizeof rtf, "%.1f", row.sim_time_s / row.wall_time_s);
+    if (row.sim_time_s > 0.0 && row.wall_time_s > 0.0)
+      std::snprintf(rtf, sizeof rtf, "%.1f", row.sim_time_s / row.wall_time_s);
     std::fprintf(out, "%-*s  %-6s %9.2f %9.2f %12s  %s\n", wi, row.name.c_str(), result, row.sim_time_s,
                  row.wall_time_s, rtf, one_line(first_reason(row), kMaxReasonChars).c_str());
   }
@@ -139,8 +145,9 @@ void print_table(const SuiteReport& r, FILE* out) {
   std::fprintf(out, ": %.1fx real time", rtf);
   if (r.shards_merged == 0) {
     std::fprintf(out, " (%d job%s", r.jobs, r.jobs == 1 ? "" : "s");
-    if (r.shard_count > 1) std::fprintf(out, ", shard %d/%d of %lld", r.shard_index, r.shard_count,
-                                        static_cast<long long>(r.selection_size));
+    if (r.shard_count > 1)
+      std::fprintf(out, ", shard %d/%d of %lld", r.shard_index, r.shard_count,
+                   static_cast<long long>(r.selection_size));
     std::fprintf(out, ")");
   }
   std::fprintf(out, "\n");
@@ -203,7 +210,8 @@ SuiteReport read_suite_json(const std::string& path) {
   const Fields shard(top.get("shard"), path, "shard");
   r.shard_index = shard.number<int>("index");
   r.shard_count = shard.number<int>("count");
-  if (r.shard_count < 1 || r.shard_index < 1 || r.shard_index > r.shard_count) shard.fail("", "must be 1 <= index <= count");
+  if (r.shard_count < 1 || r.shard_index < 1 || r.shard_index > r.shard_count)
+    shard.fail("", "must be 1 <= index <= count");
   r.selection_size = top.number<int64_t>("selection_size");
   r.jobs = top.number<int>("jobs");
   r.shards_merged = top.number<int>("shards_merged");

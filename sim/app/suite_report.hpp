@@ -20,33 +20,33 @@ enum class Outcome { kPass, kFail, kError };
 const char* to_string(Outcome o);  // "pass", "fail", "error"
 
 struct FailedExpectation {
-  std::string name;     // the expectation's name
-  std::string reason;   // its one-line reason from summary.json
+  std::string name;    // the expectation's name
+  std::string reason;  // its one-line reason from summary.json
 };
 
 /// One scenario of the suite.
 struct SuiteRow {
-  int64_t index = 0;              // position in the whole sorted selection (all shards)
-  std::string name;               // the scenario's name: its output folder and testcase name
-  std::string file;               // the scenario file, as given
+  int64_t index = 0;  // position in the whole sorted selection (all shards)
+  std::string name;   // the scenario's name: its output folder and testcase name
+  std::string file;   // the scenario file, as given
   Outcome outcome = Outcome::kError;
-  int exit_code = -1;             // of `hyperdog run`; -1: not run, or killed by a signal
-  int signal = 0;                 // the signal that killed the run (a crash), 0: none
-  double sim_time_s = 0.0;        // simulated time (0 without a summary)
-  double wall_time_s = 0.0;       // the run's process, start to exit
+  int exit_code = -1;                       // of `hyperdog run`; -1: not run, or killed by a signal
+  int signal = 0;                           // the signal that killed the run (a crash), 0: none
+  double sim_time_s = 0.0;                  // simulated time (0 without a summary)
+  double wall_time_s = 0.0;                 // the run's process, start to exit
   std::vector<FailedExpectation> failures;  // kFail: every failed expectation, file order
-  std::string error;              // kError: one line (bad scenario, crash, run error)
-  std::string log_tail;           // kError: the last lines of run.log (empty if not run)
+  std::string error;                        // kError: one line (bad scenario, crash, run error)
+  std::string log_tail;                     // kError: the last lines of run.log (empty if not run)
 };
 
 /// A suite run or a merge of shards. Rows are sorted by index.
 struct SuiteReport {
-  int shard_index = 1;            // K of --shard K/N (a merge: 1)
-  int shard_count = 1;            // N (a merge: 1)
-  int64_t selection_size = 0;     // scenarios in the whole selection, every shard
-  int jobs = 1;                   // runs at once (a merge: the largest of the shards')
-  double wall_time_s = 0.0;       // first start to last exit (a merge: the shards' sum)
-  int shards_merged = 0;          // 0: a suite run; else the number of shard files merged
+  int shard_index = 1;                // K of --shard K/N (a merge: 1)
+  int shard_count = 1;                // N (a merge: 1)
+  int64_t selection_size = 0;         // scenarios in the whole selection, every shard
+  int jobs = 1;                       // runs at once (a merge: the largest of the shards')
+  double wall_time_s = 0.0;           // first start to last exit (a merge: the shards' sum)
+  int shards_merged = 0;              // 0: a suite run; else the number of shard files merged
   double longest_shard_wall_s = 0.0;  // a merge: the slowest shard's wall time
   std::vector<SuiteRow> rows;
 };
@@ -55,7 +55,7 @@ struct SuiteTotals {
   int passed = 0;
   int failed = 0;
   int errors = 0;
-  double sim_time_s = 0.0;        // sum over the rows
+  double sim_time_s = 0.0;  // sum over the rows
 };
 SuiteTotals totals(const SuiteReport& r);
 

@@ -16,10 +16,14 @@ namespace {
 
 const char* gait_name(controller::GaitType g) {
   switch (g) {
-    case controller::GaitType::kGiveHand: return "give hand";
-    case controller::GaitType::kTrot: return "trot";
-    case controller::GaitType::kWalk: return "walk";
-    case controller::GaitType::kShortTrot: return "short trot";
+    case controller::GaitType::kGiveHand:
+      return "give hand";
+    case controller::GaitType::kTrot:
+      return "trot";
+    case controller::GaitType::kWalk:
+      return "walk";
+    case controller::GaitType::kShortTrot:
+      return "short trot";
   }
   return "?";
 }
@@ -104,6 +108,8 @@ void RunRecorder::finish() {
   if (impl_->video) impl_->video->close();
 }
 
-int64_t RunRecorder::frames() const { return impl_->frames; }
+int64_t RunRecorder::frames() const {
+  return impl_->frames;
+}
 
 }  // namespace hyperdog::sim

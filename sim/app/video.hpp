@@ -11,9 +11,9 @@
 namespace hyperdog::sim {
 
 struct VideoArgs {
-  std::string video_path;           // H.264 MP4; empty: none
-  std::string frames_dir;           // PNG frames; empty: none
-  render::RenderOptions render;     // size, camera, fps, shadows, anti-aliasing
+  std::string video_path;        // H.264 MP4; empty: none
+  std::string frames_dir;        // PNG frames; empty: none
+  render::RenderOptions render;  // size, camera, fps, shadows, anti-aliasing
   bool wanted() const { return !video_path.empty() || !frames_dir.empty(); }
 };
 

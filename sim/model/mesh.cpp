@@ -2,9 +2,9 @@
 
 #include "sim/model/mesh.hpp"
 
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
 #include "sim/model/model_error.hpp"
 
@@ -12,9 +12,8 @@ namespace hyperdog::sim {
 
 TriangleMesh load_mesh(const std::string& path, const Eigen::Vector3d& scale) {
   Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals |
-                aiProcess_PreTransformVertices);
+  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                                     aiProcess_GenSmoothNormals | aiProcess_PreTransformVertices);
   if (!scene || !scene->mRootNode || scene->mNumMeshes == 0)
     throw ModelError(path + ": cannot load mesh: " + importer.GetErrorString());
   TriangleMesh out;

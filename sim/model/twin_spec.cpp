@@ -33,7 +33,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kPca9685Channels = 16;
 constexpr int kPca9685Counts = 4096;
-constexpr int kPca9685MinPrescale = 3;    // datasheet: PRE_SCALE register minimum
+constexpr int kPca9685MinPrescale = 3;  // datasheet: PRE_SCALE register minimum
 constexpr int kPca9685MaxPrescale = 255;
 using controller::kLegNames;
 
@@ -44,9 +44,7 @@ struct Bound {
   bool lo_open = false;  // lo itself not allowed
   bool hi_open = false;
 
-  bool contains(double v) const {
-    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-  }
+  bool contains(double v) const { return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi); }
   std::string text() const {
     std::ostringstream s;
     if (hi == kInf) {
@@ -166,17 +164,13 @@ class ElementReader {
     return e_->Attribute(name);
   }
 
-  static std::string missing(const char* name) {
-    return std::string("attribute '") + name + "' is missing";
-  }
+  static std::string missing(const char* name) { return std::string("attribute '") + name + "' is missing"; }
 
   static std::string quoted(const char* name, const char* value) {
     return std::string("attribute '") + name + "' = \"" + value + "\"";
   }
 
-  static std::string_view strip_plus(std::string_view s) {
-    return (!s.empty() && s.front() == '+') ? s.substr(1) : s;
-  }
+  static std::string_view strip_plus(std::string_view s) { return (!s.empty() && s.front() == '+') ? s.substr(1) : s; }
 
   double checked_number(const char* name, const char* v, Bound bound) const {
     const std::string_view s = strip_plus(trim(v));
@@ -350,13 +344,13 @@ void check_servos(TwinSpec& spec) {
     by_channel[s.channel] = &s;
     for (size_t j = 0; j < i; ++j) {
       if (spec.servos[j].joint == s.joint) {
-        throw_model_error(s.source, "duplicate servo for joint (first on line " +
-                                        std::to_string(spec.servos[j].source.line) + ")");
+        throw_model_error(
+            s.source, "duplicate servo for joint (first on line " + std::to_string(spec.servos[j].source.line) + ")");
       }
     }
     if (s.max_us >= period_us) {
-      throw_model_error(s.source, "attribute 'max_us' must be shorter than the PWM period " +
-                                      std::to_string(period_us) + " us");
+      throw_model_error(s.source,
+                        "attribute 'max_us' must be shorter than the PWM period " + std::to_string(period_us) + " us");
     }
   }
   if (spec.servos.size() != kNumServos) {
@@ -376,8 +370,8 @@ void check_legs(TwinSpec& spec) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const LegSpec& l = spec.legs[leg];
     if (l.name != kLegNames[leg]) {
-      throw_model_error(l.source, std::string("leg ") + std::to_string(leg) + " must be named \"" +
-                                      kLegNames[leg] + "\" (order FR, FL, BR, BL)");
+      throw_model_error(l.source, std::string("leg ") + std::to_string(leg) + " must be named \"" + kLegNames[leg] +
+                                      "\" (order FR, FL, BR, BL)");
     }
     const std::string* joints[kServosPerLeg] = {&l.hip_joint, &l.upper_joint, &l.lower_joint};
     for (int k = 0; k < kServosPerLeg; ++k) {
@@ -414,8 +408,8 @@ void check_paws(TwinSpec& spec) {
     ordered.push_back(spec.paws[found]);
   }
   for (const PawSpec& p : spec.paws) {
-    const bool used = std::any_of(spec.legs.begin(), spec.legs.end(),
-                                  [&](const LegSpec& l) { return l.paw_joint == p.joint; });
+    const bool used =
+        std::any_of(spec.legs.begin(), spec.legs.end(), [&](const LegSpec& l) { return l.paw_joint == p.joint; });
     if (!used) throw_model_error(p.source, "paw joint is not any <leg>'s paw_joint");
   }
   spec.paws = std::move(ordered);
@@ -482,9 +476,11 @@ TwinSpec parse_document(XMLDocument& doc, const std::string& file) {
 
   // Required singletons.
   const std::string twin_where = file + ":" + std::to_string(twin->GetLineNum()) + ": element <twin>: ";
-  const std::pair<bool, const char*> singletons[] = {
-      {seen_pwm, "pwm"}, {seen_battery, "battery"}, {seen_imu, "imu"},
-      {seen_current, "current_sensor"}, {seen_gait, "gait"}};
+  const std::pair<bool, const char*> singletons[] = {{seen_pwm, "pwm"},
+                                                     {seen_battery, "battery"},
+                                                     {seen_imu, "imu"},
+                                                     {seen_current, "current_sensor"},
+                                                     {seen_gait, "gait"}};
   for (const auto& [seen, tag] : singletons) {
     if (!seen) throw ModelError(twin_where + "missing required child <" + tag + ">");
   }

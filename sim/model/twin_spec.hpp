@@ -46,24 +46,24 @@ struct ServoTypeSpec {
   double stall_torque_Nm = 0;            // at nominal_voltage_V, output shaft
   double no_load_speed_s_per_60deg = 0;  // at nominal_voltage_V
   double nominal_voltage_V = 0;
-  double idle_current_A = 0;             // electronics, drawn whenever powered
-  double current_limit_A = 0;            // optional motor current clamp (paper's 2.5 A)
+  double idle_current_A = 0;   // electronics, drawn whenever powered
+  double current_limit_A = 0;  // optional motor current clamp (paper's 2.5 A)
   bool current_limit_enabled = false;
-  double deadband_deg = 0;               // no drive for |error| below it
-  double full_drive_error_deg = 0;       // full drive for |error| above it
-  double gear_friction_Nm = 0;           // Coulomb friction at the output
-  double pot_resolution_deg = 0;         // feedback potentiometer step
-  double pot_noise_deg = 0;              // optional (default 0): feedback noise, 1 sigma
+  double deadband_deg = 0;          // no drive for |error| below it
+  double full_drive_error_deg = 0;  // full drive for |error| above it
+  double gear_friction_Nm = 0;      // Coulomb friction at the output
+  double pot_resolution_deg = 0;    // feedback potentiometer step
+  double pot_noise_deg = 0;         // optional (default 0): feedback noise, 1 sigma
   double mass_kg = 0;
 };
 
 /// <pwm>: the PWM driver between the MCU and the servos.
 struct PwmSpec {
   SpecSource source;
-  std::string chip;            // "PCA9685" (the only one modelled)
+  std::string chip;  // "PCA9685" (the only one modelled)
   double oscillator_Hz = 0;
   double frequency_Hz = 0;
-  int resolution_counts = 0;   // counts per period (4096 for 12 bit)
+  int resolution_counts = 0;  // counts per period (4096 for 12 bit)
 };
 
 /// How a servo's angle relates to its joint's angle.
@@ -76,9 +76,9 @@ enum class Linkage {
 struct ServoSpec {
   SpecSource source;
   std::string joint;
-  std::string type;         // a ServoTypeSpec::name
-  int type_index = -1;      // index into TwinSpec::servo_types
-  int channel = -1;         // PCA9685 channel, 0..15
+  std::string type;     // a ServoTypeSpec::name
+  int type_index = -1;  // index into TwinSpec::servo_types
+  int channel = -1;     // PCA9685 channel, 0..15
   Linkage linkage = Linkage::kDirect;
   std::string upper_joint;  // kKnee only
   double center_us = 0;     // pulse at center_deg
@@ -104,10 +104,10 @@ struct PawSpec {
 struct BatterySpec {
   SpecSource source;
   double capacity_Ah = 0;
-  double full_V = 0;                   // open-circuit voltage at SOC 1
-  double empty_V = 0;                  // open-circuit voltage at SOC 0
+  double full_V = 0;   // open-circuit voltage at SOC 1
+  double empty_V = 0;  // open-circuit voltage at SOC 0
   double internal_resistance_ohm = 0;
-  double initial_soc = 0;              // 0..1
+  double initial_soc = 0;  // 0..1
 };
 
 /// <imu>: the body IMU.
@@ -123,9 +123,9 @@ struct ImuSpec {
 /// <current_sensor>: one per servo, all alike.
 struct CurrentSensorSpec {
   SpecSource source;
-  double range_A = 0;   // bipolar full scale: -range_A .. +range_A
+  double range_A = 0;  // bipolar full scale: -range_A .. +range_A
   int adc_bits = 0;
-  double noise_A = 0;   // 1 sigma per sample
+  double noise_A = 0;  // 1 sigma per sample
 };
 
 /// <leg>: the controller's names for one leg.
@@ -153,12 +153,12 @@ struct TwinSpec {
   int version = 0;
   std::vector<ServoTypeSpec> servo_types;
   PwmSpec pwm;
-  std::vector<ServoSpec> servos;   // 12, index = channel
-  std::vector<PawSpec> paws;       // 4, leg order
+  std::vector<ServoSpec> servos;  // 12, index = channel
+  std::vector<PawSpec> paws;      // 4, leg order
   BatterySpec battery;
   ImuSpec imu;
   CurrentSensorSpec current_sensor;
-  std::vector<LegSpec> legs;       // 4, leg order
+  std::vector<LegSpec> legs;  // 4, leg order
   GaitSpec gait;
 
   /// The servo type of a servo.

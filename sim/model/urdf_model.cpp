@@ -61,7 +61,9 @@ class ScopedHandler {
   throw ModelError(os.str());
 }
 
-std::string in_quotes(const std::string& s) { return "'" + s + "'"; }
+std::string in_quotes(const std::string& s) {
+  return "'" + s + "'";
+}
 
 // Structure of the tree from the raw XML: names, parents, one root, no cycles.
 ElementLines check_structure(const tinyxml2::XMLDocument& doc, const std::string& path) {
@@ -96,8 +98,9 @@ ElementLines check_structure(const tinyxml2::XMLDocument& doc, const std::string
     const std::string child = link_of("child");
     if (parent == child) fail(path, line, "joint " + in_quotes(jn) + ": parent and child are the same link");
     if (parent_of.count(child))
-      fail(path, line, "link " + in_quotes(child) + " has two parent joints: " + in_quotes(parent_of[child]) +
-                           " and " + in_quotes(jn));
+      fail(path, line,
+           "link " + in_quotes(child) + " has two parent joints: " + in_quotes(parent_of[child]) + " and " +
+               in_quotes(jn));
     parent_of[child] = jn;
     link_parent_link[child] = parent;
   }
@@ -107,7 +110,8 @@ ElementLines check_structure(const tinyxml2::XMLDocument& doc, const std::string
     if (!parent_of.count(link)) roots.push_back(link);
   if (roots.size() > 1)
     fail(path, lines.link_line[roots[1]],
-         "two root links: " + in_quotes(roots[0]) + " and " + in_quotes(roots[1]) + " (every link but one needs a parent joint)");
+         "two root links: " + in_quotes(roots[0]) + " and " + in_quotes(roots[1]) +
+             " (every link but one needs a parent joint)");
   for (const auto& [link, line] : lines.link_line) {
     std::set<std::string> seen;
     std::string at = link;
@@ -124,11 +128,14 @@ ElementLines check_structure(const tinyxml2::XMLDocument& doc, const std::string
 Eigen::Isometry3d to_isometry(const urdf::Pose& p) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
-  t.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
+  t.linear() =
+      Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
   return t;
 }
 
-bool finite(const Eigen::Isometry3d& t) { return t.matrix().allFinite(); }
+bool finite(const Eigen::Isometry3d& t) {
+  return t.matrix().allFinite();
+}
 
 // package://NAME/REST, file://ABS, or a path relative to the URDF's folder.
 std::string resolve_mesh(const std::string& uri, const std::string& dir) {
@@ -222,9 +229,11 @@ void check_joint(const JointSpec& j, const std::string& path) {
   if (j.has_position_limits) {
     if (!std::isfinite(j.lower) || !std::isfinite(j.upper)) fail(path, j.line, what + ": limits must be finite");
     if (j.lower > j.upper)
-      fail(path, j.line, what + ": lower limit " + std::to_string(j.lower) + " > upper limit " + std::to_string(j.upper));
+      fail(path, j.line,
+           what + ": lower limit " + std::to_string(j.lower) + " > upper limit " + std::to_string(j.upper));
   }
-  for (auto [v, field] : {std::pair{j.effort, "effort"}, {j.velocity, "velocity"}, {j.damping, "damping"}, {j.friction, "friction"}})
+  for (auto [v, field] :
+       {std::pair{j.effort, "effort"}, {j.velocity, "velocity"}, {j.damping, "damping"}, {j.friction, "friction"}})
     if (!(std::isfinite(v) && v >= 0.0)) fail(path, j.line, what + ": " + field + " must be finite and >= 0");
 }
 
@@ -232,10 +241,14 @@ void check_joint(const JointSpec& j, const std::string& path) {
 
 const char* to_string(JointType type) {
   switch (type) {
-    case JointType::kRevolute: return "revolute";
-    case JointType::kContinuous: return "continuous";
-    case JointType::kPrismatic: return "prismatic";
-    case JointType::kFixed: return "fixed";
+    case JointType::kRevolute:
+      return "revolute";
+    case JointType::kContinuous:
+      return "continuous";
+    case JointType::kPrismatic:
+      return "prismatic";
+    case JointType::kFixed:
+      return "fixed";
   }
   return "?";
 }
@@ -306,7 +319,9 @@ ModelSpec parse_urdf(const std::string& xml, const std::string& path) {
       fail(path, 0, std::string("invalid URDF: ") + e.what());
     }
   }
-  if (!urdf) fail(path, 0, "invalid URDF: " + (handler.errors().empty() ? std::string("rejected by urdfdom") : handler.errors()));
+  if (!urdf)
+    fail(path, 0,
+         "invalid URDF: " + (handler.errors().empty() ? std::string("rejected by urdfdom") : handler.errors()));
 
   ModelSpec m;
   m.name = urdf->getName();
@@ -321,11 +336,21 @@ ModelSpec parse_urdf(const std::string& xml, const std::string& path) {
     j.name = jn;
     j.line = lines.joint_line.at(jn);
     switch (uj->type) {
-      case urdf::Joint::REVOLUTE: j.type = JointType::kRevolute; break;
-      case urdf::Joint::CONTINUOUS: j.type = JointType::kContinuous; break;
-      case urdf::Joint::PRISMATIC: j.type = JointType::kPrismatic; break;
-      case urdf::Joint::FIXED: j.type = JointType::kFixed; break;
-      default: fail(path, j.line, "joint " + in_quotes(jn) + ": type not supported (use revolute, continuous, prismatic or fixed)");
+      case urdf::Joint::REVOLUTE:
+        j.type = JointType::kRevolute;
+        break;
+      case urdf::Joint::CONTINUOUS:
+        j.type = JointType::kContinuous;
+        break;
+      case urdf::Joint::PRISMATIC:
+        j.type = JointType::kPrismatic;
+        break;
+      case urdf::Joint::FIXED:
+        j.type = JointType::kFixed;
+        break;
+      default:
+        fail(path, j.line,
+             "joint " + in_quotes(jn) + ": type not supported (use revolute, continuous, prismatic or fixed)");
     }
     j.origin = to_isometry(uj->parent_to_joint_origin_transform);
     j.axis = Eigen::Vector3d(uj->axis.x, uj->axis.y, uj->axis.z);
@@ -381,7 +406,9 @@ ModelSpec parse_urdf(const std::string& xml, const std::string& path) {
       VisualSpec vs;
       vs.shape = convert_geometry(v->geometry, v->origin, m.directory, path, l.line, what + " visual");
       vs.material = v->material_name;
-      if (v->material) vs.rgba = Eigen::Vector4d(v->material->color.r, v->material->color.g, v->material->color.b, v->material->color.a);
+      if (v->material)
+        vs.rgba =
+            Eigen::Vector4d(v->material->color.r, v->material->color.g, v->material->color.b, v->material->color.a);
       l.visuals.push_back(vs);
     }
     const int index = static_cast<int>(m.links.size());

@@ -18,58 +18,58 @@ enum class ShapeType { kBox, kCylinder, kSphere, kMesh };
 struct ShapeSpec {
   ShapeType type = ShapeType::kBox;
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // shape frame in link frame
-  Eigen::Vector3d box_size_m = Eigen::Vector3d::Zero();        // full edge lengths (box)
-  double radius_m = 0.0;                                       // cylinder, sphere
-  double length_m = 0.0;                                       // cylinder, along its z
-  std::string mesh_path;                                       // absolute, resolved (mesh)
-  Eigen::Vector3d mesh_scale = Eigen::Vector3d::Ones();        // per-axis scale (mesh)
+  Eigen::Vector3d box_size_m = Eigen::Vector3d::Zero();      // full edge lengths (box)
+  double radius_m = 0.0;                                     // cylinder, sphere
+  double length_m = 0.0;                                     // cylinder, along its z
+  std::string mesh_path;                                     // absolute, resolved (mesh)
+  Eigen::Vector3d mesh_scale = Eigen::Vector3d::Ones();      // per-axis scale (mesh)
 };
 
 /// A visual element: a shape and its material colour.
 struct VisualSpec {
   ShapeSpec shape;
-  std::string material;                                 // material name, may be empty
+  std::string material;                                        // material name, may be empty
   Eigen::Vector4d rgba = Eigen::Vector4d(0.7, 0.7, 0.7, 1.0);  // colour, 0..1
 };
 
 struct LinkSpec {
   std::string name;
-  int line = 0;                  // line of <link> in the file
-  bool has_inertial = false;     // false: massless frame (only valid behind a fixed joint)
+  int line = 0;               // line of <link> in the file
+  bool has_inertial = false;  // false: massless frame (only valid behind a fixed joint)
   double mass_kg = 0.0;
   Eigen::Isometry3d inertial_origin = Eigen::Isometry3d::Identity();  // COM frame in link frame
-  Eigen::Matrix3d inertia_kgm2 = Eigen::Matrix3d::Zero();  // about the COM, in inertial-frame axes
+  Eigen::Matrix3d inertia_kgm2 = Eigen::Matrix3d::Zero();             // about the COM, in inertial-frame axes
   std::vector<ShapeSpec> collisions;
   std::vector<VisualSpec> visuals;
-  int parent_joint = -1;         // index into ModelSpec::joints; -1 for the root
-  std::vector<int> child_joints; // in document order
+  int parent_joint = -1;          // index into ModelSpec::joints; -1 for the root
+  std::vector<int> child_joints;  // in document order
 };
 
 struct JointSpec {
   std::string name;
-  int line = 0;                  // line of <joint> in the file
+  int line = 0;  // line of <joint> in the file
   JointType type = JointType::kFixed;
-  int parent_link = -1;          // index into ModelSpec::links
+  int parent_link = -1;  // index into ModelSpec::links
   int child_link = -1;
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // child frame in parent frame at q = 0
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();           // unit, in the child (joint) frame
-  bool has_position_limits = false;  // revolute, prismatic
-  double lower = 0.0;            // rad or m
-  double upper = 0.0;            // rad or m
-  double effort = 0.0;           // N·m or N; 0 = not given
-  double velocity = 0.0;         // rad/s or m/s; 0 = not given
-  double damping = 0.0;          // N·m·s/rad or N·s/m
-  double friction = 0.0;         // N·m or N (Coulomb)
+  bool has_position_limits = false;                          // revolute, prismatic
+  double lower = 0.0;                                        // rad or m
+  double upper = 0.0;                                        // rad or m
+  double effort = 0.0;                                       // N·m or N; 0 = not given
+  double velocity = 0.0;                                     // rad/s or m/s; 0 = not given
+  double damping = 0.0;                                      // N·m·s/rad or N·s/m
+  double friction = 0.0;                                     // N·m or N (Coulomb)
 };
 
 /// A whole model. Links are stored in depth-first order from the root (children in
 /// document order), so a parent always comes before its children.
 struct ModelSpec {
   std::string name;
-  std::string path;              // the file it came from (as given)
-  std::string directory;         // its folder, for resolving relative paths
-  std::vector<LinkSpec> links;   // links[0] is the root
-  std::vector<JointSpec> joints; // in document order
+  std::string path;               // the file it came from (as given)
+  std::string directory;          // its folder, for resolving relative paths
+  std::vector<LinkSpec> links;    // links[0] is the root
+  std::vector<JointSpec> joints;  // in document order
 
   /// Index of the link or joint with that name, or -1.
   int find_link(const std::string& name) const;

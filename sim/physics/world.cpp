@@ -33,8 +33,12 @@ constexpr int kStaticGroup = btBroadphaseProxy::StaticFilter;
 constexpr int kDynamicGroup = btBroadphaseProxy::DefaultFilter;
 constexpr int kRobotGroup = 1 << 6;
 
-btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
-Eigen::Vector3d eig(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
+btVector3 bt(const Eigen::Vector3d& v) {
+  return btVector3(v.x(), v.y(), v.z());
+}
+Eigen::Vector3d eig(const btVector3& v) {
+  return Eigen::Vector3d(v.x(), v.y(), v.z());
+}
 
 btMatrix3x3 bt(const Eigen::Matrix3d& m) {
   return btMatrix3x3(m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2));
@@ -45,7 +49,9 @@ Eigen::Matrix3d eig(const btMatrix3x3& m) {
     for (int j = 0; j < 3; ++j) r(i, j) = m[i][j];
   return r;
 }
-btTransform bt(const Eigen::Isometry3d& t) { return btTransform(bt(Eigen::Matrix3d(t.linear())), bt(Eigen::Vector3d(t.translation()))); }
+btTransform bt(const Eigen::Isometry3d& t) {
+  return btTransform(bt(Eigen::Matrix3d(t.linear())), bt(Eigen::Vector3d(t.translation())));
+}
 Eigen::Isometry3d eig(const btTransform& t) {
   Eigen::Isometry3d r = Eigen::Isometry3d::Identity();
   r.linear() = eig(t.getBasis());
@@ -162,8 +168,8 @@ World::World(const WorldParams& params) : params_(params), impl_(std::make_uniqu
   info.m_solverMode = SOLVER_USE_WARMSTARTING | SOLVER_USE_2_FRICTION_DIRECTIONS |
                       SOLVER_ENABLE_FRICTION_DIRECTION_CACHING | SOLVER_USE_ARTICULATED_WARMSTARTING;
   if (!params.cone_friction) info.m_solverMode |= SOLVER_DISABLE_IMPLICIT_CONE_FRICTION;
-  info.m_splitImpulse = false;          // multibody contacts use Baumgarte (erp2) correction
-  info.m_minimumSolverBatchSize = 1;    // solve each island on its own, in a fixed order
+  info.m_splitImpulse = false;        // multibody contacts use Baumgarte (erp2) correction
+  info.m_minimumSolverBatchSize = 1;  // solve each island on its own, in a fixed order
   Impl& i = *impl_;
   i.ground.setCollisionShape(&i.ground_shape);
   i.ground.setFriction(params.ground_friction);
@@ -171,7 +177,9 @@ World::World(const WorldParams& params) : params_(params), impl_(std::make_uniqu
   i.set_ground(params.ground_plane, kDynamicGroup | kRobotGroup);
 }
 
-btMultiBodyDynamicsWorld& World::bullet() { return impl_->world; }
+btMultiBodyDynamicsWorld& World::bullet() {
+  return impl_->world;
+}
 
 // Terrain: boxes, then grids, each a static object in the order given.
 void World::add_terrain(const TerrainSpec& terrain) {
@@ -256,28 +264,28 @@ int World::set_surface_friction(const std::string& surface, double friction) {
 
 // One rigid body of the multibody: a moving link with its fixed-joint descendants merged in.
 struct BodyFrame {
-  int anchor_link = 0;                                               // the moving link
-  Eigen::Isometry3d com_in_anchor = Eigen::Isometry3d::Identity();   // principal COM frame
+  int anchor_link = 0;                                              // the moving link
+  Eigen::Isometry3d com_in_anchor = Eigen::Isometry3d::Identity();  // principal COM frame
   double mass_kg = 0.0;
-  Eigen::Vector3d principal_inertia = Eigen::Vector3d::Zero();       // kg·m², in the COM frame
+  Eigen::Vector3d principal_inertia = Eigen::Vector3d::Zero();  // kg·m², in the COM frame
 };
 
 struct Robot::Impl {
   btMultiBodyDynamicsWorld* world = nullptr;
   double dt_s = 0.001;
   std::unique_ptr<btMultiBody> mb;
-  std::vector<BodyFrame> bodies;                 // bodies[0] is the base; body b > 0 is Bullet link b-1
-  std::vector<int> body_of_link;                 // ModelSpec link -> body
-  std::vector<Eigen::Isometry3d> link_in_anchor; // ModelSpec link frame in its body's anchor frame
-  std::vector<int> body_of_joint;                // ModelSpec joint -> child body, -1 if fixed
-  std::vector<double> damping;                   // per ModelSpec joint [N·m·s/rad or N·s/m]
-  std::vector<double> friction;                  // per ModelSpec joint [N·m or N]
+  std::vector<BodyFrame> bodies;                  // bodies[0] is the base; body b > 0 is Bullet link b-1
+  std::vector<int> body_of_link;                  // ModelSpec link -> body
+  std::vector<Eigen::Isometry3d> link_in_anchor;  // ModelSpec link frame in its body's anchor frame
+  std::vector<int> body_of_joint;                 // ModelSpec joint -> child body, -1 if fixed
+  std::vector<double> damping;                    // per ModelSpec joint [N·m·s/rad or N·s/m]
+  std::vector<double> friction;                   // per ModelSpec joint [N·m or N]
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
-  std::vector<NearLimitConstraint*> limit;       // per ModelSpec joint, null without limits
-  std::vector<Eigen::Vector3d> contact_force;    // per body, last step [N]
-  std::vector<char> contact;                     // per body, last step
+  std::vector<NearLimitConstraint*> limit;     // per ModelSpec joint, null without limits
+  std::vector<Eigen::Vector3d> contact_force;  // per body, last step [N]
+  std::vector<char> contact;                   // per body, last step
   // Scratch for forward kinematics, sized once.
   mutable std::vector<btVector3> scratch_omega, scratch_vel;  // per body, local frames
   mutable btAlignedObjectArray<btQuaternion> scratch_q;
@@ -326,10 +334,12 @@ Robot::Robot(const ModelSpec& model, World& world, bool fixed_base) : model_(mod
   for (size_t l = 0; l < nl; ++l) {
     BodyFrame& b = r.bodies[r.body_of_link[l]];
     b.mass_kg += m.links[l].mass_kg;
-    first_moment[r.body_of_link[l]] += m.links[l].mass_kg * (r.link_in_anchor[l] * m.links[l].inertial_origin).translation();
+    first_moment[r.body_of_link[l]] +=
+        m.links[l].mass_kg * (r.link_in_anchor[l] * m.links[l].inertial_origin).translation();
   }
   std::vector<Eigen::Matrix3d> inertia(r.bodies.size(), Eigen::Matrix3d::Zero());
-  for (size_t b = 0; b < r.bodies.size(); ++b) r.bodies[b].com_in_anchor.translation() = first_moment[b] / r.bodies[b].mass_kg;
+  for (size_t b = 0; b < r.bodies.size(); ++b)
+    r.bodies[b].com_in_anchor.translation() = first_moment[b] / r.bodies[b].mass_kg;
   for (size_t l = 0; l < nl; ++l) {
     if (!m.links[l].has_inertial) continue;
     const int b = r.body_of_link[l];
@@ -367,8 +377,10 @@ Robot::Robot(const ModelSpec& model, World& world, bool fixed_base) : model_(mod
     const Eigen::Isometry3d& parent_com = r.bodies[pb].com_in_anchor;
     const Eigen::Matrix3d child_com_rot = joint_in_parent_anchor.linear() * child.com_in_anchor.linear();
     const btQuaternion rot_parent_to_this = bt_quat(child_com_rot.transpose() * parent_com.linear());
-    const btVector3 parent_com_to_pivot = bt(Eigen::Vector3d(parent_com.inverse() * joint_in_parent_anchor.translation()));
-    const btVector3 pivot_to_com = bt(Eigen::Vector3d(child.com_in_anchor.linear().transpose() * child.com_in_anchor.translation()));
+    const btVector3 parent_com_to_pivot =
+        bt(Eigen::Vector3d(parent_com.inverse() * joint_in_parent_anchor.translation()));
+    const btVector3 pivot_to_com =
+        bt(Eigen::Vector3d(child.com_in_anchor.linear().transpose() * child.com_in_anchor.translation()));
     const btVector3 axis = bt(Eigen::Vector3d(child.com_in_anchor.linear().transpose() * j.axis));
     const int li = static_cast<int>(b) - 1;
     if (j.type == JointType::kPrismatic)
@@ -418,11 +430,15 @@ Robot& World::add_robot(const ModelSpec& model, const RobotOptions& options) {
   std::map<std::string, btConvexHullShape*> hulls;
   auto make_shape = [&](const ShapeSpec& s) -> btCollisionShape* {
     switch (s.type) {
-      case ShapeType::kBox: r.shapes.push_back(std::make_unique<btBoxShape>(bt(Eigen::Vector3d(s.box_size_m / 2)))); break;
+      case ShapeType::kBox:
+        r.shapes.push_back(std::make_unique<btBoxShape>(bt(Eigen::Vector3d(s.box_size_m / 2))));
+        break;
       case ShapeType::kCylinder:
         r.shapes.push_back(std::make_unique<btCylinderShapeZ>(btVector3(s.radius_m, s.radius_m, s.length_m / 2)));
         break;
-      case ShapeType::kSphere: r.shapes.push_back(std::make_unique<btSphereShape>(s.radius_m)); break;
+      case ShapeType::kSphere:
+        r.shapes.push_back(std::make_unique<btSphereShape>(s.radius_m));
+        break;
       case ShapeType::kMesh: {
         // Moving links collide through the convex hull of their mesh.
         const TriangleMesh mesh = load_mesh(s.mesh_path, s.mesh_scale);
@@ -453,7 +469,8 @@ Robot& World::add_robot(const ModelSpec& model, const RobotOptions& options) {
     } else if (parts.size() == 1 && parts[0].first.isApprox(Eigen::Isometry3d::Identity(), 1e-12)) {
       shape = make_shape(*parts[0].second);
     } else {
-      auto compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false, static_cast<int>(parts.size()));
+      auto compound =
+          std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false, static_cast<int>(parts.size()));
       for (const auto& [pose, spec] : parts) compound->addChildShape(bt(pose), make_shape(*spec));
       r.shapes.push_back(std::move(compound));
       shape = r.shapes.back().get();
@@ -592,7 +609,9 @@ Eigen::Vector3d Robot::base_linear_velocity() const {
   return eig(impl_->mb->getBaseVel()) + w.cross(base_pose().translation() - com);
 }
 
-Eigen::Vector3d Robot::base_angular_velocity() const { return eig(impl_->mb->getBaseOmega()); }
+Eigen::Vector3d Robot::base_angular_velocity() const {
+  return eig(impl_->mb->getBaseOmega());
+}
 
 void Robot::set_base_pose(const Eigen::Isometry3d& pose) {
   impl_->mb->setBaseWorldTransform(bt(Eigen::Isometry3d(pose * impl_->bodies[0].com_in_anchor)));
@@ -629,7 +648,11 @@ Eigen::Vector3d Robot::link_point_velocity(int link, const Eigen::Vector3d& p) c
   return v + w.cross(p - com.translation());
 }
 
-Eigen::Vector3d Robot::contact_force(int link) const { return impl_->contact_force[impl_->body_of_link[link]]; }
-bool Robot::in_contact(int link) const { return impl_->contact[impl_->body_of_link[link]] != 0; }
+Eigen::Vector3d Robot::contact_force(int link) const {
+  return impl_->contact_force[impl_->body_of_link[link]];
+}
+bool Robot::in_contact(int link) const {
+  return impl_->contact[impl_->body_of_link[link]] != 0;
+}
 
 }  // namespace hyperdog::sim

@@ -17,24 +17,24 @@ namespace hyperdog::sim {
 
 /// Constant world settings. Each solver choice is explained in sim/README.md.
 struct WorldParams {
-  double timestep_s = 0.001;                                // fixed physics step (1 kHz)
+  double timestep_s = 0.001;  // fixed physics step (1 kHz)
   Eigen::Vector3d gravity_mps2 = Eigen::Vector3d(0, 0, -9.81);
-  int solver_iterations = 10;                               // sequential-impulse sweeps per step (at most)
-  double solver_residual = 1e-6;                            // stop sweeping below this squared residual
-  double contact_erp = 0.2;                                 // contact penetration correction per step
-  double joint_erp = 0.2;                                   // joint-limit violation correction per step
-  bool cone_friction = true;                                // implicit friction cone, not a pyramid
-  double ground_friction = 1.0;                             // Coulomb coefficient of the ground
-  double ground_restitution = 0.0;                          // no bounce
-  bool ground_plane = true;                                 // add the z = 0 plane
+  int solver_iterations = 10;       // sequential-impulse sweeps per step (at most)
+  double solver_residual = 1e-6;    // stop sweeping below this squared residual
+  double contact_erp = 0.2;         // contact penetration correction per step
+  double joint_erp = 0.2;           // joint-limit violation correction per step
+  bool cone_friction = true;        // implicit friction cone, not a pyramid
+  double ground_friction = 1.0;     // Coulomb coefficient of the ground
+  double ground_restitution = 0.0;  // no bounce
+  bool ground_plane = true;         // add the z = 0 plane
 };
 
 /// Per-robot build options.
 struct RobotOptions {
   Eigen::Isometry3d base_pose = Eigen::Isometry3d::Identity();  // root link frame in world at start
-  bool fixed_base = false;         // root link welded to the world (arms, pendulums, test rigs)
-  bool self_collision = false;     // collisions between the robot's own links (parent-child never)
-  double friction = 1.0;           // Coulomb coefficient of the robot's surfaces
+  bool fixed_base = false;      // root link welded to the world (arms, pendulums, test rigs)
+  bool self_collision = false;  // collisions between the robot's own links (parent-child never)
+  double friction = 1.0;        // Coulomb coefficient of the robot's surfaces
   double restitution = 0.0;
 };
 

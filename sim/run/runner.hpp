@@ -3,8 +3,8 @@
 // writes telemetry.csv while it goes and summary.json at the end.
 
 #include <Eigen/Geometry>
-#include <functional>
 #include <cstdint>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -24,8 +24,8 @@ class RunError : public std::runtime_error {
 };
 
 struct RunOptions {
-  std::string out_dir;              // created if missing
-  double telemetry_rate_Hz = 0.0;   // 0: the scenario's rate
+  std::string out_dir;             // created if missing
+  double telemetry_rate_Hz = 0.0;  // 0: the scenario's rate
   /// Runs the controller drive instead of controller::step when set: the firmware in the
   /// loop (sim/app/firmware_loop.hpp); the summary says `firmware_in_loop: true` then.
   ExternalControllerFactory external_controller;
@@ -48,7 +48,7 @@ struct RunResult {
   size_t telemetry_rows = 0;
   // Motion: base displacement and the slip of ground-contact links per stance phase.
   Eigen::Vector3d displacement_m = Eigen::Vector3d::Zero();
-  double distance_m = 0.0;          // horizontal
+  double distance_m = 0.0;  // horizontal
   size_t stance_phases = 0;
   double mean_slip_m = 0.0;
   double max_slip_m = 0.0;
@@ -57,8 +57,8 @@ struct RunResult {
   double energy_J = 0.0;
   double mean_power_W = 0.0;
   double mean_current_A = 0.0;
-  double projected_runtime_min = 0.0;   // full battery at this run's mean current
-  std::string observer_error;           // what the observer threw, empty if nothing
+  double projected_runtime_min = 0.0;  // full battery at this run's mean current
+  std::string observer_error;          // what the observer threw, empty if nothing
   // Expectations: each one's metric and verdict; passed when every one passed.
   std::vector<ExpectationResult> expectations;
   bool passed = true;

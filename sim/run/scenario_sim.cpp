@@ -13,14 +13,17 @@ namespace {
 
 Eigen::Isometry3d pose_from(const Eigen::Vector3d& p, const Eigen::Vector3d& rpy) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-                Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
+  t.linear() =
+      (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+       Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
   t.translation() = p;
   return t;
 }
 
-bool moving(const JointSpec& j) { return j.type != JointType::kFixed; }
+bool moving(const JointSpec& j) {
+  return j.type != JointType::kFixed;
+}
 
 // Lowest point of the ground-contact geometry at joint positions q, in the root link frame.
 double lowest_contact_z(const ModelSpec& m, const std::vector<double>& q) {

@@ -25,10 +25,10 @@ namespace hyperdog::sim {
 
 /// Per-joint PD hold (models without servo models): targets and gains from the scenario.
 struct JointHold {
-  std::vector<double> target;       // per ModelSpec joint [rad or m]
-  std::vector<double> kp;           // N·m/rad or N/m; 0 for fixed joints
-  std::vector<double> kd;           // N·m·s/rad or N·s/m
-  std::vector<double> effort;       // torque limit [N·m or N]; 0 = none
+  std::vector<double> target;  // per ModelSpec joint [rad or m]
+  std::vector<double> kp;      // N·m/rad or N/m; 0 for fixed joints
+  std::vector<double> kd;      // N·m·s/rad or N·s/m
+  std::vector<double> effort;  // torque limit [N·m or N]; 0 = none
 
   /// Torques for the current state, clamped to the effort limits, added to the robot.
   void apply(Robot& robot, std::vector<double>& torque_out) const;
@@ -36,11 +36,11 @@ struct JointHold {
 
 /// Rates of the tick, as whole numbers of physics steps.
 struct TickRates {
-  int64_t control_steps = 1;   // controller period (1 kHz)
-  int64_t pwm_steps = 20;      // servo PWM frame (50 Hz)
-  int64_t message_steps = 50;  // gamepad message (scenario's rate)
-  uint64_t dt_us = 1000;       // physics step [us]
-  int64_t pwm_phase_steps = 0; // PWM frames at steps = phase mod pwm_steps
+  int64_t control_steps = 1;    // controller period (1 kHz)
+  int64_t pwm_steps = 20;       // servo PWM frame (50 Hz)
+  int64_t message_steps = 50;   // gamepad message (scenario's rate)
+  uint64_t dt_us = 1000;        // physics step [us]
+  int64_t pwm_phase_steps = 0;  // PWM frames at steps = phase mod pwm_steps
 };
 
 class ScenarioSim {
@@ -108,7 +108,7 @@ class ScenarioSim {
   JointHold hold_;
   std::unique_ptr<HyperdogTwin> twin_;
   std::optional<TwinParams> twin_params_;
-  std::unique_ptr<Controller> controller_;      // parameters (and state, in-process)
+  std::unique_ptr<Controller> controller_;        // parameters (and state, in-process)
   std::unique_ptr<ExternalController> external_;  // replaces controller::step when given
   std::unique_ptr<DisturbancePlayer> disturbances_;
   std::array<controller::ServoCalibration, kNumServos> calibration_{};  // for servo holds

@@ -24,7 +24,7 @@ class StanceSlip {
   const std::vector<double>& slips() const { return slips_; }  // completed stance phases [m]
   double speed(size_t foot) const { return speed_[foot]; }     // slip speed now [m/s]
   size_t feet() const { return feet_.size(); }
-  int link(size_t foot) const { return feet_[foot]; }        // ModelSpec link index
+  int link(size_t foot) const { return feet_[foot]; }  // ModelSpec link index
   bool in_stance(size_t foot) const { return in_stance_[foot]; }
 
  private:

@@ -12,7 +12,9 @@ namespace hyperdog::sim {
 namespace {
 
 // Roll, pitch, yaw (R = Rz·Ry·Rx) of a rotation: the IMU model's convention.
-Eigen::Vector3d rpy_of(const Eigen::Matrix3d& r) { return roll_pitch_yaw_from(Eigen::Quaterniond(r)); }
+Eigen::Vector3d rpy_of(const Eigen::Matrix3d& r) {
+  return roll_pitch_yaw_from(Eigen::Quaterniond(r));
+}
 
 }  // namespace
 
@@ -28,7 +30,8 @@ bool CsvWriter::open(const std::string& path, const std::vector<std::string>& co
 
 void CsvWriter::end_row() {
   if (col_ != columns_)
-    throw std::logic_error("telemetry row has " + std::to_string(col_) + " values for " + std::to_string(columns_) + " columns");
+    throw std::logic_error("telemetry row has " + std::to_string(col_) + " values for " + std::to_string(columns_) +
+                           " columns");
   line_ += '\n';
   out_.write(line_.data(), static_cast<std::streamsize>(line_.size()));
   line_.clear();
@@ -38,11 +41,11 @@ void CsvWriter::end_row() {
   if (rows_ % 256 == 0) out_.flush();
 }
 
-
 TelemetryLayout::TelemetryLayout(const ScenarioSim& sim) {
   const ModelSpec& m = sim.model();
-  columns_ = {"t_s", "base_x_m", "base_y_m", "base_z_m", "base_roll_rad", "base_pitch_rad", "base_yaw_rad",
-              "base_vx_mps", "base_vy_mps", "base_vz_mps", "base_wx_radps", "base_wy_radps", "base_wz_radps"};
+  columns_ = {"t_s",          "base_x_m",    "base_y_m",    "base_z_m",    "base_roll_rad", "base_pitch_rad",
+              "base_yaw_rad", "base_vx_mps", "base_vy_mps", "base_vz_mps", "base_wx_radps", "base_wy_radps",
+              "base_wz_radps"};
   for (size_t j = 0; j < m.joints.size(); ++j)
     if (m.joints[j].type != JointType::kFixed) joints_.push_back(static_cast<int>(j));
   for (int j : joints_)
@@ -68,7 +71,8 @@ TelemetryLayout::TelemetryLayout(const ScenarioSim& sim) {
 void TelemetryLayout::write(const ScenarioSim& sim, CsvWriter& csv) const {
   const Robot& robot = sim.robot();
   const Eigen::Isometry3d pose = robot.base_pose();
-  const Eigen::Vector3d rpy = rpy_of(pose.linear()), v = robot.base_linear_velocity(), w = robot.base_angular_velocity();
+  const Eigen::Vector3d rpy = rpy_of(pose.linear()), v = robot.base_linear_velocity(),
+                        w = robot.base_angular_velocity();
   csv.add(sim.world().time_s());
   for (int i = 0; i < 3; ++i) csv.add(pose.translation()[i]);
   for (int i = 0; i < 3; ++i) csv.add(rpy[i]);

@@ -53,8 +53,8 @@ class TelemetryLayout {
 
  private:
   std::vector<std::string> columns_;
-  std::vector<int> joints_;   // ModelSpec indices of the moving joints
-  std::vector<int> feet_;     // ModelSpec indices of the contact links
+  std::vector<int> joints_;  // ModelSpec indices of the moving joints
+  std::vector<int> feet_;    // ModelSpec indices of the contact links
 };
 
 }  // namespace hyperdog::sim

@@ -153,8 +153,9 @@ void read_disturbances(YamlMap& top, Scenario& s) {
     // Each entry is a one-key map naming its kind.
     const std::string entry = top.full("disturbances[" + std::to_string(i) + "]");
     YamlMap e(list[i], top.file(), entry);
-    const std::string kind = e.only_key({"push", "payload", "friction", "servo_fault", "imu_fault"},
-                                        "an entry needs exactly one of push, payload, friction, servo_fault, imu_fault");
+    const std::string kind =
+        e.only_key({"push", "payload", "friction", "servo_fault", "imu_fault"},
+                   "an entry needs exactly one of push, payload, friction, servo_fault, imu_fault");
     YamlMap m = e.map(kind);
     const auto with_source = [&](auto v) {
       v.source = {entry + "." + kind, list[i].Mark().line + 1};

@@ -29,10 +29,10 @@ struct GamepadEvent {
   };
   double t_s = 0;
   Kind kind = Kind::kTap;
-  int index = 0;            // button or axis index
-  double value = 0;         // axis target, -1..1
-  double duration_s = 0;    // kHold, kRamp
-  int line = 0;             // in the scenario file
+  int index = 0;          // button or axis index
+  double value = 0;       // axis target, -1..1
+  double duration_s = 0;  // kHold, kRamp
+  int line = 0;           // in the scenario file
 };
 
 /// A window with no gamepad messages (the radio link is down).
@@ -42,8 +42,8 @@ struct LinkLoss {
 };
 
 struct GamepadTimeline {
-  double rate_Hz = 20.0;               // gamepad messages per second (ROS joy's autorepeat rate)
-  std::vector<GamepadEvent> events;    // ordered by t_s
+  double rate_Hz = 20.0;             // gamepad messages per second (ROS joy's autorepeat rate)
+  std::vector<GamepadEvent> events;  // ordered by t_s
   std::vector<LinkLoss> link_loss;
 
   /// The pad's state at time t_s (events at exactly t_s already applied).

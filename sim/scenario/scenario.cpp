@@ -45,9 +45,10 @@ int input_index(YamlMap& m, const YAML::Node& n, const std::string& key, bool ax
   }
   index = n.IsScalar() ? (axis ? axis_index(n.Scalar()) : button_index(n.Scalar())) : -1;
   if (index < 0)
-    m.fail(n, key, std::string("unknown ") + (axis ? "axis" : "button") + " '" + (n.IsScalar() ? n.Scalar() : "?") +
-                       (axis ? "' (left_x, left_y, lt, right_x, right_y, rt, dpad_x, dpad_y or 0..7)"
-                             : "' (a, b, x, y, lb, rb, back, start, guide, left_stick, right_stick or 0..10)"));
+    m.fail(n, key,
+           std::string("unknown ") + (axis ? "axis" : "button") + " '" + (n.IsScalar() ? n.Scalar() : "?") +
+               (axis ? "' (left_x, left_y, lt, right_x, right_y, rt, dpad_x, dpad_y or 0..7)"
+                     : "' (a, b, x, y, lb, rb, back, start, guide, left_stick, right_stick or 0..10)"));
   return index;
 }
 
@@ -68,12 +69,17 @@ void read_gamepad(YamlMap& top, GamepadTimeline& g, double duration_s) {
       ev.line = list[i].Mark().line + 1;
       ev.t_s = e.required_number("t");
       if (ev.t_s < 0.0) e.fail("t", "must be >= 0");
-      if (ev.t_s < last_t) e.fail("t", "events must be in time order (" + std::to_string(ev.t_s) + " s after " + std::to_string(last_t) + " s)");
-      if (ev.t_s > duration_s) e.fail("t", "is after the end of the run (duration_s " + std::to_string(duration_s) + ")");
+      if (ev.t_s < last_t)
+        e.fail("t", "events must be in time order (" + std::to_string(ev.t_s) + " s after " + std::to_string(last_t) +
+                        " s)");
+      if (ev.t_s > duration_s)
+        e.fail("t", "is after the end of the run (duration_s " + std::to_string(duration_s) + ")");
       last_t = ev.t_s;
       int kinds = 0;
-      for (const auto& [key, kind] : {std::pair{"tap", GamepadEvent::Kind::kTap}, {"hold", GamepadEvent::Kind::kHold},
-                                      {"press", GamepadEvent::Kind::kPress}, {"release", GamepadEvent::Kind::kRelease}}) {
+      for (const auto& [key, kind] : {std::pair{"tap", GamepadEvent::Kind::kTap},
+                                      {"hold", GamepadEvent::Kind::kHold},
+                                      {"press", GamepadEvent::Kind::kPress},
+                                      {"release", GamepadEvent::Kind::kRelease}}) {
         if (!e.has(key)) continue;
         ++kinds;
         ev.kind = kind;
@@ -92,7 +98,9 @@ void read_gamepad(YamlMap& top, GamepadTimeline& g, double duration_s) {
           if (!(ev.duration_s > 0.0)) e.fail("over", "must be positive");
         }
       }
-      if (kinds != 1) throw ScenarioError(where(gm.file(), list[i]) + "key '" + gm.full("events[" + std::to_string(i) + "]") + "': an event needs exactly one of tap, hold, press, release, axis");
+      if (kinds != 1)
+        throw ScenarioError(where(gm.file(), list[i]) + "key '" + gm.full("events[" + std::to_string(i) + "]") +
+                            "': an event needs exactly one of tap, hold, press, release, axis");
       if (ev.kind == GamepadEvent::Kind::kHold) {
         ev.duration_s = e.required_number("for");
         if (!(ev.duration_s > 0.0)) e.fail("for", "must be positive");
@@ -160,8 +168,8 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path) {
   const fs::path dir = fs::path(path).parent_path();
   try {
     YamlMap top(root, path, "");
-    top.allow({"name", "description", "seed", "duration_s", "timestep_s", "model", "drive", "initial", "hold", "gamepad",
-               "controller", "telemetry", "terrain", "disturbances", "expect"});
+    top.allow({"name", "description", "seed", "duration_s", "timestep_s", "model", "drive", "initial", "hold",
+               "gamepad", "controller", "telemetry", "terrain", "disturbances", "expect"});
     s.name = top.string("name", fs::path(path).stem().string());
     s.description = top.string("description");
     s.seed = top.unsigned_integer("seed", 1);
@@ -221,7 +229,9 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path) {
       s.hold_kd = hold.number("kd", s.hold_kd);
       s.prismatic_kp = hold.number("prismatic_kp", s.prismatic_kp);
       s.prismatic_kd = hold.number("prismatic_kd", s.prismatic_kd);
-      for (auto [value, key] : {std::pair{s.hold_kp, "kp"}, {s.hold_kd, "kd"}, {s.prismatic_kp, "prismatic_kp"},
+      for (auto [value, key] : {std::pair{s.hold_kp, "kp"},
+                                {s.hold_kd, "kd"},
+                                {s.prismatic_kp, "prismatic_kp"},
                                 {s.prismatic_kd, "prismatic_kd"}})
         if (value < 0.0) hold.fail(key, "must be >= 0");
       read_joint_values(hold, "targets_deg", true, s.joint_targets);
@@ -243,9 +253,12 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path) {
     }
     if (top.has("drive")) {
       const std::string d = top.string("drive");
-      if (d == "hold") s.drive = Drive::kHold;
-      else if (d == "controller") s.drive = Drive::kController;
-      else top.fail("drive", "must be 'hold' or 'controller', got '" + d + "'");
+      if (d == "hold")
+        s.drive = Drive::kHold;
+      else if (d == "controller")
+        s.drive = Drive::kController;
+      else
+        top.fail("drive", "must be 'hold' or 'controller', got '" + d + "'");
     }
 
     s.terrain.ground_friction = s.ground_friction;

@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "sim/expect/expectation.hpp"
-#include "sim/terrain/terrain.hpp"
 #include "sim/scenario/disturbance.hpp"
 #include "sim/scenario/gamepad.hpp"
+#include "sim/terrain/terrain.hpp"
 #include "sim/yaml/scenario_error.hpp"
 
 namespace hyperdog::sim {
@@ -22,9 +22,9 @@ namespace hyperdog::sim {
 /// characters) gets `value` (rad for revolute joints, m for prismatic ones).
 struct JointValue {
   std::string pattern;
-  double value = 0.0;     // rad (angular) or m (linear)
-  bool angular = true;    // given under a `_deg` key: applies to revolute joints only
-  int line = 0;           // 1-based line in the scenario file
+  double value = 0.0;   // rad (angular) or m (linear)
+  bool angular = true;  // given under a `_deg` key: applies to revolute joints only
+  int line = 0;         // 1-based line in the scenario file
 };
 
 /// What commands the robot: joint targets held by the servos (or a PD for models without
@@ -32,37 +32,37 @@ struct JointValue {
 enum class Drive { kHold, kController };
 
 struct Scenario {
-  std::string path;                 // the file (as given)
-  std::string name;                 // defaults to the file's stem
+  std::string path;  // the file (as given)
+  std::string name;  // defaults to the file's stem
   std::string description;
-  std::string model_path;           // resolved against the scenario's folder
-  bool self_collision = false;      // collisions between the robot's own links
-  bool fixed_base = false;          // root link welded to the world (test rigs)
-  bool actuator_models = true;      // servo/paw/battery/sensor models when the model has <twin>
-  double robot_friction = 1.0;      // Coulomb coefficient of the robot's surfaces
-  double ground_friction = 1.0;     // Coulomb coefficient of the ground
+  std::string model_path;        // resolved against the scenario's folder
+  bool self_collision = false;   // collisions between the robot's own links
+  bool fixed_base = false;       // root link welded to the world (test rigs)
+  bool actuator_models = true;   // servo/paw/battery/sensor models when the model has <twin>
+  double robot_friction = 1.0;   // Coulomb coefficient of the robot's surfaces
+  double ground_friction = 1.0;  // Coulomb coefficient of the ground
   uint64_t seed = 1;
   double duration_s = 0.0;
-  double timestep_s = 0.001;        // physics step
-  Drive drive = Drive::kHold;       // default: kController when there is a `gamepad` section
+  double timestep_s = 0.001;   // physics step
+  Drive drive = Drive::kHold;  // default: kController when there is a `gamepad` section
   // Initial state.
-  bool base_height_given = false;   // false: paws placed drop_m above the ground
-  double drop_m = 0.0;              // initial paw clearance when the height is not given [m]
+  bool base_height_given = false;  // false: paws placed drop_m above the ground
+  double drop_m = 0.0;             // initial paw clearance when the height is not given [m]
   Eigen::Vector3d base_position_m = Eigen::Vector3d(0, 0, 0.3);
   Eigen::Vector3d base_rpy_rad = Eigen::Vector3d::Zero();  // roll, pitch, yaw
   std::vector<JointValue> initial_joints;
   // Joint-space hold (models without servo models get a PD): targets and gains.
   std::vector<JointValue> joint_targets;
-  double hold_kp = 100.0;           // N·m/rad (N/m for prismatic)
-  double hold_kd = 1.0;             // N·m·s/rad
-  double prismatic_kp = 20000.0;    // N/m
-  double prismatic_kd = 20.0;       // N·s/m
+  double hold_kp = 100.0;         // N·m/rad (N/m for prismatic)
+  double hold_kd = 1.0;           // N·m·s/rad
+  double prismatic_kp = 20000.0;  // N/m
+  double prismatic_kd = 20.0;     // N·s/m
   // Controller drive.
   GamepadTimeline gamepad;
-  bool attitude_feedback = true;    // the controller's IMU levelling
-  bool body_lean = true;            // the walk gait's balance shift away from the swing leg
+  bool attitude_feedback = true;  // the controller's IMU levelling
+  bool body_lean = true;          // the walk gait's balance shift away from the swing leg
   // The world around the robot, what happens to it, and what the run must show.
-  TerrainSpec terrain;              // default: the z = 0 plane with ground_friction
+  TerrainSpec terrain;  // default: the z = 0 plane with ground_friction
   Disturbances disturbances;
   std::vector<Expectation> expectations;
   // Outputs.

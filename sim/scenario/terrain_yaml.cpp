@@ -379,8 +379,9 @@ void read_terrain(YamlMap& top, Scenario& s) {
     for (size_t i = 0; i < list.size(); ++i) {
       const std::string prefix = t.full("pieces") + "[" + std::to_string(i) + "]";
       YamlMap piece(list[i], t.file(), prefix);
-      const std::string kind = piece.only_key({"slope", "steps", "box", "heightfield", "rough"},
-                                              "must be one of slope, steps, box, heightfield or rough (exactly one key)");
+      const std::string kind =
+          piece.only_key({"slope", "steps", "box", "heightfield", "rough"},
+                         "must be one of slope, steps, box, heightfield or rough (exactly one key)");
       YamlMap m = piece.map(kind);
       if (kind == "slope")
         read_slope(m, spec);

@@ -14,10 +14,10 @@ struct ImuSpec;
 
 /// Constant IMU parameters (built by imu_params_from).
 struct ImuParams {
-  int steps_per_sample = 1;               // physics steps per IMU sample (rate = 1 / (this * dt))
-  double accel_noise_mps2 = 0;            // 1 sigma per axis [m/s^2]
-  double gyro_noise_radps = 0;            // 1 sigma per axis [rad/s]
-  double orientation_noise_rad = 0;       // 1 sigma per Euler angle [rad]
+  int steps_per_sample = 1;                         // physics steps per IMU sample (rate = 1 / (this * dt))
+  double accel_noise_mps2 = 0;                      // 1 sigma per axis [m/s^2]
+  double gyro_noise_radps = 0;                      // 1 sigma per axis [rad/s]
+  double orientation_noise_rad = 0;                 // 1 sigma per Euler angle [rad]
   Eigen::Vector3d gravity_world_mps2{0, 0, -9.81};  // the physics world's gravity [m/s^2]
 };
 
@@ -32,11 +32,11 @@ struct ImuTruth {
 struct ImuReading {
   Eigen::Vector3d accel_body_mps2 = Eigen::Vector3d::Zero();  // specific force R^T (a - g), body [m/s^2]
   Eigen::Vector3d gyro_body_radps = Eigen::Vector3d::Zero();  // angular velocity, body [rad/s]
-  double roll_rad = 0;     // R = Rz(yaw) Ry(pitch) Rx(roll), world <- body
-  double pitch_rad = 0;    // in [-pi/2, pi/2]
-  double yaw_rad = 0;      // in (-pi, pi]
-  uint64_t sample_index = 0;  // samples taken so far, this one included
-  bool fresh = false;      // true on the step that took this sample
+  double roll_rad = 0;                                        // R = Rz(yaw) Ry(pitch) Rx(roll), world <- body
+  double pitch_rad = 0;                                       // in [-pi/2, pi/2]
+  double yaw_rad = 0;                                         // in (-pi, pi]
+  uint64_t sample_index = 0;                                  // samples taken so far, this one included
+  bool fresh = false;                                         // true on the step that took this sample
 };
 
 /// IMU faults (scenario `imu_fault`). kNone is the healthy IMU, bit-identical to one that
@@ -56,11 +56,11 @@ struct ImuFaultParams {
 
 /// Mutable IMU state.
 struct ImuState {
-  RngStream rng;              // the IMU's stream
-  int steps_to_sample = 0;    // physics steps until the next sample (0: sample now)
-  ImuReading held;            // the last sample
-  ImuFaultParams fault;       // a fault in effect (set by the scenario)
-  RngStream fault_rng;        // the fault noise's stream, apart from the IMU's own
+  RngStream rng;            // the IMU's stream
+  int steps_to_sample = 0;  // physics steps until the next sample (0: sample now)
+  ImuReading held;          // the last sample
+  ImuFaultParams fault;     // a fault in effect (set by the scenario)
+  RngStream fault_rng;      // the fault noise's stream, apart from the IMU's own
 };
 
 /// The state at the start of a run: stream component_id("imu") of `seed`, first sample on

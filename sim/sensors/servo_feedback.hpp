@@ -21,10 +21,10 @@ struct PotParams {
 /// Constant current-sensor parameters (from <current_sensor>): a bipolar ADC over
 /// -range_A .. +range_A, so one count is 2 * range_A / 2^adc_bits.
 struct CurrentSensorParams {
-  double range_A = 0;   // full scale [A]
+  double range_A = 0;  // full scale [A]
   int adc_bits = 0;
-  double lsb_A = 0;     // one count [A]
-  double noise_A = 0;   // 1 sigma before quantization [A]
+  double lsb_A = 0;    // one count [A]
+  double noise_A = 0;  // 1 sigma before quantization [A]
 };
 
 /// Mutable state of one channel's sensor: its random stream.

@@ -22,14 +22,18 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 const JointSpec& joint_of(const ModelSpec& m, const std::string& name, JointType type, const LegSpec& leg) {
   const int j = m.find_joint(name);
-  if (j < 0) fail(m, leg.source.line, "leg '" + leg.name + "' names joint '" + name + "', which the model does not have");
+  if (j < 0)
+    fail(m, leg.source.line, "leg '" + leg.name + "' names joint '" + name + "', which the model does not have");
   const JointSpec& js = m.joints[j];
   if (js.type != type)
-    fail(m, js.line, "joint '" + name + "' must be " + to_string(type) + " for the controller (is " + to_string(js.type) + ")");
+    fail(m, js.line,
+         "joint '" + name + "' must be " + to_string(type) + " for the controller (is " + to_string(js.type) + ")");
   return js;
 }
 
-bool is_axis(const Eigen::Vector3d& a, const Eigen::Vector3d& unit) { return (a - unit).norm() < 1e-9; }
+bool is_axis(const Eigen::Vector3d& a, const Eigen::Vector3d& unit) {
+  return (a - unit).norm() < 1e-9;
+}
 
 std::string f(float v) {
   char buf[32];
@@ -64,7 +68,8 @@ double balance_shift_x(const ModelSpec& m, const TwinSpec& twin, const controlle
   }
   double com_x = 0.0;
   for (size_t l = 0; l < m.links.size(); ++l)
-    com_x += m.links[l].mass_kg * (m.link_pose_in_root(static_cast<int>(l), &q) * m.links[l].inertial_origin).translation().x();
+    com_x += m.links[l].mass_kg *
+             (m.link_pose_in_root(static_cast<int>(l), &q) * m.links[l].inertial_origin).translation().x();
   return support_x - com_x / m.total_mass_kg();
 }
 
@@ -105,7 +110,8 @@ controller::ControllerParams controller_params_from(const ModelSpec& m, const Tw
   p.neutral_x_front_m = static_cast<float>(twin.gait.neutral_x_front_m);
   p.neutral_x_back_m = static_cast<float>(twin.gait.neutral_x_back_m);
   // Calibration per channel, in servo space.
-  if (twin.servos.size() != static_cast<size_t>(controller::kNumJoints)) fail(m, 0, "the <twin> element must list 12 servos");
+  if (twin.servos.size() != static_cast<size_t>(controller::kNumJoints))
+    fail(m, 0, "the <twin> element must list 12 servos");
   for (int c = 0; c < controller::kNumJoints; ++c) {
     const ServoSpec& s = twin.servos[c];
     controller::ServoCalibration& cal = p.servo[c];
@@ -116,7 +122,8 @@ controller::ControllerParams controller_params_from(const ModelSpec& m, const Tw
     cal.min_us = static_cast<float>(s.min_us);
     cal.max_us = static_cast<float>(s.max_us);
   }
-  if (!twin.servo_types.empty()) p.feedback.servo_idle_current_A = static_cast<float>(twin.servo_types[0].idle_current_A);
+  if (!twin.servo_types.empty())
+    p.feedback.servo_idle_current_A = static_cast<float>(twin.servo_types[0].idle_current_A);
   p.gait.balance_shift_x_m = static_cast<float>(balance_shift_x(m, twin, p));
   return p;
 }
@@ -126,19 +133,23 @@ LegMassModel leg_masses_from(const ModelSpec& m, const TwinSpec& twin) {
   out.body_kg = m.links[0].mass_kg;
   for (size_t i = 0; i < twin.legs.size(); ++i) {
     const LegSpec& leg = twin.legs[i];
-    auto child_mass = [&](const std::string& joint) { return m.links[m.joints[m.find_joint(joint)].child_link].mass_kg; };
-    const LegMassModel l{out.body_kg, child_mass(leg.hip_joint), child_mass(leg.upper_joint), child_mass(leg.lower_joint),
-                         child_mass(leg.paw_joint)};
+    auto child_mass = [&](const std::string& joint) {
+      return m.links[m.joints[m.find_joint(joint)].child_link].mass_kg;
+    };
+    const LegMassModel l{out.body_kg, child_mass(leg.hip_joint), child_mass(leg.upper_joint),
+                         child_mass(leg.lower_joint), child_mass(leg.paw_joint)};
     if (i == 0) {
       out = l;
-    } else if (l.hip_link_kg != out.hip_link_kg || l.upper_kg != out.upper_kg || l.lower_kg != out.lower_kg || l.paw_kg != out.paw_kg) {
+    } else if (l.hip_link_kg != out.hip_link_kg || l.upper_kg != out.upper_kg || l.lower_kg != out.lower_kg ||
+               l.paw_kg != out.paw_kg) {
       fail(m, leg.source.line, "leg '" + leg.name + "' has other link masses than leg '" + twin.legs[0].name + "'");
     }
   }
   return out;
 }
 
-std::string controller_params_header(const controller::ControllerParams& p, const LegMassModel& m, const std::string& source) {
+std::string controller_params_header(const controller::ControllerParams& p, const LegMassModel& m,
+                                     const std::string& source) {
   std::ostringstream o;
   o << "// Generated from " << source << " by hyperdog_gen_params. Do not edit: edit the model file.\n"
     << "#pragma once\n\n#include \"hyperdog/controller/params.hpp\"\n\nnamespace hyperdog::model {\n\n"
@@ -146,12 +157,15 @@ std::string controller_params_header(const controller::ControllerParams& p, cons
     << "inline controller::ControllerParams controller_params() {\n  controller::ControllerParams p;\n";
   for (int i = 0; i < controller::kNumLegs; ++i) {
     const controller::LegGeometry& g = p.leg[i];
-    o << "  p.leg[" << i << "] = {{" << f(g.hip_pos_body_m[0]) << ", " << f(g.hip_pos_body_m[1]) << ", " << f(g.hip_pos_body_m[2])
-      << "}, " << f(g.hip_link_m) << ", " << f(g.upper_m) << ", " << f(g.lower_m) << ", " << f(g.pitch_axis_sign) << "};\n";
+    o << "  p.leg[" << i << "] = {{" << f(g.hip_pos_body_m[0]) << ", " << f(g.hip_pos_body_m[1]) << ", "
+      << f(g.hip_pos_body_m[2]) << "}, " << f(g.hip_link_m) << ", " << f(g.upper_m) << ", " << f(g.lower_m) << ", "
+      << f(g.pitch_axis_sign) << "};\n";
   }
   for (int j = 0; j < controller::kNumJoints; ++j)
-    o << "  p.joint_limit[" << j << "] = {" << f(p.joint_limit[j].min_rad) << ", " << f(p.joint_limit[j].max_rad) << "};\n";
-  o << "  p.neutral_x_front_m = " << f(p.neutral_x_front_m) << ";\n  p.neutral_x_back_m = " << f(p.neutral_x_back_m) << ";\n";
+    o << "  p.joint_limit[" << j << "] = {" << f(p.joint_limit[j].min_rad) << ", " << f(p.joint_limit[j].max_rad)
+      << "};\n";
+  o << "  p.neutral_x_front_m = " << f(p.neutral_x_front_m) << ";\n  p.neutral_x_back_m = " << f(p.neutral_x_back_m)
+    << ";\n";
   for (int c = 0; c < controller::kNumJoints; ++c) {
     const controller::ServoCalibration& s = p.servo[c];
     o << "  p.servo[" << c << "] = {" << f(s.center_us) << ", " << f(s.us_per_rad) << ", " << f(s.center_rad) << ", "
@@ -161,8 +175,8 @@ std::string controller_params_header(const controller::ControllerParams& p, cons
   o << "  p.gait.balance_shift_x_m = " << f(p.gait.balance_shift_x_m) << ";\n  return p;\n}\n\n"
     << "/// Link masses [kg]: body, and per leg hip link, upper, lower, paw (all legs alike).\n"
     << "struct LegMasses {\n  double body_kg, hip_link_kg, upper_kg, lower_kg, paw_kg;\n};\n"
-    << "inline constexpr LegMasses kLegMasses{" << d(m.body_kg) << ", " << d(m.hip_link_kg) << ", " << d(m.upper_kg) << ", "
-    << d(m.lower_kg) << ", " << d(m.paw_kg) << "};\n\n}  // namespace hyperdog::model\n";
+    << "inline constexpr LegMasses kLegMasses{" << d(m.body_kg) << ", " << d(m.hip_link_kg) << ", " << d(m.upper_kg)
+    << ", " << d(m.lower_kg) << ", " << d(m.paw_kg) << "};\n\n}  // namespace hyperdog::model\n";
   return o.str();
 }
 

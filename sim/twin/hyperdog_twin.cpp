@@ -85,7 +85,9 @@ void HyperdogTwin::set_servo_fault(int channel, ServoFaultMode mode, double torq
   servo_set_fault(servo_[channel], mode, servo_from_joint(q)[channel], torque_scale);
 }
 
-void HyperdogTwin::set_imu_fault(const ImuFaultParams& fault) { imu_.fault = fault; }
+void HyperdogTwin::set_imu_fault(const ImuFaultParams& fault) {
+  imu_.fault = fault;
+}
 
 void HyperdogTwin::apply_actuators() {
   // Servo space state through the knee linkage.
@@ -157,7 +159,8 @@ void HyperdogTwin::update_sensors() {
   const ServoVec12d s = servo_from_joint(q);
   for (int c = 0; c < kNumServos; ++c) {
     sensors_.servo_angle_rad[c] = static_cast<float>(pot_read(params_.pot[c], pot_[c], s[c]));
-    sensors_.servo_current_A[c] = static_cast<float>(current_sensor_read(params_.current_sensor, current_[c], readout_.current_A[c]));
+    sensors_.servo_current_A[c] =
+        static_cast<float>(current_sensor_read(params_.current_sensor, current_[c], readout_.current_A[c]));
   }
   // Ground truth contact for tests and expectations.
   for (int l = 0; l < kNumLegs; ++l) readout_.contact_force_N[l] = robot_.contact_force(params_.paw_link[l]).z();

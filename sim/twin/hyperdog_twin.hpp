@@ -23,16 +23,16 @@ namespace hyperdog::sim {
 
 /// Constant parameters of the twin's actuators and sensors, and where they sit in the model.
 struct TwinParams {
-  std::array<ServoParams, kNumServos> servo;   // per channel
-  std::array<int, kNumServos> servo_joint{};   // channel -> joint space joint (ModelSpec index)
+  std::array<ServoParams, kNumServos> servo;  // per channel
+  std::array<int, kNumServos> servo_joint{};  // channel -> joint space joint (ModelSpec index)
   std::array<PawParams, kNumLegs> paw;
-  std::array<int, kNumLegs> paw_joint{};       // ModelSpec joint index
-  std::array<int, kNumLegs> paw_link{};        // ModelSpec link index
+  std::array<int, kNumLegs> paw_joint{};  // ModelSpec joint index
+  std::array<int, kNumLegs> paw_link{};   // ModelSpec link index
   BatteryParams battery;
   ImuParams imu;
   std::array<PotParams, kNumServos> pot;
   CurrentSensorParams current_sensor;
-  double dt_s = 0.001;                         // physics step [s]
+  double dt_s = 0.001;  // physics step [s]
 };
 
 /// Builds the parameters; throws ModelError when the <twin> element names joints or links
@@ -41,20 +41,20 @@ TwinParams make_twin_params(const ModelSpec& model, const TwinSpec& twin, const 
 
 /// What the twin's parts did in the last step (telemetry, expectations, energy).
 struct TwinReadout {
-  std::array<double, kNumServos> pulse_us{};       // last PWM frame seen [us]
-  std::array<double, kNumServos> target_rad{};     // servo-space target [rad]
-  std::array<double, kNumServos> angle_rad{};      // true servo-space angle [rad]
-  std::array<double, kNumServos> torque_Nm{};      // servo output torque [N·m]
-  std::array<double, kNumServos> current_A{};      // supply current [A]
+  std::array<double, kNumServos> pulse_us{};         // last PWM frame seen [us]
+  std::array<double, kNumServos> target_rad{};       // servo-space target [rad]
+  std::array<double, kNumServos> angle_rad{};        // true servo-space angle [rad]
+  std::array<double, kNumServos> torque_Nm{};        // servo output torque [N·m]
+  std::array<double, kNumServos> current_A{};        // supply current [A]
   std::array<double, kNumServos> joint_torque_Nm{};  // generalized force on each channel's joint [N·m]
   std::array<double, kNumLegs> paw_compression_m{};
-  std::array<double, kNumLegs> paw_force_N{};      // spring unit's outward force [N]
+  std::array<double, kNumLegs> paw_force_N{};        // spring unit's outward force [N]
   std::array<double, kNumLegs> paw_joint_force_N{};  // generalized force on the paw joint [N]
-  std::array<double, kNumLegs> contact_force_N{};  // ground truth: normal contact force [N]
-  double battery_V = 0;                            // terminal voltage [V]
+  std::array<double, kNumLegs> contact_force_N{};    // ground truth: normal contact force [N]
+  double battery_V = 0;                              // terminal voltage [V]
   double battery_soc = 1;
-  double battery_current_A = 0;                    // total servo current [A]
-  double energy_J = 0;                             // drawn from the battery since the start [J]
+  double battery_current_A = 0;  // total servo current [A]
+  double energy_J = 0;           // drawn from the battery since the start [J]
 };
 
 class HyperdogTwin {
@@ -89,7 +89,7 @@ class HyperdogTwin {
   std::array<SensorNoiseState, kNumServos> pot_{};
   std::array<SensorNoiseState, kNumServos> current_{};
   Eigen::Vector3d last_velocity_ = Eigen::Vector3d::Zero();  // base, for the IMU's acceleration
-  double supply_V_ = 0;                                       // terminal voltage for the next step
+  double supply_V_ = 0;                                      // terminal voltage for the next step
   controller::Sensors sensors_{};
   TwinReadout readout_{};
 };

@@ -15,7 +15,9 @@ std::string where(const std::string& file, const YAML::Node& node) {
 
 YamlMap::YamlMap(const YAML::Node& node, std::string file, std::string prefix)
     : node_(node), file_(std::move(file)), prefix_(std::move(prefix)) {
-  if (!node_.IsMap()) throw ScenarioError(where(file_, node_) + (prefix_.empty() ? "the file" : "key '" + prefix_ + "'") + " must be a map");
+  if (!node_.IsMap())
+    throw ScenarioError(where(file_, node_) + (prefix_.empty() ? "the file" : "key '" + prefix_ + "'") +
+                        " must be a map");
 }
 
 void YamlMap::fail(const YAML::Node& at, const std::string& key, const std::string& what) const {
@@ -26,7 +28,9 @@ void YamlMap::fail(const std::string& key, const std::string& what) const {
   fail(has(key) ? node_[key] : node_, key, what);
 }
 
-bool YamlMap::has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+bool YamlMap::has(const std::string& key) const {
+  return static_cast<bool>(node_[key]);
+}
 
 YAML::Node YamlMap::take(const std::string& key) {
   if (!has(key)) throw ScenarioError(where(file_, node_) + "missing key '" + full(key) + "'");
@@ -59,7 +63,9 @@ double YamlMap::number(const std::string& key, double fallback) {
   return has(key) ? as_number(take(key), key) : fallback;
 }
 
-double YamlMap::required_number(const std::string& key) { return as_number(take(key), key); }
+double YamlMap::required_number(const std::string& key) {
+  return as_number(take(key), key);
+}
 
 uint64_t YamlMap::unsigned_integer(const std::string& key, uint64_t fallback) {
   if (!has(key)) return fallback;
@@ -86,7 +92,9 @@ std::vector<double> YamlMap::numbers(const std::string& key, size_t count) {
   return out;
 }
 
-YamlMap YamlMap::map(const std::string& key) { return YamlMap(take(key), file_, full(key)); }
+YamlMap YamlMap::map(const std::string& key) {
+  return YamlMap(take(key), file_, full(key));
+}
 
 void YamlMap::allow(std::initializer_list<const char*> known) const {
   for (const auto& kv : node_) {

@@ -31,11 +31,15 @@ void count() {
   if (t_guards > 0) allocation_in_guard();
 }
 
-bool power_of_two(size_t n) { return n != 0 && (n & (n - 1)) == 0; }
+bool power_of_two(size_t n) {
+  return n != 0 && (n & (n - 1)) == 0;
+}
 
 }  // namespace
 
-__attribute__((noinline)) void allocation_in_guard() { asm volatile(""); }  // a real call: a breakpoint spot
+__attribute__((noinline)) void allocation_in_guard() {
+  asm volatile("");
+}  // a real call: a breakpoint spot
 
 LimitMalloc::LimitMalloc(LimitMallocParams params, std::source_location where)
     : params_(params), where_(where), start_(t_allocations) {
@@ -51,7 +55,9 @@ LimitMalloc::~LimitMalloc() {
         << " allowed (gdb: break hyperdog::test::allocation_in_guard)";
 }
 
-long LimitMalloc::num_allocations() const { return t_allocations - start_; }
+long LimitMalloc::num_allocations() const {
+  return t_allocations - start_;
+}
 
 }  // namespace hyperdog::test
 
@@ -74,7 +80,9 @@ void* realloc(void* p, size_t n) {
   return __libc_realloc(p, n);
 }
 
-void free(void* p) { __libc_free(p); }
+void free(void* p) {
+  __libc_free(p);
+}
 
 void* memalign(size_t alignment, size_t n) {
   count();

@@ -26,8 +26,7 @@ struct LimitMallocParams {
 
 class LimitMalloc {
  public:
-  explicit LimitMalloc(LimitMallocParams params = {},
-                       std::source_location where = std::source_location::current());
+  explicit LimitMalloc(LimitMallocParams params = {}, std::source_location where = std::source_location::current());
   ~LimitMalloc();
   LimitMalloc(const LimitMalloc&) = delete;
   LimitMalloc& operator=(const LimitMalloc&) = delete;

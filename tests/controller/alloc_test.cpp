@@ -46,11 +46,11 @@ TEST(Alloc, StepAllocatesNothing) {
     run(1000, true);
   }
   tap(kButtonBack);
-  run(3000, false);                        // link hold, then link lost
-  in.sensors.servo_current_A[1] = NAN;     // rejected sensors
-  in.gamepad.axes[0] = INFINITY;           // rejected gamepad
+  run(3000, false);                     // link hold, then link lost
+  in.sensors.servo_current_A[1] = NAN;  // rejected sensors
+  in.gamepad.axes[0] = INFINITY;        // rejected gamepad
   run(500, true);
-  in.sensors.imu.roll_rad = 1.3f;          // a fall
+  in.sensors.imu.roll_rad = 1.3f;  // a fall
   run(1000, true);
   EXPECT_GT(steps, 20000);
 }

@@ -45,12 +45,11 @@ TEST(BodyPlanner, NeutralPawPoints) {
 // the ground point again, for R = Rz(yaw) Ry(pitch) Rx(roll).
 TEST(BodyPlanner, AttitudeAndSlantWithPawsFixed) {
   const ControllerParams p = test::model_params();
-  const std::array<std::array<float, 6>, 5> poses = {
-      std::array<float, 6>{0.21f, 0.15f, 0.05f, 0.1f, 0.0f, 0.0f},
-      std::array<float, 6>{0.20f, -0.2f, 0.05f, -0.15f, -0.03f, -0.02f},
-      std::array<float, 6>{0.22f, 0.0f, 0.06f, 0.0f, 0.02f, 0.0f},
-      std::array<float, 6>{0.21f, 0.1f, -0.05f, 0.12f, 0.0f, 0.03f},
-      std::array<float, 6>{0.20f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f}};
+  const std::array<std::array<float, 6>, 5> poses = {std::array<float, 6>{0.21f, 0.15f, 0.05f, 0.1f, 0.0f, 0.0f},
+                                                     std::array<float, 6>{0.20f, -0.2f, 0.05f, -0.15f, -0.03f, -0.02f},
+                                                     std::array<float, 6>{0.22f, 0.0f, 0.06f, 0.0f, 0.02f, 0.0f},
+                                                     std::array<float, 6>{0.21f, 0.1f, -0.05f, 0.12f, 0.0f, 0.03f},
+                                                     std::array<float, 6>{0.20f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f}};
   GaitOutput gait{};
   gait.shift_x_m = -0.01f;
   gait.shift_y_m = 0.03f;
@@ -63,7 +62,9 @@ TEST(BodyPlanner, AttitudeAndSlantWithPawsFixed) {
     const Eigen::Vector3d t(pose.slant_x_m + gait.shift_x_m, pose.slant_y_m + gait.shift_y_m, 0);
     for (int i = 0; i < kNumLegs; ++i) {
       const LegIkResult ik = leg_ik(p.leg[i], &p.joint_limit[3 * i], targets[i]);
-      ASSERT_FALSE(ik.clamped) << "leg " << i << " pose " << pose.height_m << " " << pose.roll_rad << " " << pose.pitch_rad << " " << pose.yaw_rad << " target " << targets[i][0] << " " << targets[i][1] << " " << targets[i][2];
+      ASSERT_FALSE(ik.clamped) << "leg " << i << " pose " << pose.height_m << " " << pose.roll_rad << " "
+                               << pose.pitch_rad << " " << pose.yaw_rad << " target " << targets[i][0] << " "
+                               << targets[i][1] << " " << targets[i][2];
       const Eigen::Vector3d ground = rot * test::paw_fk(p.leg[i], ik.joint_rad) + t;
       const Vec3f n = neutral_paw_m(p, i, pose.height_m);
       const Vec3f& o = gait.paw_offset_m[i];

@@ -14,8 +14,7 @@ constexpr float kDeg = 0.017453292f;
 
 bool all_finite(const ControllerOutput& o) {
   for (int c = 0; c < kNumJoints; ++c) {
-    if (!std::isfinite(o.servo_angle_rad[c]) || !std::isfinite(o.pulse_us[c]) ||
-        !std::isfinite(o.joint_angle_rad[c])) {
+    if (!std::isfinite(o.servo_angle_rad[c]) || !std::isfinite(o.pulse_us[c]) || !std::isfinite(o.joint_angle_rad[c])) {
       return false;
     }
   }
@@ -28,7 +27,9 @@ Driver walking_then_silent() {
   d.pad.axes[kAxisRightY] = 0.4f;
   d.start_walking(kButtonB);
   d.run_ms(1000);
-  do { d.step_once(); } while (!d.in.gamepad_message);
+  do {
+    d.step_once();
+  } while (!d.in.gamepad_message);
   d.link = false;
   return d;
 }

@@ -34,7 +34,7 @@ TEST(Contact, FromLoadCurrent) {
   Bench b;
   b.current[3 * kLegFR + 1] = 0.65f;  // 0.5 A + 0.5 A above idle: score 2
   b.current[3 * kLegFR + 2] = 0.65f;
-  b.current[3 * kLegFL + 0] = 2.0f;   // hip current alone does not count
+  b.current[3 * kLegFL + 0] = 2.0f;  // hip current alone does not count
   EXPECT_TRUE(b.run());
   EXPECT_TRUE(b.s.contact[kLegFR]);
   EXPECT_FALSE(b.s.contact[kLegFL]);

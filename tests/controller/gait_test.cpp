@@ -105,8 +105,10 @@ TEST(Gait, WalkTimingOrderAndLean) {
     d.step_once();
     log.add(t, d.out.in_swing, d.period_us);
     if (i < 2000) continue;  // after the first cycle
-    if (d.out.in_swing[kLegBR] || d.out.in_swing[kLegFR]) min_lean_right_swing = std::min(min_lean_right_swing, d.out.shift_y_m);
-    if (d.out.in_swing[kLegBL] || d.out.in_swing[kLegFL]) max_lean_left_swing = std::max(max_lean_left_swing, d.out.shift_y_m);
+    if (d.out.in_swing[kLegBR] || d.out.in_swing[kLegFR])
+      min_lean_right_swing = std::min(min_lean_right_swing, d.out.shift_y_m);
+    if (d.out.in_swing[kLegBL] || d.out.in_swing[kLegFL])
+      max_lean_left_swing = std::max(max_lean_left_swing, d.out.shift_y_m);
   }
   const uint64_t cycle = 2500000;  // 1.5 s + 2 x 0.5 s lean
   for (int leg = 0; leg < kNumLegs; ++leg) expect_durations(log, leg, 300000, cycle);
@@ -170,7 +172,10 @@ TEST(Gait, SideWalkModes) {
     // Stance paw displacement over 100 ms, per leg.
     std::array<Vec3f, kNumLegs> before{};
     std::array<bool, kNumLegs> stance{};
-    for (int i = 0; i < kNumLegs; ++i) { before[i] = d.out.paw_target_body_m[i]; stance[i] = !d.out.in_swing[i]; }
+    for (int i = 0; i < kNumLegs; ++i) {
+      before[i] = d.out.paw_target_body_m[i];
+      stance[i] = !d.out.in_swing[i];
+    }
     d.run_ms(100);
     for (int i = 0; i < kNumLegs; ++i) {
       if (!stance[i] || d.out.in_swing[i]) continue;
@@ -179,7 +184,7 @@ TEST(Gait, SideWalkModes) {
       // Ground-frame paw point (the body is shifted over it by the gait's shift).
       const Vec3f p = {before[i][0] + d.out.shift_x_m, before[i][1] + d.out.shift_y_m, before[i][2]};
       if (!rotation) {
-        EXPECT_LT(dy, -0.005f) << "leg " << i;   // body moves +y, paws -y
+        EXPECT_LT(dy, -0.005f) << "leg " << i;  // body moves +y, paws -y
         EXPECT_NEAR(dx, 0.0f, 1e-4f);
       } else {
         // CCW body yaw: a fixed paw moves by -w x p = (w p_y, -w p_x) in the body frame.
@@ -227,7 +232,10 @@ TEST(Gait, StartStopAndGaitChangeWithoutJumps) {
     // Holds a button over one gamepad message, watching every step.
     const auto press = [&](int button) {
       d.pad.buttons[button] = 1;
-      do { d.step_once(); watch(d.out); } while (!d.in.gamepad_message);
+      do {
+        d.step_once();
+        watch(d.out);
+      } while (!d.in.gamepad_message);
       d.pad.buttons[button] = 0;
     };
     std::mt19937 rng(gait_button);

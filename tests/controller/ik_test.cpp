@@ -14,7 +14,9 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-const JointLimits* limits_of(const ControllerParams& p, int leg) { return &p.joint_limit[3 * leg]; }
+const JointLimits* limits_of(const ControllerParams& p, int leg) {
+  return &p.joint_limit[3 * leg];
+}
 
 Vec3f to_f(const Eigen::Vector3d& v) {
   return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
@@ -22,8 +24,7 @@ Vec3f to_f(const Eigen::Vector3d& v) {
 
 // Knee reach from the cosine rule, computed here independently of the IK.
 double reach_m(const LegGeometry& g, double knee_rad) {
-  return std::sqrt(g.upper_m * g.upper_m + g.lower_m * g.lower_m +
-                   2.0 * g.upper_m * g.lower_m * std::cos(knee_rad));
+  return std::sqrt(g.upper_m * g.upper_m + g.lower_m * g.lower_m + 2.0 * g.upper_m * g.lower_m * std::cos(knee_rad));
 }
 
 // FK -> IK -> FK over a joint-space grid (paw below the hip link): error < 0.1 mm.
@@ -120,9 +121,9 @@ TEST(Ik, UnreachableTargetsClampWithoutJumps) {
   const ControllerParams p = test::model_params();
   const LegGeometry& g = p.leg[kLegFL];
   const Eigen::Vector3d base(g.hip_pos_body_m[0], g.hip_pos_body_m[1] + g.hip_link_m, -0.20);
-  const std::array<Eigen::Vector3d, 5> dirs = {
-      Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 0, -0.3),
-      Eigen::Vector3d(-1, 0, 0.2), Eigen::Vector3d(0, 1, 0.5)};
+  const std::array<Eigen::Vector3d, 5> dirs = {Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(0, 0, 1),
+                                               Eigen::Vector3d(1, 0, -0.3), Eigen::Vector3d(-1, 0, 0.2),
+                                               Eigen::Vector3d(0, 1, 0.5)};
   for (const Eigen::Vector3d& dir : dirs) {
     Vec3f prev{};
     bool any_clamped = false;

@@ -38,7 +38,9 @@ TEST(LongRun, TenMinutesNoNanNoDrift) {
   while (d.t_us < end_us) {
     // A new input every 2 s: sticks, buttons, d-pad, link drop-outs.
     switch (event(rng)) {
-      case 0: case 1: case 2:
+      case 0:
+      case 1:
+      case 2:
         d.pad.axes[kAxisRightY] = stick(rng);
         d.pad.axes[kAxisRightX] = stick(rng);
         break;
@@ -48,9 +50,15 @@ TEST(LongRun, TenMinutesNoNanNoDrift) {
         d.pad.axes[kAxisLT] = stick(rng);
         d.pad.axes[kAxisRT] = stick(rng);
         break;
-      case 4: d.tap(kButtonBack); break;
-      case 5: d.tap(std::array<int, 4>{kButtonA, kButtonB, kButtonX, kButtonY}[rng() % 4]); break;
-      case 6: d.tap(kButtonRightStick); break;
+      case 4:
+        d.tap(kButtonBack);
+        break;
+      case 5:
+        d.tap(std::array<int, 4>{kButtonA, kButtonB, kButtonX, kButtonY}[rng() % 4]);
+        break;
+      case 6:
+        d.tap(kButtonRightStick);
+        break;
       case 7:
         d.pad.axes[kAxisDpadY] = stick(rng) > 0 ? 1.0f : -1.0f;
         d.pad.buttons[kButtonLB] = rng() % 2;
@@ -75,7 +83,8 @@ TEST(LongRun, TenMinutesNoNanNoDrift) {
         if (lost) d.tap(kButtonStart);
         break;
       }
-      default: break;
+      default:
+        break;
     }
     for (int i = 0; i < 2000; ++i) {
       d.step_once();
@@ -99,8 +108,11 @@ TEST(LongRun, TenMinutesNoNanNoDrift) {
   while (d.out.in_swing[kLegFR]) d.step_once();
   for (int i = 0; i < 1600; ++i) {
     d.step_once();
-    if (d.out.in_swing[kLegFR]) { ++swing_ms; seen = true; }
-    else if (seen) break;
+    if (d.out.in_swing[kLegFR]) {
+      ++swing_ms;
+      seen = true;
+    } else if (seen)
+      break;
   }
   EXPECT_EQ(swing_ms, 400);
   d.run_ms(2000);

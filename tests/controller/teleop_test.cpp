@@ -19,23 +19,39 @@ struct Pad {
   Gamepad g{};
   uint64_t t_us = 1000000;
   Pad() { teleop_init(p, s); }
-  void send() { teleop_message(p, s, g, t_us); t_us += 20000; }
-  void tap(int b) { g.buttons[b] = 1; send(); g.buttons[b] = 0; send(); t_us += 400000; }
-  void activate() { tap(kButtonStart); ASSERT_TRUE(s.cmd.active); }
+  void send() {
+    teleop_message(p, s, g, t_us);
+    t_us += 20000;
+  }
+  void tap(int b) {
+    g.buttons[b] = 1;
+    send();
+    g.buttons[b] = 0;
+    send();
+    t_us += 400000;
+  }
+  void activate() {
+    tap(kButtonStart);
+    ASSERT_TRUE(s.cmd.active);
+  }
 };
 
 TEST(Teleop, StartTogglesActiveDebounced) {
   Pad pad;
   EXPECT_FALSE(pad.s.cmd.active);
   // A bouncing press (press, release, press within 40 ms) toggles once.
-  pad.g.buttons[kButtonStart] = 1; pad.send();
-  pad.g.buttons[kButtonStart] = 0; pad.send();
-  pad.g.buttons[kButtonStart] = 1; pad.send();
+  pad.g.buttons[kButtonStart] = 1;
+  pad.send();
+  pad.g.buttons[kButtonStart] = 0;
+  pad.send();
+  pad.g.buttons[kButtonStart] = 1;
+  pad.send();
   EXPECT_TRUE(pad.s.cmd.active);
   // Holding does not toggle again.
   for (int i = 0; i < 50; ++i) pad.send();
   EXPECT_TRUE(pad.s.cmd.active);
-  pad.g.buttons[kButtonStart] = 0; pad.send();
+  pad.g.buttons[kButtonStart] = 0;
+  pad.send();
   // A new press after the debounce time toggles back.
   pad.t_us += 300000;
   pad.tap(kButtonStart);
@@ -45,12 +61,17 @@ TEST(Teleop, StartTogglesActiveDebounced) {
 TEST(Teleop, DebounceUsesPassedInTime) {
   Pad pad;
   const uint64_t t0 = pad.t_us;
-  pad.g.buttons[kButtonStart] = 1; teleop_message(pad.p, pad.s, pad.g, t0);
-  pad.g.buttons[kButtonStart] = 0; teleop_message(pad.p, pad.s, pad.g, t0 + 1000);
-  pad.g.buttons[kButtonStart] = 1; teleop_message(pad.p, pad.s, pad.g, t0 + 299000);
+  pad.g.buttons[kButtonStart] = 1;
+  teleop_message(pad.p, pad.s, pad.g, t0);
+  pad.g.buttons[kButtonStart] = 0;
+  teleop_message(pad.p, pad.s, pad.g, t0 + 1000);
+  pad.g.buttons[kButtonStart] = 1;
+  teleop_message(pad.p, pad.s, pad.g, t0 + 299000);
   EXPECT_TRUE(pad.s.cmd.active);  // second press inside 300 ms: ignored
-  pad.g.buttons[kButtonStart] = 0; teleop_message(pad.p, pad.s, pad.g, t0 + 299500);
-  pad.g.buttons[kButtonStart] = 1; teleop_message(pad.p, pad.s, pad.g, t0 + 300000);
+  pad.g.buttons[kButtonStart] = 0;
+  teleop_message(pad.p, pad.s, pad.g, t0 + 299500);
+  pad.g.buttons[kButtonStart] = 1;
+  teleop_message(pad.p, pad.s, pad.g, t0 + 300000);
   EXPECT_FALSE(pad.s.cmd.active);  // 300 ms after the accepted one: toggles
 }
 
@@ -166,8 +187,8 @@ TEST(Teleop, LeftStickRollAndPitch) {
 TEST(Teleop, TriggersYaw) {
   Pad pad;
   pad.activate();
-  const std::array<std::pair<float, float>, 4> rows = {
-      std::pair{1.0f, 1.0f}, std::pair{-1.0f, 1.0f}, std::pair{1.0f, -1.0f}, std::pair{0.2f, -0.6f}};
+  const std::array<std::pair<float, float>, 4> rows = {std::pair{1.0f, 1.0f}, std::pair{-1.0f, 1.0f},
+                                                       std::pair{1.0f, -1.0f}, std::pair{0.2f, -0.6f}};
   for (const auto& [lt, rt] : rows) {
     pad.g.axes[kAxisLT] = lt;
     pad.g.axes[kAxisRT] = rt;
@@ -200,7 +221,7 @@ TEST(Teleop, LeftStickClickMovesSlant) {
   pad.send();
   EXPECT_NEAR(pad.s.cmd.slant_x_m, 5 * kMm, 1e-6f);
   EXPECT_NEAR(pad.s.cmd.slant_y_m, -5 * kMm, 1e-6f);
-  EXPECT_FLOAT_EQ(pad.s.cmd.roll_rad, roll);   // the stick moves the slant instead
+  EXPECT_FLOAT_EQ(pad.s.cmd.roll_rad, roll);  // the stick moves the slant instead
   EXPECT_FLOAT_EQ(pad.s.cmd.pitch_rad, pitch);
   for (int i = 0; i < 100; ++i) pad.send();
   EXPECT_NEAR(pad.s.cmd.slant_x_m, 0.150f, 1e-6f);
@@ -222,7 +243,7 @@ TEST(Teleop, WalkingLowRaisesHeightAndSwingHeight) {
   ASSERT_NEAR(pad.s.cmd.swing_height_m, 0.010f, 1e-6f);
   pad.tap(kButtonBack);  // walk on: each message raises body and swing by 5 mm
   EXPECT_TRUE(pad.s.cmd.walk);
-  EXPECT_NEAR(pad.s.cmd.height_m, 0.100f, 1e-6f);  // two messages in tap(): 90 -> 100
+  EXPECT_NEAR(pad.s.cmd.height_m, 0.100f, 1e-6f);        // two messages in tap(): 90 -> 100
   EXPECT_NEAR(pad.s.cmd.swing_height_m, 0.010f, 1e-6f);  // clamped: min 10, max height - 90
   pad.send();
   EXPECT_NEAR(pad.s.cmd.height_m, 0.100f, 1e-6f);  // not below 100 any more: no rise

@@ -12,8 +12,7 @@ namespace hyperdog::controller::test {
 
 class Driver {
  public:
-  explicit Driver(const ControllerParams& p = model_params(), uint64_t t0_us = 0)
-      : params(p), t_us(t0_us) {
+  explicit Driver(const ControllerParams& p = model_params(), uint64_t t0_us = 0) : params(p), t_us(t0_us) {
     msg_origin_us = t0_us;
     init(params, state);
     out = state.last;
@@ -47,7 +46,9 @@ class Driver {
   // toggle debounce).
   void tap(int button) {
     pad.buttons[button] = 1;
-    do { step_once(); } while (!in.gamepad_message);
+    do {
+      step_once();
+    } while (!in.gamepad_message);
     pad.buttons[button] = 0;
     run_ms(350);
   }

@@ -22,8 +22,7 @@ inline LegFrames leg_frames(const LegGeometry& g, const std::array<double, 3>& q
   using Eigen::Vector3d;
   LegFrames f;
   // base -> hip link: origin at the hip axis point, revolute about +x.
-  f.hip = Eigen::Translation3d(Vector3d(g.hip_pos_body_m[0], g.hip_pos_body_m[1],
-                                        g.hip_pos_body_m[2])) *
+  f.hip = Eigen::Translation3d(Vector3d(g.hip_pos_body_m[0], g.hip_pos_body_m[1], g.hip_pos_body_m[2])) *
           AngleAxisd(q[0], Vector3d::UnitX());
   // hip link -> upper link: (0, hip_link, 0), revolute about sign * y.
   const Vector3d pitch_axis = g.pitch_axis_sign * Vector3d::UnitY();

@@ -36,8 +36,7 @@ double support_margin_m(const std::vector<Eigen::Vector2d>& poly, const Eigen::V
 constexpr std::array<int, kNumLegs> kRound = {kLegFR, kLegFL, kLegBL, kLegBR};
 
 // Minimum COM margin over every swinging instant of `ms` of walking with stick inputs.
-double min_walk_margin_m(const ControllerParams& p, float right_y, float right_x, bool rotation,
-                         int* swing_samples) {
+double min_walk_margin_m(const ControllerParams& p, float right_y, float right_x, bool rotation, int* swing_samples) {
   test::Driver d(p);
   const test::ModelMasses m = test::model_masses();
   d.pad.axes[kAxisRightY] = right_y;
@@ -55,9 +54,9 @@ double min_walk_margin_m(const ControllerParams& p, float right_y, float right_x
     std::vector<Eigen::Vector2d> poly;
     for (int leg : kRound) {
       if (o.in_swing[leg]) continue;
-      const Eigen::Vector3d paw = test::paw_fk(
-          p.leg[leg], std::array<double, 3>{o.joint_angle_rad[3 * leg], o.joint_angle_rad[3 * leg + 1],
-                                            o.joint_angle_rad[3 * leg + 2]});
+      const Eigen::Vector3d paw =
+          test::paw_fk(p.leg[leg], std::array<double, 3>{o.joint_angle_rad[3 * leg], o.joint_angle_rad[3 * leg + 1],
+                                                         o.joint_angle_rad[3 * leg + 2]});
       poly.push_back(paw.head<2>());
     }
     EXPECT_EQ(poly.size(), 3u);
@@ -75,12 +74,10 @@ struct Case {
 
 TEST(WalkCom, CentreOfMassInsideSupportTriangleWhileSwinging) {
   const ControllerParams p = test::model_params();
-  const std::array<Case, 12> cases = {Case{0.0f, 0.0f, false}, Case{0.4f, 0.0f, false},
-                                     Case{1.0f, 0.0f, false}, Case{-0.4f, 0.0f, false},
-                                     Case{-1.0f, 0.0f, false}, Case{0.0f, 1.0f, false},
-                                     Case{0.0f, -1.0f, false}, Case{0.0f, 0.3f, false},
-                                     Case{0.2f, 0.3f, true}, Case{0.0f, 1.0f, true},
-                                     Case{0.0f, -1.0f, true}, Case{0.7f, 0.7f, false}};
+  const std::array<Case, 12> cases = {Case{0.0f, 0.0f, false},  Case{0.4f, 0.0f, false},  Case{1.0f, 0.0f, false},
+                                      Case{-0.4f, 0.0f, false}, Case{-1.0f, 0.0f, false}, Case{0.0f, 1.0f, false},
+                                      Case{0.0f, -1.0f, false}, Case{0.0f, 0.3f, false},  Case{0.2f, 0.3f, true},
+                                      Case{0.0f, 1.0f, true},   Case{0.0f, -1.0f, true},  Case{0.7f, 0.7f, false}};
   for (const Case& c : cases) {
     int samples = 0;
     const double margin = min_walk_margin_m(p, c.right_y, c.right_x, c.rotation, &samples);

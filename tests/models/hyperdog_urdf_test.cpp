@@ -53,7 +53,9 @@ urdf::ModelInterfaceSharedPtr model() {
   return m;
 }
 
-std::string leg_name(int leg, const char* part) { return std::string(kLegs[leg]) + part; }
+std::string leg_name(int leg, const char* part) {
+  return std::string(kLegs[leg]) + part;
+}
 
 // Rigid transform of a urdfdom pose (quaternion stored x, y, z, w).
 Eigen::Isometry3d to_iso(const urdf::Pose& p) {
@@ -128,9 +130,7 @@ struct ServoCal {
   double direction = 0;
   double min_us = 0;
   double max_us = 0;
-  double pulse_us(double servo_deg) const {
-    return center_us + direction * us_per_deg * (servo_deg - center_deg);
-  }
+  double pulse_us(double servo_deg) const { return center_us + direction * us_per_deg * (servo_deg - center_deg); }
 };
 
 // Calibration per joint name.
@@ -183,14 +183,11 @@ TEST(ModelCheckers, ForwardKinematicsWalkMatchesHandComputation) {
 
 TEST(ModelCheckers, SignedVolumeSeesInwardWinding) {
   // Unit right tetrahedron, wound outward, then the same faces flipped.
-  const std::string kOutward =
-      "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
-  const std::string kInward =
-      "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 4 2\nf 1 3 4\nf 2 4 3\n";
+  const std::string kOutward = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+  const std::string kInward = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 4 2\nf 1 3 4\nf 2 4 3\n";
   for (const auto& [text, sign] : {std::pair{kOutward, 1.0}, std::pair{kInward, -1.0}}) {
     Assimp::Importer importer;
-    const aiScene* s =
-        importer.ReadFileFromMemory(text.data(), text.size(), aiProcess_Triangulate, "obj");
+    const aiScene* s = importer.ReadFileFromMemory(text.data(), text.size(), aiProcess_Triangulate, "obj");
     ASSERT_NE(s, nullptr) << importer.GetErrorString();
     ASSERT_EQ(s->mNumMeshes, 1u);
     EXPECT_NEAR(signed_volume_m3(*s->mMeshes[0]), sign / 6.0, 1e-9);
@@ -285,8 +282,7 @@ TEST(HyperdogUrdf, JointsFollowReadmeTable) {
       const Eigen::Isometry3d o = to_iso(j->parent_to_joint_origin_transform);
       EXPECT_NEAR((o.translation() - r.origin_m).norm(), 0.0, 1e-9) << j->name;
       EXPECT_TRUE(o.rotation().isIdentity(1e-9)) << j->name;
-      EXPECT_NEAR((Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z) - r.axis).norm(), 0.0, 1e-12)
-          << j->name;
+      EXPECT_NEAR((Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z) - r.axis).norm(), 0.0, 1e-12) << j->name;
       ASSERT_NE(j->limits, nullptr) << j->name;
       EXPECT_NEAR(j->limits->lower, r.lower, 1e-6) << j->name;
       EXPECT_NEAR(j->limits->upper, r.upper, 1e-6) << j->name;
@@ -309,8 +305,7 @@ TEST(HyperdogUrdf, ZeroPosePawsHangBelowHipLinks) {
   ASSERT_NE(m, nullptr);
   for (int leg = 0; leg < 4; ++leg) {
     const Eigen::Vector3d hip_m(kFront[leg] * kHipX_m, kSide[leg] * kHipY_m, 0);
-    const Eigen::Vector3d expected_m =
-        hip_m + Eigen::Vector3d(0, kSide[leg] * kHipLink_m, -(kUpper_m + kLower_m));
+    const Eigen::Vector3d expected_m = hip_m + Eigen::Vector3d(0, kSide[leg] * kHipLink_m, -(kUpper_m + kLower_m));
     const Eigen::Vector3d paw_m = link_in_root(*m, leg_name(leg, "_paw_link"), {}).translation();
     EXPECT_NEAR((paw_m - expected_m).norm(), 0.0, 1e-9) << kLegs[leg];
   }
@@ -324,8 +319,7 @@ TEST(HyperdogUrdf, JointSignsFollowConventions) {
     const std::string lower = leg_name(leg, "_lower_link");
     const Eigen::Vector3d zero_m = link_in_root(*m, paw, {}).translation();
     // Positive upper-leg angle swings the paw backward.
-    const Eigen::Vector3d swung_m =
-        link_in_root(*m, paw, {{leg_name(leg, "_upper_joint"), 0.3}}).translation();
+    const Eigen::Vector3d swung_m = link_in_root(*m, paw, {{leg_name(leg, "_upper_joint"), 0.3}}).translation();
     EXPECT_LT(swung_m.x(), zero_m.x() - 0.05) << kLegs[leg];
     // Standing pose (upper -45 deg, knee +90 deg): knee ahead of the hip, paw behind the knee.
     const std::map<std::string, double> stand{{leg_name(leg, "_upper_joint"), -kPi / 4},
@@ -370,8 +364,7 @@ TEST(HyperdogUrdf, CollisionGeometryIsPrimitives) {
     for (const char* part : {"_hip_link", "_upper_link", "_lower_link"}) {
       const auto link = m->getLink(leg_name(leg, part));
       ASSERT_NE(link, nullptr);
-      EXPECT_NE(std::dynamic_pointer_cast<urdf::Cylinder>(link->collision->geometry), nullptr)
-          << leg_name(leg, part);
+      EXPECT_NE(std::dynamic_pointer_cast<urdf::Cylinder>(link->collision->geometry), nullptr) << leg_name(leg, part);
     }
   }
 }
@@ -532,8 +525,7 @@ TEST(HyperdogUrdf, KneeServoCoversTheWorkspace) {
     ASSERT_NE(lower, nullptr);
     ASSERT_EQ(cals.count(lower->name), 1u);
     const ServoCal& knee = cals.at(lower->name);
-    const Eigen::Vector3d shoulder_m =
-        link_in_root(*m, leg_name(leg, "_upper_link"), {}).translation();
+    const Eigen::Vector3d shoulder_m = link_in_root(*m, leg_name(leg, "_upper_link"), {}).translation();
     // Paw targets below the upper-leg axis: x -0.20..0.20 m, depth 0.08..0.26 m.
     int reachable = 0;
     double sum_min_deg = 1e9;
@@ -543,19 +535,18 @@ TEST(HyperdogUrdf, KneeServoCoversTheWorkspace) {
         const double x_m = 0.01 * ix;
         const double z_m = -0.01 * iz;
         // Planar 2-link IK about +y (knee ahead of the hip): x = -(a sin q1 + b sin(q1 + q2)).
-        const double cos_q2 = (x_m * x_m + z_m * z_m - kUpper_m * kUpper_m - kLower_m * kLower_m) /
-                              (2 * kUpper_m * kLower_m);
+        const double cos_q2 =
+            (x_m * x_m + z_m * z_m - kUpper_m * kUpper_m - kLower_m * kLower_m) / (2 * kUpper_m * kLower_m);
         if (std::fabs(cos_q2) > 1.0) continue;
         const double q2 = std::acos(cos_q2);
-        const double q1 = std::atan2(-x_m, -z_m) -
-                          std::atan2(kLower_m * std::sin(q2), kUpper_m + kLower_m * std::cos(q2));
+        const double q1 =
+            std::atan2(-x_m, -z_m) - std::atan2(kLower_m * std::sin(q2), kUpper_m + kLower_m * std::cos(q2));
         if (q1 < upper->limits->lower || q1 > upper->limits->upper) continue;
         if (q2 < lower->limits->lower || q2 > lower->limits->upper) continue;
         ++reachable;
         // The IK agrees with the URDF's own kinematics.
         const Eigen::Vector3d paw_m =
-            link_in_root(*m, leg_name(leg, "_paw_link"), {{upper->name, q1}, {lower->name, q2}})
-                .translation();
+            link_in_root(*m, leg_name(leg, "_paw_link"), {{upper->name, q1}, {lower->name, q2}}).translation();
         ASSERT_NEAR((paw_m - shoulder_m - Eigen::Vector3d(x_m, 0, z_m)).norm(), 0.0, 1e-9);
         // Servo space: knee servo angle = upper + lower.
         const double sum_deg = (q1 + q2) / kDeg_rad;
@@ -569,8 +560,8 @@ TEST(HyperdogUrdf, KneeServoCoversTheWorkspace) {
     RecordProperty(std::string(kLegs[leg]) + "_knee_servo_deg",
                    std::to_string(sum_min_deg) + ".." + std::to_string(sum_max_deg));
     if (leg == 0) {
-      std::printf("knee servo angle over the workspace: %.1f..%.1f deg -> %.0f..%.0f us\n",
-                  sum_min_deg, sum_max_deg, knee.pulse_us(sum_min_deg), knee.pulse_us(sum_max_deg));
+      std::printf("knee servo angle over the workspace: %.1f..%.1f deg -> %.0f..%.0f us\n", sum_min_deg, sum_max_deg,
+                  knee.pulse_us(sum_min_deg), knee.pulse_us(sum_max_deg));
     }
   }
 }

@@ -73,7 +73,8 @@ TEST(Hud, DrawingClipsAtTheBorder) {
   int lit = 0;
   for (int y = 0; y < kH; ++y) {
     for (int x = 0; x < kW; ++x) {
-      for (int c = 0; c < 3; ++c) EXPECT_EQ(small.pixel(x, y)[c], big.pixel(x + kOffset, y + kOffset)[c]) << x << "," << y;
+      for (int c = 0; c < 3; ++c)
+        EXPECT_EQ(small.pixel(x, y)[c], big.pixel(x + kOffset, y + kOffset)[c]) << x << "," << y;
       lit += small.pixel(x, y)[0] != 0;
     }
   }

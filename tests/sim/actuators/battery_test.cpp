@@ -27,8 +27,8 @@ TEST(Battery, VoltageSagsWithLoadCurrent) {
   const BatteryParams p = test::paper_battery();
   const BatteryState s = battery_initial_state(p);
   EXPECT_DOUBLE_EQ(battery_terminal_V(p, s, 0.0), 8.4);
-  EXPECT_NEAR(battery_terminal_V(p, s, 10.0), 8.4 - 10.0 * 0.06, 1e-12);   // 7.8 V
-  EXPECT_NEAR(battery_terminal_V(p, s, 70.0), 8.4 - 70.0 * 0.06, 1e-12);   // 12 stalled servos
+  EXPECT_NEAR(battery_terminal_V(p, s, 10.0), 8.4 - 10.0 * 0.06, 1e-12);  // 7.8 V
+  EXPECT_NEAR(battery_terminal_V(p, s, 70.0), 8.4 - 70.0 * 0.06, 1e-12);  // 12 stalled servos
 }
 
 TEST(Battery, SocFallsByTheIntegralOfCurrentOverCapacity) {

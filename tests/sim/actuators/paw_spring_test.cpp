@@ -24,8 +24,8 @@ constexpr double kContactMass_kg = 1.25;  // a quarter of the robot behind a paw
 struct PawRun {
   double compression_m = 0;
   double rate_mps = 0;
-  double peak_m = 0;          // largest compression seen
-  double late_swing_m = 0;    // max |c - c_end| over the last half of the run
+  double peak_m = 0;        // largest compression seen
+  double late_swing_m = 0;  // max |c - c_end| over the last half of the run
   bool diverged = false;
 };
 
@@ -65,13 +65,13 @@ TEST(PawSpring, ForceLawMatchesHandValues) {
   const PawParams p = paw_params_from(test::paper_paw(), kContactMass_kg, kDt_s);  // model values kept
   ASSERT_DOUBLE_EQ(p.stop_stiffness_N_per_m, 2e6);
   ASSERT_DOUBLE_EQ(p.damping_Ns_per_m, 150);
-  EXPECT_DOUBLE_EQ(paw_force(p, 0.0, 0.0).joint_force_N, -148.0);            // preload on the stop
-  EXPECT_NEAR(paw_force(p, 0.005, 0.0).joint_force_N, -198.0, 1e-9);        // 148 + 10 N/mm * 5 mm
-  EXPECT_NEAR(paw_force(p, 0.005, 0.1).joint_force_N, -213.0, 1e-9);        // + 150 N·s/m * 0.1 m/s
-  EXPECT_NEAR(paw_force(p, -0.001, 0.0).joint_force_N, -148.0 + 2000.0, 1e-9);   // preload stop pushes in
-  EXPECT_NEAR(paw_force(p, 0.012, 0.0).joint_force_N, -248.0 - 4000.0, 1e-9);    // hard stop pushes out
-  EXPECT_DOUBLE_EQ(paw_force(p, 0.005, -10.0).spring_N, 0.0);               // a damper never pulls the paw in
-  EXPECT_DOUBLE_EQ(paw_force(p, -0.001, 10.0).stop_N, 0.0);                 // a stop never sticks
+  EXPECT_DOUBLE_EQ(paw_force(p, 0.0, 0.0).joint_force_N, -148.0);               // preload on the stop
+  EXPECT_NEAR(paw_force(p, 0.005, 0.0).joint_force_N, -198.0, 1e-9);            // 148 + 10 N/mm * 5 mm
+  EXPECT_NEAR(paw_force(p, 0.005, 0.1).joint_force_N, -213.0, 1e-9);            // + 150 N·s/m * 0.1 m/s
+  EXPECT_NEAR(paw_force(p, -0.001, 0.0).joint_force_N, -148.0 + 2000.0, 1e-9);  // preload stop pushes in
+  EXPECT_NEAR(paw_force(p, 0.012, 0.0).joint_force_N, -248.0 - 4000.0, 1e-9);   // hard stop pushes out
+  EXPECT_DOUBLE_EQ(paw_force(p, 0.005, -10.0).spring_N, 0.0);                   // a damper never pulls the paw in
+  EXPECT_DOUBLE_EQ(paw_force(p, -0.001, 10.0).stop_N, 0.0);                     // a stop never sticks
 }
 
 TEST(PawSpring, StaticLoadsGiveThePapersCompression) {
@@ -112,25 +112,30 @@ TEST(PawSpring, UncappedModelNumbersBlowUpOnTheFreePaw) {
   raw.damping_Ns_per_m = 150;
   raw.stop_stiffness_N_per_m = 2e6;
   EXPECT_GT(paw_stability_index(raw, kPawMass_kg, kDt_s), 4.0);
-  EXPECT_TRUE(integrate(raw, kPawMass_kg, [](double) { return 100.0; }, 0.5).diverged);
+  EXPECT_TRUE(integrate(
+                  raw, kPawMass_kg, [](double) { return 100.0; }, 0.5)
+                  .diverged);
 }
 
 TEST(PawSpring, FreePawSettlesUnderStepLoads) {
   const PawParams p = paw_params_from(test::paper_paw(), kPawMass_kg, kDt_s);
   // 200 N step: settles at 5.2 mm, never reaching the hard stop
-  const PawRun step200 = integrate(p, kPawMass_kg, [](double) { return 200.0; }, 1.0);
+  const PawRun step200 = integrate(
+      p, kPawMass_kg, [](double) { return 200.0; }, 1.0);
   ASSERT_FALSE(step200.diverged);
   EXPECT_NEAR(step200.compression_m, 0.0052, 0.0003);
   EXPECT_LT(step200.peak_m, 0.010);
   EXPECT_LT(step200.late_swing_m, 1e-9);
   EXPECT_LT(std::abs(step200.rate_mps), 1e-9);
   // 100 N step: ends with the spring not compressed
-  const PawRun step100 = integrate(p, kPawMass_kg, [](double) { return 100.0; }, 1.0);
+  const PawRun step100 = integrate(
+      p, kPawMass_kg, [](double) { return 100.0; }, 1.0);
   ASSERT_FALSE(step100.diverged);
   EXPECT_LE(step100.compression_m, 0.0);
   EXPECT_LT(step100.late_swing_m, 1e-9);
   // In the air (gravity pulls the paw out): rests on its stop, stable
-  const PawRun hanging = integrate(p, kPawMass_kg, [](double) { return -kPawMass_kg * 9.81; }, 1.0);
+  const PawRun hanging = integrate(
+      p, kPawMass_kg, [](double) { return -kPawMass_kg * 9.81; }, 1.0);
   ASSERT_FALSE(hanging.diverged);
   EXPECT_LE(hanging.compression_m, 0.0);
   EXPECT_LT(hanging.late_swing_m, 1e-9);
@@ -141,13 +146,15 @@ TEST(PawSpring, FreePawSettlesUnderStepLoads) {
 // (1000 - 148) * 0.01 - 1e4 * 0.01^2 / 2 = 8.02 J -> at most sqrt(2 * 8.02 / 2e6) = 2.8 mm.
 TEST(PawSpring, ThousandNewtonsStayAtTheHardStop) {
   const PawParams p = paw_params_from(test::paper_paw(), kContactMass_kg, kDt_s);
-  const PawRun step = integrate(p, kContactMass_kg, [](double) { return 1000.0; }, 1.0);
+  const PawRun step = integrate(
+      p, kContactMass_kg, [](double) { return 1000.0; }, 1.0);
   ASSERT_FALSE(step.diverged);
   EXPECT_LT(step.peak_m, 0.010 + 0.0029);
   EXPECT_NEAR(step.compression_m, 0.010 + 752.0 / 2e6, 1e-5);
   EXPECT_LT(step.late_swing_m, 1e-9);
   // Applied slowly (over 0.5 s, quasi-static): the penetration never exceeds the static 0.38 mm by much
-  const PawRun ramp = integrate(p, kContactMass_kg, [](double t) { return 1000.0 * std::min(t / 0.5, 1.0); }, 1.5);
+  const PawRun ramp = integrate(
+      p, kContactMass_kg, [](double t) { return 1000.0 * std::min(t / 0.5, 1.0); }, 1.5);
   ASSERT_FALSE(ramp.diverged);
   EXPECT_LT(ramp.peak_m, 0.0105);
 }

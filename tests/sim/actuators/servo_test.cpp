@@ -173,8 +173,9 @@ TEST(Servo, DampingOutputMatchesFiniteDifference) {
   command_deg(p, s, 30.0);
   for (const double w : {-3.0, -0.05, 0.0, 0.3, 4.0}) {
     constexpr double h = 1e-6;
-    const double fd = -(servo_step(p, s, 0.0, w + h, kSupply_V, 0).torque_Nm -
-                        servo_step(p, s, 0.0, w - h, kSupply_V, 0).torque_Nm) / (2 * h);
+    const double fd =
+        -(servo_step(p, s, 0.0, w + h, kSupply_V, 0).torque_Nm - servo_step(p, s, 0.0, w - h, kSupply_V, 0).torque_Nm) /
+        (2 * h);
     EXPECT_NEAR(servo_step(p, s, 0.0, w, kSupply_V, 0).damping_Nms_per_rad, fd, 1e-5) << w;
   }
   EXPECT_NEAR(servo_step(p, s, 0.0, 0.0, kSupply_V, 0).damping_Nms_per_rad, kDamping_Nms + kFriction_Nm / 0.1, 1e-5);

@@ -89,7 +89,8 @@ TEST(Cli, RunWritesSummaryAndTelemetry) {
   int rows = 0;
   while (std::getline(csv, line)) ++rows;
   EXPECT_EQ(rows, 301);
-  for (const char* col : {"t_s", "base_z_m", "base_vx_mps", "FR_hip_joint_q", "BL_lower_joint_qd", "FL_upper_joint_tau", "BR_paw_link_fz_N"})
+  for (const char* col : {"t_s", "base_z_m", "base_vx_mps", "FR_hip_joint_q", "BL_lower_joint_qd", "FL_upper_joint_tau",
+                          "BR_paw_link_fz_N"})
     EXPECT_NE(header.find(col), std::string::npos) << col;
 }
 
@@ -114,17 +115,22 @@ TEST(Cli, BadScenarioInputExitsTwo) {
       // The scenario format's sections: each error names the line and the key.
       {":6: key 'gamepad.events[1].t': events must be in time order",
        model + "duration_s: 5\ngamepad:\n  events:\n    - {t: 2, tap: start}\n    - {t: 1, tap: back}\n"},
-      {":5: key 'gamepad.events[0].t': must be >= 0", model + "duration_s: 5\ngamepad:\n  events:\n    - {t: -1, tap: start}\n"},
+      {":5: key 'gamepad.events[0].t': must be >= 0",
+       model + "duration_s: 5\ngamepad:\n  events:\n    - {t: -1, tap: start}\n"},
       {":5: key 'gamepad.events[0].value': axis values must be in [-1, 1]",
        model + "duration_s: 5\ngamepad:\n  events:\n    - {t: 1, axis: right_y, value: 1.5}\n"},
       {":5: key 'gamepad.events[0].tap': unknown button 'jump'",
        model + "duration_s: 5\ngamepad:\n  events:\n    - {t: 1, tap: jump}\n"},
-      {":4: key 'expect[0].max_tilt.max_degs': unknown key", model + "duration_s: 5\nexpect:\n  - max_tilt: {max_degs: 3}\n"},
-      {":4: key 'disturbances[0].push.t'", model + "duration_s: 5\ndisturbances:\n  - push: {t: .nan, impulse_Ns: [0, 1, 0]}\n"},
+      {":4: key 'expect[0].max_tilt.max_degs': unknown key",
+       model + "duration_s: 5\nexpect:\n  - max_tilt: {max_degs: 3}\n"},
+      {":4: key 'disturbances[0].push.t'",
+       model + "duration_s: 5\ndisturbances:\n  - push: {t: .nan, impulse_Ns: [0, 1, 0]}\n"},
       {":4: key 'disturbances[0].push.impulse_Ns'",
        model + "duration_s: 5\ndisturbances:\n  - push: {t: 1, impulse_Ns: sideways}\n"},
-      {"missing.png", model + "duration_s: 5\nterrain:\n  pieces:\n    - heightfield: {file: missing.png, cell_m: 0.02, height_m: 0.05}\n"},
-      {":6: key 'terrain.pieces[0].slope.angle_deg': must be in (0, 60)", model + "duration_s: 5\nterrain:\n  pieces:\n    - slope:\n        angle_deg: 70\n        length_m: 1\n"},
+      {"missing.png", model + "duration_s: 5\nterrain:\n  pieces:\n    - heightfield: {file: missing.png, cell_m: "
+                              "0.02, height_m: 0.05}\n"},
+      {":6: key 'terrain.pieces[0].slope.angle_deg': must be in (0, 60)",
+       model + "duration_s: 5\nterrain:\n  pieces:\n    - slope:\n        angle_deg: 70\n        length_m: 1\n"},
   };
   int i = 0;
   for (const auto& [expected, text] : cases) {
@@ -133,7 +139,7 @@ TEST(Cli, BadScenarioInputExitsTwo) {
     const Result r = run("run " + f.string() + " --out " + (d / "out").string());
     EXPECT_EQ(r.code, 2) << text << r.output;
     EXPECT_NE(r.output.find(expected), std::string::npos) << expected << " in: " << r.output;
-    EXPECT_NE(r.output.find(f.filename().string()) , std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(f.filename().string()), std::string::npos) << r.output;
   }
 }
 
@@ -153,13 +159,15 @@ TEST(Cli, UnwritableOutputExitsTwo) {
 TEST(Cli, FirmwareInTheLoopRunsAndNeedsTheGamepad) {
   // A scenario without the controller drive: a clear error, exit code 2.
   const fs::path d = temp_dir("firmware");
-  const Result bad = run(std::string("run ") + HYPERDOG_SCENARIO_DIR "/stand_hold.yaml --firmware --out " + (d / "bad").string());
+  const Result bad =
+      run(std::string("run ") + HYPERDOG_SCENARIO_DIR "/stand_hold.yaml --firmware --out " + (d / "bad").string());
   EXPECT_EQ(bad.code, 2) << bad.output;
   EXPECT_NE(bad.output.find("stand_hold.yaml: firmware-in-the-loop needs the controller drive"), std::string::npos)
       << bad.output;
   // A short gamepad scenario runs through the firmware; the summary says so.
   const fs::path f = d / "stand_up.yaml";
-  std::ofstream(f) << "model: " << HYPERDOG_MODEL << "\nduration_s: 1.0\ngamepad:\n  events:\n    - {t: 0.2, tap: start}\n";
+  std::ofstream(f) << "model: " << HYPERDOG_MODEL
+                   << "\nduration_s: 1.0\ngamepad:\n  events:\n    - {t: 0.2, tap: start}\n";
   const Result ok = run("run " + f.string() + " --firmware --out " + (d / "out").string());
   ASSERT_EQ(ok.code, 0) << ok.output;
   EXPECT_NE(read(d / "out" / "summary.json").find("\"firmware_in_loop\": true"), std::string::npos);
@@ -180,8 +188,9 @@ namespace {
 TEST(Cli, VideoAndFramesOnSimulatedTime) {
   const fs::path d = temp_dir("video");
   std::ofstream(d / "short.yaml") << "model: " << HYPERDOG_MODEL << "\nduration_s: 1.0\ninitial: {drop_m: 0.01}\n";
-  const Result r = run("run " + (d / "short.yaml").string() + " --out " + (d / "out").string() + " --video " +
-                       (d / "out" / "v.mp4").string() + " --frames " + (d / "png").string() + " --width 320 --height 240");
+  const Result r =
+      run("run " + (d / "short.yaml").string() + " --out " + (d / "out").string() + " --video " +
+          (d / "out" / "v.mp4").string() + " --frames " + (d / "png").string() + " --width 320 --height 240");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("(30 frames)"), std::string::npos) << r.output;
   EXPECT_GT(fs::file_size(d / "out" / "v.mp4"), 1000u);
@@ -196,8 +205,8 @@ TEST(Cli, FramesShowTheScenarioTerrain) {
   const fs::path d = temp_dir("terrain_frames");
   const std::string head = "model: " + std::string(HYPERDOG_MODEL) + "\nduration_s: 0.1\ninitial: {drop_m: 0.01}\n";
   std::ofstream(d / "flat.yaml") << head;
-  std::ofstream(d / "box.yaml") << head
-                                << "terrain:\n  pieces:\n    - box: {size_m: [0.3, 0.3, 0.4], position_m: [0.5, 0, 0.2]}\n";
+  std::ofstream(d / "box.yaml")
+      << head << "terrain:\n  pieces:\n    - box: {size_m: [0.3, 0.3, 0.4], position_m: [0.5, 0, 0.2]}\n";
   for (const char* n : {"flat", "box"})
     ASSERT_EQ(run("run " + (d / (std::string(n) + ".yaml")).string() + " --out " + (d / n).string() + " --frames " +
                   (d / n / "png").string() + " --camera side --width 160 --height 120")
@@ -211,9 +220,10 @@ TEST(Cli, FramesShowTheScenarioTerrain) {
 
 TEST(Cli, BadRenderOptionsFailBeforeTheRun) {
   const fs::path d = temp_dir("video_bad");
-  for (const std::string& opt : {std::string("--camera orbit"), std::string("--width 7"),
-                                 "--video " + (d / "missing" / "v.mp4").string()}) {
-    const Result r = run(std::string("run ") + HYPERDOG_SCENARIO_DIR "/stand_hold.yaml --out " + (d / "out").string() + " " + opt);
+  for (const std::string& opt :
+       {std::string("--camera orbit"), std::string("--width 7"), "--video " + (d / "missing" / "v.mp4").string()}) {
+    const Result r =
+        run(std::string("run ") + HYPERDOG_SCENARIO_DIR "/stand_hold.yaml --out " + (d / "out").string() + " " + opt);
     EXPECT_EQ(r.code, 2) << opt << r.output;
     EXPECT_FALSE(fs::exists(d / "out" / "telemetry.csv")) << opt;
   }

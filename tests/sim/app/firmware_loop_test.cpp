@@ -22,10 +22,14 @@ namespace {
 
 using controller::FailsafeState;
 
-Scenario trot() { return load_scenario(HYPERDOG_SCENARIO_DIR "/trot_forward.yaml"); }
+Scenario trot() {
+  return load_scenario(HYPERDOG_SCENARIO_DIR "/trot_forward.yaml");
+}
 
 // A time as a whole number of physics steps.
-int64_t steps_of(const Scenario& s, double t_s) { return std::llround(t_s / s.timestep_s); }
+int64_t steps_of(const Scenario& s, double t_s) {
+  return std::llround(t_s / s.timestep_s);
+}
 
 // One base sample.
 struct BaseSample {
@@ -65,7 +69,9 @@ std::vector<BaseSample> trajectory(const Scenario& s, bool firmware_in_loop, flo
   return out;
 }
 
-double yaw_diff(const BaseSample& a, const BaseSample& b) { return std::abs(std::remainder(a.yaw_rad - b.yaw_rad, 2 * std::numbers::pi)); }
+double yaw_diff(const BaseSample& a, const BaseSample& b) {
+  return std::abs(std::remainder(a.yaw_rad - b.yaw_rad, 2 * std::numbers::pi));
+}
 
 // Horizontal path length [m].
 double path_m(const std::vector<BaseSample>& t) {
@@ -120,9 +126,10 @@ TEST(FirmwareInLoop, TrotMatchesTheInProcessController) {
   const double fwd_a = a.back().p_m.x() - a.front().p_m.x(), fwd_b = b.back().p_m.x() - b.front().p_m.x();
   EXPECT_GT(fwd_a, 0.5);
   EXPECT_NEAR(fwd_b, fwd_a, 0.15);
-  std::printf("t < 1.5 s: max |dp| %.2f mm, %.1f mrad; whole run: |dxy| %.3f m, |dz| %.1f mm, |dyaw| %.3f rad, "
-              "|dtilt| %.3f rad; path %.3f / %.3f m; mean z %.4f / %.4f m; forward %.3f / %.3f m\n",
-              early_m * 1e3, early_rad * 1e3, max_xy, max_z * 1e3, max_yaw, max_tilt, path_a, path_b, z_a, z_b, fwd_a, fwd_b);
+  std::printf(
+      "t < 1.5 s: max |dp| %.2f mm, %.1f mrad; whole run: |dxy| %.3f m, |dz| %.1f mm, |dyaw| %.3f rad, "
+      "|dtilt| %.3f rad; path %.3f / %.3f m; mean z %.4f / %.4f m; forward %.3f / %.3f m\n",
+      early_m * 1e3, early_rad * 1e3, max_xy, max_z * 1e3, max_yaw, max_tilt, path_a, path_b, z_a, z_b, fwd_a, fwd_b);
 }
 
 TEST(FirmwareInLoop, TrueServoCurrentsReachTheFirmwaresCurrentLatch) {
@@ -144,9 +151,12 @@ TEST(FirmwareInLoop, TrueServoCurrentsReachTheFirmwaresCurrentLatch) {
     const TwinReadout& r = sim.twin()->readout();  // what this step's tick reads
     for (int c = 0; c < kNumServos; ++c) {
       const bool over = std::abs(r.current_A[c]) > lim.limit_A;
-      if (!over) over_since[c] = -1;
-      else if (over_since[c] < 0) over_since[c] = k;
-      if (expected_trip[c] < 0 && over_since[c] >= 0 && k - over_since[c] >= lim.trip_time_us / 1000) expected_trip[c] = k;
+      if (!over)
+        over_since[c] = -1;
+      else if (over_since[c] < 0)
+        over_since[c] = k;
+      if (expected_trip[c] < 0 && over_since[c] >= 0 && k - over_since[c] >= lim.trip_time_us / 1000)
+        expected_trip[c] = k;
     }
     sim.step();
     for (int c = 0; c < kNumServos; ++c)

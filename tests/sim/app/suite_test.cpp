@@ -67,7 +67,9 @@ fs::path temp_dir(const std::string& name) {
   return d;
 }
 
-bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
 
 // FNV-1a, 64 bit, of a file's bytes.
 uint64_t hash_of(const fs::path& p) {
@@ -124,7 +126,9 @@ Junit read_junit(const fs::path& p) {
 }
 
 // JUnit text without its time attributes: what must not depend on how the suite was split.
-std::string without_times(const std::string& xml) { return std::regex_replace(xml, std::regex(" time=\"[^\"]*\""), ""); }
+std::string without_times(const std::string& xml) {
+  return std::regex_replace(xml, std::regex(" time=\"[^\"]*\""), "");
+}
 
 // The live (not zombie) child processes of `parent`.
 std::vector<pid_t> children_of(pid_t parent) {
@@ -211,7 +215,8 @@ TEST_F(SuiteRuns, PassingSuiteExitsZeroWithProgressAndTable) {
   for (const char* n : {"[1/3] PASS ", "[2/3] PASS ", "[3/3] PASS "}) EXPECT_TRUE(has(jobs2.err, n)) << n << jobs2.err;
   EXPECT_TRUE(std::regex_search(jobs2.err, std::regex("PASS +trot_short +2\\.0 s in [0-9.]+ s"))) << jobs2.err;
   // The table on stdout, sorted by name, and the aggregate line.
-  EXPECT_TRUE(std::regex_search(jobs2.out, std::regex("scenario +result +sim \\[s\\] +wall \\[s\\] +x real time +reason")))
+  EXPECT_TRUE(
+      std::regex_search(jobs2.out, std::regex("scenario +result +sim \\[s\\] +wall \\[s\\] +x real time +reason")))
       << jobs2.out;
   size_t at = 0;
   for (const std::string& n : kNames) {
@@ -222,7 +227,7 @@ TEST_F(SuiteRuns, PassingSuiteExitsZeroWithProgressAndTable) {
     at = p;
   }
   EXPECT_TRUE(std::regex_search(jobs2.out, std::regex("3 passed, 0 failed, 0 errors of 3; 4\\.00 s simulated in "
-                                                       "[0-9.]+ s wall: [0-9.]+x real time \\(2 jobs\\)")))
+                                                      "[0-9.]+ s wall: [0-9.]+x real time \\(2 jobs\\)")))
       << jobs2.out;
   // Outputs: one folder per scenario, and suite.json.
   for (const std::string& n : kNames)
@@ -248,7 +253,8 @@ TEST_F(SuiteRuns, JunitHasOneTestcasePerScenario) {
 }
 
 TEST_F(SuiteRuns, TelemetryIsBitIdenticalAcrossJobsRunsAndShards) {
-  for (const char* run : {"jobs2", "jobs1", "again", "s1", "s2"}) ASSERT_EQ(suite(run).code, 0) << run << suite(run).err;
+  for (const char* run : {"jobs2", "jobs1", "again", "s1", "s2"})
+    ASSERT_EQ(suite(run).code, 0) << run << suite(run).err;
   const Result alone = hyperdog("run " + kScenarios + "/trot_short.yaml --out " + (dir() / "alone").string());
   ASSERT_EQ(alone.code, 0) << alone.err;
   const auto h2 = telemetry_hashes(dir() / "jobs2"), h1 = telemetry_hashes(dir() / "jobs1"),
@@ -259,7 +265,7 @@ TEST_F(SuiteRuns, TelemetryIsBitIdenticalAcrossJobsRunsAndShards) {
   EXPECT_EQ(again, h2);  // the same run twice
   auto shards = telemetry_hashes(dir() / "s1");
   shards.merge(telemetry_hashes(dir() / "s2"));
-  EXPECT_EQ(shards, h2);  // two shards
+  EXPECT_EQ(shards, h2);                                                       // two shards
   EXPECT_EQ(hash_of(dir() / "alone" / "telemetry.csv"), h2.at("trot_short"));  // `hyperdog run` on its own
 }
 
@@ -280,8 +286,9 @@ TEST_F(SuiteRuns, ShardsTakeEveryNthItemAndMergeToTheSingleRun) {
     const Result m = hyperdog("merge " + order + " --junit " + d + "/merged.xml --out " + d + "/merged");
     ASSERT_EQ(m.code, 0) << m.out << m.err;
     EXPECT_EQ(without_times(read(dir() / "merged.xml")), without_times(read(dir() / "jobs2.xml")));
-    EXPECT_TRUE(std::regex_search(m.out, std::regex("3 passed, 0 failed, 0 errors of 3; 4\\.00 s simulated in [0-9.]+ s "
-                                                    "wall summed over 2 shards \\(longest [0-9.]+ s\\): [0-9.]+x real time\\n")))
+    EXPECT_TRUE(std::regex_search(
+        m.out, std::regex("3 passed, 0 failed, 0 errors of 3; 4\\.00 s simulated in [0-9.]+ s "
+                          "wall summed over 2 shards \\(longest [0-9.]+ s\\): [0-9.]+x real time\\n")))
         << m.out;
     for (const std::string& n : kNames) EXPECT_TRUE(has(m.out, n + " ")) << m.out;
   }
@@ -487,18 +494,22 @@ TEST(Merge, CarriesFailuresAndErrorsEscaped) {
            "], \"error\": \"" + error + "\", \"log_tail\": \"\"}";
   };
   const auto shard = [](int k, int n, const std::string& rows) {
-    return "{\"format\": \"hyperdog-suite-1\", \"shard\": {\"index\": " + std::to_string(k) + ", \"count\": " +
-           std::to_string(n) + "}, \"selection_size\": 3, \"jobs\": 2, \"shards_merged\": 0, "
-           "\"longest_shard_wall_s\": 0, \"results\": [" + rows + "], \"aggregate\": {\"wall_time_s\": 1.0}}\n";
+    return "{\"format\": \"hyperdog-suite-1\", \"shard\": {\"index\": " + std::to_string(k) +
+           ", \"count\": " + std::to_string(n) +
+           "}, \"selection_size\": 3, \"jobs\": 2, \"shards_merged\": 0, "
+           "\"longest_shard_wall_s\": 0, \"results\": [" +
+           rows + "], \"aggregate\": {\"wall_time_s\": 1.0}}\n";
   };
   const std::string reason = R"(moved 0.01 m < 1 m & \"fast\" <x> 'q')";
   fs::create_directories(d / "a");
   fs::create_directories(d / "b");
-  std::ofstream(d / "a" / "suite.json")
-      << shard(1, 2, row(0, "alpha", "fail", 1, ("{\"name\": \"distance\", \"reason\": \"" + reason + "\"}").c_str(), "") +
-                         ", " + row(2, "gamma", "error", 2, "", R"(gamma.yaml:3: bad \"x\"\nsecond line)"));
+  std::ofstream(d / "a" / "suite.json") << shard(
+      1, 2,
+      row(0, "alpha", "fail", 1, ("{\"name\": \"distance\", \"reason\": \"" + reason + "\"}").c_str(), "") + ", " +
+          row(2, "gamma", "error", 2, "", R"(gamma.yaml:3: bad \"x\"\nsecond line)"));
   std::ofstream(d / "b" / "suite.json") << shard(2, 2, row(1, "beta", "pass", 0, "", ""));
-  const Result r = hyperdog("merge " + (d / "b").string() + " " + (d / "a").string() + " --junit " + (d / "j.xml").string());
+  const Result r =
+      hyperdog("merge " + (d / "b").string() + " " + (d / "a").string() + " --junit " + (d / "j.xml").string());
   EXPECT_EQ(r.code, 2) << r.out << r.err;
   const Junit j = read_junit(d / "j.xml");
   ASSERT_TRUE(j.parsed) << read(d / "j.xml");
@@ -512,13 +523,15 @@ TEST(Merge, CarriesFailuresAndErrorsEscaped) {
   EXPECT_EQ(j.cases[1].result, "pass");
   EXPECT_EQ(j.cases[2].result, "error");
   EXPECT_EQ(j.cases[2].message, "gamma.yaml:3: bad \"x\"\nsecond line");
-  EXPECT_TRUE(std::regex_search(r.out, std::regex("alpha +FAIL +2\\.50 +0\\.50 +5\\.0  distance: moved 0\\.01 m"))) << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("alpha +FAIL +2\\.50 +0\\.50 +5\\.0  distance: moved 0\\.01 m")))
+      << r.out;
   EXPECT_TRUE(has(r.out, "1 passed, 1 failed, 1 error of 3; 7.50 s simulated in 2.00 s wall summed over 2 shards"))
       << r.out;
   // Without the error: exit code 1.
-  std::ofstream(d / "a" / "suite.json")
-      << shard(1, 2, row(0, "alpha", "fail", 1, "{\"name\": \"d\", \"reason\": \"r\"}", "") + ", " +
-                         row(2, "gamma", "pass", 0, "", ""));
+  std::ofstream(d / "a" / "suite.json") << shard(
+      1, 2,
+      row(0, "alpha", "fail", 1, "{\"name\": \"d\", \"reason\": \"r\"}", "") + ", " +
+          row(2, "gamma", "pass", 0, "", ""));
   EXPECT_EQ(hyperdog("merge " + (d / "a").string() + " " + (d / "b").string()).code, 1);
   // A scenario in two shards.
   std::ofstream(d / "b" / "suite.json") << shard(2, 2, row(1, "alpha", "pass", 0, "", ""));

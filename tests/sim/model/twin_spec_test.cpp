@@ -129,7 +129,8 @@ TEST(TwinSpec, ValidFixtureParses) {
 }
 
 TEST(TwinSpec, OptionalPotNoiseIsRead) {
-  const TwinSpec spec = parse_twin_spec_string(with("mass_kg=\"0.150\"", "mass_kg=\"0.150\" pot_noise_deg=\"0.1\""), kFile);
+  const TwinSpec spec =
+      parse_twin_spec_string(with("mass_kg=\"0.150\"", "mass_kg=\"0.150\" pot_noise_deg=\"0.1\""), kFile);
   EXPECT_DOUBLE_EQ(spec.servo_types[0].pot_noise_deg, 0.1);
 }
 
@@ -142,13 +143,14 @@ TEST(TwinSpec, MissingAttributeNamesFileLineElement) {
 TEST(TwinSpec, NanIsRejected) {
   const std::string xml = with("stiffness_N_per_m=\"10000\"", "stiffness_N_per_m=\"nan\"");
   const int line = line_of(xml, "<paw joint=\"BL_paw_joint\"");
-  EXPECT_EQ(error_of(xml),
-            prefix(line, "<paw joint=\"BL_paw_joint\">") + "attribute 'stiffness_N_per_m' = \"nan\" is not a finite number");
+  EXPECT_EQ(error_of(xml), prefix(line, "<paw joint=\"BL_paw_joint\">") +
+                               "attribute 'stiffness_N_per_m' = \"nan\" is not a finite number");
 }
 
 TEST(TwinSpec, NonNumericIsRejected) {
   const std::string xml = with("capacity_Ah=\"8.8\"", "capacity_Ah=\"8.8Ah\"");
-  EXPECT_EQ(error_of(xml), prefix(line_of(xml, "<battery"), "<battery>") + "attribute 'capacity_Ah' = \"8.8Ah\" is not a number");
+  EXPECT_EQ(error_of(xml),
+            prefix(line_of(xml, "<battery"), "<battery>") + "attribute 'capacity_Ah' = \"8.8Ah\" is not a number");
 }
 
 TEST(TwinSpec, NegativeStiffnessIsRejected) {
@@ -158,11 +160,13 @@ TEST(TwinSpec, NegativeStiffnessIsRejected) {
 }
 
 TEST(TwinSpec, DuplicateChannelIsRejected) {
-  const std::string xml = with("joint=\"FL_hip_joint\" type=\"RDS5160\" channel=\"3\"", "joint=\"FL_hip_joint\" type=\"RDS5160\" channel=\"0\"");
+  const std::string xml = with("joint=\"FL_hip_joint\" type=\"RDS5160\" channel=\"3\"",
+                               "joint=\"FL_hip_joint\" type=\"RDS5160\" channel=\"0\"");
   const std::string error = error_of(xml);
-  EXPECT_EQ(error.find(prefix(line_of(xml, "<servo joint=\"FL_hip_joint\""), "<servo joint=\"FL_hip_joint\">") +
-                       "duplicate channel 0 (also on line " + std::to_string(line_of(xml, "<servo joint=\"FR_hip_joint\""))),
-            0u)
+  EXPECT_EQ(
+      error.find(prefix(line_of(xml, "<servo joint=\"FL_hip_joint\""), "<servo joint=\"FL_hip_joint\">") +
+                 "duplicate channel 0 (also on line " + std::to_string(line_of(xml, "<servo joint=\"FR_hip_joint\""))),
+      0u)
       << error;
 }
 
@@ -190,15 +194,17 @@ TEST(TwinSpec, UnknownAttributeIsRejected) {
 }
 
 TEST(TwinSpec, OutOfRangeAndInconsistentValuesAreRejected) {
-  EXPECT_NE(error_of(with("initial_soc=\"1.0\"", "initial_soc=\"1.5\"")).find("'initial_soc' = \"1.5\" must be in [0, 1]"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(with("initial_soc=\"1.0\"", "initial_soc=\"1.5\"")).find("'initial_soc' = \"1.5\" must be in [0, 1]"),
+      std::string::npos);
   EXPECT_NE(error_of(with("full_drive_error_deg=\"4.0\"", "full_drive_error_deg=\"0.2\"")).find("must be > 0.3"),
             std::string::npos);
   EXPECT_NE(error_of(with("direction=\"-1\"", "direction=\"0\"")).find("'direction' = \"0\" must be 1 or -1"),
             std::string::npos);
   EXPECT_NE(error_of(with("channel=\"11\"", "channel=\"16\"")).find("'channel' = \"16\" must be in [0, 15]"),
             std::string::npos);
-  EXPECT_NE(error_of(with("current_limit_enabled=\"false\"", "current_limit_enabled=\"no\"")).find("must be \"true\" or \"false\""),
+  EXPECT_NE(error_of(with("current_limit_enabled=\"false\"", "current_limit_enabled=\"no\""))
+                .find("must be \"true\" or \"false\""),
             std::string::npos);
   EXPECT_NE(error_of(with("frequency_Hz=\"50\"", "frequency_Hz=\"5000\"")).find("outside the PCA9685's [3, 255]"),
             std::string::npos);
@@ -211,7 +217,8 @@ TEST(TwinSpec, LegLayoutIsChecked) {
             prefix(line_of(no_linkage, "<servo joint=\"FL_lower_joint\""), "<servo joint=\"FL_lower_joint\">") +
                 "the knee servo needs linkage=\"knee\" upper_joint=\"FL_upper_joint\"");
   // Channels must follow 3 * leg + k
-  const std::string swapped = with("joint=\"BL_hip_joint\" type=\"RDS5160\" channel=\"9\"", "joint=\"BL_hip_joint\" type=\"RDS5160\" channel=\"12\"");
+  const std::string swapped = with("joint=\"BL_hip_joint\" type=\"RDS5160\" channel=\"9\"",
+                                   "joint=\"BL_hip_joint\" type=\"RDS5160\" channel=\"12\"");
   EXPECT_NE(error_of(swapped).find("attribute 'channel' = \"12\" must be 9 (3 * leg + k)"), std::string::npos);
   // Leg order FR, FL, BR, BL
   const std::string renamed = with("<leg name=\"FL\"", "<leg name=\"LF\"");

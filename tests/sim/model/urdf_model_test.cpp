@@ -13,7 +13,8 @@
 namespace hyperdog::sim {
 namespace {
 
-constexpr char kInertia[] = R"(<inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>)";
+constexpr char kInertia[] =
+    R"(<inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>)";
 
 std::string link(const std::string& name, const std::string& inertial = kInertia, const std::string& extra = "") {
   return "<link name=\"" + name + "\">" + inertial + extra + "</link>\n";
@@ -23,7 +24,9 @@ std::string joint(const std::string& name, const std::string& type, const std::s
   return "<joint name=\"" + name + "\" type=\"" + type + "\"><parent link=\"" + parent + "\"/><child link=\"" + child +
          "\"/>" + extra + "</joint>\n";
 }
-std::string robot(const std::string& body) { return "<robot name=\"t\">\n" + body + "</robot>\n"; }
+std::string robot(const std::string& body) {
+  return "<robot name=\"t\">\n" + body + "</robot>\n";
+}
 
 // The message of the ModelError that parsing throws; fails the test if none is thrown.
 std::string error_of(const std::string& xml, const std::string& path = "bad.urdf") {
@@ -37,9 +40,10 @@ std::string error_of(const std::string& xml, const std::string& path = "bad.urdf
 }
 
 TEST(UrdfModel, ParsesTreeInDepthFirstOrder) {
-  const ModelSpec m = parse_urdf(robot(link("base") + link("a") + link("b") + link("c") + joint("ja", "revolute", "base", "a") +
-                                       joint("jc", "continuous", "base", "c") + joint("jb", "prismatic", "a", "b")),
-                                 "t.urdf");
+  const ModelSpec m =
+      parse_urdf(robot(link("base") + link("a") + link("b") + link("c") + joint("ja", "revolute", "base", "a") +
+                       joint("jc", "continuous", "base", "c") + joint("jb", "prismatic", "a", "b")),
+                 "t.urdf");
   ASSERT_EQ(m.links.size(), 4u);
   EXPECT_EQ(m.links[0].name, "base");
   EXPECT_EQ(m.links[1].name, "a");
@@ -77,7 +81,8 @@ TEST(UrdfModel, ResolvesRelativeAndPackageMeshPaths) {
   fs::create_directories(dir / "meshes");
   std::ofstream(dir / "meshes" / "m.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
   const std::string geom_rel = R"(<visual><geometry><mesh filename="meshes/m.obj"/></geometry></visual>)";
-  const std::string geom_pkg = R"(<collision><geometry><mesh filename="package://mypkg/meshes/m.obj" scale="2 2 2"/></geometry></collision>)";
+  const std::string geom_pkg =
+      R"(<collision><geometry><mesh filename="package://mypkg/meshes/m.obj" scale="2 2 2"/></geometry></collision>)";
   const ModelSpec m = parse_urdf(robot(link("base", kInertia, geom_rel + geom_pkg)), (dir / "r.urdf").string());
   EXPECT_EQ(fs::path(m.links[0].visuals[0].shape.mesh_path), fs::path(dir / "meshes" / "m.obj"));
   EXPECT_TRUE(fs::equivalent(m.links[0].collisions[0].mesh_path, dir / "meshes" / "m.obj"));
@@ -85,7 +90,8 @@ TEST(UrdfModel, ResolvesRelativeAndPackageMeshPaths) {
 }
 
 TEST(UrdfModel, MasslessFrameOnFixedJointIsAllowed) {
-  const ModelSpec m = parse_urdf(robot(link("base") + link("imu", "") + joint("f", "fixed", "base", "imu", "")), "t.urdf");
+  const ModelSpec m =
+      parse_urdf(robot(link("base") + link("imu", "") + joint("f", "fixed", "base", "imu", "")), "t.urdf");
   EXPECT_FALSE(m.links[1].has_inertial);
 }
 
@@ -105,7 +111,8 @@ TEST(UrdfModelErrors, MissingParentLink) {
 }
 
 TEST(UrdfModelErrors, MissingChildElement) {
-  const std::string e = error_of(robot(link("base") + R"(<joint name="j" type="fixed"><parent link="base"/></joint>)" "\n"));
+  const std::string e = error_of(robot(link("base") + R"(<joint name="j" type="fixed"><parent link="base"/></joint>)"
+                                                      "\n"));
   EXPECT_NE(e.find("joint 'j'"), std::string::npos) << e;
   EXPECT_NE(e.find("missing <child"), std::string::npos) << e;
 }
@@ -115,7 +122,8 @@ TEST(UrdfModelErrors, Cycle) {
                                        joint("j1", "revolute", "a", "b") + joint("j2", "revolute", "b", "a")));
   EXPECT_NE(e.find("bad.urdf:"), std::string::npos) << e;
   EXPECT_NE(e.find("link 'a' has two parent joints"), std::string::npos) << e;
-  const std::string loop = error_of(robot(link("a") + link("b") + joint("j1", "revolute", "a", "b") + joint("j2", "revolute", "b", "a")));
+  const std::string loop =
+      error_of(robot(link("a") + link("b") + joint("j1", "revolute", "a", "b") + joint("j2", "revolute", "b", "a")));
   EXPECT_NE(loop.find("cycle"), std::string::npos) << loop;
 }
 
@@ -138,22 +146,29 @@ TEST(UrdfModelErrors, NanOrNonPositiveMass) {
 
 TEST(UrdfModelErrors, NonPositiveDefiniteOrImpossibleInertia) {
   const std::string npd = error_of(robot(
-      link("base") + link("leg", R"(<inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="-0.01" ixy="0" ixz="0" iyz="0"/></inertial>)") +
+      link("base") +
+      link(
+          "leg",
+          R"(<inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="-0.01" ixy="0" ixz="0" iyz="0"/></inertial>)") +
       joint("j", "revolute", "base", "leg")));
   EXPECT_NE(npd.find("bad.urdf:3: link 'leg': inertia matrix is not positive definite"), std::string::npos) << npd;
-  const std::string tri = error_of(robot(
-      link("base", R"(<inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.05" ixy="0" ixz="0" iyz="0"/></inertial>)")));
-  EXPECT_NE(tri.find("link 'base': principal moments of inertia violate the triangle inequality"), std::string::npos) << tri;
+  const std::string tri = error_of(robot(link(
+      "base",
+      R"(<inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.05" ixy="0" ixz="0" iyz="0"/></inertial>)")));
+  EXPECT_NE(tri.find("link 'base': principal moments of inertia violate the triangle inequality"), std::string::npos)
+      << tri;
 }
 
 TEST(UrdfModelErrors, LowerAboveUpper) {
   const std::string e = error_of(
-      robot(link("base") + link("a") + joint("knee", "revolute", "base", "a", R"(<limit lower="1" upper="-1" effort="1" velocity="1"/>)")));
+      robot(link("base") + link("a") +
+            joint("knee", "revolute", "base", "a", R"(<limit lower="1" upper="-1" effort="1" velocity="1"/>)")));
   EXPECT_NE(e.find("bad.urdf:4: joint 'knee': lower limit"), std::string::npos) << e;
 }
 
 TEST(UrdfModelErrors, MissingMeshFile) {
-  const std::string e = error_of(robot(link("base", kInertia, R"(<visual><geometry><mesh filename="meshes/none.obj"/></geometry></visual>)")));
+  const std::string e = error_of(
+      robot(link("base", kInertia, R"(<visual><geometry><mesh filename="meshes/none.obj"/></geometry></visual>)")));
   EXPECT_NE(e.find("bad.urdf:2: link 'base' visual: mesh file 'meshes/none.obj' not found"), std::string::npos) << e;
 }
 

@@ -18,12 +18,13 @@ constexpr double kG = 9.81;
 std::string chain_urdf(double length_m, double mass_kg, bool two_links, double tip_inertia = 1e-6) {
   auto inertial = [&](double z) {
     return "<inertial><origin xyz=\"0 0 " + std::to_string(z) + "\"/><mass value=\"" + std::to_string(mass_kg) +
-           "\"/><inertia ixx=\"" + std::to_string(tip_inertia) + "\" iyy=\"" + std::to_string(tip_inertia) + "\" izz=\"" +
-           std::to_string(tip_inertia) + "\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>";
+           "\"/><inertia ixx=\"" + std::to_string(tip_inertia) + "\" iyy=\"" + std::to_string(tip_inertia) +
+           "\" izz=\"" + std::to_string(tip_inertia) + "\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>";
   };
   std::string s = "<robot name=\"chain\"><link name=\"base\">" + inertial(0) + "</link>";
   s += "<link name=\"l1\">" + inertial(-length_m) + "</link>";
-  s += "<joint name=\"j1\" type=\"continuous\"><parent link=\"base\"/><child link=\"l1\"/><axis xyz=\"0 1 0\"/></joint>";
+  s +=
+      "<joint name=\"j1\" type=\"continuous\"><parent link=\"base\"/><child link=\"l1\"/><axis xyz=\"0 1 0\"/></joint>";
   if (two_links) {
     s += "<link name=\"l2\">" + inertial(-length_m) + "</link>";
     s += "<joint name=\"j2\" type=\"continuous\"><parent link=\"l1\"/><child link=\"l2\"/><origin xyz=\"0 0 " +
@@ -131,9 +132,10 @@ TEST(World, FixedChildrenMergeIntoParent) {
 TEST(World, OffDiagonalInertiaKeepsTheFreeBodyRotationalEnergy) {
   // A free body with a full inertia tensor spinning in zero gravity conserves its energy and
   // angular momentum; a wrong principal-axes transform would break both.
-  const ModelSpec m = parse_urdf(R"(<robot name="spin"><link name="b"><inertial><origin xyz="0.02 -0.01 0.03" rpy="0.3 0.2 0.1"/>
+  const ModelSpec m =
+      parse_urdf(R"(<robot name="spin"><link name="b"><inertial><origin xyz="0.02 -0.01 0.03" rpy="0.3 0.2 0.1"/>
       <mass value="1"/><inertia ixx="0.02" iyy="0.03" izz="0.04" ixy="0.002" ixz="-0.001" iyz="0.003"/></inertial></link></robot>)",
-                                 "spin.urdf");
+                 "spin.urdf");
   WorldParams p;
   p.ground_plane = false;
   p.gravity_mps2.setZero();

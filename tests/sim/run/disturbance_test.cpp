@@ -68,7 +68,8 @@ std::pair<Eigen::Vector2d, double> centre_of_pressure(const Robot& r) {
 // The ScenarioError message building `s` throws ("" if none).
 std::string construction_error(const Scenario& s, bool firmware_in_loop = false) {
   try {
-    ScenarioSim sim(s, load_model(s.model_path), firmware_in_loop ? sim::firmware_in_loop() : ExternalControllerFactory{});
+    ScenarioSim sim(s, load_model(s.model_path),
+                    firmware_in_loop ? sim::firmware_in_loop() : ExternalControllerFactory{});
   } catch (const ScenarioError& e) {
     return e.what();
   }

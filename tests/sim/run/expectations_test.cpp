@@ -88,32 +88,33 @@ std::string all(const Results& r) {
 
 TEST(Expectations, StandingRobot) {
   RunResult rr;
-  const Results r = run(kStand +
-                            "expect:\n"
-                            "  - no_fall: {}\n"
-                            "  - max_tilt: {max_deg: 5}\n"
-                            "  - distance: {max_m: 0.01, name: still}\n"
-                            "  - distance: {min_m: 0.1, name: must_move}\n"
-                            "  - distance: {max_m: 0.01, direction_deg: 0, name: still_forward}\n"
-                            "  - heading_change: {min_deg: -1, max_deg: 1, name: keeps_heading}\n"
-                            "  - heading_change: {min_deg: 10, name: must_turn}\n"
-                            "  - height: {min_m: 0.15, max_m: 0.35, from_s: 0.5, name: height_ok}\n"
-                            "  - height: {min_m: 0.30, name: too_low}\n"
-                            "  - max_tracking_error: {max_deg: 10, name: tracks}\n"
-                            "  - max_tracking_error: {max_deg: 0.001, name: tracks_exactly}\n"
-                            "  - max_paw_compression: {max_m: 0.011, name: paws_ok}\n"
+  const Results r =
+      run(kStand +
+              "expect:\n"
+              "  - no_fall: {}\n"
+              "  - max_tilt: {max_deg: 5}\n"
+              "  - distance: {max_m: 0.01, name: still}\n"
+              "  - distance: {min_m: 0.1, name: must_move}\n"
+              "  - distance: {max_m: 0.01, direction_deg: 0, name: still_forward}\n"
+              "  - heading_change: {min_deg: -1, max_deg: 1, name: keeps_heading}\n"
+              "  - heading_change: {min_deg: 10, name: must_turn}\n"
+              "  - height: {min_m: 0.15, max_m: 0.35, from_s: 0.5, name: height_ok}\n"
+              "  - height: {min_m: 0.30, name: too_low}\n"
+              "  - max_tracking_error: {max_deg: 10, name: tracks}\n"
+              "  - max_tracking_error: {max_deg: 0.001, name: tracks_exactly}\n"
+              "  - max_paw_compression: {max_m: 0.011, name: paws_ok}\n"
 
-                            "  - max_servo_current: {max_A: 5, name: current_ok}\n"
-                            "  - max_servo_current: {max_A: 0.01, name: current_strict}\n"
-                            "  - max_stance_slip: {max_m: 0.005, name: no_slip}\n"
-                            "  - event: {event: standing, within_s: 1, name: stands}\n"
-                            "  - event: {event: stopped, within_s: 0.01, name: stopped_at_once}\n"
-                            "  - event: {event: fallen, within_s: 1, name: falls}\n"
-                            "  - signal: {signal: speed_mps, stat: max, max: 0.05, from_s: 0.5, name: slow}\n"
-                            "  - signal: {signal: battery_V, stat: mean, min: 100, name: battery_100V}\n"
-                            "  - signal: {signal: link_z_m, link: FR_paw_link, stat: max, max: 0.03, name: paw_down}\n"
-                            "  - signal: {signal: link_z_m, link: FR_paw_link, stat: max, min: 0.05, name: paw_lifted}\n",
-                        "stand", &rr);
+              "  - max_servo_current: {max_A: 5, name: current_ok}\n"
+              "  - max_servo_current: {max_A: 0.01, name: current_strict}\n"
+              "  - max_stance_slip: {max_m: 0.005, name: no_slip}\n"
+              "  - event: {event: standing, within_s: 1, name: stands}\n"
+              "  - event: {event: stopped, within_s: 0.01, name: stopped_at_once}\n"
+              "  - event: {event: fallen, within_s: 1, name: falls}\n"
+              "  - signal: {signal: speed_mps, stat: max, max: 0.05, from_s: 0.5, name: slow}\n"
+              "  - signal: {signal: battery_V, stat: mean, min: 100, name: battery_100V}\n"
+              "  - signal: {signal: link_z_m, link: FR_paw_link, stat: max, max: 0.03, name: paw_down}\n"
+              "  - signal: {signal: link_z_m, link: FR_paw_link, stat: max, min: 0.05, name: paw_lifted}\n",
+          "stand", &rr);
   for (const char* n : {"no_fall", "max_tilt", "still", "still_forward", "keeps_heading", "height_ok", "tracks",
                         "paws_ok", "current_ok", "no_slip", "stands", "stopped_at_once", "slow", "paw_down"})
     EXPECT_PASS(r, n);

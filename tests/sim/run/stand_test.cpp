@@ -88,11 +88,13 @@ TEST_P(HyperdogStand, SettlesLevelOnFourPawsAndDoesNotSlide) {
   // Then 5 s standing still: the base and every paw stay within 1 mm.
   const Eigen::Vector3d base0 = r.base_pose().translation();
   std::vector<Eigen::Vector3d> paws0;
-  for (const char* leg : kLegs) paws0.push_back(r.link_pose(m.spec.find_link(std::string(leg) + "_paw_link")).translation());
+  for (const char* leg : kLegs)
+    paws0.push_back(r.link_pose(m.spec.find_link(std::string(leg) + "_paw_link")).translation());
   run(5.0);
   EXPECT_LT((r.base_pose().translation() - base0).norm(), 1e-3);
   for (int i = 0; i < 4; ++i) {
-    const Eigen::Vector3d d = r.link_pose(m.spec.find_link(std::string(kLegs[i]) + "_paw_link")).translation() - paws0[i];
+    const Eigen::Vector3d d =
+        r.link_pose(m.spec.find_link(std::string(kLegs[i]) + "_paw_link")).translation() - paws0[i];
     EXPECT_LT(d.head<2>().norm(), 1e-3) << kLegs[i];
   }
 }

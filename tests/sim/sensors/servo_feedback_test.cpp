@@ -31,7 +31,9 @@ PotParams pot(double resolution_deg, double noise_deg) {
 }
 
 // Is x an integer multiple of step?
-bool on_grid(double x, double step) { return std::abs(x / step - std::round(x / step)) < 1e-9; }
+bool on_grid(double x, double step) {
+  return std::abs(x / step - std::round(x / step)) < 1e-9;
+}
 
 TEST(Pot, QuantizesToTheResolution) {
   const PotParams p = pot(0.25, 0.0);

@@ -14,8 +14,8 @@
 
 #include "hyperdog/controller/ik.hpp"
 #include "sim/actuators/actuator_params.hpp"
-#include "sim/twin/controller_params.hpp"
 #include "sim/run/runner.hpp"
+#include "sim/twin/controller_params.hpp"
 
 namespace hyperdog::sim {
 namespace {
@@ -34,11 +34,13 @@ double static_compression_m(double load_N) {
   const std::string urdf =
       "<robot name=\"rig\"><link name=\"leg\"><inertial><mass value=\"" + num(leg.mass_kg) +
       "\"/><inertia ixx=\"1e-3\" iyy=\"1e-3\" izz=\"1e-3\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>"
-      "<link name=\"paw\"><inertial><mass value=\"" + num(paw.mass_kg) + "\"/><inertia ixx=\"" + num(paw.inertia_kgm2(0, 0)) +
-      "\" iyy=\"" + num(paw.inertia_kgm2(1, 1)) + "\" izz=\"" + num(paw.inertia_kgm2(2, 2)) +
+      "<link name=\"paw\"><inertial><mass value=\"" +
+      num(paw.mass_kg) + "\"/><inertia ixx=\"" + num(paw.inertia_kgm2(0, 0)) + "\" iyy=\"" +
+      num(paw.inertia_kgm2(1, 1)) + "\" izz=\"" + num(paw.inertia_kgm2(2, 2)) +
       "\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>"
       "<joint name=\"p\" type=\"prismatic\"><parent link=\"leg\"/><child link=\"paw\"/><axis xyz=\"0 0 1\"/>"
-      "<limit lower=\"" + num(pj.lower) + "\" upper=\"" + num(pj.upper) + "\" effort=\"300\" velocity=\"5\"/></joint></robot>";
+      "<limit lower=\"" +
+      num(pj.lower) + "\" upper=\"" + num(pj.upper) + "\" effort=\"300\" velocity=\"5\"/></joint></robot>";
   const ModelSpec rig = parse_urdf(urdf, "rig.urdf");
   WorldParams wp;
   wp.ground_plane = false;
@@ -47,7 +49,8 @@ double static_compression_m(double load_N) {
   RobotOptions o;
   o.fixed_base = true;
   Robot& r = w.add_robot(rig, o);
-  const PawParams pp = paw_params_from(twin.paws[0], paw.mass_kg * leg.mass_kg / (paw.mass_kg + leg.mass_kg), wp.timestep_s);
+  const PawParams pp =
+      paw_params_from(twin.paws[0], paw.mass_kg * leg.mass_kg / (paw.mass_kg + leg.mass_kg), wp.timestep_s);
   release_preload_stop(r, 0);
   for (int k = 0; k < 3000; ++k) {
     apply_paw_spring(pp, r, 0);
@@ -106,8 +109,8 @@ TEST(ServoModels, HoldBodyHeightsAcrossTheRange) {
     s.initial_joints.clear();
     for (int i = 0; i < controller::kNumLegs; ++i) {
       const controller::LegGeometry& g = cp.leg[i];
-      const controller::Vec3f target = {static_cast<float>(g.hip_pos_body_m[0] + dx_m), g.hip_pos_body_m[1] + g.hip_link_m,
-                                        static_cast<float>(-height_m)};
+      const controller::Vec3f target = {static_cast<float>(g.hip_pos_body_m[0] + dx_m),
+                                        g.hip_pos_body_m[1] + g.hip_link_m, static_cast<float>(-height_m)};
       const controller::LegIkResult ik = controller::leg_ik(g, &cp.joint_limit[3 * i], target);
       ASSERT_FALSE(ik.clamped) << height_m;
       const LegSpec& leg = twin.legs[i];
@@ -150,7 +153,8 @@ std::vector<std::vector<double>> telemetry_columns(const std::string& path, cons
     std::vector<std::string> cells;
     std::stringstream ls(line);
     for (std::string cell; std::getline(ls, cell, ',');) cells.push_back(cell);
-    for (size_t c = 0; c < index.size(); ++c) out[c].push_back(index[c] < cells.size() ? std::stod(cells[index[c]]) : NAN);
+    for (size_t c = 0; c < index.size(); ++c)
+      out[c].push_back(index[c] < cells.size() ? std::stod(cells[index[c]]) : NAN);
   }
   return out;
 }

@@ -27,15 +27,15 @@ enum class FailsafeState : uint8_t {
 /// IMU reading (body attitude relative to gravity).
 struct Imu {
   float roll_rad = 0, pitch_rad = 0, yaw_rad = 0;
-  std::array<float, 3> gyro_radps{};   // body rates, body frame
-  std::array<float, 3> accel_mps2{};   // specific force, body frame
-  bool valid = false;                  // false: not used
+  std::array<float, 3> gyro_radps{};  // body rates, body frame
+  std::array<float, 3> accel_mps2{};  // specific force, body frame
+  bool valid = false;                 // false: not used
 };
 
 /// Sensor feedback.
 struct Sensors {
-  std::array<float, kNumJoints> servo_angle_rad{};   // measured, servo space
-  std::array<float, kNumJoints> servo_current_A{};   // per servo
+  std::array<float, kNumJoints> servo_angle_rad{};  // measured, servo space
+  std::array<float, kNumJoints> servo_current_A{};  // per servo
   Imu imu{};
 };
 
@@ -58,43 +58,42 @@ struct ControllerOutput {
   std::array<bool, kNumLegs> contact{};             // paw contact estimate
   std::array<bool, kNumLegs> in_swing{};            // leg is swinging (or giving hand)
   // Status.
-  bool active = false;                              // teleop Start toggle
-  bool walking = false;                             // a cyclic gait is running
-  GaitType gait_type = GaitType::kTrot;             // selected gait
+  bool active = false;                   // teleop Start toggle
+  bool walking = false;                  // a cyclic gait is running
+  GaitType gait_type = GaitType::kTrot;  // selected gait
   FailsafeState failsafe = FailsafeState::kNormal;
   bool fall_detected = false;
-  bool input_rejected = false;                      // a non-finite / backward input was dropped
+  bool input_rejected = false;  // a non-finite / backward input was dropped
   // Commanded body motion.
-  float vx_mps = 0, vy_mps = 0, yaw_rate_radps = 0;  // body velocity command
-  BodyPose body_pose{};                             // pose over the paws, incl. levelling
-  float shift_x_m = 0, shift_y_m = 0;               // gait body shift (walk lean, give hand) [m]
+  float vx_mps = 0, vy_mps = 0, yaw_rate_radps = 0;         // body velocity command
+  BodyPose body_pose{};                                     // pose over the paws, incl. levelling
+  float shift_x_m = 0, shift_y_m = 0;                       // gait body shift (walk lean, give hand) [m]
   float roll_correction_rad = 0, pitch_correction_rad = 0;  // IMU levelling part
-  TeleopCommands command{};                         // teleop commands in use
+  TeleopCommands command{};                                 // teleop commands in use
 };
 
 /// All mutable state, fixed size (the caller owns the single instance).
 struct ControllerState {
-  bool started = false;            // the first step has run
+  bool started = false;  // the first step has run
   uint64_t last_time_us = 0;
-  uint64_t last_message_us = 0;    // last accepted gamepad message [us]
+  uint64_t last_message_us = 0;  // last accepted gamepad message [us]
   TeleopState teleop{};
   GaitState gait{};
-  BodyPose pose{};                 // rate-limited commanded pose
+  BodyPose pose{};  // rate-limited commanded pose
   ContactState contact{};
   AttitudeState attitude{};
   FailsafeState failsafe = FailsafeState::kNormal;
-  bool tilted = false;             // tilt above the fall threshold
+  bool tilted = false;  // tilt above the fall threshold
   uint64_t tilted_since_us = 0;
   bool fallen = false;
-  bool fall_start_prev = false;    // Start button at the previous message (fall reset)
-  ControllerOutput last{};         // previous output (held when fallen)
+  bool fall_start_prev = false;  // Start button at the previous message (fall reset)
+  ControllerOutput last{};       // previous output (held when fallen)
 };
 
 /// Reset `s` to start-up: inactive, standing at the default height.
 void init(const ControllerParams& p, ControllerState& s);
 
 /// One controller step at `in.time_us`. Allocates nothing.
-void step(const ControllerParams& p, ControllerState& s, const ControllerInput& in,
-          ControllerOutput& out);
+void step(const ControllerParams& p, ControllerState& s, const ControllerInput& in, ControllerOutput& out);
 
 }  // namespace hyperdog::controller

@@ -18,8 +18,7 @@ struct ContactState {
 /// idle) / current_ref + leg compression (commanded minus measured hip-to-paw length) /
 /// compression_ref; on above contact_on_score, off below contact_off_score. A leg with a
 /// non-finite reading keeps its previous estimate; returns false if any reading was rejected.
-bool contact_step(const ControllerParams& p, ContactState& s,
-                  const std::array<float, kNumJoints>& servo_measured_rad,
+bool contact_step(const ControllerParams& p, ContactState& s, const std::array<float, kNumJoints>& servo_measured_rad,
                   const std::array<float, kNumJoints>& servo_current_A,
                   const std::array<float, kNumJoints>& servo_commanded_rad);
 
@@ -31,7 +30,7 @@ struct AttitudeState {
 
 /// Integrate the levelling correction: c -= gain * (imu - target) * dt, clamped. With
 /// `run` false the correction holds; with the feature disabled it is zero.
-void attitude_step(const FeedbackParams& p, AttitudeState& s, bool run, float imu_roll_rad,
-                   float imu_pitch_rad, float target_roll_rad, float target_pitch_rad, float dt_s);
+void attitude_step(const FeedbackParams& p, AttitudeState& s, bool run, float imu_roll_rad, float imu_pitch_rad,
+                   float target_roll_rad, float target_pitch_rad, float dt_s);
 
 }  // namespace hyperdog::controller

@@ -12,20 +12,20 @@ namespace hyperdog::controller {
 
 /// What the gait is doing.
 enum class GaitMode : uint8_t {
-  kStopped = 0,   // all paws down, no motion
-  kWalking = 1,   // a cyclic gait runs (trot, walk, short trot)
-  kStopping = 2,  // no new swings; swinging legs finish, then kStopped
-  kGiveHand = 3,  // give-hand: body shifted, FR paw follows the right stick
+  kStopped = 0,      // all paws down, no motion
+  kWalking = 1,      // a cyclic gait runs (trot, walk, short trot)
+  kStopping = 2,     // no new swings; swinging legs finish, then kStopped
+  kGiveHand = 3,     // give-hand: body shifted, FR paw follows the right stick
   kGiveHandEnd = 4,  // FR paw back down, then the body shift back, then kStopped
 };
 
 /// Gait command for one step (from teleop and the failsafes).
 struct GaitCommand {
-  bool walk = false;                  // run the selected gait
+  bool walk = false;  // run the selected gait
   GaitType gait_type = GaitType::kTrot;
-  float step_x_m = 0, step_y_m = 0;   // stride (x forward; y sideways or turning) [m]
-  float swing_height_m = 0;           // paw lift [m]
-  bool side_rotation = false;         // step_y turns the body instead of moving it sideways
+  float step_x_m = 0, step_y_m = 0;  // stride (x forward; y sideways or turning) [m]
+  float swing_height_m = 0;          // paw lift [m]
+  bool side_rotation = false;        // step_y turns the body instead of moving it sideways
 };
 
 /// One leg's current motion segment (a swing or a stance), linear in time.
@@ -42,28 +42,28 @@ struct GaitLegState {
 /// All gait memory.
 struct GaitState {
   GaitMode mode = GaitMode::kStopped;
-  GaitType gait_type = GaitType::kTrot;   // gait in use (a change waits for kStopped)
-  uint64_t t0_us = 0;                     // cycle origin of the running gait [us]
-  uint64_t last_us = 0;                   // time of the previous step [us]
+  GaitType gait_type = GaitType::kTrot;  // gait in use (a change waits for kStopped)
+  uint64_t t0_us = 0;                    // cycle origin of the running gait [us]
+  uint64_t last_us = 0;                  // time of the previous step [us]
   std::array<GaitLegState, kNumLegs> leg{};
-  float shift_x_m = 0, shift_y_m = 0;     // body shift over the paws (walk lean, give hand) [m]
+  float shift_x_m = 0, shift_y_m = 0;  // body shift over the paws (walk lean, give hand) [m]
 };
 
 /// Gait output: per-leg offsets in the level "ground" frame of the body, plus the shift.
 struct GaitOutput {
   std::array<Vec3f, kNumLegs> paw_offset_m{};  // from the neutral point, z up [m]
   std::array<bool, kNumLegs> in_swing{};
-  float shift_x_m = 0, shift_y_m = 0;           // body shift over the paws [m]
-  bool walking = false;                         // mode is kWalking
+  float shift_x_m = 0, shift_y_m = 0;                // body shift over the paws [m]
+  bool walking = false;                              // mode is kWalking
   float vx_mps = 0, vy_mps = 0, yaw_rate_radps = 0;  // commanded body velocity
 };
 
 /// Cycle and swing window of the cyclic gaits, for the generator and for tests.
 struct GaitSchedule {
-  uint32_t cycle_us = 0;                        // full cycle [us]
-  uint32_t swing_us = 0;                        // one leg's swing [us]
+  uint32_t cycle_us = 0;                            // full cycle [us]
+  uint32_t swing_us = 0;                            // one leg's swing [us]
   std::array<uint32_t, kNumLegs> swing_start_us{};  // swing start within the cycle [us]
-  uint32_t start_phase_us = 0;                  // phase the gait starts at
+  uint32_t start_phase_us = 0;                      // phase the gait starts at
 };
 
 /// Schedule of gait type `type` (trot, walk, short trot).
@@ -75,7 +75,6 @@ void gait_init(GaitState& s);
 /// Advance the gait to `time_us`. `neutral_xy_m` are the paws' neutral points (body frame,
 /// used to turn on the spot).
 void gait_step(const GaitParams& p, GaitState& s, const GaitCommand& cmd,
-               const std::array<std::array<float, 2>, kNumLegs>& neutral_xy_m, uint64_t time_us,
-               GaitOutput& out);
+               const std::array<std::array<float, 2>, kNumLegs>& neutral_xy_m, uint64_t time_us, GaitOutput& out);
 
 }  // namespace hyperdog::controller

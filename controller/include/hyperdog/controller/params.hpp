@@ -15,11 +15,11 @@ using Vec3f = std::array<float, 3>;
 inline constexpr float kDegToRad = 0.017453292f;
 
 // Teleop (spec teleop table).
-inline constexpr uint32_t kToggleDebounce_us = 300000;    // min time between two toggles
-inline constexpr float kAxisPressThreshold = 0.5f;        // |axis| counting as "pressed"
-inline constexpr float kDefaultHeight_m = 0.220f;         // body height at start-up (see README)
-inline constexpr float kDefaultSwingHeight_m = 0.050f;    // swing height at start-up
-inline constexpr float kHeightStep_m = 0.005f;            // per gamepad message
+inline constexpr uint32_t kToggleDebounce_us = 300000;  // min time between two toggles
+inline constexpr float kAxisPressThreshold = 0.5f;      // |axis| counting as "pressed"
+inline constexpr float kDefaultHeight_m = 0.220f;       // body height at start-up (see README)
+inline constexpr float kDefaultSwingHeight_m = 0.050f;  // swing height at start-up
+inline constexpr float kHeightStep_m = 0.005f;          // per gamepad message
 inline constexpr float kHeightMin_m = 0.090f;
 inline constexpr float kHeightMax_m = 0.250f;
 inline constexpr float kSwingHeightMin_m = 0.010f;
@@ -30,7 +30,7 @@ inline constexpr float kMaxPitch_rad = 40.0f * kDegToRad;
 inline constexpr float kMaxYaw_rad = 50.0f * kDegToRad;
 inline constexpr float kMaxStepX_m = 0.250f;
 inline constexpr float kMaxStepY_m = 0.150f;
-inline constexpr float kSlantStep_m = 0.005f;             // per gamepad message
+inline constexpr float kSlantStep_m = 0.005f;  // per gamepad message
 inline constexpr float kMaxSlantX_m = 0.150f;
 inline constexpr float kMaxSlantY_m = 0.100f;
 
@@ -39,19 +39,19 @@ inline constexpr uint32_t kTrotCycle_us = 800000;
 inline constexpr uint32_t kTrotSwing_us = 400000;
 inline constexpr uint32_t kShortTrotCycle_us = 800000;
 inline constexpr uint32_t kShortTrotSwing_us = 200000;
-inline constexpr uint32_t kWalkBaseCycle_us = 1500000;    // four swing slots, without leans
-inline constexpr uint32_t kWalkSwing_us = 300000;         // 0.2 x base cycle
-inline constexpr uint32_t kWalkLean_us = 500000;          // each of the two body shifts
-inline constexpr float kWalkLean_m = 0.050f;              // sideways body shift amplitude
-inline constexpr float kWalkMaxStepFwd_m = 0.250f;    // walk-gait stride clamps: beyond them
-inline constexpr float kWalkMaxStepBack_m = 0.080f;   // the 50 mm lean cannot keep the centre
-inline constexpr float kWalkMaxStepY_m = 0.050f;      // of mass over the support triangle
-inline constexpr float kWalkLeanRate_mps = 0.40f;         // limiter on the shift (walking)
-inline constexpr float kShiftReturnRate_mps = 0.10f;      // shift back to 0 after stopping
-inline constexpr float kGiveHandShiftX_m = -0.030f;       // body shift before lifting FR
+inline constexpr uint32_t kWalkBaseCycle_us = 1500000;  // four swing slots, without leans
+inline constexpr uint32_t kWalkSwing_us = 300000;       // 0.2 x base cycle
+inline constexpr uint32_t kWalkLean_us = 500000;        // each of the two body shifts
+inline constexpr float kWalkLean_m = 0.050f;            // sideways body shift amplitude
+inline constexpr float kWalkMaxStepFwd_m = 0.250f;      // walk-gait stride clamps: beyond them
+inline constexpr float kWalkMaxStepBack_m = 0.080f;     // the 50 mm lean cannot keep the centre
+inline constexpr float kWalkMaxStepY_m = 0.050f;        // of mass over the support triangle
+inline constexpr float kWalkLeanRate_mps = 0.40f;       // limiter on the shift (walking)
+inline constexpr float kShiftReturnRate_mps = 0.10f;    // shift back to 0 after stopping
+inline constexpr float kGiveHandShiftX_m = -0.030f;     // body shift before lifting FR
 inline constexpr float kGiveHandShiftY_m = 0.060f;
-inline constexpr float kGiveHandLift_m = 0.100f;          // FR paw height while giving hand
-inline constexpr float kGiveHandReach = 0.5f;             // paw offset = reach x step command
+inline constexpr float kGiveHandLift_m = 0.100f;  // FR paw height while giving hand
+inline constexpr float kGiveHandReach = 0.5f;     // paw offset = reach x step command
 inline constexpr float kGiveHandPawRate_mps = 0.30f;
 
 // Body planner rate limits (sticks and per-message steps become smooth motions).
@@ -60,18 +60,18 @@ inline constexpr float kPoseHeightRate_mps = 0.25f;
 inline constexpr float kPoseSlantRate_mps = 0.25f;
 
 // Feedback.
-inline constexpr float kAttitudeGain_per_s = 2.0f;        // integral gain on IMU roll/pitch
+inline constexpr float kAttitudeGain_per_s = 2.0f;  // integral gain on IMU roll/pitch
 inline constexpr float kAttitudeMaxCorrection_rad = 20.0f * kDegToRad;
-inline constexpr float kServoIdleCurrent_A = 0.15f;       // model: <servo_type idle_current_A>
-inline constexpr float kContactCurrentRef_A = 0.50f;      // load current worth score 1
-inline constexpr float kContactCompressionRef_m = 0.003f; // leg compression worth score 1
+inline constexpr float kServoIdleCurrent_A = 0.15f;        // model: <servo_type idle_current_A>
+inline constexpr float kContactCurrentRef_A = 0.50f;       // load current worth score 1
+inline constexpr float kContactCompressionRef_m = 0.003f;  // leg compression worth score 1
 inline constexpr float kContactOnScore = 1.0f;
 inline constexpr float kContactOffScore = 0.6f;
 
 // Failsafes.
-inline constexpr uint32_t kLinkHold_us = 500000;          // no gamepad message: hold pose
-inline constexpr uint32_t kLinkLost_us = 2000000;         // no gamepad message: lower, stop
-inline constexpr float kLinkLostHeight_m = 0.100f;        // body height after link loss
+inline constexpr uint32_t kLinkHold_us = 500000;    // no gamepad message: hold pose
+inline constexpr uint32_t kLinkLost_us = 2000000;   // no gamepad message: lower, stop
+inline constexpr float kLinkLostHeight_m = 0.100f;  // body height after link loss
 inline constexpr float kFallTilt_rad = 60.0f * kDegToRad;
 inline constexpr uint32_t kFallTime_us = 300000;
 inline constexpr uint32_t kControlPeriod_us = 1000;
@@ -80,10 +80,10 @@ inline constexpr uint32_t kControlPeriod_us = 1000;
 
 /// Geometry of one leg, from the model's joint origins (no defaults: the loader fills it).
 struct LegGeometry {
-  Vec3f hip_pos_body_m{};  // hip (abduction) axis point in the body frame [m]
-  float hip_link_m = 0;    // lateral hip axis -> upper axis, signed: + left legs [m]
-  float upper_m = 0;       // upper axis -> knee axis [m]
-  float lower_m = 0;       // knee axis -> paw centre [m]
+  Vec3f hip_pos_body_m{};     // hip (abduction) axis point in the body frame [m]
+  float hip_link_m = 0;       // lateral hip axis -> upper axis, signed: + left legs [m]
+  float upper_m = 0;          // upper axis -> knee axis [m]
+  float lower_m = 0;          // knee axis -> paw centre [m]
   float pitch_axis_sign = 0;  // upper and knee axes are pitch_axis_sign * y (+1 or -1)
 };
 
@@ -95,11 +95,11 @@ struct JointLimits {
 
 /// Pulse <-> servo angle of one channel, in servo space (models/README.md <servo>).
 struct ServoCalibration {
-  float center_us = 1500;   // pulse at center_rad [us]
-  float us_per_rad = 0;     // pulse slope [us/rad] (us_per_deg x 180/pi)
-  float center_rad = 0;     // servo angle at center_us [rad]
-  float direction = 1;      // +1 or -1
-  float min_us = 500;       // pulse clamp [us]
+  float center_us = 1500;  // pulse at center_rad [us]
+  float us_per_rad = 0;    // pulse slope [us/rad] (us_per_deg x 180/pi)
+  float center_rad = 0;    // servo angle at center_us [rad]
+  float direction = 1;     // +1 or -1
+  float min_us = 500;      // pulse clamp [us]
   float max_us = 2500;
 };
 
@@ -159,7 +159,7 @@ struct PlannerParams {
 
 /// Feedback constants: IMU levelling and paw contact detection.
 struct FeedbackParams {
-  bool attitude_enabled = true;                  // IMU levelling on/off
+  bool attitude_enabled = true;  // IMU levelling on/off
   float attitude_gain_per_s = kAttitudeGain_per_s;
   float attitude_max_correction_rad = kAttitudeMaxCorrection_rad;
   float servo_idle_current_A = kServoIdleCurrent_A;
@@ -181,12 +181,12 @@ struct FailsafeParams {
 /// Everything constant. Geometry, limits, neutral points and calibration come from the
 /// model file (a loader fills them); the rest are the named defaults above.
 struct ControllerParams {
-  std::array<LegGeometry, kNumLegs> leg{};                 // per leg, FR FL BR BL
-  std::array<JointLimits, kNumJoints> joint_limit{};       // joint space, 3 * leg + k
-  float neutral_x_front_m = 0;   // <gait neutral_x_front_m>: paw x offset from the hip [m]
-  float neutral_x_back_m = 0;    // <gait neutral_x_back_m>
-  std::array<ServoCalibration, kNumJoints> servo{};        // per channel, servo space
-  uint32_t control_period_us = kControlPeriod_us;          // nominal step period [us]
+  std::array<LegGeometry, kNumLegs> leg{};            // per leg, FR FL BR BL
+  std::array<JointLimits, kNumJoints> joint_limit{};  // joint space, 3 * leg + k
+  float neutral_x_front_m = 0;                        // <gait neutral_x_front_m>: paw x offset from the hip [m]
+  float neutral_x_back_m = 0;                         // <gait neutral_x_back_m>
+  std::array<ServoCalibration, kNumJoints> servo{};   // per channel, servo space
+  uint32_t control_period_us = kControlPeriod_us;     // nominal step period [us]
   TeleopParams teleop{};
   GaitParams gait{};
   PlannerParams planner{};

@@ -6,7 +6,7 @@
 namespace hyperdog::controller {
 
 inline constexpr int kNumLegs = 4;
-inline constexpr int kJointsPerLeg = 3;                   // servos per leg
+inline constexpr int kJointsPerLeg = 3;                      // servos per leg
 inline constexpr int kNumJoints = kNumLegs * kJointsPerLeg;  // servo channels
 inline constexpr int kLegFR = 0;
 inline constexpr int kLegFL = 1;

@@ -20,8 +20,7 @@ inline constexpr Vec3f joint_from_servo(const Vec3f& servo_rad) {
 }
 
 /// All 12 joints -> all 12 servo channels (order FR, FL, BR, BL x [hip, upper, knee]).
-inline constexpr std::array<float, kNumJoints> servo_from_joint(
-    const std::array<float, kNumJoints>& joint_rad) {
+inline constexpr std::array<float, kNumJoints> servo_from_joint(const std::array<float, kNumJoints>& joint_rad) {
   std::array<float, kNumJoints> servo_rad{};
   for (int i = 0; i < kNumJoints; i += 3) {
     servo_rad[i] = joint_rad[i];
@@ -32,8 +31,7 @@ inline constexpr std::array<float, kNumJoints> servo_from_joint(
 }
 
 /// All 12 servo channels -> all 12 joints.
-inline constexpr std::array<float, kNumJoints> joint_from_servo(
-    const std::array<float, kNumJoints>& servo_rad) {
+inline constexpr std::array<float, kNumJoints> joint_from_servo(const std::array<float, kNumJoints>& servo_rad) {
   std::array<float, kNumJoints> joint_rad{};
   for (int i = 0; i < kNumJoints; i += 3) {
     joint_rad[i] = servo_rad[i];

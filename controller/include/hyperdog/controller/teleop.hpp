@@ -27,23 +27,23 @@ enum class GaitType : uint8_t { kGiveHand = 0, kTrot = 1, kWalk = 2, kShortTrot 
 
 /// What the teleop asks of the robot (the spec table's "commands").
 struct TeleopCommands {
-  bool active = false;               // Start toggle
-  bool walk = false;                 // Back toggle
-  bool side_rotation = false;        // right-stick click toggle: false sideways, true turn
+  bool active = false;         // Start toggle
+  bool walk = false;           // Back toggle
+  bool side_rotation = false;  // right-stick click toggle: false sideways, true turn
   GaitType gait_type = GaitType::kTrot;
-  float height_m = kDefaultHeight_m;              // body height above the paws [m]
-  float swing_height_m = kDefaultSwingHeight_m;   // paw lift in swing [m]
-  float roll_rad = 0, pitch_rad = 0, yaw_rad = 0; // body attitude, paws fixed [rad]
-  float step_x_m = 0, step_y_m = 0;               // step length per stride [m]
-  float slant_x_m = 0, slant_y_m = 0;             // body shift over the paws [m]
+  float height_m = kDefaultHeight_m;               // body height above the paws [m]
+  float swing_height_m = kDefaultSwingHeight_m;    // paw lift in swing [m]
+  float roll_rad = 0, pitch_rad = 0, yaw_rad = 0;  // body attitude, paws fixed [rad]
+  float step_x_m = 0, step_y_m = 0;                // step length per stride [m]
+  float slant_x_m = 0, slant_y_m = 0;              // body shift over the paws [m]
 };
 
 /// Teleop memory: commands plus toggle edge/debounce state.
 struct TeleopState {
   TeleopCommands cmd{};
-  std::array<uint8_t, 3> prev_pressed{};          // Start, Back, right-stick click
-  std::array<uint64_t, 3> last_toggle_us{};       // time of the last accepted toggle [us]
-  std::array<bool, 3> toggled_once{};             // a toggle was ever accepted
+  std::array<uint8_t, 3> prev_pressed{};     // Start, Back, right-stick click
+  std::array<uint64_t, 3> last_toggle_us{};  // time of the last accepted toggle [us]
+  std::array<bool, 3> toggled_once{};        // a toggle was ever accepted
 };
 
 /// Reset to start-up commands (inactive, default height and swing height).

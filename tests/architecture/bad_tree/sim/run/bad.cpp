@@ -1,2 +1,2 @@
-#include "render/renderer.hpp"
 #include "hyperdog/firmware/firmware.hpp"
+#include "render/renderer.hpp"
