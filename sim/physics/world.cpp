@@ -71,8 +71,12 @@ constexpr double kLimitMarginLinear_m = 0.002;
 // from both it cannot become active within the step, and each row costs a pass over the tree.
 class NearLimitConstraint : public btMultiBodyJointLimitConstraint {
  public:
+  // The jacobians are set up here, not when the limit is first reached (Bullet's default), so
+  // a step never allocates them.
   NearLimitConstraint(btMultiBody* mb, int link, double lower, double upper, double margin, double dt_s)
-      : btMultiBodyJointLimitConstraint(mb, link, lower, upper), link_(link), margin_(margin), dt_s_(dt_s) {}
+      : btMultiBodyJointLimitConstraint(mb, link, lower, upper), link_(link), margin_(margin), dt_s_(dt_s) {
+    finalizeMultiDof();
+  }
 
   void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
                             const btContactSolverInfo& info) override {
@@ -109,6 +113,23 @@ btDefaultCollisionConstructionInfo small_pools() {
   return info;
 }
 
+// The multibody solver with its per-step row and jacobian arrays reserved for a robot's worth
+// of rows, so the first step with many contact or limit rows does not grow them on the heap.
+// The arrays keep their capacity between steps; the rows' values are unchanged by it.
+class ReservedSolver : public btMultiBodyConstraintSolver {
+ public:
+  ReservedSolver() {
+    constexpr int kRows = 256;       // contact (normal + 2 friction) and limit rows
+    constexpr int kDofsPerRow = 64;  // both bodies' degrees of freedom, 6 + joints each
+    for (btMultiBodyConstraintArray* a : {&m_multiBodyNonContactConstraints, &m_multiBodyNormalContactConstraints,
+                                          &m_multiBodyFrictionContactConstraints})
+      a->reserve(kRows);
+    m_data.m_jacobians.reserve(kRows * kDofsPerRow);
+    m_data.m_deltaVelocitiesUnitImpulse.reserve(kRows * kDofsPerRow);
+    m_data.m_deltaVelocities.reserve(kRows * kDofsPerRow);
+  }
+};
+
 // A static terrain piece in the world: its shape and collision object (a grid's shape reads
 // the heights of World::Impl::grids, which therefore never move).
 struct TerrainObject {
@@ -123,7 +144,7 @@ struct World::Impl {
   btDefaultCollisionConfiguration config{small_pools()};
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
-  btMultiBodyConstraintSolver solver;
+  ReservedSolver solver;
   btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
   btStaticPlaneShape ground_shape{btVector3(0, 0, 1), 0};
   btCollisionObject ground;

@@ -38,6 +38,25 @@ TEST(ScenarioSimAlloc, TrotStepAllocatesNothingAfterTheFirstSecond) {
   EXPECT_EQ(sim.steps(), total);
 }
 
+// Flat-ground scenarios that reach joint limits for the first time after the first second
+// (poses, a give-hand, a failsafe sit-down) or walk: no step allocates either.
+class FlatScenarioAlloc : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(FlatScenarioAlloc, StepsAllocateNothingAfterTheFirstSecond) {
+  const Scenario s = load_scenario(std::string(HYPERDOG_SCENARIO_DIR "/") + GetParam() + ".yaml");
+  const LoadedModel m = load_model(s.model_path);
+  ScenarioSim sim(s, m);
+  const auto total = static_cast<int64_t>(s.duration_s / s.timestep_s + 0.5);
+  for (int64_t k = 0; k < kWarmupSteps; ++k) sim.step();
+  hyperdog::test::LimitMalloc guard;
+  for (int64_t k = kWarmupSteps; k < total; ++k) sim.step();
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, FlatScenarioAlloc,
+                         ::testing::Values("stand_hold", "height_sweep", "attitude_sweep", "give_hand",
+                                           "link_loss_failsafe", "walk_forward", "trot_turn_on_spot", "push_trotting",
+                                           "payload_trot_2kg", "start_stop"));
+
 // The runner's loop (sim/run/runner.cpp): step, stance slip, expectations, with a link loss
 // and ten expectations of every kind the run can measure.
 TEST(ScenarioSimAlloc, RunnerLoopWithSlipAndExpectationsAllocatesNothing) {
