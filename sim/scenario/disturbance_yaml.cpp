@@ -11,8 +11,8 @@ namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
-Eigen::Vector3d vector3(YamlMap& m, const std::string& key) {
-  const std::vector<double> v = m.numbers(key, 3);
+Eigen::Vector3d vector3(YamlMap& m, const std::string& key, const Range& range) {
+  const std::vector<double> v = m.numbers(key, 3, range);
   return {v[0], v[1], v[2]};
 }
 
@@ -24,12 +24,17 @@ double read_time(YamlMap& m, double duration_s) {
   return t;
 }
 
-// A non-negative number, `fallback` when absent.
-double non_negative(YamlMap& m, const std::string& key, double fallback) {
+// A non-negative number up to `max`, `fallback` when absent.
+double non_negative(YamlMap& m, const std::string& key, double fallback, double max, const char* unit) {
   const double v = m.number(key, fallback);
   if (v < 0.0) m.fail(key, "must be >= 0");
+  m.check(key, v, {0.0, max, unit});
   return v;
 }
+
+const Range kForce{-kMaxForce_N, kMaxForce_N, "N"};
+const Range kImpulse{-kMaxImpulse_Ns, kMaxImpulse_Ns, "N·s"};
+const Range kOffset{-kMaxOffset_m, kMaxOffset_m, "m"};
 
 // push: {t, force_N, duration_s, point_m} or {t, impulse_Ns, point_m}
 Push read_push(YamlMap& m, const Scenario& s) {
@@ -38,7 +43,7 @@ Push read_push(YamlMap& m, const Scenario& s) {
   p.t_s = read_time(m, s.duration_s);
   if (m.has("force_N") == m.has("impulse_Ns")) m.fail("force_N", "a push needs exactly one of force_N or impulse_Ns");
   if (m.has("force_N")) {
-    p.force_N = vector3(m, "force_N");
+    p.force_N = vector3(m, "force_N", kForce);
     if (!m.has("duration_s")) m.fail("duration_s", "a force push needs duration_s (an impulse_Ns push needs none)");
     p.duration_s = m.required_number("duration_s");
     if (!(p.duration_s > 0.0)) m.fail("duration_s", "must be positive");
@@ -46,9 +51,9 @@ Push read_push(YamlMap& m, const Scenario& s) {
       m.fail("duration_s", "the push ends after the end of the run (duration_s " + std::to_string(s.duration_s) + ")");
   } else {
     if (m.has("duration_s")) m.fail("duration_s", "an impulse_Ns push acts in one physics step: no duration_s");
-    p.impulse_Ns = vector3(m, "impulse_Ns");
+    p.impulse_Ns = vector3(m, "impulse_Ns", kImpulse);
   }
-  if (m.has("point_m")) p.point_m = vector3(m, "point_m");
+  if (m.has("point_m")) p.point_m = vector3(m, "point_m", kOffset);
   m.finish();
   return p;
 }
@@ -59,7 +64,8 @@ Payload read_payload(YamlMap& m) {
   Payload p;
   p.mass_kg = m.required_number("mass_kg");
   if (!(p.mass_kg > 0.0)) m.fail("mass_kg", "must be positive");
-  if (m.has("offset_m")) p.offset_m = vector3(m, "offset_m");
+  m.check("mass_kg", p.mass_kg, {0.0, kMaxPayloadMass_kg, "kg", true});
+  if (m.has("offset_m")) p.offset_m = vector3(m, "offset_m", kOffset);
   m.finish();
   return p;
 }
@@ -73,6 +79,7 @@ FrictionChange read_friction(YamlMap& m, const Scenario& s) {
   if (f.surface.empty()) m.fail("surface", "must name a terrain surface or be \"*\"");
   f.friction = m.required_number("value");
   if (f.friction < 0.0) m.fail("value", "must be >= 0");
+  m.check("value", f.friction, {0.0, kMaxFriction});
   m.finish();
   return f;
 }
@@ -128,9 +135,9 @@ ImuFault read_imu_fault(YamlMap& m, const Scenario& s) {
   else
     m.fail("mode", "must be stuck or noisy, got '" + mode + "'");
   if (f.kind == ImuFault::Kind::kNoisy) {
-    f.gyro_noise_radps = non_negative(m, "gyro_noise_dps", 0.0) * kDegToRad;
-    f.accel_noise_mps2 = non_negative(m, "accel_noise_mps2", 0.0);
-    f.attitude_noise_rad = non_negative(m, "attitude_noise_deg", 0.0) * kDegToRad;
+    f.gyro_noise_radps = non_negative(m, "gyro_noise_dps", 0.0, kMaxImuGyroNoise_dps, "deg/s") * kDegToRad;
+    f.accel_noise_mps2 = non_negative(m, "accel_noise_mps2", 0.0, kMaxImuAccelNoise_mps2, "m/s^2");
+    f.attitude_noise_rad = non_negative(m, "attitude_noise_deg", 0.0, kMaxImuAttitudeNoise_deg, "deg") * kDegToRad;
     if (f.gyro_noise_radps == 0.0 && f.accel_noise_mps2 == 0.0 && f.attitude_noise_rad == 0.0)
       m.fail("mode", "mode noisy needs one of gyro_noise_dps, accel_noise_mps2, attitude_noise_deg > 0");
   } else {

@@ -2,10 +2,12 @@
 
 #include "sim/scenario/scenario.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
+#include <tuple>
 
 #include "sim/scenario/disturbance_yaml.hpp"
 #include "sim/scenario/expectation_yaml.hpp"
@@ -27,7 +29,10 @@ void read_joint_values(YamlMap& parent, const std::string& key, bool angular, st
     JointValue v;
     v.pattern = pattern;
     v.angular = angular;
-    v.value = m.as_number(n, pattern) * (angular ? kDegToRad : 1.0);
+    const double given = m.as_number(n, pattern);
+    m.check(pattern, given,
+            angular ? Range{-kMaxAngle_deg, kMaxAngle_deg, "deg"} : Range{-kMaxJoint_m, kMaxJoint_m, "m"});
+    v.value = given * (angular ? kDegToRad : 1.0);
     v.line = n.Mark().line + 1;
     out.push_back(v);
   }
@@ -96,6 +101,7 @@ void read_gamepad(YamlMap& top, GamepadTimeline& g, double duration_s) {
         if (ev.kind == GamepadEvent::Kind::kRamp) {
           ev.duration_s = e.required_number("over");
           if (!(ev.duration_s > 0.0)) e.fail("over", "must be positive");
+          e.check("over", ev.duration_s, {0.0, kMaxDuration_s, "s", true});
         }
       }
       if (kinds != 1)
@@ -104,6 +110,7 @@ void read_gamepad(YamlMap& top, GamepadTimeline& g, double duration_s) {
       if (ev.kind == GamepadEvent::Kind::kHold) {
         ev.duration_s = e.required_number("for");
         if (!(ev.duration_s > 0.0)) e.fail("for", "must be positive");
+        e.check("for", ev.duration_s, {0.0, kMaxDuration_s, "s", true});
       }
       e.finish();
       g.events.push_back(ev);
@@ -117,6 +124,8 @@ void read_gamepad(YamlMap& top, GamepadTimeline& g, double duration_s) {
       w.allow({"from_s", "to_s"});
       LinkLoss l{w.required_number("from_s"), w.required_number("to_s")};
       if (l.from_s < 0.0 || l.to_s <= l.from_s) w.fail("to_s", "needs 0 <= from_s < to_s");
+      w.check("from_s", l.from_s, {0.0, duration_s, "s"});
+      w.check("to_s", l.to_s, {0.0, kMaxDuration_s, "s", true});
       w.finish();
       g.link_loss.push_back(l);
     }
@@ -163,6 +172,7 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path) {
     throw ScenarioError(path + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
   }
   if (!root || root.IsNull()) throw ScenarioError(path + ": the scenario file is empty");
+  check_unique_keys(root, path);
   Scenario s;
   s.path = path;
   const fs::path dir = fs::path(path).parent_path();
@@ -174,9 +184,14 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path) {
     s.description = top.string("description");
     s.seed = top.unsigned_integer("seed", 1);
     s.duration_s = top.required_number("duration_s");
+    s.duration_line = top.take("duration_s").Mark().line + 1;
     if (!(s.duration_s > 0.0)) top.fail("duration_s", "must be positive");
-    s.timestep_s = top.number("timestep_s", s.timestep_s);
-    if (!(s.timestep_s > 0.0 && s.timestep_s <= 0.01)) top.fail("timestep_s", "must be in (0, 0.01] s");
+    if (top.has("timestep_s")) s.timestep_line = top.take("timestep_s").Mark().line + 1;
+    s.timestep_s = top.number("timestep_s", s.timestep_s, {kMinTimestep_s, kMaxTimestep_s, "s"});
+    if (std::abs(std::round(s.timestep_s * 1e6) - s.timestep_s * 1e6) > 1e-6)
+      top.fail("timestep_s", number_text(s.timestep_s) + " s is not a whole number of microseconds");
+    // At least one physics step.
+    top.check("duration_s", s.duration_s, {s.timestep_s, kMaxDuration_s, "s"});
     // model: a path, or a map with the path and per-run model options.
     std::string model;
     if (top.has("model") && top.take("model").IsMap()) {
@@ -190,6 +205,8 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path) {
       s.ground_friction = mm.number("ground_friction", s.ground_friction);
       if (s.robot_friction < 0.0) mm.fail("friction", "must be >= 0");
       if (s.ground_friction < 0.0) mm.fail("ground_friction", "must be >= 0");
+      mm.check("friction", s.robot_friction, {0.0, kMaxFriction});
+      mm.check("ground_friction", s.ground_friction, {0.0, kMaxFriction});
       mm.finish();
     } else {
       model = top.string("model");
@@ -203,7 +220,8 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path) {
       YamlMap init = top.map("initial");
       init.allow({"base_position_m", "base_rpy_deg", "joints_deg", "joints_m", "drop_m"});
       if (init.has("base_position_m")) {
-        const auto p = init.numbers("base_position_m", 3);
+        s.base_position_line = init.take("base_position_m").Mark().line + 1;
+        const auto p = init.numbers("base_position_m", 3, {-kMaxPosition_m, kMaxPosition_m, "m"});
         s.base_position_m = Eigen::Vector3d(p[0], p[1], p[2]);
         s.base_height_given = true;
       }
@@ -213,7 +231,7 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path) {
         if (s.drop_m < 0.0 || s.drop_m > 5.0) init.fail("drop_m", "must be in [0, 5] m");
       }
       if (init.has("base_rpy_deg")) {
-        const auto r = init.numbers("base_rpy_deg", 3);
+        const auto r = init.numbers("base_rpy_deg", 3, {-kMaxAngle_deg, kMaxAngle_deg, "deg"});
         s.base_rpy_rad = Eigen::Vector3d(r[0], r[1], r[2]) * kDegToRad;
       }
       read_joint_values(init, "joints_deg", true, s.initial_joints);
@@ -229,11 +247,13 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path) {
       s.hold_kd = hold.number("kd", s.hold_kd);
       s.prismatic_kp = hold.number("prismatic_kp", s.prismatic_kp);
       s.prismatic_kd = hold.number("prismatic_kd", s.prismatic_kd);
-      for (auto [value, key] : {std::pair{s.hold_kp, "kp"},
-                                {s.hold_kd, "kd"},
-                                {s.prismatic_kp, "prismatic_kp"},
-                                {s.prismatic_kd, "prismatic_kd"}})
+      for (auto [value, key, max, unit] : {std::tuple{s.hold_kp, "kp", kMaxHoldKp, "N·m/rad"},
+                                           {s.hold_kd, "kd", kMaxHoldKd, "N·m·s/rad"},
+                                           {s.prismatic_kp, "prismatic_kp", kMaxPrismaticKp, "N/m"},
+                                           {s.prismatic_kd, "prismatic_kd", kMaxPrismaticKd, "N·s/m"}}) {
         if (value < 0.0) hold.fail(key, "must be >= 0");
+        hold.check(key, value, {0.0, max, unit});
+      }
       read_joint_values(hold, "targets_deg", true, s.joint_targets);
       read_joint_values(hold, "targets_m", false, s.joint_targets);
       hold.finish();
@@ -268,10 +288,18 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path) {
 
     // Outputs.
     if (top.has("telemetry")) {
+      s.telemetry_line = top.take("telemetry").Mark().line + 1;
       YamlMap tel = top.map("telemetry");
-      tel.allow({"rate_Hz"});
+      tel.allow({"rate_Hz", "allow_large"});
       s.telemetry_rate_Hz = tel.number("rate_Hz", s.telemetry_rate_Hz);
       if (!(s.telemetry_rate_Hz > 0.0)) tel.fail("rate_Hz", "must be positive");
+      // At most one row per physics step.
+      tel.check("rate_Hz", s.telemetry_rate_Hz, {0.0, 1.0 / s.timestep_s, "Hz", true});
+      const double steps = 1.0 / s.telemetry_rate_Hz / s.timestep_s;
+      if (std::abs(steps - std::round(steps)) > 1e-6)
+        tel.fail("rate_Hz", number_text(s.telemetry_rate_Hz) + " Hz is not the physics rate (" +
+                                number_text(1.0 / s.timestep_s) + " Hz) divided by a whole number");
+      s.telemetry_allow_large = tel.boolean("allow_large", false);
       tel.finish();
     }
     top.finish();

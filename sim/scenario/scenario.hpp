@@ -18,6 +18,29 @@
 
 namespace hyperdog::sim {
 
+/// Valid ranges of the scenario's numbers (scenarios/README.md, "Ranges", says why).
+inline constexpr double kMinTimestep_s = 1e-6;          // one microsecond: the tick counts whole µs
+inline constexpr double kMaxTimestep_s = 0.01;          // 100 Hz physics
+inline constexpr double kMaxDuration_s = 86400.0;       // one simulated day
+inline constexpr double kMaxFriction = 10.0;            // Coulomb coefficients
+inline constexpr double kMaxForce_N = 5000.0;           // push force, per component
+inline constexpr double kMaxImpulse_Ns = 100.0;         // push impulse, per component
+inline constexpr double kMaxOffset_m = 1.0;             // push points and payload offsets in the base frame
+inline constexpr double kMaxPayloadMass_kg = 1000.0;    // per payload; the build also caps the total
+inline constexpr double kMaxPayloadRatio = 3.0;         // all payloads together: at most 3x the model's mass
+inline constexpr double kMaxPosition_m = 1000.0;        // |x|, |y|, |z| of a start position
+inline constexpr double kMaxAngle_deg = 360.0;          // start attitude and joint angles, per value
+inline constexpr double kMaxJoint_m = 10.0;             // prismatic joint positions
+inline constexpr double kMaxHoldKp = 1e5;               // N·m/rad
+inline constexpr double kMaxHoldKd = 1e3;               // N·m·s/rad
+inline constexpr double kMaxPrismaticKp = 1e7;          // N/m
+inline constexpr double kMaxPrismaticKd = 1e5;          // N·s/m
+inline constexpr double kMaxImuGyroNoise_dps = 1000.0;  // 1 sigma
+inline constexpr double kMaxImuAccelNoise_mps2 = 100.0;
+inline constexpr double kMaxImuAttitudeNoise_deg = 180.0;
+inline constexpr double kMaxTelemetryBytes = 2e9;        // telemetry.csv beyond this needs telemetry.allow_large
+inline constexpr double kTelemetryBytesPerValue = 18.0;  // measured: 17.5 on trot_forward, comma included
+
 /// A joint-target rule: every joint whose name matches `pattern` (`*` matches any run of
 /// characters) gets `value` (rad for revolute joints, m for prismatic ones).
 struct JointValue {
@@ -67,6 +90,12 @@ struct Scenario {
   std::vector<Expectation> expectations;
   // Outputs.
   double telemetry_rate_Hz = 100.0;
+  bool telemetry_allow_large = false;  // telemetry.csv may exceed kMaxTelemetryBytes
+  // Lines (1-based, 0: not in the file) of keys the build checks against the model.
+  int duration_line = 0;
+  int timestep_line = 0;
+  int base_position_line = 0;
+  int telemetry_line = 0;
 };
 
 /// Reads and validates a scenario file. Throws ScenarioError.

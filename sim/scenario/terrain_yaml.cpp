@@ -24,27 +24,35 @@ constexpr double kMaxSlope_deg = 60.0;
 constexpr int kMaxCount = 1000;            // steps
 constexpr int kMaxSide = 4096;             // grid samples along x or y
 constexpr size_t kMaxSamples = 4'000'000;  // grid samples in all (32 MB of heights)
+constexpr double kMaxSize_m = 1000.0;      // lengths, widths, heights of a piece
+constexpr double kMaxCell_m = 10.0;        // grid spacing
 
-// A required number > 0.
-double positive(YamlMap& m, const std::string& key) {
+const Range kPosition{-kMaxPosition_m, kMaxPosition_m, "m"};
+const Range kAngle{-kMaxAngle_deg, kMaxAngle_deg, "deg"};
+
+// A required number in (0, max].
+double positive(YamlMap& m, const std::string& key, double max = kMaxSize_m) {
   const double v = m.required_number(key);
   if (!(v > 0.0)) m.fail(key, "must be positive");
+  m.check(key, v, {0.0, max, "m", true});
   return v;
 }
 
-double positive(YamlMap& m, const std::string& key, double fallback) {
-  return m.has(key) ? positive(m, key) : fallback;
+double positive_or(YamlMap& m, const std::string& key, double fallback, double max) {
+  return m.has(key) ? positive(m, key, max) : fallback;
 }
 
-double non_negative(YamlMap& m, const std::string& key, double fallback) {
+// In [0, max].
+double non_negative(YamlMap& m, const std::string& key, double fallback, double max, const char* unit) {
   const double v = m.number(key, fallback);
   if (v < 0.0) m.fail(key, "must be >= 0");
+  m.check(key, v, {0.0, max, unit});
   return v;
 }
 
-Eigen::Vector3d vector3(YamlMap& m, const std::string& key, const Eigen::Vector3d& fallback) {
+Eigen::Vector3d vector3(YamlMap& m, const std::string& key, const Eigen::Vector3d& fallback, const Range& range) {
   if (!m.has(key)) return fallback;
-  const std::vector<double> v = m.numbers(key, 3);
+  const std::vector<double> v = m.numbers(key, 3, range);
   return {v[0], v[1], v[2]};
 }
 
@@ -52,7 +60,7 @@ Eigen::Vector3d vector3(YamlMap& m, const std::string& key, const Eigen::Vector3
 void surface_keys(YamlMap& m, const std::string& kind, const TerrainSpec& t, std::string& name, double& friction) {
   name = m.string("name", kind);
   if (name.empty() || name == "*") m.fail("name", "must be a name other than '*'");
-  friction = non_negative(m, "friction", t.ground_friction);
+  friction = non_negative(m, "friction", t.ground_friction, kMaxFriction, "");
 }
 
 // slope: {angle_deg, length_m, start_x_m, center_y_m, width_m, plateau_m, down, friction, name}
@@ -63,10 +71,10 @@ void read_slope(YamlMap& m, TerrainSpec& t) {
   if (!(angle_deg > 0.0 && angle_deg < kMaxSlope_deg)) m.fail("angle_deg", "must be in (0, 60) degrees");
   s.angle_rad = angle_deg * kDegToRad;
   s.length_m = positive(m, "length_m");
-  s.start_x_m = m.number("start_x_m", 0.0);
-  s.center_y_m = m.number("center_y_m", 0.0);
-  s.width_m = positive(m, "width_m", 1.0);
-  s.plateau_m = non_negative(m, "plateau_m", 0.0);
+  s.start_x_m = m.number("start_x_m", 0.0, kPosition);
+  s.center_y_m = m.number("center_y_m", 0.0, kPosition);
+  s.width_m = positive_or(m, "width_m", 1.0, kMaxSize_m);
+  s.plateau_m = non_negative(m, "plateau_m", 0.0, kMaxSize_m, "m");
   s.down = m.boolean("down", false);
   surface_keys(m, "slope", t, s.surface, s.friction);
   m.finish();
@@ -83,11 +91,11 @@ void read_steps(YamlMap& m, TerrainSpec& t) {
     m.fail("count", "must be a whole number in [1, 1000]");
   s.count = static_cast<int>(count);
   if (s.count > 1 && !m.has("run_m")) m.fail("run_m", "stairs (count > 1) need run_m, the tread depth");
-  s.run_m = positive(m, "run_m", s.run_m);
-  s.start_x_m = m.number("start_x_m", 0.0);
-  s.center_y_m = m.number("center_y_m", 0.0);
-  s.width_m = positive(m, "width_m", 1.0);
-  s.top_m = positive(m, "top_m", 1.0);
+  s.run_m = positive_or(m, "run_m", s.run_m, kMaxSize_m);
+  s.start_x_m = m.number("start_x_m", 0.0, kPosition);
+  s.center_y_m = m.number("center_y_m", 0.0, kPosition);
+  s.width_m = positive_or(m, "width_m", 1.0, kMaxSize_m);
+  s.top_m = positive_or(m, "top_m", 1.0, kMaxSize_m);
   s.down = m.boolean("down", false);
   surface_keys(m, "steps", t, s.surface, s.friction);
   m.finish();
@@ -99,11 +107,13 @@ void read_box(YamlMap& m, TerrainSpec& t) {
   m.allow({"size_m", "position_m", "rpy_deg", "friction", "name"});
   TerrainBox b;
   if (!m.has("size_m")) m.fail("size_m", "a box needs size_m [x, y, z]");
-  b.size_m = vector3(m, "size_m", b.size_m);
+  const std::vector<double> size = m.numbers("size_m", 3);
+  b.size_m = Eigen::Vector3d(size[0], size[1], size[2]);
   if ((b.size_m.array() <= 0.0).any()) m.fail("size_m", "must be positive");
+  for (double v : size) m.check("size_m", v, {0.0, kMaxSize_m, "m", true});
   if (!m.has("position_m")) m.fail("position_m", "a box needs position_m [x, y, z] (its centre)");
-  b.pose.translation() = vector3(m, "position_m", Eigen::Vector3d::Zero());
-  const Eigen::Vector3d rpy = vector3(m, "rpy_deg", Eigen::Vector3d::Zero()) * kDegToRad;
+  b.pose.translation() = vector3(m, "position_m", Eigen::Vector3d::Zero(), kPosition);
+  const Eigen::Vector3d rpy = vector3(m, "rpy_deg", Eigen::Vector3d::Zero(), kAngle) * kDegToRad;
   b.pose.linear() =
       (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
        Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
@@ -294,14 +304,14 @@ void read_heightfield(YamlMap& m, TerrainSpec& t, const fs::path& dir) {
   if (ext != ".png" && ext != ".csv") m.fail("file", "must be a .png image or a .csv file, got '" + file + "'");
   const bool image = ext == ".png";
   TerrainGrid g;
-  g.cell_m = positive(m, "cell_m");
+  g.cell_m = positive(m, "cell_m", kMaxCell_m);
   double height_m = 0.0;
   if (image) {
     height_m = positive(m, "height_m");
   } else if (m.has("height_m")) {
     m.fail("height_m", "only for images: a CSV file holds heights in metres");
   }
-  g.origin_m = vector3(m, "origin_m", Eigen::Vector3d::Zero());
+  g.origin_m = vector3(m, "origin_m", Eigen::Vector3d::Zero(), kPosition);
   surface_keys(m, "heightfield", t, g.surface, g.friction);
   m.finish();
   if (!fs::is_regular_file(path)) m.fail(file_node, "file", "file not found: " + path);
@@ -330,16 +340,17 @@ void read_rough(YamlMap& m, TerrainSpec& t, uint64_t scenario_seed) {
   if (!m.has("size_m")) m.fail("size_m", "a rough patch needs size_m [x, y]");
   const std::vector<double> size = m.numbers("size_m", 2);
   if (!(size[0] > 0.0 && size[1] > 0.0)) m.fail("size_m", "must be positive");
+  for (double v : size) m.check("size_m", v, {0.0, kMaxSize_m, "m", true});
   r.size_x_m = size[0];
   r.size_y_m = size[1];
-  r.cell_m = positive(m, "cell_m", r.cell_m);
+  r.cell_m = positive_or(m, "cell_m", r.cell_m, kMaxCell_m);
   if (r.cell_m > std::min(r.size_x_m, r.size_y_m)) m.fail("cell_m", "must not exceed the patch's size");
   const double cols = std::floor(r.size_x_m / r.cell_m) + 1, rows = std::floor(r.size_y_m / r.cell_m) + 1;
   if (cols > kMaxSide || rows > kMaxSide || cols * rows > static_cast<double>(kMaxSamples))
     m.fail("cell_m", "too fine for the patch: at most 4096 samples on a side and 4 million in all");
-  r.origin_m = vector3(m, "origin_m", Eigen::Vector3d::Zero());
-  r.wavelength_m = positive(m, "wavelength_m", r.wavelength_m);
-  r.edge_m = non_negative(m, "edge_m", 0.0);
+  r.origin_m = vector3(m, "origin_m", Eigen::Vector3d::Zero(), kPosition);
+  r.wavelength_m = positive_or(m, "wavelength_m", r.wavelength_m, kMaxSize_m);
+  r.edge_m = non_negative(m, "edge_m", 0.0, kMaxSize_m, "m");
   r.seed = m.unsigned_integer("seed", scenario_seed);
   surface_keys(m, "rough", t, r.surface, r.friction);
   m.finish();
@@ -360,7 +371,7 @@ void read_terrain(YamlMap& top, Scenario& s) {
       YamlMap gm(g, t.file(), t.full("ground"));
       gm.allow({"friction", "name"});
       spec.ground_plane = true;
-      spec.ground_friction = non_negative(gm, "friction", spec.ground_friction);
+      spec.ground_friction = non_negative(gm, "friction", spec.ground_friction, kMaxFriction, "");
       spec.ground_surface = gm.string("name", spec.ground_surface);
       if (spec.ground_surface.empty() || spec.ground_surface == "*") gm.fail("name", "must be a name other than '*'");
       gm.finish();

@@ -3,6 +3,7 @@
 #include "sim/yaml/yaml_reader.hpp"
 
 #include <algorithm>
+#include <charconv>
 
 namespace hyperdog::sim {
 
@@ -13,11 +14,60 @@ std::string where(const std::string& file, const YAML::Node& node) {
   return out.append(": ");
 }
 
+std::string number_text(double v) {
+  // Fixed notation from 1e-4 to 1e15 ("0.0009", "10000000"), else scientific ("1e+308").
+  const double a = std::abs(v);
+  const bool fixed = a == 0.0 || (a >= 1e-4 && a < 1e15);
+  char buf[64];
+  const auto r =
+      std::to_chars(buf, buf + sizeof buf, v, fixed ? std::chars_format::fixed : std::chars_format::scientific);
+  return std::string(buf, r.ptr);
+}
+
+std::string Range::text() const {
+  std::string out = std::string(lo_open ? "(" : "[") + number_text(lo) + ", " + number_text(hi) + (hi_open ? ")" : "]");
+  if (*unit) out.append(" ").append(unit);
+  return out;
+}
+
+namespace {
+
+std::string joined(const std::string& prefix, const std::string& key) {
+  return prefix.empty() ? key : prefix + "." + key;
+}
+
+// One map's keys, in document order: the second of two equal scalar keys is an error.
+void check_map_keys(const YAML::Node& map, const std::string& file, const std::string& prefix) {
+  std::vector<std::pair<std::string, int>> seen;  // key, 1-based line
+  for (const auto& kv : map) {
+    if (!kv.first.IsScalar()) continue;
+    const std::string key = kv.first.Scalar();
+    const auto first = std::find_if(seen.begin(), seen.end(), [&](const auto& k) { return k.first == key; });
+    if (first != seen.end())
+      throw ScenarioError(where(file, kv.first) + "key '" + joined(prefix, key) + "': given twice (first at line " +
+                          std::to_string(first->second) + ")");
+    seen.emplace_back(key, kv.first.Mark().line + 1);
+  }
+}
+
+}  // namespace
+
+void check_unique_keys(const YAML::Node& node, const std::string& file, const std::string& prefix) {
+  if (node.IsMap()) {
+    check_map_keys(node, file, prefix);
+    for (const auto& kv : node)
+      check_unique_keys(kv.second, file, joined(prefix, kv.first.IsScalar() ? kv.first.Scalar() : "?"));
+  } else if (node.IsSequence()) {
+    for (size_t i = 0; i < node.size(); ++i) check_unique_keys(node[i], file, prefix + "[" + std::to_string(i) + "]");
+  }
+}
+
 YamlMap::YamlMap(const YAML::Node& node, std::string file, std::string prefix)
     : node_(node), file_(std::move(file)), prefix_(std::move(prefix)) {
   if (!node_.IsMap())
     throw ScenarioError(where(file_, node_) + (prefix_.empty() ? "the file" : "key '" + prefix_ + "'") +
                         " must be a map");
+  check_map_keys(node_, file_, prefix_);
 }
 
 void YamlMap::fail(const YAML::Node& at, const std::string& key, const std::string& what) const {
@@ -50,6 +100,28 @@ double YamlMap::as_number(const YAML::Node& n, const std::string& key) const {
   if (!YAML::convert<double>::decode(n, v)) fail(n, key, "must be a number, got '" + n.Scalar() + "'");
   if (!std::isfinite(v)) fail(n, key, "must be finite, got '" + n.Scalar() + "'");
   return v;
+}
+
+void YamlMap::check(const std::string& key, double v, const Range& range) const {
+  if (!range.contains(v)) fail(key, number_text(v) + " is outside " + range.text());
+}
+
+double YamlMap::number(const std::string& key, double fallback, const Range& range) {
+  const double v = number(key, fallback);
+  check(key, v, range);
+  return v;
+}
+
+double YamlMap::required_number(const std::string& key, const Range& range) {
+  const double v = required_number(key);
+  check(key, v, range);
+  return v;
+}
+
+std::vector<double> YamlMap::numbers(const std::string& key, size_t count, const Range& range) {
+  const std::vector<double> out = numbers(key, count);
+  for (double v : out) check(key, v, range);
+  return out;
 }
 
 std::string YamlMap::string(const std::string& key, const std::string& fallback) {
