@@ -1,6 +1,7 @@
 #include "sim/actuators/paw_spring.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "sim/model/twin_spec.hpp"
@@ -41,9 +42,13 @@ PawParams paw_params_from(const PawSpec& spec, double effective_mass_kg, double 
   // Inside the travel: the spring as modelled, the damping within what is left of the budget
   const double spring_index = spec.stiffness_N_per_m / stiff_unit;
   if (spring_index >= kPawStabilityBudget) {
-    throw_model_error(spec.source, "stiffness_N_per_m " + std::to_string(spec.stiffness_N_per_m) +
-                                       " is too stiff for a " + std::to_string(effective_mass_kg) + " kg paw at dt " +
-                                       std::to_string(dt_s) + " s");
+    const double max_dt_s = paw_max_timestep_s(spec.stiffness_N_per_m, effective_mass_kg);
+    throw PawTimestepError(spec.source.prefix() + ": the physics step " + std::to_string(dt_s) +
+                               " s is too long for this paw spring: stiffness_N_per_m " +
+                               std::to_string(spec.stiffness_N_per_m) + " on its " + std::to_string(effective_mass_kg) +
+                               " kg effective mass is stable applied explicitly " + "only for a step below " +
+                               std::to_string(max_dt_s) + " s",
+                           max_dt_s);
   }
   p.damping_Ns_per_m = std::min(spec.damping_Ns_per_m, 0.5 * (kPawStabilityBudget - spring_index) * damp_unit);
 
@@ -52,6 +57,10 @@ PawParams paw_params_from(const PawSpec& spec, double effective_mass_kg, double 
   p.stop_stiffness_N_per_m = stop_index * stiff_unit;
   p.stop_damping_Ns_per_m = std::min(0.5 * (kPawStabilityBudget - stop_index), kPawMaxStopDamping) * damp_unit;
   return p;
+}
+
+double paw_max_timestep_s(double stiffness_N_per_m, double effective_mass_kg) {
+  return std::sqrt(kPawStabilityBudget * effective_mass_kg / stiffness_N_per_m);
 }
 
 double paw_stability_index(const PawParams& p, double mass_kg, double dt_s) {

@@ -17,9 +17,21 @@
 // Bullet: joint limits 0..travel on the paw joint as the stops (solved implicitly), these
 // penalties then only act on the solver's small limit violations.
 
+#include <string>
+
+#include "sim/model/model_error.hpp"
+
 namespace hyperdog::sim {
 
 struct PawSpec;
+
+/// The physics step is too long for a paw spring (a ModelError naming the <paw> element):
+/// `max_dt_s` is the longest step its spring allows.
+class PawTimestepError : public ModelError {
+ public:
+  PawTimestepError(const std::string& what, double max_dt_s) : ModelError(what), max_dt_s(max_dt_s) {}
+  double max_dt_s;
+};
 
 /// Stability budget: every region of the force law keeps K dt^2/m + 2 D dt/m <= this (< 4).
 inline constexpr double kPawStabilityBudget = 3.0;
@@ -50,8 +62,13 @@ PawForce paw_force(const PawParams& p, double compression_m, double compression_
 
 /// Parameters from the model, with the damping and the stop penalty capped so that the law is
 /// stable when applied explicitly to `effective_mass_kg` (the paw link's mass) every `dt_s`.
-/// Throws ModelError when even the spring alone is too stiff for that mass and step.
+/// Throws PawTimestepError when the step is too long even for the spring alone
+/// (dt >= paw_max_timestep_s).
 PawParams paw_params_from(const PawSpec& spec, double effective_mass_kg, double dt_s);
+
+/// The step below which a spring of this stiffness on this mass is stable applied explicitly:
+/// sqrt(kPawStabilityBudget m / k) [s].
+double paw_max_timestep_s(double stiffness_N_per_m, double effective_mass_kg);
 
 /// max over the force law's regions of K dt^2/m + 2 D dt/m; < 4 is stable (semi-implicit Euler).
 double paw_stability_index(const PawParams& p, double mass_kg, double dt_s);

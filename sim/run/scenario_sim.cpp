@@ -4,9 +4,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <numeric>
 
+#include "sim/actuators/paw_spring.hpp"
 #include "sim/model/model_error.hpp"
+#include "sim/run/telemetry.hpp"
 #include "sim/twin/controller_params.hpp"
+#include "sim/yaml/yaml_reader.hpp"
 
 namespace hyperdog::sim {
 namespace {
@@ -36,7 +42,51 @@ double lowest_contact_z(const ModelSpec& m, const std::vector<double>& q) {
   return lowest;
 }
 
+// "FILE:LINE: key 'KEY': WHAT" (without the line when the key is not in the file).
+[[noreturn]] void fail_at(const Scenario& s, int line, const std::string& key, const std::string& what) {
+  throw ScenarioError(s.path + (line > 0 ? ":" + std::to_string(line) : "") + ": key '" + key + "': " + what);
+}
+
+// A length or angle for a message, to 9 decimals ("0.0051", not "0.005099999999999976").
+std::string rounded(double v) {
+  return number_text(std::round(v * 1e9) / 1e9);
+}
+
+// The longest whole-µs steps that divide `period_us` and are at most `max_s`: "0.0025, 0.002, ...".
+std::string steps_dividing(int64_t period_us, double max_s) {
+  std::string out;
+  int shown = 0;
+  for (int64_t n = 1; n <= period_us && shown < 5; ++n) {
+    const double dt_s = static_cast<double>(period_us / n) / 1e6;
+    if (period_us % n != 0 || dt_s > max_s) continue;
+    out.append(shown++ ? ", " : "").append(number_text(dt_s));
+  }
+  return out + ", ...";
+}
+
+// The step must divide `period_us` (the periods of what runs periodically) into whole steps.
+void check_divides(const Scenario& s, int64_t period_us, const std::string& what) {
+  const double n = static_cast<double>(period_us) / 1e6 / s.timestep_s;
+  if (std::abs(n - std::round(n)) <= 1e-6 && n >= 1.0 - 1e-6) return;
+  fail_at(s, s.timestep_line, "timestep_s",
+          number_text(s.timestep_s) + " s does not divide " + what + " into whole steps: allowed " +
+              steps_dividing(period_us, 1.0));
+}
+
 }  // namespace
+
+void check_telemetry_size(const Scenario& s, size_t columns, double rate_Hz) {
+  const double rows = std::floor(s.duration_s * rate_Hz) + 1.0;
+  const double bytes = rows * static_cast<double>(columns) * kTelemetryBytesPerValue;
+  if (bytes <= kMaxTelemetryBytes || s.telemetry_allow_large) return;
+  char size[64];
+  std::snprintf(size, sizeof size, "%.3g GB (%.0f rows x %zu columns x ~%.0f bytes)", bytes * 1e-9, rows, columns,
+                kTelemetryBytesPerValue);
+  fail_at(
+      s, s.telemetry_line > 0 ? s.telemetry_line : s.duration_line, s.telemetry_line > 0 ? "telemetry" : "duration_s",
+      std::string("telemetry.csv would be about ") + size + ", above the " + number_text(kMaxTelemetryBytes * 1e-9) +
+          " GB limit: lower duration_s or telemetry.rate_Hz, or set telemetry: {allow_large: true}");
+}
 
 int64_t steps_of(double period_s, double dt_s, const Scenario& s, const std::string& what) {
   const double n = period_s / dt_s;
@@ -92,6 +142,7 @@ void JointHold::apply(Robot& robot, std::vector<double>& torque) const {
 
 ScenarioSim::ScenarioSim(const Scenario& s, const LoadedModel& file, const ExternalControllerFactory& external)
     : scenario_(s) {
+  check_payloads(file.spec);
   // The controller's parameters come from the model as built; payloads are unknown to it.
   const ModelSpec model = with_payloads(file.spec, s.disturbances.payloads);
   check_drive(external);
@@ -100,9 +151,43 @@ ScenarioSim::ScenarioSim(const Scenario& s, const LoadedModel& file, const Exter
   derive_rates();
   std::vector<double> q0 = set_up_controller(file, model, wp, external);
   q0 = resolve_joint_values(model, s.initial_joints, q0, s.path);
+  check_initial_joints(model);
   place_robot(model, q0);
   set_hold(model, q0);
   attach_models(external != nullptr);
+  check_telemetry_size(s, TelemetryLayout(*this).columns().size(), s.telemetry_rate_Hz);
+}
+
+// All payloads together weigh at most kMaxPayloadRatio times the model.
+void ScenarioSim::check_payloads(const ModelSpec& model) const {
+  const double max_kg = kMaxPayloadRatio * model.total_mass_kg();
+  double total_kg = 0.0;
+  for (const Payload& p : scenario_.disturbances.payloads) {
+    total_kg += p.mass_kg;
+    if (total_kg > max_kg)
+      fail_at(scenario_, p.source.line, p.source.key + ".mass_kg",
+              number_text(p.mass_kg) +
+                  (total_kg > p.mass_kg ? " (payloads in all " + number_text(total_kg) + ")" : "") +
+                  " is outside (0, " + number_text(max_kg) + "] kg: at most " + number_text(kMaxPayloadRatio) +
+                  " times the model's " + number_text(model.total_mass_kg()) + " kg");
+  }
+}
+
+// Joint values the file gives lie within the joints' limits.
+void ScenarioSim::check_initial_joints(const ModelSpec& model) const {
+  for (const JointValue& rule : scenario_.initial_joints)
+    for (const JointSpec& j : model.joints) {
+      if (!moving(j) || !j.has_position_limits || !matches(rule.pattern, j.name)) continue;
+      constexpr double kTolerance = 1e-6;  // rad or m: limits are often written to 7 digits
+      if (rule.value >= j.lower - kTolerance && rule.value <= j.upper + kTolerance) continue;
+      const double unit = rule.angular ? 180.0 / std::numbers::pi : 1.0;
+      char limits[64];
+      std::snprintf(limits, sizeof limits, "[%.6g, %.6g] %s", j.lower * unit, j.upper * unit,
+                    rule.angular ? "deg" : "m");
+      fail_at(scenario_, rule.line,
+              std::string("initial.") + (rule.angular ? "joints_deg." : "joints_m.") + rule.pattern,
+              rounded(rule.value * unit) + " is outside joint '" + j.name + "''s limits " + limits);
+    }
 }
 
 void ScenarioSim::check_drive(const ExternalControllerFactory& external) const {
@@ -146,8 +231,26 @@ std::vector<double> ScenarioSim::set_up_controller(const LoadedModel& file, cons
                           model.path + (s.actuator_models ? " has none)" : ": model.actuator_models is false)"));
     return q0;
   }
-  twin_params_ = make_twin_params(model, *file.twin, wp);
   controller::ControllerParams cp = controller_params_from(file.spec, *file.twin);
+  // The step divides what runs periodically into whole steps: the controller (controller
+  // drive, every 1 ms), the IMU's samples and the PWM frame (every 20 ms); and is short enough
+  // for the paw springs.
+  const bool control = s.drive == Drive::kController;
+  const int64_t imu_us = std::llround(1e6 / file.twin->imu.rate_Hz);
+  int64_t period_us = std::gcd(int64_t{20000}, imu_us);
+  std::string periods = "the IMU's " + rounded(static_cast<double>(imu_us) / 1e6) + " s and the PWM frame's 0.02 s";
+  if (control) {
+    period_us = std::gcd(period_us, static_cast<int64_t>(cp.control_period_us));
+    periods = "the controller's period " + rounded(cp.control_period_us / 1e6) + " s, " + periods;
+  }
+  check_divides(s, period_us, periods);
+  try {
+    twin_params_ = make_twin_params(model, *file.twin, wp);
+  } catch (const PawTimestepError& e) {
+    fail_at(s, s.timestep_line, "timestep_s",
+            number_text(s.timestep_s) + " s is too long for the actuator models' paw springs (" + e.what() +
+                "): allowed " + steps_dividing(period_us, e.max_dt_s * (1.0 - 1e-12)));
+  }
   if (!s.body_lean) {  // the walk gait without its balance shift and sideways lean
     cp.gait.balance_shift_x_m = 0.0f;
     cp.gait.walk_lean_m = 0.0f;
@@ -191,6 +294,8 @@ void ScenarioSim::place_robot(const ModelSpec& model, const std::vector<double>&
     }
     if (!std::isfinite(ground)) ground = 0.0;
     base.z() = ground - lowest_contact_z(model, q0) + s.drop_m;
+  } else {
+    check_above_terrain(model, q0);
   }
   ro.base_pose = pose_from(base, s.base_rpy_rad);
   ro.self_collision = s.self_collision;
@@ -198,6 +303,32 @@ void ScenarioSim::place_robot(const ModelSpec& model, const std::vector<double>&
   ro.friction = s.robot_friction;
   robot_ = &world_->add_robot(model, ro);
   for (size_t j = 0; j < q0.size(); ++j) robot_->set_joint_position(static_cast<int>(j), q0[j]);
+}
+
+// A given start position: the base origin and the contact links not below the terrain under them.
+void ScenarioSim::check_above_terrain(const ModelSpec& model, const std::vector<double>& q0) const {
+  const Scenario& s = scenario_;
+  const std::string key = "initial.base_position_m";
+  const Eigen::Vector3d& base = s.base_position_m;
+  const double under = world_->terrain_height(base.x(), base.y());
+  if (std::isfinite(under) && base.z() < under)
+    fail_at(s, s.base_position_line, key,
+            "the base at z " + number_text(base.z()) + " m is below the terrain under it (" + number_text(under) +
+                " m at x " + number_text(base.x()) + ", y " + number_text(base.y()) + ")");
+  // Contact geometry may start at most this deep in the terrain.
+  constexpr double kMaxStartDepth_m = 0.005;
+  const Eigen::Isometry3d start = pose_from(base, s.base_rpy_rad);
+  for (int l : contact_links(model))
+    for (const ShapeSpec& c : model.links[l].collisions) {
+      const Eigen::Vector3d p = start * (model.link_pose_in_root(l, &q0) * c.origin).translation();
+      const double low = p.z() - (c.type == ShapeType::kSphere ? c.radius_m : 0.0);
+      const double ground = world_->terrain_height(p.x(), p.y());
+      if (std::isfinite(ground) && low < ground - kMaxStartDepth_m)
+        fail_at(s, s.base_position_line, key,
+                "link '" + model.links[l].name + "' starts " + rounded(ground - low) +
+                    " m below the terrain under it (more than " + number_text(kMaxStartDepth_m) +
+                    " m): raise the base or give drop_m instead");
+    }
 }
 
 // Hold targets (default: the initial joints) and PD gains for models without servos.

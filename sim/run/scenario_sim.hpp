@@ -90,6 +90,9 @@ class ScenarioSim {
 
   // The build, in order (the constructor calls them).
   void check_drive(const ExternalControllerFactory& external) const;
+  void check_payloads(const ModelSpec& model) const;
+  void check_initial_joints(const ModelSpec& model) const;
+  void check_above_terrain(const ModelSpec& model, const std::vector<double>& q0) const;
   WorldParams build_world();
   void derive_rates();
   std::vector<double> set_up_controller(const LoadedModel& file, const ModelSpec& model, const WorldParams& wp,
@@ -124,6 +127,11 @@ std::vector<double> resolve_joint_values(const ModelSpec& model, const std::vect
 
 /// A period [s] as a whole number of physics steps, or a ScenarioError naming `what`.
 int64_t steps_of(double period_s, double dt_s, const Scenario& scenario, const std::string& what);
+
+/// A ScenarioError unless telemetry.csv at `rate_Hz` with `columns` columns stays within
+/// kMaxTelemetryBytes (rows x columns x kTelemetryBytesPerValue) or the scenario allows large
+/// telemetry (`telemetry: {allow_large: true}`).
+void check_telemetry_size(const Scenario& scenario, size_t columns, double rate_Hz);
 
 /// Links that touch the ground in telemetry: leaf links with collision geometry.
 std::vector<int> contact_links(const ModelSpec& model);

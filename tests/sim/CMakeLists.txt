@@ -50,6 +50,7 @@ hyperdog_sim_test(expectation_yaml_test scenario/expectation_yaml_test.cpp)
 hyperdog_sim_test(expectations_test run/expectations_test.cpp)
 hyperdog_sim_test(terrain_yaml_test scenario/terrain_yaml_test.cpp)
 hyperdog_sim_test(scenario_ranges_test scenario/ranges_test.cpp)
+hyperdog_sim_test(initial_state_test run/initial_state_test.cpp)
 target_compile_definitions(terrain_yaml_test PRIVATE HYPERDOG_TERRAIN_DATA="${CMAKE_CURRENT_SOURCE_DIR}/scenario/data/terrain")
 # Zero-allocation tests: not under the sanitizers, where the guard is not built (tests/common).
 if(TARGET hyperdog_test_alloc)
