@@ -229,4 +229,47 @@ TEST(Cli, BadRenderOptionsFailBeforeTheRun) {
   }
 }
 
+// Out-of-range values, duplicate keys and an impossible start through the CLI: exit code 2 and
+// the file, line, key, value and range; the value just inside runs.
+TEST(Cli, OutOfRangeValuesAndDuplicateKeysExitTwoNamingFileLineKeyAndRange) {
+  const fs::path d = temp_dir("ranges");
+  const std::string model = std::string("model: ") + HYPERDOG_MODEL + "\n";
+  const std::string push = model + "duration_s: 0.3\ninitial: {drop_m: 0.002}\ndisturbances:\n  - push: {t: 0.1, ";
+  const std::pair<std::string, std::string> cases[] = {
+      {":5: key 'disturbances[0].push.force_N': 1e+308 is outside [-5000, 5000] N",
+       push + "force_N: [1e308, 0, 0], duration_s: 0.1}\n"},
+      {":3: key 'seed': given twice (first at line 2)", model + "seed: 1\nseed: 2\nduration_s: 1\n"},
+      {":4: key 'initial.base_position_m': the base at z -0.5 m is below the terrain under it",
+       model + "duration_s: 1\ninitial:\n  base_position_m: [0, 0, -0.5]\n"},
+      {":3: key 'timestep_s': 0.01 s does not divide the controller's period 0.001 s, the IMU's 0.002 s and "
+       "the PWM frame's 0.02 s into whole steps: allowed 0.001, 0.0005,",
+       model + "duration_s: 1\ntimestep_s: 0.01\ngamepad:\n  events:\n    - {t: 0.5, tap: start}\n"},
+      {":2: key 'duration_s': 0.0005 is outside [0.001, 86400] s", model + "duration_s: 0.0005\n"},
+      {":2: key 'duration_s': 1e+18 is outside [0.001, 86400] s", model + "duration_s: 1e18\n"},
+      {":2: key 'duration_s': telemetry.csv would be about", model + "duration_s: 86400\n"},
+      {":4: key 'disturbances[0].payload.mass_kg': 1000 is outside (0, 15] kg",
+       model + "duration_s: 1\ndisturbances:\n  - payload: {mass_kg: 1000}\n"},
+      {":4: key 'initial.joints_deg.*_upper_joint': 500 is outside [-360, 360] deg",
+       model + "duration_s: 1\ninitial:\n  joints_deg: {\"*_upper_joint\": 500}\n"},
+  };
+  int i = 0;
+  for (const auto& [expected, text] : cases) {
+    const fs::path f = d / ("case" + std::to_string(i++) + ".yaml");
+    std::ofstream(f) << text;
+    const Result r = run("run " + f.string() + " --out " + (d / "out").string());
+    EXPECT_EQ(r.code, 2) << text << r.output;
+    EXPECT_NE(r.output.find("error: " + f.string() + expected), std::string::npos) << expected << "\n" << r.output;
+    EXPECT_FALSE(fs::exists(d / "out" / "telemetry.csv")) << text;
+  }
+  // Just inside: the largest force and one step run (exit 0: no expectations).
+  const fs::path ok = d / "inside.yaml";
+  std::ofstream(ok) << push + "force_N: [5000, 0, 0], duration_s: 0.001}\n";
+  Result r = run("run " + ok.string() + " --out " + (d / "inside").string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  std::ofstream(ok) << model + "duration_s: 0.001\n";
+  r = run("run " + ok.string() + " --out " + (d / "one_step").string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find(": 0.001 s simulated"), std::string::npos) << r.output;
+}
+
 }  // namespace
