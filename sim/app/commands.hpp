@@ -12,6 +12,8 @@ namespace hyperdog::sim {
 constexpr int kExitOk = 0;
 constexpr int kExitFailed = 1;    // ran, an expectation failed
 constexpr int kExitBadInput = 2;  // bad model, scenario, command line or output path
+constexpr int kExitDiverged = 3;  // the simulation diverged (a non-finite or impossible state)
+// A run or suite stopped by SIGINT, SIGTERM or SIGHUP exits with 128 + the signal.
 
 int model_info_command(const std::string& urdf_path);
 

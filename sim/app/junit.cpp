@@ -93,12 +93,14 @@ void write_junit(const SuiteReport& r, const std::string& path) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) throw SuiteError(path + ": cannot write the JUnit file");
   const SuiteTotals t = totals(r);
+  // A diverged or interrupted scenario is an <error>, one not run <skipped>.
   const std::string counts = "tests=\"" + std::to_string(r.rows.size()) + "\" failures=\"" + std::to_string(t.failed) +
-                             "\" errors=\"" + std::to_string(t.errors) + "\"";
+                             "\" errors=\"" + std::to_string(t.errors + t.diverged + t.interrupted) + "\"";
   const auto a = [](const std::string& s) { return xml_escape(s, true); };
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   out << "<testsuites name=\"hyperdog\" " << counts << " time=\"" << seconds(r.wall_time_s) << "\">\n";
-  out << "  <testsuite name=\"hyperdog\" " << counts << " skipped=\"0\" time=\"" << seconds(r.wall_time_s) << "\">\n";
+  out << "  <testsuite name=\"hyperdog\" " << counts << " skipped=\"" << t.not_run << "\" time=\""
+      << seconds(r.wall_time_s) << "\">\n";
   for (const SuiteRow& row : r.rows) {
     out << "    <testcase classname=\"hyperdog.scenarios\" name=\"" << a(row.name) << "\" file=\"" << a(row.file)
         << "\" time=\"" << seconds(row.wall_time_s) << "\"";
@@ -117,8 +119,14 @@ void write_junit(const SuiteReport& r, const std::string& path) {
       if (row.failures.empty()) message = body = "an expectation failed";
       out << "      <failure type=\"expectation\" message=\"" << a(message) << "\">" << xml_escape(body, false)
           << "</failure>\n";
+    } else if (row.outcome == Outcome::kNotRun) {
+      out << "      <skipped message=\"" << a(row.error) << "\"/>\n";
     } else {
-      const char* type = row.signal != 0 ? "crash" : (row.exit_code == -1 ? "bad_scenario" : "run_error");
+      const char* type = row.outcome == Outcome::kDiverged      ? "diverged"
+                         : row.outcome == Outcome::kInterrupted ? "interrupted"
+                         : row.signal != 0                      ? "crash"
+                         : row.exit_code == -1                  ? "bad_scenario"
+                                                                : "run_error";
       out << "      <error type=\"" << type << "\" message=\"" << a(row.error) << "\">"
           << xml_escape(row.log_tail.empty() ? row.error : row.log_tail, false) << "</error>\n";
     }

@@ -1,6 +1,7 @@
 #pragma once
 // JUnit XML of a suite report: one <testcase> per scenario, <failure> with each failed
-// expectation's reason, <error> for a bad scenario, a run error or a crash.
+// expectation's reason, <error> for a bad scenario, a run error, a crash, a diverged or an
+// interrupted run (type="diverged", "interrupted"), <skipped> for one the suite never started.
 
 #include <string>
 

@@ -36,6 +36,9 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--firmware", run.firmware,
                     "Firmware-in-the-loop: the firmware (host build) drives the twin through emulated chips");
   run_cmd->add_flag("--quiet,-q", run.quiet, "Print nothing but errors");
+  run_cmd->footer(
+      "Exit codes: 0 every expectation passed, 1 an expectation failed, 2 bad input (model, scenario, command "
+      "line, output path), 3 the simulation diverged (a non-finite or impossible state; summary.json says where).");
 
   // suite
   SuiteArgs suite;

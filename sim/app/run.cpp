@@ -35,6 +35,8 @@ void print_report(const RunArgs& args, const RunResult& r, const RunRecorder* re
                   static_cast<long long>(recorder->frames()));
     if (!args.video.frames_dir.empty()) std::printf("  frames:    %s/\n", args.video.frames_dir.c_str());
   }
+  if (r.status != RunStatus::kCompleted)
+    std::printf("  %s: %s\n", r.status == RunStatus::kDiverged ? "DIVERGED" : "INTERRUPTED", r.stop_reason.c_str());
   for (const ExpectationResult& e : r.expectations)
     std::printf("  %s %-24s %s\n", e.passed ? "pass" : "FAIL", e.name.c_str(), e.reason.c_str());
 }
@@ -70,6 +72,11 @@ int run_command(const RunArgs& args) {
       }
     }
     if (!args.quiet) print_report(args, r, recorder.get(), video_error);
+    if (r.status == RunStatus::kDiverged) {
+      std::fprintf(stderr, "diverged: %s (summary.json and the telemetry up to that step are written)\n",
+                   r.stop_reason.c_str());
+      return kExitDiverged;
+    }
     if (!video_error.empty()) {
       std::fprintf(stderr, "error: video: %s (summary and telemetry are written)\n", video_error.c_str());
       return kExitBadInput;

@@ -141,25 +141,39 @@ std::string error_line(const std::string& log, int code) {
   return "exit code " + std::to_string(code) + (last.empty() ? "" : ": " + last);
 }
 
-// The verdict of a run that exited with 0 or 1, from its summary.json.
+// The verdict of a run that wrote a summary.json (exit code 0, 1, 3 or 128 + a signal): its
+// status and expectations; the exit code must agree with them.
 void read_summary(const fs::path& path, int code, SuiteRow& row) {
   try {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw std::runtime_error("cannot open the file");
     const nlohmann::json s = nlohmann::json::parse(in);
     const bool passed = s.at("passed").get<bool>();
+    const std::string status = s.at("status").get<std::string>();
     row.sim_time_s = s.at("sim_time_s").get<double>();
     const nlohmann::json& expectations = s.at("expectations");
     if (!expectations.is_array()) throw std::runtime_error("expectations: not an array");
+    if (status == "diverged" || status == "interrupted") {
+      const nlohmann::json& stop = s.at(status == "diverged" ? "divergence" : "interruption");
+      const int expected = status == "diverged" ? kExitDiverged : 128 + stop.at("signal").get<int>();
+      if (code != expected) {
+        row.error = "exit code " + std::to_string(code) + " but summary.json says status: " + status;
+        return;
+      }
+      row.outcome = status == "diverged" ? Outcome::kDiverged : Outcome::kInterrupted;
+      row.error = stop.at("reason").get<std::string>();
+      return;
+    }
+    if (status != "completed") throw std::runtime_error("status: '" + status + "' is not a status");
     for (const nlohmann::json& e : expectations)
       if (!e.at("passed").get<bool>())
         row.failures.push_back({e.at("name").get<std::string>(), e.at("reason").get<std::string>()});
-    if (passed != (code == kExitOk)) {
+    if (passed != (code == kExitOk) || (code != kExitOk && code != kExitFailed)) {
       row.error = "exit code " + std::to_string(code) + " but summary.json says passed: " + (passed ? "true" : "false");
       return;
     }
     row.outcome = passed ? Outcome::kPass : Outcome::kFail;
-  } catch (const std::exception& e) {  // nlohmann::json::exception, or the two above
+  } catch (const std::exception& e) {  // nlohmann::json::exception, or the ones above
     row.error = "exit code " + std::to_string(code) + " without a readable " + path.string() + ": " + e.what();
   }
 }
@@ -217,28 +231,35 @@ bool start_run(ProcessPool& pool, const SuiteArgs& args, const Item& item, const
   return false;
 }
 
-// The verdict of a finished run.
-void finish(int status, const fs::path& out, SuiteRow& row) {
+// The verdict of a finished run. `stop_signal`: the signal the suite passed on to its runs
+// (0: none); a run that died of it, or exited with 128 + it, was interrupted.
+void finish(int status, const fs::path& out, SuiteRow& row, int stop_signal) {
   row.log_tail = tail_lines(out / "run.log", kLogTailLines);
   if (WIFSIGNALED(status)) {
     row.signal = WTERMSIG(status);
-    row.error = "crashed: signal " + std::to_string(row.signal) + " (" + strsignal(row.signal) + ")";
-    return;
+    if (stop_signal != 0 && row.signal == stop_signal) {
+      row.outcome = Outcome::kInterrupted;
+      row.error = "interrupted by signal " + std::to_string(row.signal) + " (" + strsignal(row.signal) +
+                  ") before its run began";
+    } else {
+      row.error = "crashed: signal " + std::to_string(row.signal) + " (" + strsignal(row.signal) + ")";
+    }
+  } else {
+    row.exit_code = WEXITSTATUS(status);
+    if (row.exit_code == kExitOk || row.exit_code == kExitFailed || row.exit_code == kExitDiverged ||
+        (row.exit_code > 128 && fs::exists(out / "summary.json")))
+      read_summary(out / "summary.json", row.exit_code, row);
+    else
+      row.error = error_line(row.log_tail, row.exit_code);
   }
-  row.exit_code = WEXITSTATUS(status);
-  if (row.exit_code == kExitOk || row.exit_code == kExitFailed)
-    read_summary(out / "summary.json", row.exit_code, row);
-  else
-    row.error = error_line(row.log_tail, row.exit_code);
-  if (row.outcome != Outcome::kError) row.log_tail.clear();
+  if (row.outcome != Outcome::kError && row.outcome != Outcome::kDiverged) row.log_tail.clear();
 }
 
 void print_progress(size_t done, size_t total, size_t name_width, const SuiteRow& row) {
   const int digits = static_cast<int>(std::to_string(total).size());
-  const char* result = row.outcome == Outcome::kPass ? "PASS" : (row.outcome == Outcome::kFail ? "FAIL" : "ERROR");
-  std::fprintf(stderr, "[%*zu/%zu] %-5s %-*s", digits, done, total, result, static_cast<int>(name_width),
+  std::fprintf(stderr, "[%*zu/%zu] %-5s %-*s", digits, done, total, label(row.outcome), static_cast<int>(name_width),
                row.name.c_str());
-  if (row.outcome != Outcome::kError || row.exit_code >= 0 || row.signal != 0)
+  if ((row.outcome != Outcome::kError && row.outcome != Outcome::kNotRun) || row.exit_code >= 0 || row.signal != 0)
     std::fprintf(stderr, " %6.1f s in %.2f s", row.sim_time_s, row.wall_time_s);
   const std::string why = first_reason(row);
   if (!why.empty()) std::fprintf(stderr, "  %s", why.c_str());
@@ -310,7 +331,7 @@ int suite_command(const SuiteArgs& args) {
       for (const ProcessPool::Done& d : pool.wait(stop_signal)) {
         SuiteRow& row = report.rows[d.id];
         row.wall_time_s = d.wall_time_s;
-        finish(d.status, out_dir / row.name, row);
+        finish(d.status, out_dir / row.name, row, 0);
         print_progress(++done, report.rows.size(), name_width, row);
       }
       if (stop_signal != 0) break;

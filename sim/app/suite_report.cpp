@@ -75,10 +75,10 @@ class Fields {
 
 Outcome outcome_of(const Fields& f, const char* key) {
   const std::string s = f.string(key);
-  if (s == "pass") return Outcome::kPass;
-  if (s == "fail") return Outcome::kFail;
-  if (s == "error") return Outcome::kError;
-  f.fail(key, "must be pass, fail or error, not '" + s + "'");
+  for (Outcome o :
+       {Outcome::kPass, Outcome::kFail, Outcome::kError, Outcome::kDiverged, Outcome::kInterrupted, Outcome::kNotRun})
+    if (s == to_string(o)) return o;
+  f.fail(key, "must be pass, fail, error, diverged, interrupted or not_run, not '" + s + "'");
 }
 
 }  // namespace
@@ -91,8 +91,32 @@ const char* to_string(Outcome o) {
       return "fail";
     case Outcome::kError:
       return "error";
+    case Outcome::kDiverged:
+      return "diverged";
+    case Outcome::kInterrupted:
+      return "interrupted";
+    case Outcome::kNotRun:
+      return "not_run";
   }
   return "error";
+}
+
+const char* label(Outcome o) {
+  switch (o) {
+    case Outcome::kPass:
+      return "PASS";
+    case Outcome::kFail:
+      return "FAIL";
+    case Outcome::kError:
+      return "ERROR";
+    case Outcome::kDiverged:
+      return "DIVERGED";
+    case Outcome::kInterrupted:
+      return "INTERRUPTED";
+    case Outcome::kNotRun:
+      return "NOT RUN";
+  }
+  return "ERROR";
 }
 
 SuiteTotals totals(const SuiteReport& r) {
@@ -101,6 +125,9 @@ SuiteTotals totals(const SuiteReport& r) {
     t.passed += row.outcome == Outcome::kPass;
     t.failed += row.outcome == Outcome::kFail;
     t.errors += row.outcome == Outcome::kError;
+    t.diverged += row.outcome == Outcome::kDiverged;
+    t.interrupted += row.outcome == Outcome::kInterrupted;
+    t.not_run += row.outcome == Outcome::kNotRun;
     t.sim_time_s += row.sim_time_s;
   }
   return t;
@@ -108,16 +135,18 @@ SuiteTotals totals(const SuiteReport& r) {
 
 int exit_code_of(const SuiteReport& r) {
   const SuiteTotals t = totals(r);
-  return t.errors > 0 ? 2 : (t.failed > 0 ? 1 : 0);
+  if (t.errors > 0 || t.interrupted > 0 || t.not_run > 0) return 2;
+  return t.diverged > 0 ? 3 : (t.failed > 0 ? 1 : 0);
 }
 
 std::string first_reason(const SuiteRow& row) {
-  if (row.outcome == Outcome::kError) return row.error;
-  if (row.outcome == Outcome::kFail && !row.failures.empty()) {
+  if (row.outcome == Outcome::kPass) return "";
+  if (row.outcome == Outcome::kFail) {
+    if (row.failures.empty()) return "";
     const FailedExpectation& f = row.failures.front();
     return f.name + ": " + f.reason;
   }
-  return "";
+  return row.error;
 }
 
 void print_table(const SuiteReport& r, FILE* out) {
@@ -125,21 +154,27 @@ void print_table(const SuiteReport& r, FILE* out) {
   size_t w = std::string("scenario").size();
   for (const SuiteRow& row : r.rows) w = std::max(w, row.name.size());
   const int wi = static_cast<int>(w);
-  std::fprintf(out, "%-*s  %-6s %9s %9s %12s  %s\n", wi, "scenario", "result", "sim [s]", "wall [s]", "x real time",
+  size_t rw = std::string("result").size();  // the result column as wide as its longest label
+  for (const SuiteRow& row : r.rows) rw = std::max(rw, std::string(label(row.outcome)).size());
+  const int wr = static_cast<int>(rw);
+  std::fprintf(out, "%-*s  %-*s %9s %9s %12s  %s\n", wi, "scenario", wr, "result", "sim [s]", "wall [s]", "x real time",
                "reason");
   for (const SuiteRow& row : r.rows) {
-    const char* result = row.outcome == Outcome::kPass ? "PASS" : (row.outcome == Outcome::kFail ? "FAIL" : "ERROR");
     char rtf[32] = "-";
     if (row.sim_time_s > 0.0 && row.wall_time_s > 0.0)
       std::snprintf(rtf, sizeof rtf, "%.1f", row.sim_time_s / row.wall_time_s);
-    std::fprintf(out, "%-*s  %-6s %9.2f %9.2f %12s  %s\n", wi, row.name.c_str(), result, row.sim_time_s,
+    std::fprintf(out, "%-*s  %-*s %9.2f %9.2f %12s  %s\n", wi, row.name.c_str(), wr, label(row.outcome), row.sim_time_s,
                  row.wall_time_s, rtf, one_line(first_reason(row), kMaxReasonChars).c_str());
   }
   // The aggregate: simulated seconds per second of the suite's wall time.
   const SuiteTotals t = totals(r);
   const double rtf = r.wall_time_s > 0.0 ? t.sim_time_s / r.wall_time_s : 0.0;
-  std::fprintf(out, "%d passed, %d failed, %d error%s of %zu; %.2f s simulated in %.2f s wall", t.passed, t.failed,
-               t.errors, t.errors == 1 ? "" : "s", r.rows.size(), t.sim_time_s, r.wall_time_s);
+  std::fprintf(out, "%d passed, %d failed, %d error%s", t.passed, t.failed, t.errors, t.errors == 1 ? "" : "s");
+  // The other outcomes only when there are some: a suite that ran to the end prints the same line.
+  if (t.diverged > 0) std::fprintf(out, ", %d diverged", t.diverged);
+  if (t.interrupted > 0) std::fprintf(out, ", %d interrupted", t.interrupted);
+  if (t.not_run > 0) std::fprintf(out, ", %d not run", t.not_run);
+  std::fprintf(out, " of %zu; %.2f s simulated in %.2f s wall", r.rows.size(), t.sim_time_s, r.wall_time_s);
   if (r.shards_merged > 0)
     std::fprintf(out, " summed over %d shards (longest %.2f s)", r.shards_merged, r.longest_shard_wall_s);
   std::fprintf(out, ": %.1fx real time", rtf);
@@ -184,6 +219,9 @@ void write_suite_json(const SuiteReport& r, const std::string& path) {
   j["aggregate"] = {{"passed", t.passed},
                     {"failed", t.failed},
                     {"errors", t.errors},
+                    {"diverged", t.diverged},
+                    {"interrupted", t.interrupted},
+                    {"not_run", t.not_run},
                     {"sim_time_s", json_number(t.sim_time_s)},
                     {"wall_time_s", json_number(r.wall_time_s)},
                     {"realtime_factor", json_number(r.wall_time_s > 0.0 ? t.sim_time_s / r.wall_time_s : 0.0)}};

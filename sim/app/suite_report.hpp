@@ -16,8 +16,12 @@ class SuiteError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-enum class Outcome { kPass, kFail, kError };
-const char* to_string(Outcome o);  // "pass", "fail", "error"
+/// A scenario's result: its expectations passed or failed; it could not run or crashed
+/// (error); its simulation diverged (exit code 3); it was stopped by a signal (interrupted);
+/// the suite was stopped before it started (not run).
+enum class Outcome { kPass, kFail, kError, kDiverged, kInterrupted, kNotRun };
+const char* to_string(Outcome o);  // "pass", "fail", "error", "diverged", "interrupted", "not_run"
+const char* label(Outcome o);      // the table's: "PASS", "FAIL", "ERROR", "DIVERGED", "INTERRUPTED", "NOT RUN"
 
 struct FailedExpectation {
   std::string name;    // the expectation's name
@@ -35,8 +39,9 @@ struct SuiteRow {
   double sim_time_s = 0.0;                  // simulated time (0 without a summary)
   double wall_time_s = 0.0;                 // the run's process, start to exit
   std::vector<FailedExpectation> failures;  // kFail: every failed expectation, file order
-  std::string error;                        // kError: one line (bad scenario, crash, run error)
-  std::string log_tail;                     // kError: the last lines of run.log (empty if not run)
+  std::string error;     // kError, kDiverged, kInterrupted, kNotRun: one line (bad scenario, crash, run error,
+                         // "run diverged at t = ...", "run interrupted at t = ...")
+  std::string log_tail;  // kError, kDiverged: the last lines of run.log (empty if not run)
 };
 
 /// A suite run or a merge of shards. Rows are sorted by index.
@@ -55,14 +60,18 @@ struct SuiteTotals {
   int passed = 0;
   int failed = 0;
   int errors = 0;
+  int diverged = 0;
+  int interrupted = 0;
+  int not_run = 0;
   double sim_time_s = 0.0;  // sum over the rows
 };
 SuiteTotals totals(const SuiteReport& r);
 
-/// 2 if any row is an error, else 1 if any failed, else 0.
+/// 2 if any row is an error, interrupted or not run, else 3 if any diverged, else 1 if any
+/// failed, else 0.
 int exit_code_of(const SuiteReport& r);
 
-/// The first failed expectation's reason (kFail), the error (kError), or "".
+/// The first failed expectation's reason (kFail), the error or why it stopped (the others), or "".
 std::string first_reason(const SuiteRow& row);
 
 /// The table (scenario, result, sim time, wall time, x real time, reason) and the

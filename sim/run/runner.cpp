@@ -1,11 +1,14 @@
-// The headless run loop: a ScenarioSim stepped for the scenario's duration, telemetry
-// streamed as it goes, the summary at the end.
+// The headless run loop: a ScenarioSim stepped for the scenario's duration (or to the first
+// diverged step, or a stop signal), telemetry streamed as it goes, the summary at the end.
 
 #include "sim/run/runner.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 
 #include "sim/run/expectations.hpp"
@@ -16,6 +19,30 @@
 namespace hyperdog::sim {
 
 namespace fs = std::filesystem;
+
+const char* to_string(RunStatus s) {
+  switch (s) {
+    case RunStatus::kCompleted:
+      return "completed";
+    case RunStatus::kDiverged:
+      return "diverged";
+    case RunStatus::kInterrupted:
+      return "interrupted";
+  }
+  return "completed";
+}
+
+namespace {
+
+// The one line that says why a run stopped early.
+std::string interrupt_reason(int signal, int64_t step, double t_s) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "run interrupted at t = %.3f s (step %lld) by signal %d (%s)", t_s,
+                static_cast<long long>(step), signal, strsignal(signal));
+  return buf;
+}
+
+}  // namespace
 
 RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOptions& options) {
   // Outputs first: an unwritable folder fails before any simulation.
@@ -42,6 +69,7 @@ RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOpt
   // The loop: simulated time only; the wall clock is only measured.
   StanceSlip slip(model.spec, total_steps);
   ExpectationTracker expectations(s, sim);
+  DivergenceChecker divergence(sim.model(), model.twin ? &*model.twin : nullptr, options.divergence);
   const Eigen::Vector3d start = sim.robot().base_pose().translation();
   // The observer (video) must never cost the run its outputs.
   auto observe = [&](int64_t steps_done) {
@@ -53,14 +81,28 @@ RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOpt
     }
   };
   const auto t0 = std::chrono::steady_clock::now();
+  const auto stop_requested = [&] { return options.stop_signal != nullptr && *options.stop_signal != 0; };
   layout.write(sim, csv);
   observe(0);
-  for (int64_t k = 1; k <= total_steps; ++k) {
+  // A stop (divergence or signal) ends the run after its step; the telemetry ends with that
+  // step's row, whether or not it is a sample time.
+  if (stop_requested()) {
+    res.status = RunStatus::kInterrupted;
+    res.stop_signal = *options.stop_signal;
+  }
+  for (int64_t k = 1; k <= total_steps && res.status == RunStatus::kCompleted; ++k) {
     sim.step();
+    if (!divergence.check(sim)) {
+      res.status = RunStatus::kDiverged;
+    } else if (stop_requested()) {
+      res.status = RunStatus::kInterrupted;
+      res.stop_signal = *options.stop_signal;
+    }
     slip.update(sim.robot(), s.timestep_s);
     expectations.update(sim, slip);
-    if (k % steps_per_sample == 0) layout.write(sim, csv);
-    observe(k);
+    if (k % steps_per_sample == 0 || res.status != RunStatus::kCompleted) layout.write(sim, csv);
+    if (res.status != RunStatus::kDiverged) observe(k);  // a renderer gets no NaN state
+    if (options.progress && k % options.progress_steps == 0) options.progress(k, total_steps, sim.world().time_s());
   }
   csv.flush();
   res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -78,14 +120,32 @@ RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOpt
   }
   res.expectations = expectations.results();
   res.passed = std::all_of(res.expectations.begin(), res.expectations.end(), [](const auto& e) { return e.passed; });
+  res.divergence_peaks = divergence.peaks();
+  // A run that stopped early passes nothing: every expectation fails with the reason.
+  if (res.status == RunStatus::kDiverged) {
+    res.divergence = divergence.divergence();
+    res.stop_reason = res.divergence->reason();
+  } else if (res.status == RunStatus::kInterrupted) {
+    res.stop_reason = interrupt_reason(res.stop_signal, res.steps, res.sim_time_s);
+  }
+  if (res.status != RunStatus::kCompleted) {
+    for (ExpectationResult& e : res.expectations) {
+      e.passed = false;
+      e.value = std::nan("");
+      e.at_s = std::nan("");
+      e.reason = res.stop_reason;
+    }
+    res.passed = false;
+  }
   if (const HyperdogTwin* twin = sim.twin()) {
     // Energy, and the runtime a full battery gives at this run's mean current.
     const TwinReadout& r = twin->readout();
     const BatteryParams& b = twin->params().battery;
     res.has_battery = true;
     res.energy_J = r.energy_J;
-    res.mean_power_W = r.energy_J / res.sim_time_s;
-    res.mean_current_A = (b.initial_soc - r.battery_soc) * b.capacity_Ah * 3600.0 / res.sim_time_s;
+    const double t = res.sim_time_s > 0.0 ? res.sim_time_s : std::nan("");  // a run stopped before its first step
+    res.mean_power_W = r.energy_J / t;
+    res.mean_current_A = (b.initial_soc - r.battery_soc) * b.capacity_Ah * 3600.0 / t;
     res.projected_runtime_min = res.mean_current_A > 0.0 ? b.capacity_Ah / res.mean_current_A * 60.0 : 0.0;
   }
 

@@ -1,16 +1,20 @@
 #pragma once
 // Runs one scenario headless: builds the world, steps it for the scenario's duration,
-// writes telemetry.csv while it goes and summary.json at the end.
+// writes telemetry.csv while it goes and summary.json at the end. A run stops early at the
+// first diverged step (divergence.hpp) or when asked to (a signal handler's flag).
 
 #include <Eigen/Geometry>
+#include <csignal>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "sim/model/loaded_model.hpp"
 #include "sim/physics/world.hpp"
+#include "sim/run/divergence.hpp"
 #include "sim/run/expectations.hpp"
 #include "sim/run/scenario_sim.hpp"
 #include "sim/scenario/scenario.hpp"
@@ -34,7 +38,19 @@ struct RunOptions {
   /// and the summary; the run, its telemetry and its summary go on without the observer.
   /// The tracker tells how the expectations stand so far.
   std::function<void(const ScenarioSim&, int64_t steps_done, const ExpectationTracker& expectations)> observer;
+  /// Limits of the divergence check after every step.
+  DivergenceLimits divergence;
+  /// Read once per step: a non-zero value (a signal number, set by a signal handler) stops the
+  /// run after the current step, as interrupted by that signal. Null: never.
+  const volatile std::sig_atomic_t* stop_signal = nullptr;
+  /// Called every progress_steps steps (and not at all when empty), e.g. for a progress line.
+  std::function<void(int64_t steps_done, int64_t total_steps, double sim_time_s)> progress;
+  int64_t progress_steps = 100;
 };
+
+/// How a run ended: every step done, stopped at a diverged step, or stopped by a signal.
+enum class RunStatus { kCompleted, kDiverged, kInterrupted };
+const char* to_string(RunStatus s);  // "completed", "diverged", "interrupted"
 
 struct RunResult {
   std::string scenario;
@@ -59,6 +75,13 @@ struct RunResult {
   double mean_current_A = 0.0;
   double projected_runtime_min = 0.0;  // full battery at this run's mean current
   std::string observer_error;          // what the observer threw, empty if nothing
+  // How it ended. A run that did not complete passes nothing: every expectation is failed
+  // with stop_reason as its reason and no value.
+  RunStatus status = RunStatus::kCompleted;
+  std::optional<Divergence> divergence;       // kDiverged: what tripped
+  int stop_signal = 0;                        // kInterrupted: the signal
+  std::string stop_reason;                    // one line; empty when completed
+  DivergenceChecker::Peaks divergence_peaks;  // how close each speed came to its limit (fractions)
   // Expectations: each one's metric and verdict; passed when every one passed.
   std::vector<ExpectationResult> expectations;
   bool passed = true;

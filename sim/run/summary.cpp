@@ -16,6 +16,13 @@ OrderedJson numbers(std::initializer_list<double> values) {
   return a;
 }
 
+// A number, or "nan", "inf", "-inf" (JSON has none of them).
+OrderedJson non_finite_or_number(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return json_number(v);
+}
+
 }  // namespace
 
 void write_summary(const std::string& path, const RunResult& res, const Scenario& s, const SummaryRunInfo& info) {
@@ -25,6 +32,23 @@ void write_summary(const std::string& path, const RunResult& res, const Scenario
   j["scenario_file"] = s.path;
   j["model"] = s.model_path;
   j["description"] = s.description;
+  // How the run ended: completed, or stopped at a step (diverged, interrupted) and why.
+  j["status"] = to_string(res.status);
+  if (res.status == RunStatus::kDiverged && res.divergence) {
+    const Divergence& d = *res.divergence;
+    j["divergence"] = {{"step", d.step},
+                       {"t_s", json_number(d.t_s)},
+                       {"quantity", d.quantity},
+                       {"value", non_finite_or_number(d.value)},
+                       {"limit", json_number(d.limit)},
+                       {"unit", d.unit},
+                       {"reason", res.stop_reason}};
+  }
+  if (res.status == RunStatus::kInterrupted)
+    j["interruption"] = {{"step", res.steps},
+                         {"t_s", json_number(res.sim_time_s)},
+                         {"signal", res.stop_signal},
+                         {"reason", res.stop_reason}};
   j["passed"] = res.passed;
   OrderedJson expectations = OrderedJson::array();
   for (const ExpectationResult& e : res.expectations) {

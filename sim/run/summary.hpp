@@ -1,5 +1,6 @@
 #pragma once
-// summary.json: one run's scenario, verdicts, timing, final pose, motion, energy and outputs.
+// summary.json: one run's scenario, how it ended (status), verdicts, timing, final pose, motion,
+// energy and outputs.
 
 #include <string>
 

@@ -71,6 +71,7 @@ set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY
 
 # summary.json, suite.json and the suite's process pool.
 hyperdog_sim_test(summary_test run/summary_test.cpp)
+hyperdog_sim_test(divergence_test run/divergence_test.cpp)
 hyperdog_sim_test(suite_report_test app/suite_report_test.cpp)
 target_link_libraries(suite_report_test PRIVATE hyperdog_app)
 hyperdog_sim_test(process_pool_test app/process_pool_test.cpp)

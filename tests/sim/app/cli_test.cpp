@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -79,8 +80,9 @@ TEST(Cli, RunWritesSummaryAndTelemetry) {
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find((d / "out" / "summary.json").string()), std::string::npos) << r.output;
   const std::string summary = read(d / "out" / "summary.json");
-  for (const char* key : {"\"scenario\": \"stand_hold\"", "\"sim_time_s\": 6", "\"wall_time_s\"", "\"steps\": 6000",
-                          "\"steps_per_second\"", "\"final_base_pose\"", "\"position_m\""})
+  for (const char* key :
+       {"\"scenario\": \"stand_hold\"", "\"status\": \"completed\"", "\"sim_time_s\": 6", "\"wall_time_s\"",
+        "\"steps\": 6000", "\"steps_per_second\"", "\"final_base_pose\"", "\"position_m\""})
     EXPECT_NE(summary.find(key), std::string::npos) << key << "\n" << summary;
   // Header plus one row per 20 ms, from t = 0 to 6 s.
   std::ifstream csv(d / "out" / "telemetry.csv");
@@ -92,6 +94,36 @@ TEST(Cli, RunWritesSummaryAndTelemetry) {
   for (const char* col : {"t_s", "base_z_m", "base_vx_mps", "FR_hip_joint_q", "BL_lower_joint_qd", "FL_upper_joint_tau",
                           "BR_paw_link_fz_N"})
     EXPECT_NE(header.find(col), std::string::npos) << col;
+}
+
+TEST(Cli, ARunThatDivergesExitsThreeWithItsSummaryAndTelemetryUpToThatStep) {
+  const fs::path d = temp_dir("diverged");
+  std::ofstream(d / "boom.yaml") << "model: " << HYPERDOG_MODEL
+                                 << "\nduration_s: 2\ninitial: {drop_m: 0.002}\n"
+                                    "disturbances:\n  - push: {t: 0.5, force_N: [0, 1e308, 0], duration_s: 0.01}\n"
+                                    "expect:\n  - no_fall: {}\n";
+  const Result r = run("run " + (d / "boom.yaml").string() + " --out " + (d / "out").string());
+  EXPECT_EQ(r.code, 3) << r.output;
+  const std::string reason = "run diverged at t = 0.501 s (step 501): base_x_m = nan (not finite)";
+  EXPECT_NE(r.output.find("diverged: " + reason + " (summary.json and the telemetry up to that step are written)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("FAIL no_fall                  " + reason), std::string::npos) << r.output;
+  const std::string summary = read(d / "out" / "summary.json");
+  for (const std::string& key : std::vector<std::string>{
+           "\"status\": \"diverged\"", "\"passed\": false", "\"step\": 501", "\"quantity\": \"base_x_m\"",
+           "\"reason\": \"" + reason + "\"", "\"steps\": 501,", "\"telemetry_rows\": 52,"})
+    EXPECT_NE(summary.find(key), std::string::npos) << key << "\n" << summary;
+  // The telemetry: every 10 ms to 0.5 s, then the diverged step's row, the last one.
+  std::ifstream csv(d / "out" / "telemetry.csv");
+  std::string line, last;
+  int rows = -1;
+  while (std::getline(csv, line)) ++rows, last = line;
+  EXPECT_EQ(rows, 52);
+  EXPECT_EQ(last.substr(0, last.find(',')), "0.501");
+  // --help documents the exit codes.
+  const Result help = run("run --help");
+  EXPECT_NE(help.output.find("3 the simulation diverged"), std::string::npos) << help.output;
 }
 
 TEST(Cli, RunsAreBitIdentical) {

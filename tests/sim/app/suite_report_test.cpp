@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -141,9 +142,91 @@ TEST(SuiteJson, NumbersAndLayout) {
   for (const char* line :
        {"\"sim_time_s\": 6,", "\"wall_time_s\": 0.3125,", "\"failures\": [],", "\"exit_code\": -1,", "\"signal\": 11,",
         "\"result\": \"error\",",
-        "  \"aggregate\": {\n    \"passed\": 1,\n    \"failed\": 1,\n    \"errors\": 1,\n"
-        "    \"sim_time_s\": 12,\n    \"wall_time_s\": 1.25,\n    \"realtime_factor\": 9.6\n  }\n}\n"})
+        "  \"aggregate\": {\n    \"passed\": 1,\n    \"failed\": 1,\n    \"errors\": 1,\n    \"diverged\": 0,\n"
+        "    \"interrupted\": 0,\n    \"not_run\": 0,\n    \"sim_time_s\": 12,\n    \"wall_time_s\": 1.25,\n    "
+        "\"realtime_factor\": 9.6\n  }\n}\n"})
     EXPECT_NE(text.find(line), std::string::npos) << line << "\n" << text;
+}
+
+// A report with a diverged, an interrupted and a not-run scenario besides a pass.
+SuiteReport report_with_stops() {
+  SuiteReport r = report_with("x");
+  r.rows.resize(1);  // the pass
+  SuiteRow diverged = r.rows[0];
+  diverged.index = 2;
+  diverged.name = "diverges";
+  diverged.outcome = Outcome::kDiverged;
+  diverged.exit_code = 3;
+  diverged.sim_time_s = 1.001;
+  diverged.error = "run diverged at t = 1.001 s (step 1001): base_speed_mps = 1000 m/s > 50 m/s";
+  diverged.log_tail = "diverged: ...\n";
+  SuiteRow interrupted = diverged;
+  interrupted.index = 3;
+  interrupted.name = "long";
+  interrupted.outcome = Outcome::kInterrupted;
+  interrupted.exit_code = 130;
+  interrupted.error = "run interrupted at t = 2.500 s (step 2500) by signal 2 (Interrupt)";
+  interrupted.log_tail = "";
+  SuiteRow not_run = interrupted;
+  not_run.index = 5;
+  not_run.name = "later";
+  not_run.outcome = Outcome::kNotRun;
+  not_run.exit_code = -1;
+  not_run.sim_time_s = 0.0;
+  not_run.wall_time_s = 0.0;
+  not_run.error = "not run: the suite was interrupted (Interrupt)";
+  r.rows = {r.rows[0], diverged, interrupted, not_run};
+  return r;
+}
+
+TEST(SuiteJson, DivergedInterruptedAndNotRunAreOutcomesOfTheirOwn) {
+  const fs::path d = temp_dir("stops");
+  const std::string path = (d / "suite.json").string();
+  SuiteReport r = report_with_stops();
+  write_suite_json(r, path);
+  expect_equal(read_suite_json(path), r);
+  const std::string text = read(path);
+  for (const char* line : {"\"result\": \"diverged\",", "\"result\": \"interrupted\",", "\"result\": \"not_run\",",
+                           "\"errors\": 0,\n    \"diverged\": 1,\n    \"interrupted\": 1,\n    \"not_run\": 1,"})
+    EXPECT_NE(text.find(line), std::string::npos) << line << "\n" << text;
+  const SuiteTotals t = totals(r);
+  EXPECT_EQ(t.passed, 1);
+  EXPECT_EQ(t.diverged, 1);
+  EXPECT_EQ(t.interrupted, 1);
+  EXPECT_EQ(t.not_run, 1);
+  EXPECT_EQ(t.errors, 0);
+  // Exit codes: an incomplete suite is 2, a diverged scenario alone 3.
+  EXPECT_EQ(exit_code_of(r), 2);
+  r.rows.resize(2);
+  EXPECT_EQ(exit_code_of(r), 3);
+  r.rows[1].outcome = Outcome::kFail;
+  EXPECT_EQ(exit_code_of(r), 1);
+}
+
+TEST(SuiteTable, CountsAndLabelsEveryOutcome) {
+  char* buf = nullptr;
+  size_t size = 0;
+  FILE* out = open_memstream(&buf, &size);
+  ASSERT_NE(out, nullptr);
+  print_table(report_with_stops(), out);
+  std::fclose(out);
+  const std::string table(buf, size);
+  std::free(buf);
+  for (const char* line :
+       {"scenario  result      ", "diverges  DIVERGED         1.00      0.31          3.2  run diverged at t = 1.001 s",
+        "long      INTERRUPTED      1.00      0.31          3.2  run interrupted at t = 2.500 s",
+        "later     NOT RUN          0.00      0.00            -  not run: the suite was interrupted (Interrupt)",
+        "1 passed, 0 failed, 0 errors, 1 diverged, 1 interrupted, 1 not run of 4; 8.00 s simulated"})
+    EXPECT_NE(table.find(line), std::string::npos) << line << "\n" << table;
+  // A suite with none of them prints the aggregate as before.
+  char* buf2 = nullptr;
+  out = open_memstream(&buf2, &size);
+  print_table(report_with("x"), out);
+  std::fclose(out);
+  const std::string plain(buf2, size);
+  std::free(buf2);
+  EXPECT_NE(plain.find("1 passed, 1 failed, 1 error of 3; "), std::string::npos) << plain;
+  EXPECT_NE(plain.find("scenario  result "), std::string::npos) << plain;
 }
 
 // The error of reading a suite.json whose first result's `key` is `value` (raw JSON text,
@@ -177,8 +260,9 @@ TEST(SuiteJson, StrictFieldsNameTheFileAndTheField) {
   EXPECT_EQ(error_with("exit_code", "4294967296"), file + ": results[0].exit_code: must be an integer" + tail);
   EXPECT_EQ(error_with("sim_time_s", "true"), file + ": results[0].sim_time_s: must be a number" + tail);
   EXPECT_EQ(error_with("failures", "{}"), file + ": results[0].failures: must be an array" + tail);
-  EXPECT_EQ(error_with("result", "\"passed\""),
-            file + ": results[0].result: must be pass, fail or error, not 'passed'" + tail);
+  EXPECT_EQ(
+      error_with("result", "\"passed\""),
+      file + ": results[0].result: must be pass, fail, error, diverged, interrupted or not_run, not 'passed'" + tail);
   EXPECT_EQ(error_with("index", "9"), file + ": results[0].index: out of the selection's range" + tail);
   // A whole number written as 2.0 or 2 reads as a double either way.
   EXPECT_EQ(error_with("sim_time_s", "2"), "no error");

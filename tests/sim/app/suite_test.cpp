@@ -88,12 +88,12 @@ std::map<std::string, uint64_t> telemetry_hashes(const fs::path& out) {
 
 // A JUnit file read back with an XML parser.
 struct Case {
-  std::string name, classname, result, message, body;  // result: pass, failure, error
+  std::string name, classname, result, type, message, body;  // result: pass, failure, error, skipped
   double time_s = -1.0;
 };
 struct Junit {
   bool parsed = false;
-  int tests = -1, failures = -1, errors = -1;
+  int tests = -1, failures = -1, errors = -1, skipped = -1;
   std::vector<Case> cases;
 };
 Junit read_junit(const fs::path& p) {
@@ -107,6 +107,7 @@ Junit read_junit(const fs::path& p) {
   j.tests = suite->IntAttribute("tests", -1);
   j.failures = suite->IntAttribute("failures", -1);
   j.errors = suite->IntAttribute("errors", -1);
+  j.skipped = suite->IntAttribute("skipped", -1);
   EXPECT_EQ(suites->IntAttribute("tests", -2), j.tests);
   for (const tinyxml2::XMLElement* c = suite->FirstChildElement("testcase"); c; c = c->NextSiblingElement("testcase")) {
     Case k;
@@ -114,9 +115,10 @@ Junit read_junit(const fs::path& p) {
     k.classname = c->Attribute("classname") ? c->Attribute("classname") : "";
     k.time_s = c->DoubleAttribute("time", -1.0);
     k.result = "pass";
-    for (const char* kind : {"failure", "error"})
+    for (const char* kind : {"failure", "error", "skipped"})
       if (const tinyxml2::XMLElement* f = c->FirstChildElement(kind)) {
         k.result = kind;
+        k.type = f->Attribute("type") ? f->Attribute("type") : "";
         k.message = f->Attribute("message") ? f->Attribute("message") : "";
         k.body = f->GetText() ? f->GetText() : "";
       }
@@ -448,6 +450,46 @@ TEST(Suite, InterruptStopsEveryRun) {
   for (const char* name : {"long_a", "long_b"}) EXPECT_FALSE(fs::exists(out / name / "summary.json")) << name;
   EXPECT_FALSE(fs::exists(out / "suite.json"));
   EXPECT_TRUE(has(read(d / "log.txt"), "interrupted (Interrupt): stopped 2 running scenarios")) << read(d / "log.txt");
+}
+
+TEST(Suite, ADivergedScenarioIsItsOwnOutcomeAndMergeKeepsIt) {
+  const fs::path d = temp_dir("diverged");
+  write_scenario(d / "good.yaml", 0.5);
+  write_scenario(d / "boom.yaml", 0.5,
+                 "disturbances:\n  - push: {t: 0.2, force_N: [0, 1e9, 0], duration_s: 0.01}\n"
+                 "expect:\n  - no_fall: {}\n");
+  const fs::path out = d / "out";
+  const Result r =
+      hyperdog("suite " + d.string() + " --jobs 2 --out " + out.string() + " --junit " + (d / "junit.xml").string());
+  EXPECT_EQ(r.code, 3) << r.out << r.err;
+  const std::string reason = "run diverged at t = 0.201 s (step 201): base_speed_mps = ";
+  const std::string reason_re = "run diverged at t = 0\\.201 s \\(step 201\\): base_speed_mps = [0-9]+ m/s > 50 m/s";
+  EXPECT_TRUE(std::regex_search(r.err, std::regex("DIVERGED boom +0\\.2 s in [0-9.]+ s  " + reason_re))) << r.err;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("boom +DIVERGED +0\\.20 +[0-9.]+ +[0-9.]+  " + reason_re))) << r.out;
+  EXPECT_TRUE(has(r.out, "1 passed, 0 failed, 0 errors, 1 diverged of 2; 0.70 s simulated")) << r.out;
+  const std::string suite_json = read(out / "suite.json");
+  EXPECT_TRUE(has(suite_json, "\"result\": \"diverged\",")) << suite_json;
+  EXPECT_TRUE(has(suite_json, "\"diverged\": 1,")) << suite_json;
+  // JUnit: an <error type="diverged"> with the reason; its body is the run's last lines.
+  const Junit j = read_junit(d / "junit.xml");
+  ASSERT_TRUE(j.parsed) << read(d / "junit.xml");
+  EXPECT_EQ(j.tests, 2);
+  EXPECT_EQ(j.failures, 0);
+  EXPECT_EQ(j.errors, 1);
+  ASSERT_EQ(j.cases.size(), 2u);
+  EXPECT_EQ(j.cases[0].name, "boom");
+  EXPECT_EQ(j.cases[0].result, "error");
+  EXPECT_EQ(j.cases[0].type, "diverged");
+  EXPECT_EQ(j.cases[0].message.rfind(reason, 0), 0u) << j.cases[0].message;
+  EXPECT_TRUE(has(j.cases[0].body, "diverged: " + reason)) << j.cases[0].body;
+  EXPECT_EQ(j.cases[1].result, "pass");
+  // merge keeps the outcome: the same JUnit but for times, the same exit code and counts.
+  const Result m = hyperdog("merge " + out.string() + " --junit " + (d / "merged.xml").string() + " --out " +
+                            (d / "merged").string());
+  EXPECT_EQ(m.code, 3) << m.out << m.err;
+  EXPECT_EQ(without_times(read(d / "merged.xml")), without_times(read(d / "junit.xml")));
+  EXPECT_TRUE(has(m.out, "1 passed, 0 failed, 0 errors, 1 diverged of 2")) << m.out;
+  EXPECT_TRUE(has(read(d / "merged" / "suite.json"), "\"result\": \"diverged\",")) << read(d / "merged" / "suite.json");
 }
 
 TEST(Suite, VideoPerScenarioOnRequest) {

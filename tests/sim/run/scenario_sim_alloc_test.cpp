@@ -6,6 +6,7 @@
 
 #include <cstdint>
 
+#include "sim/run/divergence.hpp"
 #include "sim/run/expectations.hpp"
 #include "sim/run/scenario_sim.hpp"
 #include "sim/run/stance_slip.hpp"
@@ -57,7 +58,7 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, FlatScenarioAlloc,
                                            "link_loss_failsafe", "walk_forward", "trot_turn_on_spot", "push_trotting",
                                            "payload_trot_2kg", "start_stop"));
 
-// The runner's loop (sim/run/runner.cpp): step, stance slip, expectations, with a link loss
+// The runner's loop (sim/run/runner.cpp): step, divergence check, stance slip, expectations, with a link loss
 // and ten expectations of every kind the run can measure.
 TEST(ScenarioSimAlloc, RunnerLoopWithSlipAndExpectationsAllocatesNothing) {
   const Scenario s = parse_scenario(std::string("model: ") + HYPERDOG_MODEL +
@@ -89,8 +90,11 @@ TEST(ScenarioSimAlloc, RunnerLoopWithSlipAndExpectationsAllocatesNothing) {
   const auto total = static_cast<int64_t>(s.duration_s / s.timestep_s + 0.5);
   StanceSlip slip(m.spec, total);
   ExpectationTracker expectations(s, sim);
+  DivergenceChecker divergence(sim.model(), m.twin ? &*m.twin : nullptr);
+  bool finite = true;
   const auto loop_step = [&] {
     sim.step();
+    finite = divergence.check(sim) && finite;
     slip.update(sim.robot(), s.timestep_s);
     expectations.update(sim, slip);
   };
@@ -102,6 +106,7 @@ TEST(ScenarioSimAlloc, RunnerLoopWithSlipAndExpectationsAllocatesNothing) {
   }
   EXPECT_GT(slip.slips().size(), phases_before + 10);  // stance phases ended under the guard
   EXPECT_EQ(expectations.results().size(), 10u);
+  EXPECT_TRUE(finite);  // every guarded step was checked in full
 }
 
 }  // namespace

@@ -110,7 +110,8 @@ TEST(Summary, KeyOrderAndNumberForms) {
   // The file's start, exactly: keys in the order written, two-space indentation.
   const std::string start =
       "{\n  \"scenario\": \"s\",\n  \"scenario_file\": \"s.yaml\",\n  \"model\": \"s.urdf\",\n"
-      "  \"description\": \"s\",\n  \"passed\": false,\n  \"expectations\": [\n    {\n      \"name\": \"s\",\n";
+      "  \"description\": \"s\",\n  \"status\": \"completed\",\n  \"passed\": false,\n  \"expectations\": [\n"
+      "    {\n      \"name\": \"s\",\n";
   EXPECT_EQ(text.substr(0, start.size()), start);
   EXPECT_EQ(text.back(), '\n');
   // Whole numbers without ".0", the shortest decimal form otherwise, NaN as null; an
@@ -125,16 +126,83 @@ TEST(Summary, KeyOrderAndNumberForms) {
     EXPECT_NE(text.find(line), std::string::npos) << line << "\n" << text;
   const nlohmann::json j = nlohmann::json::parse(text);
   EXPECT_FALSE(j.at("expectations").at(1).contains("at_s"));
-  const std::vector<std::string> keys = {"scenario",       "scenario_file",    "model",           "description",
-                                         "passed",         "expectations",     "drive",           "firmware_in_loop",
-                                         "seed",           "timestep_s",       "sim_time_s",      "wall_time_s",
-                                         "steps",          "steps_per_second", "realtime_factor", "final_base_pose",
-                                         "motion",         "energy",           "observer_error",  "telemetry",
-                                         "telemetry_rows", "telemetry_rate_Hz"};
+  const std::vector<std::string> keys = {"scenario",
+                                         "scenario_file",
+                                         "model",
+                                         "description",
+                                         "status",
+                                         "passed",
+                                         "expectations",
+                                         "drive",
+                                         "firmware_in_loop",
+                                         "seed",
+                                         "timestep_s",
+                                         "sim_time_s",
+                                         "wall_time_s",
+                                         "steps",
+                                         "steps_per_second",
+                                         "realtime_factor",
+                                         "final_base_pose",
+                                         "motion",
+                                         "energy",
+                                         "observer_error",
+                                         "telemetry",
+                                         "telemetry_rows",
+                                         "telemetry_rate_Hz"};
   const nlohmann::ordered_json ordered = nlohmann::ordered_json::parse(text);
   std::vector<std::string> got;
   for (const auto& [k, v] : ordered.items()) got.push_back(k);
   EXPECT_EQ(got, keys);
+}
+
+// The keys of a summary, in order.
+std::vector<std::string> keys_of(const std::string& text) {
+  const nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);
+  std::vector<std::string> got;
+  for (const auto& [k, v] : j.items()) got.push_back(k);
+  return got;
+}
+
+TEST(Summary, ADivergedRunSaysWhereAndWhat) {
+  const fs::path d = temp_dir("diverged");
+  const std::string path = (d / "summary.json").string();
+  RunResult r = result_with("s");
+  r.status = RunStatus::kDiverged;
+  r.divergence = Divergence{1001, 1.001, "base_x_m", -std::nan(""), std::nan(""), "m"};
+  r.stop_reason = r.divergence->reason();
+  write_summary(path, r, scenario_with("s"), {"controller", false, 100.0});
+  const std::string text = read(path);
+  EXPECT_NE(text.find("  \"status\": \"diverged\",\n  \"divergence\": {\n    \"step\": 1001,\n    \"t_s\": 1.001,\n"
+                      "    \"quantity\": \"base_x_m\",\n    \"value\": \"nan\",\n    \"limit\": null,\n"
+                      "    \"unit\": \"m\",\n    \"reason\": \"run diverged at t = 1.001 s (step 1001): base_x_m = nan "
+                      "(not finite)\"\n  },\n  \"passed\": false,"),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(keys_of(text).at(4), "status");
+  EXPECT_EQ(keys_of(text).at(5), "divergence");
+  // A speed: value and limit as numbers.
+  r.divergence = Divergence{7, 0.007, "base_speed_mps", 1729.5, 50.0, "m/s"};
+  write_summary(path, r, scenario_with("s"), {"controller", false, 100.0});
+  const nlohmann::json j = nlohmann::json::parse(read(path));
+  EXPECT_EQ(j.at("divergence").at("value"), 1729.5);
+  EXPECT_EQ(j.at("divergence").at("limit"), 50);
+}
+
+TEST(Summary, AnInterruptedRunSaysWhenAndBySignal) {
+  const fs::path d = temp_dir("interrupted");
+  const std::string path = (d / "summary.json").string();
+  RunResult r = result_with("s");
+  r.status = RunStatus::kInterrupted;
+  r.stop_signal = 2;
+  r.stop_reason = "run interrupted at t = 6.000 s (step 6000) by signal 2 (Interrupt)";
+  write_summary(path, r, scenario_with("s"), {"controller", false, 100.0});
+  const std::string text = read(path);
+  EXPECT_NE(text.find("  \"status\": \"interrupted\",\n  \"interruption\": {\n    \"step\": 6000,\n    \"t_s\": 6,\n"
+                      "    \"signal\": 2,\n    \"reason\": \"run interrupted at t = 6.000 s (step 6000) by signal 2 "
+                      "(Interrupt)\"\n  },\n  \"passed\": false,"),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(keys_of(text).at(5), "interruption");
 }
 
 TEST(Summary, UnwritablePathIsARunError) {
