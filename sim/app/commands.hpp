@@ -23,6 +23,7 @@ struct RunArgs {
   double telemetry_rate_Hz = 0.0;
   bool firmware = false;  // firmware-in-the-loop
   bool quiet = false;     // print nothing but errors
+  bool progress = false;  // progress lines on stderr even when it is not a terminal
   VideoArgs video;        // --video / --frames and their render options
 };
 int run_command(const RunArgs& args);

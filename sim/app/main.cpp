@@ -35,10 +35,14 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--height", run.video.render.height, "Image height [px]")->capture_default_str();
   run_cmd->add_flag("--firmware", run.firmware,
                     "Firmware-in-the-loop: the firmware (host build) drives the twin through emulated chips");
-  run_cmd->add_flag("--quiet,-q", run.quiet, "Print nothing but errors");
+  run_cmd->add_flag("--quiet,-q", run.quiet, "Print nothing but errors (and no progress)");
+  run_cmd->add_flag("--progress", run.progress,
+                    "Print progress on stderr (simulated time, x real time, ETA) even when it is not a terminal");
   run_cmd->footer(
       "Exit codes: 0 every expectation passed, 1 an expectation failed, 2 bad input (model, scenario, command "
-      "line, output path), 3 the simulation diverged (a non-finite or impossible state; summary.json says where).");
+      "line, output path), 3 the simulation diverged (a non-finite or impossible state; summary.json says where), "
+      "128 + the signal when stopped by SIGINT, SIGTERM or SIGHUP (after the current step; summary.json says "
+      "\"status\": \"interrupted\").");
 
   // suite
   SuiteArgs suite;

@@ -113,6 +113,40 @@ std::vector<ProcessPool::Done> ProcessPool::wait(int& signal) {
   }
 }
 
+std::vector<ProcessPool::Done> ProcessPool::interrupt_all(int signal, std::chrono::milliseconds grace) {
+  for (const Child& c : running_) kill(c.pid, signal);
+  std::vector<Done> done;
+  const Clock::time_point deadline = Clock::now() + grace;
+  bool killed = false;
+  while (!running_.empty()) {
+    // Reap what has ended.
+    for (size_t i = 0; i < running_.size();) {
+      int status = 0;
+      if (waitpid(running_[i].pid, &status, killed ? 0 : WNOHANG) == running_[i].pid) {
+        done.push_back(
+            {running_[i].id, status, std::chrono::duration<double>(Clock::now() - running_[i].start).count()});
+        running_.erase(running_.begin() + static_cast<std::ptrdiff_t>(i));
+      } else {
+        ++i;
+      }
+    }
+    if (running_.empty() || killed) break;
+    // Wait for the next SIGCHLD; past the grace, or at another stop signal, SIGKILL the rest.
+    const auto left = std::chrono::duration_cast<std::chrono::nanoseconds>(deadline - Clock::now());
+    int s = -1;
+    if (left.count() > 0) {
+      const timespec timeout{static_cast<time_t>(left.count() / 1000000000),
+                             static_cast<long>(left.count() % 1000000000)};
+      s = sigtimedwait(&wait_set_, nullptr, &timeout);
+    }
+    if (left.count() <= 0 || s == SIGINT || s == SIGTERM || s == SIGHUP) {
+      for (const Child& c : running_) kill(c.pid, SIGKILL);
+      killed = true;
+    }
+  }
+  return done;
+}
+
 void ProcessPool::stop_all() {
   for (const Child& c : running_) kill(c.pid, SIGTERM);
   for (const Child& c : running_) {

@@ -1,6 +1,7 @@
 #pragma once
 // Child processes that are forks of this one, without exec: each runs a function and exits
-// with its return value; at most N run at once; SIGINT, SIGTERM and SIGHUP stop them all.
+// with its return value; at most N run at once; SIGINT, SIGTERM and SIGHUP are taken by wait()
+// and can be passed on to the children (interrupt_all).
 
 #include <signal.h>
 #include <sys/types.h>
@@ -53,6 +54,10 @@ class ProcessPool {
   /// Waits until children end (returns them) or SIGINT, SIGTERM or SIGHUP arrives (returns
   /// it in `signal` and nothing else; the children keep running). `signal` is 0 otherwise.
   std::vector<Done> wait(int& signal);
+
+  /// Passes `signal` on to every running child and waits for them to end, at most `grace`
+  /// (then, or at another SIGINT, SIGTERM or SIGHUP, SIGKILL); returns them all.
+  std::vector<Done> interrupt_all(int signal, std::chrono::milliseconds grace);
 
   /// Sends SIGTERM to every running child and reaps them all.
   void stop_all();

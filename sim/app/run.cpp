@@ -1,5 +1,10 @@
-// hyperdog run: one scenario, headless.
+// hyperdog run: one scenario, headless; a progress line on stderr, SIGINT/SIGTERM/SIGHUP stop
+// the run cleanly after the current step.
 
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -13,6 +18,76 @@
 namespace hyperdog::sim {
 
 namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The signal that asked the run to stop; 0: none. Set by the handler, read once per step.
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+void record_stop_signal(int signal) {
+  g_stop_signal = signal;
+}
+
+// While it lives, SIGINT, SIGTERM and SIGHUP set g_stop_signal instead of ending the process
+// (a signal found ignored, as a shell leaves it for a background job, stays ignored).
+class StopSignals {
+ public:
+  StopSignals() {
+    g_stop_signal = 0;
+    for (size_t i = 0; i < kCount; ++i) {
+      struct sigaction sa {};
+      sa.sa_handler = record_stop_signal;
+      sigemptyset(&sa.sa_mask);
+      sa.sa_flags = SA_RESTART;
+      installed_[i] = sigaction(kSignals[i], nullptr, &old_[i]) == 0 && old_[i].sa_handler != SIG_IGN &&
+                      sigaction(kSignals[i], &sa, nullptr) == 0;
+    }
+  }
+  ~StopSignals() {
+    for (size_t i = 0; i < kCount; ++i)
+      if (installed_[i]) sigaction(kSignals[i], &old_[i], nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  static constexpr size_t kCount = 3;
+  static constexpr int kSignals[kCount] = {SIGINT, SIGTERM, SIGHUP};
+  struct sigaction old_[kCount] {};
+  bool installed_[kCount] = {};
+};
+
+// The progress line on stderr: simulated time, x real time, ETA; at most every 0.25 s of wall
+// time. On a terminal it rewrites one line and erases it at the end; elsewhere one line each.
+class ProgressLine {
+ public:
+  ProgressLine(std::string name, bool terminal) : name_(std::move(name)), terminal_(terminal) {}
+  void operator()(int64_t steps_done, int64_t total_steps, double sim_time_s) {
+    const Clock::time_point now = Clock::now();
+    if (now - last_ < std::chrono::milliseconds(250)) return;
+    last_ = now;
+    const double wall_s = std::chrono::duration<double>(now - start_).count();
+    const double total_s = sim_time_s * static_cast<double>(total_steps) / static_cast<double>(steps_done);
+    const double rtf = wall_s > 0.0 ? sim_time_s / wall_s : 0.0;
+    const double eta_s = rtf > 0.0 ? (total_s - sim_time_s) / rtf : 0.0;
+    std::fprintf(stderr, "%s%s: %.1f of %.1f s simulated, %.1fx real time, ETA %.1f s%s", terminal_ ? "\r" : "",
+                 name_.c_str(), sim_time_s, total_s, rtf, eta_s, terminal_ ? "\033[K" : "\n");
+    std::fflush(stderr);
+    printed_ = true;
+  }
+  /// Erases the line on a terminal.
+  void finish() {
+    if (terminal_ && printed_) std::fprintf(stderr, "\r\033[K");
+    std::fflush(stderr);
+  }
+
+ private:
+  std::string name_;
+  bool terminal_;
+  bool printed_ = false;
+  Clock::time_point start_ = Clock::now();
+  Clock::time_point last_ = start_;
+};
 
 // What a run printed: times, final pose, motion, energy, outputs and each expectation.
 void print_report(const RunArgs& args, const RunResult& r, const RunRecorder* recorder,
@@ -62,7 +137,16 @@ int run_command(const RunArgs& args) {
         (*recorder)(sim, steps, expectations);
       };
     }
+    // Progress on a terminal or on request; a stop signal ends the run after its step.
+    std::unique_ptr<ProgressLine> progress;
+    if (!args.quiet && (args.progress || isatty(STDERR_FILENO))) {
+      progress = std::make_unique<ProgressLine>(s.name, isatty(STDERR_FILENO) != 0);
+      o.progress = [&progress](int64_t k, int64_t total, double t_s) { (*progress)(k, total, t_s); };
+    }
+    const StopSignals stop_signals;
+    o.stop_signal = &g_stop_signal;
     const RunResult r = run_scenario(s, model, o);
+    if (progress) progress->finish();
     std::string video_error = r.observer_error;
     if (recorder && video_error.empty()) {
       try {
@@ -77,6 +161,7 @@ int run_command(const RunArgs& args) {
                    r.stop_reason.c_str());
       return kExitDiverged;
     }
+    if (r.status == RunStatus::kInterrupted) return 128 + r.stop_signal;
     if (!video_error.empty()) {
       std::fprintf(stderr, "error: video: %s (summary and telemetry are written)\n", video_error.c_str());
       return kExitBadInput;

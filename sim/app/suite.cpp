@@ -30,6 +30,8 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 constexpr size_t kLogTailLines = 20;  // run.log lines kept for an error
+// How long interrupted runs get to finish their step and write their outputs before SIGKILL.
+constexpr std::chrono::seconds kStopGrace{10};
 
 // One scenario file of the selection.
 struct Item {
@@ -337,12 +339,22 @@ int suite_command(const SuiteArgs& args) {
       if (stop_signal != 0) break;
     }
     if (stop_signal != 0) {
-      const size_t killed = pool.running();
-      pool.stop_all();
-      std::fprintf(stderr,
-                   "interrupted (%s): stopped %zu running scenario%s, %zu of %zu finished; no suite.json written\n",
-                   strsignal(stop_signal), killed, killed == 1 ? "" : "s", done, report.rows.size());
-      return 128 + stop_signal;
+      // Interrupted: the signal goes on to the running scenarios, which stop after their step
+      // and write their summaries; the ones not started are not run. The report still follows.
+      const size_t stopped = pool.running();
+      const size_t finished = done;
+      for (const ProcessPool::Done& d : pool.interrupt_all(stop_signal, kStopGrace)) {
+        SuiteRow& row = report.rows[d.id];
+        row.wall_time_s = d.wall_time_s;
+        finish(d.status, out_dir / row.name, row, stop_signal);
+        print_progress(++done, report.rows.size(), name_width, row);
+      }
+      for (size_t r = next; r < report.rows.size(); ++r) {
+        report.rows[r].outcome = Outcome::kNotRun;
+        report.rows[r].error = std::string("not run: the suite was interrupted (") + strsignal(stop_signal) + ")";
+      }
+      std::fprintf(stderr, "interrupted (%s): stopped %zu running scenario%s, %zu of %zu finished before\n",
+                   strsignal(stop_signal), stopped, stopped == 1 ? "" : "s", finished, report.rows.size());
     }
     report.wall_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
 
@@ -350,7 +362,7 @@ int suite_command(const SuiteArgs& args) {
     write_suite_json(report, (out_dir / "suite.json").string());
     if (!args.junit_path.empty()) write_junit(report, args.junit_path);
     print_table(report, stdout);
-    return exit_code_of(report);
+    return stop_signal != 0 ? 128 + stop_signal : exit_code_of(report);
   } catch (const SuiteError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
   } catch (const render::RenderError& e) {

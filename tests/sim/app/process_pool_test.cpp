@@ -104,6 +104,44 @@ TEST(ProcessPool, StopSignalStopsEveryChild) {
   EXPECT_EQ(waitpid(-1, nullptr, WNOHANG), -1);  // all reaped: no child left
 }
 
+// A child that handles SIGINT ends as it chooses (exit 130); one that ignores it is killed
+// when the grace is over.
+volatile std::sig_atomic_t g_child_interrupted = 0;
+
+TEST(ProcessPool, InterruptPassesTheSignalOnAndWaitsThenKills) {
+  ProcessPool pool(2);
+  std::string error;
+  int ready[2];
+  ASSERT_EQ(pipe(ready), 0);
+  const auto handles = [&] {
+    std::signal(SIGINT, [](int) { g_child_interrupted = 1; });
+    const char c = 'h';
+    if (write(ready[1], &c, 1) != 1) return 1;
+    while (!g_child_interrupted) pause();
+    return 128 + SIGINT;
+  };
+  const auto ignores = [&] {
+    std::signal(SIGINT, SIG_IGN);
+    const char c = 'i';
+    if (write(ready[1], &c, 1) != 1) return 1;
+    for (;;) pause();
+    return 0;
+  };
+  ASSERT_TRUE(pool.start(0, handles, error)) << error;
+  ASSERT_TRUE(pool.start(1, ignores, error)) << error;
+  char buf[2];
+  ASSERT_EQ(read(ready[0], buf, 1) + read(ready[0], buf + 1, 1), 2);  // both set up
+  std::vector<ProcessPool::Done> done = pool.interrupt_all(SIGINT, std::chrono::milliseconds(300));
+  close(ready[0]);
+  close(ready[1]);
+  EXPECT_EQ(pool.running(), 0u);
+  ASSERT_EQ(done.size(), 2u);
+  std::sort(done.begin(), done.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+  EXPECT_TRUE(WIFEXITED(done[0].status) && WEXITSTATUS(done[0].status) == 130) << done[0].status;
+  EXPECT_TRUE(WIFSIGNALED(done[1].status) && WTERMSIG(done[1].status) == SIGKILL) << done[1].status;
+  EXPECT_EQ(waitpid(-1, nullptr, WNOHANG), -1);  // all reaped
+}
+
 TEST(ProcessPool, RefusesToForkWithASecondThread) {
   ProcessPool pool(1);
   std::promise<void> release;

@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -150,18 +151,26 @@ std::vector<pid_t> children_of(pid_t parent) {
   return pids;
 }
 
-// `hyperdog suite ARGS...` started in the background, stdout and stderr into `log`.
-pid_t start_suite(const std::vector<std::string>& args, const fs::path& log) {
-  std::vector<const char*> argv = {HYPERDOG_BIN, "suite"};
+// `hyperdog ARGS...` started in the background, stdout into `log`, stderr into `err_log`
+// (empty: `log` too).
+pid_t start_hyperdog(const std::vector<std::string>& args, const fs::path& log, const fs::path& err_log = {}) {
+  std::vector<const char*> argv = {HYPERDOG_BIN};
   for (const std::string& a : args) argv.push_back(a.c_str());
   argv.push_back(nullptr);
   const pid_t pid = fork();
   if (pid == 0) {
-    if (!freopen("/dev/null", "r", stdin) || !freopen(log.c_str(), "w", stdout) || dup2(1, 2) < 0) _exit(127);
+    if (!freopen("/dev/null", "r", stdin) || !freopen(log.c_str(), "w", stdout)) _exit(127);
+    if (err_log.empty() ? dup2(1, 2) < 0 : !freopen(err_log.c_str(), "w", stderr)) _exit(127);
     execv(HYPERDOG_BIN, const_cast<char* const*>(argv.data()));
     _exit(127);
   }
   return pid;
+}
+
+// `hyperdog suite ARGS...` started in the background, stdout and stderr into `log`.
+pid_t start_suite(std::vector<std::string> args, const fs::path& log) {
+  args.insert(args.begin(), "suite");
+  return start_hyperdog(args, log);
 }
 
 // Polls `ready` every 10 ms for at most 20 s.
@@ -362,6 +371,9 @@ TEST(Suite, HelpAndRunQuiet) {
     EXPECT_TRUE(has(r.out, "Usage")) << sub;
   }
   EXPECT_TRUE(has(hyperdog("suite --help").out, "--shard")) << "documents sharding";
+  const std::string run_help = hyperdog("run --help").out;
+  for (const char* part : {"--progress", "3 the simulation diverged", "128 + the signal"})
+    EXPECT_TRUE(has(run_help, part)) << part << run_help;
   // `run --quiet`: the outputs, nothing printed.
   const fs::path d = temp_dir("quiet");
   write_scenario(d / "q.yaml", 0.2);
@@ -428,28 +440,128 @@ TEST(Suite, ACrashIsAnErrorForThatScenarioOnly) {
   EXPECT_TRUE(fs::exists(out / "c_short" / "telemetry.csv"));  // the suite went on
 }
 
-TEST(Suite, InterruptStopsEveryRun) {
+TEST(Suite, InterruptStopsEveryRunAndKeepsTheFinishedResults) {
   const fs::path d = temp_dir("interrupt");
+  write_scenario(d / "a_short.yaml", 0.5);
   write_scenario(d / "long_a.yaml", 600.0);
   write_scenario(d / "long_b.yaml", 600.0);
+  write_scenario(d / "zz_later.yaml", 0.5);
   const fs::path out = d / "out";
-  const pid_t suite = start_suite({d.string(), "--jobs", "2", "--out", out.string()}, d / "log.txt");
+  const pid_t suite = start_suite(
+      {d.string(), "--jobs", "2", "--out", out.string(), "--junit", (d / "junit.xml").string()}, d / "log.txt");
   ASSERT_GT(suite, 0);
-  // Both runs going, then SIGINT to the suite alone: it stops both and writes no suite.json.
+  // a_short done, both long runs going (their telemetry open: past their set-up), zz_later
+  // waiting; then SIGINT to the suite alone.
   std::vector<pid_t> kids;
   ASSERT_TRUE(wait_until([&] {
     kids = children_of(suite);
-    return kids.size() == 2;
-  }));
+    return kids.size() == 2 && fs::exists(out / "a_short" / "summary.json") &&
+           fs::exists(out / "long_a" / "telemetry.csv") && fs::exists(out / "long_b" / "telemetry.csv");
+  })) << read(d / "log.txt");
   kill(suite, SIGINT);
   int status = 0;
   ASSERT_EQ(waitpid(suite, &status, 0), suite);
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 128 + SIGINT) << status;
+  const std::string log = read(d / "log.txt");
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 128 + SIGINT) << status << log;
   for (pid_t k : kids) EXPECT_TRUE(kill(k, 0) == -1 && errno == ESRCH) << k << " still runs";
-  // Stopped, not waited for: neither 600 s run got to write its summary.
-  for (const char* name : {"long_a", "long_b"}) EXPECT_FALSE(fs::exists(out / name / "summary.json")) << name;
-  EXPECT_FALSE(fs::exists(out / "suite.json"));
-  EXPECT_TRUE(has(read(d / "log.txt"), "interrupted (Interrupt): stopped 2 running scenarios")) << read(d / "log.txt");
+  EXPECT_TRUE(has(log, "interrupted (Interrupt): stopped 2 running scenarios, 1 of 4 finished before")) << log;
+  // The long runs got the signal, stopped after a step and wrote their summaries.
+  for (const char* name : {"long_a", "long_b"}) {
+    const std::string summary = read(out / name / "summary.json");
+    EXPECT_TRUE(has(summary, "\"status\": \"interrupted\"")) << name << summary;
+    EXPECT_TRUE(has(summary, "\"signal\": 2,")) << name << summary;
+  }
+  // The report: the finished result kept, the stopped ones interrupted, the last not run.
+  EXPECT_TRUE(has(log, "1 passed, 0 failed, 0 errors, 2 interrupted, 1 not run of 4")) << log;
+  EXPECT_TRUE(std::regex_search(log, std::regex("long_a +INTERRUPTED .* run interrupted at t = [0-9.]+ s \\(step "
+                                                "[0-9]+\\) by signal 2 \\(Interrupt\\)")))
+      << log;
+  const std::string suite_json = read(out / "suite.json");
+  for (const char* part : {"\"name\": \"a_short\",\n      \"file\"", "\"result\": \"pass\"", "\"passed\": 1,",
+                           "\"interrupted\": 2,", "\"not_run\": 1,", "\"exit_code\": 130,"})
+    EXPECT_TRUE(has(suite_json, part)) << part << "\n" << suite_json;
+  const Junit j = read_junit(d / "junit.xml");
+  ASSERT_TRUE(j.parsed) << read(d / "junit.xml");
+  EXPECT_EQ(j.tests, 4);
+  EXPECT_EQ(j.errors, 2);
+  EXPECT_EQ(j.skipped, 1);
+  ASSERT_EQ(j.cases.size(), 4u);
+  EXPECT_EQ(j.cases[0].result, "pass");
+  for (size_t i : {1u, 2u}) {
+    EXPECT_EQ(j.cases[i].result, "error");
+    EXPECT_EQ(j.cases[i].type, "interrupted");
+    EXPECT_EQ(j.cases[i].message.rfind("run interrupted at t = ", 0), 0u) << j.cases[i].message;
+  }
+  EXPECT_EQ(j.cases[3].name, "zz_later");
+  EXPECT_EQ(j.cases[3].result, "skipped");
+  EXPECT_FALSE(fs::exists(out / "zz_later" / "run.log"));  // never started
+}
+
+// The rows of a telemetry file: their t_s values.
+std::vector<double> telemetry_times(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::vector<double> t;
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) t.push_back(std::stod(line.substr(0, line.find(','))));
+  return t;
+}
+
+TEST(Run, InterruptFinishesTheStepWritesTheSummaryAndExits130) {
+  const fs::path d = temp_dir("run_interrupt");
+  write_scenario(d / "long.yaml", 600.0);
+  const fs::path out = d / "out";
+  const pid_t run = start_hyperdog({"run", (d / "long.yaml").string(), "--out", out.string(), "--progress"},
+                                   d / "stdout.txt", d / "stderr.txt");
+  ASSERT_GT(run, 0);
+  // Started (telemetry open), and a progress line printed (--progress: stderr is a file here).
+  ASSERT_TRUE(wait_until([&] { return fs::exists(out / "telemetry.csv") && has(read(d / "stderr.txt"), "ETA"); }))
+      << read(d / "stderr.txt");
+  kill(run, SIGINT);
+  int status = 0;
+  ASSERT_EQ(waitpid(run, &status, 0), run);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 128 + SIGINT) << status << read(d / "stderr.txt");
+  const std::string err = read(d / "stderr.txt");
+  EXPECT_TRUE(std::regex_search(err, std::regex("long: [0-9.]+ of 600\\.0 s simulated, [0-9.]+x real time, ETA "
+                                                "[0-9.]+ s\\n")))
+      << err;
+  // The summary: interrupted at a step; the telemetry's rows end at that step.
+  const nlohmann::json s = nlohmann::json::parse(read(out / "summary.json"));
+  EXPECT_EQ(s.at("status"), "interrupted");
+  EXPECT_EQ(s.at("passed"), false);
+  const nlohmann::json& stop = s.at("interruption");
+  EXPECT_EQ(stop.at("signal"), SIGINT);
+  const int64_t step = stop.at("step").get<int64_t>();
+  EXPECT_GT(step, 0);
+  EXPECT_LT(step, 600000);
+  EXPECT_EQ(s.at("steps"), step);
+  const std::vector<double> t = telemetry_times(out / "telemetry.csv");
+  ASSERT_FALSE(t.empty());
+  EXPECT_EQ(t.back(), stop.at("t_s").get<double>());
+  EXPECT_NEAR(t.back(), static_cast<double>(step) * 0.001, 1e-9);
+  EXPECT_EQ(s.at("telemetry_rows").get<size_t>(), t.size());
+  EXPECT_TRUE(has(read(d / "stdout.txt"), "INTERRUPTED: run interrupted at t = ")) << read(d / "stdout.txt");
+  for (const auto& e : s.at("expectations")) EXPECT_EQ(e.at("passed"), false);
+}
+
+TEST(Run, QuietPrintsNoProgress) {
+  const fs::path d = temp_dir("run_quiet");
+  write_scenario(d / "long.yaml", 600.0);
+  const fs::path out = d / "out";
+  const pid_t run = start_hyperdog({"run", (d / "long.yaml").string(), "--out", out.string(), "--progress", "-q"},
+                                   d / "stdout.txt", d / "stderr.txt");
+  ASSERT_GT(run, 0);
+  // Well past the first progress line's time: 20 MB of telemetry is about 1 s of the run.
+  ASSERT_TRUE(wait_until([&] {
+    std::error_code ec;
+    return fs::file_size(out / "telemetry.csv", ec) > 20'000'000 && !ec;
+  }));
+  kill(run, SIGTERM);
+  int status = 0;
+  ASSERT_EQ(waitpid(run, &status, 0), run);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 128 + SIGTERM) << status;
+  EXPECT_EQ(read(d / "stdout.txt") + read(d / "stderr.txt"), "");
+  EXPECT_TRUE(has(read(out / "summary.json"), "\"signal\": 15,"));
 }
 
 TEST(Suite, ADivergedScenarioIsItsOwnOutcomeAndMergeKeepsIt) {
