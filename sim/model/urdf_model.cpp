@@ -8,13 +8,14 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 #include "sim/model/model_error.hpp"
 
@@ -65,7 +66,110 @@ std::string in_quotes(const std::string& s) {
   return "'" + s + "'";
 }
 
-// Structure of the tree from the raw XML: names, parents, one root, no cycles.
+// Attributes urdfdom reads as numbers, by element: the attribute and how many numbers it holds.
+struct NumberAttribute {
+  const char* element;
+  const char* attribute;
+  int count;
+};
+constexpr NumberAttribute kNumberAttributes[] = {
+    {"origin", "xyz", 3},
+    {"origin", "rpy", 3},
+    {"mass", "value", 1},
+    {"inertia", "ixx", 1},
+    {"inertia", "ixy", 1},
+    {"inertia", "ixz", 1},
+    {"inertia", "iyy", 1},
+    {"inertia", "iyz", 1},
+    {"inertia", "izz", 1},
+    {"box", "size", 3},
+    {"cylinder", "radius", 1},
+    {"cylinder", "length", 1},
+    {"sphere", "radius", 1},
+    {"mesh", "scale", 3},
+    {"color", "rgba", 4},
+    {"axis", "xyz", 3},
+    {"limit", "lower", 1},
+    {"limit", "upper", 1},
+    {"limit", "effort", 1},
+    {"limit", "velocity", 1},
+    {"dynamics", "damping", 1},
+    {"dynamics", "friction", 1},
+    {"safety_controller", "soft_lower_limit", 1},
+    {"safety_controller", "soft_upper_limit", 1},
+    {"safety_controller", "k_position", 1},
+    {"safety_controller", "k_velocity", 1},
+    {"calibration", "rising", 1},
+    {"calibration", "falling", 1},
+    {"mimic", "multiplier", 1},
+    {"mimic", "offset", 1},
+};
+
+// `count` numbers separated by white space (a leading '+' allowed, as urdfdom's istream reads
+// it). No stricter than urdfdom: what it rejects beyond this (nan, inf) holds no '%'.
+bool holds_numbers(std::string_view text, int count) {
+  int found = 0;
+  for (size_t at = 0;;) {
+    at = text.find_first_not_of(" \t\n\r", at);
+    if (at == std::string_view::npos) break;
+    size_t end = text.find_first_of(" \t\n\r", at);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view token = text.substr(at, end - at);
+    if (token.size() > 1 && token[0] == '+' && token[1] != '-') token.remove_prefix(1);
+    double v = 0.0;
+    const auto r = std::from_chars(token.data(), token.data() + token.size(), v);
+    if (r.ec == std::errc::invalid_argument || r.ptr != token.data() + token.size()) return false;
+    ++found;
+    at = end;
+  }
+  return found == count;
+}
+
+// A value for a message: quoted, cut to a readable length.
+std::string quoted_value(std::string_view v) {
+  constexpr size_t kMax = 40;
+  return "'" + std::string(v.substr(0, kMax)) + (v.size() > kMax ? "...'" : "'");
+}
+
+// urdfdom 3.0 logs many of its parse errors with the offending text inside the printf format
+// (console_bridge), so a '%' it reads becomes a conversion and crashes the process before our
+// handler sees the message. Everything it reads is screened first: in <robot> and its <link>,
+// <joint> and <material> elements, numbers must be numbers (our own FILE:LINE error) and no
+// attribute may hold a '%'.
+void screen_for_urdfdom(const tinyxml2::XMLElement* robot, const std::string& path) {
+  const auto screen_attributes = [&](const tinyxml2::XMLElement* e) {
+    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+      const std::string_view value = a->Value();
+      for (const NumberAttribute& n : kNumberAttributes)
+        if (std::string_view(e->Name()) == n.element && std::string_view(a->Name()) == n.attribute &&
+            !holds_numbers(value, n.count))
+          fail(path, e->GetLineNum(),
+               "<" + std::string(n.element) + "> attribute '" + n.attribute + "' must be " +
+                   (n.count == 1 ? std::string("a number") : std::to_string(n.count) + " numbers") + ", got " +
+                   quoted_value(value));
+      if (value.find('%') != std::string_view::npos)
+        fail(path, e->GetLineNum(),
+             "<" + std::string(e->Name()) + "> attribute '" + a->Name() + "' holds a '%' (" + quoted_value(value) +
+                 "): not allowed in the URDF elements, which urdfdom would pass to printf");
+    }
+  };
+  screen_attributes(robot);
+  // Depth-first over the subtrees urdfdom reads, without recursion (a deep document is input too).
+  std::vector<const tinyxml2::XMLElement*> stack;
+  for (auto* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    const std::string_view name = e->Name();
+    if (name == "link" || name == "joint" || name == "material") stack.push_back(e);
+  }
+  while (!stack.empty()) {
+    const tinyxml2::XMLElement* e = stack.back();
+    stack.pop_back();
+    screen_attributes(e);
+    for (auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) stack.push_back(c);
+  }
+}
+
+// Structure of the tree from the raw XML: names, parents, one root, no cycles. Linear in the
+// number of links and joints (up to the maps' logarithm).
 ElementLines check_structure(const tinyxml2::XMLDocument& doc, const std::string& path) {
   const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
   if (!robot) fail(path, 1, "no <robot> root element");
@@ -77,8 +181,9 @@ ElementLines check_structure(const tinyxml2::XMLDocument& doc, const std::string
       fail(path, e->GetLineNum(), "link " + in_quotes(name) + " is defined twice");
   }
   if (lines.link_line.empty()) fail(path, robot->GetLineNum(), "robot has no links");
-  std::map<std::string, std::string> parent_of;  // child link -> joint
-  std::map<std::string, std::string> link_parent_link;
+  screen_for_urdfdom(robot, path);
+  std::map<std::string, std::string> parent_of;              // child link -> joint
+  std::map<std::string, std::vector<std::string>> children;  // parent link -> child links
   for (auto* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
     const char* name = e->Attribute("name");
     const int line = e->GetLineNum();
@@ -97,14 +202,13 @@ ElementLines check_structure(const tinyxml2::XMLDocument& doc, const std::string
     const std::string parent = link_of("parent");
     const std::string child = link_of("child");
     if (parent == child) fail(path, line, "joint " + in_quotes(jn) + ": parent and child are the same link");
-    if (parent_of.count(child))
+    const auto [it, fresh] = parent_of.emplace(child, jn);
+    if (!fresh)
       fail(path, line,
-           "link " + in_quotes(child) + " has two parent joints: " + in_quotes(parent_of[child]) + " and " +
-               in_quotes(jn));
-    parent_of[child] = jn;
-    link_parent_link[child] = parent;
+           "link " + in_quotes(child) + " has two parent joints: " + in_quotes(it->second) + " and " + in_quotes(jn));
+    children[parent].push_back(child);
   }
-  // Exactly one root, and every link reaches it (otherwise there is a cycle).
+  // Exactly one root, and every link reached from it (a link that is not hangs on a cycle).
   std::vector<std::string> roots;
   for (const auto& [link, line] : lines.link_line)
     if (!parent_of.count(link)) roots.push_back(link);
@@ -112,15 +216,18 @@ ElementLines check_structure(const tinyxml2::XMLDocument& doc, const std::string
     fail(path, lines.link_line[roots[1]],
          "two root links: " + in_quotes(roots[0]) + " and " + in_quotes(roots[1]) +
              " (every link but one needs a parent joint)");
-  for (const auto& [link, line] : lines.link_line) {
-    std::set<std::string> seen;
-    std::string at = link;
-    while (link_parent_link.count(at)) {
-      if (!seen.insert(at).second)
-        fail(path, lines.joint_line[parent_of[link]], "kinematic cycle through link " + in_quotes(link));
-      at = link_parent_link[at];
-    }
+  std::set<std::string> reached;
+  std::vector<std::string> stack(roots.begin(), roots.end());
+  while (!stack.empty()) {
+    const std::string at = std::move(stack.back());
+    stack.pop_back();
+    reached.insert(at);
+    if (const auto c = children.find(at); c != children.end())
+      stack.insert(stack.end(), c->second.begin(), c->second.end());
   }
+  for (const auto& [link, line] : lines.link_line)
+    if (!reached.count(link))
+      fail(path, lines.joint_line[parent_of[link]], "kinematic cycle through link " + in_quotes(link));
   if (roots.empty()) fail(path, robot->GetLineNum(), "kinematic cycle: no root link");
   return lines;
 }
@@ -147,12 +254,19 @@ std::string resolve_mesh(const std::string& uri, const std::string& dir) {
     const std::string name = rest.substr(0, slash);
     const std::string sub = slash == std::string::npos ? "" : rest.substr(slash + 1);
     // The package folder is the URDF's folder, an ancestor with the package's name, or the parent.
-    for (fs::path p = fs::absolute(dir); !p.empty(); p = p.parent_path()) {
-      if (p.filename() == name && fs::exists(p / sub)) return (p / sub).string();
+    // File-system errors (a name too long, no permission) count as "not there".
+    std::error_code ec;
+    fs::path start = fs::absolute(dir, ec);
+    if (ec) start = dir;
+    for (fs::path p = start; !p.empty(); p = p.parent_path()) {
+      if (p.filename() == name && fs::exists(p / sub, ec)) return (p / sub).string();
       if (p == p.parent_path()) break;
     }
-    for (const fs::path& base : {fs::path(dir), fs::path(dir) / ".."})
-      if (fs::exists(base / sub)) return fs::weakly_canonical(base / sub).string();
+    for (const fs::path& base : {fs::path(dir), fs::path(dir) / ".."}) {
+      if (!fs::exists(base / sub, ec)) continue;
+      const fs::path canonical = fs::weakly_canonical(base / sub, ec);
+      return (ec ? (base / sub).lexically_normal() : canonical).string();
+    }
     return (fs::path(dir) / sub).string();
   }
   const fs::path p(uri);
@@ -197,8 +311,13 @@ ShapeSpec convert_geometry(const urdf::GeometrySharedPtr& g, const urdf::Pose& o
       s.mesh_path = resolve_mesh(m.filename, dir);
       s.mesh_scale = Eigen::Vector3d(m.scale.x, m.scale.y, m.scale.z);
       for (int i = 0; i < 3; ++i) positive(s.mesh_scale[i], "mesh scale");
-      if (!fs::is_regular_file(s.mesh_path))
-        fail(path, line, what + ": mesh file " + in_quotes(m.filename) + " not found (looked for " + s.mesh_path + ")");
+      std::error_code ec;
+      if (!fs::is_regular_file(s.mesh_path, ec)) {
+        const bool missing = !ec || ec == std::errc::no_such_file_or_directory || ec == std::errc::not_a_directory;
+        fail(path, line,
+             what + ": mesh file " + in_quotes(m.filename) + (missing ? " not found" : ": " + ec.message()) +
+                 " (looked for " + s.mesh_path + ")");
+      }
       break;
     }
   }
@@ -415,24 +534,25 @@ ModelSpec parse_urdf(const std::string& xml, const std::string& path) {
     if (parent_joint >= 0) m.joints[parent_joint].child_link = index;
     m.links.push_back(l);
     const auto& kids = children_of[name];
+    m.links[index].child_joints = kids;
     for (auto it = kids.rbegin(); it != kids.rend(); ++it) {
       m.joints[*it].parent_link = index;
-      m.links[index].child_joints.insert(m.links[index].child_joints.begin(), *it);
       stack.push_back({urdf->getJoint(m.joints[*it].name)->child_link_name, *it});
     }
   }
 
-  // Every moving body (a link with its fixed-joint descendants merged in) needs mass.
-  std::function<double(int)> fixed_mass = [&](int link) {
-    double mass = m.links[link].mass_kg;
-    for (int j : m.links[link].child_joints)
-      if (m.joints[j].type == JointType::kFixed) mass += fixed_mass(m.joints[j].child_link);
-    return mass;
-  };
+  // Every moving body (a link with its fixed-joint descendants merged in) needs mass. Links are
+  // in depth-first order, so children come after their parent: one pass from the back.
+  std::vector<double> body_mass(m.links.size());
+  for (size_t i = m.links.size(); i-- > 0;) {
+    body_mass[i] = m.links[i].mass_kg;
+    for (int j : m.links[i].child_joints)
+      if (m.joints[j].type == JointType::kFixed) body_mass[i] += body_mass[m.joints[j].child_link];
+  }
   for (size_t i = 0; i < m.links.size(); ++i) {
     const LinkSpec& l = m.links[i];
     const bool moving = l.parent_joint < 0 || m.joints[l.parent_joint].type != JointType::kFixed;
-    if (moving && !(fixed_mass(static_cast<int>(i)) > 0.0))
+    if (moving && !(body_mass[i] > 0.0))
       fail(path, l.line, "link " + in_quotes(l.name) + " moves but has no mass (add an <inertial>)");
   }
   return m;

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -181,6 +183,81 @@ TEST(UrdfModelErrors, RejectedByUrdfdomStillNamesTheFile) {
   // A revolute joint without <limit> is invalid URDF.
   const std::string e = error_of(robot(link("base") + link("a") + joint("j", "revolute", "base", "a", "")));
   EXPECT_EQ(e.rfind("bad.urdf", 0), 0u) << e;
+}
+
+// urdfdom logs some parse errors with the offending text as the printf format: a '%' there
+// crashed the process (SIGSEGV, or "%n in writable segment"). Every such value is our error.
+TEST(UrdfModelErrors, PrintfConversionsInAttributesAreOurErrorNotACrash) {
+  const std::string mass = error_of(robot(link(
+      "base",
+      R"(<inertial><mass value="%s%s%n"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>)")));
+  EXPECT_NE(mass.find("bad.urdf:2: <mass> attribute 'value' must be a number, got '%s%s%n'"), std::string::npos)
+      << mass;
+  const std::string xyz =
+      error_of(robot(link("base") + link("a") +
+                     joint("j", "revolute", "base", "a",
+                           R"(<origin xyz="0 %n 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/>)")));
+  EXPECT_NE(xyz.find("bad.urdf:4: <origin> attribute 'xyz' must be 3 numbers, got '0 %n 0'"), std::string::npos) << xyz;
+  const std::string size =
+      error_of(robot(link("base", kInertia, R"(<collision><geometry><box size="1 1"/></geometry></collision>)")));
+  EXPECT_NE(size.find("bad.urdf:2: <box> attribute 'size' must be 3 numbers, got '1 1'"), std::string::npos) << size;
+  // Names reach urdfdom's messages too (a robot-level material without a colour).
+  const std::string name = error_of(robot(link("base") + R"(<material name="%s%n"/>)"
+                                                         "\n"));
+  EXPECT_NE(name.find("bad.urdf:3: <material> attribute 'name' holds a '%'"), std::string::npos) << name;
+  const std::string link_name = error_of(robot(link("%n%n%n")));
+  EXPECT_NE(link_name.find("bad.urdf:2: <link> attribute 'name' holds a '%'"), std::string::npos) << link_name;
+}
+
+TEST(UrdfModel, NumbersAsUrdfdomReadsThemStillLoad) {
+  const ModelSpec m =
+      parse_urdf(robot(link("base", R"(<inertial><origin xyz=" +0.5  0 1e-3 " rpy="0 0 0"/><mass value="+2"/>
+            <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>)")),
+                 "t.urdf");
+  EXPECT_DOUBLE_EQ(m.links[0].mass_kg, 2.0);
+  EXPECT_DOUBLE_EQ(m.links[0].inertial_origin.translation().x(), 0.5);
+}
+
+// A path component longer than NAME_MAX (255) makes std::filesystem throw: a ModelError
+// naming the mesh file instead, for a package:// URI and for a path in an existing folder.
+TEST(UrdfModelErrors, MeshPathComponentTooLongIsAModelError) {
+  const std::string long_name(300, 'a');
+  for (const std::string& uri : {"package://x/" + long_name + ".stl", long_name + ".stl"}) {
+    const std::string e = error_of(
+        robot(link("base", kInertia, "<visual><geometry><mesh filename=\"" + uri + "\"/></geometry></visual>")),
+        (std::filesystem::temp_directory_path() / "bad.urdf").string());
+    EXPECT_NE(e.find("bad.urdf:2: link 'base' visual: mesh file '" + uri + "'"), std::string::npos) << e;
+  }
+}
+
+// Model checks are linear in the links: a 20,000-link serial chain loads (it took more than
+// 120 s when each link walked to the root).
+TEST(UrdfModel, TwentyThousandLinkChainLoads) {
+  constexpr int kLinks = 20000;
+  // "l<i>" (append, not operator+: GCC 12 warns falsely on the temporary)
+  const auto name = [](int i) {
+    std::string n = "l";
+    n.append(std::to_string(i));
+    return n;
+  };
+  std::string body = link(name(0));
+  for (int i = 1; i < kLinks; ++i) {
+    std::string jn = "j";
+    jn.append(std::to_string(i));
+    body += link(name(i)) + joint(jn, "revolute", name(i - 1), name(i));
+  }
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "hyperdog_chain_20000.urdf";
+  std::ofstream(file) << robot(body);
+  const auto start = std::chrono::steady_clock::now();
+  const ModelSpec m = load_urdf(file.string());
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("20,000-link chain: load_urdf %.2f s\n", seconds);
+  ASSERT_EQ(m.links.size(), static_cast<size_t>(kLinks));
+  ASSERT_EQ(m.joints.size(), static_cast<size_t>(kLinks - 1));
+  EXPECT_EQ(m.links.back().name, name(kLinks - 1));
+  EXPECT_EQ(m.links.back().parent_joint, kLinks - 2);
+  EXPECT_DOUBLE_EQ(m.total_mass_kg(), kLinks * 1.0);
+  std::filesystem::remove(file);
 }
 
 TEST(UrdfModelErrors, UnreadableFile) {
