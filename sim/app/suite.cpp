@@ -64,9 +64,10 @@ std::vector<Item> collect(const std::vector<std::string>& inputs) {
     std::error_code ec;
     if (fs::is_directory(in, ec)) {
       std::vector<fs::path> files;
-      for (const fs::directory_entry& e : fs::directory_iterator(in, ec)) {
-        const std::string ext = e.path().extension().string();
-        if ((ext == ".yaml" || ext == ".yml") && e.is_regular_file(ec)) files.push_back(e.path());
+      for (fs::directory_iterator it(in, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string ext = it->path().extension().string();
+        std::error_code file_ec;  // a file that cannot be checked is not a scenario
+        if ((ext == ".yaml" || ext == ".yml") && it->is_regular_file(file_ec)) files.push_back(it->path());
       }
       if (ec) throw SuiteError(in + ": cannot list the folder: " + ec.message());
       std::sort(files.begin(), files.end(),
@@ -196,7 +197,7 @@ bool start_run(ProcessPool& pool, const SuiteArgs& args, const Item& item, const
                size_t row_index) {
   std::error_code ec;
   fs::create_directories(out, ec);
-  if (!fs::is_directory(out)) {
+  if (!fs::is_directory(out, ec)) {
     row.error = out.string() + ": cannot create the output folder" + (ec ? ": " + ec.message() : "");
     return false;
   }
@@ -264,7 +265,7 @@ int suite_command(const SuiteArgs& args) {
     std::error_code ec;
     const fs::path out_dir = args.out_dir;
     fs::create_directories(out_dir, ec);
-    if (!fs::is_directory(out_dir)) throw SuiteError(args.out_dir + ": cannot create the output folder");
+    if (!fs::is_directory(out_dir, ec)) throw SuiteError(args.out_dir + ": cannot create the output folder");
     fs::remove(out_dir / "suite.json", ec);
     if (!args.junit_path.empty() && !std::ofstream(args.junit_path, std::ios::trunc))
       throw SuiteError(args.junit_path + ": cannot write the JUnit file");

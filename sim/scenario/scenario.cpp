@@ -196,7 +196,12 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path) {
     }
     if (model.empty()) top.fail("model", "must name the model file (URDF), relative to the scenario");
     s.model_path = (fs::path(model).is_absolute() ? fs::path(model) : dir / model).lexically_normal().string();
-    if (!fs::is_regular_file(s.model_path)) top.fail("model", "model file not found: " + s.model_path);
+    std::error_code ec;  // a file-system error (a name too long) is bad input, like a missing file
+    if (!fs::is_regular_file(s.model_path, ec))
+      top.fail("model", (ec && ec != std::errc::no_such_file_or_directory && ec != std::errc::not_a_directory
+                             ? "cannot read the model file (" + ec.message() + "): "
+                             : "model file not found: ") +
+                            s.model_path);
 
     // Initial state.
     if (top.has("initial")) {

@@ -304,7 +304,13 @@ void read_heightfield(YamlMap& m, TerrainSpec& t, const fs::path& dir) {
   g.origin_m = vector3(m, "origin_m", Eigen::Vector3d::Zero());
   surface_keys(m, "heightfield", t, g.surface, g.friction);
   m.finish();
-  if (!fs::is_regular_file(path)) m.fail(file_node, "file", "file not found: " + path);
+  std::error_code ec;  // a file-system error (a name too long) is bad input, like a missing file
+  if (!fs::is_regular_file(path, ec))
+    m.fail(file_node, "file",
+           (ec && ec != std::errc::no_such_file_or_directory && ec != std::errc::not_a_directory
+                ? "cannot read the file (" + ec.message() + "): "
+                : "file not found: ") +
+               path);
   Heights h;
   try {
     h = image ? read_png(path, height_m) : read_csv(path);
