@@ -1,6 +1,5 @@
-// libFuzzer target for the gamepad frame decoder (built with clang when available; CTest
-// firmware_link_fuzz runs it for a bounded time). Any input: the decoder never crashes,
-// every accepted frame is well-formed, and re-encoding it decodes to the same frame.
+// libFuzzer target: the firmware's gamepad frame decoder. Any input: the decoder never
+// crashes, every accepted frame is well-formed, and re-encoding it decodes to the same frame.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>

@@ -15,6 +15,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # formatting (the style.clang_format test)
   clang-format
+  # fuzzing (fuzz/: clang with libFuzzer and the sanitizer runtimes)
+  clang libclang-rt-14-dev
   # an independent JSON reader for the summary tests
   python3
   # controller / firmware cross-build and emulation

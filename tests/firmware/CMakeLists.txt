@@ -60,21 +60,3 @@ if(HYPERDOG_QEMU_ARM)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/qemu_check.cmake)
   set_tests_properties(firmware_qemu_boot PROPERTIES LABELS "firmware;cross" TIMEOUT 60)
 endif()
-
-# libFuzzer target for the frame decoder, when clang is there (optional: the deterministic
-# 10^6-byte test in link_protocol_test runs everywhere). Built with clang outside the GCC
-# toolchain of the project; CTest runs it for a bounded time from a fixed seed.
-find_program(HYPERDOG_CLANGXX NAMES clang++ clang++-14)
-if(HYPERDOG_CLANGXX AND NOT HYPERDOG_SANITIZE)
-  set(fuzzer ${CMAKE_CURRENT_BINARY_DIR}/link_fuzz)
-  add_custom_command(OUTPUT ${fuzzer}
-    COMMAND ${HYPERDOG_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined
-      -I${PROJECT_SOURCE_DIR}/firmware/include -I${PROJECT_SOURCE_DIR}/controller/include
-      ${CMAKE_CURRENT_SOURCE_DIR}/link_fuzz.cpp ${PROJECT_SOURCE_DIR}/firmware/src/link_protocol.cpp -o ${fuzzer}
-    DEPENDS link_fuzz.cpp ${PROJECT_SOURCE_DIR}/firmware/src/link_protocol.cpp
-      ${PROJECT_SOURCE_DIR}/firmware/include/hyperdog/firmware/link_protocol.hpp
-    COMMENT "Building the frame decoder fuzzer (clang, libFuzzer)")
-  add_custom_target(firmware_link_fuzzer ALL DEPENDS ${fuzzer})
-  add_test(NAME firmware_link_fuzz COMMAND ${fuzzer} -seed=1 -runs=2000000 -max_total_time=10 -max_len=512)
-  set_tests_properties(firmware_link_fuzz PROPERTIES LABELS firmware TIMEOUT 60)
-endif()

@@ -1,0 +1,3 @@
+<robot name="r">
+<link name="base"><inertial><mass value="%s%s%n"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+</robot>
