@@ -17,7 +17,10 @@ file(WRITE ${WORK_DIR}/scenarios/long_model.yaml "model: ${long}.urdf\nduration_
 file(WRITE ${WORK_DIR}/scenarios/long_heightfield.yaml "model: ${MODEL}\nduration_s: 1\nterrain:\n  pieces:\n"
   "    - heightfield: {file: ${long}.csv, cell_m: 0.1}\n")
 file(WRITE ${WORK_DIR}/scenarios/printf_model.yaml "model: ../printf.urdf\nduration_s: 0.01\n")
-file(MAKE_DIRECTORY ${WORK_DIR}/suite)
+file(MAKE_DIRECTORY ${WORK_DIR}/suite ${WORK_DIR}/shard)
+# A number nlohmann-json cannot hold (found by the suite_json fuzzer).
+file(COPY ${CMAKE_CURRENT_LIST_DIR}/regressions/suite_json/number_overflow.json DESTINATION ${WORK_DIR}/shard)
+file(RENAME ${WORK_DIR}/shard/number_overflow.json ${WORK_DIR}/shard/suite.json)
 file(WRITE ${WORK_DIR}/suite/long_name.yaml "name: ${long}\nmodel: ${MODEL}\nduration_s: 0.01\n")
 
 # check(<expected text> <command...>): exit code 2 and the text on stderr or stdout.
@@ -43,3 +46,4 @@ check("printf.urdf:2: <mass>" ${HYPERDOG} suite ${WORK_DIR}/scenarios --jobs 1 -
 check("cannot create the output folder" ${HYPERDOG} suite ${WORK_DIR}/suite --jobs 1 --out ${WORK_DIR}/suite_out)
 check("cannot create the output folder" ${HYPERDOG} suite ${WORK_DIR}/suite --jobs 1 --out ${WORK_DIR}/${long})
 check("${long}" ${HYPERDOG} merge ${WORK_DIR}/${long} ${WORK_DIR}/${long}/x)
+check("shard/suite.json: malformed JSON" ${HYPERDOG} merge ${WORK_DIR}/shard)

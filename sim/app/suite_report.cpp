@@ -200,7 +200,7 @@ SuiteReport read_suite_json(const std::string& path) {
     if (!in) throw SuiteError(path + ": not found (no suite.json: did that shard run?)");
     try {
       root = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {  // a syntax error, or a number out of range
       throw SuiteError(path + ": malformed JSON: " + e.what());
     }
   }
