@@ -293,12 +293,8 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path) {
       tel.allow({"rate_Hz", "allow_large"});
       s.telemetry_rate_Hz = tel.number("rate_Hz", s.telemetry_rate_Hz);
       if (!(s.telemetry_rate_Hz > 0.0)) tel.fail("rate_Hz", "must be positive");
-      // At most one row per physics step.
+      // At most one row per physics step (the run checks that it is on whole steps).
       tel.check("rate_Hz", s.telemetry_rate_Hz, {0.0, 1.0 / s.timestep_s, "Hz", true});
-      const double steps = 1.0 / s.telemetry_rate_Hz / s.timestep_s;
-      if (std::abs(steps - std::round(steps)) > 1e-6)
-        tel.fail("rate_Hz", number_text(s.telemetry_rate_Hz) + " Hz is not the physics rate (" +
-                                number_text(1.0 / s.timestep_s) + " Hz) divided by a whole number");
       s.telemetry_allow_large = tel.boolean("allow_large", false);
       tel.finish();
     }

@@ -116,8 +116,6 @@ TEST(ScenarioRanges, GamepadAndTelemetry) {
        "5: key 'gamepad.link_loss[0].to_s': 86400.5 is outside (0, 86400] s"},
       {top("telemetry:\n  rate_Hz: 1000\n"), top("telemetry:\n  rate_Hz: 2000\n"),
        "4: key 'telemetry.rate_Hz': 2000 is outside (0, 1000] Hz"},
-      {top("telemetry:\n  rate_Hz: 250\n"), top("telemetry:\n  rate_Hz: 300\n"),
-       "4: key 'telemetry.rate_Hz': 300 Hz is not the physics rate (1000 Hz) divided by a whole number"},
       {top("telemetry: {allow_large: true}\n"), top("telemetry: {allow_large: yes please}\n"),
        "3: key 'telemetry.allow_large': must be true or false"},
   });
