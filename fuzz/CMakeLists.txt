@@ -52,7 +52,7 @@ if(NOT CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
         -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/artifacts/${t}-)
     set_tests_properties(fuzz.${t} PROPERTIES LABELS fuzz TIMEOUT 120)
     # Every input that once crashed the target, run once each.
-    file(GLOB regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t}/*)
+    file(GLOB regressions CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t}/*)
     if(regressions)
       add_test(NAME fuzz.${t}.regressions COMMAND ${clang_dir}/${t}_fuzz -timeout=10 -rss_limit_mb=2048 ${regressions})
       set_tests_properties(fuzz.${t}.regressions PROPERTIES LABELS fuzz TIMEOUT 120)
