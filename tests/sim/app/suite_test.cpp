@@ -568,17 +568,19 @@ TEST(Suite, ADivergedScenarioIsItsOwnOutcomeAndMergeKeepsIt) {
   const fs::path d = temp_dir("diverged");
   write_scenario(d / "good.yaml", 0.5);
   write_scenario(d / "boom.yaml", 0.5,
-                 "disturbances:\n  - push: {t: 0.2, force_N: [0, 1e9, 0], duration_s: 0.01}\n"
+                 "disturbances:\n  - push: {t: 0.2, force_N: [0, 5000, 0], duration_s: 0.3}\n"
                  "expect:\n  - no_fall: {}\n");
   const fs::path out = d / "out";
   const Result r =
       hyperdog("suite " + d.string() + " --jobs 2 --out " + out.string() + " --junit " + (d / "junit.xml").string());
   EXPECT_EQ(r.code, 3) << r.out << r.err;
-  const std::string reason = "run diverged at t = 0.201 s (step 201): base_speed_mps = ";
-  const std::string reason_re = "run diverged at t = 0\\.201 s \\(step 201\\): base_speed_mps = [0-9]+ m/s > 50 m/s";
+  // 5 kN for 0.3 s on 5 kg: a paw passes 50 m/s at step 241.
+  const std::string reason = "run diverged at t = 0.241 s (step 241): FR_paw_link_speed_mps = ";
+  const std::string reason_re =
+      "run diverged at t = 0\\.241 s \\(step 241\\): FR_paw_link_speed_mps = [0-9.]+ m/s > 50 m/s";
   EXPECT_TRUE(std::regex_search(r.err, std::regex("DIVERGED boom +0\\.2 s in [0-9.]+ s  " + reason_re))) << r.err;
-  EXPECT_TRUE(std::regex_search(r.out, std::regex("boom +DIVERGED +0\\.20 +[0-9.]+ +[0-9.]+  " + reason_re))) << r.out;
-  EXPECT_TRUE(has(r.out, "1 passed, 0 failed, 0 errors, 1 diverged of 2; 0.70 s simulated")) << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("boom +DIVERGED +0\\.24 +[0-9.]+ +[0-9.]+  " + reason_re))) << r.out;
+  EXPECT_TRUE(has(r.out, "1 passed, 0 failed, 0 errors, 1 diverged of 2; 0.74 s simulated")) << r.out;
   const std::string suite_json = read(out / "suite.json");
   EXPECT_TRUE(has(suite_json, "\"result\": \"diverged\",")) << suite_json;
   EXPECT_TRUE(has(suite_json, "\"diverged\": 1,")) << suite_json;

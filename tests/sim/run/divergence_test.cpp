@@ -162,15 +162,17 @@ TEST(Divergence, TheFirstTripIsKept) {
 
 // ---------------------------------------------------------------------------------------
 // Runs: a push of `force` N for 10 ms at t = 1 s on the standing robot, 3 s long.
-Scenario pushed(const std::string& force) {
-  return parse_scenario(std::string("name: pushed\nmodel: ") + HYPERDOG_MODEL +
-                            "\nduration_s: 3.0\ninitial: {drop_m: 0.002}\n"
-                            "gamepad:\n  events:\n    - {t: 0.5, tap: start}\n"
-                            "disturbances:\n  - push: {t: 1.0, force_N: [0, " +
-                            force +
-                            ", 0], duration_s: 0.01}\n"
-                            "expect:\n  - no_fall: {}\n  - max_tilt: {max_deg: 20}\n",
-                        "pushed.yaml");
+// A 10 ms sideways push at 1 s. Forces beyond the scenario format's range (5 kN) are set on
+// the parsed scenario: the run must survive whatever reaches it.
+Scenario pushed(double force_N) {
+  Scenario s = parse_scenario(std::string("name: pushed\nmodel: ") + HYPERDOG_MODEL +
+                                  "\nduration_s: 3.0\ninitial: {drop_m: 0.002}\n"
+                                  "gamepad:\n  events:\n    - {t: 0.5, tap: start}\n"
+                                  "disturbances:\n  - push: {t: 1.0, force_N: [0, 1, 0], duration_s: 0.01}\n"
+                                  "expect:\n  - no_fall: {}\n  - max_tilt: {max_deg: 20}\n",
+                              "pushed.yaml");
+  s.disturbances.pushes.at(0).force_N.y() = force_N;
+  return s;
 }
 
 std::string read(const fs::path& p) {
@@ -229,36 +231,44 @@ void expect_stopped_at_the_push(const RunResult& r, const std::string& quantity)
 }
 
 TEST(DivergenceRun, A1e308NewtonPushIsNonFiniteAtThePushStep) {
-  const RunResult r = run(pushed("1e308"), "nan");
+  const RunResult r = run(pushed(1e308), "nan");
   expect_stopped_at_the_push(r, "base_x_m");
   EXPECT_TRUE(std::isnan(r.divergence->value));
   EXPECT_EQ(nlohmann::json::parse(read(r.summary_path)).at("divergence").at("value"), "nan");
 }
 
 TEST(DivergenceRun, A1e9NewtonPushIsTooFastAtThePushStep) {
-  const RunResult r = run(pushed("1e9"), "fast");
+  const RunResult r = run(pushed(1e9), "fast");
   expect_stopped_at_the_push(r, "base_speed_mps");
   EXPECT_GT(r.divergence->value, 500.0);
 }
 
 TEST(DivergenceRun, AHardButPhysicalPushCompletes) {
   // 1000 N for 10 ms: 10 N·s, 2 m/s on 5 kg; the robot falls over, nothing diverges.
-  const RunResult r = run(pushed("1000"), "hard");
+  const RunResult r = run(pushed(1000), "hard");
   EXPECT_EQ(r.status, RunStatus::kCompleted) << r.stop_reason;
   EXPECT_EQ(r.steps, 3000);
   EXPECT_EQ(nlohmann::json::parse(read(r.summary_path)).at("status"), "completed");
   EXPECT_FALSE(nlohmann::json::parse(read(r.summary_path)).contains("divergence"));
 }
 
-TEST(DivergenceRun, ABaseStartedBelowTheGroundDiverges) {
-  const Scenario s =
-      parse_scenario(std::string("model: ") + HYPERDOG_MODEL +
-                         "\nduration_s: 1.0\ninitial: {base_position_m: [0, 0, -0.2]}\nexpect:\n  - no_fall: {}\n",
-                     "below.yaml");
-  const RunResult r = run(s, "below");
-  EXPECT_EQ(r.status, RunStatus::kDiverged);
+TEST(DivergenceRun, APushWithinTheFormatsRangeThatNoRobotSurvivesDiverges) {
+  // 5 kN (the format's limit) for 1 s on 5 kg: 1,000 m/s^2, past 50 m/s within 50 ms.
+  Scenario s = pushed(5000);
+  s.disturbances.pushes.at(0).duration_s = 1.0;
+  const RunResult r = run(s, "in_range");
+  EXPECT_EQ(r.status, RunStatus::kDiverged) << r.stop_reason;
   ASSERT_TRUE(r.divergence);
-  EXPECT_LT(r.steps, 100) << r.stop_reason;
+  EXPECT_GT(r.steps, 1000);
+  EXPECT_LT(r.steps, 1060) << r.stop_reason;
+}
+
+TEST(DivergenceRun, ABaseStartedBelowTheGroundIsRefusedBeforeTheRun) {
+  Scenario s = parse_scenario(std::string("model: ") + HYPERDOG_MODEL + "\nduration_s: 1.0\nexpect:\n  - no_fall: {}\n",
+                              "below.yaml");
+  s.base_height_given = true;
+  s.base_position_m = Eigen::Vector3d(0, 0, -0.2);
+  EXPECT_THROW(run(s, "below"), ScenarioError);
 }
 
 TEST(DivergenceRun, ATrotDoesNotTripAndStaysFarBelowEveryLimit) {
