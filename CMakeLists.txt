@@ -42,6 +42,6 @@ enable_testing()
 find_package(GTest REQUIRED)
 
 # Every folder, each with its own CMakeLists.txt (the folder READMEs say who may use whom).
-foreach(dir controller models sim firmware render tests fuzz)
+foreach(dir controller models sim firmware render tests)
   add_subdirectory(${dir})
 endforeach()

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Runs every libFuzzer target (fuzz/) for SECONDS each (default 60), one after the other,
-# each from its seeds and a corpus kept in build/fuzz/corpus/<target>/ (it grows from run to
+# Runs every libFuzzer target (tests/fuzz/) for SECONDS each (default 60), one after the other,
+# each from its seeds and a corpus kept in build/tests/fuzz/corpus/<target>/ (it grows from run to
 # run). Prints one line per target: executions, coverage (cov: edges, ft: features), crashes.
-# A crash leaves its input in build/fuzz/artifacts/; copy it to fuzz/regressions/<target>/
+# A crash leaves its input in build/tests/fuzz/artifacts/; copy it to tests/fuzz/regressions/<target>/
 # once fixed, so CTest replays it.
 #   tools/fuzz.sh [SECONDS] [TARGET...]      targets: urdf scenario heightfield_png
 #                                            heightfield_csv suite_json link (default: all)
@@ -13,7 +13,7 @@ seconds=${1:-60}
 shift || true
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=(urdf scenario heightfield_png heightfield_csv suite_json link)
-fuzz=build/fuzz
+fuzz=build/tests/fuzz
 [ -d "$fuzz/clang" ] || { echo "fuzz.sh: no $fuzz/clang: build first (cmake --build build)" >&2; exit 2; }
 
 status=0

@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <string>
 
-#include "fuzz/fuzz_input.hpp"
 #include "sim/scenario/scenario.hpp"
 #include "sim/yaml/scenario_error.hpp"
+#include "tests/fuzz/fuzz_input.hpp"
 
 using namespace hyperdog::sim;
 using hyperdog::fuzz::broken;

@@ -1,11 +1,11 @@
-# fuzz/: libFuzzer targets for every parser of untrusted input, as OSS-Fuzz projects build
+# tests/fuzz/: libFuzzer targets for every parser of untrusted input, as OSS-Fuzz projects build
 # them (clang, -fsanitize=fuzzer,address,undefined): the model file (URDF + <twin>), the
 # scenario file, heightfield PNG and CSV files, a shard's suite.json, and the firmware's link
 # frame decoder. Seeds come from the bundled files (and corpus/); every input that once crashed
 # a target is kept in regressions/<target>/.
 #
 # Inside the project (GCC) this file hands the folder to clang as a project of its own
-# (ExternalProject, build/fuzz/clang/) and registers the CTest tests, label `fuzz`: a short run
+# (ExternalProject, build/tests/fuzz/clang/) and registers the CTest tests, label `fuzz`: a short run
 # from a fixed seed per target, and every regression input once. tools/fuzz.sh runs longer.
 cmake_minimum_required(VERSION 3.25)
 
@@ -75,7 +75,7 @@ project(hyperdog_fuzz LANGUAGES C CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-get_filename_component(HYPERDOG_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/.. ABSOLUTE)
+get_filename_component(HYPERDOG_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 
 option(HYPERDOG_WERROR "Treat compiler warnings as errors" OFF)
 add_compile_options(-Wall -Wextra)

@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <string>
 
-#include "fuzz/fuzz_input.hpp"
 #include "sim/app/suite_report.hpp"
+#include "tests/fuzz/fuzz_input.hpp"
 
 using namespace hyperdog::sim;
 using hyperdog::fuzz::broken;

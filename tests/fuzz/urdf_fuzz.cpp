@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <string>
 
-#include "fuzz/fuzz_input.hpp"
 #include "sim/model/loaded_model.hpp"
 #include "sim/model/model_error.hpp"
+#include "tests/fuzz/fuzz_input.hpp"
 
 using namespace hyperdog::sim;
 using hyperdog::fuzz::broken;
