@@ -3,7 +3,9 @@
 #include "sim/app/junit.hpp"
 
 #include <cstdio>
-#include <fstream>
+#include <sstream>
+
+#include "sim/run/output_file.hpp"
 
 namespace hyperdog::sim {
 namespace {
@@ -90,8 +92,7 @@ std::string xml_escape(const std::string& text, bool attribute) {
 }
 
 void write_junit(const SuiteReport& r, const std::string& path) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw SuiteError(path + ": cannot write the JUnit file");
+  std::ostringstream out;
   const SuiteTotals t = totals(r);
   // A diverged or interrupted scenario is an <error>, one not run <skipped>.
   const std::string counts = "tests=\"" + std::to_string(r.rows.size()) + "\" failures=\"" + std::to_string(t.failed) +
@@ -133,7 +134,12 @@ void write_junit(const SuiteReport& r, const std::string& path) {
     out << "    </testcase>\n";
   }
   out << "  </testsuite>\n</testsuites>\n";
-  if (!out.flush()) throw SuiteError(path + ": write failed");
+  // Written whole to PATH.partial, then renamed: a JUnit file is always complete.
+  try {
+    write_file_atomically(path, out.str());
+  } catch (const OutputError& e) {
+    throw SuiteError(e.what());
+  }
 }
 
 }  // namespace hyperdog::sim

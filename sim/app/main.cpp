@@ -1,7 +1,10 @@
 // hyperdog: the HyperDog Twin command line.
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 
 #include "sim/app/commands.hpp"
 
@@ -90,10 +93,19 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? kExitOk : kExitBadInput;
   }
-  if (info->parsed()) return model_info_command(urdf);
-  if (run_cmd->parsed()) return run_command(run);
-  if (suite_cmd->parsed()) return suite_command(suite);
-  if (merge_cmd->parsed()) return merge_command(merge);
-  if (bench_cmd->parsed()) return bench_command(bench);
-  return kExitBadInput;
+  // A file size limit (ulimit -f) fails the write with EFBIG, an error like a full disk,
+  // instead of killing the process with SIGXFSZ.
+  std::signal(SIGXFSZ, SIG_IGN);
+  int code = kExitBadInput;
+  if (info->parsed()) code = model_info_command(urdf);
+  if (run_cmd->parsed()) code = run_command(run);
+  if (suite_cmd->parsed()) code = suite_command(suite);
+  if (merge_cmd->parsed()) code = merge_command(merge);
+  if (bench_cmd->parsed()) code = bench_command(bench);
+  // Output that never reached stdout (a redirection to a full disk) fails the command.
+  if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    std::fprintf(stderr, "error: writing the standard output failed: %s\n", std::strerror(errno));
+    if (code == kExitOk || code == kExitFailed) code = kExitBadInput;
+  }
+  return code;
 }

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <charconv>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -21,6 +22,7 @@
 #include "sim/app/junit.hpp"
 #include "sim/app/process_pool.hpp"
 #include "sim/app/suite_report.hpp"
+#include "sim/run/output_file.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace hyperdog::sim {
@@ -190,6 +192,8 @@ int run_child(const RunArgs& run, const std::string& log) {
   if (null < 0 || fd < 0 || dup2(null, 0) < 0 || dup2(fd, 1) < 0 || dup2(fd, 2) < 0) return kExitBadInput;
   close(null);
   close(fd);
+  // Line by line into the log, so a run that is killed leaves every line it printed.
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
   std::printf("$ hyperdog run %s --out %s", run.scenario.c_str(), run.out_dir.c_str());
   if (run.video.wanted())
     std::printf(" --video %s --camera %s --fps %s --width %d --height %d", run.video.video_path.c_str(),
@@ -217,7 +221,8 @@ bool start_run(ProcessPool& pool, const SuiteArgs& args, const Item& item, const
     row.error = out.string() + ": cannot create the output folder" + (ec ? ": " + ec.message() : "");
     return false;
   }
-  for (const char* f : {"summary.json", "telemetry.csv", "video.mp4"}) fs::remove(out / f, ec);  // no stale outputs
+  for (const char* f : {"summary.json", "summary.json.partial", "telemetry.csv", "telemetry.csv.partial", "video.mp4"})
+    fs::remove(out / f, ec);  // no stale outputs
   RunArgs run;
   run.scenario = item.file;
   run.out_dir = out.string();
@@ -290,8 +295,15 @@ int suite_command(const SuiteArgs& args) {
     fs::create_directories(out_dir, ec);
     if (!fs::is_directory(out_dir, ec)) throw SuiteError(args.out_dir + ": cannot create the output folder");
     fs::remove(out_dir / "suite.json", ec);
-    if (!args.junit_path.empty() && !std::ofstream(args.junit_path, std::ios::trunc))
-      throw SuiteError(args.junit_path + ": cannot write the JUnit file");
+    try {  // the report's files can be created where they go; a stale JUnit file is removed
+      OutputFile((out_dir / "suite.json").string()).discard();
+      if (!args.junit_path.empty()) {
+        OutputFile(args.junit_path).discard();
+        fs::remove(args.junit_path, ec);
+      }
+    } catch (const OutputError& e) {
+      throw SuiteError(e.what());
+    }
 
     SuiteReport report;
     report.shard_index = shard_k;
@@ -359,11 +371,22 @@ int suite_command(const SuiteArgs& args) {
     }
     report.wall_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
 
-    // Outputs and the table.
-    write_suite_json(report, (out_dir / "suite.json").string());
-    if (!args.junit_path.empty()) write_junit(report, args.junit_path);
+    // Outputs and the table: a file that cannot be written costs neither the other nor the table.
+    std::vector<std::string> write_errors;
+    try {
+      write_suite_json(report, (out_dir / "suite.json").string());
+    } catch (const SuiteError& e) {
+      write_errors.push_back(e.what());
+    }
+    try {
+      if (!args.junit_path.empty()) write_junit(report, args.junit_path);
+    } catch (const SuiteError& e) {
+      write_errors.push_back(e.what());
+    }
     print_table(report, stdout);
-    return stop_signal != 0 ? 128 + stop_signal : exit_code_of(report);
+    for (const std::string& e : write_errors) std::fprintf(stderr, "error: %s\n", e.c_str());
+    if (stop_signal != 0) return 128 + stop_signal;
+    return write_errors.empty() ? exit_code_of(report) : kExitBadInput;
   } catch (const SuiteError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
   } catch (const render::RenderError& e) {

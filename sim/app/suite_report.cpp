@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "sim/run/json_format.hpp"
+#include "sim/run/output_file.hpp"
 
 namespace hyperdog::sim {
 namespace {
@@ -225,10 +226,12 @@ void write_suite_json(const SuiteReport& r, const std::string& path) {
                     {"sim_time_s", json_number(t.sim_time_s)},
                     {"wall_time_s", json_number(r.wall_time_s)},
                     {"realtime_factor", json_number(r.wall_time_s > 0.0 ? t.sim_time_s / r.wall_time_s : 0.0)}};
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw SuiteError(path + ": cannot write");
-  out << json_text(j);
-  if (!out.flush()) throw SuiteError(path + ": write failed");
+  // Written whole to suite.json.partial, then renamed: a suite.json is always complete.
+  try {
+    write_file_atomically(path, json_text(j));
+  } catch (const OutputError& e) {
+    throw SuiteError(e.what());
+  }
 }
 
 SuiteReport read_suite_json(const std::string& path) {

@@ -12,6 +12,7 @@
 #include <filesystem>
 
 #include "sim/run/expectations.hpp"
+#include "sim/run/output_file.hpp"
 #include "sim/run/stance_slip.hpp"
 #include "sim/run/summary.hpp"
 #include "sim/run/telemetry.hpp"
@@ -50,6 +51,13 @@ RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOpt
   fs::create_directories(options.out_dir, ec);
   if (ec || !fs::is_directory(options.out_dir))
     throw RunError(options.out_dir + ": cannot create the output folder" + (ec ? ": " + ec.message() : ""));
+  // No stale outputs: a run that fails leaves no earlier run's summary or telemetry behind.
+  for (const char* f : {"summary.json", "summary.json.partial", "telemetry.csv", "telemetry.csv.partial"}) {
+    const fs::path stale = fs::path(options.out_dir) / f;
+    if (fs::symlink_status(stale, ec).type() == fs::file_type::not_found) continue;
+    fs::remove(stale, ec);
+    if (ec) throw RunError(stale.string() + ": cannot remove the earlier run's file: " + ec.message());
+  }
 
   ScenarioSim sim(s, model, options.external_controller);
 
@@ -64,7 +72,11 @@ RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOpt
   res.summary_path = (fs::path(options.out_dir) / "summary.json").string();
   const TelemetryLayout layout(sim);
   CsvWriter csv;
-  if (!csv.open(res.telemetry_path, layout.columns())) throw RunError(res.telemetry_path + ": cannot write telemetry");
+  try {
+    csv.open(res.telemetry_path, layout.columns());
+  } catch (const OutputError& e) {
+    throw RunError(e.what());
+  }
 
   // The loop: simulated time only; the wall clock is only measured.
   StanceSlip slip(model.spec, total_steps);
@@ -82,29 +94,37 @@ RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOpt
   };
   const auto t0 = std::chrono::steady_clock::now();
   const auto stop_requested = [&] { return options.stop_signal != nullptr && *options.stop_signal != 0; };
-  layout.write(sim, csv);
-  observe(0);
-  // A stop (divergence or signal) ends the run after its step; the telemetry ends with that
-  // step's row, whether or not it is a sample time.
-  if (stop_requested()) {
-    res.status = RunStatus::kInterrupted;
-    res.stop_signal = *options.stop_signal;
-  }
-  for (int64_t k = 1; k <= total_steps && res.status == RunStatus::kCompleted; ++k) {
-    sim.step();
-    if (!divergence.check(sim)) {
-      res.status = RunStatus::kDiverged;
-    } else if (stop_requested()) {
+  // A failed telemetry write (a full disk, an I/O error) ends the run there: bad output.
+  try {
+    layout.write(sim, csv);
+    observe(0);
+    // A stop (divergence or signal) ends the run after its step; the telemetry ends with that
+    // step's row, whether or not it is a sample time.
+    if (stop_requested()) {
       res.status = RunStatus::kInterrupted;
       res.stop_signal = *options.stop_signal;
     }
-    slip.update(sim.robot(), s.timestep_s);
-    expectations.update(sim, slip);
-    if (k % steps_per_sample == 0 || res.status != RunStatus::kCompleted) layout.write(sim, csv);
-    if (res.status != RunStatus::kDiverged) observe(k);  // a renderer gets no NaN state
-    if (options.progress && k % options.progress_steps == 0) options.progress(k, total_steps, sim.world().time_s());
+    for (int64_t k = 1; k <= total_steps && res.status == RunStatus::kCompleted; ++k) {
+      sim.step();
+      if (!divergence.check(sim)) {
+        res.status = RunStatus::kDiverged;
+      } else if (stop_requested()) {
+        res.status = RunStatus::kInterrupted;
+        res.stop_signal = *options.stop_signal;
+      }
+      slip.update(sim.robot(), s.timestep_s);
+      expectations.update(sim, slip);
+      if (k % steps_per_sample == 0 || res.status != RunStatus::kCompleted) layout.write(sim, csv);
+      if (res.status != RunStatus::kDiverged) observe(k);  // a renderer gets no NaN state
+      if (options.progress && k % options.progress_steps == 0) options.progress(k, total_steps, sim.world().time_s());
+    }
+    csv.commit();
+  } catch (const OutputError& e) {
+    char at[96];
+    std::snprintf(at, sizeof at, "; the run stopped at t = %.3f s (step %lld)", sim.world().time_s(),
+                  static_cast<long long>(sim.world().steps()));
+    throw RunError(e.what() + std::string(at));
   }
-  csv.flush();
   res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   res.steps = sim.world().steps();
   res.sim_time_s = sim.world().time_s();

@@ -2,9 +2,8 @@
 
 #include "sim/run/summary.hpp"
 
-#include <fstream>
-
 #include "sim/run/json_format.hpp"
+#include "sim/run/output_file.hpp"
 #include "sim/sensors/imu.hpp"
 
 namespace hyperdog::sim {
@@ -96,10 +95,12 @@ void write_summary(const std::string& path, const RunResult& res, const Scenario
   j["telemetry_rows"] = static_cast<int64_t>(res.telemetry_rows);
   j["telemetry_rate_Hz"] = json_number(info.telemetry_rate_Hz);
 
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw RunError(path + ": cannot write the summary");
-  out << json_text(j);
-  if (!out) throw RunError(path + ": write failed");
+  // Written whole to summary.json.partial, then renamed: a summary.json is always complete.
+  try {
+    write_file_atomically(path, json_text(j));
+  } catch (const OutputError& e) {
+    throw RunError(e.what());
+  }
 }
 
 }  // namespace hyperdog::sim

@@ -16,7 +16,8 @@ struct SummaryRunInfo {
   double telemetry_rate_Hz = 0.0;  // the rate the telemetry was sampled at
 };
 
-/// Writes (truncates) the summary of a finished run. Throws RunError if it cannot.
+/// Writes the summary of a finished run: SUMMARY.partial, then renamed to `path` (an earlier
+/// summary is replaced at once, never truncated). Throws RunError if it cannot.
 void write_summary(const std::string& path, const RunResult& result, const Scenario& scenario,
                    const SummaryRunInfo& info);
 

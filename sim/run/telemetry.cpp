@@ -18,14 +18,14 @@ Eigen::Vector3d rpy_of(const Eigen::Matrix3d& r) {
 
 }  // namespace
 
-bool CsvWriter::open(const std::string& path, const std::vector<std::string>& columns) {
-  out_.open(path, std::ios::binary | std::ios::trunc);
-  if (!out_) return false;
+void CsvWriter::open(const std::string& path, const std::vector<std::string>& columns) {
+  out_.open(path);
   columns_ = columns.size();
-  for (size_t i = 0; i < columns.size(); ++i) out_ << (i ? "," : "") << columns[i];
-  out_ << '\n';
+  std::string header;
+  for (size_t i = 0; i < columns.size(); ++i) header += (i ? "," : "") + columns[i];
+  header += '\n';
+  out_.write(header);
   line_.reserve(32 * columns_);
-  return static_cast<bool>(out_);
 }
 
 void CsvWriter::end_row() {
@@ -33,7 +33,7 @@ void CsvWriter::end_row() {
     throw std::logic_error("telemetry row has " + std::to_string(col_) + " values for " + std::to_string(columns_) +
                            " columns");
   line_ += '\n';
-  out_.write(line_.data(), static_cast<std::streamsize>(line_.size()));
+  out_.write(line_);
   line_.clear();
   col_ = 0;
   ++rows_;

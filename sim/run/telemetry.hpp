@@ -1,21 +1,24 @@
 #pragma once
-// Telemetry: one CSV row per sample, written while the run goes (a crash later keeps the rows);
-// the row layout (TelemetryLayout) says which columns a simulation has and fills them.
+// Telemetry: one CSV row per sample, written while the run goes into telemetry.csv.partial (a
+// crash later keeps the rows there) and renamed to telemetry.csv when the run ends; the row
+// layout (TelemetryLayout) says which columns a simulation has and fills them.
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <string>
 #include <vector>
 
+#include "sim/run/output_file.hpp"
+
 namespace hyperdog::sim {
 
-/// A CSV file with a fixed header; rows are filled column by column, then committed.
+/// A CSV file with a fixed header, written as an OutputFile (PATH.partial until commit());
+/// rows are filled column by column, then ended. Every write error is an OutputError.
 class CsvWriter {
  public:
   CsvWriter() = default;
-  /// Opens (truncates) the file and writes the header. Returns false if it cannot.
-  bool open(const std::string& path, const std::vector<std::string>& columns);
+  /// Creates PATH.partial and writes the header. Throws OutputError if it cannot.
+  void open(const std::string& path, const std::vector<std::string>& columns);
   bool is_open() const { return out_.is_open(); }
   size_t columns() const { return columns_; }
   /// Appends one value to the current row (shortest round-trip decimal form).
@@ -27,12 +30,14 @@ class CsvWriter {
   }
   /// Writes the row; the number of values must match the header.
   void end_row();
-  /// Flushes buffered rows to the file.
+  /// Writes the buffered rows to the file.
   void flush() { out_.flush(); }
+  /// Flushes, syncs and renames PATH.partial to PATH: the file is complete.
+  void commit() { out_.commit(); }
   size_t rows() const { return rows_; }
 
  private:
-  std::ofstream out_;
+  OutputFile out_;
   std::string line_;
   size_t columns_ = 0;
   size_t col_ = 0;

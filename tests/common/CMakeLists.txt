@@ -10,3 +10,8 @@ if(NOT HYPERDOG_SANITIZE)
   target_link_libraries(test_alloc_guard_test PRIVATE hyperdog_test_alloc GTest::gtest_main)
   gtest_discover_tests(test_alloc_guard_test TEST_PREFIX "common." DISCOVERY_TIMEOUT 30)
 endif()
+
+# hyperdog_fail_io: an LD_PRELOAD module that fails write(2) and fsync(2) with EIO on chosen
+# files (fail_io_preload.cpp), for the fault-injection tests of the runner's outputs.
+add_library(hyperdog_fail_io MODULE fail_io_preload.cpp)
+target_link_libraries(hyperdog_fail_io PRIVATE ${CMAKE_DL_LIBS})

@@ -78,3 +78,9 @@ hyperdog_sim_test(suite_report_test app/suite_report_test.cpp)
 target_link_libraries(suite_report_test PRIVATE hyperdog_app)
 hyperdog_sim_test(process_pool_test app/process_pool_test.cpp)
 target_link_libraries(process_pool_test PRIVATE hyperdog_app)
+
+# Faults around the runner: unwritable, full and failing outputs, runs killed mid-write.
+hyperdog_sim_test(fault_injection_test app/fault_injection_test.cpp)
+add_dependencies(fault_injection_test hyperdog hyperdog_fail_io)
+target_compile_definitions(fault_injection_test PRIVATE HYPERDOG_FAIL_IO="$<TARGET_FILE:hyperdog_fail_io>")
+hyperdog_sim_test(output_file_test run/output_file_test.cpp)

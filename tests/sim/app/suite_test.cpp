@@ -413,8 +413,13 @@ TEST(Suite, BadScenariosAreErrorsAndTheOthersStillRun) {
   EXPECT_TRUE(has(j.cases[2].message, "typo.yaml:4: ")) << j.cases[2].message;
 }
 
-TEST(Suite, ACrashIsAnErrorForThatScenarioOnly) {
-  const fs::path d = temp_dir("crash");
+// A run that dies of a signal (a crash, or SIGKILL from the out-of-memory killer or a user) is an
+// error row with its log's tail; the other runs go on.
+class SuiteChildDies : public testing::TestWithParam<int> {};
+
+TEST_P(SuiteChildDies, AsAnErrorForThatScenarioOnlyWithItsLogTail) {
+  const int signal = GetParam();
+  const fs::path d = temp_dir("crash_" + std::to_string(signal));
   write_scenario(d / "a_short.yaml", 0.5);
   write_scenario(d / "b_long.yaml", 600.0);
   write_scenario(d / "c_short.yaml", 0.5);
@@ -424,21 +429,39 @@ TEST(Suite, ACrashIsAnErrorForThatScenarioOnly) {
   setenv("ASAN_OPTIONS", "handle_segv=0", 1);
   const pid_t suite = start_suite({d.string(), "--jobs", "1", "--out", out.string()}, d / "log.txt");
   ASSERT_GT(suite, 0);
-  // One run at a time, in name order: once b_long has started, the suite's one child is it.
+  // One run at a time, in name order: once b_long is writing telemetry, the suite's one child is it.
   std::vector<pid_t> kids;
   ASSERT_TRUE(wait_until([&] {
     kids = children_of(suite);
-    return fs::exists(out / "b_long" / "run.log") && kids.size() == 1;
+    return fs::exists(out / "b_long" / "telemetry.csv.partial") && kids.size() == 1;
   }));
-  kill(kids[0], SIGSEGV);
+  kill(kids[0], signal);
   int status = 0;
   ASSERT_EQ(waitpid(suite, &status, 0), suite);
   const std::string log = read(d / "log.txt");
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << status << log;
-  EXPECT_TRUE(std::regex_search(log, std::regex("b_long +ERROR .*crashed: signal 11 \\(Segmentation fault\\)"))) << log;
+  const std::string crashed = "crashed: signal " + std::to_string(signal) + " (" + strsignal(signal) + ")";
+  EXPECT_TRUE(std::regex_search(log, std::regex("b_long +ERROR .*"))) << log;
+  EXPECT_TRUE(has(log, crashed)) << log;
   EXPECT_TRUE(has(log, "2 passed, 0 failed, 1 error of 3")) << log;
   EXPECT_TRUE(fs::exists(out / "c_short" / "telemetry.csv"));  // the suite went on
+  // The row in suite.json: the reason and the tail of the run's log.
+  const nlohmann::json j = nlohmann::json::parse(read(out / "suite.json"));
+  const nlohmann::json& row = j.at("results").at(1);
+  EXPECT_EQ(row.at("name"), "b_long");
+  EXPECT_EQ(row.at("result"), "error");
+  EXPECT_EQ(row.at("error"), crashed);
+  EXPECT_TRUE(has(row.at("log_tail").get<std::string>(), "$ hyperdog run " + (d / "b_long.yaml").string())) << row;
+  // What the killed run had written stays, and nothing of it looks complete.
+  EXPECT_TRUE(fs::exists(out / "b_long" / "telemetry.csv.partial"));
+  EXPECT_FALSE(fs::exists(out / "b_long" / "telemetry.csv"));
+  EXPECT_FALSE(fs::exists(out / "b_long" / "summary.json"));
 }
+
+INSTANTIATE_TEST_SUITE_P(Suite, SuiteChildDies, testing::Values(SIGSEGV, SIGKILL),
+                         [](const testing::TestParamInfo<int>& p) {
+                           return p.param == SIGKILL ? "Sigkill" : "Sigsegv";
+                         });
 
 TEST(Suite, InterruptStopsEveryRunAndKeepsTheFinishedResults) {
   const fs::path d = temp_dir("interrupt");
@@ -450,13 +473,13 @@ TEST(Suite, InterruptStopsEveryRunAndKeepsTheFinishedResults) {
   const pid_t suite = start_suite(
       {d.string(), "--jobs", "2", "--out", out.string(), "--junit", (d / "junit.xml").string()}, d / "log.txt");
   ASSERT_GT(suite, 0);
-  // a_short done, both long runs going (their telemetry open: past their set-up), zz_later
+  // a_short done, both long runs going (their telemetry being written: past their set-up), zz_later
   // waiting; then SIGINT to the suite alone.
   std::vector<pid_t> kids;
   ASSERT_TRUE(wait_until([&] {
     kids = children_of(suite);
     return kids.size() == 2 && fs::exists(out / "a_short" / "summary.json") &&
-           fs::exists(out / "long_a" / "telemetry.csv") && fs::exists(out / "long_b" / "telemetry.csv");
+           fs::exists(out / "long_a" / "telemetry.csv.partial") && fs::exists(out / "long_b" / "telemetry.csv.partial");
   })) << read(d / "log.txt");
   kill(suite, SIGINT);
   int status = 0;
@@ -515,8 +538,9 @@ TEST(Run, InterruptFinishesTheStepWritesTheSummaryAndExits130) {
                                    d / "stdout.txt", d / "stderr.txt");
   ASSERT_GT(run, 0);
   // Started (telemetry open), and a progress line printed (--progress: stderr is a file here).
-  ASSERT_TRUE(wait_until([&] { return fs::exists(out / "telemetry.csv") && has(read(d / "stderr.txt"), "ETA"); }))
-      << read(d / "stderr.txt");
+  ASSERT_TRUE(wait_until([&] {
+    return fs::exists(out / "telemetry.csv.partial") && has(read(d / "stderr.txt"), "ETA");
+  })) << read(d / "stderr.txt");
   kill(run, SIGINT);
   int status = 0;
   ASSERT_EQ(waitpid(run, &status, 0), run);
@@ -535,6 +559,7 @@ TEST(Run, InterruptFinishesTheStepWritesTheSummaryAndExits130) {
   EXPECT_GT(step, 0);
   EXPECT_LT(step, 600000);
   EXPECT_EQ(s.at("steps"), step);
+  EXPECT_FALSE(fs::exists(out / "telemetry.csv.partial"));  // renamed: complete up to the step
   const std::vector<double> t = telemetry_times(out / "telemetry.csv");
   ASSERT_FALSE(t.empty());
   EXPECT_EQ(t.back(), stop.at("t_s").get<double>());
@@ -554,7 +579,7 @@ TEST(Run, QuietPrintsNoProgress) {
   // Well past the first progress line's time: 20 MB of telemetry is about 1 s of the run.
   ASSERT_TRUE(wait_until([&] {
     std::error_code ec;
-    return fs::file_size(out / "telemetry.csv", ec) > 20'000'000 && !ec;
+    return fs::file_size(out / "telemetry.csv.partial", ec) > 20'000'000 && !ec;
   }));
   kill(run, SIGTERM);
   int status = 0;

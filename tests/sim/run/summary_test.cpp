@@ -210,7 +210,7 @@ TEST(Summary, UnwritablePathIsARunError) {
     write_summary("/proc/hyperdog/summary.json", result_with("s"), scenario_with("s"), {"PD hold", false, 100.0});
     FAIL() << "no error";
   } catch (const RunError& e) {
-    EXPECT_EQ(std::string(e.what()), "/proc/hyperdog/summary.json: cannot write the summary");
+    EXPECT_EQ(std::string(e.what()), "/proc/hyperdog/summary.json.partial: cannot create: No such file or directory");
   }
 }
 
