@@ -143,7 +143,9 @@ std::string error_line(const std::string& log, int code) {
     if (!line.empty()) last = line;
   }
   if (!last_error.empty()) return last_error;
-  return "exit code " + std::to_string(code) + (last.empty() ? "" : ": " + last);
+  if (last.empty())
+    return "exit code " + std::to_string(code) + "; run.log is empty (is its folder full or unwritable?)";
+  return "exit code " + std::to_string(code) + ": " + last;
 }
 
 // The verdict of a run that wrote a summary.json (exit code 0, 1, 3 or 128 + a signal): its

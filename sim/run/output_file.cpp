@@ -89,8 +89,13 @@ void OutputFile::fail(const std::string& what, int error) {
 
 void write_file_atomically(const std::string& path, std::string_view text) {
   OutputFile f(path);
-  f.write(text);
-  f.commit();
+  try {
+    f.write(text);
+    f.commit();
+  } catch (const OutputError&) {
+    f.discard();  // a cut-off copy of text kept in memory is of no use
+    throw;
+  }
 }
 
 }  // namespace hyperdog::sim

@@ -55,7 +55,7 @@ class OutputFile {
   size_t written_ = 0;
 };
 
-/// Writes `text` to PATH as one committed OutputFile. Throws OutputError.
+/// Writes `text` to PATH as one committed OutputFile. Throws OutputError, leaving no PATH.partial.
 void write_file_atomically(const std::string& path, std::string_view text);
 
 }  // namespace hyperdog::sim

@@ -188,6 +188,11 @@ TEST(Faults, AFullDiskUnderTheSuiteIsAnErrorPerRunAndTheReportStillFollows) {
       has(r.err, "error: " + (out / "suite.json.partial").string() + ": cannot create: No space left on device"))
       << r.err;
   EXPECT_FALSE(fs::exists(out / "suite.json"));
+  EXPECT_FALSE(fs::exists(out / "suite.json.partial"));
+  EXPECT_TRUE(has(r.err, "[1/3] ERROR a ") &&
+              has(r.err, (out / "a" / "telemetry.csv").string() + ": write failed: No space left on device"))
+      << r.err;
+  EXPECT_TRUE(has(r.err, "[2/3] ERROR b    0.0 s in ")) << r.err;
   EXPECT_TRUE(has(read(d / "junit.xml"), "errors=\"3\"")) << read(d / "junit.xml");
   for (const char* name : {"a", "b", "c"}) EXPECT_FALSE(fs::exists(out / name / "summary.json")) << name;
   umount((d / "full").c_str());

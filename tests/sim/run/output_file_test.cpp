@@ -134,6 +134,23 @@ TEST(OutputFile, AFileSizeLimitFailsTheWriteThatCrossesIt) {
   EXPECT_FALSE(fs::exists(path));
 }
 
+TEST(OutputFile, AWholeFileThatFailsLeavesNoPartialCopy) {
+  const fs::path d = temp_dir("whole");
+  const std::string path = (d / "suite.json").string();
+  rlimit old{};
+  ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &old), 0);
+  const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit small = old;
+  small.rlim_cur = 1000;
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+  const std::string error = error_of([&] { write_file_atomically(path, std::string(5000, 'j')); });
+  setrlimit(RLIMIT_FSIZE, &old);
+  std::signal(SIGXFSZ, old_handler);
+  EXPECT_EQ(error.rfind(path + ": write failed: File too large", 0), 0u) << error;
+  EXPECT_FALSE(fs::exists(path));
+  EXPECT_FALSE(fs::exists(path + ".partial"));
+}
+
 TEST(OutputFile, AFullFileSystemFailsAtTheWriteNotOnlyAtCommit) {
   const fs::path d = temp_dir("full");
   // A 64 kB tmpfs in a mount namespace of this process's own.
