@@ -475,12 +475,14 @@ Robot& World::add_robot(const ModelSpec& model, const RobotOptions& options) {
   };
   const int mask = kStaticGroup | kDynamicGroup | (options.self_collision ? kRobotGroup : 0);
   r.mb->setHasSelfCollision(options.self_collision);
+  // Each body's links in link order, in one pass (a body per link in a long chain).
+  std::vector<std::vector<size_t>> links_of_body(r.bodies.size());
+  for (size_t l = 0; l < m.links.size(); ++l) links_of_body[static_cast<size_t>(r.body_of_link[l])].push_back(l);
   for (size_t b = 0; b < r.bodies.size(); ++b) {
     std::vector<std::pair<Eigen::Isometry3d, const ShapeSpec*>> parts;
-    for (size_t l = 0; l < m.links.size(); ++l)
-      if (r.body_of_link[l] == static_cast<int>(b))
-        for (const ShapeSpec& s : m.links[l].collisions)
-          parts.push_back({r.bodies[b].com_in_anchor.inverse() * r.link_in_anchor[l] * s.origin, &s});
+    for (size_t l : links_of_body[b])
+      for (const ShapeSpec& s : m.links[l].collisions)
+        parts.push_back({r.bodies[b].com_in_anchor.inverse() * r.link_in_anchor[l] * s.origin, &s});
     // A body without geometry still gets a collider (empty, colliding with nothing): Bullet
     // assigns constraints such as joint limits to islands through the link colliders.
     btCollisionShape* shape = nullptr;
