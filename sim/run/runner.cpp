@@ -67,7 +67,7 @@ RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOpt
   if (!csv.open(res.telemetry_path, layout.columns())) throw RunError(res.telemetry_path + ": cannot write telemetry");
 
   // The loop: simulated time only; the wall clock is only measured.
-  StanceSlip slip(model.spec, total_steps);
+  StanceSlip slip(model.spec);
   ExpectationTracker expectations(s, sim);
   DivergenceChecker divergence(sim.model(), model.twin ? &*model.twin : nullptr, options.divergence);
   const Eigen::Vector3d start = sim.robot().base_pose().translation();
@@ -113,11 +113,9 @@ RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOpt
   res.telemetry_rows = csv.rows();
   res.distance_m = (res.final_base_pose.translation() - start).head<2>().norm();
   res.displacement_m = res.final_base_pose.translation() - start;
-  res.stance_phases = slip.slips().size();
-  for (double d : slip.slips()) {
-    res.mean_slip_m += d / static_cast<double>(res.stance_phases);
-    res.max_slip_m = std::max(res.max_slip_m, d);
-  }
+  res.stance_phases = slip.stats().phases;
+  res.mean_slip_m = slip.stats().mean_m();
+  res.max_slip_m = slip.stats().max_m;
   res.expectations = expectations.results();
   res.passed = std::all_of(res.expectations.begin(), res.expectations.end(), [](const auto& e) { return e.passed; });
   res.divergence_peaks = divergence.peaks();

@@ -8,7 +8,7 @@
 
 namespace hyperdog::sim {
 
-StanceSlip::StanceSlip(const ModelSpec& m, int64_t max_steps) : feet_(contact_links(m)) {
+StanceSlip::StanceSlip(const ModelSpec& m) : feet_(contact_links(m)) {
   for (int l : feet_) {
     double r = 0.0;
     for (const ShapeSpec& c : m.links[l].collisions)
@@ -18,8 +18,6 @@ StanceSlip::StanceSlip(const ModelSpec& m, int64_t max_steps) : feet_(contact_li
   in_stance_.assign(feet_.size(), false);
   current_.assign(feet_.size(), 0.0);
   speed_.assign(feet_.size(), 0.0);
-  // A phase ends on a step without contact after one with it: at most every other step.
-  if (max_steps > 0) slips_.reserve(feet_.size() * static_cast<size_t>(max_steps / 2 + 1));
 }
 
 void StanceSlip::update(const Robot& robot, double dt_s) {
@@ -31,7 +29,12 @@ void StanceSlip::update(const Robot& robot, double dt_s) {
       current_[i] += speed_[i] * dt_s;
     } else {
       speed_[i] = 0.0;
-      if (in_stance_[i]) slips_.push_back(current_[i]);
+      // A phase ends on the first step without contact.
+      if (in_stance_[i]) {
+        ++stats_.phases;
+        stats_.sum_m += current_[i];
+        stats_.max_m = std::max(stats_.max_m, current_[i]);
+      }
       current_[i] = 0.0;
     }
     in_stance_[i] = contact;

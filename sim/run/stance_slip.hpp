@@ -3,7 +3,7 @@
 // contact point of a sphere on the ground) integrated over each stance phase. Rolling moves
 // a paw's centre but not its contact point, so only true sliding counts.
 
-#include <cstdint>
+#include <cstddef>
 #include <vector>
 
 #include "sim/model/urdf_model.hpp"
@@ -11,18 +11,24 @@
 
 namespace hyperdog::sim {
 
+/// The completed stance phases of all contact links together, as running statistics: the
+/// same size for a run of any length.
+struct SlipStats {
+  size_t phases = 0;   // completed stance phases
+  double sum_m = 0.0;  // their slips added up [m]
+  double max_m = 0.0;  // the largest [m]; 0 without phases
+  double mean_m() const { return phases > 0 ? sum_m / static_cast<double>(phases) : 0.0; }  // [m]
+};
+
 class StanceSlip {
  public:
-  /// `max_steps`: the run's length in physics steps; room is reserved for every stance phase
-  /// that many steps can end (one per foot every two steps), so update() never allocates
-  /// within them. With 0, the list of phases grows as needed.
-  explicit StanceSlip(const ModelSpec& m, int64_t max_steps = 0);
+  explicit StanceSlip(const ModelSpec& m);
 
-  // After each physics step.
+  /// After each physics step. Allocates nothing.
   void update(const Robot& robot, double dt_s);
 
-  const std::vector<double>& slips() const { return slips_; }  // completed stance phases [m]
-  double speed(size_t foot) const { return speed_[foot]; }     // slip speed now [m/s]
+  const SlipStats& stats() const { return stats_; }         // completed stance phases
+  double speed(size_t foot) const { return speed_[foot]; }  // slip speed now [m/s]
   size_t feet() const { return feet_.size(); }
   int link(size_t foot) const { return feet_[foot]; }  // ModelSpec link index
   bool in_stance(size_t foot) const { return in_stance_[foot]; }
@@ -34,7 +40,7 @@ class StanceSlip {
   std::vector<bool> in_stance_;
   std::vector<double> current_;
   std::vector<double> speed_;
-  std::vector<double> slips_;
+  SlipStats stats_;
 };
 
 }  // namespace hyperdog::sim

@@ -26,6 +26,7 @@ hyperdog_sim_test(twin_test twin/twin_test.cpp)
 hyperdog_sim_test(firmware_loop_test app/firmware_loop_test.cpp)
 target_link_libraries(firmware_loop_test PRIVATE hyperdog_app)
 hyperdog_sim_test(trot_test run/trot_test.cpp)
+hyperdog_sim_test(stance_slip_test run/stance_slip_test.cpp)
 hyperdog_sim_test(external_controller_test run/external_controller_test.cpp)
 hyperdog_sim_test(bundled_scenarios_test run/bundled_scenarios_test.cpp)
 # The whole bundled suite passes through the CLI, two runs at a time, with a JUnit report.

@@ -88,7 +88,7 @@ TEST(ScenarioSimAlloc, RunnerLoopWithSlipAndExpectationsAllocatesNothing) {
   const LoadedModel m = load_model(s.model_path);
   ScenarioSim sim(s, m);
   const auto total = static_cast<int64_t>(s.duration_s / s.timestep_s + 0.5);
-  StanceSlip slip(m.spec, total);
+  StanceSlip slip(m.spec);
   ExpectationTracker expectations(s, sim);
   DivergenceChecker divergence(sim.model(), m.twin ? &*m.twin : nullptr);
   bool finite = true;
@@ -99,12 +99,12 @@ TEST(ScenarioSimAlloc, RunnerLoopWithSlipAndExpectationsAllocatesNothing) {
     expectations.update(sim, slip);
   };
   for (int64_t k = 0; k < kWarmupSteps; ++k) loop_step();
-  const size_t phases_before = slip.slips().size();
+  const size_t phases_before = slip.stats().phases;
   {
     hyperdog::test::LimitMalloc guard;
     for (int64_t k = kWarmupSteps; k < total; ++k) loop_step();
   }
-  EXPECT_GT(slip.slips().size(), phases_before + 10);  // stance phases ended under the guard
+  EXPECT_GT(slip.stats().phases, phases_before + 10);  // stance phases ended under the guard
   EXPECT_EQ(expectations.results().size(), 10u);
   EXPECT_TRUE(finite);  // every guarded step was checked in full
 }
