@@ -255,7 +255,9 @@ void finish(int status, const fs::path& out, SuiteRow& row, int stop_signal) {
     else
       row.error = error_line(row.log_tail, row.exit_code);
   }
-  if (row.outcome != Outcome::kError && row.outcome != Outcome::kDiverged) row.log_tail.clear();
+  // The row keeps the log only where the report shows it; swapped with an empty string, its
+  // buffer is freed (clear() would keep it: a run.log's worth per row for the whole suite).
+  if (row.outcome != Outcome::kError && row.outcome != Outcome::kDiverged) std::string().swap(row.log_tail);
 }
 
 void print_progress(size_t done, size_t total, size_t name_width, const SuiteRow& row) {

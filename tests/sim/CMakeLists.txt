@@ -79,3 +79,22 @@ hyperdog_sim_test(suite_report_test app/suite_report_test.cpp)
 target_link_libraries(suite_report_test PRIVATE hyperdog_app)
 hyperdog_sim_test(process_pool_test app/process_pool_test.cpp)
 target_link_libraries(process_pool_test PRIVATE hyperdog_app)
+
+# Soak measurements, and the suite's parent over many short scenarios: 60 here, 200 under the
+# label `long` (tests/README.md, "Soak"), which the default test preset leaves out.
+hyperdog_sim_test(soak_test app/soak_test.cpp)
+target_link_libraries(soak_test PRIVATE hyperdog_app)
+add_executable(suite_soak_test app/suite_soak_test.cpp)
+target_link_libraries(suite_soak_test PRIVATE hyperdog_app GTest::gtest_main)
+target_compile_definitions(suite_soak_test PRIVATE ${HYPERDOG_TEST_DEFS})
+add_dependencies(suite_soak_test hyperdog)
+if(HYPERDOG_SANITIZE)
+  target_compile_definitions(suite_soak_test PRIVATE HYPERDOG_SANITIZED)
+endif()
+set(soak_lsan "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp:print_suppressions=0")
+add_test(NAME sim.SuiteSoak.Parent60 COMMAND suite_soak_test)
+set_tests_properties(sim.SuiteSoak.Parent60 PROPERTIES LABELS "sim;suite" PROCESSORS 2
+                     ENVIRONMENT "HYPERDOG_SUITE_SOAK_SCENARIOS=60;${soak_lsan}")
+add_test(NAME soak.SuiteParent200 COMMAND suite_soak_test)
+set_tests_properties(soak.SuiteParent200 PROPERTIES LABELS "long" PROCESSORS 2 TIMEOUT 900
+                     ENVIRONMENT "HYPERDOG_SUITE_SOAK_SCENARIOS=200;${soak_lsan}")
