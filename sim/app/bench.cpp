@@ -1,5 +1,5 @@
 // hyperdog bench: steps per second on one core for fixed workloads, and what the twin's
-// actuator and sensor models cost inside a step.
+// actuator and sensor models cost inside a step. `--soak` is bench_soak.cpp.
 
 #include <algorithm>
 #include <chrono>
@@ -86,6 +86,7 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int bench_command(const BenchArgs& args) {
+  if (!args.soak_scenario.empty()) return bench_soak_command(args);
   LoadedModel file;
   try {
     file = load_model(args.model);

@@ -52,7 +52,17 @@ struct BenchArgs {
   std::string model;
   double seconds = 5.0;  // simulated seconds timed per repeat
   int repeat = 5;        // repeats; the median is reported
+  // --soak: one scenario through the run loop, this process's memory sampled as it goes.
+  std::string soak_scenario;          // empty: the step benchmarks
+  std::string soak_out = "out/soak";  // the run's summary.json and telemetry.csv
+  double soak_sample_s = 60.0;        // simulated seconds between memory samples
+  double max_rss_growth_KiB = 64.0;   // bound on the growth after the first sample interval
 };
+/// `hyperdog bench`: the step benchmarks, or with `soak_scenario` the soak (bench_soak_command).
 int bench_command(const BenchArgs& args);
+/// `hyperdog bench --soak SCENARIO`: runs the scenario as `hyperdog run` does and prints VmRSS
+/// and VmHWM every `soak_sample_s` of simulated time; exit code 1 if either grew by more than
+/// `max_rss_growth_KiB` after the first interval (or an expectation failed), 3 if it diverged.
+int bench_soak_command(const BenchArgs& args);
 
 }  // namespace hyperdog::sim

@@ -83,6 +83,23 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--repeat", bench.repeat, "Repeats (the median is reported)")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
+  bench_cmd
+      ->add_option("--soak", bench.soak_scenario,
+                   "Soak instead: run this scenario (as `hyperdog run`) and print this process's VmRSS and VmHWM "
+                   "every --sample-s of simulated time, and their growth after the first sample")
+      ->check(CLI::ExistingFile);
+  bench_cmd->add_option("--out", bench.soak_out, "--soak: output folder of the run")->capture_default_str();
+  bench_cmd->add_option("--sample-s", bench.soak_sample_s, "--soak: simulated seconds between memory samples")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  bench_cmd
+      ->add_option("--max-rss-growth-kib", bench.max_rss_growth_KiB,
+                   "--soak: exit code 1 if VmRSS or VmHWM grows by more than this after the first sample [KiB]")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  bench_cmd->footer(
+      "--soak exit codes: 0 memory within the bound and every expectation passed, 1 the memory grew past the bound "
+      "or an expectation failed, 2 bad input, 3 the simulation diverged.");
 
   try {
     app.parse(argc, argv);

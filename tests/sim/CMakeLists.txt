@@ -98,3 +98,8 @@ set_tests_properties(sim.SuiteSoak.Parent60 PROPERTIES LABELS "sim;suite" PROCES
 add_test(NAME soak.SuiteParent200 COMMAND suite_soak_test)
 set_tests_properties(soak.SuiteParent200 PROPERTIES LABELS "long" PROCESSORS 2 TIMEOUT 900
                      ENVIRONMENT "HYPERDOG_SUITE_SOAK_SCENARIOS=200;${soak_lsan}")
+# 30 simulated minutes of trotting with turns: this process's memory every simulated minute.
+add_test(NAME soak.TrotTurns30min
+         COMMAND hyperdog bench --soak ${HYPERDOG_SCENARIO_DIR}/soak/trot_turns_30min.yaml
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/soak/trot_turns_30min --max-rss-growth-kib 64)
+set_tests_properties(soak.TrotTurns30min PROPERTIES LABELS "long" TIMEOUT 3600)

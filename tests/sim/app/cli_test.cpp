@@ -55,6 +55,48 @@ TEST(Cli, HelpOnEverySubcommand) {
   }
 }
 
+// `bench --soak` on a short standing run sampled every simulated second: one table row per
+// sample, the growth line and the run's outputs; bad input and a failed expectation.
+TEST(Cli, BenchSoakPrintsMemoryPerSampleAndItsGrowth) {
+  const fs::path d = temp_dir("soak");
+  const std::string head = std::string("model: ") + HYPERDOG_MODEL + "\ninitial: {drop_m: 0.005}\n";
+  std::ofstream(d / "stand.yaml") << head << "duration_s: 3.0\nexpect:\n  - no_fall: {}\n";
+  std::ofstream(d / "short.yaml") << head << "duration_s: 1.5\n";
+  std::ofstream(d / "fails.yaml") << head << "duration_s: 2.0\nexpect:\n  - height: {min_m: 1.0}\n";
+  const std::string out = " --out " + (d / "out").string();
+
+  // A bound this test cannot reach (the sanitizers' allocator keeps freed memory): the check
+  // itself is tested in soak_test.cpp.
+  const Result r = run("bench --soak " + (d / "stand.yaml").string() + out + " --sample-s 1 --max-rss-growth-kib 1e6");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("3 s simulated; this process's memory every 1 s simulated"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("VmRSS [KiB] VmHWM [KiB] RSS-1st [KiB]"), std::string::npos) << r.output;
+  for (const char* row :
+       {"\n         0      0 ", "\n         1      1 ", "\n         2      2 ", "\n         3      3 "})
+    EXPECT_NE(r.output.find(row), std::string::npos) << row << r.output;
+  EXPECT_NE(r.output.find("VmRSS from the first sample (1 s) to the last (3 s): "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("bound 1000000 KiB: ok"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("pass no_fall"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(d / "out" / "summary.json"));
+  EXPECT_EQ(read(d / "out" / "telemetry.csv").empty(), false);
+
+  const Result too_short = run("bench --soak " + (d / "short.yaml").string() + out + " --sample-s 1");
+  EXPECT_EQ(too_short.code, 2);
+  EXPECT_NE(too_short.output.find("short.yaml: 1.5 s simulated gives fewer than two samples 1 s apart"),
+            std::string::npos)
+      << too_short.output;
+  const Result part_step = run("bench --soak " + (d / "stand.yaml").string() + out + " --sample-s 0.0005");
+  EXPECT_EQ(part_step.code, 2);
+  EXPECT_NE(part_step.output.find("--sample-s 0.0005: not a whole number of physics steps (0.001 s)"),
+            std::string::npos)
+      << part_step.output;
+  EXPECT_EQ(run("bench --soak " + (d / "missing.yaml").string()).code, 2);
+  const Result fails = run("bench --soak " + (d / "fails.yaml").string() + out + " --sample-s 0.5");
+  EXPECT_EQ(fails.code, 1) << fails.output;
+  EXPECT_NE(fails.output.find("FAIL height"), std::string::npos) << fails.output;
+  fs::remove_all(d);
+}
+
 TEST(Cli, ModelInfoListsJointsAndMasses) {
   const Result r = run(std::string("model-info ") + HYPERDOG_MODEL);
   ASSERT_EQ(r.code, 0) << r.output;
