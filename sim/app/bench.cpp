@@ -1,5 +1,5 @@
 // hyperdog bench: steps per second on one core for fixed workloads, and what the twin's
-// actuator and sensor models cost inside a step.
+// actuator and sensor models cost inside a step. `--soak` is bench_soak.cpp.
 
 #include <algorithm>
 #include <chrono>
@@ -86,6 +86,7 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int bench_command(const BenchArgs& args) {
+  if (!args.soak_scenario.empty()) return bench_soak_command(args);
   LoadedModel file;
   try {
     file = load_model(args.model);
@@ -185,7 +186,7 @@ int bench_command(const BenchArgs& args) {
       const auto steps = static_cast<int64_t>(std::llround(s.duration_s / s.timestep_s));
       for (int r = 0; r < args.repeat; ++r) {
         ScenarioSim sim(s, file);
-        StanceSlip slip(model, steps * kUpdateRepeats);
+        StanceSlip slip(model);
         ExpectationTracker tracker(s, sim);
         double slip_s = 0.0, tracker_s = 0.0;
         for (int64_t k = 0; k < steps; ++k) {

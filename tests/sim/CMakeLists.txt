@@ -26,6 +26,7 @@ hyperdog_sim_test(twin_test twin/twin_test.cpp)
 hyperdog_sim_test(firmware_loop_test app/firmware_loop_test.cpp)
 target_link_libraries(firmware_loop_test PRIVATE hyperdog_app)
 hyperdog_sim_test(trot_test run/trot_test.cpp)
+hyperdog_sim_test(stance_slip_test run/stance_slip_test.cpp)
 hyperdog_sim_test(external_controller_test run/external_controller_test.cpp)
 hyperdog_sim_test(bundled_scenarios_test run/bundled_scenarios_test.cpp)
 # The whole bundled suite passes through the CLI, two runs at a time, with a JUnit report.
@@ -84,3 +85,27 @@ hyperdog_sim_test(fault_injection_test app/fault_injection_test.cpp)
 add_dependencies(fault_injection_test hyperdog hyperdog_fail_io)
 target_compile_definitions(fault_injection_test PRIVATE HYPERDOG_FAIL_IO="$<TARGET_FILE:hyperdog_fail_io>")
 hyperdog_sim_test(output_file_test run/output_file_test.cpp)
+
+# Soak measurements, and the suite's parent over many short scenarios: 60 here, 200 under the
+# label `long` (tests/README.md, "Soak"), which the default test preset leaves out.
+hyperdog_sim_test(soak_test app/soak_test.cpp)
+target_link_libraries(soak_test PRIVATE hyperdog_app)
+add_executable(suite_soak_test app/suite_soak_test.cpp)
+target_link_libraries(suite_soak_test PRIVATE hyperdog_app GTest::gtest_main)
+target_compile_definitions(suite_soak_test PRIVATE ${HYPERDOG_TEST_DEFS})
+add_dependencies(suite_soak_test hyperdog)
+if(HYPERDOG_SANITIZE)
+  target_compile_definitions(suite_soak_test PRIVATE HYPERDOG_SANITIZED)
+endif()
+set(soak_lsan "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp:print_suppressions=0")
+add_test(NAME sim.SuiteSoak.Parent60 COMMAND suite_soak_test)
+set_tests_properties(sim.SuiteSoak.Parent60 PROPERTIES LABELS "sim;suite" PROCESSORS 2
+                     ENVIRONMENT "HYPERDOG_SUITE_SOAK_SCENARIOS=60;${soak_lsan}")
+add_test(NAME soak.SuiteParent200 COMMAND suite_soak_test)
+set_tests_properties(soak.SuiteParent200 PROPERTIES LABELS "long" PROCESSORS 2 TIMEOUT 900
+                     ENVIRONMENT "HYPERDOG_SUITE_SOAK_SCENARIOS=200;${soak_lsan}")
+# 30 simulated minutes of trotting with turns: this process's memory every simulated minute.
+add_test(NAME soak.TrotTurns30min
+         COMMAND hyperdog bench --soak ${HYPERDOG_SCENARIO_DIR}/soak/trot_turns_30min.yaml
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/soak/trot_turns_30min --max-rss-growth-kib 64)
+set_tests_properties(soak.TrotTurns30min PROPERTIES LABELS "long" TIMEOUT 3600)
