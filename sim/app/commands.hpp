@@ -1,6 +1,8 @@
 #pragma once
 // The hyperdog CLI's subcommands; each returns the process exit code.
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,10 +23,11 @@ struct RunArgs {
   std::string scenario;
   std::string out_dir;
   double telemetry_rate_Hz = 0.0;
-  bool firmware = false;  // firmware-in-the-loop
-  bool quiet = false;     // print nothing but errors
-  bool progress = false;  // progress lines on stderr even when it is not a terminal
-  VideoArgs video;        // --video / --frames and their render options
+  std::optional<uint64_t> seed;  // --seed: replaces the scenario's `seed`; none: the scenario's
+  bool firmware = false;         // firmware-in-the-loop
+  bool quiet = false;            // print nothing but errors
+  bool progress = false;         // progress lines on stderr even when it is not a terminal
+  VideoArgs video;               // --video / --frames and their render options
 };
 int run_command(const RunArgs& args);
 
@@ -36,7 +39,11 @@ struct SuiteArgs {
   int jobs = 0;                     // runs at once; 0: the cores this process may use
   std::string shard = "1/1";        // K/N: the items i of the sorted selection with i % N == K - 1
   bool video = false;               // OUT/<scenario>/video.mp4 per run
-  render::RenderOptions render;     // passed to every run's video
+  // --seeds N: every scenario runs with seeds seed_base .. seed_base + N - 1, each into
+  // OUT/<scenario>/seed-<s>/; 0: once with its own seed, into OUT/<scenario>/.
+  int seeds = 0;
+  std::string seed_base = "1";   // --seed-base, as given (checked like a scenario's `seed`)
+  render::RenderOptions render;  // passed to every run's video
 };
 int suite_command(const SuiteArgs& args);
 

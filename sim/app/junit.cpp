@@ -103,8 +103,8 @@ void write_junit(const SuiteReport& r, const std::string& path) {
   out << "  <testsuite name=\"hyperdog\" " << counts << " skipped=\"" << t.not_run << "\" time=\""
       << seconds(r.wall_time_s) << "\">\n";
   for (const SuiteRow& row : r.rows) {
-    out << "    <testcase classname=\"hyperdog.scenarios\" name=\"" << a(row.name) << "\" file=\"" << a(row.file)
-        << "\" time=\"" << seconds(row.wall_time_s) << "\"";
+    out << "    <testcase classname=\"hyperdog.scenarios\" name=\"" << a(run_name(r, row)) << "\" file=\""
+        << a(row.file) << "\" time=\"" << seconds(row.wall_time_s) << "\"";
     if (row.outcome == Outcome::kPass) {
       out << "/>\n";
       continue;

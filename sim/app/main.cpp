@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "sim/app/commands.hpp"
+#include "sim/scenario/scenario.hpp"
 
 #ifndef HYPERDOG_DEFAULT_MODEL
 #define HYPERDOG_DEFAULT_MODEL "models/hyperdog.urdf"
@@ -36,6 +37,19 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--camera", run.video.render.camera, "Camera: follow, fixed, side, top")->capture_default_str();
   run_cmd->add_option("--width", run.video.render.width, "Image width [px]")->capture_default_str();
   run_cmd->add_option("--height", run.video.render.height, "Image height [px]")->capture_default_str();
+  run_cmd
+      ->add_option_function<std::string>(
+          "--seed",
+          [&run](const std::string& text) {
+            uint64_t seed = 0;
+            if (!parse_seed(text, seed))
+              throw CLI::ValidationError("--seed", "'" + text +
+                                                       "' is not a seed: a non-negative integer below 2^64 "
+                                                       "in decimal digits (as a scenario's `seed`)");
+            run.seed = seed;
+          },
+          "Seed of the run's noise and of rough terrain without its own seed (default: the scenario's `seed`)")
+      ->type_name("S");
   run_cmd->add_flag("--firmware", run.firmware,
                     "Firmware-in-the-loop: the firmware (host build) drives the twin through emulated chips");
   run_cmd->add_flag("--quiet,-q", run.quiet, "Print nothing but errors (and no progress)");
@@ -61,6 +75,16 @@ int main(int argc, char** argv) {
       ->add_option("--shard", suite.shard,
                    "K/N: run only items i (0-based, of the selection sorted by scenario name) with i % N == K-1")
       ->capture_default_str();
+  CLI::Option* seeds =
+      suite_cmd
+          ->add_option("--seeds", suite.seeds,
+                       "Run every scenario N times, with the seeds B .. B+N-1 (B: --seed-base), each into "
+                       "OUT/<scenario>/seed-<s>/; the table and suite.json add pass rate and each expectation "
+                       "metric's mean, standard deviation and 95 % confidence interval per scenario")
+          ->check(CLI::Range(1, 1000000));
+  suite_cmd->add_option("--seed-base", suite.seed_base, "With --seeds: the first seed B")
+      ->capture_default_str()
+      ->needs(seeds);
   suite_cmd->add_flag("--video", suite.video, "Record OUT/<scenario>/video.mp4 for every run");
   suite_cmd->add_option("--fps", suite.render.fps, "Video frame rate, frames on simulated time")->capture_default_str();
   suite_cmd->add_option("--camera", suite.render.camera, "Camera: follow, fixed, side, top")->capture_default_str();

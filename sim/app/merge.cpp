@@ -21,6 +21,13 @@ std::string suite_json_of(const std::string& arg) {
   throw SuiteError(arg + ": no such shard folder");
 }
 
+// "seeds 1..5" or "no seed sweep".
+std::string sweep_text(const SuiteReport& r) {
+  if (r.seeds == 0) return "no seed sweep";
+  return "seeds " + std::to_string(r.seed_base) + ".." +
+         std::to_string(r.seed_base + static_cast<uint64_t>(r.seeds - 1));
+}
+
 // Every shard 1..N exactly once, of the same selection; every scenario once.
 SuiteReport merge(const std::vector<std::string>& args) {
   std::vector<std::pair<std::string, SuiteReport>> shards;
@@ -36,6 +43,9 @@ SuiteReport merge(const std::vector<std::string>& args) {
                        " of " + std::to_string(s.selection_size) + " scenarios) and " + first_path + " (shard " +
                        std::to_string(first.shard_index) + "/" + std::to_string(first.shard_count) + " of " +
                        std::to_string(first.selection_size) + ") are not shards of the same suite");
+    if (s.seeds != first.seeds || s.seed_base != first.seed_base)
+      throw SuiteError(path + " (" + sweep_text(s) + ") and " + first_path + " (" + sweep_text(first) +
+                       ") are not shards of the same suite");
     const auto [it, fresh] = seen.emplace(s.shard_index, path);
     if (!fresh)
       throw SuiteError(path + " and " + it->second + " are both shard " + std::to_string(s.shard_index) + "/" +
@@ -52,14 +62,17 @@ SuiteReport merge(const std::vector<std::string>& args) {
   SuiteReport m;
   m.selection_size = first.selection_size;
   m.shards_merged = static_cast<int>(shards.size());
-  std::map<std::string, std::string> names;  // scenario -> the file it came from
+  m.seeds = first.seeds;
+  m.seed_base = first.seed_base;
+  std::map<std::string, std::string> names;  // run (scenario, in a sweep with its seed) -> the file it came from
   for (const auto& [path, s] : shards) {
     m.jobs = std::max(m.jobs, s.jobs);
     m.wall_time_s += s.wall_time_s;
     m.longest_shard_wall_s = std::max(m.longest_shard_wall_s, s.wall_time_s);
     for (const SuiteRow& row : s.rows) {
-      const auto [it, fresh] = names.emplace(row.name, path);
-      if (!fresh) throw SuiteError("scenario '" + row.name + "' appears in both " + it->second + " and " + path);
+      const std::string run = run_name(m, row);
+      const auto [it, fresh] = names.emplace(run, path);
+      if (!fresh) throw SuiteError("scenario '" + run + "' appears in both " + it->second + " and " + path);
       m.rows.push_back(row);
     }
   }

@@ -120,7 +120,9 @@ void print_report(const RunArgs& args, const RunResult& r, const RunRecorder* re
 
 int run_command(const RunArgs& args) {
   try {
-    const Scenario s = load_scenario(args.scenario);
+    ScenarioOverrides overrides;
+    overrides.seed = args.seed;
+    const Scenario s = load_scenario(args.scenario, overrides);
     RunOptions o;
     o.out_dir = args.out_dir;
     o.telemetry_rate_Hz = args.telemetry_rate_Hz;

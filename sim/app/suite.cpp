@@ -13,7 +13,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -37,9 +39,10 @@ constexpr std::chrono::seconds kStopGrace{10};
 
 // One scenario file of the selection.
 struct Item {
-  std::string file;   // as given (or the folder joined with the file name)
-  std::string name;   // the scenario's name; the file stem if it does not parse
-  std::string error;  // why it cannot run; empty: it can
+  std::string file;              // as given (or the folder joined with the file name)
+  std::string name;              // the scenario's name; the file stem if it does not parse
+  std::string error;             // why it cannot run; empty: it can
+  std::optional<uint64_t> seed;  // the scenario's own `seed`; none if it does not parse
 };
 
 // "K/N" with 1 <= K <= N.
@@ -77,9 +80,9 @@ std::vector<Item> collect(const std::vector<std::string>& inputs) {
       std::sort(files.begin(), files.end(),
                 [](const fs::path& a, const fs::path& b) { return a.filename() < b.filename(); });
       if (files.empty()) throw SuiteError(in + ": no scenario files (*.yaml, *.yml) in this folder");
-      for (const fs::path& f : files) items.push_back({f.string(), "", ""});
+      for (const fs::path& f : files) items.push_back({f.string(), "", "", std::nullopt});
     } else if (fs::exists(in, ec)) {
-      items.push_back({in, "", ""});
+      items.push_back({in, "", "", std::nullopt});
     } else {
       throw SuiteError(in + ": no such file or folder");
     }
@@ -89,7 +92,9 @@ std::vector<Item> collect(const std::vector<std::string>& inputs) {
   for (Item& it : items) {
     it.name = fs::path(it.file).stem().string();
     try {
-      it.name = load_scenario(it.file).name;
+      const Scenario s = load_scenario(it.file);
+      it.name = s.name;
+      it.seed = s.seed;
       if (!folder_name_ok(it.name)) it.error = it.file + ": name '" + it.name + "' cannot be an output folder name";
     } catch (const std::exception& e) {
       it.error = e.what();
@@ -151,6 +156,7 @@ std::string error_line(const std::string& log, int code) {
 // The verdict of a run that wrote a summary.json (exit code 0, 1, 3 or 128 + a signal): its
 // status and expectations; the exit code must agree with them.
 void read_summary(const fs::path& path, int code, SuiteRow& row) {
+  row.metrics.clear();
   try {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw std::runtime_error("cannot open the file");
@@ -172,9 +178,14 @@ void read_summary(const fs::path& path, int code, SuiteRow& row) {
       return;
     }
     if (status != "completed") throw std::runtime_error("status: '" + status + "' is not a status");
-    for (const nlohmann::json& e : expectations)
+    for (const nlohmann::json& e : expectations) {
       if (!e.at("passed").get<bool>())
         row.failures.push_back({e.at("name").get<std::string>(), e.at("reason").get<std::string>()});
+      const nlohmann::json& value = e.at("value");  // null: none measured
+      row.metrics.push_back({e.at("name").get<std::string>(), e.at("metric").get<std::string>(),
+                             e.at("unit").get<std::string>(),
+                             value.is_null() ? std::numeric_limits<double>::quiet_NaN() : value.get<double>()});
+    }
     if (passed != (code == kExitOk) || (code != kExitOk && code != kExitFailed)) {
       row.error = "exit code " + std::to_string(code) + " but summary.json says passed: " + (passed ? "true" : "false");
       return;
@@ -197,6 +208,7 @@ int run_child(const RunArgs& run, const std::string& log) {
   // Line by line into the log, so a run that is killed leaves every line it printed.
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   std::printf("$ hyperdog run %s --out %s", run.scenario.c_str(), run.out_dir.c_str());
+  if (run.seed) std::printf(" --seed %llu", static_cast<unsigned long long>(*run.seed));
   if (run.video.wanted())
     std::printf(" --video %s --camera %s --fps %s --width %d --height %d", run.video.video_path.c_str(),
                 run.video.render.camera.c_str(), shortest(run.video.render.fps).c_str(), run.video.render.width,
@@ -228,6 +240,7 @@ bool start_run(ProcessPool& pool, const SuiteArgs& args, const Item& item, const
   RunArgs run;
   run.scenario = item.file;
   run.out_dir = out.string();
+  if (args.seeds > 0) run.seed = row.seed;
   if (args.video) {
     run.video.video_path = (out / "video.mp4").string();
     run.video.render = args.render;
@@ -267,10 +280,10 @@ void finish(int status, const fs::path& out, SuiteRow& row, int stop_signal) {
   if (row.outcome != Outcome::kError && row.outcome != Outcome::kDiverged) std::string().swap(row.log_tail);
 }
 
-void print_progress(size_t done, size_t total, size_t name_width, const SuiteRow& row) {
+void print_progress(size_t done, size_t total, size_t name_width, const SuiteReport& report, const SuiteRow& row) {
   const int digits = static_cast<int>(std::to_string(total).size());
   std::fprintf(stderr, "[%*zu/%zu] %-5s %-*s", digits, done, total, label(row.outcome), static_cast<int>(name_width),
-               row.name.c_str());
+               run_name(report, row).c_str());
   if ((row.outcome != Outcome::kError && row.outcome != Outcome::kNotRun) || row.exit_code >= 0 || row.signal != 0)
     std::fprintf(stderr, " %6.1f s in %.2f s", row.sim_time_s, row.wall_time_s);
   const std::string why = first_reason(row);
@@ -285,10 +298,24 @@ int suite_command(const SuiteArgs& args) {
     // Arguments and the selection: every problem here stops the suite before any run.
     int shard_k = 1, shard_n = 1;
     parse_shard(args.shard, shard_k, shard_n);
+    uint64_t seed_base = 1;
+    if (args.seeds < 0) throw SuiteError("--seeds " + std::to_string(args.seeds) + ": must be at least 1");
+    if (args.seeds > 0) {
+      if (!parse_seed(args.seed_base, seed_base))
+        throw SuiteError("--seed-base '" + args.seed_base +
+                         "': not a seed (a non-negative integer below 2^64 in decimal digits, as a scenario's `seed`)");
+      if (seed_base > std::numeric_limits<uint64_t>::max() - static_cast<uint64_t>(args.seeds - 1))
+        throw SuiteError("--seed-base " + args.seed_base + " --seeds " + std::to_string(args.seeds) +
+                         ": the last seed would not fit 64 bits");
+    }
     render::validate(args.render);
     const std::vector<Item> all = collect(args.inputs);
+    // The units of work: each scenario, or with --seeds N each (scenario, seed) pair, scenario by
+    // scenario; unit i is scenario i / N with the seed base + i % N. Shards split the units.
+    const size_t per_scenario = args.seeds > 0 ? static_cast<size_t>(args.seeds) : 1;
+    const size_t units = all.size() * per_scenario;
     std::vector<size_t> mine;
-    for (size_t i = 0; i < all.size(); ++i)
+    for (size_t i = 0; i < units; ++i)
       if (static_cast<int>(i % static_cast<size_t>(shard_n)) == shard_k - 1) mine.push_back(i);
     const int jobs =
         std::max(1, std::min<int>(args.jobs > 0 ? args.jobs : default_jobs(), static_cast<int>(mine.size())));
@@ -312,19 +339,32 @@ int suite_command(const SuiteArgs& args) {
     SuiteReport report;
     report.shard_index = shard_k;
     report.shard_count = shard_n;
-    report.selection_size = static_cast<int64_t>(all.size());
+    report.selection_size = static_cast<int64_t>(units);
     report.jobs = jobs;
+    report.seeds = args.seeds;
+    report.seed_base = seed_base;
     size_t name_width = 0;
     for (size_t i : mine) {
+      const Item& item = all[i / per_scenario];
       SuiteRow row;
       row.index = static_cast<int64_t>(i);
-      row.name = all[i].name;
-      row.file = all[i].file;
+      row.name = item.name;
+      row.file = item.file;
+      row.seed = args.seeds > 0 ? std::optional<uint64_t>(seed_base + i % per_scenario) : item.seed;
       report.rows.push_back(row);
-      name_width = std::max(name_width, row.name.size());
+      name_width = std::max(name_width, run_name(report, report.rows.back()).size());
     }
-    std::fprintf(stderr, "suite: %zu scenario%s", mine.size(), mine.size() == 1 ? "" : "s");
-    if (shard_n > 1) std::fprintf(stderr, " (shard %d/%d of %zu)", shard_k, shard_n, all.size());
+    // A run's output folder: OUT/<name>/, in a sweep OUT/<name>/seed-<s>/.
+    const auto run_dir = [&](const SuiteRow& row) {
+      return args.seeds > 0 ? out_dir / row.name / ("seed-" + std::to_string(*row.seed)) : out_dir / row.name;
+    };
+    if (args.seeds > 0)
+      std::fprintf(stderr, "suite: %zu run%s (seeds %llu..%llu of every scenario)", mine.size(),
+                   mine.size() == 1 ? "" : "s", static_cast<unsigned long long>(seed_base),
+                   static_cast<unsigned long long>(seed_base + static_cast<uint64_t>(args.seeds - 1)));
+    else
+      std::fprintf(stderr, "suite: %zu scenario%s", mine.size(), mine.size() == 1 ? "" : "s");
+    if (shard_n > 1) std::fprintf(stderr, " (shard %d/%d of %zu)", shard_k, shard_n, units);
     std::fprintf(stderr, ", %d job%s, outputs in %s/\n", jobs, jobs == 1 ? "" : "s", args.out_dir.c_str());
 
     // The run loop: keep `jobs` children busy; bad scenarios are done at once.
@@ -337,21 +377,21 @@ int suite_command(const SuiteArgs& args) {
       while (!pool.full() && next < report.rows.size()) {
         const size_t r = next++;
         SuiteRow& row = report.rows[r];
-        const Item& item = all[static_cast<size_t>(row.index)];
+        const Item& item = all[static_cast<size_t>(row.index) / per_scenario];
         if (!item.error.empty()) {
           row.error = item.error;
-          print_progress(++done, report.rows.size(), name_width, row);
+          print_progress(++done, report.rows.size(), name_width, report, row);
           continue;
         }
-        if (!start_run(pool, args, item, out_dir / row.name, row, r))
-          print_progress(++done, report.rows.size(), name_width, row);
+        if (!start_run(pool, args, item, run_dir(row), row, r))
+          print_progress(++done, report.rows.size(), name_width, report, row);
       }
       if (pool.running() == 0) continue;
       for (const ProcessPool::Done& d : pool.wait(stop_signal)) {
         SuiteRow& row = report.rows[d.id];
         row.wall_time_s = d.wall_time_s;
-        finish(d.status, out_dir / row.name, row, 0);
-        print_progress(++done, report.rows.size(), name_width, row);
+        finish(d.status, run_dir(row), row, 0);
+        print_progress(++done, report.rows.size(), name_width, report, row);
       }
       if (stop_signal != 0) break;
     }
@@ -363,8 +403,8 @@ int suite_command(const SuiteArgs& args) {
       for (const ProcessPool::Done& d : pool.interrupt_all(stop_signal, kStopGrace)) {
         SuiteRow& row = report.rows[d.id];
         row.wall_time_s = d.wall_time_s;
-        finish(d.status, out_dir / row.name, row, stop_signal);
-        print_progress(++done, report.rows.size(), name_width, row);
+        finish(d.status, run_dir(row), row, stop_signal);
+        print_progress(++done, report.rows.size(), name_width, report, row);
       }
       for (size_t r = next; r < report.rows.size(); ++r) {
         report.rows[r].outcome = Outcome::kNotRun;

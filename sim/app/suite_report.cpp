@@ -3,8 +3,10 @@
 #include "sim/app/suite_report.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <type_traits>
 
 #include "sim/run/json_format.hpp"
@@ -13,7 +15,9 @@
 namespace hyperdog::sim {
 namespace {
 
-constexpr char kFormat[] = "hyperdog-suite-1";
+// The format written; the one before seed sweeps (no seeds, no metrics) is still read.
+constexpr char kFormat[] = "hyperdog-suite-2";
+constexpr char kFormatWithoutSeeds[] = "hyperdog-suite-1";
 constexpr size_t kMaxReasonChars = 120;  // the table's reason column
 
 // One line, at most n characters.
@@ -56,6 +60,27 @@ class Fields {
       if (n.is_number()) return n.get<T>();
       fail(key, "must be a number");
     }
+  }
+  /// A non-negative integer of at most 64 bits (a seed).
+  uint64_t unsigned64(const char* key) const {
+    const nlohmann::json& n = get(key);
+    if (!n.is_number_unsigned()) fail(key, "must be a non-negative integer");
+    return n.get<uint64_t>();
+  }
+  /// A number, or null for none (NaN).
+  double number_or_null(const char* key) const {
+    const auto it = node_.find(key);
+    if (it == node_.end()) fail(key, "missing");
+    if (it->is_null()) return std::numeric_limits<double>::quiet_NaN();
+    if (!it->is_number()) fail(key, "must be a number or null");
+    return it->get<double>();
+  }
+  bool has(const char* key) const { return node_.find(key) != node_.end(); }
+  /// The value at `key`, null if it is absent.
+  const nlohmann::json& get_or_null(const char* key) const {
+    static const nlohmann::json kNull;
+    const auto it = node_.find(key);
+    return it == node_.end() ? kNull : *it;
   }
   const nlohmann::json& array(const char* key) const {
     const nlohmann::json& n = get(key);
@@ -150,10 +175,96 @@ std::string first_reason(const SuiteRow& row) {
   return row.error;
 }
 
+std::vector<ScenarioAggregate> aggregate_scenarios(const SuiteReport& r) {
+  std::vector<ScenarioAggregate> out;
+  std::map<std::string, size_t> scenario_of;  // name -> its position in out
+  // Each scenario's metric values, by (expectation, metric), in the order they first appear.
+  std::vector<std::vector<std::vector<double>>> values;
+  for (const SuiteRow& row : r.rows) {
+    const auto [it, fresh] = scenario_of.emplace(row.name, out.size());
+    if (fresh) {
+      out.push_back({});
+      out.back().name = row.name;
+      values.emplace_back();
+    }
+    ScenarioAggregate& a = out[it->second];
+    ++a.runs;
+    a.passed += row.outcome == Outcome::kPass;
+    a.failed += row.outcome == Outcome::kFail;
+    a.errors += row.outcome == Outcome::kError;
+    a.diverged += row.outcome == Outcome::kDiverged;
+    a.interrupted += row.outcome == Outcome::kInterrupted;
+    a.not_run += row.outcome == Outcome::kNotRun;
+    if (row.outcome != Outcome::kPass && row.outcome != Outcome::kFail) continue;  // not completed
+    for (const MetricValue& m : row.metrics) {
+      size_t k = 0;
+      while (k < a.metrics.size() && (a.metrics[k].name != m.name || a.metrics[k].metric != m.metric)) ++k;
+      if (k == a.metrics.size()) {
+        a.metrics.push_back({m.name, m.metric, m.unit, {}});
+        values[it->second].emplace_back();
+      }
+      if (std::isfinite(m.value)) values[it->second][k].push_back(m.value);
+    }
+  }
+  for (size_t i = 0; i < out.size(); ++i) {
+    out[i].pass_rate = out[i].runs > 0 ? static_cast<double>(out[i].passed) / out[i].runs : 0.0;
+    for (size_t k = 0; k < out[i].metrics.size(); ++k) out[i].metrics[k].stats = sample_stats(values[i][k]);
+  }
+  return out;
+}
+
+std::string run_name(const SuiteReport& r, const SuiteRow& row) {
+  if (r.seeds == 0 || !row.seed) return row.name;
+  return row.name + "[seed=" + std::to_string(*row.seed) + "]";
+}
+
+namespace {
+
+// A statistic for the table: "-" for none.
+std::string stat_text(double v) {
+  if (!std::isfinite(v)) return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+// The seed sweep's table: per scenario its runs, and each expectation's statistics.
+void print_sweep_table(const SuiteReport& r, FILE* out) {
+  const std::vector<ScenarioAggregate> aggregates = aggregate_scenarios(r);
+  std::fprintf(out, "\nper scenario, seeds %llu..%llu (statistics over the completed runs):\n",
+               static_cast<unsigned long long>(r.seed_base),
+               static_cast<unsigned long long>(r.seed_base + static_cast<uint64_t>(r.seeds) - 1));
+  size_t w = std::string("scenario").size();
+  for (const ScenarioAggregate& a : aggregates) w = std::max(w, a.name.size());
+  const int wi = static_cast<int>(w);
+  std::fprintf(out, "%-*s  %5s %6s %9s  %s\n", wi, "scenario", "runs", "passed", "pass rate", "not completed");
+  for (const ScenarioAggregate& a : aggregates) {
+    std::string other;
+    for (auto [count, what] : {std::pair{a.errors, "error"},
+                               {a.diverged, "diverged"},
+                               {a.interrupted, "interrupted"},
+                               {a.not_run, "not run"}})
+      if (count > 0) other += (other.empty() ? "" : ", ") + std::to_string(count) + " " + what;
+    std::fprintf(out, "%-*s  %5d %6d %9.2f  %s\n", wi, a.name.c_str(), a.runs, a.passed, a.pass_rate,
+                 other.empty() ? "-" : other.c_str());
+    for (const MetricAggregate& m : a.metrics) {
+      const SampleStats& st = m.stats;
+      std::fprintf(out, "  %s (%s [%s]): n %lld, mean %s, sd %s, 95 %% CI ", m.name.c_str(), m.metric.c_str(),
+                   m.unit.c_str(), static_cast<long long>(st.n), stat_text(st.mean).c_str(), stat_text(st.sd).c_str());
+      if (std::isfinite(st.ci95_low))
+        std::fprintf(out, "[%s, %s]\n", stat_text(st.ci95_low).c_str(), stat_text(st.ci95_high).c_str());
+      else
+        std::fprintf(out, "-\n");
+    }
+  }
+}
+
+}  // namespace
+
 void print_table(const SuiteReport& r, FILE* out) {
   // Rows: the name column as wide as the longest name.
   size_t w = std::string("scenario").size();
-  for (const SuiteRow& row : r.rows) w = std::max(w, row.name.size());
+  for (const SuiteRow& row : r.rows) w = std::max(w, run_name(r, row).size());
   const int wi = static_cast<int>(w);
   size_t rw = std::string("result").size();  // the result column as wide as its longest label
   for (const SuiteRow& row : r.rows) rw = std::max(rw, std::string(label(row.outcome)).size());
@@ -164,8 +275,8 @@ void print_table(const SuiteReport& r, FILE* out) {
     char rtf[32] = "-";
     if (row.sim_time_s > 0.0 && row.wall_time_s > 0.0)
       std::snprintf(rtf, sizeof rtf, "%.1f", row.sim_time_s / row.wall_time_s);
-    std::fprintf(out, "%-*s  %-*s %9.2f %9.2f %12s  %s\n", wi, row.name.c_str(), wr, label(row.outcome), row.sim_time_s,
-                 row.wall_time_s, rtf, one_line(first_reason(row), kMaxReasonChars).c_str());
+    std::fprintf(out, "%-*s  %-*s %9.2f %9.2f %12s  %s\n", wi, run_name(r, row).c_str(), wr, label(row.outcome),
+                 row.sim_time_s, row.wall_time_s, rtf, one_line(first_reason(row), kMaxReasonChars).c_str());
   }
   // The aggregate: simulated seconds per second of the suite's wall time.
   const SuiteTotals t = totals(r);
@@ -187,6 +298,7 @@ void print_table(const SuiteReport& r, FILE* out) {
     std::fprintf(out, ")");
   }
   std::fprintf(out, "\n");
+  if (r.seeds > 0) print_sweep_table(r, out);
 }
 
 void write_suite_json(const SuiteReport& r, const std::string& path) {
@@ -198,6 +310,10 @@ void write_suite_json(const SuiteReport& r, const std::string& path) {
   j["jobs"] = r.jobs;
   j["shards_merged"] = r.shards_merged;
   j["longest_shard_wall_s"] = json_number(r.longest_shard_wall_s);
+  if (r.seeds > 0)
+    j["seeds"] = {{"count", r.seeds}, {"base", r.seed_base}};
+  else
+    j["seeds"] = nullptr;
   OrderedJson results = OrderedJson::array();
   for (const SuiteRow& row : r.rows) {
     OrderedJson failures = OrderedJson::array();
@@ -206,6 +322,7 @@ void write_suite_json(const SuiteReport& r, const std::string& path) {
     x["index"] = row.index;
     x["name"] = row.name;
     x["file"] = row.file;
+    x["seed"] = row.seed ? OrderedJson(*row.seed) : OrderedJson(nullptr);
     x["result"] = to_string(row.outcome);
     x["exit_code"] = row.exit_code;
     x["signal"] = row.signal;
@@ -214,9 +331,40 @@ void write_suite_json(const SuiteReport& r, const std::string& path) {
     x["failures"] = std::move(failures);
     x["error"] = row.error;
     x["log_tail"] = row.log_tail;
+    OrderedJson metrics = OrderedJson::array();
+    for (const MetricValue& m : row.metrics)
+      metrics.push_back({{"name", m.name}, {"metric", m.metric}, {"unit", m.unit}, {"value", json_number(m.value)}});
+    x["metrics"] = std::move(metrics);
     results.push_back(std::move(x));
   }
   j["results"] = std::move(results);
+  // A sweep's statistics per scenario (read back from the rows, not from here).
+  OrderedJson scenarios = OrderedJson::array();
+  if (r.seeds > 0)
+    for (const ScenarioAggregate& a : aggregate_scenarios(r)) {
+      OrderedJson metrics = OrderedJson::array();
+      for (const MetricAggregate& m : a.metrics)
+        metrics.push_back({{"name", m.name},
+                           {"metric", m.metric},
+                           {"unit", m.unit},
+                           {"n", m.stats.n},
+                           {"mean", json_number(m.stats.mean)},
+                           {"sd", json_number(m.stats.sd)},
+                           {"ci95", {json_number(m.stats.ci95_low), json_number(m.stats.ci95_high)}}});
+      OrderedJson x = OrderedJson::object();
+      x["name"] = a.name;
+      x["runs"] = a.runs;
+      x["passed"] = a.passed;
+      x["failed"] = a.failed;
+      x["errors"] = a.errors;
+      x["diverged"] = a.diverged;
+      x["interrupted"] = a.interrupted;
+      x["not_run"] = a.not_run;
+      x["pass_rate"] = json_number(a.pass_rate);
+      x["metrics"] = std::move(metrics);
+      scenarios.push_back(std::move(x));
+    }
+  j["scenarios"] = std::move(scenarios);
   j["aggregate"] = {{"passed", t.passed},
                     {"failed", t.failed},
                     {"errors", t.errors},
@@ -246,7 +394,10 @@ SuiteReport read_suite_json(const std::string& path) {
     }
   }
   const Fields top(root, path, "");
-  if (top.string("format") != kFormat) top.fail("format", std::string("must be ") + kFormat);
+  const std::string format = top.string("format");
+  if (format != kFormat && format != kFormatWithoutSeeds)
+    top.fail("format", std::string("must be ") + kFormat + " (or " + kFormatWithoutSeeds + ")");
+  const bool with_seeds = format == kFormat;
   SuiteReport r;
   const Fields shard(top.get("shard"), path, "shard");
   r.shard_index = shard.number<int>("index");
@@ -258,6 +409,18 @@ SuiteReport read_suite_json(const std::string& path) {
   r.shards_merged = top.number<int>("shards_merged");
   r.longest_shard_wall_s = top.number<double>("longest_shard_wall_s");
   r.wall_time_s = Fields(top.get("aggregate"), path, "aggregate").number<double>("wall_time_s");
+  if (with_seeds) {
+    if (!top.has("seeds")) top.fail("seeds", "missing");
+    if (!top.get_or_null("seeds").is_null()) {
+      const Fields seeds(top.get("seeds"), path, "seeds");
+      r.seeds = seeds.number<int>("count");
+      r.seed_base = seeds.unsigned64("base");
+      if (r.seeds < 1) seeds.fail("count", "must be at least 1");
+      if (r.seed_base > std::numeric_limits<uint64_t>::max() - static_cast<uint64_t>(r.seeds - 1))
+        seeds.fail("base", "base + count - 1 must fit 64 bits");
+    }
+    top.array("scenarios");
+  }
   const nlohmann::json& results = top.array("results");
   for (size_t i = 0; i < results.size(); ++i) {
     const Fields f(results[i], path, "results[" + std::to_string(i) + "]");
@@ -278,6 +441,18 @@ SuiteReport read_suite_json(const std::string& path) {
     }
     row.error = f.string("error");
     row.log_tail = f.string("log_tail");
+    if (with_seeds) {
+      if (!f.has("seed")) f.fail("seed", "missing");
+      if (!f.get_or_null("seed").is_null()) row.seed = f.unsigned64("seed");
+      if (r.seeds > 0 &&
+          (!row.seed || *row.seed < r.seed_base || *row.seed - r.seed_base >= static_cast<uint64_t>(r.seeds)))
+        f.fail("seed", "must be one of the sweep's seeds");
+      const nlohmann::json& metrics = f.array("metrics");
+      for (size_t k = 0; k < metrics.size(); ++k) {
+        const Fields m(metrics[k], path, "results[" + std::to_string(i) + "].metrics[" + std::to_string(k) + "]");
+        row.metrics.push_back({m.string("name"), m.string("metric"), m.string("unit"), m.number_or_null("value")});
+      }
+    }
     r.rows.push_back(std::move(row));
   }
   return r;

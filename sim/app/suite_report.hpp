@@ -4,9 +4,12 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "sim/app/sweep_stats.hpp"
 
 namespace hyperdog::sim {
 
@@ -28,11 +31,22 @@ struct FailedExpectation {
   std::string reason;  // its one-line reason from summary.json
 };
 
-/// One scenario of the suite.
+/// One expectation's measured value in a completed run (summary.json's `value`).
+struct MetricValue {
+  std::string name;    // the expectation's name
+  std::string metric;  // what it measures
+  std::string unit;
+  double value = 0.0;  // NaN: the run measured none
+};
+
+/// One run of the suite: a scenario, or with --seeds a (scenario, seed) pair.
 struct SuiteRow {
-  int64_t index = 0;  // position in the whole sorted selection (all shards)
-  std::string name;   // the scenario's name: its output folder and testcase name
-  std::string file;   // the scenario file, as given
+  int64_t index = 0;                 // position in the whole sorted selection (all shards); with --seeds N the
+                                     // scenario's position times N plus the seed's
+  std::string name;                  // the scenario's name: its output folder and testcase name
+  std::string file;                  // the scenario file, as given
+  std::optional<uint64_t> seed;      // the run's seed; none: not known (a file that does not parse)
+  std::vector<MetricValue> metrics;  // kPass, kFail: every expectation's value, file order
   Outcome outcome = Outcome::kError;
   int exit_code = -1;                       // of `hyperdog run`; -1: not run, or killed by a signal
   int signal = 0;                           // the signal that killed the run (a crash), 0: none
@@ -53,8 +67,40 @@ struct SuiteReport {
   double wall_time_s = 0.0;           // first start to last exit (a merge: the shards' sum)
   int shards_merged = 0;              // 0: a suite run; else the number of shard files merged
   double longest_shard_wall_s = 0.0;  // a merge: the slowest shard's wall time
+  int seeds = 0;                      // --seeds N: each scenario N times; 0: once, with its own seed
+  uint64_t seed_base = 1;             // --seed-base: the sweep's seeds are seed_base .. seed_base + seeds - 1
   std::vector<SuiteRow> rows;
 };
+
+/// One expectation's values over a scenario's completed runs.
+struct MetricAggregate {
+  std::string name;    // the expectation's name
+  std::string metric;  // what it measures
+  std::string unit;
+  SampleStats stats;  // over the completed runs that measured a value
+};
+
+/// A scenario's runs in a seed sweep. The metric statistics count only the completed runs
+/// (pass or fail); error, diverged, interrupted and not-run ones are counted here and left out.
+struct ScenarioAggregate {
+  std::string name;
+  int runs = 0;  // rows of this scenario
+  int passed = 0;
+  int failed = 0;
+  int errors = 0;
+  int diverged = 0;
+  int interrupted = 0;
+  int not_run = 0;
+  double pass_rate = 0.0;                // passed / runs
+  std::vector<MetricAggregate> metrics;  // by (name, metric), in the order of their first appearance
+};
+
+/// The rows grouped by scenario name, in the order of their first row.
+std::vector<ScenarioAggregate> aggregate_scenarios(const SuiteReport& r);
+
+/// A row's name in the table, the progress lines and JUnit: the scenario's name, and in a
+/// seed sweep its seed, e.g. "trot_forward[seed=3]".
+std::string run_name(const SuiteReport& r, const SuiteRow& row);
 
 struct SuiteTotals {
   int passed = 0;
@@ -76,11 +122,15 @@ std::string first_reason(const SuiteRow& row);
 
 /// The table (scenario, result, sim time, wall time, x real time, reason) and the
 /// aggregate line: counts, total simulated and wall time, sum of sim time / suite wall time.
+/// A seed sweep adds a table per scenario: runs, passed, pass rate, and each expectation's
+/// n, mean, standard deviation and 95 % confidence interval.
 void print_table(const SuiteReport& r, FILE* out);
 
 /// Writes suite.json (throws SuiteError if the file cannot be written).
 void write_suite_json(const SuiteReport& r, const std::string& path);
-/// Reads a suite.json written by write_suite_json; throws SuiteError naming the file.
+/// Reads a suite.json written by write_suite_json (or by a suite before seed sweeps, format
+/// hyperdog-suite-1: no seeds, no metrics); throws SuiteError naming the file. The per-scenario
+/// aggregates are not read: aggregate_scenarios computes them from the rows.
 SuiteReport read_suite_json(const std::string& path);
 
 }  // namespace hyperdog::sim

@@ -2,6 +2,7 @@
 
 #include "sim/scenario/scenario.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -156,15 +157,21 @@ bool matches(const std::string& pattern, const std::string& name) {
   return p == pattern.size();
 }
 
-Scenario load_scenario(const std::string& path) {
+Scenario load_scenario(const std::string& path, const ScenarioOverrides& overrides) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError(path + ": cannot open the scenario file");
   std::ostringstream text;
   text << in.rdbuf();
-  return parse_scenario(text.str(), path);
+  return parse_scenario(text.str(), path, overrides);
 }
 
-Scenario parse_scenario(const std::string& yaml, const std::string& path) {
+bool parse_seed(std::string_view text, uint64_t& seed) {
+  if (text.empty() || text.size() > 20 || text.find_first_not_of("0123456789") != std::string_view::npos) return false;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), seed);
+  return r.ec == std::errc() && r.ptr == text.data() + text.size();
+}
+
+Scenario parse_scenario(const std::string& yaml, const std::string& path, const ScenarioOverrides& overrides) {
   YAML::Node root;
   try {
     root = YAML::Load(yaml);
@@ -183,6 +190,7 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path) {
     s.name = top.string("name", fs::path(path).stem().string());
     s.description = top.string("description");
     s.seed = top.unsigned_integer("seed", 1);
+    if (overrides.seed) s.seed = *overrides.seed;  // before the terrain, whose rough pieces default to it
     s.duration_s = top.required_number("duration_s");
     s.duration_line = top.take("duration_s").Mark().line + 1;
     if (!(s.duration_s > 0.0)) top.fail("duration_s", "must be positive");

@@ -7,7 +7,9 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sim/expect/expectation.hpp"
@@ -98,10 +100,20 @@ struct Scenario {
   int telemetry_line = 0;
 };
 
+/// Values a caller sets in place of the file's own, applied while the file is parsed, so that
+/// everything derived from them follows (a rough terrain without its own `seed` takes `seed`).
+struct ScenarioOverrides {
+  std::optional<uint64_t> seed;  // replaces the top-level `seed` (the file's value is still checked)
+};
+
 /// Reads and validates a scenario file. Throws ScenarioError.
-Scenario load_scenario(const std::string& path);
+Scenario load_scenario(const std::string& path, const ScenarioOverrides& overrides = {});
 /// Same from text; `path` names it in messages and anchors relative paths.
-Scenario parse_scenario(const std::string& yaml, const std::string& path);
+Scenario parse_scenario(const std::string& yaml, const std::string& path, const ScenarioOverrides& overrides = {});
+
+/// A seed as text (a command line's `--seed`): what the scenario's `seed` accepts, a
+/// non-negative integer of at most 64 bits, here in decimal digits only. False if it is not one.
+bool parse_seed(std::string_view text, uint64_t& seed);
 
 /// Whether `name` matches a `*` pattern.
 bool matches(const std::string& pattern, const std::string& name);

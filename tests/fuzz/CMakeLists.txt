@@ -115,7 +115,7 @@ foreach(ext png csv)
   target_link_libraries(heightfield_${ext}_fuzz PRIVATE hyperdog_scenario)
 endforeach()
 
-hyperdog_fuzzer(suite_json suite_json_fuzz.cpp ${HYPERDOG_ROOT}/sim/app/suite_report.cpp ${HYPERDOG_ROOT}/sim/run/output_file.cpp)
+hyperdog_fuzzer(suite_json suite_json_fuzz.cpp ${HYPERDOG_ROOT}/sim/app/suite_report.cpp ${HYPERDOG_ROOT}/sim/app/sweep_stats.cpp ${HYPERDOG_ROOT}/sim/run/output_file.cpp)
 target_link_libraries(suite_json_fuzz PRIVATE nlohmann_json::nlohmann_json)
 
 hyperdog_fuzzer(link link_fuzz.cpp ${HYPERDOG_ROOT}/firmware/src/link_protocol.cpp)

@@ -77,6 +77,8 @@ hyperdog_sim_test(summary_test run/summary_test.cpp)
 hyperdog_sim_test(divergence_test run/divergence_test.cpp)
 hyperdog_sim_test(suite_report_test app/suite_report_test.cpp)
 target_link_libraries(suite_report_test PRIVATE hyperdog_app)
+hyperdog_sim_test(sweep_stats_test app/sweep_stats_test.cpp)
+target_link_libraries(sweep_stats_test PRIVATE hyperdog_app)
 hyperdog_sim_test(process_pool_test app/process_pool_test.cpp)
 target_link_libraries(process_pool_test PRIVATE hyperdog_app)
 

@@ -176,6 +176,66 @@ TEST(Cli, RunsAreBitIdentical) {
   EXPECT_EQ(read(d / "a" / "telemetry.csv"), read(d / "b" / "telemetry.csv"));
 }
 
+// "seed": N of a run's summary.json.
+std::string seed_line(const fs::path& out) {
+  const std::string s = read(out / "summary.json");
+  const size_t at = s.find("\"seed\": ");
+  return at == std::string::npos ? "" : s.substr(at, s.find(',', at) - at);
+}
+
+TEST(Cli, SeedOverridesTheScenariosSeed) {
+  const fs::path d = temp_dir("seed");
+  // Standing up on the controller: the IMU's noise feeds the attitude loop.
+  const fs::path f = d / "stand.yaml";
+  std::ofstream(f) << "model: " << HYPERDOG_MODEL
+                   << "\nseed: 4\nduration_s: 0.5\ninitial: {drop_m: 0.01}\ngamepad:\n  events:\n"
+                      "    - {t: 0.1, tap: start}\n";
+  const auto run_with = [&](const std::string& out, const std::string& seed) {
+    const Result r = run("run " + f.string() + " --out " + (d / out).string() + seed);
+    EXPECT_EQ(r.code, 0) << out << r.output;
+    return read(d / out / "telemetry.csv");
+  };
+  const std::string own = run_with("own", ""), four = run_with("four", " --seed 4"),
+                    seven = run_with("seven", " --seed 7"), seven_again = run_with("seven_again", " --seed=7");
+  EXPECT_EQ(four, own);  // the scenario's own seed given again
+  EXPECT_EQ(seven, seven_again);
+  EXPECT_NE(seven, own);
+  EXPECT_EQ(seed_line(d / "own"), "\"seed\": 4");
+  EXPECT_EQ(seed_line(d / "seven"), "\"seed\": 7");
+  EXPECT_EQ(run_with("max", " --seed 18446744073709551615").empty(), false);
+  EXPECT_EQ(seed_line(d / "max"), "\"seed\": 18446744073709551615");
+  // Without the servo, IMU and sensor models only the terrain draws from the seed: rough ground
+  // without its own seed follows --seed, with one it does not.
+  for (const char* own_seed : {"", ", seed: 3"}) {
+    const fs::path g = d / "rough.yaml";
+    std::ofstream(g) << "model: {file: " << HYPERDOG_MODEL
+                     << ", actuator_models: false}\nduration_s: 0.3\ninitial: {drop_m: 0.01}\nterrain:\n  pieces:\n"
+                        "    - rough: {amplitude_m: 0.02, size_m: [1, 1], cell_m: 0.05, origin_m: [-0.5, -0.5, 0]"
+                     << own_seed << "}\n";
+    std::string t[2];
+    for (int k = 0; k < 2; ++k) {
+      const fs::path out = d / ("rough" + std::to_string(k));
+      const Result r = run("run " + g.string() + " --out " + out.string() + " --seed " + std::to_string(k + 1));
+      ASSERT_EQ(r.code, 0) << r.output;
+      t[k] = read(out / "telemetry.csv");
+    }
+    if (*own_seed == '\0')
+      EXPECT_NE(t[0], t[1]) << "rough ground without its own seed";
+    else
+      EXPECT_EQ(t[0], t[1]) << "rough ground with its own seed";
+  }
+  // Not a seed: exit code 2 naming the option, before any run.
+  for (const char* bad : {"-1", "x", "1.5", "0x10", "18446744073709551616", "''"}) {
+    const Result r = run("run " + f.string() + " --out " + (d / "bad").string() + " --seed " + bad);
+    EXPECT_EQ(r.code, 2) << bad << r.output;
+    EXPECT_NE(r.output.find("--seed"), std::string::npos) << bad << r.output;
+    EXPECT_FALSE(fs::exists(d / "bad" / "summary.json")) << bad;
+  }
+  const Result message = run("run " + f.string() + " --out " + (d / "bad").string() + " --seed 1.5");
+  EXPECT_NE(message.output.find("'1.5' is not a seed: a non-negative integer below 2^64"), std::string::npos)
+      << message.output;
+}
+
 TEST(Cli, BadScenarioInputExitsTwo) {
   const fs::path d = temp_dir("bad_scenario");
   const std::string model = std::string("model: ") + HYPERDOG_MODEL + "\n";

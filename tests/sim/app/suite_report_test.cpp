@@ -6,10 +6,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -78,6 +80,8 @@ void expect_equal(const SuiteReport& a, const SuiteReport& b) {
   EXPECT_EQ(a.wall_time_s, b.wall_time_s);
   EXPECT_EQ(a.shards_merged, b.shards_merged);
   EXPECT_EQ(a.longest_shard_wall_s, b.longest_shard_wall_s);
+  EXPECT_EQ(a.seeds, b.seeds);
+  EXPECT_EQ(a.seed_base, b.seed_base);
   ASSERT_EQ(a.rows.size(), b.rows.size());
   for (size_t i = 0; i < a.rows.size(); ++i) {
     SCOPED_TRACE("row " + std::to_string(i));
@@ -97,6 +101,15 @@ void expect_equal(const SuiteReport& a, const SuiteReport& b) {
     }
     EXPECT_EQ(x.error, y.error);
     EXPECT_EQ(x.log_tail, y.log_tail);
+    EXPECT_EQ(x.seed, y.seed);
+    ASSERT_EQ(x.metrics.size(), y.metrics.size());
+    for (size_t k = 0; k < x.metrics.size(); ++k) {
+      EXPECT_EQ(x.metrics[k].name, y.metrics[k].name);
+      EXPECT_EQ(x.metrics[k].metric, y.metrics[k].metric);
+      EXPECT_EQ(x.metrics[k].unit, y.metrics[k].unit);
+      EXPECT_TRUE(x.metrics[k].value == y.metrics[k].value ||
+                  (std::isnan(x.metrics[k].value) && std::isnan(y.metrics[k].value)));
+    }
   }
 }
 
@@ -135,9 +148,9 @@ TEST(SuiteJson, NumbersAndLayout) {
   write_suite_json(report_with("x"), path);
   const std::string text = read(path);
   const std::string start =
-      "{\n  \"format\": \"hyperdog-suite-1\",\n  \"shard\": {\n    \"index\": 2,\n    \"count\": 3\n"
+      "{\n  \"format\": \"hyperdog-suite-2\",\n  \"shard\": {\n    \"index\": 2,\n    \"count\": 3\n"
       "  },\n  \"selection_size\": 7,\n  \"jobs\": 2,\n  \"shards_merged\": 0,\n"
-      "  \"longest_shard_wall_s\": 0,\n  \"results\": [\n    {\n      \"index\": 1,\n";
+      "  \"longest_shard_wall_s\": 0,\n  \"seeds\": null,\n  \"results\": [\n    {\n      \"index\": 1,\n";
   EXPECT_EQ(text.substr(0, start.size()), start);
   for (const char* line :
        {"\"sim_time_s\": 6,", "\"wall_time_s\": 0.3125,", "\"failures\": [],", "\"exit_code\": -1,", "\"signal\": 11,",
@@ -277,7 +290,7 @@ TEST(SuiteJson, MissingAndMalformedFiles) {
   } catch (const SuiteError& e) {
     EXPECT_EQ(std::string(e.what()), (d / "none.json").string() + ": not found (no suite.json: did that shard run?)");
   }
-  std::ofstream(d / "bad.json") << "{\"format\": \"hyperdog-suite-1\", ";
+  std::ofstream(d / "bad.json") << "{\"format\": \"hyperdog-suite-2\", ";
   try {
     read_suite_json((d / "bad.json").string());
     FAIL();
@@ -292,6 +305,159 @@ TEST(SuiteJson, MissingAndMalformedFiles) {
     EXPECT_EQ(std::string(e.what()),
               (d / "array.json").string() + ": must be an object (not a suite.json written by `hyperdog suite`?)");
   }
+}
+
+// A seed sweep's shard: seeds 7..9 of two scenarios, with their expectations' values.
+SuiteReport sweep_report() {
+  SuiteReport r = report_with("x");
+  r.seeds = 3;
+  r.seed_base = 7;
+  r.selection_size = 6;
+  r.shard_count = 1;
+  r.shard_index = 1;
+  r.rows.resize(1);
+  r.rows[0].metrics = {{"walks", "distance", "m", 0.75}, {"level", "max_tilt", "deg", 2.5}};
+  for (int k = 0; k < 3; ++k) {
+    SuiteRow row = r.rows[0];
+    row.index = k;
+    row.name = "trot";
+    row.seed = 7 + k;
+    row.metrics[0].value = 0.75 + 0.25 * k;
+    if (k == 1) {
+      row.outcome = Outcome::kFail;
+      row.exit_code = 1;
+      row.failures = {{"level", "tilt 9 deg > 8 deg"}};
+      row.metrics[1].value = std::numeric_limits<double>::quiet_NaN();  // none measured: null
+    }
+    r.rows.push_back(row);
+  }
+  SuiteRow bad = r.rows[0];
+  bad.index = 3;
+  bad.name = "broken";
+  bad.outcome = Outcome::kError;
+  bad.exit_code = -1;
+  bad.seed = 7;
+  bad.metrics.clear();
+  bad.error = "broken.yaml:3: unknown key";
+  r.rows.erase(r.rows.begin());
+  r.rows.push_back(bad);
+  return r;
+}
+
+TEST(SuiteJson, SweepRowsKeepTheirSeedsAndValuesAndEachScenarioItsStatistics) {
+  const fs::path d = temp_dir("sweep");
+  const std::string path = (d / "suite.json").string();
+  const SuiteReport r = sweep_report();
+  write_suite_json(r, path);
+  expect_equal(read_suite_json(path), r);
+  write_suite_json(read_suite_json(path), (d / "again.json").string());
+  EXPECT_EQ(read(d / "again.json"), read(path));
+  const nlohmann::json j = nlohmann::json::parse(read(path));
+  EXPECT_EQ(j["seeds"], nlohmann::json::parse(R"({"count": 3, "base": 7})"));
+  EXPECT_EQ(j["results"][1]["seed"], 8);
+  EXPECT_TRUE(j["results"][1]["metrics"][1]["value"].is_null());
+  ASSERT_EQ(j["scenarios"].size(), 2u);
+  const nlohmann::json& trot = j["scenarios"][0];
+  EXPECT_EQ(trot["name"], "trot");
+  EXPECT_EQ(trot["runs"], 3);
+  EXPECT_EQ(trot["passed"], 2);
+  EXPECT_EQ(trot["failed"], 1);
+  EXPECT_DOUBLE_EQ(trot["pass_rate"].get<double>(), 2.0 / 3.0);
+  // distance 0.75, 1, 1.25: mean 1, sd 0.25, half width t(0.975, 2) 0.25 / sqrt(3) = 0.621034.
+  const nlohmann::json& walks = trot["metrics"][0];
+  EXPECT_EQ(walks["n"], 3);
+  EXPECT_EQ(walks["mean"], 1);
+  EXPECT_DOUBLE_EQ(walks["sd"].get<double>(), 0.25);
+  EXPECT_NEAR(walks["ci95"][0].get<double>(), 1 - 0.621034, 1e-6);
+  EXPECT_NEAR(walks["ci95"][1].get<double>(), 1 + 0.621034, 1e-6);
+  // tilt measured twice, both 2.5: no spread.
+  EXPECT_EQ(trot["metrics"][1]["n"], 2);
+  EXPECT_EQ(trot["metrics"][1]["sd"], 0);
+  const nlohmann::json& broken = j["scenarios"][1];
+  EXPECT_EQ(broken["errors"], 1);
+  EXPECT_EQ(broken["pass_rate"], 0);
+  EXPECT_TRUE(broken["metrics"].empty());
+  // The table: each run with its seed, then the scenarios' statistics.
+  char* buf = nullptr;
+  size_t size = 0;
+  FILE* out = open_memstream(&buf, &size);
+  print_table(r, out);
+  std::fclose(out);
+  const std::string table(buf, size);
+  std::free(buf);
+  for (const char* line : {"trot[seed=8]    FAIL ", "broken[seed=7]  ERROR", "per scenario, seeds 7..9",
+                           "trot          3      2      0.67  -", "broken        1      0      0.00  1 error",
+                           "  walks (distance [m]): n 3, mean 1, sd 0.25, 95 % CI [0.378966, 1.62103]",
+                           "  level (max_tilt [deg]): n 2, mean 2.5, sd 0, 95 % CI [2.5, 2.5]"})
+    EXPECT_NE(table.find(line), std::string::npos) << line << "\n" << table;
+}
+
+TEST(SuiteJson, AFileOfTheFormatBeforeSweepsStillReads) {
+  const fs::path d = temp_dir("format1");
+  const std::string path = (d / "suite.json").string();
+  write_suite_json(report_with("x"), path);
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(read(path));
+  j["format"] = "hyperdog-suite-1";
+  j.erase("seeds");
+  j.erase("scenarios");
+  for (auto& row : j["results"]) {
+    row.erase("seed");
+    row.erase("metrics");
+  }
+  std::ofstream(path, std::ios::trunc) << j.dump(2);
+  const SuiteReport r = read_suite_json(path);
+  EXPECT_EQ(r.seeds, 0);
+  ASSERT_EQ(r.rows.size(), 3u);
+  EXPECT_FALSE(r.rows[0].seed);
+  EXPECT_TRUE(r.rows[0].metrics.empty());
+  // The same file labelled with the current format lacks its keys.
+  j["format"] = "hyperdog-suite-2";
+  std::ofstream(path, std::ios::trunc) << j.dump(2);
+  try {
+    read_suite_json(path);
+    FAIL();
+  } catch (const SuiteError& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": seeds: missing (not a suite.json written by `hyperdog suite`?)");
+  }
+}
+
+// The error of reading sweep_report()'s suite.json changed by `edit`.
+template <class Edit>
+std::string sweep_error(Edit edit) {
+  const fs::path d = temp_dir("sweep_strict");
+  const std::string path = (d / "suite.json").string();
+  write_suite_json(sweep_report(), path);
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(read(path));
+  edit(j);
+  std::ofstream(path, std::ios::trunc) << j.dump(2);
+  try {
+    read_suite_json(path);
+  } catch (const SuiteError& e) {
+    const std::string what = e.what();
+    return what.substr(path.size() + 2, what.find(" (not a suite.json") - path.size() - 2);
+  }
+  return "no error";
+}
+
+TEST(SuiteJson, SweepFieldsAreStrict) {
+  using J = nlohmann::ordered_json;
+  EXPECT_EQ(sweep_error([](J& j) { j["results"][0]["seed"] = 6; }),
+            "results[0].seed: must be one of the sweep's seeds");
+  EXPECT_EQ(sweep_error([](J& j) { j["results"][0]["seed"] = 10; }),
+            "results[0].seed: must be one of the sweep's seeds");
+  EXPECT_EQ(sweep_error([](J& j) { j["results"][0]["seed"] = nullptr; }),
+            "results[0].seed: must be one of the sweep's seeds");
+  EXPECT_EQ(sweep_error([](J& j) { j["results"][0]["seed"] = -1; }), "results[0].seed: must be a non-negative integer");
+  EXPECT_EQ(sweep_error([](J& j) { j["results"][0].erase("seed"); }), "results[0].seed: missing");
+  EXPECT_EQ(sweep_error([](J& j) { j["results"][0]["metrics"][0]["value"] = "1"; }),
+            "results[0].metrics[0].value: must be a number or null");
+  EXPECT_EQ(sweep_error([](J& j) { j["results"][0]["metrics"][0].erase("unit"); }),
+            "results[0].metrics[0].unit: missing");
+  EXPECT_EQ(sweep_error([](J& j) { j["seeds"]["count"] = 0; }), "seeds.count: must be at least 1");
+  EXPECT_EQ(sweep_error([](J& j) { j["seeds"]["base"] = 18446744073709551615ull; }),
+            "seeds.base: base + count - 1 must fit 64 bits");
+  EXPECT_EQ(sweep_error([](J& j) { j.erase("scenarios"); }), "scenarios: missing");
+  EXPECT_EQ(sweep_error([](J&) {}), "no error");
 }
 
 }  // namespace

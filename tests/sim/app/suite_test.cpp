@@ -10,6 +10,7 @@
 #include <array>
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -330,6 +331,202 @@ TEST_F(SuiteRuns, MergeRejectsMissingDuplicatedForeignOrCorruptShards) {
     EXPECT_TRUE(has(r.err, "error: ") && has(r.err, message)) << message << " in: " << r.err;
   }
   EXPECT_EQ(hyperdog("merge").code, 2);
+}
+
+// ---------------------------------------------------------------------------------------
+// Seed sweeps: three short scenarios with seeds 1..3 (9 runs), the same command again, and in
+// two shards merged. stand_tilt's expectation on its final heading passes for seeds 1 and 3 only.
+class SeedSweep : public testing::Test {
+ protected:
+  static const fs::path& dir() {
+    static const fs::path d = temp_dir("sweep_" + std::to_string(getpid()));
+    return d;
+  }
+  static const Result& suite(const std::string& run) {
+    static std::map<std::string, Result> done;
+    const std::string d = dir().string();
+    const std::map<std::string, std::string> args = {
+        {"sweep", "--seeds 3 --jobs 2 --out " + d + "/sweep --junit " + d + "/sweep.xml"},
+        {"again", "--seeds 3 --jobs 2 --out " + d + "/again --junit " + d + "/again.xml"},
+        {"s1", "--seeds 3 --shard 1/2 --jobs 2 --out " + d + "/s1"},
+        {"s2", "--seeds 3 --shard 2/2 --jobs 2 --out " + d + "/s2"},
+    };
+    const std::string inputs =
+        kScenarios + "/zz_drop.yaml " + kScenarios + "/trot_short.yaml " + kScenarios + "/sweep/stand_tilt.yaml";
+    if (!done.count(run)) done[run] = hyperdog("suite " + inputs + " " + args.at(run));
+    return done.at(run);
+  }
+  // "name/seed-s" -> hash of its telemetry.csv, for every run under a sweep's --out.
+  static std::map<std::string, uint64_t> hashes(const fs::path& out) {
+    std::map<std::string, uint64_t> h;
+    for (const fs::directory_entry& scenario : fs::directory_iterator(out)) {
+      if (!scenario.is_directory()) continue;
+      for (const auto& [name, hash] : telemetry_hashes(scenario.path()))
+        h[scenario.path().filename().string() + "/" + name] = hash;
+    }
+    return h;
+  }
+  static void TearDownTestSuite() {
+    if (!testing::UnitTest::GetInstance()->current_test_suite()->Failed()) fs::remove_all(dir());
+  }
+};
+
+TEST_F(SeedSweep, EveryScenarioRunsWithEachSeedIntoItsOwnFolder) {
+  const Result& r = suite("sweep");
+  ASSERT_EQ(r.code, 1) << r.out << r.err;  // stand_tilt[seed=2] fails
+  EXPECT_TRUE(has(r.err, "suite: 9 runs (seeds 1..3 of every scenario), 2 jobs")) << r.err;
+  EXPECT_TRUE(std::regex_search(r.err, std::regex("PASS +trot_short\\[seed=2\\] +2\\.0 s in"))) << r.err;
+  EXPECT_TRUE(has(r.out, "8 passed, 1 failed, 0 errors of 9; 12.00 s simulated")) << r.out;
+  // The runs in order: scenario by scenario, seed by seed.
+  size_t at = 0;
+  for (const char* n : {"drop_seed2[seed=1]", "drop_seed2[seed=2]", "drop_seed2[seed=3]", "stand_tilt[seed=1]",
+                        "stand_tilt[seed=2]  FAIL", "trot_short[seed=3]", "per scenario, seeds 1..3"}) {
+    const size_t p = r.out.find(n, at);
+    ASSERT_NE(p, std::string::npos) << n << r.out;
+    at = p;
+  }
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("\\ntrot_short +3 +3 +1\\.00  -\\n"))) << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("\\nstand_tilt +3 +2 +0\\.67  -\\n"))) << r.out;
+  for (const char* n : {"drop_seed2", "stand_tilt", "trot_short"})
+    for (int seed = 1; seed <= 3; ++seed)
+      for (const char* f : {"summary.json", "telemetry.csv", "run.log"})
+        EXPECT_TRUE(fs::exists(dir() / "sweep" / n / ("seed-" + std::to_string(seed)) / f)) << n << seed << f;
+  // Each summary has the seed it ran with, whatever the file says (drop_seed2's is 2).
+  const nlohmann::json s3 = nlohmann::json::parse(read(dir() / "sweep" / "drop_seed2" / "seed-3" / "summary.json"));
+  EXPECT_EQ(s3["seed"], 3);
+  EXPECT_TRUE(has(read(dir() / "sweep" / "drop_seed2" / "seed-3" / "run.log"), " --seed 3\n"));
+  // suite.json: every run with its seed and values, and each scenario's statistics.
+  const nlohmann::json j = nlohmann::json::parse(read(dir() / "sweep" / "suite.json"));
+  EXPECT_EQ(j["seeds"]["count"], 3);
+  EXPECT_EQ(j["seeds"]["base"], 1);
+  ASSERT_EQ(j["results"].size(), 9u);
+  EXPECT_EQ(j["results"][4]["name"], "stand_tilt");
+  EXPECT_EQ(j["results"][4]["seed"], 2);
+  EXPECT_EQ(j["results"][4]["index"], 4);
+  EXPECT_EQ(j["results"][4]["result"], "fail");
+  ASSERT_EQ(j["scenarios"].size(), 3u);
+  EXPECT_EQ(j["scenarios"][2]["name"], "trot_short");
+  EXPECT_EQ(j["scenarios"][2]["runs"], 3);
+  EXPECT_EQ(j["scenarios"][2]["pass_rate"], 1);
+  // stand_tilt: 2 of 3 passed; its final heading's statistics computed here from the three
+  // summaries (sd over n - 1, t(0.975, 2) = 4.302653) equal the suite's.
+  const nlohmann::json& tilt = j["scenarios"][1];
+  EXPECT_EQ(tilt["runs"], 3);
+  EXPECT_EQ(tilt["passed"], 2);
+  EXPECT_EQ(tilt["failed"], 1);
+  EXPECT_DOUBLE_EQ(tilt["pass_rate"].get<double>(), 2.0 / 3.0);
+  double yaw[3];
+  for (int seed = 1; seed <= 3; ++seed) {
+    const nlohmann::json s =
+        nlohmann::json::parse(read(dir() / "sweep" / "stand_tilt" / ("seed-" + std::to_string(seed)) / "summary.json"));
+    yaw[seed - 1] = s["expectations"][1]["value"].get<double>();
+    EXPECT_EQ(s["expectations"][1]["passed"], seed != 2) << seed;
+  }
+  const double mean = (yaw[0] + yaw[1] + yaw[2]) / 3;
+  const double sd = std::sqrt(
+      ((yaw[0] - mean) * (yaw[0] - mean) + (yaw[1] - mean) * (yaw[1] - mean) + (yaw[2] - mean) * (yaw[2] - mean)) / 2);
+  const nlohmann::json& heading = tilt["metrics"][1];
+  EXPECT_EQ(heading["name"], "signal");
+  EXPECT_EQ(heading["metric"], "final yaw_deg");
+  EXPECT_EQ(heading["unit"], "deg");
+  EXPECT_EQ(heading["n"], 3);
+  EXPECT_NEAR(heading["mean"].get<double>(), mean, 1e-15);
+  EXPECT_NEAR(heading["sd"].get<double>(), sd, 1e-15);
+  EXPECT_NEAR(heading["ci95"][0].get<double>(), mean - 4.302653 * sd / std::sqrt(3.0), 1e-6 * sd);
+  EXPECT_NEAR(heading["ci95"][1].get<double>(), mean + 4.302653 * sd / std::sqrt(3.0), 1e-6 * sd);
+  // JUnit: one testcase per (scenario, seed).
+  const Junit x = read_junit(dir() / "sweep.xml");
+  ASSERT_TRUE(x.parsed);
+  EXPECT_EQ(x.tests, 9);
+  EXPECT_EQ(x.failures, 1);
+  ASSERT_EQ(x.cases.size(), 9u);
+  EXPECT_EQ(x.cases[0].name, "drop_seed2[seed=1]");
+  EXPECT_EQ(x.cases[4].name, "stand_tilt[seed=2]");
+  EXPECT_EQ(x.cases[4].result, "failure");
+  EXPECT_EQ(x.cases[8].name, "trot_short[seed=3]");
+}
+
+TEST_F(SeedSweep, SameSeedsSameBitsAndAggregatesAnotherSeedOtherTelemetry) {
+  for (const char* run : {"sweep", "again"}) ASSERT_EQ(suite(run).code, 1) << run << suite(run).err;
+  const auto h = hashes(dir() / "sweep");
+  ASSERT_EQ(h.size(), 9u);
+  EXPECT_EQ(hashes(dir() / "again"), h);
+  // The same aggregates, number for number (the JSON text of every scenario's statistics).
+  const nlohmann::json a = nlohmann::json::parse(read(dir() / "sweep" / "suite.json"));
+  const nlohmann::json b = nlohmann::json::parse(read(dir() / "again" / "suite.json"));
+  EXPECT_EQ(a["scenarios"].dump(), b["scenarios"].dump());
+  EXPECT_FALSE(a["scenarios"][1]["metrics"].empty());
+  EXPECT_EQ(without_times(read(dir() / "sweep.xml")), without_times(read(dir() / "again.xml")));
+  // Another seed, other noise: other telemetry; a run's own seed gives the unswept run's bits.
+  EXPECT_NE(h.at("trot_short/seed-1"), h.at("trot_short/seed-2"));
+  EXPECT_NE(h.at("stand_tilt/seed-1"), h.at("stand_tilt/seed-3"));
+  const Result own = hyperdog("run " + kScenarios + "/zz_drop.yaml --out " + (dir() / "own").string());
+  ASSERT_EQ(own.code, 0) << own.err;
+  EXPECT_EQ(hash_of(dir() / "own" / "telemetry.csv"), h.at("drop_seed2/seed-2"));
+  EXPECT_NE(hash_of(dir() / "own" / "telemetry.csv"), h.at("drop_seed2/seed-1"));
+}
+
+TEST_F(SeedSweep, ShardsSplitTheRunsAndMergeToTheSweep) {
+  ASSERT_EQ(suite("sweep").code, 1) << suite("sweep").err;
+  ASSERT_EQ(suite("s1").code, 1) << suite("s1").err;  // stand_tilt[seed=2], run 4
+  ASSERT_EQ(suite("s2").code, 0) << suite("s2").err;
+  // Runs i with i % 2 == K - 1: shard 1 has 5 of the 9, drop_seed2's seeds 1 and 3 among them.
+  EXPECT_TRUE(has(suite("s1").err, "suite: 5 runs (seeds 1..3 of every scenario) (shard 1/2 of 9), 2 jobs"))
+      << suite("s1").err;
+  EXPECT_TRUE(has(suite("s1").out, "drop_seed2[seed=3]") && !has(suite("s1").out, "drop_seed2[seed=2]"));
+  auto shards = hashes(dir() / "s1");
+  shards.merge(hashes(dir() / "s2"));
+  EXPECT_EQ(shards, hashes(dir() / "sweep"));
+  const std::string d = dir().string();
+  const Result m = hyperdog("merge " + d + "/s2 " + d + "/s1 --junit " + d + "/merged.xml --out " + d + "/merged");
+  ASSERT_EQ(m.code, 1) << m.out << m.err;
+  EXPECT_EQ(without_times(read(dir() / "merged.xml")), without_times(read(dir() / "sweep.xml")));
+  const nlohmann::json merged = nlohmann::json::parse(read(dir() / "merged" / "suite.json"));
+  const nlohmann::json single = nlohmann::json::parse(read(dir() / "sweep" / "suite.json"));
+  EXPECT_EQ(merged["scenarios"].dump(), single["scenarios"].dump());
+  EXPECT_TRUE(has(m.out, "per scenario, seeds 1..3")) << m.out;
+  // A shard of the sweep with a shard of an unswept suite, or of other seeds: refused.
+  const Result plain = hyperdog("suite " + kScenarios + "/hold_short.yaml --shard 2/2 --out " + d + "/plain");
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  const Result mixed = hyperdog("merge " + d + "/s1 " + d + "/plain");
+  EXPECT_EQ(mixed.code, 2);
+  EXPECT_TRUE(has(mixed.err, "are not shards of the same suite")) << mixed.err;
+  nlohmann::json other = nlohmann::json::parse(read(dir() / "s2" / "suite.json"));
+  other["seeds"]["base"] = 2;
+  for (auto& row : other["results"]) row["seed"] = row["seed"].get<int>() + 1;
+  fs::create_directories(dir() / "other");
+  std::ofstream(dir() / "other" / "suite.json") << other.dump(2);
+  const Result foreign = hyperdog("merge " + d + "/s1 " + d + "/other");
+  EXPECT_EQ(foreign.code, 2);
+  EXPECT_TRUE(has(foreign.err, "(seeds 2..4) and ") &&
+              has(foreign.err, "(seeds 1..3) are not shards of the same suite"))
+      << foreign.err;
+}
+
+TEST(Suite, BadSeedArgumentsExitTwoBeforeAnyRun) {
+  const fs::path d = temp_dir("bad_seeds");
+  write_scenario(d / "a.yaml", 0.1);
+  const std::pair<std::string, std::string> cases[] = {
+      {"--seeds 0", "--seeds"},
+      {"--seeds -2", "--seeds"},
+      {"--seeds many", "--seeds"},
+      {"--seeds 1000001", "--seeds"},
+      {"--seed-base 5", "--seed-base requires --seeds"},
+      {"--seeds 2 --seed-base -1", "--seed-base '-1': not a seed"},
+      {"--seeds 2 --seed-base 1.5", "--seed-base '1.5': not a seed"},
+      {"--seeds 2 --seed-base 18446744073709551615", "the last seed would not fit 64 bits"},
+  };
+  for (const auto& [args, message] : cases) {
+    const Result r = hyperdog("suite " + (d / "a.yaml").string() + " " + args + " --out " + (d / "out").string());
+    EXPECT_EQ(r.code, 2) << args << r.out << r.err;
+    EXPECT_TRUE(has(r.err, message)) << message << " in: " << r.err;
+    EXPECT_FALSE(fs::exists(d / "out" / "a")) << args;
+  }
+  // The largest base that fits runs.
+  const Result top = hyperdog("suite " + (d / "a.yaml").string() +
+                              " --seeds 2 --seed-base 18446744073709551614 --out " + (d / "out").string());
+  EXPECT_EQ(top.code, 0) << top.err;
+  EXPECT_TRUE(fs::exists(d / "out" / "a" / "seed-18446744073709551615" / "telemetry.csv"));
 }
 
 // ---------------------------------------------------------------------------------------

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "sim/physics/world.hpp"
@@ -234,6 +235,48 @@ TEST(TerrainYaml, DemoScenarioFileLoadsAndBuilds) {
   EXPECT_EQ(s.terrain.grids.size(), 2u);
   World w;
   EXPECT_NO_THROW(w.add_terrain(s.terrain));
+}
+
+}  // namespace
+}  // namespace hyperdog::sim
+
+namespace hyperdog::sim {
+namespace {
+
+// A scenario with `seed: 4` and one rough patch, with its own seed or without.
+Scenario rough_with(const std::string& rough_seed, std::optional<uint64_t> override_seed) {
+  ScenarioOverrides o;
+  o.seed = override_seed;
+  return parse_scenario("name: t\nseed: 4\nduration_s: 1\nmodel: " + std::string(HYPERDOG_MODEL) +
+                            "\nterrain:\n  pieces:\n    - rough: {amplitude_m: 0.02, cell_m: 0.05, size_m: [1, 0.5]" +
+                            rough_seed + "}\n",
+                        kPath, o);
+}
+
+TEST(TerrainYaml, RoughGroundWithoutItsOwnSeedFollowsAnOverriddenScenarioSeed) {
+  // Without its own seed: the scenario's, or the one that overrides it (as `run --seed`).
+  const Scenario own = rough_with("", std::nullopt), same = rough_with("", 4), other = rough_with("", 5);
+  EXPECT_EQ(own.seed, 4u);
+  EXPECT_EQ(other.seed, 5u);
+  ASSERT_EQ(own.terrain.grids.size(), 1u);
+  EXPECT_EQ(own.terrain.grids[0].heights_m, same.terrain.grids[0].heights_m);
+  EXPECT_NE(own.terrain.grids[0].heights_m, other.terrain.grids[0].heights_m);
+  // With its own seed: the same ground whatever the scenario's seed.
+  const Scenario fixed = rough_with(", seed: 3", std::nullopt), fixed_other = rough_with(", seed: 3", 5);
+  EXPECT_EQ(fixed_other.seed, 5u);
+  EXPECT_EQ(fixed.terrain.grids[0].heights_m, fixed_other.terrain.grids[0].heights_m);
+  EXPECT_NE(fixed.terrain.grids[0].heights_m, own.terrain.grids[0].heights_m);
+}
+
+TEST(Scenario, SeedTextIsADecimalIntegerOfAtMost64Bits) {
+  uint64_t s = 0;
+  EXPECT_TRUE(parse_seed("0", s));
+  EXPECT_EQ(s, 0u);
+  EXPECT_TRUE(parse_seed("18446744073709551615", s));
+  EXPECT_EQ(s, 18446744073709551615ull);
+  for (const char* bad :
+       {"", "-1", "+1", "1.5", "1e3", "0x10", " 1", "1 ", "abc", "18446744073709551616", "999999999999999999999"})
+    EXPECT_FALSE(parse_seed(bad, s)) << bad;
 }
 
 }  // namespace
