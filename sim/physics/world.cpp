@@ -307,6 +307,7 @@ struct Robot::Impl {
   std::vector<NearLimitConstraint*> limit;     // per ModelSpec joint, null without limits
   std::vector<Eigen::Vector3d> contact_force;  // per body, last step [N]
   std::vector<char> contact;                   // per body, last step
+  std::vector<double> penetration;             // per body, last step, deepest [m]
   // Scratch for forward kinematics, sized once.
   mutable std::vector<btVector3> scratch_omega, scratch_vel;  // per body, local frames
   mutable btAlignedObjectArray<btQuaternion> scratch_q;
@@ -431,6 +432,7 @@ Robot::Robot(const ModelSpec& model, World& world, bool fixed_base) : model_(mod
   r.scratch_vel.resize(r.bodies.size());
   r.contact_force.assign(r.bodies.size(), Eigen::Vector3d::Zero());
   r.contact.assign(r.bodies.size(), 0);
+  r.penetration.assign(r.bodies.size(), 0.0);
 }
 
 Robot::~Robot() {
@@ -553,6 +555,7 @@ void World::step() {
     Robot::Impl& r = *robot->impl_;
     std::fill(r.contact_force.begin(), r.contact_force.end(), Eigen::Vector3d::Zero());
     std::fill(r.contact.begin(), r.contact.end(), 0);
+    std::fill(r.penetration.begin(), r.penetration.end(), 0.0);
     for (int i = 0; i < d.getNumManifolds(); ++i) {
       const btPersistentManifold* pm = d.getManifoldByIndexInternal(i);
       for (int side = 0; side < 2; ++side) {
@@ -562,6 +565,7 @@ void World::step() {
         const double sign = side == 0 ? 1.0 : -1.0;  // the normal points from body1 to body0
         for (int p = 0; p < pm->getNumContacts(); ++p) {
           const btManifoldPoint& pt = pm->getContactPoint(p);
+          r.penetration[body] = std::max(r.penetration[body], -static_cast<double>(pt.getDistance()));
           if (pt.getDistance() > 0.0 && pt.m_appliedImpulse == 0.0) continue;
           const btVector3 impulse = pt.m_normalWorldOnB * pt.m_appliedImpulse +
                                     pt.m_lateralFrictionDir1 * pt.m_appliedImpulseLateral1 +
@@ -674,6 +678,40 @@ Eigen::Vector3d Robot::contact_force(int link) const {
 }
 bool Robot::in_contact(int link) const {
   return impl_->contact[impl_->body_of_link[link]] != 0;
+}
+double Robot::contact_penetration_m(int link) const {
+  return impl_->penetration[impl_->body_of_link[link]];
+}
+
+double Robot::kinetic_energy_J() const {
+  // Bullet's rates per body in its principal COM frame: 1/2 m v.v + 1/2 sum I_k w_k^2.
+  const Impl& r = *impl_;
+  btMultiBody& mb = *r.mb;
+  mb.compTreeLinkVelocities(r.scratch_omega.data(), r.scratch_vel.data());
+  double e = 0.0;
+  for (size_t b = 0; b < r.bodies.size(); ++b) {
+    const int li = r.link_index(static_cast<int>(b));
+    const double mass = li < 0 ? mb.getBaseMass() : mb.getLinkMass(li);
+    const btVector3& inertia = li < 0 ? mb.getBaseInertia() : mb.getLinkInertia(li);
+    const btVector3& w = r.scratch_omega[b];
+    e += 0.5 * mass * r.scratch_vel[b].length2() +
+         0.5 * (inertia.x() * w.x() * w.x() + inertia.y() * w.y() * w.y() + inertia.z() * w.z() * w.z());
+  }
+  return e;
+}
+
+double Robot::potential_energy_J() const {
+  const Impl& r = *impl_;
+  btMultiBody& mb = *r.mb;
+  const btVector3 g = r.world->getGravity();
+  double e = -mb.getBaseMass() * g.dot(mb.getBaseWorldTransform().getOrigin());
+  if (!r.links_current) {
+    mb.forwardKinematics(r.scratch_q, r.scratch_m);
+    r.links_current = true;
+  }
+  for (int li = 0; li < mb.getNumLinks(); ++li)
+    e -= mb.getLinkMass(li) * g.dot(mb.getLink(li).m_cachedWorldTransform.getOrigin());
+  return e;
 }
 
 }  // namespace hyperdog::sim

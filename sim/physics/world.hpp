@@ -75,6 +75,16 @@ class Robot {
   Eigen::Vector3d contact_force(int link) const;
   /// Whether the link's body touched anything during the last step.
   bool in_contact(int link) const;
+  /// Deepest penetration [m] of the link's body into anything it touched in the last step, as
+  /// that step's collision detection measured it (at the start of the step); 0 when none.
+  double contact_penetration_m(int link) const;
+
+  /// Kinetic energy [J] of the robot: each body's COM translation and its rotation with its
+  /// inertia (fixed-joint children merged into their body).
+  double kinetic_energy_J() const;
+  /// Gravitational potential energy [J] of the robot: -m g . p_com summed over the bodies
+  /// (world gravity; zero with every COM at the world origin).
+  double potential_energy_J() const;
 
   ~Robot();
 

@@ -183,10 +183,22 @@ void DisturbancePlayer::play_events(int64_t step) {
 void DisturbancePlayer::apply_pushes() {
   // Each active push at its base-frame point, moved with the base (next step only).
   const Eigen::Isometry3d base = robot_.base_pose();
+  pushed_from_ = base;
   for (int i : active_pushes_) {
     const PushForce& p = push_force_[i];
     robot_.add_link_force(-1, p.force_world_N, base * p.point_base_m);
   }
+}
+
+double DisturbancePlayer::push_work_J() const {
+  if (!pushed_) return 0.0;
+  const Eigen::Isometry3d base = robot_.base_pose();
+  double work = 0.0;
+  for (int i : active_pushes_) {
+    const PushForce& p = push_force_[i];
+    work += p.force_world_N.dot(base * p.point_base_m - pushed_from_ * p.point_base_m);
+  }
+  return work;
 }
 
 }  // namespace hyperdog::sim

@@ -40,8 +40,12 @@ class DisturbancePlayer {
   /// increasing order. Allocates nothing.
   void before_step(int64_t step) {
     if (next_event_ < events_.size() && events_[next_event_].step <= step) play_events(step);
-    if (!active_pushes_.empty()) apply_pushes();
+    pushed_ = !active_pushes_.empty();
+    if (pushed_) apply_pushes();
   }
+  /// After the step: the work [J] the pushes did on the robot in it, each force times the
+  /// displacement of its point (moving with the base) over the step; 0 without a push.
+  double push_work_J() const;
 
  private:
   enum class EventType { kPushStart, kPushEnd, kFriction, kServoFault, kImuFault };
@@ -63,10 +67,12 @@ class DisturbancePlayer {
   World& world_;
   Robot& robot_;
   HyperdogTwin* twin_;
-  std::vector<PushForce> push_force_;  // per push
-  std::vector<Event> events_;          // by step, file order within a step
-  size_t next_event_ = 0;              // first event not yet played
-  std::vector<int> active_pushes_;     // pushes acting now (capacity: every push)
+  std::vector<PushForce> push_force_;                              // per push
+  std::vector<Event> events_;                                      // by step, file order within a step
+  size_t next_event_ = 0;                                          // first event not yet played
+  std::vector<int> active_pushes_;                                 // pushes acting now (capacity: every push)
+  bool pushed_ = false;                                            // pushes acted in the last step
+  Eigen::Isometry3d pushed_from_ = Eigen::Isometry3d::Identity();  // base pose they were applied at
 };
 
 }  // namespace hyperdog::sim

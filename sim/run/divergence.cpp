@@ -1,4 +1,5 @@
-// The divergence checker: non-finite values first (a NaN fails every comparison), then speeds.
+// The divergence checker: non-finite values first (a NaN fails every comparison), then speeds,
+// penetration and the energy balance of the step.
 
 #include "sim/run/divergence.hpp"
 
@@ -60,6 +61,22 @@ DivergenceChecker::DivergenceChecker(const ModelSpec& model, const TwinSpec* twi
     links_.push_back(l);
     link_names_.push_back(model.links[static_cast<size_t>(l)].name);
   }
+  // Bodies: the root link and each link behind a moving joint.
+  for (size_t l = 0; l < model.links.size(); ++l) {
+    const int pj = model.links[l].parent_joint;
+    if (pj >= 0 && model.joints[static_cast<size_t>(pj)].type == JointType::kFixed) continue;
+    bodies_.push_back(static_cast<int>(l));
+    body_names_.push_back(model.links[l].name);
+  }
+  // Penetration: as given, else the deepest a paw spring travels, else the fixed default.
+  penetration_limit_ = DivergenceLimits::kDefaultMaxPenetration_m;
+  if (limits_.max_penetration_m) {
+    penetration_limit_ = *limits_.max_penetration_m;
+  } else if (twin && !twin->paws.empty()) {
+    penetration_limit_ = 0.0;
+    for (const PawSpec& p : twin->paws) penetration_limit_ = std::max(penetration_limit_, p.travel_m);
+  }
+  previous_q_.assign(joints_.size(), 0.0);
   scratch_ = make_sample();
 }
 
@@ -69,6 +86,7 @@ DivergenceSample DivergenceChecker::make_sample() const {
   s.qd.assign(joints_.size(), 0.0);
   s.tau.assign(joints_.size(), 0.0);
   s.link_speed_mps.assign(links_.size(), 0.0);
+  s.penetration_m.assign(bodies_.size(), 0.0);
   return s;
 }
 
@@ -87,6 +105,9 @@ void DivergenceChecker::sample(const ScenarioSim& sim, DivergenceSample& out) co
   }
   for (size_t i = 0; i < links_.size(); ++i)
     out.link_speed_mps[i] = robot.link_point_velocity(links_[i], robot.link_pose(links_[i]).translation()).norm();
+  for (size_t i = 0; i < bodies_.size(); ++i) out.penetration_m[i] = robot.contact_penetration_m(bodies_[i]);
+  out.energy_J = robot.kinetic_energy_J() + robot.potential_energy_J();
+  out.push_work_J = sim.push_work_J();
 }
 
 bool DivergenceChecker::check(const ScenarioSim& sim) {
@@ -111,6 +132,8 @@ bool DivergenceChecker::check(const DivergenceSample& s, int64_t step, double t_
   for (int i = 0; i < 4; ++i) any += poison(s.base_orientation[i]);
   for (size_t i = 0; i < s.q.size(); ++i) any += poison(s.q[i]) + poison(s.qd[i]) + poison(s.tau[i]);
   for (double v : s.link_speed_mps) any += poison(v);
+  for (double d : s.penetration_m) any += poison(d);
+  any += poison(s.energy_J) + poison(s.push_work_J);
   if (any != 0.0) {
     static constexpr const char* kAxes[] = {"x", "y", "z"};
     for (int i = 0; i < 3; ++i)
@@ -135,6 +158,11 @@ bool DivergenceChecker::check(const DivergenceSample& s, int64_t step, double t_
     for (size_t i = 0; i < s.link_speed_mps.size(); ++i)
       if (!std::isfinite(s.link_speed_mps[i]))
         return trip(step, t_s, link_names_[i] + "_speed_mps", s.link_speed_mps[i], nan, "m/s");
+    for (size_t i = 0; i < s.penetration_m.size(); ++i)
+      if (!std::isfinite(s.penetration_m[i]))
+        return trip(step, t_s, body_names_[i] + "_penetration_m", s.penetration_m[i], nan, "m");
+    if (!std::isfinite(s.energy_J)) return trip(step, t_s, "energy_J", s.energy_J, nan, "J");
+    return trip(step, t_s, "push_work_J", s.push_work_J, nan, "J");
   }
   // Speeds, each against its limit; the peaks keep the largest fraction of the limit.
   const double v = s.base_velocity_mps.norm();
@@ -160,6 +188,24 @@ bool DivergenceChecker::check(const DivergenceSample& s, int64_t step, double t_
                   p ? "m/s" : "rad/s");
     }
   }
+  for (size_t i = 0; i < s.penetration_m.size(); ++i) {
+    peaks_.penetration = std::max(peaks_.penetration, s.penetration_m[i] / penetration_limit_);
+    if (s.penetration_m[i] > penetration_limit_)
+      return trip(step, t_s, body_names_[i] + "_penetration_m", s.penetration_m[i], penetration_limit_, "m");
+  }
+  // Energy: the rise since the previous sample that the drives' and the pushes' work leave
+  // unexplained (contacts, damping and friction only take energy out).
+  if (has_previous_) {
+    double work_J = s.push_work_J;
+    for (size_t i = 0; i < s.q.size(); ++i) work_J += s.tau[i] * (s.q[i] - previous_q_[i]);
+    const double gain_J = s.energy_J - previous_energy_J_ - work_J;
+    peaks_.energy_jump = std::max(peaks_.energy_jump, gain_J / limits_.max_energy_jump_J);
+    if (!(gain_J <= limits_.max_energy_jump_J))
+      return trip(step, t_s, "energy_jump_J", gain_J, limits_.max_energy_jump_J, "J");
+  }
+  has_previous_ = true;
+  previous_energy_J_ = s.energy_J;
+  std::copy(s.q.begin(), s.q.end(), previous_q_.begin());
   return true;
 }
 

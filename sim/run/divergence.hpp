@@ -1,8 +1,9 @@
 #pragma once
 // Divergence: a state that no physical robot can be in (a non-finite number, a speed far past
-// what the robot can reach) means the integration has blown up. The checker reads one sample
-// of the state after every physics step and reports the first quantity past its limit; the run
-// stops there (sim/README.md, "Divergence and interrupts").
+// what the robot can reach, a body deep in the ground, energy from nowhere) means the
+// integration has blown up. The checker reads one sample of the state after every physics step
+// and reports the first quantity past its limit; the run stops there (sim/README.md,
+// "Divergence").
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -28,6 +29,18 @@ struct DivergenceLimits {
   /// servo (the model's <twin> servo type), else the URDF <limit velocity>.
   double joint_speed_factor = 20.0;
   double max_unrated_joint_speed = 200.0;  // rad/s or m/s: joints with neither
+  /// Penetration [m] of any body into what it touches. Unset: the largest travel of the
+  /// model's <twin> paws (HyperDog: 0.010 m; a paw pressed deeper than its spring travels has
+  /// gone into the ground, not onto it), else kDefaultMaxPenetration_m.
+  std::optional<double> max_penetration_m;
+  /// Rise [J] of the robot's mechanical energy (kinetic + gravitational) in one step beyond the
+  /// work the joint drives and the scenario's pushes did in it.
+  double max_energy_jump_J = 1.0;
+
+  /// Penetration limit of models without <twin> paws [m]: a fifth of a 10 cm foot, far below
+  /// a body sunk into the ground and far above the sub-millimetre depth at which Bullet's
+  /// contacts (ERP 0.2 per step) hold a robot's weight.
+  static constexpr double kDefaultMaxPenetration_m = 0.02;
 };
 
 /// One step's state as the checker reads it; the vectors are sized by the checker (sample()).
@@ -40,14 +53,18 @@ struct DivergenceSample {
   std::vector<double> qd;              // per checked joint [rad/s or m/s]
   std::vector<double> tau;             // per checked joint [N·m or N], the drive's generalized force
   std::vector<double> link_speed_mps;  // per checked link
+  std::vector<double> penetration_m;   // per checked body, deepest in the last step
+  double energy_J = 0.0;               // robot's kinetic + gravitational potential energy
+  double push_work_J = 0.0;            // work of the scenario's pushes during the last step
 };
 
 /// The first quantity that tripped, and when.
 struct Divergence {
   int64_t step = 0;      // physics steps done
   double t_s = 0.0;      // simulated time
-  std::string quantity;  // a telemetry column (base_vx_mps, FR_hip_joint_qd) or a speed (base_speed_mps,
-                         // FR_hip_joint_speed_radps, FR_paw_link_speed_mps)
+  std::string quantity;  // a telemetry column (base_vx_mps, FR_hip_joint_qd), a speed (base_speed_mps,
+                         // FR_hip_joint_speed_radps, FR_paw_link_speed_mps), a penetration
+                         // (FR_paw_link_penetration_m) or energy_jump_J
   double value = 0.0;    // NaN or infinity for a non-finite one
   double limit = 0.0;    // NaN for a non-finite one (the limit is "finite")
   std::string unit;      // of value and limit
@@ -57,8 +74,9 @@ struct Divergence {
 
 class DivergenceChecker {
  public:
-  /// Checks the moving joints and the contact links of `model`; the joints' rated speeds come
-  /// from `twin` (may be null) and the URDF.
+  /// Checks the moving joints, the contact links and the bodies (each moving link with its
+  /// fixed-joint children) of `model`; the joints' rated speeds and the paws' travel come from
+  /// `twin` (may be null) and the URDF.
   DivergenceChecker(const ModelSpec& model, const TwinSpec* twin, const DivergenceLimits& limits = {});
 
   /// A sample with every vector sized for this checker.
@@ -66,24 +84,33 @@ class DivergenceChecker {
   /// Reads the simulation's state into `out` (made by make_sample()). Allocates nothing.
   void sample(const ScenarioSim& sim, DivergenceSample& out) const;
   /// True while the sample is finite and within the limits; the first time it is not, records
-  /// the divergence (the only allocation) and returns false, and keeps returning false.
+  /// the divergence (the only allocation) and returns false, and keeps returning false. The
+  /// energy jump is the rise of energy_J since the previous checked sample less the drives'
+  /// work sum tau (q - q_previous) and push_work_J; the first sample is only its reference (the
+  /// run loop checks the initial state, so the first step is checked too).
   bool check(const DivergenceSample& s, int64_t step, double t_s);
   /// sample() then check().
   bool check(const ScenarioSim& sim);
 
   const std::optional<Divergence>& divergence() const { return divergence_; }
-  /// The largest fraction of its limit each speed has reached so far.
+  /// The largest fraction of its limit each quantity has reached so far.
   struct Peaks {
     double base_speed = 0.0;
     double base_angular_speed = 0.0;
     double link_speed = 0.0;
     double joint_speed = 0.0;
+    double penetration = 0.0;
+    double energy_jump = 0.0;  // of an energy rise; a step that loses energy stays at 0
   };
   const Peaks& peaks() const { return peaks_; }
   /// The speed limit of each checked joint [rad/s or m/s], in the sample's order.
   const std::vector<double>& joint_speed_limits() const { return joint_limit_; }
+  /// The penetration limit [m] of every body.
+  double penetration_limit_m() const { return penetration_limit_; }
   const std::vector<int>& joints() const { return joints_; }  // ModelSpec joint indices
   const std::vector<int>& links() const { return links_; }    // ModelSpec link indices
+  /// The bodies by their moving link (the root link first), ModelSpec link indices.
+  const std::vector<int>& bodies() const { return bodies_; }
 
  private:
   bool trip(int64_t step, double t_s, std::string quantity, double value, double limit, std::string unit);
@@ -95,6 +122,13 @@ class DivergenceChecker {
   std::vector<double> joint_limit_;
   std::vector<int> links_;
   std::vector<std::string> link_names_;
+  std::vector<int> bodies_;
+  std::vector<std::string> body_names_;
+  double penetration_limit_ = 0.0;
+  // The previous checked sample: the energy check's reference.
+  bool has_previous_ = false;
+  double previous_energy_J_ = 0.0;
+  std::vector<double> previous_q_;
   Peaks peaks_;
   std::optional<Divergence> divergence_;
   DivergenceSample scratch_;

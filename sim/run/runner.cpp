@@ -82,11 +82,13 @@ RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOpt
   };
   const auto t0 = std::chrono::steady_clock::now();
   const auto stop_requested = [&] { return options.stop_signal != nullptr && *options.stop_signal != 0; };
+  // The initial state is checked too: the reference of the first step's energy balance.
+  if (!divergence.check(sim)) res.status = RunStatus::kDiverged;
   layout.write(sim, csv);
-  observe(0);
+  if (res.status != RunStatus::kDiverged) observe(0);
   // A stop (divergence or signal) ends the run after its step; the telemetry ends with that
   // step's row, whether or not it is a sample time.
-  if (stop_requested()) {
+  if (res.status == RunStatus::kCompleted && stop_requested()) {
     res.status = RunStatus::kInterrupted;
     res.stop_signal = *options.stop_signal;
   }

@@ -76,6 +76,8 @@ class ScenarioSim {
   ExternalController* external_controller() { return external_.get(); }
   /// Generalized force the drive applied to each joint in the last step (PD or servos).
   const std::vector<double>& joint_torque() const { return joint_torque_; }
+  /// Work [J] the scenario's pushes did on the robot in the last step.
+  double push_work_J() const { return disturbances_->push_work_J(); }
   /// The joint-space targets of a hold (PD or servo hold).
   JointHold& hold() { return hold_; }
   const JointHold& hold() const { return hold_; }
