@@ -43,8 +43,9 @@ class DisturbancePlayer {
     pushed_ = !active_pushes_.empty();
     if (pushed_) apply_pushes();
   }
-  /// After the step: the work [J] the pushes did on the robot in it, each force times the
-  /// displacement of its point (moving with the base) over the step; 0 without a push.
+  /// After the step: the work [J] the pushes did on the robot in it, each force times the mean
+  /// of its point's velocity (moving with the base) before and after the step, times the step;
+  /// 0 without a push.
   double push_work_J() const;
 
  private:
@@ -67,12 +68,12 @@ class DisturbancePlayer {
   World& world_;
   Robot& robot_;
   HyperdogTwin* twin_;
-  std::vector<PushForce> push_force_;                              // per push
-  std::vector<Event> events_;                                      // by step, file order within a step
-  size_t next_event_ = 0;                                          // first event not yet played
-  std::vector<int> active_pushes_;                                 // pushes acting now (capacity: every push)
-  bool pushed_ = false;                                            // pushes acted in the last step
-  Eigen::Isometry3d pushed_from_ = Eigen::Isometry3d::Identity();  // base pose they were applied at
+  std::vector<PushForce> push_force_;           // per push
+  std::vector<Event> events_;                   // by step, file order within a step
+  size_t next_event_ = 0;                       // first event not yet played
+  std::vector<int> active_pushes_;              // pushes acting now (capacity: every push)
+  bool pushed_ = false;                         // pushes acted in the last step
+  std::vector<Eigen::Vector3d> push_from_mps_;  // per push: its point's velocity before the step
 };
 
 }  // namespace hyperdog::sim

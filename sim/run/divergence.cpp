@@ -76,7 +76,7 @@ DivergenceChecker::DivergenceChecker(const ModelSpec& model, const TwinSpec* twi
     penetration_limit_ = 0.0;
     for (const PawSpec& p : twin->paws) penetration_limit_ = std::max(penetration_limit_, p.travel_m);
   }
-  previous_q_.assign(joints_.size(), 0.0);
+  previous_qd_.assign(joints_.size(), 0.0);
   scratch_ = make_sample();
 }
 
@@ -194,18 +194,22 @@ bool DivergenceChecker::check(const DivergenceSample& s, int64_t step, double t_
       return trip(step, t_s, body_names_[i] + "_penetration_m", s.penetration_m[i], penetration_limit_, "m");
   }
   // Energy: the rise since the previous sample that the drives' and the pushes' work leave
-  // unexplained (contacts, damping and friction only take energy out).
+  // unexplained (contacts, damping and friction only take energy out). A force f acting over
+  // the step dt changes the kinetic energy by f dt (v_previous + v) / 2 in the semi-implicit
+  // step, whatever else acts: that is its work here.
   if (has_previous_) {
+    const double dt_s = t_s - previous_t_s_;
     double work_J = s.push_work_J;
-    for (size_t i = 0; i < s.q.size(); ++i) work_J += s.tau[i] * (s.q[i] - previous_q_[i]);
+    for (size_t i = 0; i < s.qd.size(); ++i) work_J += s.tau[i] * 0.5 * (previous_qd_[i] + s.qd[i]) * dt_s;
     const double gain_J = s.energy_J - previous_energy_J_ - work_J;
     peaks_.energy_jump = std::max(peaks_.energy_jump, gain_J / limits_.max_energy_jump_J);
     if (!(gain_J <= limits_.max_energy_jump_J))
       return trip(step, t_s, "energy_jump_J", gain_J, limits_.max_energy_jump_J, "J");
   }
   has_previous_ = true;
+  previous_t_s_ = t_s;
   previous_energy_J_ = s.energy_J;
-  std::copy(s.q.begin(), s.q.end(), previous_q_.begin());
+  std::copy(s.qd.begin(), s.qd.end(), previous_qd_.begin());
   return true;
 }
 

@@ -85,9 +85,9 @@ class DivergenceChecker {
   void sample(const ScenarioSim& sim, DivergenceSample& out) const;
   /// True while the sample is finite and within the limits; the first time it is not, records
   /// the divergence (the only allocation) and returns false, and keeps returning false. The
-  /// energy jump is the rise of energy_J since the previous checked sample less the drives'
-  /// work sum tau (q - q_previous) and push_work_J; the first sample is only its reference (the
-  /// run loop checks the initial state, so the first step is checked too).
+  /// energy jump is the rise of energy_J since the previous checked sample less push_work_J and
+  /// the drives' work sum tau (qd_previous + qd) / 2 (t_s - t_previous); the first sample is only
+  /// the reference (the run loop checks the initial state, so the first step is checked too).
   bool check(const DivergenceSample& s, int64_t step, double t_s);
   /// sample() then check().
   bool check(const ScenarioSim& sim);
@@ -127,8 +127,9 @@ class DivergenceChecker {
   double penetration_limit_ = 0.0;
   // The previous checked sample: the energy check's reference.
   bool has_previous_ = false;
+  double previous_t_s_ = 0.0;
   double previous_energy_J_ = 0.0;
-  std::vector<double> previous_q_;
+  std::vector<double> previous_qd_;
   Peaks peaks_;
   std::optional<Divergence> divergence_;
   DivergenceSample scratch_;
