@@ -1,4 +1,5 @@
-// The Bullet world against analytic oracles: free fall, a pendulum, a two-link chain.
+// The Bullet world against analytic oracles: free fall, a pendulum, a two-link chain, contact
+// penetration of spheres placed into the ground, the energy of a spinning body and a pendulum.
 
 #include "sim/physics/world.hpp"
 
@@ -281,6 +282,79 @@ TEST(World, LinkPointVelocityMatchesFiniteDifferences) {
   EXPECT_GT((v_new - v).norm(), 0.005);  // gravity and the joint motion changed it
   const Eigen::AngleAxisd d(after.linear() * before.linear().transpose());
   EXPECT_LT((d.axis() * d.angle() / p.timestep_s - omega).norm(), 0.01 * omega.norm() + 1e-3);
+}
+
+// A base sphere (r 0.05 m) with a second sphere (r 0.03 m) on a hinge 0.2 m to its side, and a
+// fixed-joint child of that one: three links, two bodies.
+constexpr char kTwoSpheres[] = R"(<robot name="s">
+    <link name="a"><inertial><mass value="1"/><inertia ixx="0.001" iyy="0.001" izz="0.001" ixy="0" ixz="0" iyz="0"/></inertial>
+      <collision><geometry><sphere radius="0.05"/></geometry></collision></link>
+    <link name="b"><inertial><mass value="0.5"/><inertia ixx="0.0002" iyy="0.0002" izz="0.0002" ixy="0" ixz="0" iyz="0"/></inertial>
+      <collision><geometry><sphere radius="0.03"/></geometry></collision></link>
+    <link name="c"><inertial><mass value="0.1"/><inertia ixx="0.0001" iyy="0.0001" izz="0.0001" ixy="0" ixz="0" iyz="0"/></inertial></link>
+    <joint name="h" type="continuous"><parent link="a"/><child link="b"/><origin xyz="0.2 0 -0.028"/><axis xyz="0 1 0"/></joint>
+    <joint name="f" type="fixed"><parent link="b"/><child link="c"/><origin xyz="0 0 0.05"/></joint></robot>)";
+
+TEST(World, ContactPenetrationIsTheDeepestPointOfEachBodyInTheLastStep) {
+  const ModelSpec m = parse_urdf(kTwoSpheres, "s.urdf");
+  const int a = m.find_link("a"), b = m.find_link("b"), c = m.find_link("c");
+  // Sphere a 4 mm into the ground; sphere b (0.028 m lower, r 0.03) 12 mm into it.
+  World w;
+  RobotOptions o;
+  o.base_pose.translation() = Eigen::Vector3d(0, 0, 0.046);
+  Robot& r = w.add_robot(m, o);
+  EXPECT_EQ(r.contact_penetration_m(a), 0.0) << "no step, no contact yet";
+  w.step();
+  EXPECT_NEAR(r.contact_penetration_m(a), 0.004, 1e-9);
+  EXPECT_NEAR(r.contact_penetration_m(b), 0.012, 1e-9);
+  EXPECT_EQ(r.contact_penetration_m(c), r.contact_penetration_m(b)) << "a fixed child reads its body's";
+  // The contacts push both out; resting, each carries its weight at well under a millimetre.
+  for (int k = 0; k < 1000; ++k) w.step();
+  EXPECT_GT(r.contact_penetration_m(a), 0.0);
+  EXPECT_LT(r.contact_penetration_m(a), 1e-3);
+  EXPECT_LT(r.contact_penetration_m(b), 1e-3);
+  // In free flight: none.
+  r.set_base_pose(Eigen::Isometry3d(Eigen::Translation3d(0, 0, 1.0)));
+  r.set_base_velocity(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  for (int k = 0; k < 5; ++k) w.step();
+  EXPECT_EQ(r.contact_penetration_m(a), 0.0);
+  EXPECT_EQ(r.contact_penetration_m(b), 0.0);
+}
+
+TEST(World, EnergyIsEachBodysKineticAndGravitationalPotential) {
+  // One free body with a full, offset inertia: 1/2 m |v_com|^2 + 1/2 w.I w and m g z_com.
+  const ModelSpec m =
+      parse_urdf(R"(<robot name="spin"><link name="b"><inertial><origin xyz="0.02 -0.01 0.03" rpy="0.3 0.2 0.1"/>
+      <mass value="1.5"/><inertia ixx="0.02" iyy="0.03" izz="0.04" ixy="0.002" ixz="-0.001" iyz="0.003"/></inertial></link></robot>)",
+                 "spin.urdf");
+  WorldParams p;
+  p.ground_plane = false;
+  World w(p);
+  RobotOptions o;
+  o.base_pose = Eigen::Translation3d(0.1, 0.2, 0.7) * Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized());
+  Robot& r = w.add_robot(m, o);
+  const Eigen::Vector3d v(0.3, -0.2, 0.5), omega(0.5, 1.0, -0.7);
+  r.set_base_velocity(v, omega);
+  const LinkSpec& l = m.links[0];
+  const Eigen::Isometry3d com = r.base_pose() * l.inertial_origin;
+  const Eigen::Matrix3d inertia = com.linear() * l.inertia_kgm2 * com.linear().transpose();
+  const Eigen::Vector3d v_com = v + omega.cross(com.translation() - r.base_pose().translation());
+  EXPECT_NEAR(r.kinetic_energy_J(), 0.5 * 1.5 * v_com.squaredNorm() + 0.5 * omega.dot(inertia * omega), 1e-12);
+  EXPECT_NEAR(r.potential_energy_J(), 1.5 * kG * com.translation().z(), 1e-12);
+
+  // A pendulum (1 kg bob at 0.5 m on a fixed 1 kg base at the origin): its energy is the bob's.
+  const double L = 0.5, bob_inertia = 1e-6;
+  const ModelSpec pm = parse_urdf(chain_urdf(L, 1.0, false), "pendulum.urdf");
+  World pw(p);
+  RobotOptions fixed;
+  fixed.fixed_base = true;
+  Robot& pr = pw.add_robot(pm, fixed);
+  pr.set_joint_position(0, 0.6);
+  for (int k = 0; k < 300; ++k) pw.step();
+  const double q = pr.joint_position(0), qd = pr.joint_velocity(0);
+  ASSERT_GT(std::abs(qd), 0.5);
+  EXPECT_NEAR(pr.kinetic_energy_J(), 0.5 * (L * L + bob_inertia) * qd * qd, 1e-9);
+  EXPECT_NEAR(pr.potential_energy_J(), -kG * L * std::cos(q), 1e-9);
 }
 
 }  // namespace
