@@ -1,7 +1,10 @@
 // Tests of sim/run/divergence and the run loop's stop at the first diverged step: each checked
 // quantity trips on a synthetic state (and not just below its limit), the joints' limits come
-// from their servos, and runs pushed with 1e308 N (NaN) and 1e9 N (1,000 m/s) stop at the push
-// with the summary and the telemetry up to that step; a trot does not trip.
+// from their servos and the penetration limit from the paws' travel, an energy rise trips only
+// beyond the work that explains it; runs pushed with 1e308 N (NaN) and 1e9 N (1,000 m/s) stop
+// at the push with the summary and the telemetry up to that step, a drop trips a low
+// penetration limit at its landing, a push that makes the paws blow up trips the energy check;
+// a trot and a drop with the default limits do not trip.
 
 #include "sim/run/divergence.hpp"
 
@@ -36,6 +39,13 @@ int joint_slot(const DivergenceChecker& c, const std::string& name) {
   return 0;
 }
 
+int body_slot(const DivergenceChecker& c, const std::string& link) {
+  for (size_t i = 0; i < c.bodies().size(); ++i)
+    if (model().spec.links[static_cast<size_t>(c.bodies()[i])].name == link) return static_cast<int>(i);
+  ADD_FAILURE() << "no checked body " << link;
+  return 0;
+}
+
 // A fresh checker's verdict on `s`, and what tripped.
 std::optional<Divergence> verdict(const DivergenceSample& s) {
   DivergenceChecker c(model().spec, &*model().twin);
@@ -49,6 +59,7 @@ TEST(Divergence, EveryNonFiniteQuantityTrips) {
   const DivergenceSample rest = c.make_sample();
   ASSERT_FALSE(verdict(rest)) << "a robot at rest is finite and still";
   const int hip = joint_slot(c, "FR_hip_joint"), paw = joint_slot(c, "BL_paw_joint");
+  const int lower = body_slot(c, "FL_lower_link");
   struct Case {
     const char* quantity;
     std::function<void(DivergenceSample&)> poke;
@@ -62,6 +73,9 @@ TEST(Divergence, EveryNonFiniteQuantityTrips) {
       {"BL_paw_joint_qd", [&](DivergenceSample& s) { s.qd[paw] = kNan; }},
       {"FR_hip_joint_tau", [&](DivergenceSample& s) { s.tau[hip] = kNan; }},
       {"BL_paw_link_speed_mps", [&](DivergenceSample& s) { s.link_speed_mps.back() = kNan; }},
+      {"FL_lower_link_penetration_m", [&](DivergenceSample& s) { s.penetration_m[lower] = kNan; }},
+      {"energy_J", [](DivergenceSample& s) { s.energy_J = kInf; }},
+      {"push_work_J", [](DivergenceSample& s) { s.push_work_J = -kInf; }},
   };
   for (const Case& k : cases) {
     SCOPED_TRACE(k.quantity);
@@ -145,6 +159,98 @@ TEST(Divergence, JointLimitsComeFromTheServoTypeElseTheUrdf) {
             lim.max_unrated_joint_speed);
 }
 
+TEST(Divergence, APenetrationPastTheLimitTripsAndOneWithinDoesNot) {
+  DivergenceChecker c(model().spec, &*model().twin);
+  const double limit = c.penetration_limit_m();
+  EXPECT_EQ(limit, 0.010) << "the HyperDog paws' travel";
+  ASSERT_EQ(c.bodies().size(), 17u) << "the base and one body per moving joint";
+  for (const char* link : {"FR_paw_link", "base_link", "BL_upper_link"}) {
+    SCOPED_TRACE(link);
+    DivergenceSample within = c.make_sample(), past = c.make_sample();
+    within.penetration_m[body_slot(c, link)] = 0.99 * limit;
+    past.penetration_m[body_slot(c, link)] = 1.01 * limit;
+    EXPECT_FALSE(verdict(within));
+    const std::optional<Divergence> d = verdict(past);
+    ASSERT_TRUE(d);
+    EXPECT_EQ(d->quantity, std::string(link) + "_penetration_m");
+    EXPECT_EQ(d->value, 1.01 * limit);
+    EXPECT_EQ(d->limit, limit);
+    EXPECT_EQ(d->unit, "m");
+    EXPECT_EQ(d->reason(),
+              "run diverged at t = 0.042 s (step 42): " + std::string(link) + "_penetration_m = 0.0101 m > 0.01 m");
+  }
+  // The peak is the deepest fraction so far.
+  DivergenceSample s = c.make_sample();
+  s.penetration_m[body_slot(c, "FR_paw_link")] = 0.4 * limit;
+  EXPECT_TRUE(c.check(s, 1, 0.001));
+  EXPECT_DOUBLE_EQ(c.peaks().penetration, 0.4);
+}
+
+TEST(Divergence, ThePenetrationLimitIsTheLongestPawTravelElseTheDefaultUnlessGiven) {
+  TwinSpec longer = *model().twin;
+  longer.paws.at(2).travel_m = 0.015;
+  EXPECT_EQ(DivergenceChecker(model().spec, &longer).penetration_limit_m(), 0.015);
+  EXPECT_EQ(DivergenceChecker(model().spec, nullptr).penetration_limit_m(), DivergenceLimits::kDefaultMaxPenetration_m);
+  TwinSpec no_paws = *model().twin;
+  no_paws.paws.clear();
+  EXPECT_EQ(DivergenceChecker(model().spec, &no_paws).penetration_limit_m(),
+            DivergenceLimits::kDefaultMaxPenetration_m);
+  DivergenceLimits given;
+  given.max_penetration_m = 0.003;
+  EXPECT_EQ(DivergenceChecker(model().spec, &*model().twin, given).penetration_limit_m(), 0.003);
+}
+
+TEST(Divergence, AnEnergyRiseTripsOnlyBeyondTheWorkThatExplainsIt) {
+  const DivergenceLimits lim;
+  const DivergenceChecker probe(model().spec, &*model().twin);
+  const int knee = joint_slot(probe, "FR_lower_joint");
+  // A step of 2 ms: the knee speeds up from 1 to 3 rad/s under 100 N·m (work 100 * 2 * 0.002 =
+  // 0.4 J) and a push does 0.3 J.
+  DivergenceSample before = probe.make_sample();
+  before.energy_J = 10.0;
+  before.qd[knee] = 1.0;
+  DivergenceSample after = before;
+  after.qd[knee] = 3.0;
+  after.tau[knee] = 100.0;
+  after.push_work_J = 0.3;
+  const double explained_J = 0.4 + 0.3;
+  // The energy check's verdict on `after` with the energy `e`, following `before`.
+  auto verdict_after = [&](const DivergenceSample& a, double e) {
+    DivergenceChecker c(model().spec, &*model().twin);
+    EXPECT_TRUE(c.check(before, 10, 0.010));
+    DivergenceSample s = a;
+    s.energy_J = e;
+    c.check(s, 11, 0.012);
+    if (!c.divergence()) {
+      EXPECT_NEAR(c.peaks().energy_jump, std::max(0.0, e - 10.0 - explained_J) / lim.max_energy_jump_J, 1e-9);
+    }
+    return c.divergence();
+  };
+  EXPECT_FALSE(verdict_after(after, 10.0 + explained_J + 0.99 * lim.max_energy_jump_J));
+  EXPECT_FALSE(verdict_after(after, 10.0 - 100.0)) << "energy going out (contacts, damping) never trips";
+  const std::optional<Divergence> d = verdict_after(after, 10.0 + explained_J + 1.01 * lim.max_energy_jump_J);
+  ASSERT_TRUE(d);
+  EXPECT_EQ(d->quantity, "energy_jump_J");
+  EXPECT_NEAR(d->value, 1.01 * lim.max_energy_jump_J, 1e-9);
+  EXPECT_EQ(d->limit, lim.max_energy_jump_J);
+  EXPECT_EQ(d->unit, "J");
+  EXPECT_EQ(d->step, 11);
+  EXPECT_EQ(d->reason(), "run diverged at t = 0.012 s (step 11): energy_jump_J = 1.01 J > 1 J");
+  // Without the drive's or the push's work the same rise is unexplained.
+  DivergenceSample no_drive = after, no_push = after;
+  no_drive.tau[knee] = 0.0;
+  no_push.push_work_J = 0.0;
+  for (const DivergenceSample* a : {&no_drive, &no_push}) {
+    const std::optional<Divergence> u = verdict_after(*a, 10.0 + explained_J + 0.99 * lim.max_energy_jump_J);
+    ASSERT_TRUE(u);
+    EXPECT_EQ(u->quantity, "energy_jump_J");
+  }
+  // The first sample is only the reference.
+  DivergenceSample first = probe.make_sample();
+  first.energy_J = 1e6;
+  EXPECT_FALSE(verdict(first));
+}
+
 TEST(Divergence, TheFirstTripIsKept) {
   DivergenceChecker c(model().spec, &*model().twin);
   DivergenceSample s = c.make_sample();
@@ -192,9 +298,10 @@ std::vector<std::string> times_of(const fs::path& csv) {
   return t;
 }
 
-RunResult run(const Scenario& s, const std::string& tag) {
+RunResult run(const Scenario& s, const std::string& tag, const DivergenceLimits& limits = {}) {
   RunOptions o;
   o.out_dir = (fs::temp_directory_path() / ("hyperdog_divergence_test_" + tag)).string();
+  o.divergence = limits;
   fs::remove_all(o.out_dir);
   return run_scenario(s, model(), o);
 }
@@ -275,12 +382,87 @@ TEST(DivergenceRun, ATrotDoesNotTripAndStaysFarBelowEveryLimit) {
   const RunResult r = run(load_scenario(HYPERDOG_SCENARIO_DIR "/trot_forward.yaml"), "trot");
   EXPECT_EQ(r.status, RunStatus::kCompleted) << r.stop_reason;
   EXPECT_TRUE(r.passed);
-  // Measured: base 0.008, angular 0.010, paw links 0.099, joints 0.086 of their limits.
+  // Measured: base 0.008, angular 0.010, paw links 0.099, joints 0.086, penetration 0.15 (at the
+  // start, the paws' preload pressing them onto the ground), energy rise 0.004 of their limits.
   const DivergenceChecker::Peaks& p = r.divergence_peaks;
-  for (double f : {p.base_speed, p.base_angular_speed, p.link_speed, p.joint_speed}) {
+  for (double f : {p.base_speed, p.base_angular_speed, p.link_speed, p.joint_speed, p.penetration, p.energy_jump}) {
     EXPECT_GT(f, 0.0);
     EXPECT_LT(f, 0.25);
   }
+}
+
+TEST(DivergenceRun, ADropTripsALowPenetrationLimitAtItsLandingAndNotTheDefault) {
+  // 0.3 m of free fall: the paws land after sqrt(2 * 0.3 / 9.81) = 0.247 s.
+  const Scenario drop = load_scenario(HYPERDOG_SCENARIO_DIR "/drop_0_3m.yaml");
+  DivergenceLimits low;
+  low.max_penetration_m = 2e-5;
+  const RunResult r = run(drop, "drop_low", low);
+  EXPECT_EQ(r.status, RunStatus::kDiverged);
+  ASSERT_TRUE(r.divergence);
+  const std::string& q = r.divergence->quantity;
+  EXPECT_EQ(q.substr(2), "_paw_link_penetration_m") << q;
+  EXPECT_GT(r.divergence->t_s, 0.24);
+  EXPECT_LT(r.divergence->t_s, 0.26);
+  EXPECT_GT(r.divergence->value, 2e-5);
+  EXPECT_EQ(r.divergence->limit, 2e-5);
+  const nlohmann::json j = nlohmann::json::parse(read(r.summary_path));
+  EXPECT_EQ(j.at("status"), "diverged");
+  EXPECT_EQ(j.at("divergence").at("quantity"), q);
+  EXPECT_EQ(j.at("divergence").at("unit"), "m");
+
+  // The check switched off: the same drop completes (the trip above is the check's).
+  DivergenceLimits off;
+  off.max_penetration_m = kInf;
+  EXPECT_EQ(run(drop, "drop_off", off).status, RunStatus::kCompleted);
+
+  // The default limits: measured 0.09 mm of the paws' 10 mm travel, an energy rise of 0.0005 J.
+  const RunResult d = run(drop, "drop_default");
+  EXPECT_EQ(d.status, RunStatus::kCompleted) << d.stop_reason;
+  EXPECT_TRUE(d.passed);
+  EXPECT_GT(d.divergence_peaks.penetration, 0.0);
+  EXPECT_LT(d.divergence_peaks.penetration, 0.1);
+  EXPECT_GT(d.divergence_peaks.energy_jump, 0.0);
+  EXPECT_LT(d.divergence_peaks.energy_jump, 0.05);
+}
+
+TEST(DivergenceRun, ATrotTripsALowEnergyToleranceAndNotWhenTheCheckIsOff) {
+  // A trot's steps gain up to 0.004 J that the drives' work does not explain (contact
+  // corrections; 0.0015 J in its first steps, the paws' preload pressing them onto the ground):
+  // 1 mJ trips, no tolerance does not.
+  const Scenario trot = load_scenario(HYPERDOG_SCENARIO_DIR "/trot_forward.yaml");
+  DivergenceLimits low;
+  low.max_energy_jump_J = 1e-3;
+  const RunResult r = run(trot, "trot_low", low);
+  EXPECT_EQ(r.status, RunStatus::kDiverged);
+  ASSERT_TRUE(r.divergence);
+  EXPECT_EQ(r.divergence->quantity, "energy_jump_J");
+  EXPECT_GT(r.divergence->value, 1e-3);
+  EXPECT_EQ(nlohmann::json::parse(read(r.summary_path)).at("divergence").at("quantity"), "energy_jump_J");
+  DivergenceLimits off;
+  off.max_energy_jump_J = kInf;
+  EXPECT_EQ(run(trot, "trot_off", off).status, RunStatus::kCompleted);
+}
+
+TEST(DivergenceRun, APushThatMakesThePawsBlowUpTripsTheEnergyCheck) {
+  // 5 kN down for 20 ms (100 N·s on 5 kg) crushes the standing robot: the paws' stops drive them
+  // to tens of m/s and the solver's recovery gains joules in a step, though no speed is past
+  // its limit.
+  Scenario s = pushed(0.0);
+  s.disturbances.pushes.at(0).force_N = Eigen::Vector3d(0, 0, -5000);
+  s.disturbances.pushes.at(0).duration_s = 0.02;
+  const RunResult r = run(s, "crush");
+  EXPECT_EQ(r.status, RunStatus::kDiverged) << r.stop_reason;
+  ASSERT_TRUE(r.divergence);
+  EXPECT_EQ(r.divergence->quantity, "energy_jump_J");
+  EXPECT_GT(r.divergence->value, 2.0);
+  EXPECT_GT(r.divergence->step, 1000);
+  EXPECT_LT(r.divergence->step, 1030);
+  EXPECT_LT(r.divergence_peaks.base_speed, 1.0);
+  EXPECT_LT(r.divergence_peaks.joint_speed, 1.0);
+  // Off, the run goes on past that step (to a joint speed past its limit, later).
+  DivergenceLimits off;
+  off.max_energy_jump_J = kInf;
+  EXPECT_GT(run(s, "crush_off", off).steps, r.steps);
 }
 
 }  // namespace
