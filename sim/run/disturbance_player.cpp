@@ -95,6 +95,7 @@ DisturbancePlayer::DisturbancePlayer(const Scenario& s, World& world, Robot& rob
     events_.push_back({start + steps, EventType::kPushEnd, static_cast<int>(i)});
   }
   active_pushes_.reserve(d_.pushes.size());
+  push_lever_m_.assign(d_.pushes.size(), Eigen::Vector3d::Zero());
   push_from_mps_.assign(d_.pushes.size(), Eigen::Vector3d::Zero());
 
   // Friction changes: the surface must exist in the scenario's terrain.
@@ -182,27 +183,27 @@ void DisturbancePlayer::play_events(int64_t step) {
 }
 
 void DisturbancePlayer::apply_pushes() {
-  // Each active push at its base-frame point, moved with the base (next step only), and the
-  // point's velocity before the step for the work it does.
+  // Each active push at its base-frame point, moved with the base (next step only); for its
+  // work, the point's offset from the base origin and its velocity before the step.
   const Eigen::Isometry3d base = robot_.base_pose();
   const Eigen::Vector3d v = robot_.base_linear_velocity(), w = robot_.base_angular_velocity();
   for (int i : active_pushes_) {
     const PushForce& p = push_force_[i];
     const Eigen::Vector3d point = base * p.point_base_m;
     robot_.add_link_force(-1, p.force_world_N, point);
-    push_from_mps_[i] = v + w.cross(point - base.translation());
+    push_lever_m_[i] = point - base.translation();
+    push_from_mps_[i] = v + w.cross(push_lever_m_[i]);
   }
 }
 
 double DisturbancePlayer::push_work_J() const {
+  // The base's velocity after the step at the offset the force acted at (the torque it got).
   if (!pushed_) return 0.0;
-  const Eigen::Isometry3d base = robot_.base_pose();
   const Eigen::Vector3d v = robot_.base_linear_velocity(), w = robot_.base_angular_velocity();
   double work_J = 0.0;
   for (int i : active_pushes_) {
-    const PushForce& p = push_force_[i];
-    const Eigen::Vector3d after = v + w.cross(base.linear() * p.point_base_m);
-    work_J += p.force_world_N.dot(0.5 * (push_from_mps_[i] + after)) * world_.params().timestep_s;
+    const Eigen::Vector3d after = v + w.cross(push_lever_m_[i]);
+    work_J += push_force_[i].force_world_N.dot(0.5 * (push_from_mps_[i] + after)) * world_.params().timestep_s;
   }
   return work_J;
 }

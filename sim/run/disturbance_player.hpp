@@ -44,8 +44,8 @@ class DisturbancePlayer {
     if (pushed_) apply_pushes();
   }
   /// After the step: the work [J] the pushes did on the robot in it, each force times the mean
-  /// of its point's velocity (moving with the base) before and after the step, times the step;
-  /// 0 without a push.
+  /// of its point's velocity (moving with the base) before and after the step, times the step
+  /// (the kinetic energy the semi-implicit step gives a force); 0 without a push.
   double push_work_J() const;
 
  private:
@@ -73,6 +73,7 @@ class DisturbancePlayer {
   size_t next_event_ = 0;                       // first event not yet played
   std::vector<int> active_pushes_;              // pushes acting now (capacity: every push)
   bool pushed_ = false;                         // pushes acted in the last step
+  std::vector<Eigen::Vector3d> push_lever_m_;   // per push: its point from the base origin (world)
   std::vector<Eigen::Vector3d> push_from_mps_;  // per push: its point's velocity before the step
 };
 

@@ -1,5 +1,5 @@
 // Tests of sim/run/disturbance_player: payloads against the parallel-axis theorem and statics,
-// pushes against the momentum balance, a friction change against a sliding block's analytic
+// pushes against the momentum balance and the work-energy theorem, a friction change against a sliding block's analytic
 // motion, servo and IMU faults in the running twin, and the construction-time errors.
 
 #include "sim/run/disturbance_player.hpp"
@@ -196,6 +196,35 @@ TEST(Push, ImpulseOnAFreeBodyChangesItsVelocityByJOverM) {
   v = sim.robot().base_linear_velocity();
   sim.step();
   EXPECT_NEAR((sim.robot().base_linear_velocity() - v - g_dt).norm(), 0.0, 1e-9);
+}
+
+// A 20 N push for 0.1 s, off the block's centre, on the block falling free: each step its work
+// (0.0006 to 0.06 J) is the mechanical energy the block gains (work-energy theorem), to within
+// the semi-implicit step's own error (m g^2 dt^2 / 2 = 5e-5 J with gravity; 2e-5 J spinning at
+// 25 rad/s); outside the push the work is 0.
+TEST(Push, ItsWorkIsTheEnergyItGivesAFreeBody) {
+  Scenario s = parse_scenario(block_scenario("initial: {base_position_m: [0, 0, 1]}\ndisturbances:\n"
+                                             "  - push: {t: 0.05, force_N: [12, -16, 0], duration_s: 0.1, "
+                                             "point_m: [0.1, 0.05, 0.04]}\n"),
+                              block_dir() + "/push_work.yaml");
+  s.terrain.ground_plane = false;
+  ScenarioSim sim(s, load_model(s.model_path));
+  auto energy = [&] { return sim.robot().kinetic_energy_J() + sim.robot().potential_energy_J(); };
+  run_to(sim, 0.05);  // the push acts in steps 50 to 149
+  EXPECT_EQ(sim.push_work_J(), 0.0);
+  const double e_start = energy();
+  double e = e_start, total_work_J = 0.0;
+  while (sim.steps() < 150) {
+    sim.step();
+    const double w = sim.push_work_J(), next = energy();
+    ASSERT_GT(w, 0.0) << sim.steps();
+    ASSERT_NEAR(next - e, w, 1e-4) << sim.steps();
+    total_work_J += w;
+    e = next;
+  }
+  EXPECT_NEAR(energy() - e_start, total_work_J, 0.01 * total_work_J);
+  sim.step();
+  EXPECT_EQ(sim.push_work_J(), 0.0);
 }
 
 // The HyperDog falling free (no ground) with a 1.5 kg payload: its momentum (summed over the
