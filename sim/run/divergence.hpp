@@ -19,8 +19,9 @@ namespace hyperdog::sim {
 class ScenarioSim;
 
 /// Limits past which a state is taken as diverged. The defaults are far past anything the
-/// HyperDog reaches (a 0.3 m drop lands at 2.4 m/s; a servo turns at most 7 rad/s) and far below
-/// what a blown-up step gives (a 1e9 N push: 1,700 m/s).
+/// HyperDog reaches (a 0.3 m drop lands at 2.4 m/s; a servo turns at most 7 rad/s; paws sink at
+/// most 1.5 mm; a step gains at most 0.009 J unexplained) and far below what a blown-up step
+/// gives (a 1e9 N push: 1,700 m/s). Measured figures: sim/README.md, "Divergence".
 struct DivergenceLimits {
   double max_base_speed_mps = 50.0;             // base origin, world frame (a 127 m free fall)
   double max_link_speed_mps = 50.0;             // each contact (leaf) link's origin, world frame
@@ -34,7 +35,8 @@ struct DivergenceLimits {
   /// gone into the ground, not onto it), else kDefaultMaxPenetration_m.
   std::optional<double> max_penetration_m;
   /// Rise [J] of the robot's mechanical energy (kinetic + gravitational) in one step beyond the
-  /// work the joint drives and the scenario's pushes did in it.
+  /// work the joint drives and the scenario's pushes did in it: 118 times the bundled
+  /// scenarios' largest, about 1 % of the kinetic energy in a crash at 8 m/s.
   double max_energy_jump_J = 1.0;
 
   /// Penetration limit of models without <twin> paws [m]: a fifth of a 10 cm foot, far below

@@ -3,7 +3,7 @@
 // from their servos and the penetration limit from the paws' travel, an energy rise trips only
 // beyond the work that explains it; runs pushed with 1e308 N (NaN) and 1e9 N (1,000 m/s) stop
 // at the push with the summary and the telemetry up to that step, a drop trips a low
-// penetration limit at its landing, a push that makes the paws blow up trips the energy check;
+// penetration limit at its landing, a push that crushes the robot into the ground trips the energy check;
 // a trot and a drop with the default limits do not trip.
 
 #include "sim/run/divergence.hpp"
@@ -443,10 +443,10 @@ TEST(DivergenceRun, ATrotTripsALowEnergyToleranceAndNotWhenTheCheckIsOff) {
   EXPECT_EQ(run(trot, "trot_off", off).status, RunStatus::kCompleted);
 }
 
-TEST(DivergenceRun, APushThatMakesThePawsBlowUpTripsTheEnergyCheck) {
-  // 5 kN down for 20 ms (100 N·s on 5 kg) crushes the standing robot: the paws' stops drive them
-  // to tens of m/s and the solver's recovery gains joules in a step, though no speed is past
-  // its limit.
+TEST(DivergenceRun, APushThatCrushesTheRobotTripsTheEnergyCheck) {
+  // 5 kN down for 20 ms (100 N·s on 5 kg) crushes the standing robot: the legs splay at 80 rad/s
+  // and the base hits the ground at 20 m/s, where the solver's impact gains 5 J in a step,
+  // though no speed is past its limit yet.
   Scenario s = pushed(0.0);
   s.disturbances.pushes.at(0).force_N = Eigen::Vector3d(0, 0, -5000);
   s.disturbances.pushes.at(0).duration_s = 0.02;
