@@ -81,7 +81,7 @@ struct RunResult {
   std::optional<Divergence> divergence;       // kDiverged: what tripped
   int stop_signal = 0;                        // kInterrupted: the signal
   std::string stop_reason;                    // one line; empty when completed
-  DivergenceChecker::Peaks divergence_peaks;  // how close each speed came to its limit (fractions)
+  DivergenceChecker::Peaks divergence_peaks;  // how close each checked quantity came to its limit (fractions)
   // Expectations: each one's metric and verdict; passed when every one passed.
   std::vector<ExpectationResult> expectations;
   bool passed = true;
