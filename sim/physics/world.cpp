@@ -611,6 +611,13 @@ void Robot::set_joint_limits(int joint, double lower, double upper) {
   }
 }
 
+double Robot::joint_limit_violation(int joint) const {
+  const NearLimitConstraint* c = impl_->limit[joint];
+  if (!c) return 0.0;
+  const double q = joint_position(joint);
+  return std::max({0.0, c->getLowerBound() - q, q - c->getUpperBound()});
+}
+
 void Robot::add_link_force(int link, const Eigen::Vector3d& f, const Eigen::Vector3d& p) {
   const int body = link < 0 ? 0 : impl_->body_of_link[link];
   const Eigen::Vector3d com = impl_->body_com_pose(body).translation();

@@ -55,6 +55,9 @@ class Robot {
   /// Replaces a joint's position limits (rad or m), e.g. where an actuator model provides a
   /// stop itself.
   void set_joint_limits(int joint, double lower, double upper);
+  /// How far [rad or m] a joint is past its position limits (the URDF's or set_joint_limits');
+  /// 0 within them or without limits. The next step's limit correction drives it back.
+  double joint_limit_violation(int joint) const;
   /// Force [N] at a world point [m] on a link (-1 or the root link: the base), next step only.
   void add_link_force(int link, const Eigen::Vector3d& force_world_N, const Eigen::Vector3d& point_world_m);
 

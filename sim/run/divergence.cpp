@@ -98,10 +98,14 @@ void DivergenceChecker::sample(const ScenarioSim& sim, DivergenceSample& out) co
   out.base_velocity_mps = robot.base_linear_velocity();
   out.base_angular_velocity_radps = robot.base_angular_velocity();
   const std::vector<double>& tau = sim.joint_torque();
+  out.joint_past_limit = false;
   for (size_t i = 0; i < joints_.size(); ++i) {
     out.q[i] = robot.joint_position(joints_[i]);
     out.qd[i] = robot.joint_velocity(joints_[i]);
     out.tau[i] = tau[static_cast<size_t>(joints_[i])];
+    const double slack =
+        joint_prismatic_[i] ? DivergenceLimits::kEnergyLimitSlack_m : DivergenceLimits::kEnergyLimitSlack_rad;
+    out.joint_past_limit = out.joint_past_limit || robot.joint_limit_violation(joints_[i]) > slack;
   }
   for (size_t i = 0; i < links_.size(); ++i)
     out.link_speed_mps[i] = robot.link_point_velocity(links_[i], robot.link_pose(links_[i]).translation()).norm();
@@ -196,8 +200,9 @@ bool DivergenceChecker::check(const DivergenceSample& s, int64_t step, double t_
   // Energy: the rise since the previous sample that the drives' and the pushes' work leave
   // unexplained (contacts, damping and friction only take energy out). A force f acting over
   // the step dt changes the kinetic energy by f dt (v_previous + v) / 2 in the semi-implicit
-  // step, whatever else acts: that is its work here.
-  if (has_previous_) {
+  // step, whatever else acts: that is its work here. A joint well past its limit is driven back
+  // by the limit's position correction (ERP 0.2 of the violation per step): energy on purpose.
+  if (has_previous_ && !previous_past_limit_) {
     const double dt_s = t_s - previous_t_s_;
     double work_J = s.push_work_J;
     for (size_t i = 0; i < s.qd.size(); ++i) work_J += s.tau[i] * 0.5 * (previous_qd_[i] + s.qd[i]) * dt_s;
@@ -207,6 +212,7 @@ bool DivergenceChecker::check(const DivergenceSample& s, int64_t step, double t_
       return trip(step, t_s, "energy_jump_J", gain_J, limits_.max_energy_jump_J, "J");
   }
   has_previous_ = true;
+  previous_past_limit_ = s.joint_past_limit;
   previous_t_s_ = t_s;
   previous_energy_J_ = s.energy_J;
   std::copy(s.qd.begin(), s.qd.end(), previous_qd_.begin());

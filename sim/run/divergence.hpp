@@ -43,6 +43,13 @@ struct DivergenceLimits {
   /// a body sunk into the ground and far above the sub-millimetre depth at which Bullet's
   /// contacts (ERP 0.2 per step) hold a robot's weight.
   static constexpr double kDefaultMaxPenetration_m = 0.02;
+  /// The energy check skips the step after a joint is further than this past its position
+  /// limits [rad; m for prismatic joints]: the limit's position correction (ERP 0.2 of the
+  /// violation per step) then adds energy on purpose (knees started at 0, 30 deg past their
+  /// stops: 7 J in the first step). Joints resting on a limit sit within 2 mrad of it; the
+  /// correction of 10 mrad or 1 mm moves a joint at 2 rad/s or 0.2 m/s.
+  static constexpr double kEnergyLimitSlack_rad = 0.01;
+  static constexpr double kEnergyLimitSlack_m = 0.001;
 };
 
 /// One step's state as the checker reads it; the vectors are sized by the checker (sample()).
@@ -58,6 +65,7 @@ struct DivergenceSample {
   std::vector<double> penetration_m;   // per checked body, deepest in the last step
   double energy_J = 0.0;               // robot's kinetic + gravitational potential energy
   double push_work_J = 0.0;            // work of the scenario's pushes during the last step
+  bool joint_past_limit = false;       // a checked joint is past its limits by more than the slack
 };
 
 /// The first quantity that tripped, and when.
@@ -129,6 +137,7 @@ class DivergenceChecker {
   double penetration_limit_ = 0.0;
   // The previous checked sample: the energy check's reference.
   bool has_previous_ = false;
+  bool previous_past_limit_ = false;
   double previous_t_s_ = 0.0;
   double previous_energy_J_ = 0.0;
   std::vector<double> previous_qd_;

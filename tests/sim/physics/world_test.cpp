@@ -204,6 +204,38 @@ TEST(World, JointLimitsHold) {
   EXPECT_NEAR(r.joint_position(0), -0.5, 0.01);
 }
 
+TEST(World, JointLimitViolationIsTheDistancePastTheActiveLimits) {
+  const ModelSpec m = parse_urdf(R"(<robot name="c"><link name="base"><inertial><mass value="1"/>
+      <inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial></link>
+      <link name="l"><inertial><origin xyz="0 0 -0.2"/><mass value="1"/>
+      <inertia ixx="0.001" iyy="0.001" izz="0.001" ixy="0" ixz="0" iyz="0"/></inertial></link>
+      <link name="f"><inertial><mass value="0.1"/><inertia ixx="1e-5" iyy="1e-5" izz="1e-5" ixy="0" ixz="0" iyz="0"/></inertial></link>
+      <joint name="j" type="revolute"><parent link="base"/><child link="l"/><axis xyz="0 1 0"/>
+      <limit lower="-0.5" upper="0.3" effort="10" velocity="10"/></joint>
+      <joint name="free" type="continuous"><parent link="l"/><child link="f"/><axis xyz="1 0 0"/></joint></robot>)",
+                                 "lim.urdf");
+  WorldParams p;
+  p.ground_plane = false;
+  World w(p);
+  RobotOptions o;
+  o.fixed_base = true;
+  Robot& r = w.add_robot(m, o);
+  const int j = m.find_joint("j"), free = m.find_joint("free");
+  for (const auto& [q, past] : {std::pair{0.1, 0.0}, {0.3, 0.0}, {0.8, 0.5}, {-0.6, 0.1}}) {
+    r.set_joint_position(j, q);
+    EXPECT_NEAR(r.joint_limit_violation(j), past, 1e-12) << q;
+  }
+  r.set_joint_limits(j, -1.0, 1.0);
+  EXPECT_EQ(r.joint_limit_violation(j), 0.0) << "the limits as set";
+  r.set_joint_position(free, 100.0);
+  EXPECT_EQ(r.joint_limit_violation(free), 0.0) << "no limits";
+  // Started past its limit, the joint is pulled back by 20 % of the violation per step.
+  r.set_joint_limits(j, -0.5, 0.3);
+  r.set_joint_position(j, 0.8);
+  w.step();
+  EXPECT_NEAR(r.joint_limit_violation(j), 0.4, 0.01);
+}
+
 }  // namespace
 }  // namespace hyperdog::sim
 

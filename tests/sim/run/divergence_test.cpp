@@ -251,6 +251,22 @@ TEST(Divergence, AnEnergyRiseTripsOnlyBeyondTheWorkThatExplainsIt) {
   EXPECT_FALSE(verdict(first));
 }
 
+TEST(Divergence, AStepFromAJointPastItsLimitIsNotEnergyChecked) {
+  // The same 5 J rise from a sample with a joint past its limit (the limit's correction adds
+  // energy on purpose) and from one without.
+  auto trips = [&](bool past_limit) {
+    DivergenceChecker c(model().spec, &*model().twin);
+    DivergenceSample s = c.make_sample();
+    s.joint_past_limit = past_limit;
+    EXPECT_TRUE(c.check(s, 1, 0.001));
+    s.joint_past_limit = false;
+    s.energy_J = 5.0;
+    return !c.check(s, 2, 0.002);
+  };
+  EXPECT_FALSE(trips(true));
+  EXPECT_TRUE(trips(false));
+}
+
 TEST(Divergence, TheFirstTripIsKept) {
   DivergenceChecker c(model().spec, &*model().twin);
   DivergenceSample s = c.make_sample();
@@ -423,6 +439,19 @@ TEST(DivergenceRun, ADropTripsALowPenetrationLimitAtItsLandingAndNotTheDefault) 
   EXPECT_LT(d.divergence_peaks.penetration, 0.1);
   EXPECT_GT(d.divergence_peaks.energy_jump, 0.0);
   EXPECT_LT(d.divergence_peaks.energy_jump, 0.05);
+}
+
+TEST(DivergenceRun, KneesStartedPastTheirStopsDoNotTripTheEnergyCheck) {
+  // A servo hold from the model's default pose: every joint at 0, the knees 30 deg below their
+  // lower limit. The limits pull them in at up to 105 rad/s (7 J in the first step), steps the
+  // energy check skips; after them the largest rise is 0.05 J.
+  Scenario s = parse_scenario(std::string("model: ") + HYPERDOG_MODEL +
+                                  "\nduration_s: 0.5\ninitial: {drop_m: 0.002}\nexpect:\n  - no_fall: {}\n",
+                              "zero_pose.yaml");
+  const RunResult r = run(s, "zero_pose");
+  EXPECT_EQ(r.status, RunStatus::kCompleted) << r.stop_reason;
+  EXPECT_GT(r.divergence_peaks.energy_jump, 0.0);
+  EXPECT_LT(r.divergence_peaks.energy_jump, 0.2);
 }
 
 TEST(DivergenceRun, ATrotTripsALowEnergyToleranceAndNotWhenTheCheckIsOff) {
