@@ -97,7 +97,8 @@ TEST(Cli, RunWritesSummaryAndTelemetry) {
 }
 
 TEST(Cli, ARunThatDivergesExitsThreeWithItsSummaryAndTelemetryUpToThatStep) {
-  // 5 kN (the format's limit) for 1 s on a 5 kg robot: a paw passes 50 m/s at step 541.
+  // 5 kN (the format's limit) for 1 s on a 5 kg robot: at step 524 a step gains 1.2 J that no
+  // force explains (17 steps before a paw passes 50 m/s).
   const fs::path d = temp_dir("diverged");
   std::ofstream(d / "boom.yaml") << "model: " << HYPERDOG_MODEL
                                  << "\nduration_s: 2\ninitial: {drop_m: 0.002}\n"
@@ -105,23 +106,23 @@ TEST(Cli, ARunThatDivergesExitsThreeWithItsSummaryAndTelemetryUpToThatStep) {
                                     "expect:\n  - no_fall: {}\n";
   const Result r = run("run " + (d / "boom.yaml").string() + " --out " + (d / "out").string());
   EXPECT_EQ(r.code, 3) << r.output;
-  const std::string reason = "run diverged at t = 0.541 s (step 541): FR_paw_link_speed_mps = 50.37 m/s > 50 m/s";
+  const std::string reason = "run diverged at t = 0.524 s (step 524): energy_jump_J = 1.227 J > 1 J";
   EXPECT_NE(r.output.find("diverged: " + reason + " (summary.json and the telemetry up to that step are written)"),
             std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("FAIL no_fall                  " + reason), std::string::npos) << r.output;
   const std::string summary = read(d / "out" / "summary.json");
   for (const std::string& key : std::vector<std::string>{
-           "\"status\": \"diverged\"", "\"passed\": false", "\"step\": 541", "\"quantity\": \"FR_paw_link_speed_mps\"",
-           "\"reason\": \"" + reason + "\"", "\"steps\": 541,", "\"telemetry_rows\": 56,"})
+           "\"status\": \"diverged\"", "\"passed\": false", "\"step\": 524", "\"quantity\": \"energy_jump_J\"",
+           "\"reason\": \"" + reason + "\"", "\"steps\": 524,", "\"telemetry_rows\": 54,"})
     EXPECT_NE(summary.find(key), std::string::npos) << key << "\n" << summary;
-  // The telemetry: every 10 ms to 0.54 s, then the diverged step's row, the last one.
+  // The telemetry: every 10 ms to 0.52 s, then the diverged step's row, the last one.
   std::ifstream csv(d / "out" / "telemetry.csv");
   std::string line, last;
   int rows = -1;
   while (std::getline(csv, line)) ++rows, last = line;
-  EXPECT_EQ(rows, 56);
-  EXPECT_EQ(last.substr(0, last.find(',')), "0.541");
+  EXPECT_EQ(rows, 54);
+  EXPECT_EQ(last.substr(0, last.find(',')), "0.524");
   // --help documents the exit codes.
   const Result help = run("run --help");
   EXPECT_NE(help.output.find("3 the simulation diverged"), std::string::npos) << help.output;

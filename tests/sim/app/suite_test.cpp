@@ -574,13 +574,12 @@ TEST(Suite, ADivergedScenarioIsItsOwnOutcomeAndMergeKeepsIt) {
   const Result r =
       hyperdog("suite " + d.string() + " --jobs 2 --out " + out.string() + " --junit " + (d / "junit.xml").string());
   EXPECT_EQ(r.code, 3) << r.out << r.err;
-  // 5 kN for 0.3 s on 5 kg: a paw passes 50 m/s at step 241.
-  const std::string reason = "run diverged at t = 0.241 s (step 241): FR_paw_link_speed_mps = ";
-  const std::string reason_re =
-      "run diverged at t = 0\\.241 s \\(step 241\\): FR_paw_link_speed_mps = [0-9.]+ m/s > 50 m/s";
+  // 5 kN for 0.3 s on 5 kg: at step 224 a step gains 1.2 J that no force explains.
+  const std::string reason = "run diverged at t = 0.224 s (step 224): energy_jump_J = ";
+  const std::string reason_re = "run diverged at t = 0\\.224 s \\(step 224\\): energy_jump_J = [0-9.]+ J > 1 J";
   EXPECT_TRUE(std::regex_search(r.err, std::regex("DIVERGED boom +0\\.2 s in [0-9.]+ s  " + reason_re))) << r.err;
-  EXPECT_TRUE(std::regex_search(r.out, std::regex("boom +DIVERGED +0\\.24 +[0-9.]+ +[0-9.]+  " + reason_re))) << r.out;
-  EXPECT_TRUE(has(r.out, "1 passed, 0 failed, 0 errors, 1 diverged of 2; 0.74 s simulated")) << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("boom +DIVERGED +0\\.22 +[0-9.]+ +[0-9.]+  " + reason_re))) << r.out;
+  EXPECT_TRUE(has(r.out, "1 passed, 0 failed, 0 errors, 1 diverged of 2; 0.72 s simulated")) << r.out;
   const std::string suite_json = read(out / "suite.json");
   EXPECT_TRUE(has(suite_json, "\"result\": \"diverged\",")) << suite_json;
   EXPECT_TRUE(has(suite_json, "\"diverged\": 1,")) << suite_json;
