@@ -55,6 +55,9 @@ class Robot {
   /// Replaces a joint's position limits (rad or m), e.g. where an actuator model provides a
   /// stop itself.
   void set_joint_limits(int joint, double lower, double upper);
+  /// How far [rad or m] a joint is past its position limits (the URDF's or set_joint_limits');
+  /// 0 within them or without limits. The next step's limit correction drives it back.
+  double joint_limit_violation(int joint) const;
   /// Force [N] at a world point [m] on a link (-1 or the root link: the base), next step only.
   void add_link_force(int link, const Eigen::Vector3d& force_world_N, const Eigen::Vector3d& point_world_m);
 
@@ -75,6 +78,16 @@ class Robot {
   Eigen::Vector3d contact_force(int link) const;
   /// Whether the link's body touched anything during the last step.
   bool in_contact(int link) const;
+  /// Deepest penetration [m] of the link's body into anything it touched in the last step, as
+  /// that step's collision detection measured it (at the start of the step); 0 when none.
+  double contact_penetration_m(int link) const;
+
+  /// Kinetic energy [J] of the robot: each body's COM translation and its rotation with its
+  /// inertia (fixed-joint children merged into their body).
+  double kinetic_energy_J() const;
+  /// Gravitational potential energy [J] of the robot: -m g . p_com summed over the bodies
+  /// (world gravity; zero with every COM at the world origin).
+  double potential_energy_J() const;
 
   ~Robot();
 
