@@ -17,4 +17,8 @@ target_link_libraries(hyperdog_urdf PUBLIC Eigen3::Eigen PRIVATE PkgConfig::URDF
 
 # The model file read once: ModelSpec + TwinSpec from the same text.
 add_library(hyperdog_model STATIC loaded_model.cpp)
-target_link_libraries(hyperdog_model PUBLIC hyperdog_urdf hyperdog_twin_spec)
+target_link_libraries(hyperdog_model PUBLIC hyperdog_urdf hyperdog_twin_spec hyperdog_sha256)
+
+# SHA-256 of text and files (provenance: model file, parameter set, firmware build).
+add_library(hyperdog_sha256 STATIC sha256.cpp)
+target_include_directories(hyperdog_sha256 PUBLIC ${PROJECT_SOURCE_DIR})
