@@ -20,6 +20,7 @@ add_library(hyperdog_render STATIC
   hud.cpp
   image_io.cpp
   video_writer.cpp
+  video_reader.cpp
   frame_sampler.cpp)
 target_include_directories(hyperdog_render PUBLIC ${PROJECT_SOURCE_DIR})
 # libOSMesa exports the whole GL API itself: link it alone, never libGL (glvnd) beside it.

@@ -10,6 +10,9 @@ namespace {
 constexpr int kMinSize_px = 16;
 constexpr int kMaxSize_px = 4096;
 constexpr double kMaxFps = 1000.0;
+// HUD size factor limits: a quarter of the automatic size to eight times it.
+constexpr double kMinHudScale = 0.25;
+constexpr double kMaxHudScale = 8.0;
 
 std::string option_error(const std::string& option, const std::string& value, const std::string& expected) {
   return "render option " + option + " = " + value + ": " + expected;
@@ -31,6 +34,14 @@ CameraMode parse_camera_mode(const std::string& name) {
   if (name == "top") return CameraMode::kTop;
   throw RenderError(
       option_error("camera", "'" + name + "'", "unknown camera mode (expected follow, fixed, side or top)"));
+}
+
+double parse_hud_size(const std::string& name) {
+  if (name == "off") return 0.0;
+  if (name == "small") return 0.5;
+  if (name == "normal") return 1.0;
+  if (name == "large") return 1.5;
+  throw RenderError(option_error("hud", "'" + name + "'", "unknown HUD size (expected off, small, normal or large)"));
 }
 
 const char* to_string(CameraMode mode) {
@@ -65,6 +76,9 @@ void validate(const RenderOptions& o) {
   const int s = o.shadow_map_px;
   if (s < 256 || s > 4096 || (s & (s - 1)) != 0) {
     throw RenderError(option_error("shadow_map_px", std::to_string(s), "expected a power of two in 256..4096"));
+  }
+  if (!std::isfinite(o.hud_scale) || o.hud_scale < kMinHudScale || o.hud_scale > kMaxHudScale) {
+    throw RenderError(option_error("hud_scale", std::to_string(o.hud_scale), "expected a factor in 0.25..8"));
   }
 }
 

@@ -27,10 +27,15 @@ struct RenderOptions {
   double fps = 30;                 // video / frame rate [frames per simulated second], 0 < fps <= 1000
   int shadow_map_px = 1024;        // shadow-map edge [px], power of two, 256..4096
   bool hud = true;                 // draw the HUD overlay
+  double hud_scale = 1.0;          // HUD size against the automatic one (render/README.md: HUD), 0.25..8
 };
 
 /// Throws RenderError naming the first bad option (its name and value).
 void validate(const RenderOptions& options);
+
+/// HUD size names of the CLI's --hud: "off" -> 0 (no HUD), "small" -> 0.5, "normal" -> 1,
+/// "large" -> 1.5 (RenderOptions::hud_scale); throws RenderError listing the names.
+double parse_hud_size(const std::string& name);
 
 /// "follow" -> kFollow, ...; throws RenderError listing the known modes.
 CameraMode parse_camera_mode(const std::string& name);

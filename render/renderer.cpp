@@ -238,7 +238,7 @@ const Image& Renderer::render(const FrameState& frame) {
   const Eigen::Matrix4d shadow_vp = m.options.shadows ? m.shadow_pass(frame) : Eigen::Matrix4d::Identity();
   m.main_pass(frame, flip_y * m.view_proj, shadow_vp);
   m.read_back();
-  if (m.options.hud) draw_hud(m.image, frame.hud);
+  if (m.options.hud) draw_hud(m.image, frame.hud, m.options.hud_scale);
   return m.image;
 }
 

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -71,7 +72,20 @@ struct SceneStatic {
   std::vector<TerrainItem> terrain;  // usually make_ground() plus obstacles
 };
 
-/// Values the HUD shows (render/README.md: layout).
+/// An expectation's live state on the HUD: not decided yet (its window has not begun, or its
+/// metric has not reached the bound, e.g. a distance still short), passing as it stands, or
+/// failed for good.
+enum class HudVerdict { kPending, kPassing, kFailed };
+
+/// One expectation's line on the HUD.
+struct HudExpectation {
+  std::string name;                                         // the expectation's name
+  double value = std::numeric_limits<double>::quiet_NaN();  // its metric so far, in `unit`; NaN: none yet
+  std::string unit;                                         // "deg", "m", ...
+  HudVerdict verdict = HudVerdict::kPending;
+};
+
+/// Values the HUD shows (render/README.md: layout). NaN or empty fields are not drawn.
 struct Hud {
   std::string scenario;                             // scenario name
   double t_s = 0.0;                                 // simulated time
@@ -81,6 +95,13 @@ struct Hud {
   std::string gait_name;                            // shown instead of the number when not empty ("trot")
   std::array<bool, 4> contact{};                    // paws in contact, FR FL BR BL
   std::string status;                               // "running", "PASS" or "FAIL"
+
+  // Optional lines: a NaN roll, an empty failsafe, no expectations draw nothing.
+  double roll_deg = std::numeric_limits<double>::quiet_NaN();   // base roll (NaN: no attitude line)
+  double pitch_deg = std::numeric_limits<double>::quiet_NaN();  // base pitch
+  double height_m = std::numeric_limits<double>::quiet_NaN();   // base height over the terrain under it
+  std::string failsafe;                      // controller failsafe state ("normal", "fallen", ...); empty: none
+  std::vector<HudExpectation> expectations;  // a panel at the bottom left, in this order
 };
 
 /// One frame's state, read from the world at the frame's step.

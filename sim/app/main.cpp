@@ -7,11 +7,35 @@
 #include <cstring>
 
 #include "sim/app/commands.hpp"
+#include "sim/app/video_compare.hpp"
 #include "sim/scenario/scenario.hpp"
 
 #ifndef HYPERDOG_DEFAULT_MODEL
 #define HYPERDOG_DEFAULT_MODEL "models/hyperdog.urdf"
 #endif
+
+namespace {
+
+// --hud off|small|normal|large and --hud-scale F (a video's HUD size), for run and suite.
+void add_hud_options(CLI::App* cmd, hyperdog::render::RenderOptions& render) {
+  cmd->add_option_function<std::string>(
+         "--hud",
+         [&render](const std::string& size) {
+           try {
+             const double scale = hyperdog::render::parse_hud_size(size);
+             render.hud = scale > 0.0;
+             if (render.hud) render.hud_scale = scale;
+           } catch (const hyperdog::render::RenderError& e) {
+             throw CLI::ValidationError("--hud", e.what());
+           }
+         },
+         "Video HUD: off, small, normal (default) or large")
+      ->type_name("SIZE");
+  cmd->add_option("--hud-scale", render.hud_scale, "Video HUD size as a factor of the normal size (0.25..8)")
+      ->check(CLI::Range(0.25, 8.0));
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace hyperdog::sim;
@@ -37,6 +61,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--camera", run.video.render.camera, "Camera: follow, fixed, side, top")->capture_default_str();
   run_cmd->add_option("--width", run.video.render.width, "Image width [px]")->capture_default_str();
   run_cmd->add_option("--height", run.video.render.height, "Image height [px]")->capture_default_str();
+  add_hud_options(run_cmd, run.video.render);
   run_cmd
       ->add_option_function<std::string>(
           "--seed",
@@ -90,6 +115,17 @@ int main(int argc, char** argv) {
   suite_cmd->add_option("--camera", suite.render.camera, "Camera: follow, fixed, side, top")->capture_default_str();
   suite_cmd->add_option("--width", suite.render.width, "Image width [px]")->capture_default_str();
   suite_cmd->add_option("--height", suite.render.height, "Image height [px]")->capture_default_str();
+  add_hud_options(suite_cmd, suite.render);
+
+  // video-compare
+  VideoCompareArgs vcmp;
+  CLI::App* vcmp_cmd =
+      app.add_subcommand("video-compare", "Two videos side by side in one H.264 MP4 (labels in a bar above)");
+  vcmp_cmd->add_option("LEFT", vcmp.left, "Left video (e.g. the baseline's)")->required();
+  vcmp_cmd->add_option("RIGHT", vcmp.right, "Right video (e.g. the candidate's)")->required();
+  vcmp_cmd->add_option("--out", vcmp.out, "Output MP4")->required();
+  vcmp_cmd->add_option("--labels", vcmp.labels, "A,B: the left and right labels (default: the file names)");
+  vcmp_cmd->add_flag("--quiet,-q", vcmp.quiet, "Print nothing but errors");
 
   // merge
   MergeArgs merge;
@@ -143,6 +179,7 @@ int main(int argc, char** argv) {
   if (suite_cmd->parsed()) code = suite_command(suite);
   if (merge_cmd->parsed()) code = merge_command(merge);
   if (bench_cmd->parsed()) code = bench_command(bench);
+  if (vcmp_cmd->parsed()) code = video_compare_command(vcmp);
   // Output that never reached stdout (a redirection to a full disk) fails the command.
   if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
     std::fprintf(stderr, "error: writing the standard output failed: %s\n", std::strerror(errno));

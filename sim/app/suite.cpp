@@ -213,6 +213,9 @@ int run_child(const RunArgs& run, const std::string& log) {
     std::printf(" --video %s --camera %s --fps %s --width %d --height %d", run.video.video_path.c_str(),
                 run.video.render.camera.c_str(), shortest(run.video.render.fps).c_str(), run.video.render.width,
                 run.video.render.height);
+  if (run.video.wanted() && !run.video.render.hud) std::printf(" --hud off");
+  if (run.video.wanted() && run.video.render.hud && run.video.render.hud_scale != 1.0)
+    std::printf(" --hud-scale %s", shortest(run.video.render.hud_scale).c_str());
   std::printf("\n");
   int code = kExitBadInput;
   try {

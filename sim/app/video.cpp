@@ -2,6 +2,8 @@
 
 #include "sim/app/video.hpp"
 
+#include <cmath>
+#include <limits>
 #include <optional>
 
 #include "render/frame_sampler.hpp"
@@ -10,6 +12,8 @@
 #include "render/video_writer.hpp"
 #include "sim/app/robot_scene.hpp"
 #include "sim/app/terrain_scene.hpp"
+#include "sim/expect/kind.hpp"
+#include "sim/sensors/imu.hpp"
 
 namespace hyperdog::sim {
 namespace {
@@ -26,6 +30,36 @@ const char* gait_name(controller::GaitType g) {
       return "short trot";
   }
   return "?";
+}
+
+const char* failsafe_name(controller::FailsafeState f) {
+  switch (f) {
+    case controller::FailsafeState::kNormal:
+      return "normal";
+    case controller::FailsafeState::kLinkHold:
+      return "link hold";
+    case controller::FailsafeState::kLinkLost:
+      return "link lost";
+    case controller::FailsafeState::kFallen:
+      return "fallen";
+  }
+  return "?";
+}
+
+// Each expectation's live state: failed for good, pending before its window or while its
+// verdict would be a failure that can still turn (a distance still short), else passing.
+void hud_expectations(const ExpectationTracker& tracker, std::vector<render::HudExpectation>& out) {
+  out.clear();
+  for (const LiveExpectation& l : tracker.live()) {
+    render::HudExpectation& h = out.emplace_back();
+    h.name = l.result.name;
+    h.value = l.result.value;
+    h.unit = l.result.unit;
+    h.verdict = l.failed                       ? render::HudVerdict::kFailed
+                : l.started && l.result.passed ? render::HudVerdict::kPassing
+                                               : render::HudVerdict::kPending;
+    if (!l.started) h.value = std::numeric_limits<double>::quiet_NaN();  // nothing measured yet
+  }
 }
 
 }  // namespace
@@ -84,6 +118,14 @@ void RunRecorder::operator()(const ScenarioSim& sim, int64_t steps_done, const E
   h.vx = v.x();
   h.vy = v.y();
   h.wz = robot.base_angular_velocity().z();
+  // Attitude (true, not the IMU's) and the base's height over the terrain under it.
+  const Eigen::Vector3d rpy = roll_pitch_yaw_from(Eigen::Quaterniond(f.base_pose.linear()));
+  h.roll_deg = rpy.x() * kRadToDeg;
+  h.pitch_deg = rpy.y() * kRadToDeg;
+  const Eigen::Vector3d p = f.base_pose.translation();
+  const double ground_m = sim.world().terrain_height(p.x(), p.y());
+  h.height_m = p.z() - (std::isfinite(ground_m) ? ground_m : 0.0);
+  hud_expectations(expectations, h.expectations);
   // FAIL from the frame on which an expectation has failed for good; PASS on the last frame
   // when every expectation holds (a scenario without expectations stays "running").
   if (r.has_expectations && !r.failed) r.failed = expectations.failed_so_far();
@@ -95,6 +137,7 @@ void RunRecorder::operator()(const ScenarioSim& sim, int64_t steps_done, const E
     h.cmd_wz = o->yaw_rate_radps;
     h.gait = static_cast<int>(o->gait_type);
     h.gait_name = o->walking ? gait_name(o->gait_type) : "standing";
+    h.failsafe = failsafe_name(o->failsafe);
   }
   if (const HyperdogTwin* twin = sim.twin())
     for (int l = 0; l < kNumLegs; ++l) h.contact[l] = twin->readout().contact_force_N[l] > 1.0;

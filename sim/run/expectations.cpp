@@ -24,7 +24,8 @@ struct ExpectationTracker::Impl {
   std::vector<uint8_t> in_stance;
   double last_yaw_rad = 0.0;
   double yaw_unwrapped_rad = 0.0;
-  int64_t last_step = 0;  // the last step observed
+  int64_t last_step = 0;       // the last step observed
+  std::vector<double> from_s;  // per monitor: its window's start [s]
 
   void observe(const ScenarioSim& sim, const StanceSlip* slip);
 };
@@ -61,6 +62,7 @@ ExpectationTracker::ExpectationTracker(const Scenario& s, const ScenarioSim& sim
     if (!e.kind || !e.params)
       throw ScenarioError(s.path + ":" + std::to_string(e.line) + ": expectation '" + e.name + "' has no kind");
     m.monitors.push_back(e.kind->start(e, run, m.needs));
+    m.from_s.push_back(e.from_s);
   }
   m.foot_force_z_N.assign(m.feet.size(), 0.0);
   m.in_stance.assign(m.feet.size(), 0);
@@ -161,6 +163,20 @@ bool ExpectationTracker::failed_so_far() const {
   for (const auto& monitor : impl_->monitors)
     if (monitor->settled(impl_->last_step) && !monitor->result().passed) return true;
   return false;
+}
+
+std::vector<LiveExpectation> ExpectationTracker::live() const {
+  const Impl& m = *impl_;
+  const double t_s = static_cast<double>(m.last_step) * m.run.dt_s;
+  std::vector<LiveExpectation> out;
+  for (size_t i = 0; i < m.monitors.size(); ++i) {
+    const ExpectationMonitor& monitor = *m.monitors[i];
+    LiveExpectation& l = out.emplace_back();
+    l.result = monitor.result();
+    l.started = t_s + 0.5 * m.run.dt_s >= m.from_s[i];  // within half a step: the window's first step
+    l.failed = monitor.settled(m.last_step) && !l.result.passed;
+  }
+  return out;
 }
 
 std::vector<ExpectationResult> ExpectationTracker::results() const {

@@ -18,6 +18,13 @@ namespace hyperdog::sim {
 
 class ScenarioSim;
 
+/// One expectation's verdict as it stands after the last observed step (for a live display).
+struct LiveExpectation {
+  ExpectationResult result;  // as results() gives it now: value, unit, passed so far
+  bool started = false;      // the last observed step is inside or past the expectation's window
+  bool failed = false;       // failed for good (what failed_so_far() counts)
+};
+
 class ExpectationTracker {
  public:
   /// Before the first step (the initial state is the reference for distances and headings,
@@ -32,6 +39,9 @@ class ExpectationTracker {
   /// past its deadline), e.g. for a live pass/fail display; builds result strings, so call it
   /// at frame rate, not every step.
   bool failed_so_far() const;
+  /// Every expectation's verdict so far, in the scenario file's order; builds result
+  /// strings, so call it at frame rate, not every step.
+  std::vector<LiveExpectation> live() const;
   /// The results at the end of the run, in the scenario file's order.
   std::vector<ExpectationResult> results() const;
 

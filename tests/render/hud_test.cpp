@@ -1,6 +1,8 @@
 // HUD and font: glyph table sanity, text lands where its metrics say, HUD badge colours.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <set>
 
 #include "render/font5x7.hpp"
@@ -103,6 +105,144 @@ TEST(Hud, PanelAndStatusBadge) {
   EXPECT_EQ(hud_scale(240), 1);
   EXPECT_EQ(hud_scale(480), 2);
   EXPECT_EQ(hud_scale(1080), 4);
+}
+
+TEST(Hud, DefaultPanelLinesWithoutTheOptionalFields) {
+  // A Hud without attitude, failsafe or expectations: the five lines of the basic layout.
+  Hud hud;
+  hud.scenario = "walk";
+  hud.gait_name = "trot";
+  hud.t_s = 1.5;
+  const std::vector<HudLine> lines = hud_panel_lines(hud);
+  ASSERT_EQ(lines.size(), 5u);
+  EXPECT_EQ(lines[0].text, "walk");
+  EXPECT_EQ(lines[1].text, "t 1.500 s  gait trot");
+  EXPECT_EQ(lines[2].text, "     vx    vy    wz");
+  EXPECT_TRUE(hud_expectation_lines(hud).empty());
+}
+
+TEST(Hud, AttitudeHeightAndFailsafeLines) {
+  Hud hud;
+  hud.roll_deg = 1.04;
+  hud.pitch_deg = -2.0;
+  hud.height_m = 0.25;
+  hud.failsafe = "normal";
+  std::vector<HudLine> lines = hud_panel_lines(hud);
+  ASSERT_EQ(lines.size(), 7u);
+  EXPECT_EQ(lines[2].text, "roll +1.0  pitch -2.0 deg  h 0.250 m");
+  EXPECT_EQ(lines[3].text, "failsafe normal");
+  const Rgb normal = lines[3].rgb;
+  // Another failsafe state stands out in another colour; no height: no "h".
+  hud.failsafe = "fallen";
+  hud.height_m = std::numeric_limits<double>::quiet_NaN();
+  lines = hud_panel_lines(hud);
+  EXPECT_EQ(lines[2].text, "roll +1.0  pitch -2.0 deg");
+  EXPECT_EQ(lines[3].text, "failsafe fallen");
+  EXPECT_NE(lines[3].rgb, normal);
+}
+
+TEST(Hud, ExpectationLinesCarryVerdictTagAndValue) {
+  Hud hud;
+  hud.expectations = {{"tilt", 3.214, "deg", HudVerdict::kPassing},
+                      {"stand", 0.05, "m", HudVerdict::kFailed},
+                      {"reach", std::numeric_limits<double>::quiet_NaN(), "s", HudVerdict::kPending}};
+  const std::vector<HudLine> lines = hud_expectation_lines(hud);
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0].tag, " OK ");
+  EXPECT_EQ(lines[0].text, "tilt  3.21 deg");
+  EXPECT_EQ(lines[1].tag, "FAIL");
+  EXPECT_EQ(lines[1].text, "stand  0.05 m");
+  EXPECT_EQ(lines[2].tag, "WAIT");
+  EXPECT_EQ(lines[2].text, "reach");  // no value yet
+  // Green for passing, red for failed, grey for pending.
+  EXPECT_GT(lines[0].tag_rgb[1], 2 * lines[0].tag_rgb[0]);
+  EXPECT_GT(lines[1].tag_rgb[0], 2 * lines[1].tag_rgb[1]);
+  EXPECT_LT(std::abs(lines[2].tag_rgb[0] - lines[2].tag_rgb[1]), 20);
+}
+
+// Rows from the top where column 1 (left margin, never text) is darker than the background.
+int shaded_rows(const Image& img, uint8_t background) {
+  int rows = 0;
+  while (rows < img.height && img.pixel(1, rows)[0] < background) ++rows;
+  return rows;
+}
+
+TEST(Hud, ScaleFactorSizesThePanel) {
+  // At 480 px the glyphs are 2x: factor 0.5 gives 1x, 1 gives 2x, 1.5 gives 3x, and the
+  // panel's height follows (n lines * pitch + margins, all in glyph pixels).
+  Hud hud;
+  hud.scenario = "walk";
+  int rows[3] = {};
+  const double factors[3] = {0.5, 1.0, 1.5};
+  for (int i = 0; i < 3; ++i) {
+    Image img = blank(640, 480, 200);
+    draw_hud(img, hud, factors[i]);
+    rows[i] = shaded_rows(img, 200);
+    EXPECT_EQ(img.pixel(639, 479)[0], 200);  // bottom right untouched
+  }
+  EXPECT_GT(rows[0], 20);
+  EXPECT_EQ(rows[1], 2 * rows[0]);
+  EXPECT_EQ(rows[2], 3 * rows[0]);
+  EXPECT_EQ(hud_glyph_scale(480, 0.5), 1);
+  EXPECT_EQ(hud_glyph_scale(480, 1.0), hud_scale(480));
+  EXPECT_EQ(hud_glyph_scale(240, 0.25), 1);  // never below 1
+  // The default factor is the automatic size.
+  Image a = blank(640, 480, 200), b = blank(640, 480, 200);
+  draw_hud(a, hud);
+  draw_hud(b, hud, 1.0);
+  EXPECT_EQ(a.rgb, b.rgb);
+}
+
+TEST(Hud, ExpectationPanelColoursTheVerdictAtTheBottomLeft) {
+  // 320 x 240 (glyphs 1x): one expectation line, its tag's top row at y = 240 - 15 + 3.
+  const auto tag_pixel = [](std::vector<HudExpectation> e) {
+    Image img = blank(320, 240, 200);
+    Hud hud;
+    hud.expectations = std::move(e);
+    draw_hud(img, hud);
+    const uint8_t* p = img.pixel(5, 228);
+    return Rgb{p[0], p[1], p[2]};
+  };
+  const Rgb none = tag_pixel({});
+  const Rgb failed = tag_pixel({{"tilt", 12.0, "deg", HudVerdict::kFailed}});
+  const Rgb passing = tag_pixel({{"tilt", 2.0, "deg", HudVerdict::kPassing}});
+  EXPECT_EQ(none, (Rgb{200, 200, 200}));  // no expectations: nothing drawn there
+  EXPECT_GT(failed[0], 150);
+  EXPECT_LT(failed[1], 80);
+  EXPECT_GT(passing[1], 120);
+  EXPECT_LT(passing[0], 80);
+}
+
+TEST(Hud, ExpectationsBeyondTheRoomLeftAreSummarised) {
+  // 40 expectations on a 240 px image (glyphs 1x: 10 px pitch, 4 px margins): the panel holds
+  // (240 - top panel - 3 margins) / pitch lines, stops below the top panel, and its last line
+  // is "+N more" for the rest.
+  Hud hud;
+  for (int i = 0; i < 40; ++i)
+    hud.expectations.push_back({std::string("e") += std::to_string(i), 1.0, "m", HudVerdict::kPassing});
+  Image img = blank(320, 240, 200);
+  draw_hud(img, hud);
+  const int top = shaded_rows(img, 200);
+  const int rows = (240 - top - 12) / 10;
+  ASSERT_GE(rows, 2);
+  const int panel_top = 240 - (rows * 10 + 5);
+  EXPECT_GE(panel_top, top);
+  EXPECT_EQ(img.pixel(1, panel_top - 1)[0], 200);
+  EXPECT_LT(img.pixel(1, panel_top)[0], 200);
+  // The last line's lit pixels are exactly those of the text "+N more" at its place.
+  const int y = panel_top + 4 + (rows - 1) * 10;
+  Image ref = blank(320, 240, 0);
+  const std::string more = (std::string("+") += std::to_string(40 - (rows - 1))) += " more";
+  draw_text(ref, 4, y, more, {255, 255, 255}, 1);
+  const uint8_t shaded = img.pixel(1, y)[0];
+  int lit = 0;
+  for (int py = y; py < y + 7; ++py) {
+    for (int px = 0; px < 4 + text_width_px(more, 1); ++px) {
+      EXPECT_EQ(img.pixel(px, py)[0] != shaded, ref.pixel(px, py)[0] != 0) << px << "," << py;
+      lit += ref.pixel(px, py)[0] != 0;
+    }
+  }
+  EXPECT_GT(lit, 20);
 }
 
 }  // namespace

@@ -36,6 +36,30 @@ TEST(RenderOptions, UnknownCameraModeNamesIt) {
   }
 }
 
+TEST(RenderOptions, HudSizesAndScaleLimits) {
+  EXPECT_EQ(parse_hud_size("off"), 0.0);
+  EXPECT_EQ(parse_hud_size("small"), 0.5);
+  EXPECT_EQ(parse_hud_size("normal"), 1.0);
+  EXPECT_EQ(parse_hud_size("large"), 1.5);
+  try {
+    parse_hud_size("huge");
+    FAIL() << "no error";
+  } catch (const RenderError& e) {
+    EXPECT_NE(std::string(e.what()).find("'huge'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("off, small, normal or large"), std::string::npos) << e.what();
+  }
+  for (double bad : {0.0, 0.2, 8.5, std::nan("")}) {
+    RenderOptions o;
+    o.hud_scale = bad;
+    EXPECT_NE(error_of(o).find("hud_scale"), std::string::npos) << bad;
+  }
+  for (double ok : {0.25, 1.5, 8.0}) {
+    RenderOptions o;
+    o.hud_scale = ok;
+    EXPECT_EQ(error_of(o), "") << ok;
+  }
+}
+
 TEST(RenderOptions, ImpossibleResolutionsNameTheOption) {
   for (int bad : {0, -640, 15, 641, 5000}) {
     RenderOptions o;

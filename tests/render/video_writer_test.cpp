@@ -16,6 +16,7 @@ extern "C" {
 
 #include "render/frame_sampler.hpp"
 #include "render/renderer.hpp"
+#include "render/video_reader.hpp"
 #include "render/video_writer.hpp"
 #include "render_test_util.hpp"
 
@@ -198,6 +199,51 @@ TEST(VideoWriter, BadSizesAndFramesAreErrors) {
   w.close();
   EXPECT_THROW(w.write(wrong), RenderError);
   std::filesystem::remove(path);
+}
+
+TEST(VideoReader, ReadsBackWhatTheWriterWroteWithItsTimes) {
+  // 1 s at 30 fps: 30 frames at k / 30 s, the size and rate, each picture like the one the
+  // FFmpeg libraries decode directly (read_video above), the first like the rendered one.
+  const std::string path = temp_path("read.mp4");
+  const Image first = record(path, 1.0, 30, 160, 120);
+  const VideoInfo direct = read_video(path);
+  VideoReader reader(path);
+  EXPECT_EQ(reader.width(), 160);
+  EXPECT_EQ(reader.height(), 120);
+  EXPECT_NEAR(reader.fps(), 30.0, 1e-9);
+  Image img;
+  double t_s = -1;
+  int64_t n = 0;
+  while (reader.read(img, t_s)) {
+    EXPECT_NEAR(t_s, n / 30.0, 1e-6) << n;
+    ASSERT_EQ(img.width, 160);
+    ASSERT_EQ(img.rgb.size(), 160u * 120 * 3);
+    if (n == 0) {
+      EXPECT_EQ(img.rgb, direct.first.rgb);
+      double err = 0;
+      for (size_t i = 0; i < first.rgb.size(); ++i) err += std::abs(first.rgb[i] - img.rgb[i]);
+      EXPECT_LT(err / first.rgb.size(), 6.0);
+    }
+    ++n;
+  }
+  EXPECT_EQ(n, 30);
+  EXPECT_EQ(reader.frames_read(), 30);
+  EXPECT_FALSE(reader.read(img, t_s));  // stays at the end
+  std::filesystem::remove(path);
+}
+
+TEST(VideoReader, MissingFileAndNotAVideoAreErrorsNamingTheFile) {
+  const std::string text = temp_path("not_a_video.mp4");
+  std::ofstream(text) << "this is not a video\n";
+  for (const std::string& path : {temp_path("missing.mp4"), text}) {
+    try {
+      VideoReader reader(path);
+      FAIL() << "no error for " << path;
+    } catch (const RenderError& e) {
+      EXPECT_NE(std::string(e.what()).find("video " + path + ": "), std::string::npos) << e.what();
+    }
+  }
+  std::filesystem::remove(text);
 }
 
 }  // namespace

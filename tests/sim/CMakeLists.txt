@@ -75,6 +75,11 @@ set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY
 # summary.json, suite.json and the suite's process pool.
 hyperdog_sim_test(summary_test run/summary_test.cpp)
 hyperdog_sim_test(divergence_test run/divergence_test.cpp)
+# Two videos side by side and the run's video HUD (FFmpeg libraries and libpng to read them back).
+find_package(PNG REQUIRED)
+hyperdog_sim_test(video_compare_test app/video_compare_test.cpp)
+target_link_libraries(video_compare_test PRIVATE hyperdog_app PNG::PNG)
+add_dependencies(video_compare_test hyperdog)
 hyperdog_sim_test(suite_report_test app/suite_report_test.cpp)
 target_link_libraries(suite_report_test PRIVATE hyperdog_app)
 hyperdog_sim_test(sweep_stats_test app/sweep_stats_test.cpp)
