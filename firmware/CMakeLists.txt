@@ -3,7 +3,7 @@
 #  - inside the project (host build): the portable core (drivers, protocol, main loop),
 #    the emulated devices and the host HAL, for tests and the twin's firmware-in-the-loop;
 #  - standalone with cmake/arm-none-eabi.cmake (cross build; the host build runs it into
-#    <build>/firmware-arm): the same core plus hal/stm32/, linked into ELF + .bin images.
+#    <build>/firmware-arm): the same core plus hal/stm32/, linked into ELF + .bin + .hex images.
 cmake_minimum_required(VERSION 3.25)
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   project(hyperdog_firmware LANGUAGES C CXX)
@@ -61,7 +61,7 @@ if(NOT CMAKE_CROSSCOMPILING)
   target_compile_options(hyperdog_firmware_stm32_drivers PRIVATE ${HYPERDOG_FW_FLAGS})
 
   # The STM32F407 images, cross-built by the plain host build into firmware-arm/ (ELF, .bin,
-  # map, and the QEMU image): this same folder configured alone with the ARM toolchain, on the
+  # .hex, map, the source list, and the QEMU image): this same folder configured alone with the ARM toolchain, on the
   # model header the host build generates.
   option(HYPERDOG_FIRMWARE_IMAGES "Cross-build the STM32 firmware images with the host build" ON)
   if(HYPERDOG_FIRMWARE_IMAGES)
@@ -92,7 +92,7 @@ find_program(HYPERDOG_SIZE NAMES ${CMAKE_SIZE} arm-none-eabi-size REQUIRED)
 set(HYPERDOG_LD_DIR ${CMAKE_CURRENT_SOURCE_DIR}/hal/stm32)
 
 # One image: startup + board + drivers + core + controller; malloc wrapped away (any heap
-# use fails the link), a map file, the .bin, and the flash/RAM report.
+# use fails the link), a map file, the .bin and Intel .hex, and the flash/RAM report.
 function(hyperdog_firmware_image name qemu)
   add_executable(${name}
     hal/stm32/startup.cpp hal/stm32/system.cpp hal/stm32/drivers.cpp hal/stm32/main.cpp)
@@ -116,12 +116,19 @@ function(hyperdog_firmware_image name qemu)
   set_target_properties(${name} PROPERTIES LINK_DEPENDS "${script};${HYPERDOG_LD_DIR}/stm32f4_sections.ld")
   add_custom_command(TARGET ${name} POST_BUILD
     COMMAND ${HYPERDOG_OBJCOPY} -O binary $<TARGET_FILE:${name}> ${CMAKE_CURRENT_BINARY_DIR}/${name}.bin
+    COMMAND ${HYPERDOG_OBJCOPY} -O ihex $<TARGET_FILE:${name}> ${CMAKE_CURRENT_BINARY_DIR}/${name}.hex
     COMMAND ${CMAKE_COMMAND} -DSIZE=${HYPERDOG_SIZE} -DELF=$<TARGET_FILE:${name}>
       -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/print_size.cmake
     VERBATIM)
 endfunction()
 
 hyperdog_firmware_image(hyperdog_firmware 0)
+# The images' source list beside them (hyperdog_firmware.sources: SHA-256 and path of every
+# controller/ and firmware/ source, cmake/source_hash.cmake), refreshed at every build.
+add_custom_target(hyperdog_firmware_sources ALL
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/.. -DOUT=${CMAKE_CURRENT_BINARY_DIR}/hyperdog_firmware.sources
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/source_hash.cmake
+  VERBATIM)
 if(HYPERDOG_FW_QEMU)
   hyperdog_firmware_image(hyperdog_firmware_qemu 1)
 endif()

@@ -10,9 +10,24 @@ target_link_libraries(hyperdog_app_render PUBLIC hyperdog_urdf hyperdog_terrain 
 
 # The commands, as a library the CLI tests link too.
 add_library(hyperdog_app STATIC model_info.cpp run.cpp bench.cpp bench_soak.cpp soak.cpp video.cpp suite.cpp
-  process_pool.cpp suite_report.cpp sweep_stats.cpp junit.cpp merge.cpp firmware_loop.cpp)
+  process_pool.cpp suite_report.cpp sweep_stats.cpp junit.cpp merge.cpp firmware_loop.cpp deploy_check.cpp)
 target_include_directories(hyperdog_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hyperdog_app PUBLIC hyperdog_run hyperdog_app_render hyperdog_firmware_host)
+target_link_libraries(hyperdog_app PUBLIC hyperdog_run hyperdog_app_render hyperdog_firmware_host hyperdog_sha256)
+
+# deploy-check: the hash of the controller and firmware sources this build compiles into the
+# firmware in the loop (firmware/cmake/source_hash.cmake, run at every build; the header
+# changes only with the sources), and where this build's images and scenarios are.
+set(HYPERDOG_APP_GENERATED ${PROJECT_BINARY_DIR}/generated/app)
+add_custom_target(hyperdog_firmware_sources_hash
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DOUT=${HYPERDOG_APP_GENERATED}/firmware.sources
+    -DHEADER=${HYPERDOG_APP_GENERATED}/hyperdog/app/firmware_sources.hpp
+    -P ${PROJECT_SOURCE_DIR}/firmware/cmake/source_hash.cmake
+  BYPRODUCTS ${HYPERDOG_APP_GENERATED}/hyperdog/app/firmware_sources.hpp ${HYPERDOG_APP_GENERATED}/firmware.sources
+  VERBATIM)
+add_dependencies(hyperdog_app hyperdog_firmware_sources_hash)
+target_include_directories(hyperdog_app PRIVATE ${HYPERDOG_APP_GENERATED})
+set_source_files_properties(deploy_check.cpp PROPERTIES COMPILE_DEFINITIONS
+  "HYPERDOG_BUILD_DIR=\"${PROJECT_BINARY_DIR}\";HYPERDOG_FW_IMAGE_DIR=\"${PROJECT_BINARY_DIR}/firmware-arm\";HYPERDOG_SCENARIO_DIR=\"${HYPERDOG_SCENARIO_DIR}\";HYPERDOG_CMAKE=\"${CMAKE_COMMAND}\"")
 
 # The `hyperdog` command.
 add_executable(hyperdog main.cpp)

@@ -39,6 +39,7 @@ struct SuiteArgs {
   int jobs = 0;                     // runs at once; 0: the cores this process may use
   std::string shard = "1/1";        // K/N: the items i of the sorted selection with i % N == K - 1
   bool video = false;               // OUT/<scenario>/video.mp4 per run
+  bool firmware = false;            // every run with the firmware in the loop (`run --firmware`)
   // --seeds N: every scenario runs with seeds seed_base .. seed_base + N - 1, each into
   // OUT/<scenario>/seed-<s>/; 0: once with its own seed, into OUT/<scenario>/.
   int seeds = 0;
@@ -54,6 +55,21 @@ struct MergeArgs {
   std::string out_dir;                  // empty: no merged suite.json
 };
 int merge_command(const MergeArgs& args);
+
+/// `hyperdog deploy-check`: the firmware images' hashes, the suite with the firmware in the
+/// loop, and optionally a comparison with an earlier manifest's suite, in OUT/manifest.json.
+struct DeployCheckArgs {
+  std::vector<std::string> scenarios;        // folders and files; empty: the bundled scenarios/
+  std::string params;                        // --params FILE for the suite; empty: none
+  std::string firmware_dir;                  // the images' folder; empty: this build's firmware-arm/
+  bool build = false;                        // build this build's images first (cmake --build)
+  std::string baseline;                      // an earlier manifest.json to compare with; empty: none
+  std::string out_dir = "out/deploy-check";  // OUT/manifest.json, OUT/suite/, OUT/compare/
+  int jobs = 0;                              // the suite's --jobs; 0: its default
+};
+/// Exit code: the suite's (0 every scenario passed in the loop, 1 one failed, 3 one diverged,
+/// 128 + a signal), 1 if it passed but the comparison found a regression, 2 bad input.
+int deploy_check_command(const DeployCheckArgs& args);
 
 struct BenchArgs {
   std::string model;

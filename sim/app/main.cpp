@@ -86,6 +86,8 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->needs(seeds);
   suite_cmd->add_flag("--video", suite.video, "Record OUT/<scenario>/video.mp4 for every run");
+  suite_cmd->add_flag("--firmware", suite.firmware,
+                      "Run every scenario with the firmware in the loop (run --firmware)");
   suite_cmd->add_option("--fps", suite.render.fps, "Video frame rate, frames on simulated time")->capture_default_str();
   suite_cmd->add_option("--camera", suite.render.camera, "Camera: follow, fixed, side, top")->capture_default_str();
   suite_cmd->add_option("--width", suite.render.width, "Image width [px]")->capture_default_str();
@@ -128,6 +130,28 @@ int main(int argc, char** argv) {
       "--soak exit codes: 0 memory within the bound and every expectation passed, 1 the memory grew past the bound "
       "or an expectation failed, 2 bad input, 3 the simulation diverged.");
 
+  // deploy-check
+  DeployCheckArgs deploy;
+  CLI::App* deploy_cmd = app.add_subcommand(
+      "deploy-check",
+      "Gate a firmware build: image hashes, the suite with the firmware in the loop, OUT/manifest.json");
+  deploy_cmd->add_option("SCENARIOS", deploy.scenarios, "Scenario folders and files (default: the bundled scenarios/)");
+  deploy_cmd->add_option("--params", deploy.params, "Parameter file for every run (the suite's --params)");
+  deploy_cmd->add_option(
+      "--firmware-dir", deploy.firmware_dir,
+      "Folder of hyperdog_firmware.elf/.bin/.hex and .sources (default: this build's firmware-arm/)");
+  deploy_cmd->add_flag("--build", deploy.build, "Build this build's firmware images first (cmake --build)");
+  deploy_cmd->add_option("--baseline", deploy.baseline,
+                         "An earlier deploy-check's manifest.json: compare its suite with this one (hyperdog compare)");
+  deploy_cmd->add_option("--out", deploy.out_dir, "Output folder: manifest.json, suite/, compare/")
+      ->capture_default_str();
+  deploy_cmd->add_option("--jobs,-j", deploy.jobs, "The suite's runs at once (default: the number of cores)")
+      ->check(CLI::Range(1, 4096));
+  deploy_cmd->footer(
+      "Exit codes: 0 every scenario passed with the firmware in the loop (and no regression against --baseline), "
+      "1 a scenario failed or the comparison found a regression, 2 bad input (a missing image, parameter file or "
+      "manifest; a hyperdog without the command it needs), 3 a scenario diverged, 128 + the signal when stopped.");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -143,6 +167,7 @@ int main(int argc, char** argv) {
   if (suite_cmd->parsed()) code = suite_command(suite);
   if (merge_cmd->parsed()) code = merge_command(merge);
   if (bench_cmd->parsed()) code = bench_command(bench);
+  if (deploy_cmd->parsed()) code = deploy_check_command(deploy);
   // Output that never reached stdout (a redirection to a full disk) fails the command.
   if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
     std::fprintf(stderr, "error: writing the standard output failed: %s\n", std::strerror(errno));

@@ -209,6 +209,7 @@ int run_child(const RunArgs& run, const std::string& log) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   std::printf("$ hyperdog run %s --out %s", run.scenario.c_str(), run.out_dir.c_str());
   if (run.seed) std::printf(" --seed %llu", static_cast<unsigned long long>(*run.seed));
+  if (run.firmware) std::printf(" --firmware");
   if (run.video.wanted())
     std::printf(" --video %s --camera %s --fps %s --width %d --height %d", run.video.video_path.c_str(),
                 run.video.render.camera.c_str(), shortest(run.video.render.fps).c_str(), run.video.render.width,
@@ -241,6 +242,7 @@ bool start_run(ProcessPool& pool, const SuiteArgs& args, const Item& item, const
   run.scenario = item.file;
   run.out_dir = out.string();
   if (args.seeds > 0) run.seed = row.seed;
+  run.firmware = args.firmware;
   if (args.video) {
     run.video.video_path = (out / "video.mp4").string();
     run.video.render = args.render;

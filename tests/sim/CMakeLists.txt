@@ -36,6 +36,13 @@ set_tests_properties(sim.BundledSuite PROPERTIES LABELS "sim;suite" PROCESSORS 2
 hyperdog_sim_test(disturbance_yaml_test scenario/disturbance_yaml_test.cpp)
 hyperdog_sim_test(disturbance_test run/disturbance_test.cpp)
 target_link_libraries(disturbance_test PRIVATE hyperdog_app)
+# deploy-check on this build's images (firmware-arm/).
+hyperdog_sim_test(deploy_check_test app/deploy_check_test.cpp)
+add_dependencies(deploy_check_test hyperdog)
+if(TARGET hyperdog_firmware_images)
+  add_dependencies(deploy_check_test hyperdog_firmware_images)
+endif()
+target_compile_definitions(deploy_check_test PRIVATE HYPERDOG_FW_IMAGE_DIR="${PROJECT_BINARY_DIR}/firmware-arm")
 hyperdog_sim_test(suite_test app/suite_test.cpp)
 add_dependencies(suite_test hyperdog)
 find_package(tinyxml2 CONFIG REQUIRED)

@@ -1,0 +1,253 @@
+// `hyperdog deploy-check` as a user runs it: the manifest's hashes against sha256sum, the suite
+// with the firmware in the loop passing and failing, and bad input.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kImages = HYPERDOG_FW_IMAGE_DIR;  // build/firmware-arm
+const fs::path kScenarios = HYPERDOG_SCENARIO_DIR;
+// Bundled scenarios that pass with the unmodified firmware in the loop, and one that fails
+// there (the over-current latch turns front knee servos off while trotting).
+const char* const kPassInLoop[] = {"push_standing.yaml", "give_hand.yaml"};
+const char* const kFailInLoop = "trot_forward.yaml";
+
+struct Result {
+  int code = -1;
+  std::string out;  // stdout and stderr
+};
+
+Result shell(const std::string& cmd) {
+  Result r;
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  size_t n = 0;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+Result deploy_check(const std::string& args) {
+  return shell(std::string(HYPERDOG_BIN) + " deploy-check " + args);
+}
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d =
+      fs::temp_directory_path() / ("hyperdog_deploy_check_test_" + std::to_string(getpid()) + "_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+// The oracle: coreutils' sha256sum, not the project's SHA-256.
+std::string sha256sum(const fs::path& p) {
+  const Result r = shell("sha256sum '" + p.string() + "'");
+  return r.code == 0 ? r.out.substr(0, 64) : "sha256sum failed: " + r.out;
+}
+
+// The images' folder copied, to be broken.
+fs::path copy_images(const fs::path& d) {
+  const fs::path copy = d / "images";
+  fs::create_directories(copy);
+  for (const char* ext : {".elf", ".bin", ".hex", ".sources"})
+    fs::copy_file(kImages / (std::string("hyperdog_firmware") + ext), copy / (std::string("hyperdog_firmware") + ext));
+  return copy;
+}
+
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+TEST(DeployCheck, PassingScenariosGiveAManifestWithTheImagesHashes) {
+  const fs::path d = temp_dir("pass");
+  const std::string scenarios = (kScenarios / kPassInLoop[0]).string() + " " + (kScenarios / kPassInLoop[1]).string();
+  const Result r = deploy_check("--jobs 2 --out " + (d / "out").string() + " " + scenarios);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(has(r.out, "deploy-check: PASS: 2 of 2 runs passed with the firmware in the loop")) << r.out;
+  const nlohmann::json m = read_json(d / "out" / "manifest.json");
+  EXPECT_EQ(m["format"], "hyperdog-deploy-1");
+  EXPECT_EQ(m["passed"], true);
+  EXPECT_EQ(m["exit_code"], 0);
+  for (const char* kind : {"elf", "bin", "hex"}) {
+    const fs::path image = kImages / (std::string("hyperdog_firmware.") + kind);
+    EXPECT_EQ(m["firmware"][kind]["path"], fs::absolute(image).lexically_normal().string()) << kind;
+    EXPECT_EQ(m["firmware"][kind]["sha256"], sha256sum(image)) << kind;
+  }
+  // The Intel HEX image starts with a record and ends with the end-of-file record.
+  std::ifstream hex(kImages / "hyperdog_firmware.hex");
+  std::string first, line, last;
+  std::getline(hex, first);
+  while (std::getline(hex, line))
+    if (!line.empty()) last = line;
+  EXPECT_EQ(first.substr(0, 1), ":");
+  EXPECT_EQ(last.substr(0, 11), ":00000001FF");
+
+  // The source hash: the SHA-256 of the list, which names every controller/ and firmware/ source
+  // with its SHA-256; the source tree checks against it.
+  const nlohmann::json& src = m["firmware"]["sources"];
+  EXPECT_EQ(src["sha256"], sha256sum(kImages / "hyperdog_firmware.sources"));
+  EXPECT_EQ(src["twin_sha256"], src["sha256"]);
+  const Result check = shell("cd '" + kScenarios.parent_path().string() + "' && sha256sum -c '" +
+                             (kImages / "hyperdog_firmware.sources").string() + "'");
+  EXPECT_EQ(check.code, 0) << check.out;
+  EXPECT_TRUE(has(check.out, "controller/src/gait.cpp: OK")) << check.out;
+  EXPECT_TRUE(has(check.out, "firmware/src/firmware.cpp: OK")) << check.out;
+  const Result count = shell("cd '" + kScenarios.parent_path().string() +
+                             "' && find controller firmware -type f \\( -name '*.c' -o -name '*.cpp' -o -name '*.h' -o "
+                             "-name '*.hpp' -o -name '*.ld' -o -name '*.cmake' -o -name CMakeLists.txt \\) | wc -l");
+  EXPECT_EQ(src["files"].get<int>(), std::stoi(count.out)) << count.out;
+
+  // The suite's results, each run in the loop.
+  EXPECT_EQ(m["params"], nullptr);
+  EXPECT_EQ(m["baseline"], nullptr);
+  const nlohmann::json& suite = m["suite"];
+  EXPECT_EQ(suite["exit_code"], 0);
+  EXPECT_TRUE(has(suite["command"], " suite ")) << suite["command"];
+  EXPECT_TRUE(has(suite["command"], " --firmware ")) << suite["command"];
+  EXPECT_EQ(suite["counts"]["runs"], 2);
+  EXPECT_EQ(suite["counts"]["passed"], 2);
+  EXPECT_EQ(suite["counts"]["failed"], 0);
+  ASSERT_EQ(suite["scenarios"].size(), 2u);
+  EXPECT_EQ(suite["scenarios"][0]["result"], "pass");
+  EXPECT_EQ(suite["scenarios"][0]["reason"], "");
+  for (const nlohmann::json& s : suite["scenarios"]) {
+    const std::string log =
+        (fs::path(suite["dir"].get<std::string>()) / s["name"].get<std::string>() / "run.log").string();
+    std::ifstream in(log);
+    std::string head;
+    std::getline(in, head);
+    EXPECT_TRUE(has(head, " --firmware")) << log << ": " << head;
+  }
+}
+
+TEST(DeployCheck, AScenarioFailingInTheLoopFailsTheGateAndIsNamed) {
+  const fs::path d = temp_dir("fail");
+  const Result r = deploy_check("--out " + (d / "out").string() + " " + (kScenarios / kPassInLoop[0]).string() + " " +
+                                (kScenarios / kFailInLoop).string());
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_TRUE(has(r.out, "deploy-check: FAIL: 1 of 2 runs did not pass with the firmware in the loop")) << r.out;
+  EXPECT_TRUE(has(r.out, "\n  trot_forward FAIL: ")) << r.out;
+  const nlohmann::json m = read_json(d / "out" / "manifest.json");
+  EXPECT_EQ(m["passed"], false);
+  EXPECT_EQ(m["exit_code"], 1);
+  EXPECT_EQ(m["suite"]["counts"]["passed"], 1);
+  EXPECT_EQ(m["suite"]["counts"]["failed"], 1);
+  bool named = false;
+  for (const nlohmann::json& s : m["suite"]["scenarios"])
+    if (s["name"] == "trot_forward") {
+      named = true;
+      EXPECT_EQ(s["result"], "fail");
+      EXPECT_FALSE(s["reason"].get<std::string>().empty());
+      EXPECT_TRUE(has(r.out, s["reason"].get<std::string>())) << r.out;
+    }
+  EXPECT_TRUE(named) << m.dump(2);
+}
+
+TEST(DeployCheck, BadInputIsExitCode2NamingThePath) {
+  const fs::path d = temp_dir("bad");
+  const std::string out = " --out " + (d / "out").string() + " " + (kScenarios / kPassInLoop[0]).string();
+
+  Result r = deploy_check("--firmware-dir " + (d / "missing").string() + out);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_TRUE(has(r.out, (d / "missing").string() + ": no such firmware folder")) << r.out;
+
+  r = deploy_check("--params " + (d / "none.yaml").string() + out);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_TRUE(has(r.out, (d / "none.yaml").string() + ": --params: no such parameter file")) << r.out;
+
+  r = deploy_check("--baseline " + (d / "none.json").string() + out);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_TRUE(has(r.out, (d / "none.json").string() + ": cannot read the baseline manifest")) << r.out;
+  std::ofstream(d / "other.json") << "{\"format\": \"hyperdog-suite-2\"}\n";
+  r = deploy_check("--baseline " + (d / "other.json").string() + out);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_TRUE(has(r.out, (d / "other.json").string() + ": format: not a deploy-check manifest")) << r.out;
+
+  r = deploy_check("--build --firmware-dir " + kImages.string() + out);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_TRUE(has(r.out, "--build builds this build's images")) << r.out;
+
+  // An image missing from a folder of images.
+  const fs::path images = copy_images(d);
+  fs::remove(images / "hyperdog_firmware.hex");
+  r = deploy_check("--firmware-dir " + images.string() + out);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_TRUE(has(r.out, (images / "hyperdog_firmware.hex").string() + ": missing")) << r.out;
+
+  // Images built from other sources than this hyperdog's firmware in the loop.
+  fs::copy_file(kImages / "hyperdog_firmware.hex", images / "hyperdog_firmware.hex");
+  std::ofstream(images / "hyperdog_firmware.sources", std::ios::app)
+      << "0000000000000000000000000000000000000000000000000000000000000000  firmware/src/extra.cpp\n";
+  r = deploy_check("--firmware-dir " + images.string() + out);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_TRUE(has(r.out, "the images were built from other controller/firmware sources")) << r.out;
+  EXPECT_FALSE(fs::exists(d / "out" / "manifest.json"));
+  EXPECT_FALSE(fs::exists(d / "out" / "suite"));  // nothing ran
+
+  // The same folder, repaired, is accepted: the checks above failed for what was broken.
+  fs::copy_file(kImages / "hyperdog_firmware.sources", images / "hyperdog_firmware.sources",
+                fs::copy_options::overwrite_existing);
+  r = deploy_check("--firmware-dir " + images.string() + out);
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(read_json(d / "out" / "manifest.json")["firmware"]["dir"], images.string());
+}
+
+// The parameter file's hash and the baseline comparison, on a hyperdog with or without the
+// commands they need (suite --params, compare): recorded when there, exit code 2 and a message
+// when not.
+TEST(DeployCheck, ParamsAndBaselineNeedTheirCommands) {
+  const fs::path d = temp_dir("needs");
+  const std::string scenario = " " + (kScenarios / kPassInLoop[0]).string();
+  const Result first = deploy_check("--out " + (d / "base").string() + scenario);
+  ASSERT_EQ(first.code, 0) << first.out;
+
+  const Result suite_help = shell(std::string(HYPERDOG_BIN) + " suite --help");
+  std::ofstream(d / "params.yaml") << "# a parameter file\n";
+  Result r = deploy_check("--params " + (d / "params.yaml").string() + " --out " + (d / "params").string() + scenario);
+  if (has(suite_help.out, "--params")) {
+    EXPECT_NE(r.code, 2) << r.out;
+    if (fs::exists(d / "params" / "manifest.json")) {
+      const nlohmann::json m = read_json(d / "params" / "manifest.json");
+      EXPECT_EQ(m["params"]["file_sha256"], sha256sum(d / "params.yaml"));
+    }
+  } else {
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_TRUE(has(r.out, "this hyperdog's suite has no --params")) << r.out;
+  }
+
+  const Result help = shell(std::string(HYPERDOG_BIN) + " --help");
+  r = deploy_check("--baseline " + (d / "base" / "manifest.json").string() + " --out " + (d / "cand").string() +
+                   scenario);
+  if (has(help.out, "\n  compare ")) {
+    EXPECT_EQ(r.code, 0) << r.out;  // the same firmware and scenario: no regression
+    const nlohmann::json m = read_json(d / "cand" / "manifest.json");
+    EXPECT_EQ(m["baseline"]["exit_code"], 0);
+    EXPECT_EQ(m["baseline"]["regressed"], false);
+    EXPECT_EQ(m["baseline"]["suite_dir"], read_json(d / "base" / "manifest.json")["suite"]["dir"]);
+  } else {
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_TRUE(has(r.out, "this hyperdog has no compare command")) << r.out;
+    EXPECT_FALSE(fs::exists(d / "cand" / "manifest.json"));
+  }
+}
+
+}  // namespace
