@@ -109,7 +109,7 @@ suite() {
   local rc=0
   "$bin" suite "${args[@]}" --seeds "$seeds" --jobs "$jobs" --out "$out/$name" >"$out/$name.log" 2>&1 || rc=$?
   [ -f "$out/$name/suite.json" ] || { tail -20 "$out/$name.log" >&2; die "$name: the suite wrote no suite.json (exit code $rc; log: $out/$name.log)"; }
-  echo "compare-commits: $name: suite exit code $rc; $(grep -m1 -E '^[0-9]+ (run|scenario)' "$out/$name.log" || tail -1 "$out/$name.log")" >&2
+  echo "compare-commits: $name: suite exit code $rc; $(grep -m1 -E '^[0-9]+ passed, ' "$out/$name.log" || tail -1 "$out/$name.log")" >&2
 }
 
 base_bin=$(build "$base_key" "$base")

@@ -1,8 +1,9 @@
-# The plain host build (`cmake --build`) cross-builds the firmware images: each ELF and .bin
-# exists, is an ARM ELF (e_machine 40), and fits the STM32F407 (size report).
+# The plain host build (`cmake --build`) cross-builds the firmware images: each ELF, .bin and
+# .hex exists, the ELF is an ARM ELF (e_machine 40) and fits the STM32F407 (size report); the
+# images' source list is beside them.
 # Inputs: -DIMAGE_DIR=<build>/firmware-arm -DSIZE=<arm-none-eabi-size> -DPRINT_SIZE=<print_size.cmake>
 foreach(image hyperdog_firmware hyperdog_firmware_qemu)
-  foreach(ext elf bin)
+  foreach(ext elf bin hex)
     if(NOT EXISTS ${IMAGE_DIR}/${image}.${ext})
       message(FATAL_ERROR "${IMAGE_DIR}/${image}.${ext} missing: the host build did not cross-build the firmware")
     endif()
@@ -19,3 +20,6 @@ foreach(image hyperdog_firmware hyperdog_firmware_qemu)
     message(FATAL_ERROR "size report failed for ${image}.elf")
   endif()
 endforeach()
+if(NOT EXISTS ${IMAGE_DIR}/hyperdog_firmware.sources)
+  message(FATAL_ERROR "${IMAGE_DIR}/hyperdog_firmware.sources missing: the cross build wrote no source list")
+endif()
