@@ -73,7 +73,7 @@ std::string self_exe() {
 // Runs `argv` (argv[0]: the program) and waits for it.
 ChildResult run_child(const std::vector<std::string>& argv, ChildOutput mode, const std::string& log = "") {
   int pipe_fd[2] = {-1, -1};
-  if (mode == ChildOutput::kCapture && pipe(pipe_fd) != 0)
+  if (mode == ChildOutput::kCapture && pipe2(pipe_fd, O_CLOEXEC) != 0)
     throw DeployError(std::string("cannot start ") + argv[0] + ": pipe: " + std::strerror(errno));
   int log_fd = -1;
   if (mode == ChildOutput::kFile) {
