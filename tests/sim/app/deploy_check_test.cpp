@@ -1,9 +1,12 @@
 // `hyperdog deploy-check` as a user runs it: the manifest's hashes against sha256sum, the suite
 // with the firmware in the loop passing and failing, and bad input.
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <csignal>
 
 #include <array>
 #include <cstdio>
@@ -209,6 +212,39 @@ TEST(DeployCheck, BadInputIsExitCode2NamingThePath) {
   r = deploy_check("--firmware-dir " + images.string() + out);
   EXPECT_EQ(r.code, 0) << r.out;
   EXPECT_EQ(read_json(d / "out" / "manifest.json")["firmware"]["dir"], images.string());
+}
+
+// SIGINT to deploy-check reaches the suite once (it runs in its own process group): the suite
+// stops its run after the current step and writes suite.json, and the manifest follows.
+TEST(DeployCheck, AnInterruptIsPassedOnAndTheManifestStillWritten) {
+  const fs::path d = temp_dir("interrupt");
+  const fs::path out = d / "out";
+  const std::string scenario = (kScenarios / "rough_terrain.yaml").string();  // 10 s simulated, seconds of wall time
+  const std::string log = (d / "log.txt").string();
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, 1);
+    dup2(fd, 2);
+    execl(HYPERDOG_BIN, HYPERDOG_BIN, "deploy-check", "--out", out.c_str(), scenario.c_str(), nullptr);
+    _exit(127);
+  }
+  // Once the run has started (its log names it), the signal.
+  const fs::path run_log = out / "suite" / "rough_terrain" / "run.log";
+  for (int i = 0; i < 3000 && !fs::exists(run_log); ++i) usleep(10000);
+  usleep(200000);
+  kill(pid, SIGINT);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << std::ifstream(log).rdbuf();
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT) << std::ifstream(log).rdbuf();
+  const nlohmann::json m = read_json(out / "manifest.json");
+  EXPECT_EQ(m["exit_code"], 128 + SIGINT);
+  EXPECT_EQ(m["passed"], false);
+  EXPECT_EQ(m["suite"]["counts"]["interrupted"], 1) << m.dump(2);
+  EXPECT_EQ(m["suite"]["scenarios"][0]["result"], "interrupted");
+  EXPECT_TRUE(has(m["suite"]["scenarios"][0]["reason"], "run interrupted at t = ")) << m.dump(2);
 }
 
 // The parameter file's hash and the baseline comparison, on a hyperdog with or without the
