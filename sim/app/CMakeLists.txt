@@ -8,11 +8,29 @@ add_library(hyperdog_app_render STATIC robot_scene.cpp terrain_scene.cpp)
 target_include_directories(hyperdog_app_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hyperdog_app_render PUBLIC hyperdog_urdf hyperdog_terrain hyperdog_render)
 
+# The build's provenance (git commit, tree state, firmware source hash), regenerated on every
+# build and rewritten only when its text changes (cmake/build_info.cmake).
+find_package(Git QUIET)
+set(HYPERDOG_BUILD_INFO_CPP ${HYPERDOG_GENERATED_DIR}/build_info.cpp)
+set(HYPERDOG_FIRMWARE_MANIFEST ${HYPERDOG_GENERATED_DIR}/firmware_sources.sha256)
+add_custom_target(hyperdog_build_info_source
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${HYPERDOG_BUILD_INFO_CPP}
+    -DMANIFEST=${HYPERDOG_FIRMWARE_MANIFEST}
+    -DMODEL_PARAMS_HEADER=${HYPERDOG_GENERATED_DIR}/hyperdog/model/model_params.hpp
+    -DGIT=${GIT_EXECUTABLE} -P ${PROJECT_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${HYPERDOG_BUILD_INFO_CPP} ${HYPERDOG_FIRMWARE_MANIFEST}
+  COMMENT "Build info: git commit, tree state, firmware source hash"
+  VERBATIM)
+add_dependencies(hyperdog_build_info_source hyperdog_model_params_header)
+add_library(hyperdog_build_info STATIC ${HYPERDOG_BUILD_INFO_CPP})
+target_include_directories(hyperdog_build_info PUBLIC ${PROJECT_SOURCE_DIR})
+add_dependencies(hyperdog_build_info hyperdog_build_info_source)
+
 # The commands, as a library the CLI tests link too.
 add_library(hyperdog_app STATIC model_info.cpp run.cpp bench.cpp bench_soak.cpp soak.cpp video.cpp suite.cpp
   process_pool.cpp suite_report.cpp sweep_stats.cpp junit.cpp merge.cpp firmware_loop.cpp)
 target_include_directories(hyperdog_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hyperdog_app PUBLIC hyperdog_run hyperdog_app_render hyperdog_firmware_host)
+target_link_libraries(hyperdog_app PUBLIC hyperdog_run hyperdog_app_render hyperdog_firmware_host hyperdog_build_info)
 
 # The `hyperdog` command.
 add_executable(hyperdog main.cpp)
