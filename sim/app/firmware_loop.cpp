@@ -37,7 +37,10 @@ FirmwareInLoop::FirmwareInLoop(const controller::ControllerParams& params, const
 
 void FirmwareInLoop::tick(uint64_t time_us, bool gamepad_message, const controller::Gamepad& pad,
                           const HyperdogTwin& twin, const Robot& robot) {
-  board_.clock.set_us(time_us + kFirmwareBootLead_us);
+  const uint64_t now_us = time_us + kFirmwareBootLead_us;
+  board_.clock.set_us(now_us);
+  // A watchdog not refreshed within its timeout would have reset the MCU before this tick.
+  if (board_.watchdog.expired(now_us)) ++watchdog_resets_;
 
   // Link: one frame per gamepad message, as the teleop host sends it.
   if (gamepad_message) {
@@ -80,6 +83,16 @@ std::array<float, kNumServos> FirmwareInLoop::pulses() const {
   std::array<float, kNumServos> out{};
   for (int ch = 0; ch < kNumServos; ++ch) out[ch] = board_.pca.pulse_us(ch);
   return out;
+}
+
+ProtectionStatus FirmwareInLoop::protection() const {
+  ProtectionStatus p;
+  p.latched_channels = fw_.status().current_faults;
+  p.rejected_commands = fw_.status().rejected_commands;
+  p.watchdog_resets = watchdog_resets_;
+  p.current_limit_A = config_.current_limit.limit_A;
+  p.current_trip_us = config_.current_limit.trip_time_us;
+  return p;
 }
 
 ExternalControllerFactory firmware_in_loop() {

@@ -54,6 +54,10 @@ class FirmwareInLoop final : public ExternalController {
   /// PWM frame samples the registers after the last leg's write.
   int pwm_phase_ticks() const override { return kNumLegs - 1; }
 
+  /// The firmware's latched channels and rejected commands (its status), the ticks that found
+  /// its watchdog expired, and the current limit in force.
+  ProtectionStatus protection() const override;
+
   /// Replaces the firmware's servo current limit (a per-robot setting of FirmwareConfig;
   /// tests and studies). Takes effect at the next tick.
   void set_current_limit(const firmware::CurrentLimitParams& p) { config_.current_limit = p; }
@@ -68,7 +72,8 @@ class FirmwareInLoop final : public ExternalController {
   firmware::FirmwareConfig config_;  // before fw_: Firmware keeps a reference
   firmware::host::HostBoard board_;
   firmware::Firmware fw_;
-  uint16_t sequence_ = 0;  // next link frame's number
+  uint16_t sequence_ = 0;         // next link frame's number
+  uint32_t watchdog_resets_ = 0;  // ticks that found the watchdog expired
   bool have_velocity_ = false;
   uint64_t last_time_us_ = 0;                                // previous tick [us]
   Eigen::Vector3d last_velocity_ = Eigen::Vector3d::Zero();  // base, world, previous tick [m/s]

@@ -4,7 +4,7 @@
 # external controller (the firmware in the loop) comes in through external_controller.hpp.
 find_package(nlohmann_json 3.11 REQUIRED)
 
-add_library(hyperdog_run STATIC scenario_sim.cpp runner.cpp divergence.cpp telemetry.cpp output_file.cpp summary.cpp stance_slip.cpp expectations.cpp
+add_library(hyperdog_run STATIC scenario_sim.cpp runner.cpp divergence.cpp telemetry.cpp output_file.cpp summary.cpp stance_slip.cpp expectations.cpp protection_events.cpp
   disturbance_player.cpp)
 target_include_directories(hyperdog_run PUBLIC ${PROJECT_SOURCE_DIR})
 # nlohmann-json: summary.json here, suite.json in app/ (run/json_format.hpp: the shared layout).

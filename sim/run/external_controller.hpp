@@ -14,6 +14,16 @@
 
 namespace hyperdog::sim {
 
+/// The protections of an external controller that have acted since it started (what the
+/// firmware reports in its status; counters never decrease).
+struct ProtectionStatus {
+  uint16_t latched_channels = 0;   // over-current latch: bit = servo channel, off until reboot
+  uint32_t rejected_commands = 0;  // servo commands rejected (non-finite angle; previous pulse held)
+  uint32_t watchdog_resets = 0;    // ticks that found the watchdog expired (a real MCU would reset there)
+  float current_limit_A = 0.0f;    // the over-current latch's limit [A]
+  uint32_t current_trip_us = 0;    // how long a channel must stay over it to latch [us]
+};
+
 class ExternalController {
  public:
   virtual ~ExternalController() = default;
@@ -30,6 +40,8 @@ class ExternalController {
   /// Controller ticks from the start of a PWM frame until its pulses are all written: the
   /// twin's PWM frame samples pulses() that many ticks after each 20 ms boundary.
   virtual int pwm_phase_ticks() const = 0;
+  /// The protections that have acted so far (read after every step for the run's events).
+  virtual ProtectionStatus protection() const = 0;
 };
 
 /// Makes the external controller of a run from the controller parameters the in-process

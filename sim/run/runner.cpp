@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "sim/model/sha256.hpp"
 #include "sim/run/expectations.hpp"
 #include "sim/run/output_file.hpp"
 #include "sim/run/stance_slip.hpp"
@@ -60,6 +61,18 @@ RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOpt
   }
 
   ScenarioSim sim(s, model, options.external_controller);
+  // Provenance: the build (from the options), the model file's hash, the drive and the seed.
+  RunProvenance provenance = options.provenance;
+  try {
+    provenance.model_sha256 = sha256_file_hex(s.model_path);
+  } catch (const std::runtime_error& e) {
+    throw RunError(e.what());
+  }
+  provenance.drive = s.drive != Drive::kController ? (sim.twin() ? "servo hold" : "PD hold")
+                     : options.external_controller ? "firmware"
+                                                   : "controller";
+  if (!options.external_controller) provenance.firmware_sha256.clear();
+  provenance.seed = s.seed;
 
   // Sample times are whole numbers of physics steps.
   const double rate = options.telemetry_rate_Hz > 0.0 ? options.telemetry_rate_Hz : s.telemetry_rate_Hz;
@@ -81,6 +94,7 @@ RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOpt
   // The loop: simulated time only; the wall clock is only measured.
   StanceSlip slip(model.spec);
   ExpectationTracker expectations(s, sim);
+  ProtectionEvents protections(sim);
   DivergenceChecker divergence(sim.model(), model.twin ? &*model.twin : nullptr, options.divergence);
   const Eigen::Vector3d start = sim.robot().base_pose().translation();
   // The observer (video) must never cost the run its outputs.
@@ -115,6 +129,7 @@ RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOpt
         res.stop_signal = *options.stop_signal;
       }
       slip.update(sim.robot(), s.timestep_s);
+      protections.update(sim);
       expectations.update(sim, slip);
       if (k % steps_per_sample == 0 || res.status != RunStatus::kCompleted) layout.write(sim, csv);
       if (res.status != RunStatus::kDiverged) observe(k);  // a renderer gets no NaN state
@@ -141,6 +156,9 @@ RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOpt
   res.expectations = expectations.results();
   res.passed = std::all_of(res.expectations.begin(), res.expectations.end(), [](const auto& e) { return e.passed; });
   res.divergence_peaks = divergence.peaks();
+  res.provenance = std::move(provenance);
+  res.events = protections.events();
+  res.events_dropped = protections.dropped();
   // A run that stopped early passes nothing: every expectation fails with the reason.
   if (res.status == RunStatus::kDiverged) {
     res.divergence = divergence.divergence();

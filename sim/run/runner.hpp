@@ -16,6 +16,7 @@
 #include "sim/physics/world.hpp"
 #include "sim/run/divergence.hpp"
 #include "sim/run/expectations.hpp"
+#include "sim/run/protection_events.hpp"
 #include "sim/run/scenario_sim.hpp"
 #include "sim/scenario/scenario.hpp"
 
@@ -27,12 +28,26 @@ class RunError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Where a run's results come from beyond the scenario file: the build, the model file, the
+/// drive and the seed (summary.json's "provenance").
+struct RunProvenance {
+  std::string git_commit = "unknown";  // the build's `git rev-parse HEAD`, "unknown" without git
+  std::string git_tree = "unknown";    // the build's tree: "clean", "dirty", "unknown"
+  std::string firmware_sha256;         // the firmware build's source hash (firmware in the loop); else empty
+  // Set by run_scenario:
+  std::string model_sha256;  // SHA-256 of the model file's bytes
+  std::string drive;         // "controller" (in-process), "firmware", "servo hold", "PD hold"
+  uint64_t seed = 0;         // the seed the run used
+};
+
 struct RunOptions {
   std::string out_dir;             // created if missing
   double telemetry_rate_Hz = 0.0;  // 0: the scenario's rate
   /// Runs the controller drive instead of controller::step when set: the firmware in the
   /// loop (sim/app/firmware_loop.hpp); the summary says `firmware_in_loop: true` then.
   ExternalControllerFactory external_controller;
+  /// The build's part of the provenance (the CLI knows it); run_scenario adds the rest.
+  RunProvenance provenance;
   /// Called with the state before the first step (0) and after every step (steps done), e.g.
   /// to render video frames. An exception from it is reported in RunResult::observer_error
   /// and the summary; the run, its telemetry and its summary go on without the observer.
@@ -82,6 +97,11 @@ struct RunResult {
   int stop_signal = 0;                        // kInterrupted: the signal
   std::string stop_reason;                    // one line; empty when completed
   DivergenceChecker::Peaks divergence_peaks;  // how close each checked quantity came to its limit (fractions)
+  RunProvenance provenance;                   // the options' build fields, the model hash, drive and seed
+  // Protections that acted, in time order (the first ProtectionEvents::kMaxEvents), and how
+  // many more were seen.
+  std::vector<ProtectionEvent> events;
+  size_t events_dropped = 0;
   // Expectations: each one's metric and verdict; passed when every one passed.
   std::vector<ExpectationResult> expectations;
   bool passed = true;

@@ -94,6 +94,30 @@ void write_summary(const std::string& path, const RunResult& res, const Scenario
   j["telemetry"] = res.telemetry_path;
   j["telemetry_rows"] = static_cast<int64_t>(res.telemetry_rows);
   j["telemetry_rate_Hz"] = json_number(info.telemetry_rate_Hz);
+  // Where the result comes from: the build, the model file, the drive, the seed.
+  const RunProvenance& pv = res.provenance;
+  j["provenance"] = {
+      {"git_commit", pv.git_commit},
+      {"git_tree", pv.git_tree},
+      {"model_sha256", pv.model_sha256},
+      {"drive", pv.drive},
+      {"firmware_sha256", pv.firmware_sha256.empty() ? OrderedJson(nullptr) : OrderedJson(pv.firmware_sha256)},
+      {"seed", pv.seed}};
+  // The protections that acted, in time order.
+  OrderedJson events = OrderedJson::array();
+  for (const ProtectionEvent& e : res.events) {
+    OrderedJson x = OrderedJson::object();
+    x["t_s"] = json_number(e.t_s);
+    x["step"] = e.step;
+    x["kind"] = e.kind;
+    x["channel"] = e.channel.empty() ? OrderedJson(nullptr) : OrderedJson(e.channel);
+    if (e.servo >= 0) x["servo"] = e.servo;
+    x["detail"] = e.detail;
+    x["message"] = e.message();
+    events.push_back(std::move(x));
+  }
+  j["events"] = std::move(events);
+  j["events_dropped"] = static_cast<int64_t>(res.events_dropped);
 
   // Written whole to summary.json.partial, then renamed: a summary.json is always complete.
   try {

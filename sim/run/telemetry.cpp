@@ -66,6 +66,10 @@ TelemetryLayout::TelemetryLayout(const ScenarioSim& sim) {
                           "swing_FR", "swing_FL", "swing_BR", "swing_BL", "contact_est_FR", "contact_est_FL",
                           "contact_est_BR", "contact_est_BL", "ik_clamped"})
       columns_.push_back(c);
+  // An external controller's protections (the firmware in the loop): latched channels as a
+  // bit mask (bit = servo channel), rejected commands and watchdog expiries so far.
+  if (sim.external_controller())
+    for (const char* c : {"fw_current_latched", "fw_rejected_commands", "fw_watchdog_resets"}) columns_.push_back(c);
 }
 
 void TelemetryLayout::write(const ScenarioSim& sim, CsvWriter& csv) const {
@@ -114,6 +118,12 @@ void TelemetryLayout::write(const ScenarioSim& sim, CsvWriter& csv) const {
     for (bool b : o->in_swing) csv.add(b);
     for (bool b : o->contact) csv.add(b);
     csv.add(std::count(o->ik_clamped.begin(), o->ik_clamped.end(), true));
+  }
+  if (const ExternalController* ext = sim.external_controller()) {
+    const ProtectionStatus p = ext->protection();
+    csv.add(p.latched_channels);
+    csv.add(p.rejected_commands);
+    csv.add(p.watchdog_resets);
   }
   csv.end_row();
 }

@@ -48,7 +48,9 @@ class ScenarioSim;
 
 /// The telemetry columns of one simulation, fixed at its start: time, base pose and twist,
 /// each moving joint's q, qd and tau, each contact link's position and contact force, and
-/// with the twin its servos, paws and battery, with the controller its output.
+/// with the twin its servos, paws and battery, with the controller its output, with an
+/// external controller its protections (fw_current_latched, fw_rejected_commands,
+/// fw_watchdog_resets).
 class TelemetryLayout {
  public:
   explicit TelemetryLayout(const ScenarioSim& sim);

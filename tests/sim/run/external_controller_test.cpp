@@ -28,6 +28,7 @@ class FixedPulses final : public ExternalController {
   }
   const controller::ControllerOutput& output() const override { return output_; }
   int pwm_phase_ticks() const override { return 2; }
+  ProtectionStatus protection() const override { return {}; }
 
  private:
   int* ticks_;

@@ -1,0 +1,110 @@
+// Protection events: the external controller's protection counters and the controller's
+// failsafe state, compared step by step.
+
+#include "sim/run/protection_events.hpp"
+
+#include <cstdio>
+
+#include "sim/run/scenario_sim.hpp"
+
+namespace hyperdog::sim {
+namespace {
+
+using controller::FailsafeState;
+
+std::string at(double t_s) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "at t = %.3f s", t_s);
+  return buf;
+}
+
+const char* failsafe_kind(FailsafeState s) {
+  switch (s) {
+    case FailsafeState::kNormal:
+      return "failsafe_cleared";
+    case FailsafeState::kLinkHold:
+      return "link_hold";
+    case FailsafeState::kLinkLost:
+      return "link_lost";
+    case FailsafeState::kFallen:
+      return "fallen";
+  }
+  return "failsafe_cleared";
+}
+
+const char* failsafe_detail(FailsafeState s) {
+  switch (s) {
+    case FailsafeState::kNormal:
+      return "gamepad messages arrive and the robot is upright: normal operation";
+    case FailsafeState::kLinkHold:
+      return "no gamepad message for longer than the link-hold time: gait stopped, pose held";
+    case FailsafeState::kLinkLost:
+      return "no gamepad message for longer than the link-lost time: body lowered, teleop inactive";
+    case FailsafeState::kFallen:
+      return "tilt above the fall threshold for the fall time: outputs frozen, servos off";
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string ProtectionEvent::message() const {
+  const std::string when = at(t_s);
+  if (kind == "current_latch")
+    return "firmware latched " + channel + " (servo " + std::to_string(servo) + ") over-current " + when;
+  if (kind == "watchdog_reset") return "firmware watchdog expired " + when + " (a real MCU would have reset)";
+  if (kind == "rejected_command") return "firmware rejected servo commands " + when + ": " + detail;
+  if (kind == "link_hold") return "controller entered the link-hold failsafe " + when;
+  if (kind == "link_lost") return "controller entered the link-lost failsafe " + when;
+  if (kind == "fallen") return "controller detected a fall (servos off) " + when;
+  if (kind == "failsafe_cleared") return "controller failsafe cleared " + when;
+  return kind + " " + when + ": " + detail;
+}
+
+ProtectionEvents::ProtectionEvents(const ScenarioSim& sim) {
+  if (const ExternalController* ext = sim.external_controller()) last_ = ext->protection();
+  if (const controller::ControllerOutput* o = sim.controller_output()) last_failsafe_ = o->failsafe;
+}
+
+void ProtectionEvents::add(ProtectionEvent e) {
+  if (events_.size() < kMaxEvents)
+    events_.push_back(std::move(e));
+  else
+    ++dropped_;
+}
+
+void ProtectionEvents::update(const ScenarioSim& sim) {
+  const double t_s = sim.world().time_s();
+  const int64_t step = sim.world().steps();
+  if (const ExternalController* ext = sim.external_controller()) {
+    const ProtectionStatus now = ext->protection();
+    // Channels latched since the last step, in channel order.
+    const uint16_t latched = static_cast<uint16_t>(now.latched_channels & ~last_.latched_channels);
+    for (int ch = 0; ch < kNumServos; ++ch) {
+      if (!(latched & (1u << ch))) continue;
+      ProtectionEvent e{t_s, step, "current_latch", "servo" + std::to_string(ch), ch, ""};
+      if (const HyperdogTwin* twin = sim.twin()) e.channel = sim.model().joints[twin->params().servo_joint[ch]].name;
+      char detail[160];
+      std::snprintf(detail, sizeof detail, "|I| above %.3g A for %.0f ms: channel de-energised, latched until reboot",
+                    static_cast<double>(now.current_limit_A), now.current_trip_us / 1000.0);
+      e.detail = detail;
+      add(std::move(e));
+    }
+    if (now.watchdog_resets > last_.watchdog_resets)
+      add({t_s, step, "watchdog_reset", "", -1, "no watchdog refresh within its timeout"});
+    if (now.rejected_commands > last_.rejected_commands) {
+      const uint32_t n = now.rejected_commands - last_.rejected_commands;
+      add({t_s, step, "rejected_command", "", -1,
+           std::to_string(n) + " non-finite servo command" + (n == 1 ? "" : "s") + " rejected, previous pulse held (" +
+               std::to_string(now.rejected_commands) + " so far)"});
+    }
+    last_ = now;
+  }
+  if (const controller::ControllerOutput* o = sim.controller_output()) {
+    if (o->failsafe != last_failsafe_)
+      add({t_s, step, failsafe_kind(o->failsafe), "", -1, failsafe_detail(o->failsafe)});
+    last_failsafe_ = o->failsafe;
+  }
+}
+
+}  // namespace hyperdog::sim
