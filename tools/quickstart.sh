@@ -18,4 +18,4 @@ if ! { cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && cmake --build build -j 
 fi
 echo "quickstart: built in $((SECONDS - start)) s"
 
-build/bin/hyperdog suite scenarios --jobs 2 --junit out/report.xml --out out
+build/bin/hyperdog suite scenarios --jobs 2 --junit out/report.xml --out out --force

@@ -44,6 +44,8 @@ struct SuiteArgs {
   int seeds = 0;
   std::string seed_base = "1";   // --seed-base, as given (checked like a scenario's `seed`)
   render::RenderOptions render;  // passed to every run's video
+  bool force = false;            // --force: write into an --out that holds another run's results
+  bool firmware = false;         // --firmware: every run with the firmware in the loop (hold drives skipped)
 };
 int suite_command(const SuiteArgs& args);
 

@@ -2,8 +2,12 @@
 
 #include "sim/app/junit.hpp"
 
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "sim/run/output_file.hpp"
 
@@ -38,6 +42,24 @@ std::string seconds(double t_s) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3f", t_s);
   return buf;
+}
+
+// A metric value: the shortest text that reads back the same double, "nan" for none.
+std::string value_text(double v) {
+  if (!std::isfinite(v)) return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+// <property name=".." value=".."/> lines at `indent`.
+void properties(std::ostringstream& out, const std::string& indent,
+                const std::vector<std::pair<std::string, std::string>>& props) {
+  out << indent << "<properties>\n";
+  for (const auto& [name, value] : props)
+    out << indent << "  <property name=\"" << xml_escape(name, true) << "\" value=\"" << xml_escape(value, true)
+        << "\"/>\n";
+  out << indent << "</properties>\n";
 }
 
 }  // namespace
@@ -100,16 +122,36 @@ void write_junit(const SuiteReport& r, const std::string& path) {
   const auto a = [](const std::string& s) { return xml_escape(s, true); };
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   out << "<testsuites name=\"hyperdog\" " << counts << " time=\"" << seconds(r.wall_time_s) << "\">\n";
-  out << "  <testsuite name=\"hyperdog\" " << counts << " skipped=\"" << t.not_run << "\" time=\""
+  out << "  <testsuite name=\"hyperdog\" " << counts << " skipped=\"" << t.not_run + t.skipped << "\" time=\""
       << seconds(r.wall_time_s) << "\">\n";
+  // The suite's provenance: the build and the drive.
+  const SuiteProvenance& pv = r.provenance;
+  properties(out, "    ",
+             {{"git_commit", pv.git_commit},
+              {"git_tree", pv.git_tree},
+              {"drive", pv.firmware ? "firmware" : "controller"},
+              {"firmware_sha256", pv.firmware ? pv.firmware_sha256 : ""}});
   for (const SuiteRow& row : r.rows) {
     out << "    <testcase classname=\"hyperdog.scenarios\" name=\"" << a(run_name(r, row)) << "\" file=\""
-        << a(row.file) << "\" time=\"" << seconds(row.wall_time_s) << "\"";
+        << a(row.file) << "\" time=\"" << seconds(row.wall_time_s) << "\">\n";
+    // What differs per run: seed, model, drive, protection events; every expectation's value and verdict.
+    std::vector<std::pair<std::string, std::string>> props = {{"seed", row.seed ? std::to_string(*row.seed) : ""},
+                                                              {"drive", row.drive},
+                                                              {"model", row.model},
+                                                              {"model_sha256", row.model_sha256},
+                                                              {"events", std::to_string(row.events)}};
+    if (!row.first_event.empty()) props.push_back({"first_event", row.first_event});
+    for (const MetricValue& m : row.metrics) {
+      props.push_back({"expectation." + m.name + ".metric", m.metric});
+      props.push_back({"expectation." + m.name + ".value", value_text(m.value)});
+      props.push_back({"expectation." + m.name + ".unit", m.unit});
+      props.push_back({"expectation." + m.name + ".passed", m.passed ? "true" : "false"});
+    }
+    properties(out, "      ", props);
     if (row.outcome == Outcome::kPass) {
-      out << "/>\n";
+      out << "    </testcase>\n";
       continue;
     }
-    out << ">\n";
     if (row.outcome == Outcome::kFail) {
       // The message lists every failed expectation; the body has one per line.
       std::string message, body;
@@ -120,7 +162,7 @@ void write_junit(const SuiteReport& r, const std::string& path) {
       if (row.failures.empty()) message = body = "an expectation failed";
       out << "      <failure type=\"expectation\" message=\"" << a(message) << "\">" << xml_escape(body, false)
           << "</failure>\n";
-    } else if (row.outcome == Outcome::kNotRun) {
+    } else if (row.outcome == Outcome::kNotRun || row.outcome == Outcome::kSkipped) {
       out << "      <skipped message=\"" << a(row.error) << "\"/>\n";
     } else {
       const char* type = row.outcome == Outcome::kDiverged      ? "diverged"

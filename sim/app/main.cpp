@@ -86,6 +86,12 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->needs(seeds);
   suite_cmd->add_flag("--video", suite.video, "Record OUT/<scenario>/video.mp4 for every run");
+  suite_cmd->add_flag("--firmware", suite.firmware,
+                      "Every run with the firmware in the loop (`run --firmware`); servo-hold and PD-hold "
+                      "scenarios are reported skipped");
+  suite_cmd->add_flag("--force", suite.force,
+                      "Write into an --out folder that already holds another run's results (a suite.json or "
+                      "<scenario>/summary.json), replacing them");
   suite_cmd->add_option("--fps", suite.render.fps, "Video frame rate, frames on simulated time")->capture_default_str();
   suite_cmd->add_option("--camera", suite.render.camera, "Camera: follow, fixed, side, top")->capture_default_str();
   suite_cmd->add_option("--width", suite.render.width, "Image width [px]")->capture_default_str();

@@ -28,6 +28,23 @@ std::string sweep_text(const SuiteReport& r) {
          std::to_string(r.seed_base + static_cast<uint64_t>(r.seeds - 1));
 }
 
+// "firmware <sha256>" or "in-process controller".
+std::string drive_text(const SuiteProvenance& p) {
+  return p.firmware ? "firmware " + p.firmware_sha256 : "in-process controller";
+}
+
+// The shards come from one build and drive: the same commit and tree state, the same firmware.
+void check_provenance(const std::string& path, const SuiteReport& s, const std::string& first_path,
+                      const SuiteReport& first) {
+  const SuiteProvenance &a = s.provenance, &b = first.provenance;
+  if (a.git_commit != b.git_commit || a.git_tree != b.git_tree)
+    throw SuiteError(path + " (commit " + a.git_commit + ", tree " + a.git_tree + ") and " + first_path + " (commit " +
+                     b.git_commit + ", tree " + b.git_tree + ") were not run by the same build");
+  if (a.firmware != b.firmware || a.firmware_sha256 != b.firmware_sha256)
+    throw SuiteError(path + " (drive: " + drive_text(a) + ") and " + first_path + " (drive: " + drive_text(b) +
+                     ") were not run with the same drive");
+}
+
 // Every shard 1..N exactly once, of the same selection; every scenario once.
 SuiteReport merge(const std::vector<std::string>& args) {
   std::vector<std::pair<std::string, SuiteReport>> shards;
@@ -46,6 +63,7 @@ SuiteReport merge(const std::vector<std::string>& args) {
     if (s.seeds != first.seeds || s.seed_base != first.seed_base)
       throw SuiteError(path + " (" + sweep_text(s) + ") and " + first_path + " (" + sweep_text(first) +
                        ") are not shards of the same suite");
+    check_provenance(path, s, first_path, first);
     const auto [it, fresh] = seen.emplace(s.shard_index, path);
     if (!fresh)
       throw SuiteError(path + " and " + it->second + " are both shard " + std::to_string(s.shard_index) + "/" +
@@ -64,6 +82,9 @@ SuiteReport merge(const std::vector<std::string>& args) {
   m.shards_merged = static_cast<int>(shards.size());
   m.seeds = first.seeds;
   m.seed_base = first.seed_base;
+  m.provenance = first.provenance;
+  // Each model file has one hash over all shards: model file -> (hash, the shard it came from).
+  std::map<std::string, std::pair<std::string, std::string>> models;
   std::map<std::string, std::string> names;  // run (scenario, in a sweep with its seed) -> the file it came from
   for (const auto& [path, s] : shards) {
     m.jobs = std::max(m.jobs, s.jobs);
@@ -73,6 +94,12 @@ SuiteReport merge(const std::vector<std::string>& args) {
       const std::string run = run_name(m, row);
       const auto [it, fresh] = names.emplace(run, path);
       if (!fresh) throw SuiteError("scenario '" + run + "' appears in both " + it->second + " and " + path);
+      if (!row.model.empty() && !row.model_sha256.empty()) {
+        const auto [mt, first_use] = models.emplace(row.model, std::pair{row.model_sha256, path});
+        if (!first_use && mt->second.first != row.model_sha256)
+          throw SuiteError("model " + row.model + " differs between the shards: sha256 " + row.model_sha256 + " in " +
+                           path + ", " + mt->second.first + " in " + mt->second.second);
+      }
       m.rows.push_back(row);
     }
   }

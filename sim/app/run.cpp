@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "render/options.hpp"
+#include "sim/app/build_info.hpp"
 #include "sim/app/commands.hpp"
 #include "sim/app/firmware_loop.hpp"
 #include "sim/model/model_error.hpp"
@@ -112,6 +113,11 @@ void print_report(const RunArgs& args, const RunResult& r, const RunRecorder* re
   }
   if (r.status != RunStatus::kCompleted)
     std::printf("  %s: %s\n", r.status == RunStatus::kDiverged ? "DIVERGED" : "INTERRUPTED", r.stop_reason.c_str());
+  // The protections that acted, then each expectation.
+  for (const ProtectionEvent& e : r.events) std::printf("  event: %s (%s)\n", e.message().c_str(), e.detail.c_str());
+  if (r.events_dropped > 0)
+    std::printf("  event: ... and %zu more (summary.json keeps the first %zu)\n", r.events_dropped,
+                ProtectionEvents::kMaxEvents);
   for (const ExpectationResult& e : r.expectations)
     std::printf("  %s %-24s %s\n", e.passed ? "pass" : "FAIL", e.name.c_str(), e.reason.c_str());
 }
@@ -127,6 +133,9 @@ int run_command(const RunArgs& args) {
     o.out_dir = args.out_dir;
     o.telemetry_rate_Hz = args.telemetry_rate_Hz;
     if (args.firmware) o.external_controller = firmware_in_loop();
+    o.provenance.git_commit = git_commit();
+    o.provenance.git_tree = git_tree();
+    if (args.firmware) o.provenance.firmware_sha256 = firmware_source_sha256();
     // Video and frames: set up before the run, so bad options fail before any simulation.
     std::unique_ptr<RunRecorder> recorder;
     render::validate(args.video.render);                 // a bad --camera or size is an error even without a video

@@ -20,6 +20,7 @@
 #include <thread>
 
 #include "render/options.hpp"
+#include "sim/app/build_info.hpp"
 #include "sim/app/commands.hpp"
 #include "sim/app/junit.hpp"
 #include "sim/app/process_pool.hpp"
@@ -43,6 +44,7 @@ struct Item {
   std::string name;              // the scenario's name; the file stem if it does not parse
   std::string error;             // why it cannot run; empty: it can
   std::optional<uint64_t> seed;  // the scenario's own `seed`; none if it does not parse
+  std::string drive;             // "controller", "servo hold", "PD hold"; empty if it does not parse
 };
 
 // "K/N" with 1 <= K <= N.
@@ -80,9 +82,9 @@ std::vector<Item> collect(const std::vector<std::string>& inputs) {
       std::sort(files.begin(), files.end(),
                 [](const fs::path& a, const fs::path& b) { return a.filename() < b.filename(); });
       if (files.empty()) throw SuiteError(in + ": no scenario files (*.yaml, *.yml) in this folder");
-      for (const fs::path& f : files) items.push_back({f.string(), "", "", std::nullopt});
+      for (const fs::path& f : files) items.push_back({f.string(), "", "", std::nullopt, ""});
     } else if (fs::exists(in, ec)) {
-      items.push_back({in, "", "", std::nullopt});
+      items.push_back({in, "", "", std::nullopt, ""});
     } else {
       throw SuiteError(in + ": no such file or folder");
     }
@@ -95,6 +97,7 @@ std::vector<Item> collect(const std::vector<std::string>& inputs) {
       const Scenario s = load_scenario(it.file);
       it.name = s.name;
       it.seed = s.seed;
+      it.drive = s.drive == Drive::kController ? "controller" : s.drive == Drive::kHold ? "servo hold" : "PD hold";
       if (!folder_name_ok(it.name)) it.error = it.file + ": name '" + it.name + "' cannot be an output folder name";
     } catch (const std::exception& e) {
       it.error = e.what();
@@ -111,6 +114,53 @@ std::vector<Item> collect(const std::vector<std::string>& inputs) {
                      " (their output folders would collide; give one another `name:`)");
   }
   return items;
+}
+
+// The summary.json of each run folder in an output folder (OUT/<name>/ and
+// OUT/<name>/seed-<s>/), sorted: another run's results.
+std::vector<fs::path> earlier_summaries(const fs::path& out) {
+  std::vector<fs::path> found;
+  const auto summary_in = [&found](const fs::path& dir) {
+    std::error_code e;
+    if (fs::exists(dir / "summary.json", e)) found.push_back(dir / "summary.json");
+  };
+  std::error_code ec;
+  for (fs::directory_iterator it(out, ec), end; !ec && it != end; it.increment(ec)) {
+    std::error_code e;
+    if (!it->is_directory(e)) continue;
+    summary_in(it->path());
+    for (fs::directory_iterator sub(it->path(), e), sub_end; !e && sub != sub_end; sub.increment(e)) {
+      std::error_code d;
+      if (sub->path().filename().string().rfind("seed-", 0) == 0 && sub->is_directory(d)) summary_in(sub->path());
+    }
+  }
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
+// Refuses an output folder that holds another run's results (a suite.json, a run's
+// summary.json), unless --force.
+void check_out_dir_free(const SuiteArgs& args) {
+  if (args.force) return;
+  const fs::path out = args.out_dir;
+  std::error_code ec;
+  const bool suite_json = fs::exists(out / "suite.json", ec);
+  const std::vector<fs::path> summaries = earlier_summaries(out);
+  if (!suite_json && summaries.empty()) return;
+  std::string what = suite_json ? (out / "suite.json").string() : "";
+  if (!summaries.empty())
+    what += std::string(suite_json ? " and " : "") + std::to_string(summaries.size()) + " run summar" +
+            (summaries.size() == 1 ? "y" : "ies") + " (" + summaries.front().string() +
+            (summaries.size() > 1 ? ", ..." : "") + ")";
+  throw SuiteError(args.out_dir + ": already holds another run's results: " + what +
+                   "; give --force to replace them, or choose another --out");
+}
+
+// Removes a run folder's outputs of an earlier run.
+void remove_stale_outputs(const fs::path& out) {
+  std::error_code ec;
+  for (const char* f : {"summary.json", "summary.json.partial", "telemetry.csv", "telemetry.csv.partial", "video.mp4"})
+    fs::remove(out / f, ec);
 }
 
 int default_jobs() {
@@ -166,6 +216,17 @@ void read_summary(const fs::path& path, int code, SuiteRow& row) {
     row.sim_time_s = s.at("sim_time_s").get<double>();
     const nlohmann::json& expectations = s.at("expectations");
     if (!expectations.is_array()) throw std::runtime_error("expectations: not an array");
+    // Provenance and protection events (a summary without them: none recorded).
+    row.model = s.at("model").get<std::string>();
+    if (const auto pv = s.find("provenance"); pv != s.end()) {
+      row.model_sha256 = pv->at("model_sha256").get<std::string>();
+      row.drive = pv->at("drive").get<std::string>();
+    }
+    if (const auto ev = s.find("events"); ev != s.end()) {
+      if (!ev->is_array()) throw std::runtime_error("events: not an array");
+      row.events = static_cast<int64_t>(ev->size()) + s.value("events_dropped", int64_t{0});
+      if (!ev->empty()) row.first_event = ev->front().at("message").get<std::string>();
+    }
     if (status == "diverged" || status == "interrupted") {
       const nlohmann::json& stop = s.at(status == "diverged" ? "divergence" : "interruption");
       const int expected = status == "diverged" ? kExitDiverged : 128 + stop.at("signal").get<int>();
@@ -184,7 +245,8 @@ void read_summary(const fs::path& path, int code, SuiteRow& row) {
       const nlohmann::json& value = e.at("value");  // null: none measured
       row.metrics.push_back({e.at("name").get<std::string>(), e.at("metric").get<std::string>(),
                              e.at("unit").get<std::string>(),
-                             value.is_null() ? std::numeric_limits<double>::quiet_NaN() : value.get<double>()});
+                             value.is_null() ? std::numeric_limits<double>::quiet_NaN() : value.get<double>(),
+                             e.at("passed").get<bool>()});
     }
     if (passed != (code == kExitOk) || (code != kExitOk && code != kExitFailed)) {
       row.error = "exit code " + std::to_string(code) + " but summary.json says passed: " + (passed ? "true" : "false");
@@ -208,6 +270,7 @@ int run_child(const RunArgs& run, const std::string& log) {
   // Line by line into the log, so a run that is killed leaves every line it printed.
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   std::printf("$ hyperdog run %s --out %s", run.scenario.c_str(), run.out_dir.c_str());
+  if (run.firmware) std::printf(" --firmware");
   if (run.seed) std::printf(" --seed %llu", static_cast<unsigned long long>(*run.seed));
   if (run.video.wanted())
     std::printf(" --video %s --camera %s --fps %s --width %d --height %d", run.video.video_path.c_str(),
@@ -235,11 +298,11 @@ bool start_run(ProcessPool& pool, const SuiteArgs& args, const Item& item, const
     row.error = out.string() + ": cannot create the output folder" + (ec ? ": " + ec.message() : "");
     return false;
   }
-  for (const char* f : {"summary.json", "summary.json.partial", "telemetry.csv", "telemetry.csv.partial", "video.mp4"})
-    fs::remove(out / f, ec);  // no stale outputs
+  remove_stale_outputs(out);
   RunArgs run;
   run.scenario = item.file;
   run.out_dir = out.string();
+  run.firmware = args.firmware;
   if (args.seeds > 0) run.seed = row.seed;
   if (args.video) {
     run.video.video_path = (out / "video.mp4").string();
@@ -284,7 +347,8 @@ void print_progress(size_t done, size_t total, size_t name_width, const SuiteRep
   const int digits = static_cast<int>(std::to_string(total).size());
   std::fprintf(stderr, "[%*zu/%zu] %-5s %-*s", digits, done, total, label(row.outcome), static_cast<int>(name_width),
                run_name(report, row).c_str());
-  if ((row.outcome != Outcome::kError && row.outcome != Outcome::kNotRun) || row.exit_code >= 0 || row.signal != 0)
+  if ((row.outcome != Outcome::kError && row.outcome != Outcome::kNotRun && row.outcome != Outcome::kSkipped) ||
+      row.exit_code >= 0 || row.signal != 0)
     std::fprintf(stderr, " %6.1f s in %.2f s", row.sim_time_s, row.wall_time_s);
   const std::string why = first_reason(row);
   if (!why.empty()) std::fprintf(stderr, "  %s", why.c_str());
@@ -320,7 +384,9 @@ int suite_command(const SuiteArgs& args) {
     const int jobs =
         std::max(1, std::min<int>(args.jobs > 0 ? args.jobs : default_jobs(), static_cast<int>(mine.size())));
 
-    // Outputs: the folder, no stale suite.json, a writable JUnit path.
+    // Outputs: another run's results are kept unless --force; the folder, no stale suite.json,
+    // a writable JUnit path.
+    check_out_dir_free(args);
     std::error_code ec;
     const fs::path out_dir = args.out_dir;
     fs::create_directories(out_dir, ec);
@@ -343,6 +409,7 @@ int suite_command(const SuiteArgs& args) {
     report.jobs = jobs;
     report.seeds = args.seeds;
     report.seed_base = seed_base;
+    report.provenance = {git_commit(), git_tree(), args.firmware, args.firmware ? firmware_source_sha256() : ""};
     size_t name_width = 0;
     for (size_t i : mine) {
       const Item& item = all[i / per_scenario];
@@ -365,7 +432,8 @@ int suite_command(const SuiteArgs& args) {
     else
       std::fprintf(stderr, "suite: %zu scenario%s", mine.size(), mine.size() == 1 ? "" : "s");
     if (shard_n > 1) std::fprintf(stderr, " (shard %d/%d of %zu)", shard_k, shard_n, units);
-    std::fprintf(stderr, ", %d job%s, outputs in %s/\n", jobs, jobs == 1 ? "" : "s", args.out_dir.c_str());
+    std::fprintf(stderr, ", %d job%s, %s, outputs in %s/\n", jobs, jobs == 1 ? "" : "s",
+                 args.firmware ? "firmware in the loop" : "in-process controller", args.out_dir.c_str());
 
     // The run loop: keep `jobs` children busy; bad scenarios are done at once.
     size_t done = 0;
@@ -380,6 +448,17 @@ int suite_command(const SuiteArgs& args) {
         const Item& item = all[static_cast<size_t>(row.index) / per_scenario];
         if (!item.error.empty()) {
           row.error = item.error;
+          print_progress(++done, report.rows.size(), name_width, report, row);
+          continue;
+        }
+        // The firmware runs the controller drive only: a hold scenario is skipped, its folder
+        // left without an earlier run's outputs.
+        if (args.firmware && item.drive != "controller") {
+          row.outcome = Outcome::kSkipped;
+          row.drive = item.drive;
+          row.error = "skipped: the firmware runs only the controller drive (a gamepad section); this scenario's is " +
+                      item.drive;
+          remove_stale_outputs(run_dir(row));
           print_progress(++done, report.rows.size(), name_width, report, row);
           continue;
         }

@@ -15,8 +15,10 @@
 namespace hyperdog::sim {
 namespace {
 
-// The format written; the one before seed sweeps (no seeds, no metrics) is still read.
-constexpr char kFormat[] = "hyperdog-suite-2";
+// The format written; the ones before provenance (no provenance, events or per-metric
+// verdicts) and before seed sweeps (no seeds, no metrics) are still read.
+constexpr char kFormat[] = "hyperdog-suite-3";
+constexpr char kFormatWithoutProvenance[] = "hyperdog-suite-2";
 constexpr char kFormatWithoutSeeds[] = "hyperdog-suite-1";
 constexpr size_t kMaxReasonChars = 120;  // the table's reason column
 
@@ -101,10 +103,10 @@ class Fields {
 
 Outcome outcome_of(const Fields& f, const char* key) {
   const std::string s = f.string(key);
-  for (Outcome o :
-       {Outcome::kPass, Outcome::kFail, Outcome::kError, Outcome::kDiverged, Outcome::kInterrupted, Outcome::kNotRun})
+  for (Outcome o : {Outcome::kPass, Outcome::kFail, Outcome::kError, Outcome::kDiverged, Outcome::kInterrupted,
+                    Outcome::kNotRun, Outcome::kSkipped})
     if (s == to_string(o)) return o;
-  f.fail(key, "must be pass, fail, error, diverged, interrupted or not_run, not '" + s + "'");
+  f.fail(key, "must be pass, fail, error, diverged, interrupted, not_run or skipped, not '" + s + "'");
 }
 
 }  // namespace
@@ -123,6 +125,8 @@ const char* to_string(Outcome o) {
       return "interrupted";
     case Outcome::kNotRun:
       return "not_run";
+    case Outcome::kSkipped:
+      return "skipped";
   }
   return "error";
 }
@@ -141,6 +145,8 @@ const char* label(Outcome o) {
       return "INTERRUPTED";
     case Outcome::kNotRun:
       return "NOT RUN";
+    case Outcome::kSkipped:
+      return "SKIPPED";
   }
   return "ERROR";
 }
@@ -154,6 +160,7 @@ SuiteTotals totals(const SuiteReport& r) {
     t.diverged += row.outcome == Outcome::kDiverged;
     t.interrupted += row.outcome == Outcome::kInterrupted;
     t.not_run += row.outcome == Outcome::kNotRun;
+    t.skipped += row.outcome == Outcome::kSkipped;
     t.sim_time_s += row.sim_time_s;
   }
   return t;
@@ -167,12 +174,12 @@ int exit_code_of(const SuiteReport& r) {
 
 std::string first_reason(const SuiteRow& row) {
   if (row.outcome == Outcome::kPass) return "";
-  if (row.outcome == Outcome::kFail) {
-    if (row.failures.empty()) return "";
-    const FailedExpectation& f = row.failures.front();
-    return f.name + ": " + f.reason;
-  }
-  return row.error;
+  std::string why = row.error;
+  if (row.outcome == Outcome::kFail)
+    why = row.failures.empty() ? "" : row.failures.front().name + ": " + row.failures.front().reason;
+  // The first protection that acted comes first: it is often why the expectation failed.
+  if (!row.first_event.empty()) why = row.first_event + (why.empty() ? "" : "; " + why);
+  return why;
 }
 
 std::vector<ScenarioAggregate> aggregate_scenarios(const SuiteReport& r) {
@@ -195,6 +202,7 @@ std::vector<ScenarioAggregate> aggregate_scenarios(const SuiteReport& r) {
     a.diverged += row.outcome == Outcome::kDiverged;
     a.interrupted += row.outcome == Outcome::kInterrupted;
     a.not_run += row.outcome == Outcome::kNotRun;
+    a.skipped += row.outcome == Outcome::kSkipped;
     if (row.outcome != Outcome::kPass && row.outcome != Outcome::kFail) continue;  // not completed
     for (const MetricValue& m : row.metrics) {
       size_t k = 0;
@@ -243,7 +251,8 @@ void print_sweep_table(const SuiteReport& r, FILE* out) {
     for (auto [count, what] : {std::pair{a.errors, "error"},
                                {a.diverged, "diverged"},
                                {a.interrupted, "interrupted"},
-                               {a.not_run, "not run"}})
+                               {a.not_run, "not run"},
+                               {a.skipped, "skipped"}})
       if (count > 0) other += (other.empty() ? "" : ", ") + std::to_string(count) + " " + what;
     std::fprintf(out, "%-*s  %5d %6d %9.2f  %s\n", wi, a.name.c_str(), a.runs, a.passed, a.pass_rate,
                  other.empty() ? "-" : other.c_str());
@@ -286,6 +295,7 @@ void print_table(const SuiteReport& r, FILE* out) {
   if (t.diverged > 0) std::fprintf(out, ", %d diverged", t.diverged);
   if (t.interrupted > 0) std::fprintf(out, ", %d interrupted", t.interrupted);
   if (t.not_run > 0) std::fprintf(out, ", %d not run", t.not_run);
+  if (t.skipped > 0) std::fprintf(out, ", %d skipped", t.skipped);
   std::fprintf(out, " of %zu; %.2f s simulated in %.2f s wall", r.rows.size(), t.sim_time_s, r.wall_time_s);
   if (r.shards_merged > 0)
     std::fprintf(out, " summed over %d shards (longest %.2f s)", r.shards_merged, r.longest_shard_wall_s);
@@ -297,6 +307,12 @@ void print_table(const SuiteReport& r, FILE* out) {
                    static_cast<long long>(r.selection_size));
     std::fprintf(out, ")");
   }
+  std::fprintf(out, "\n");
+  // Where the results come from.
+  std::fprintf(out, "drive: %s; build: commit %s (tree %s)",
+               r.provenance.firmware ? "firmware in the loop" : "in-process controller",
+               r.provenance.git_commit.c_str(), r.provenance.git_tree.c_str());
+  if (r.provenance.firmware) std::fprintf(out, ", firmware sources sha256 %s", r.provenance.firmware_sha256.c_str());
   std::fprintf(out, "\n");
   if (r.seeds > 0) print_sweep_table(r, out);
 }
@@ -314,6 +330,11 @@ void write_suite_json(const SuiteReport& r, const std::string& path) {
     j["seeds"] = {{"count", r.seeds}, {"base", r.seed_base}};
   else
     j["seeds"] = nullptr;
+  const SuiteProvenance& pv = r.provenance;
+  j["provenance"] = {{"git_commit", pv.git_commit},
+                     {"git_tree", pv.git_tree},
+                     {"drive", pv.firmware ? "firmware" : "controller"},
+                     {"firmware_sha256", pv.firmware ? OrderedJson(pv.firmware_sha256) : OrderedJson(nullptr)}};
   OrderedJson results = OrderedJson::array();
   for (const SuiteRow& row : r.rows) {
     OrderedJson failures = OrderedJson::array();
@@ -331,9 +352,18 @@ void write_suite_json(const SuiteReport& r, const std::string& path) {
     x["failures"] = std::move(failures);
     x["error"] = row.error;
     x["log_tail"] = row.log_tail;
+    x["model"] = row.model;
+    x["model_sha256"] = row.model_sha256;
+    x["drive"] = row.drive;
+    x["events"] = row.events;
+    x["first_event"] = row.first_event;
     OrderedJson metrics = OrderedJson::array();
     for (const MetricValue& m : row.metrics)
-      metrics.push_back({{"name", m.name}, {"metric", m.metric}, {"unit", m.unit}, {"value", json_number(m.value)}});
+      metrics.push_back({{"name", m.name},
+                         {"metric", m.metric},
+                         {"unit", m.unit},
+                         {"value", json_number(m.value)},
+                         {"passed", m.passed}});
     x["metrics"] = std::move(metrics);
     results.push_back(std::move(x));
   }
@@ -360,6 +390,7 @@ void write_suite_json(const SuiteReport& r, const std::string& path) {
       x["diverged"] = a.diverged;
       x["interrupted"] = a.interrupted;
       x["not_run"] = a.not_run;
+      x["skipped"] = a.skipped;
       x["pass_rate"] = json_number(a.pass_rate);
       x["metrics"] = std::move(metrics);
       scenarios.push_back(std::move(x));
@@ -371,6 +402,7 @@ void write_suite_json(const SuiteReport& r, const std::string& path) {
                     {"diverged", t.diverged},
                     {"interrupted", t.interrupted},
                     {"not_run", t.not_run},
+                    {"skipped", t.skipped},
                     {"sim_time_s", json_number(t.sim_time_s)},
                     {"wall_time_s", json_number(r.wall_time_s)},
                     {"realtime_factor", json_number(r.wall_time_s > 0.0 ? t.sim_time_s / r.wall_time_s : 0.0)}};
@@ -395,9 +427,11 @@ SuiteReport read_suite_json(const std::string& path) {
   }
   const Fields top(root, path, "");
   const std::string format = top.string("format");
-  if (format != kFormat && format != kFormatWithoutSeeds)
-    top.fail("format", std::string("must be ") + kFormat + " (or " + kFormatWithoutSeeds + ")");
-  const bool with_seeds = format == kFormat;
+  if (format != kFormat && format != kFormatWithoutProvenance && format != kFormatWithoutSeeds)
+    top.fail("format",
+             std::string("must be ") + kFormat + " (or " + kFormatWithoutProvenance + ", " + kFormatWithoutSeeds + ")");
+  const bool with_seeds = format != kFormatWithoutSeeds;
+  const bool with_provenance = format == kFormat;
   SuiteReport r;
   const Fields shard(top.get("shard"), path, "shard");
   r.shard_index = shard.number<int>("index");
@@ -420,6 +454,16 @@ SuiteReport read_suite_json(const std::string& path) {
         seeds.fail("base", "base + count - 1 must fit 64 bits");
     }
     top.array("scenarios");
+  }
+  if (with_provenance) {
+    const Fields pv(top.get("provenance"), path, "provenance");
+    r.provenance.git_commit = pv.string("git_commit");
+    r.provenance.git_tree = pv.string("git_tree");
+    const std::string drive = pv.string("drive");
+    if (drive != "firmware" && drive != "controller")
+      pv.fail("drive", "must be firmware or controller, not '" + drive + "'");
+    r.provenance.firmware = drive == "firmware";
+    if (r.provenance.firmware) r.provenance.firmware_sha256 = pv.string("firmware_sha256");
   }
   const nlohmann::json& results = top.array("results");
   for (size_t i = 0; i < results.size(); ++i) {
@@ -450,8 +494,23 @@ SuiteReport read_suite_json(const std::string& path) {
       const nlohmann::json& metrics = f.array("metrics");
       for (size_t k = 0; k < metrics.size(); ++k) {
         const Fields m(metrics[k], path, "results[" + std::to_string(i) + "].metrics[" + std::to_string(k) + "]");
-        row.metrics.push_back({m.string("name"), m.string("metric"), m.string("unit"), m.number_or_null("value")});
+        MetricValue v{m.string("name"), m.string("metric"), m.string("unit"), m.number_or_null("value"), false};
+        if (with_provenance) {
+          if (!m.get("passed").is_boolean()) m.fail("passed", "must be true or false");
+          v.passed = m.get("passed").get<bool>();
+        } else {  // older files: an expectation passed unless it is among the failures
+          v.passed = row.outcome == Outcome::kPass || std::none_of(row.failures.begin(), row.failures.end(),
+                                                                   [&](const auto& x) { return x.name == v.name; });
+        }
+        row.metrics.push_back(std::move(v));
       }
+    }
+    if (with_provenance) {
+      row.model = f.string("model");
+      row.model_sha256 = f.string("model_sha256");
+      row.drive = f.string("drive");
+      row.events = f.number<int64_t>("events");
+      row.first_event = f.string("first_event");
     }
     r.rows.push_back(std::move(row));
   }

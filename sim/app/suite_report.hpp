@@ -21,10 +21,11 @@ class SuiteError : public std::runtime_error {
 
 /// A scenario's result: its expectations passed or failed; it could not run or crashed
 /// (error); its simulation diverged (exit code 3); it was stopped by a signal (interrupted);
-/// the suite was stopped before it started (not run).
-enum class Outcome { kPass, kFail, kError, kDiverged, kInterrupted, kNotRun };
-const char* to_string(Outcome o);  // "pass", "fail", "error", "diverged", "interrupted", "not_run"
-const char* label(Outcome o);      // the table's: "PASS", "FAIL", "ERROR", "DIVERGED", "INTERRUPTED", "NOT RUN"
+/// the suite was stopped before it started (not run); the suite's drive cannot run it (skipped:
+/// `suite --firmware` and a servo-hold or PD-hold scenario).
+enum class Outcome { kPass, kFail, kError, kDiverged, kInterrupted, kNotRun, kSkipped };
+const char* to_string(Outcome o);  // "pass", "fail", "error", "diverged", "interrupted", "not_run", "skipped"
+const char* label(Outcome o);  // the table's: "PASS", "FAIL", "ERROR", "DIVERGED", "INTERRUPTED", "NOT RUN", "SKIPPED"
 
 struct FailedExpectation {
   std::string name;    // the expectation's name
@@ -36,7 +37,17 @@ struct MetricValue {
   std::string name;    // the expectation's name
   std::string metric;  // what it measures
   std::string unit;
-  double value = 0.0;  // NaN: the run measured none
+  double value = 0.0;   // NaN: the run measured none
+  bool passed = false;  // the expectation's verdict
+};
+
+/// Where a suite's results come from: the build that ran them, and the drive it was asked for.
+/// What differs per run (seed, model file hash, drive) is in each row.
+struct SuiteProvenance {
+  std::string git_commit = "unknown";  // the build's `git rev-parse HEAD`
+  std::string git_tree = "unknown";    // "clean", "dirty", "unknown"
+  bool firmware = false;               // `suite --firmware`: every run with the firmware in the loop
+  std::string firmware_sha256;         // with firmware: the firmware build's source hash; else empty
 };
 
 /// One run of the suite: a scenario, or with --seeds a (scenario, seed) pair.
@@ -56,6 +67,12 @@ struct SuiteRow {
   std::string error;     // kError, kDiverged, kInterrupted, kNotRun: one line (bad scenario, crash, run error,
                          // "run diverged at t = ...", "run interrupted at t = ...")
   std::string log_tail;  // kError, kDiverged: the last lines of run.log (empty if not run)
+  // From the run's summary.json (empty, 0 without one):
+  std::string model;         // the model file the run used
+  std::string model_sha256;  // its SHA-256
+  std::string drive;         // "controller", "firmware", "servo hold", "PD hold" (skipped: the scenario's)
+  int64_t events = 0;        // protection events the run recorded
+  std::string first_event;   // the first one's message, e.g. "firmware latched ... at t = 1.230 s"
 };
 
 /// A suite run or a merge of shards. Rows are sorted by index.
@@ -69,6 +86,7 @@ struct SuiteReport {
   double longest_shard_wall_s = 0.0;  // a merge: the slowest shard's wall time
   int seeds = 0;                      // --seeds N: each scenario N times; 0: once, with its own seed
   uint64_t seed_base = 1;             // --seed-base: the sweep's seeds are seed_base .. seed_base + seeds - 1
+  SuiteProvenance provenance;
   std::vector<SuiteRow> rows;
 };
 
@@ -91,6 +109,7 @@ struct ScenarioAggregate {
   int diverged = 0;
   int interrupted = 0;
   int not_run = 0;
+  int skipped = 0;
   double pass_rate = 0.0;                // passed / runs
   std::vector<MetricAggregate> metrics;  // by (name, metric), in the order of their first appearance
 };
@@ -109,6 +128,7 @@ struct SuiteTotals {
   int diverged = 0;
   int interrupted = 0;
   int not_run = 0;
+  int skipped = 0;
   double sim_time_s = 0.0;  // sum over the rows
 };
 SuiteTotals totals(const SuiteReport& r);
@@ -117,7 +137,8 @@ SuiteTotals totals(const SuiteReport& r);
 /// failed, else 0.
 int exit_code_of(const SuiteReport& r);
 
-/// The first failed expectation's reason (kFail), the error or why it stopped (the others), or "".
+/// The first failed expectation's reason (kFail), the error or why it stopped (the others), or "";
+/// a run that did not pass and recorded a protection event names the first one before it.
 std::string first_reason(const SuiteRow& row);
 
 /// The table (scenario, result, sim time, wall time, x real time, reason) and the
@@ -128,8 +149,9 @@ void print_table(const SuiteReport& r, FILE* out);
 
 /// Writes suite.json (throws SuiteError if the file cannot be written).
 void write_suite_json(const SuiteReport& r, const std::string& path);
-/// Reads a suite.json written by write_suite_json (or by a suite before seed sweeps, format
-/// hyperdog-suite-1: no seeds, no metrics); throws SuiteError naming the file. The per-scenario
+/// Reads a suite.json written by write_suite_json (or an older format: hyperdog-suite-2, no
+/// provenance, no events, no per-metric verdicts (taken from the failures); hyperdog-suite-1,
+/// also no seeds, no metrics); throws SuiteError naming the file. The per-scenario
 /// aggregates are not read: aggregate_scenarios computes them from the rows.
 SuiteReport read_suite_json(const std::string& path);
 

@@ -22,6 +22,9 @@ hyperdog_sim_test(world_test physics/world_test.cpp)
 hyperdog_sim_test(stand_test run/stand_test.cpp)
 hyperdog_sim_test(cli_test app/cli_test.cpp)
 add_dependencies(cli_test hyperdog)
+# The provenance checks compare with git and sha256sum over the source tree and generated/.
+target_compile_definitions(cli_test PRIVATE HYPERDOG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                            HYPERDOG_GENERATED_DIR="${PROJECT_BINARY_DIR}/generated")
 hyperdog_sim_test(twin_test twin/twin_test.cpp)
 hyperdog_sim_test(firmware_loop_test app/firmware_loop_test.cpp)
 target_link_libraries(firmware_loop_test PRIVATE hyperdog_app)
@@ -30,7 +33,7 @@ hyperdog_sim_test(stance_slip_test run/stance_slip_test.cpp)
 hyperdog_sim_test(external_controller_test run/external_controller_test.cpp)
 hyperdog_sim_test(bundled_scenarios_test run/bundled_scenarios_test.cpp)
 # The whole bundled suite passes through the CLI, two runs at a time, with a JUnit report.
-add_test(NAME sim.BundledSuite COMMAND hyperdog suite ${HYPERDOG_SCENARIO_DIR} --jobs 2
+add_test(NAME sim.BundledSuite COMMAND hyperdog suite ${HYPERDOG_SCENARIO_DIR} --jobs 2 --force
          --junit ${CMAKE_CURRENT_BINARY_DIR}/bundled_suite/report.xml --out ${CMAKE_CURRENT_BINARY_DIR}/bundled_suite)
 set_tests_properties(sim.BundledSuite PROPERTIES LABELS "sim;suite" PROCESSORS 2)
 hyperdog_sim_test(disturbance_yaml_test scenario/disturbance_yaml_test.cpp)

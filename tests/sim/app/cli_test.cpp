@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -309,6 +310,81 @@ TEST(Cli, FirmwareInTheLoopRunsAndNeedsTheGamepad) {
   EXPECT_NE(read(d / "out" / "summary.json").find("\"firmware_in_loop\": true"), std::string::npos);
   ASSERT_EQ(run("run " + f.string() + " --out " + (d / "ref").string()).code, 0);
   EXPECT_NE(read(d / "ref" / "summary.json").find("\"firmware_in_loop\": false"), std::string::npos);
+}
+
+// A shell command's standard output, its trailing newline removed; "" if it fails.
+std::string shell(const std::string& cmd) {
+  Result r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return "";
+  std::array<char, 4096> buf{};
+  size_t n = 0;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
+  if (pclose(p) != 0) return "";
+  while (!r.output.empty() && r.output.back() == '\n') r.output.pop_back();
+  return r.output;
+}
+
+// sha256sum of a file (coreutils: an oracle independent of sim/model/sha256).
+std::string sha256sum(const fs::path& f) {
+  return shell("sha256sum '" + f.string() + "' | cut -c1-64");
+}
+
+nlohmann::json provenance_of(const fs::path& summary) {
+  return nlohmann::json::parse(read(summary)).at("provenance");
+}
+
+TEST(Cli, SummaryRecordsTheBuildTheModelTheDriveAndTheSeed) {
+  const fs::path d = temp_dir("provenance");
+  // The model, as the bundled one and as a copy with one comment more (meshes beside it).
+  fs::copy(fs::path(HYPERDOG_MODEL).parent_path(), d / "models", fs::copy_options::recursive);
+  std::ofstream(d / "models" / "hyperdog.urdf", std::ios::app) << "<!-- another revision -->\n";
+  for (const auto& [name, model] : {std::pair{"a.yaml", std::string(HYPERDOG_MODEL)},
+                                    std::pair{"b.yaml", (d / "models" / "hyperdog.urdf").string()}})
+    std::ofstream(d / name) << "model: " << model
+                            << "\nseed: 41\nduration_s: 0.5\ngamepad:\n  events:\n    - {t: 0.2, tap: start}\n";
+  ASSERT_EQ(run("run " + (d / "a.yaml").string() + " --out " + (d / "a").string()).code, 0);
+  ASSERT_EQ(run("run " + (d / "a.yaml").string() + " --seed 7 --firmware --out " + (d / "fw").string()).code, 0);
+  ASSERT_EQ(run("run " + (d / "b.yaml").string() + " --out " + (d / "b").string()).code, 0);
+  const nlohmann::json a = provenance_of(d / "a" / "summary.json"), fw = provenance_of(d / "fw" / "summary.json"),
+                       b = provenance_of(d / "b" / "summary.json");
+
+  // The commit: git's, when the source is a git checkout (its top level), else "unknown".
+  const std::string src = HYPERDOG_SOURCE_DIR;
+  const std::string top = shell("git -C '" + src + "' rev-parse --show-toplevel 2>/dev/null");
+  const bool checkout = !top.empty() && fs::equivalent(top, src);
+  const std::string head = checkout ? shell("git -C '" + src + "' rev-parse HEAD") : "unknown";
+  EXPECT_EQ(a.at("git_commit"), head);
+  if (checkout) {
+    EXPECT_EQ(head.size(), 40u);
+    EXPECT_TRUE(a.at("git_tree") == "clean" || a.at("git_tree") == "dirty") << a;
+  } else {
+    EXPECT_EQ(a.at("git_tree"), "unknown");
+  }
+  EXPECT_EQ(fw.at("git_commit"), a.at("git_commit"));
+
+  // The model file's SHA-256; a changed file, another hash.
+  EXPECT_EQ(a.at("model_sha256"), sha256sum(HYPERDOG_MODEL));
+  EXPECT_EQ(b.at("model_sha256"), sha256sum(d / "models" / "hyperdog.urdf"));
+  EXPECT_NE(b.at("model_sha256"), a.at("model_sha256"));
+
+  // The drive, the firmware's source hash with the firmware, and the seed used.
+  EXPECT_EQ(a.at("drive"), "controller");
+  EXPECT_TRUE(a.at("firmware_sha256").is_null());
+  EXPECT_EQ(a.at("seed"), 41);
+  EXPECT_EQ(fw.at("drive"), "firmware");
+  EXPECT_EQ(fw.at("seed"), 7);
+  // The firmware hash recomputed from its definition: sha256sum over the manifest of the
+  // firmware's and the controller's sources (sorted by path) and the generated model header.
+  const std::string manifest_cmd =
+      "cd '" + src +
+      "' && { find controller/include controller/src firmware/include firmware/src firmware/hal -type f "
+      "\\( -name '*.cpp' -o -name '*.hpp' -o -name '*.ld' \\) | LC_ALL=C sort | xargs sha256sum; "
+      "cd '" HYPERDOG_GENERATED_DIR
+      "/..' && sha256sum generated/hyperdog/model/model_params.hpp; } | sha256sum | cut -c1-64";
+  const std::string expected = shell(manifest_cmd);
+  ASSERT_EQ(expected.size(), 64u) << manifest_cmd;
+  EXPECT_EQ(fw.at("firmware_sha256"), expected);
 }
 
 TEST(Cli, BadCommandLineExitsTwo) {

@@ -7,10 +7,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <numbers>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "sim/app/firmware_loop.hpp"
+#include "sim/run/runner.hpp"
 #include "sim/run/scenario_sim.hpp"
 
 #ifndef HYPERDOG_SCENARIO_DIR
@@ -239,6 +245,166 @@ TEST(FirmwareInLoop, LinkLossEngagesTheFirmwaresFailsafe) {
   EXPECT_TRUE(saw_lost);
   EXPECT_EQ(fw.controller_output()->failsafe, FailsafeState::kNormal);
   EXPECT_EQ(fil.status().link.replayed, 1u);  // the first frame after the silence
+}
+
+// The firmware in the loop with its current limit set to `limit_A`.
+ExternalControllerFactory firmware_with_limit(float limit_A) {
+  return [limit_A](const controller::ControllerParams& params, const TwinParams& twin) {
+    auto fw = std::make_unique<FirmwareInLoop>(params, twin);
+    fw->set_current_limit({.limit_A = limit_A});
+    return std::unique_ptr<ExternalController>(std::move(fw));
+  };
+}
+
+namespace fs = std::filesystem;
+
+// A run's telemetry: the header's columns and the rows.
+struct Csv {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+  int column(const std::string& name) const {
+    const auto it = std::find(columns.begin(), columns.end(), name);
+    return it == columns.end() ? -1 : static_cast<int>(it - columns.begin());
+  }
+};
+Csv read_csv(const fs::path& p) {
+  Csv c;
+  std::ifstream in(p);
+  std::string line, cell;
+  std::getline(in, line);
+  for (std::istringstream h(line); std::getline(h, cell, ',');) c.columns.push_back(cell);
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    for (std::istringstream r(line); std::getline(r, cell, ',');) row.push_back(std::stod(cell));
+    c.rows.push_back(std::move(row));
+  }
+  return c;
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+// A 3 s trot run through the run loop with the firmware's current limit at `limit_A`, into
+// a fresh folder.
+RunResult trot_run(const std::string& tag, float limit_A) {
+  Scenario s = trot();
+  s.duration_s = 3.0;
+  const LoadedModel model = load_model(s.model_path);
+  RunOptions o;
+  o.out_dir = (fs::temp_directory_path() / ("hyperdog_firmware_loop_test_" + tag)).string();
+  fs::remove_all(o.out_dir);
+  o.telemetry_rate_Hz = 100.0;
+  o.external_controller = firmware_with_limit(limit_A);
+  return run_scenario(s, model, o);
+}
+
+TEST(FirmwareInLoop, ACurrentLatchIsAnEventInTelemetrySummaryAndResult) {
+  // A 1 A limit: the loaded servos exceed it within the first second of standing.
+  const RunResult r = trot_run("latch", 1.0f);
+  ASSERT_FALSE(r.events.empty());
+  const ProtectionEvent& first = r.events.front();
+  EXPECT_EQ(first.kind, "current_latch");
+  ASSERT_GE(first.servo, 0);
+  EXPECT_TRUE(first.channel.find("_joint") != std::string::npos) << first.channel;  // the servo's joint
+  EXPECT_NE(first.message().find("firmware latched " + first.channel), std::string::npos) << first.message();
+
+  // summary.json: the same events, in time order.
+  const nlohmann::json summary = read_json(r.summary_path);
+  const nlohmann::json& events = summary.at("events");
+  ASSERT_EQ(events.size(), r.events.size());
+  double t_prev = 0.0;
+  uint16_t latched = 0;
+  for (size_t i = 0; i < events.size(); ++i) {
+    EXPECT_EQ(events[i].at("kind"), r.events[i].kind);
+    EXPECT_DOUBLE_EQ(events[i].at("t_s").get<double>(), r.events[i].t_s);
+    EXPECT_GE(r.events[i].t_s, t_prev);
+    t_prev = r.events[i].t_s;
+    if (r.events[i].kind == "current_latch") {
+      EXPECT_EQ(events[i].at("channel"), r.events[i].channel);
+      latched |= static_cast<uint16_t>(1u << r.events[i].servo);
+    }
+  }
+
+  // Telemetry: the latch mask is 0 before the first event and has its bit from the first
+  // sample at or after it (every 10 ms); at the end it holds every latched channel.
+  const Csv csv = read_csv(r.telemetry_path);
+  const int mask = csv.column("fw_current_latched");
+  ASSERT_GE(mask, 0);
+  ASSERT_GE(csv.column("fw_rejected_commands"), 0);
+  ASSERT_GE(csv.column("fw_watchdog_resets"), 0);
+  bool seen = false;
+  for (const std::vector<double>& row : csv.rows) {
+    const double t = row[0];
+    const auto m = static_cast<uint16_t>(row[mask]);
+    if (t < first.t_s - 1e-9) {
+      ASSERT_EQ(m, 0u) << "t = " << t;
+    } else {
+      ASSERT_NE(m & (1u << first.servo), 0u) << "t = " << t;
+      if (!seen) {
+        EXPECT_LT(t - first.t_s, 0.010 + 1e-9);
+      }
+      seen = true;
+    }
+  }
+  EXPECT_TRUE(seen);
+  EXPECT_EQ(static_cast<uint16_t>(csv.rows.back()[mask]), latched);
+}
+
+TEST(FirmwareInLoop, NoLatchEventWhenTheLatchCannotTrip) {
+  // The same run with the limit out of reach: no latch event, the mask stays 0.
+  const RunResult r = trot_run("no_latch", 1e3f);
+  for (const ProtectionEvent& e : r.events) EXPECT_NE(e.kind, "current_latch") << e.message();
+  const Csv csv = read_csv(r.telemetry_path);
+  const int mask = csv.column("fw_current_latched");
+  ASSERT_GE(mask, 0);
+  for (const std::vector<double>& row : csv.rows) ASSERT_EQ(row[mask], 0.0) << "t = " << row[0];
+  EXPECT_TRUE(read_json(r.summary_path).at("events").empty() || r.events.front().kind != "current_latch");
+}
+
+TEST(FirmwareInLoop, AMissedWatchdogRefreshIsCounted) {
+  // Ticks every 1 ms refresh the watchdog (50 ms timeout); a tick 60 ms after the last one
+  // finds it expired: a real MCU would have reset.
+  Scenario s = trot();
+  s.duration_s = 0.2;
+  const LoadedModel model = load_model(s.model_path);
+  ScenarioSim sim(s, model, firmware_in_loop());
+  FirmwareInLoop& fil = *firmware_of(sim);
+  for (int k = 0; k < 100; ++k) sim.step();
+  EXPECT_EQ(fil.protection().watchdog_resets, 0u);
+  ProtectionEvents events(sim);
+  fil.tick(100000 + 60000, false, {}, *sim.twin(), sim.robot());
+  EXPECT_EQ(fil.protection().watchdog_resets, 1u);
+  events.update(sim);
+  ASSERT_EQ(events.events().size(), 1u);
+  EXPECT_EQ(events.events()[0].kind, "watchdog_reset");
+  // Back on time: no further expiry.
+  fil.tick(100000 + 61000, false, {}, *sim.twin(), sim.robot());
+  EXPECT_EQ(fil.protection().watchdog_resets, 1u);
+}
+
+TEST(FirmwareInLoop, FailsafesAreEventsWithTheFirmwareAndInProcess) {
+  // Link down from 3 s on: link hold 0.5 s later, link lost 2 s later, in either drive; the
+  // in-process run's telemetry has no firmware columns.
+  Scenario s = trot();
+  s.duration_s = 5.5;
+  s.gamepad.link_loss.push_back({3.0, 10.0});
+  const LoadedModel model = load_model(s.model_path);
+  for (const bool firmware : {false, true}) {
+    RunOptions o;
+    o.out_dir =
+        (fs::temp_directory_path() / ("hyperdog_firmware_loop_test_failsafe" + std::to_string(firmware))).string();
+    fs::remove_all(o.out_dir);
+    if (firmware) o.external_controller = firmware_with_limit(1e3f);
+    const RunResult r = run_scenario(s, model, o);
+    std::vector<std::string> kinds;
+    for (const ProtectionEvent& e : r.events) kinds.push_back(e.kind);
+    ASSERT_EQ(kinds, (std::vector<std::string>{"link_hold", "link_lost"})) << firmware;
+    EXPECT_NEAR(r.events[0].t_s, 3.5, 0.06) << firmware;
+    EXPECT_NEAR(r.events[1].t_s, 5.0, 0.06) << firmware;
+    EXPECT_EQ(read_csv(r.telemetry_path).column("fw_current_latched") >= 0, firmware);
+  }
 }
 
 TEST(FirmwareInLoop, NeedsTheControllerDrive) {

@@ -68,6 +68,14 @@ SuiteReport report_with(const std::string& text) {
   error.sim_time_s = 0.0;
   error.error = text;
   error.log_tail = text + "\n" + text + "\n";
+  // Provenance: the build, and per run the model, drive and protection events.
+  r.provenance = {"0123456789abcdef0123456789abcdef01234567", "dirty", true, std::string(64, 'e')};
+  pass.model = fail.model = text + ".urdf";
+  pass.model_sha256 = fail.model_sha256 = std::string(64, 'c');
+  pass.drive = fail.drive = "firmware";
+  fail.events = 3;
+  fail.first_event = "firmware latched " + text + " (servo 2) over-current at t = 1.230 s";
+  fail.metrics = {{"walks", "distance", "m", 0.25, false}, {"level", "max_tilt", "deg", 1.5, true}};
   r.rows = {pass, fail, error};
   return r;
 }
@@ -82,6 +90,10 @@ void expect_equal(const SuiteReport& a, const SuiteReport& b) {
   EXPECT_EQ(a.longest_shard_wall_s, b.longest_shard_wall_s);
   EXPECT_EQ(a.seeds, b.seeds);
   EXPECT_EQ(a.seed_base, b.seed_base);
+  EXPECT_EQ(a.provenance.git_commit, b.provenance.git_commit);
+  EXPECT_EQ(a.provenance.git_tree, b.provenance.git_tree);
+  EXPECT_EQ(a.provenance.firmware, b.provenance.firmware);
+  EXPECT_EQ(a.provenance.firmware_sha256, b.provenance.firmware_sha256);
   ASSERT_EQ(a.rows.size(), b.rows.size());
   for (size_t i = 0; i < a.rows.size(); ++i) {
     SCOPED_TRACE("row " + std::to_string(i));
@@ -102,11 +114,17 @@ void expect_equal(const SuiteReport& a, const SuiteReport& b) {
     EXPECT_EQ(x.error, y.error);
     EXPECT_EQ(x.log_tail, y.log_tail);
     EXPECT_EQ(x.seed, y.seed);
+    EXPECT_EQ(x.model, y.model);
+    EXPECT_EQ(x.model_sha256, y.model_sha256);
+    EXPECT_EQ(x.drive, y.drive);
+    EXPECT_EQ(x.events, y.events);
+    EXPECT_EQ(x.first_event, y.first_event);
     ASSERT_EQ(x.metrics.size(), y.metrics.size());
     for (size_t k = 0; k < x.metrics.size(); ++k) {
       EXPECT_EQ(x.metrics[k].name, y.metrics[k].name);
       EXPECT_EQ(x.metrics[k].metric, y.metrics[k].metric);
       EXPECT_EQ(x.metrics[k].unit, y.metrics[k].unit);
+      EXPECT_EQ(x.metrics[k].passed, y.metrics[k].passed);
       EXPECT_TRUE(x.metrics[k].value == y.metrics[k].value ||
                   (std::isnan(x.metrics[k].value) && std::isnan(y.metrics[k].value)));
     }
@@ -148,15 +166,21 @@ TEST(SuiteJson, NumbersAndLayout) {
   write_suite_json(report_with("x"), path);
   const std::string text = read(path);
   const std::string start =
-      "{\n  \"format\": \"hyperdog-suite-2\",\n  \"shard\": {\n    \"index\": 2,\n    \"count\": 3\n"
+      "{\n  \"format\": \"hyperdog-suite-3\",\n  \"shard\": {\n    \"index\": 2,\n    \"count\": 3\n"
       "  },\n  \"selection_size\": 7,\n  \"jobs\": 2,\n  \"shards_merged\": 0,\n"
-      "  \"longest_shard_wall_s\": 0,\n  \"seeds\": null,\n  \"results\": [\n    {\n      \"index\": 1,\n";
+      "  \"longest_shard_wall_s\": 0,\n  \"seeds\": null,\n  \"provenance\": {\n"
+      "    \"git_commit\": \"0123456789abcdef0123456789abcdef01234567\",\n    \"git_tree\": \"dirty\",\n"
+      "    \"drive\": \"firmware\",\n    \"firmware_sha256\": \"" +
+      std::string(64, 'e') +
+      "\"\n  },\n"
+      "  \"results\": [\n    {\n      \"index\": 1,\n";
   EXPECT_EQ(text.substr(0, start.size()), start);
   for (const char* line :
        {"\"sim_time_s\": 6,", "\"wall_time_s\": 0.3125,", "\"failures\": [],", "\"exit_code\": -1,", "\"signal\": 11,",
         "\"result\": \"error\",",
         "  \"aggregate\": {\n    \"passed\": 1,\n    \"failed\": 1,\n    \"errors\": 1,\n    \"diverged\": 0,\n"
-        "    \"interrupted\": 0,\n    \"not_run\": 0,\n    \"sim_time_s\": 12,\n    \"wall_time_s\": 1.25,\n    "
+        "    \"interrupted\": 0,\n    \"not_run\": 0,\n    \"skipped\": 0,\n    \"sim_time_s\": 12,\n    "
+        "\"wall_time_s\": 1.25,\n    "
         "\"realtime_factor\": 9.6\n  }\n}\n"})
     EXPECT_NE(text.find(line), std::string::npos) << line << "\n" << text;
 }
@@ -275,7 +299,10 @@ TEST(SuiteJson, StrictFieldsNameTheFileAndTheField) {
   EXPECT_EQ(error_with("failures", "{}"), file + ": results[0].failures: must be an array" + tail);
   EXPECT_EQ(
       error_with("result", "\"passed\""),
-      file + ": results[0].result: must be pass, fail, error, diverged, interrupted or not_run, not 'passed'" + tail);
+      file + ": results[0].result: must be pass, fail, error, diverged, interrupted, not_run or skipped, not 'passed'" +
+          tail);
+  EXPECT_EQ(error_with("model_sha256", ""), file + ": results[0].model_sha256: missing" + tail);
+  EXPECT_EQ(error_with("events", "\"3\""), file + ": results[0].events: must be an integer" + tail);
   EXPECT_EQ(error_with("index", "9"), file + ": results[0].index: out of the selection's range" + tail);
   // A whole number written as 2.0 or 2 reads as a double either way.
   EXPECT_EQ(error_with("sim_time_s", "2"), "no error");
@@ -419,6 +446,67 @@ TEST(SuiteJson, AFileOfTheFormatBeforeSweepsStillReads) {
   } catch (const SuiteError& e) {
     EXPECT_EQ(std::string(e.what()), path + ": seeds: missing (not a suite.json written by `hyperdog suite`?)");
   }
+}
+
+TEST(SuiteJson, AFileOfTheFormatBeforeProvenanceStillReads) {
+  // hyperdog-suite-2: no provenance, no events, metrics without verdicts (taken from the failures).
+  const fs::path d = temp_dir("format2");
+  const std::string path = (d / "suite.json").string();
+  write_suite_json(report_with("x"), path);
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(read(path));
+  j["format"] = "hyperdog-suite-2";
+  j.erase("provenance");
+  for (auto& row : j["results"]) {
+    for (const char* k : {"model", "model_sha256", "drive", "events", "first_event"}) row.erase(k);
+    for (auto& m : row["metrics"]) m.erase("passed");
+  }
+  j["results"][1]["failures"][0]["name"] = "walks";
+  std::ofstream(path, std::ios::trunc) << j.dump(2);
+  const SuiteReport r = read_suite_json(path);
+  EXPECT_EQ(r.provenance.git_commit, "unknown");
+  EXPECT_FALSE(r.provenance.firmware);
+  EXPECT_EQ(r.rows[1].model_sha256, "");
+  ASSERT_EQ(r.rows[1].metrics.size(), 2u);
+  EXPECT_FALSE(r.rows[1].metrics[0].passed);  // "walks" is among the failures
+  EXPECT_TRUE(r.rows[1].metrics[1].passed);
+  // The same file labelled with the current format lacks its keys.
+  j["format"] = "hyperdog-suite-3";
+  std::ofstream(path, std::ios::trunc) << j.dump(2);
+  try {
+    read_suite_json(path);
+    FAIL();
+  } catch (const SuiteError& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": provenance: missing (not a suite.json written by `hyperdog suite`?)");
+  }
+}
+
+TEST(SuiteTable, AFailingRunsReasonStartsWithItsFirstProtectionEvent) {
+  const SuiteReport r = report_with("x");
+  EXPECT_EQ(first_reason(r.rows[1]), "firmware latched x (servo 2) over-current at t = 1.230 s; x: x");
+  SuiteRow no_event = r.rows[1];
+  no_event.first_event.clear();
+  EXPECT_EQ(first_reason(no_event), "x: x");
+  SuiteRow pass = r.rows[0];
+  pass.first_event = "controller entered the link-hold failsafe at t = 4.5 s";
+  EXPECT_EQ(first_reason(pass), "");  // a passing run has no reason
+  // Skipped is an outcome of its own: counted, labelled, not an error.
+  SuiteReport s = r;
+  s.rows[2].outcome = Outcome::kSkipped;
+  s.rows[2].error = "skipped: the firmware runs only the controller drive";
+  EXPECT_EQ(totals(s).skipped, 1);
+  EXPECT_EQ(totals(s).errors, 0);
+  EXPECT_EQ(exit_code_of(s), 1);  // the failure; the skip adds nothing
+  char* buf = nullptr;
+  size_t size = 0;
+  FILE* out = open_memstream(&buf, &size);
+  print_table(s, out);
+  std::fclose(out);
+  const std::string table(buf, size);
+  std::free(buf);
+  for (const char* line : {"SKIPPED ", "1 passed, 1 failed, 0 errors, 1 skipped of 3",
+                           "drive: firmware in the loop; build: commit 0123456789abcdef0123456789abcdef01234567 (tree "
+                           "dirty), firmware sources sha256 eeee"})
+    EXPECT_NE(table.find(line), std::string::npos) << line << "\n" << table;
 }
 
 // The error of reading sweep_report()'s suite.json changed by `edit`.

@@ -859,6 +859,214 @@ TEST(Suite, FailedExpectationsFailTheSuiteWithTheirReasons) {
   EXPECT_EQ(j.cases[1].result, "pass");
 }
 
+// A JUnit element's <properties> as name -> value.
+std::map<std::string, std::string> properties_of(const tinyxml2::XMLElement* e) {
+  std::map<std::string, std::string> out;
+  const tinyxml2::XMLElement* props = e ? e->FirstChildElement("properties") : nullptr;
+  for (const tinyxml2::XMLElement* p = props ? props->FirstChildElement("property") : nullptr; p;
+       p = p->NextSiblingElement("property"))
+    out[p->Attribute("name") ? p->Attribute("name") : ""] = p->Attribute("value") ? p->Attribute("value") : "";
+  return out;
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  return nlohmann::json::parse(read(p));
+}
+
+TEST(Suite, SuiteJsonAndJunitRecordProvenanceAndEveryExpectationsValue) {
+  const fs::path d = temp_dir("provenance");
+  const Result r = hyperdog("suite " + kScenarios + "/expect --seeds 2 --out " + (d / "out").string() + " --junit " +
+                            (d / "junit.xml").string());
+  ASSERT_EQ(r.code, 1) << r.out << r.err;  // hold_must_walk fails its distance
+  const nlohmann::json suite = read_json(d / "out" / "suite.json");
+  EXPECT_EQ(suite.at("format"), "hyperdog-suite-3");
+  const nlohmann::json& pv = suite.at("provenance");
+  EXPECT_EQ(pv.at("drive"), "controller");
+  EXPECT_TRUE(pv.at("firmware_sha256").is_null());
+  EXPECT_TRUE(has(r.out, "drive: in-process controller; build: commit " + pv.at("git_commit").get<std::string>()))
+      << r.out;
+
+  tinyxml2::XMLDocument doc;
+  ASSERT_EQ(doc.LoadFile((d / "junit.xml").string().c_str()), tinyxml2::XML_SUCCESS);
+  const tinyxml2::XMLElement* ts = doc.FirstChildElement("testsuites")->FirstChildElement("testsuite");
+  const auto suite_props = properties_of(ts);
+  EXPECT_EQ(suite_props.at("git_commit"), pv.at("git_commit"));
+  EXPECT_EQ(suite_props.at("git_tree"), pv.at("git_tree"));
+  EXPECT_EQ(suite_props.at("drive"), "controller");
+
+  // Each run: its row and testcase carry what its summary.json says.
+  const nlohmann::json& rows = suite.at("results");
+  ASSERT_EQ(rows.size(), 4u);
+  const tinyxml2::XMLElement* tc = ts->FirstChildElement("testcase");
+  int values = 0, failed = 0;
+  for (const nlohmann::json& row : rows) {
+    ASSERT_NE(tc, nullptr);
+    const fs::path run_dir =
+        d / "out" / row.at("name").get<std::string>() / ("seed-" + std::to_string(row.at("seed").get<uint64_t>()));
+    const nlohmann::json summary = read_json(run_dir / "summary.json");
+    const nlohmann::json& spv = summary.at("provenance");
+    EXPECT_EQ(spv.at("git_commit"), pv.at("git_commit"));
+    EXPECT_EQ(row.at("model_sha256"), spv.at("model_sha256"));
+    EXPECT_EQ(row.at("model_sha256").get<std::string>().size(), 64u);
+    EXPECT_EQ(row.at("drive"), "servo hold");
+    EXPECT_EQ(spv.at("seed"), row.at("seed"));
+    const auto props = properties_of(tc);
+    EXPECT_EQ(props.at("seed"), std::to_string(row.at("seed").get<uint64_t>()));
+    EXPECT_EQ(props.at("model_sha256"), row.at("model_sha256"));
+    EXPECT_EQ(props.at("drive"), "servo hold");
+    // Every expectation: its value (read back to the same double), unit and verdict.
+    for (const nlohmann::json& e : summary.at("expectations")) {
+      const std::string key = "expectation." + e.at("name").get<std::string>();
+      ASSERT_TRUE(props.count(key + ".value")) << key;
+      EXPECT_EQ(std::stod(props.at(key + ".value")), e.at("value").get<double>()) << key;
+      EXPECT_EQ(props.at(key + ".unit"), e.at("unit")) << key;
+      EXPECT_EQ(props.at(key + ".metric"), e.at("metric")) << key;
+      EXPECT_EQ(props.at(key + ".passed"), e.at("passed").get<bool>() ? "true" : "false") << key;
+      ++values;
+      failed += !e.at("passed").get<bool>();
+    }
+    tc = tc->NextSiblingElement("testcase");
+  }
+  EXPECT_EQ(values, 6);  // 2 seeds x (2 + 1) expectations
+  EXPECT_EQ(failed, 2);  // hold_must_walk's distance, both seeds
+  // suite.json's metrics carry the verdicts too; merge keeps provenance and properties.
+  EXPECT_EQ(rows[0].at("metrics")[1].at("passed"), false);
+  const Result m = hyperdog("merge " + (d / "out").string() + " --junit " + (d / "merged.xml").string() + " --out " +
+                            (d / "merged").string());
+  EXPECT_EQ(m.code, 1) << m.err;
+  EXPECT_EQ(without_times(read(d / "merged.xml")), without_times(read(d / "junit.xml")));
+  EXPECT_EQ(read_json(d / "merged" / "suite.json").at("provenance"), pv);
+}
+
+TEST(Suite, ForceIsNeededToWriteWhereAnotherRunsResultsAre) {
+  const fs::path d = temp_dir("force");
+  write_scenario(d / "a.yaml", 0.2);
+  const fs::path out = d / "out";
+  ASSERT_EQ(hyperdog("suite " + (d / "a.yaml").string() + " --out " + out.string()).code, 0);
+  const std::string suite_json = read(out / "suite.json"), summary = read(out / "a" / "summary.json");
+  const auto mtime = fs::last_write_time(out / "a" / "telemetry.csv");
+  // Again into the same folder: refused before anything is touched.
+  const Result again = hyperdog("suite " + (d / "a.yaml").string() + " --out " + out.string() + " --junit " +
+                                (out / "report.xml").string());
+  EXPECT_EQ(again.code, 2) << again.out << again.err;
+  EXPECT_TRUE(has(again.err, "error: " + out.string() +
+                                 ": already holds another run's results: " + (out / "suite.json").string() +
+                                 " and 1 run summary (" + (out / "a" / "summary.json").string() + ")"))
+      << again.err;
+  EXPECT_TRUE(has(again.err, "give --force")) << again.err;
+  EXPECT_EQ(read(out / "suite.json"), suite_json);
+  EXPECT_EQ(read(out / "a" / "summary.json"), summary);
+  EXPECT_EQ(fs::last_write_time(out / "a" / "telemetry.csv"), mtime);
+  EXPECT_FALSE(fs::exists(out / "report.xml"));
+  // A folder with only a run's summary (`hyperdog run --out OUT/x`, a seed sweep's) is refused too.
+  ASSERT_EQ(hyperdog("run " + (d / "a.yaml").string() + " --quiet --out " + (d / "runs" / "x").string()).code, 0);
+  const Result over_run = hyperdog("suite " + (d / "a.yaml").string() + " --out " + (d / "runs").string());
+  EXPECT_EQ(over_run.code, 2) << over_run.err;
+  EXPECT_TRUE(has(over_run.err, "1 run summary (" + (d / "runs" / "x" / "summary.json").string() + ")"))
+      << over_run.err;
+  ASSERT_EQ(hyperdog("suite " + (d / "a.yaml").string() + " --seeds 2 --out " + (d / "sweep").string()).code, 0);
+  fs::remove(d / "sweep" / "suite.json");
+  const Result over_sweep = hyperdog("suite " + (d / "a.yaml").string() + " --out " + (d / "sweep").string());
+  EXPECT_EQ(over_sweep.code, 2) << over_sweep.err;
+  EXPECT_TRUE(has(over_sweep.err, "2 run summaries (" + (d / "sweep" / "a" / "seed-1" / "summary.json").string()))
+      << over_sweep.err;
+  // With --force it runs and replaces them.
+  const Result forced = hyperdog("suite " + (d / "a.yaml").string() + " --force --out " + out.string());
+  EXPECT_EQ(forced.code, 0) << forced.err;
+  EXPECT_NE(read(out / "suite.json"), suite_json);  // another wall time
+  // An empty or fresh folder needs nothing.
+  fs::create_directories(d / "empty");
+  EXPECT_EQ(hyperdog("suite " + (d / "a.yaml").string() + " --out " + (d / "empty").string()).code, 0);
+}
+
+TEST(Suite, FirmwareRunsEveryControllerScenarioAndSkipsTheHoldOnes) {
+  const fs::path d = temp_dir("firmware");
+  const fs::path out = d / "out";
+  // A short stand-up with the controller drive, the bundled short trot, and a hold scenario.
+  std::ofstream(d / "stand_up.yaml") << "model: " << HYPERDOG_MODEL
+                                     << "\nduration_s: 1.0\ngamepad:\n  events:\n    - {t: 0.2, tap: start}\n";
+  const Result r =
+      hyperdog("suite " + (d / "stand_up.yaml").string() + " " + kScenarios + "/trot_short.yaml " + kScenarios +
+               "/hold_short.yaml --firmware --jobs 2 --out " + out.string() + " --junit " + (d / "junit.xml").string());
+  EXPECT_TRUE(r.code == 0 || r.code == 1) << r.out << r.err;  // skipped is neither an error nor a failure
+  EXPECT_TRUE(has(r.err, "firmware in the loop")) << r.err;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("hold_short +SKIPPED .*the firmware runs only the controller drive")))
+      << r.out;
+  EXPECT_TRUE(has(r.out, ", 1 skipped of 3;")) << r.out;
+  EXPECT_TRUE(has(r.out, "drive: firmware in the loop; build: commit ")) << r.out;
+  EXPECT_FALSE(fs::exists(out / "hold_short" / "summary.json"));
+  // The others ran with the firmware: `run --firmware`, and their summaries say so.
+  for (const char* n : {"stand_up", "trot_short"}) {
+    EXPECT_TRUE(has(read(out / n / "run.log"), " --firmware")) << n;
+    const nlohmann::json summary = read_json(out / n / "summary.json");
+    EXPECT_EQ(summary.at("provenance").at("drive"), "firmware") << n;
+    EXPECT_EQ(summary.at("provenance").at("firmware_sha256").get<std::string>().size(), 64u) << n;
+    const std::string header = read(out / n / "telemetry.csv").substr(0, 20000);
+    EXPECT_TRUE(has(header.substr(0, header.find('\n')), ",fw_current_latched,")) << n;
+  }
+  // suite.json and JUnit state the drive; the hold scenario is <skipped> with the reason.
+  const nlohmann::json suite = read_json(out / "suite.json");
+  EXPECT_EQ(suite.at("provenance").at("drive"), "firmware");
+  EXPECT_EQ(suite.at("provenance").at("firmware_sha256"),
+            read_json(out / "stand_up" / "summary.json").at("provenance").at("firmware_sha256"));
+  EXPECT_EQ(suite.at("aggregate").at("skipped"), 1);
+  EXPECT_EQ(suite.at("results")[0].at("result"), "skipped");
+  EXPECT_EQ(suite.at("results")[0].at("drive"), "servo hold");
+  EXPECT_EQ(suite.at("results")[1].at("drive"), "firmware");
+  const Junit j = read_junit(d / "junit.xml");
+  ASSERT_TRUE(j.parsed);
+  EXPECT_EQ(j.skipped, 1);
+  ASSERT_EQ(j.cases.size(), 3u);
+  EXPECT_EQ(j.cases[0].name, "hold_short");
+  EXPECT_EQ(j.cases[0].result, "skipped");
+  EXPECT_TRUE(has(j.cases[0].message, "servo hold")) << j.cases[0].message;
+  tinyxml2::XMLDocument doc;
+  ASSERT_EQ(doc.LoadFile((d / "junit.xml").string().c_str()), tinyxml2::XML_SUCCESS);
+  const auto props = properties_of(doc.FirstChildElement("testsuites")->FirstChildElement("testsuite"));
+  EXPECT_EQ(props.at("drive"), "firmware");
+  EXPECT_EQ(props.at("firmware_sha256"), suite.at("provenance").at("firmware_sha256"));
+  // A failing firmware run names its first protection event (the bundled trot latches a knee).
+  for (const nlohmann::json& row : suite.at("results"))
+    if (row.at("result") == "fail") {
+      ASSERT_GT(row.at("events").get<int>(), 0) << row;
+      EXPECT_TRUE(has(r.out, row.at("first_event").get<std::string>().substr(0, 60))) << r.out;
+    }
+}
+
+TEST_F(SuiteRuns, MergeNeedsTheShardsOfOneBuildAndModel) {
+  for (const char* run : {"s1", "s2"}) ASSERT_EQ(suite(run).code, 0) << run << suite(run).err;
+  const std::string d = dir().string();
+  const nlohmann::json s2 = read_json(dir() / "s2" / "suite.json");
+  // A shard of another commit, another drive, another model file: errors naming both values.
+  const std::string commit = s2.at("provenance").at("git_commit");
+  nlohmann::json other_commit = s2, other_drive = s2, other_model = s2;
+  other_commit["provenance"]["git_commit"] = "0123456789abcdef0123456789abcdef01234567";
+  other_drive["provenance"]["drive"] = "firmware";
+  other_drive["provenance"]["firmware_sha256"] = std::string(64, 'f');
+  // The model of s2's row (hold_short) is trot_short's in s1: the same file.
+  other_model["results"][0]["model_sha256"] = std::string(64, 'a');
+  const std::string model_hash = read_json(dir() / "s1" / "suite.json").at("results")[0].at("model_sha256");
+  const std::pair<nlohmann::json, std::vector<std::string>> cases[] = {
+      {other_commit,
+       {"commit 0123456789abcdef0123456789abcdef01234567", "commit " + commit, "not run by the same build"}},
+      {other_drive, {"drive: firmware " + std::string(64, 'f'), "drive: in-process controller"}},
+      {other_model, {"differs between the shards: sha256 ", std::string(64, 'a'), model_hash}},
+  };
+  int i = 0;
+  for (const auto& [shard, parts] : cases) {
+    const fs::path f = dir() / ("foreign" + std::to_string(i++));
+    fs::create_directories(f);
+    std::ofstream(f / "suite.json") << shard.dump(2);
+    const Result r = hyperdog("merge " + d + "/s1 " + f.string());
+    EXPECT_EQ(r.code, 2) << r.out << r.err;
+    for (const std::string& part : parts) EXPECT_TRUE(has(r.err, part)) << part << " in: " << r.err;
+  }
+  // The shards themselves merge, with their provenance carried over.
+  const Result m = hyperdog("merge " + d + "/s1 " + d + "/s2 --out " + d + "/merged_pv");
+  ASSERT_EQ(m.code, 0) << m.err;
+  EXPECT_EQ(read_json(dir() / "merged_pv" / "suite.json").at("provenance"), s2.at("provenance"));
+}
+
 // ---------------------------------------------------------------------------------------
 // Merge on hand-written shard files: failures and errors, XML escaping, exit codes.
 TEST(Merge, CarriesFailuresAndErrorsEscaped) {
