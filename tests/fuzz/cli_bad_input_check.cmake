@@ -43,7 +43,7 @@ check("printf.urdf:2: <mass>" ${HYPERDOG} run ${WORK_DIR}/scenarios/printf_model
 # In a suite the same inputs are error rows (the child exits 2, no signal), and a scenario
 # named longer than a folder name can be is an error row too.
 check("printf.urdf:2: <mass>" ${HYPERDOG} suite ${WORK_DIR}/scenarios --jobs 1 --out ${WORK_DIR}/suite_out)
-check("cannot create the output folder" ${HYPERDOG} suite ${WORK_DIR}/suite --jobs 1 --out ${WORK_DIR}/suite_out)
+check("cannot create the output folder" ${HYPERDOG} suite ${WORK_DIR}/suite --jobs 1 --force --out ${WORK_DIR}/suite_out)
 check("cannot create the output folder" ${HYPERDOG} suite ${WORK_DIR}/suite --jobs 1 --out ${WORK_DIR}/${long})
 check("${long}" ${HYPERDOG} merge ${WORK_DIR}/${long} ${WORK_DIR}/${long}/x)
 check("shard/suite.json: malformed JSON" ${HYPERDOG} merge ${WORK_DIR}/shard)

@@ -120,7 +120,7 @@ TEST(Summary, KeyOrderAndNumberForms) {
        {"\"sim_time_s\": 6,", "\"steps\": 6000,", "\"steps_per_second\": 24000,", "\"wall_time_s\": 0.25,",
         "\"realtime_factor\": 24,", "\"timestep_s\": 0.001,", "\"seed\": 18446744073709551615,", "\"value\": 10.25,",
         "\"at_s\": 5.295\n", "\"value\": null,", "\"mean_stance_slip_m\": 1.5e-05,", "\"max_stance_slip_m\": 0.001\n",
-        "\"energy_J\": 120,", "\"telemetry_rate_Hz\": 100\n", "\"drive\": \"servo hold\",",
+        "\"energy_J\": 120,", "\"telemetry_rate_Hz\": 100,", "\"drive\": \"servo hold\",",
         "\"firmware_in_loop\": true,", "    \"position_m\": [\n      0,\n      0,\n      0\n    ],",
         "\"displacement_m\": [\n      0.1,\n      -0.002,\n      0\n    ],"})
     EXPECT_NE(text.find(line), std::string::npos) << line << "\n" << text;
@@ -148,11 +148,43 @@ TEST(Summary, KeyOrderAndNumberForms) {
                                          "observer_error",
                                          "telemetry",
                                          "telemetry_rows",
-                                         "telemetry_rate_Hz"};
+                                         "telemetry_rate_Hz",
+                                         "provenance",
+                                         "events",
+                                         "events_dropped"};
   const nlohmann::ordered_json ordered = nlohmann::ordered_json::parse(text);
   std::vector<std::string> got;
   for (const auto& [k, v] : ordered.items()) got.push_back(k);
   EXPECT_EQ(got, keys);
+}
+
+TEST(Summary, ProvenanceAndProtectionEvents) {
+  const fs::path d = temp_dir("provenance");
+  const std::string path = (d / "summary.json").string();
+  RunResult r = result_with("s");
+  r.provenance = {
+      "0123456789abcdef0123456789abcdef01234567", "clean", std::string(64, 'f'), std::string(64, 'a'), "firmware", 7};
+  r.events = {{1.25, 1250, "current_latch", "FR_lower_joint", 2, "|I| above 2.5 A for 100 ms"},
+              {4.5, 4500, "link_hold", "", -1, "no gamepad message"}};
+  r.events_dropped = 3;
+  write_summary(path, r, scenario_with("s"), {"controller", true, 100.0});
+  const nlohmann::json j = nlohmann::json::parse(read(path));
+  EXPECT_EQ(j.at("provenance"), nlohmann::json::parse(R"({"git_commit": "0123456789abcdef0123456789abcdef01234567",
+      "git_tree": "clean", "model_sha256": ")" + std::string(64, 'a') +
+                                                      R"(", "drive": "firmware",
+      "firmware_sha256": ")" + std::string(64, 'f') + R"(", "seed": 7})"));
+  ASSERT_EQ(j.at("events").size(), 2u);
+  EXPECT_EQ(j.at("events")[0], nlohmann::json::parse(R"({"t_s": 1.25, "step": 1250, "kind": "current_latch",
+      "channel": "FR_lower_joint", "servo": 2, "detail": "|I| above 2.5 A for 100 ms",
+      "message": "firmware latched FR_lower_joint (servo 2) over-current at t = 1.250 s"})"));
+  EXPECT_TRUE(j.at("events")[1].at("channel").is_null());
+  EXPECT_FALSE(j.at("events")[1].contains("servo"));
+  EXPECT_EQ(j.at("events")[1].at("message"), "controller entered the link-hold failsafe at t = 4.500 s");
+  EXPECT_EQ(j.at("events_dropped"), 3);
+  // Without the firmware there is no firmware hash.
+  r.provenance.firmware_sha256.clear();
+  write_summary(path, r, scenario_with("s"), {"controller", false, 100.0});
+  EXPECT_TRUE(nlohmann::json::parse(read(path)).at("provenance").at("firmware_sha256").is_null());
 }
 
 // The keys of a summary, in order.
