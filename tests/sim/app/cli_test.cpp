@@ -354,7 +354,14 @@ TEST(Cli, SummaryRecordsTheBuildTheModelTheDriveAndTheSeed) {
   const std::string top = shell("git -C '" + src + "' rev-parse --show-toplevel 2>/dev/null");
   const bool checkout = !top.empty() && fs::equivalent(top, src);
   const std::string head = checkout ? shell("git -C '" + src + "' rev-parse HEAD") : "unknown";
-  EXPECT_EQ(a.at("git_commit"), head);
+  const std::string commit = a.at("git_commit");
+  if (checkout && commit != head) {
+    // Committed since the build: the build's commit must be one of HEAD's ancestors.
+    EXPECT_EQ(shell("git -C '" + src + "' merge-base --is-ancestor " + commit + " HEAD && echo ancestor"), "ancestor")
+        << commit << " is neither HEAD (" << head << ") nor an ancestor of it";
+  } else {
+    EXPECT_EQ(commit, head);
+  }
   if (checkout) {
     EXPECT_EQ(head.size(), 40u);
     EXPECT_TRUE(a.at("git_tree") == "clean" || a.at("git_tree") == "dirty") << a;
