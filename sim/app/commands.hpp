@@ -39,12 +39,13 @@ struct SuiteArgs {
   int jobs = 0;                     // runs at once; 0: the cores this process may use
   std::string shard = "1/1";        // K/N: the items i of the sorted selection with i % N == K - 1
   bool video = false;               // OUT/<scenario>/video.mp4 per run
-  bool firmware = false;            // every run with the firmware in the loop (`run --firmware`)
   // --seeds N: every scenario runs with seeds seed_base .. seed_base + N - 1, each into
   // OUT/<scenario>/seed-<s>/; 0: once with its own seed, into OUT/<scenario>/.
   int seeds = 0;
   std::string seed_base = "1";   // --seed-base, as given (checked like a scenario's `seed`)
   render::RenderOptions render;  // passed to every run's video
+  bool force = false;            // --force: write into an --out that holds another run's results
+  bool firmware = false;         // --firmware: every run with the firmware in the loop (hold drives skipped)
 };
 int suite_command(const SuiteArgs& args);
 
