@@ -13,6 +13,8 @@ packages=(
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # the compare report's browser test (headless)
+  chromium
   # formatting (the style.clang_format test)
   clang-format
   # fuzzing (fuzz/: clang with libFuzzer and the sanitizer runtimes)

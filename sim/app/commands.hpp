@@ -55,6 +55,20 @@ struct MergeArgs {
 };
 int merge_command(const MergeArgs& args);
 
+/// `hyperdog compare BASELINE CANDIDATE`: two suite output folders, scenario by scenario and
+/// metric by metric (sim/app/compare.hpp); exit code 1 if a scenario newly fails or a metric
+/// is worse beyond its tolerance, 2 on bad input.
+struct CompareArgs {
+  std::string baseline;    // a suite's --out folder
+  std::string candidate;   // another
+  std::string out_dir;     // empty: CANDIDATE/compare/
+  std::string tolerances;  // a YAML file; empty: the defaults
+  int bootstrap = 2000;    // resamples of the bootstrap
+  bool quiet = false;      // no table
+  bool video = false;      // side-by-side videos of the plotted runs (compare_video_hook)
+};
+int compare_command(const CompareArgs& args);
+
 struct BenchArgs {
   std::string model;
   double seconds = 5.0;  // simulated seconds timed per repeat

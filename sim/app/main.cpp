@@ -99,6 +99,26 @@ int main(int argc, char** argv) {
   merge_cmd->add_option("--junit", merge.junit_path, "Write the combined JUnit XML file");
   merge_cmd->add_option("--out", merge.out_dir, "Write the merged suite.json into this folder");
 
+  // compare
+  CompareArgs compare;
+  CLI::App* compare_cmd = app.add_subcommand(
+      "compare", "Compare two suite output folders: per scenario and metric, bootstrap intervals, verdicts, report");
+  compare_cmd->add_option("BASELINE", compare.baseline, "The baseline suite's --out folder")->required();
+  compare_cmd->add_option("CANDIDATE", compare.candidate, "The candidate suite's --out folder")->required();
+  compare_cmd->add_option("--out", compare.out_dir,
+                          "Output folder for report.html, compare.json, summary.md (default: CANDIDATE/compare)");
+  compare_cmd->add_option("--tolerances", compare.tolerances,
+                          "YAML file of tolerances and directions per unit, metric, "
+                          "scenario");
+  compare_cmd->add_option("--bootstrap", compare.bootstrap, "Bootstrap resamples")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000000));
+  compare_cmd->add_flag("--quiet,-q", compare.quiet, "Print nothing but errors");
+  compare_cmd->add_flag("--video", compare.video, "Side-by-side video of each scenario's plotted runs");
+  compare_cmd->footer(
+      "Exit codes: 0 nothing regressed, 1 a scenario newly fails or a metric is worse beyond its tolerance, 2 bad "
+      "input (a missing folder, no suite.json, a malformed tolerance file).");
+
   // bench
   BenchArgs bench;
   bench.model = HYPERDOG_DEFAULT_MODEL;
@@ -143,6 +163,7 @@ int main(int argc, char** argv) {
   if (suite_cmd->parsed()) code = suite_command(suite);
   if (merge_cmd->parsed()) code = merge_command(merge);
   if (bench_cmd->parsed()) code = bench_command(bench);
+  if (compare_cmd->parsed()) code = compare_command(compare);
   // Output that never reached stdout (a redirection to a full disk) fails the command.
   if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
     std::fprintf(stderr, "error: writing the standard output failed: %s\n", std::strerror(errno));

@@ -23,6 +23,7 @@
 #include "sim/app/commands.hpp"
 #include "sim/app/junit.hpp"
 #include "sim/app/process_pool.hpp"
+#include "sim/app/report_html.hpp"
 #include "sim/app/suite_report.hpp"
 #include "sim/run/output_file.hpp"
 #include "sim/scenario/scenario.hpp"
@@ -419,6 +420,8 @@ int suite_command(const SuiteArgs& args) {
     std::vector<std::string> write_errors;
     try {
       write_suite_json(report, (out_dir / "suite.json").string());
+      // OUT/report.html: the suite's plots and metrics, read back from what it wrote.
+      if (const std::string e = write_suite_report_html(out_dir.string()); !e.empty()) write_errors.push_back(e);
     } catch (const SuiteError& e) {
       write_errors.push_back(e.what());
     }

@@ -111,3 +111,11 @@ add_test(NAME soak.TrotTurns30min
          COMMAND hyperdog bench --soak ${HYPERDOG_SCENARIO_DIR}/soak/trot_turns_30min.yaml
                  --out ${CMAKE_CURRENT_BINARY_DIR}/soak/trot_turns_30min --max-rss-growth-kib 64)
 set_tests_properties(soak.TrotTurns30min PROPERTIES LABELS "long" TIMEOUT 3600)
+# `hyperdog compare`: statistics on constructed data; the CLI on two small suites (their
+# outputs shared by the tests in one folder), the report in headless Chromium.
+hyperdog_sim_test(compare_stats_test app/compare_stats_test.cpp)
+target_link_libraries(compare_stats_test PRIVATE hyperdog_app)
+hyperdog_sim_test(compare_test app/compare_test.cpp)
+add_dependencies(compare_test hyperdog)
+target_compile_definitions(compare_test PRIVATE HYPERDOG_COMPARE_SCENARIOS="${CMAKE_CURRENT_SOURCE_DIR}/app/compare_scenarios"
+                           HYPERDOG_COMPARE_WORK="${CMAKE_CURRENT_BINARY_DIR}/compare_work")

@@ -1,0 +1,102 @@
+// `hyperdog compare BASELINE CANDIDATE`: the command around compare.* and report_html.*.
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "sim/app/commands.hpp"
+#include "sim/app/compare.hpp"
+#include "sim/app/report_html.hpp"
+#include "sim/run/output_file.hpp"
+
+namespace hyperdog::sim {
+namespace fs = std::filesystem;
+namespace {
+
+bool completed(Outcome o) {
+  return o == Outcome::kPass || o == Outcome::kFail;
+}
+
+// Per scenario the first seed (ascending) that completed in both suites: the plotted run.
+std::map<std::string, uint64_t> first_common_seeds(const SuiteReport& a, const SuiteReport& b) {
+  std::map<std::string, std::set<uint64_t>> in_a;
+  for (const SuiteRow& r : a.rows)
+    if (r.seed && completed(r.outcome)) in_a[r.name].insert(*r.seed);
+  std::map<std::string, uint64_t> out;
+  for (const SuiteRow& r : b.rows) {
+    if (!r.seed || !completed(r.outcome)) continue;
+    const auto it = in_a.find(r.name);
+    if (it == in_a.end() || !it->second.count(*r.seed)) continue;
+    const auto o = out.find(r.name);
+    if (o == out.end() || *r.seed < o->second) out[r.name] = *r.seed;
+  }
+  return out;
+}
+
+SuiteReport read_report(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw CompareError(dir + ": no such folder (a suite's --out folder)");
+  const fs::path p = fs::path(dir) / "suite.json";
+  if (!fs::exists(p, ec)) throw CompareError(p.string() + ": not found (is " + dir + " a suite's --out folder?)");
+  try {
+    return read_suite_json(p.string());
+  } catch (const SuiteError& e) {
+    throw CompareError(e.what());
+  }
+}
+
+}  // namespace
+
+int compare_command(const CompareArgs& args) {
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    const Tolerances tol = args.tolerances.empty() ? default_tolerances() : read_tolerances(args.tolerances);
+    if (args.video && !compare_video_hook) throw CompareError("--video: this build has no side-by-side video writer");
+    const std::map<std::string, uint64_t> plot =
+        first_common_seeds(read_report(args.baseline), read_report(args.candidate));
+    const LoadedSuite base = load_suite(args.baseline, plot);
+    const LoadedSuite cand = load_suite(args.candidate, plot);
+    const Comparison c = compare_suites(base, &cand, tol, args.bootstrap);
+    // The outputs.
+    const fs::path out = args.out_dir.empty() ? fs::path(args.candidate) / "compare" : fs::path(args.out_dir);
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    if (ec) throw CompareError(out.string() + ": cannot create the output folder: " + ec.message());
+    ReportCounts counts;
+    const std::string html = report_html(c, counts);
+    try {
+      write_file_atomically((out / "report.html").string(), html);
+      write_file_atomically((out / "compare.json").string(), comparison_json(c, counts_json(counts)));
+      write_file_atomically((out / "summary.md").string(), comparison_markdown(c));
+    } catch (const OutputError& e) {
+      throw CompareError(e.what());
+    }
+    if (args.video) {
+      // One side-by-side video per scenario's plotted run in both suites.
+      for (const ScenarioComparison& s : c.scenarios) {
+        if (!s.base || !s.cand || !s.base->plot_seed || !s.cand->plot_seed) continue;
+        const auto run_dir = [&s](const LoadedSuite& L, uint64_t seed) {
+          return (L.report.seeds > 0 ? fs::path(L.dir) / s.name / ("seed-" + std::to_string(seed))
+                                     : fs::path(L.dir) / s.name)
+              .string();
+        };
+        const int code = compare_video_hook(run_dir(base, *s.base->plot_seed), run_dir(cand, *s.cand->plot_seed),
+                                            (out / (s.name + ".mp4")).string());
+        if (code != kExitOk) return code;
+      }
+    }
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!args.quiet) {
+      print_comparison(c, stdout);
+      std::printf("outputs in %s/ (report.html, compare.json, summary.md); %.2f s\n", out.string().c_str(), wall_s);
+    }
+    return c.exit_code() == 0 ? kExitOk : kExitFailed;
+  } catch (const CompareError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitBadInput;
+  }
+}
+
+}  // namespace hyperdog::sim
