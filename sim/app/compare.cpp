@@ -68,9 +68,14 @@ struct BoundsInfo {
   bool has_min = false, has_max = false;
   double min = 0.0, max = 0.0;
 };
-std::optional<BoundsInfo> bounds_in_file(const std::string& file, int line) {
+// Scenario files parsed so far, by path.
+using ParsedFiles = std::map<std::string, YAML::Node>;
+
+std::optional<BoundsInfo> bounds_in_file(ParsedFiles& parsed, const std::string& file, int line) {
   try {
-    const YAML::Node root = YAML::LoadFile(file);
+    auto it = parsed.find(file);
+    if (it == parsed.end()) it = parsed.emplace(file, YAML::LoadFile(file)).first;
+    const YAML::Node& root = it->second;
     const YAML::Node expect = root["expect"];
     if (!expect || !expect.IsSequence()) return std::nullopt;
     for (const YAML::Node& item : expect) {
@@ -96,14 +101,15 @@ std::optional<BoundsInfo> bounds_in_file(const std::string& file, int line) {
   return std::nullopt;
 }
 
-void expectation_direction(const std::string& kind, const std::string& file, int line, Direction& dir, double& target) {
+void expectation_direction(ParsedFiles& parsed, const std::string& kind, const std::string& file, int line,
+                           Direction& dir, double& target) {
   // Kinds whose metric is a peak or a latency against an upper bound.
   if (kind == "no_fall" || kind.rfind("max_", 0) == 0 || kind == "event") {
     dir = Direction::kLower;
     return;
   }
   dir = Direction::kNone;
-  const std::optional<BoundsInfo> b = bounds_in_file(file, line);
+  const std::optional<BoundsInfo> b = bounds_in_file(parsed, file, line);
   if (!b) return;
   if (b->has_min && b->has_max) {
     dir = Direction::kTarget;
@@ -318,6 +324,7 @@ LoadedSuite load_suite(const std::string& dir, const std::map<std::string, uint6
 
   // Rows grouped by scenario, seed order.
   std::map<std::string, ScenarioRuns> by_name;
+  ParsedFiles parsed;
   for (const SuiteRow& row : L.report.rows) {
     ScenarioRuns& s = by_name[row.name];
     s.name = row.name;
@@ -353,7 +360,7 @@ LoadedSuite load_suite(const std::string& dir, const std::map<std::string, uint6
           const auto kl = kind_line.find(mv.name);
           if (kl != kind_line.end()) {
             m.kind = kl->second.first;
-            expectation_direction(m.kind, scenario_file, kl->second.second, m.direction, m.target);
+            expectation_direction(parsed, m.kind, scenario_file, kl->second.second, m.direction, m.target);
           }
         }
         if (completed(row.outcome)) add_sample(m, seed, mv.value);

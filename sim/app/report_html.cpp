@@ -146,7 +146,7 @@ std::string line_plot(const std::string& title, const std::string& unit, Series 
         pen = false;
         continue;
       }
-      d += (pen ? "L" : "M") + px(f.x((*x.t)[i])) + " " + px(f.y(v));
+      d.append(pen ? "L" : "M").append(px(f.x((*x.t)[i]))).append(" ").append(px(f.y(v)));
       pen = true;
     }
     s += "<path class=\"" + std::string(k == 0 ? "base" : "cand") + "\" d=\"" + d + "\"/>";
@@ -188,7 +188,11 @@ std::string slip_plot(const RunTrace* a, const RunTrace* b, double mean_a_m, dou
     if (!t) continue;
     std::string d;
     for (const PawSlip& p : t->slips)
-      d += "M" + px(f.x(p.t_s) - 1.5) + " " + px(f.y(p.slip_m * 1000.0) - 1.5) + "h3v3h-3z";
+      d.append("M")
+          .append(px(f.x(p.t_s) - 1.5))
+          .append(" ")
+          .append(px(f.y(p.slip_m * 1000.0) - 1.5))
+          .append("h3v3h-3z");
     if (!d.empty()) s += "<path class=\"" + std::string(k == 0 ? "fb" : "fc") + "\" d=\"" + d + "\"/>";
   }
   return s + "</svg>";
@@ -230,8 +234,9 @@ std::string contact_plot(const RunTrace* a, const RunTrace* b) {
         size_t j = i;
         while (j < c.size() && c[j]) ++j;
         const double x0 = f.x(t->t_s[i]), x1 = f.x(t->t_s[j - 1 < t->t_s.size() ? j - 1 : i]);
-        d += "M" + px(x0) + " " + px(y0) + "h" + px(std::max(x1 - x0, 0.5)) + "v" + px(h) + "h" +
-             px(-std::max(x1 - x0, 0.5)) + "z";
+        const double w = std::max(x1 - x0, 0.5);
+        d.append("M").append(px(x0)).append(" ").append(px(y0)).append("h").append(px(w));
+        d.append("v").append(px(h)).append("h").append(px(-w)).append("z");
         i = j;
       }
       s += "<path class=\"" + std::string(k == 0 ? "fb" : "fc") + "\" d=\"" + d + "\"/>";
@@ -398,9 +403,9 @@ std::string report_html(const Comparison& c, ReportCounts& counts) {
               : "<th>runs</th>")
       << "</tr>\n";
     for (const MetricComparison& m : s.metrics) {
-      const std::string unit = m.unit.empty() ? "" : " " + esc(m.unit);
+      const std::string unit = m.unit.empty() ? std::string() : std::string(" ").append(esc(m.unit));
       std::string better = to_string(m.rule.direction);
-      if (m.rule.direction == Direction::kTarget) better += " " + num(m.rule.target);
+      if (m.rule.direction == Direction::kTarget) better.append(" ").append(num(m.rule.target));
       h << "<tr class=\"" << (two ? verdict_class(m.verdict) : "sa") << "\"><td><code>" << esc(m.key)
         << "</code></td><td>" << esc(m.metric) << "</td><td>" << better << "</td><td>" << num(m.raw.base_mean) << unit
         << "</td>";
@@ -408,8 +413,8 @@ std::string report_html(const Comparison& c, ReportCounts& counts) {
       if (two) {
         h << "<td>" << (m.raw.n_cand > 0 ? num(m.raw.cand_mean) + unit : "-") << "</td><td>"
           << (both ? num(m.raw.diff, 3) : "-") << "</td><td>"
-          << (both ? "[" + num(m.raw.lo, 3) + ", " + num(m.raw.hi, 3) + "]" : "-") << "</td><td>" << num(m.tolerance, 3)
-          << "</td><td>"
+          << (both ? std::string("[").append(num(m.raw.lo, 3)).append(", ").append(num(m.raw.hi, 3)).append("]") : "-")
+          << "</td><td>" << num(m.tolerance, 3) << "</td><td>"
           << (both ? (m.raw.paired ? "paired n=" + std::to_string(m.raw.n_pairs)
                                    : "unpaired " + std::to_string(m.raw.n_base) + "/" + std::to_string(m.raw.n_cand))
                    : std::to_string(m.raw.n_base) + "/" + std::to_string(m.raw.n_cand))
