@@ -6,11 +6,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "sim/run/json_format.hpp"
 #include "sim/yaml/yaml_reader.hpp"
@@ -23,6 +25,7 @@ CompareVideoFn compare_video_hook = nullptr;
 namespace {
 
 const double kNaN = std::nan("");
+constexpr unsigned kMaxReadThreads = 8;  // threads reading the runs' files
 
 // The run metrics taken from summary.json and telemetry.csv: key, what, unit, direction.
 struct RunMetricDef {
@@ -330,18 +333,55 @@ LoadedSuite load_suite(const std::string& dir, const std::map<std::string, uint6
     s.name = row.name;
     s.rows.push_back(row);
   }
+  // Every run's summary.json and telemetry.csv, read by a few threads (joined before the end).
+  struct RunFiles {
+    fs::path dir;
+    nlohmann::json summary;
+    std::shared_ptr<RunTrace> trace;
+    std::string trace_error;
+  };
+  std::vector<RunFiles*> tasks;
+  std::map<std::string, std::vector<RunFiles>> files;
   for (auto& [name, s] : by_name) {
     std::stable_sort(s.rows.begin(), s.rows.end(),
                      [](const SuiteRow& a, const SuiteRow& b) { return a.seed.value_or(0) < b.seed.value_or(0); });
+    std::vector<RunFiles>& f = files[name];
+    f.resize(s.rows.size());
+    for (size_t i = 0; i < s.rows.size(); ++i) {
+      const uint64_t seed = s.rows[i].seed.value_or(0);
+      f[i].dir = L.report.seeds > 0 ? fs::path(dir) / name / ("seed-" + std::to_string(seed)) : fs::path(dir) / name;
+      tasks.push_back(&f[i]);
+    }
+  }
+  {
+    std::atomic<size_t> next{0};
+    const auto work = [&] {
+      for (size_t i = next++; i < tasks.size(); i = next++) {
+        RunFiles& f = *tasks[i];
+        f.summary = read_json_file(f.dir / "summary.json");
+        try {
+          f.trace = std::make_shared<RunTrace>(read_run_trace((f.dir / "telemetry.csv").string()));
+        } catch (const TraceError& e) {
+          f.trace_error = e.what();
+        }
+      }
+    };
+    const unsigned n = std::clamp(std::thread::hardware_concurrency(), 1u, kMaxReadThreads);
+    std::vector<std::thread> threads;
+    for (unsigned k = 1; k < n && k < tasks.size(); ++k) threads.emplace_back(work);
+    work();
+    for (std::thread& t : threads) t.join();
+  }
+  for (auto& [name, s] : by_name) {
+    const std::vector<RunFiles>& run_files = files[name];
     const auto want = plot_seed.find(name);
     double slip_sum = 0.0;
     int slip_runs = 0;
-    for (const SuiteRow& row : s.rows) {
+    for (size_t r = 0; r < s.rows.size(); ++r) {
+      const SuiteRow& row = s.rows[r];
       const uint64_t seed = row.seed.value_or(0);
-      const fs::path run_dir =
-          L.report.seeds > 0 ? fs::path(dir) / name / ("seed-" + std::to_string(seed)) : fs::path(dir) / name;
       // The expectations' values, kinds and directions.
-      const nlohmann::json summary = read_json_file(run_dir / "summary.json");
+      const nlohmann::json& summary = run_files[r].summary;
       std::map<std::string, std::pair<std::string, int>> kind_line;
       std::string scenario_file = row.file;
       if (summary.is_object()) {
@@ -382,18 +422,17 @@ LoadedSuite load_suite(const std::string& dir, const std::map<std::string, uint6
         ++slip_runs;
       }
       const bool plotted = want != plot_seed.end() ? want->second == seed : !s.plot_seed.has_value();
-      try {
-        auto trace = std::make_shared<RunTrace>(read_run_trace((run_dir / "telemetry.csv").string()));
+      if (const std::shared_ptr<RunTrace>& trace = run_files[r].trace) {
         const TraceMetrics tm = trace_metrics(*trace);
         v[0] = tm.mean_forward_speed_mps;
         v[5] = tm.max_abs_roll_deg;
         v[6] = tm.max_abs_pitch_deg;
         if (plotted) {
           s.plot_seed = seed;
-          s.trace = std::move(trace);
+          s.trace = trace;
         }
-      } catch (const TraceError& e) {
-        if (plotted) s.trace_note = e.what();
+      } else if (plotted) {
+        s.trace_note = run_files[r].trace_error;
       }
       for (size_t k = 0; k < kRunMetricCount; ++k) {
         MetricSeries& m = series(s, kRunMetrics[k].key, kRunMetrics[k].metric, kRunMetrics[k].unit, "run");

@@ -16,7 +16,14 @@ constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 std::string read_all(const std::string& path) {
   FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) throw TraceError(path + ": cannot open: " + std::strerror(errno));
+  // One read of the whole file when its size is known, else in chunks.
   std::string s;
+  if (std::fseek(f, 0, SEEK_END) == 0) {
+    const long size = std::ftell(f);
+    std::rewind(f);
+    if (size > 0) s.resize(static_cast<size_t>(size));
+    s.resize(std::fread(s.data(), 1, s.size(), f));
+  }
   char buf[1 << 16];
   size_t n = 0;
   while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) s.append(buf, n);
