@@ -17,8 +17,8 @@ for side in base:1 cand:2; do
     "$bin" suite scenarios --seeds 5 --seed-base "$seed_base" --jobs 2 --out "$out/$name" >"$out/$name.log" 2>&1 || true
   fi
 done
-runs=$(find "$out/base" "$out/cand" -name telemetry.csv | wc -l)
-bytes=$(find "$out/base" "$out/cand" -name telemetry.csv -printf '%s\n' | awk '{s += $1} END {print s}')
+runs=$(find -L "$out/base" "$out/cand" -name telemetry.csv | wc -l)
+bytes=$(find -L "$out/base" "$out/cand" -name telemetry.csv -printf '%s\n' | awk '{s += $1} END {print s}')
 start_ns=$(date +%s%N)
 code=0
 "$bin" compare "$out/base" "$out/cand" --out "$out/compare" --quiet || code=$?

@@ -615,6 +615,10 @@ void print_comparison(const Comparison& c, FILE* out) {
     for (const std::string& o : s.outcome_changes) changes += (changes.empty() ? "" : "; ") + o;
     if (n_changed > 0)
       changes += (changes.empty() ? "" : "; ") + std::to_string(n_changed) + " metric(s) beyond tolerance";
+    const bool unpaired = std::any_of(s.metrics.begin(), s.metrics.end(), [](const MetricComparison& m) {
+      return m.raw.n_base > 0 && m.raw.n_cand > 0 && !m.raw.paired;
+    });
+    if (unpaired) changes += (changes.empty() ? "" : "; ") + std::string("unpaired: no seed in both suites");
     std::fprintf(out, "%-26s %-14s %-9s %-9s %s\n", s.name.c_str(), to_string(s.status), pass_text(s.base).c_str(),
                  pass_text(s.cand).c_str(), changes.c_str());
     for (const MetricComparison& m : s.metrics) {
@@ -731,9 +735,11 @@ std::string comparison_markdown(const Comparison& c) {
      << "|---|---|---|---|---|---|---|\n";
   for (const ScenarioComparison& s : c.scenarios) {
     if (s.status != ScenarioStatus::kNewlyFailing && s.status != ScenarioStatus::kWorse) continue;
-    for (const std::string& o : s.outcome_changes)
+    std::string changes;
+    for (const std::string& o : s.outcome_changes) changes += (changes.empty() ? "" : "; ") + o;
+    if (!changes.empty())
       md << "| " << s.name << " | " << to_string(s.status) << " | outcome | " << pass_text(s.base) << " | "
-         << pass_text(s.cand) << " | " << o << " | |\n";
+         << pass_text(s.cand) << " | " << changes << " | |\n";
     for (const MetricComparison& m : s.metrics) {
       if (m.verdict != Verdict::kWorse) continue;
       md << "| " << s.name << " | " << to_string(s.status) << " | " << m.key << " | " << fmt(m.raw.base_mean) << " | "

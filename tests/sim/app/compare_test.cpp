@@ -58,8 +58,9 @@ Result hyperdog(const std::string& args) {
   return shell(std::string(HYPERDOG_BIN) + " " + args);
 }
 
-// The two suites, run once per build of hyperdog and shared by the tests (their processes
-// take turns through a lock file): kWork/base and kWork/cand, 3 seeds each.
+// The suites, run once per build of hyperdog and of this test and shared by the tests (their processes
+// take turns through a lock file): kWork/base and kWork/cand, seeds 1..3, and kWork/other_seeds,
+// the baseline's scenarios with seeds 11 and 12.
 const fs::path& suites() {
   static const fs::path dir = [] {
     fs::create_directories(kWork);
@@ -67,15 +68,19 @@ const fs::path& suites() {
     flock(lock, LOCK_EX);
     const fs::path stamp = kWork / "done";
     const bool fresh = fs::exists(stamp) && fs::last_write_time(stamp) >= fs::last_write_time(HYPERDOG_BIN) &&
+                       fs::last_write_time(stamp) >= fs::last_write_time("/proc/self/exe") &&
                        fs::last_write_time(stamp) >= fs::last_write_time(kScenarios + "/cand/trot_c.yaml");
     if (!fresh) {
       fs::remove(stamp);
       const Result b = hyperdog("suite " + kScenarios + "/base --seeds 3 --jobs 2 --out " + (kWork / "base").string());
       const Result c = hyperdog("suite " + kScenarios + "/cand --seeds 3 --jobs 2 --out " + (kWork / "cand").string());
+      const Result o = hyperdog("suite " + kScenarios + "/base --seeds 2 --seed-base 11 --jobs 2 --out " +
+                                (kWork / "other_seeds").string());
       // The baseline passes; the candidate's trot fails its distance.
       EXPECT_EQ(b.code, 0) << b.out << b.err;
       EXPECT_EQ(c.code, 1) << c.out << c.err;
-      if (b.code == 0 && c.code == 1) std::ofstream(stamp) << "ok\n";
+      EXPECT_EQ(o.code, 0) << o.out << o.err;
+      if (b.code == 0 && c.code == 1 && o.code == 0) std::ofstream(stamp) << "ok\n";
     }
     flock(lock, LOCK_UN);
     close(lock);
@@ -162,6 +167,20 @@ TEST(Compare, TheSameSuiteTwiceExitsZero) {
   EXPECT_NE(read(kWork / "cmp_bb" / "summary.md").find("No scenario newly fails"), std::string::npos);
 }
 
+TEST(Compare, SuitesWithoutACommonSeedAreComparedUnpairedAndSaySo) {
+  const Result r = compare("base", "other_seeds", "cmp_unpaired");
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("unpaired: no seed in both suites"), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(read(kWork / "cmp_unpaired" / "compare.json"));
+  const nlohmann::json d = metric(scenario(j, "trot_c"), "distance");
+  EXPECT_EQ(d["paired"], false);
+  EXPECT_EQ(d["n_pairs"], 0);
+  EXPECT_EQ(d["n_baseline"], 3);
+  EXPECT_EQ(d["n_candidate"], 2);
+  EXPECT_NE(read(kWork / "cmp_unpaired" / "report.html").find("baseline seed 1, candidate seed 11 (no seed in common)"),
+            std::string::npos);
+}
+
 TEST(Compare, TheReversedComparisonIsBetter) {
   // The candidate as the baseline: trot_c passes more often and moves further.
   const Result r = compare("cand", "base", "cmp_cb");
@@ -198,6 +217,7 @@ TEST(Compare, SummaryMarkdownListsTheRegressions) {
 
 TEST(Compare, BadInputExitsTwoNamingTheCulprit) {
   const fs::path empty = kWork / "empty_suite";
+  fs::remove_all(empty);
   fs::create_directories(empty);
   const std::string base = (suites() / "base").string();
   Result r = hyperdog("compare " + base + " " + (kWork / "no_such_folder").string());
@@ -216,6 +236,10 @@ TEST(Compare, BadInputExitsTwoNamingTheCulprit) {
                tol.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("tol_bad.yaml:2: unknown key 'metrics.distance.relative'"), std::string::npos) << r.err;
+  // --video needs the side-by-side video writer, which this build does not register.
+  r = hyperdog("compare " + base + " " + base + " --out " + (kWork / "cmp_bad").string() + " --video");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--video: this build has no side-by-side video writer"), std::string::npos) << r.err;
 }
 
 // The links and resources of a page: none may leave the file.
