@@ -67,6 +67,7 @@ struct DeployCheckArgs {
   std::string baseline;                      // an earlier manifest.json to compare with; empty: none
   std::string out_dir = "out/deploy-check";  // OUT/manifest.json, OUT/suite/, OUT/compare/
   int jobs = 0;                              // the suite's --jobs; 0: its default
+  bool force = false;                        // replace the results an earlier check left in OUT
 };
 /// Exit code: the suite's (0 every scenario passed in the loop, 1 one failed, 3 one diverged,
 /// 128 + a signal), 1 if it passed but the comparison found a regression, 2 bad input.
@@ -82,7 +83,7 @@ struct CompareArgs {
   std::string tolerances;  // a YAML file; empty: the defaults
   int bootstrap = 2000;    // resamples of the bootstrap
   bool quiet = false;      // no table
-  bool video = false;      // side-by-side videos of the plotted runs (compare_video_hook)
+  bool video = false;      // OUT/<scenario>.mp4: the plotted runs' videos side by side
 };
 int compare_command(const CompareArgs& args);
 

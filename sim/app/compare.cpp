@@ -20,7 +20,6 @@
 namespace hyperdog::sim {
 namespace fs = std::filesystem;
 
-CompareVideoFn compare_video_hook = nullptr;
 
 namespace {
 

@@ -138,10 +138,5 @@ void print_comparison(const Comparison& c, FILE* out);
 std::string comparison_json(const Comparison& c, const std::string& report_counts_json);
 std::string comparison_markdown(const Comparison& c);
 
-/// A hook for `compare --video`: writes OUT_PATH, a side-by-side video of the two runs
-/// (folders with summary.json). Unset: `--video` is refused.
-using CompareVideoFn = int (*)(const std::string& base_run_dir, const std::string& cand_run_dir,
-                               const std::string& out_path);
-extern CompareVideoFn compare_video_hook;
 
 }  // namespace hyperdog::sim

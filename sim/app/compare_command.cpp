@@ -9,6 +9,7 @@
 #include "sim/app/commands.hpp"
 #include "sim/app/compare.hpp"
 #include "sim/app/report_html.hpp"
+#include "sim/app/video_compare.hpp"
 #include "sim/run/output_file.hpp"
 
 namespace hyperdog::sim {
@@ -53,7 +54,6 @@ int compare_command(const CompareArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
   try {
     const Tolerances tol = args.tolerances.empty() ? default_tolerances() : read_tolerances(args.tolerances);
-    if (args.video && !compare_video_hook) throw CompareError("--video: this build has no side-by-side video writer");
     const std::map<std::string, uint64_t> plot =
         first_common_seeds(read_report(args.baseline), read_report(args.candidate));
     const LoadedSuite base = load_suite(args.baseline, plot);
@@ -82,9 +82,16 @@ int compare_command(const CompareArgs& args) {
                                      : fs::path(L.dir) / s.name)
               .string();
         };
-        const int code = compare_video_hook(run_dir(base, *s.base->plot_seed), run_dir(cand, *s.cand->plot_seed),
-                                            (out / (s.name + ".mp4")).string());
-        if (code != kExitOk) return code;
+        const fs::path left = fs::path(run_dir(base, *s.base->plot_seed)) / "video.mp4";
+        const fs::path right = fs::path(run_dir(cand, *s.cand->plot_seed)) / "video.mp4";
+        for (const fs::path& v : {left, right})
+          if (!fs::exists(v)) throw CompareError(v.string() + ": not found (--video needs both suites run with --video)");
+        try {
+          write_side_by_side(left.string(), right.string(), (out / (s.name + ".mp4")).string(), "baseline",
+                             "candidate");
+        } catch (const std::exception& e) {
+          throw CompareError(e.what());
+        }
       }
     }
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -281,6 +281,11 @@ int check(const DeployCheckArgs& args) {
   fs::create_directories(out, ec);
   if (!fs::is_directory(out, ec)) throw DeployError(args.out_dir + ": cannot create the output folder");
   const fs::path manifest = out / "manifest.json";
+  // A deploy check's folder holds its results (a baseline for the next one): kept unless --force.
+  for (const fs::path& p : {manifest, out / "suite" / "suite.json"})
+    if (!args.force && fs::exists(p, ec))
+      throw DeployError(args.out_dir + " already holds a deploy check's results (" + p.string() +
+                        "): choose another --out, or pass --force to replace them");
   fs::remove(manifest, ec);
   try {
     OutputFile(manifest.string()).discard();
@@ -294,6 +299,7 @@ int check(const DeployCheckArgs& args) {
   if (args.scenarios.empty()) suite.push_back(HYPERDOG_SCENARIO_DIR);
   for (const std::string& sc : args.scenarios) suite.push_back(absolute(sc));  // as the manifest names them
   suite.insert(suite.end(), {"--firmware", "--out", suite_dir.string(), "--junit", (out / "junit.xml").string()});
+  if (args.force) suite.push_back("--force");
   if (args.jobs > 0) suite.insert(suite.end(), {"--jobs", std::to_string(args.jobs)});
   if (!args.params.empty()) suite.insert(suite.end(), {"--params", absolute(args.params)});
   std::fprintf(stderr, "deploy-check: $ %s\n", command_line(suite).c_str());

@@ -207,6 +207,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   deploy_cmd->add_option("--jobs,-j", deploy.jobs, "The suite's runs at once (default: the number of cores)")
       ->check(CLI::Range(1, 4096));
+  deploy_cmd->add_flag("--force", deploy.force, "Replace the results of an earlier check in --out (kept otherwise)");
   deploy_cmd->footer(
       "Exit codes: 0 every scenario passed with the firmware in the loop (and no regression against --baseline), "
       "1 a scenario failed or the comparison found a regression, 2 bad input (a missing image, parameter file or "

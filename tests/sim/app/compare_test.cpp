@@ -74,7 +74,7 @@ const fs::path& suites() {
       fs::remove(stamp);
       const Result b = hyperdog("suite " + kScenarios + "/base --seeds 3 --jobs 2 --out " + (kWork / "base").string());
       const Result c = hyperdog("suite " + kScenarios + "/cand --seeds 3 --jobs 2 --out " + (kWork / "cand").string());
-      const Result o = hyperdog("suite " + kScenarios + "/base --seeds 2 --seed-base 11 --jobs 2 --out " +
+      const Result o = hyperdog("suite " + kScenarios + "/base --seeds 2 --seed-base 11 --jobs 2 --force --out " +
                                 (kWork / "other_seeds").string());
       // The baseline passes; the candidate's trot fails its distance.
       EXPECT_EQ(b.code, 0) << b.out << b.err;
@@ -236,10 +236,32 @@ TEST(Compare, BadInputExitsTwoNamingTheCulprit) {
                tol.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("tol_bad.yaml:2: unknown key 'metrics.distance.relative'"), std::string::npos) << r.err;
-  // --video needs the side-by-side video writer, which this build does not register.
+  // --video needs the runs' videos.
   r = hyperdog("compare " + base + " " + base + " --out " + (kWork / "cmp_bad").string() + " --video");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("--video: this build has no side-by-side video writer"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("video.mp4: not found (--video needs both suites run with --video)"), std::string::npos)
+      << r.err;
+}
+
+// compare --video: per scenario, the plotted runs' videos side by side in OUT/<scenario>.mp4.
+TEST(Compare, VideoPutsBothRunsSideBySide) {
+  const fs::path dir = kWork / "video";
+  fs::remove_all(dir);
+  for (const char* side : {"base", "cand"}) {
+    const Result s = hyperdog("suite " + kScenarios + "/" + side + "/hold_c.yaml --video --width 96 --height 64 " +
+                              "--fps 10 --jobs 1 --out " + (dir / side).string());
+    ASSERT_EQ(s.code, 0) << s.out << s.err;
+  }
+  const Result r = hyperdog("compare " + (dir / "base").string() + " " + (dir / "cand").string() + " --out " +
+                            (dir / "cmp").string() + " --video --quiet");
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  const fs::path video = dir / "cmp" / "hold_c.mp4";
+  ASSERT_TRUE(fs::exists(video)) << r.err;
+  // Two 96 px pictures beside each other.
+  const Result probe = hyperdog("video-compare " + video.string() + " " + video.string() + " --out " +
+                                (dir / "probe.mp4").string() + " --labels ,");
+  EXPECT_EQ(probe.code, 0) << probe.err;
+  EXPECT_NE(probe.out.find("384x"), std::string::npos) << probe.out;
 }
 
 // The links and resources of a page: none may leave the file.

@@ -80,6 +80,24 @@ bool has(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
+// A second check into the same folder keeps the first one's results unless told (--force).
+TEST(DeployCheck, AFolderWithResultsIsKeptWithoutForce) {
+  const fs::path d = temp_dir("force");
+  const std::string args = " --out " + (d / "out").string() + " " + (kScenarios / kPassInLoop[0]).string();
+  ASSERT_EQ(deploy_check(args).code, 0);
+  const std::string before = read_json(d / "out" / "manifest.json").dump();
+  const auto stamp = fs::last_write_time(d / "out" / "suite" / "suite.json");
+  const Result again = deploy_check(args);
+  EXPECT_EQ(again.code, 2) << again.out;
+  EXPECT_TRUE(has(again.out, "already holds a deploy check's results")) << again.out;
+  EXPECT_TRUE(has(again.out, "--force")) << again.out;
+  EXPECT_EQ(read_json(d / "out" / "manifest.json").dump(), before);
+  EXPECT_EQ(fs::last_write_time(d / "out" / "suite" / "suite.json"), stamp);
+  const Result forced = deploy_check("--force" + args);
+  EXPECT_EQ(forced.code, 0) << forced.out;
+  EXPECT_GT(fs::last_write_time(d / "out" / "suite" / "suite.json"), stamp);
+}
+
 TEST(DeployCheck, PassingScenariosGiveAManifestWithTheImagesHashes) {
   const fs::path d = temp_dir("pass");
   const std::string scenarios = (kScenarios / kPassInLoop[0]).string() + " " + (kScenarios / kPassInLoop[1]).string();
