@@ -95,6 +95,11 @@ void print_report(const RunArgs& args, const RunResult& r, const RunRecorder* re
   const Eigen::Vector3d p = r.final_base_pose.translation();
   std::printf("%s: %.3f s simulated in %.3f s wall (%.0f steps/s, %.0fx real time)\n", r.scenario.c_str(), r.sim_time_s,
               r.wall_time_s, r.steps_per_s, r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0);
+  if (!r.randomized.empty()) {
+    std::printf("  randomized:");
+    for (const RandomDraw& d : r.randomized) std::printf(" %s %.6g", d.name.c_str(), d.value);
+    std::printf("\n");
+  }
   std::printf("  final base position [m]: %.4f %.4f %.4f\n", p.x(), p.y(), p.z());
   if (r.stance_phases > 0)
     std::printf("  moved %.3f m; %zu stance phases, slip per stance mean %.1f mm, max %.1f mm\n", r.distance_m,

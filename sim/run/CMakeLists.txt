@@ -5,7 +5,7 @@
 find_package(nlohmann_json 3.11 REQUIRED)
 
 add_library(hyperdog_run STATIC scenario_sim.cpp runner.cpp divergence.cpp telemetry.cpp output_file.cpp summary.cpp stance_slip.cpp expectations.cpp
-  disturbance_player.cpp)
+  disturbance_player.cpp randomize.cpp)
 target_include_directories(hyperdog_run PUBLIC ${PROJECT_SOURCE_DIR})
 # nlohmann-json: summary.json here, suite.json in app/ (run/json_format.hpp: the shared layout).
 target_link_libraries(hyperdog_run PUBLIC hyperdog_model hyperdog_physics hyperdog_scenario hyperdog_twin

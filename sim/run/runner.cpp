@@ -133,6 +133,7 @@ RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOpt
   res.steps_per_s = res.wall_time_s > 0.0 ? static_cast<double>(res.steps) / res.wall_time_s : 0.0;
   res.final_base_pose = sim.robot().base_pose();
   res.telemetry_rows = csv.rows();
+  res.randomized = sim.scenario().randomize.draws;
   res.distance_m = (res.final_base_pose.translation() - start).head<2>().norm();
   res.displacement_m = res.final_base_pose.translation() - start;
   res.stance_phases = slip.stats().phases;
@@ -171,7 +172,7 @@ RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOpt
 
   // Summary.
   const char* drive = s.drive == Drive::kController ? "controller" : (sim.twin() ? "servo hold" : "PD hold");
-  write_summary(res.summary_path, res, s, {drive, static_cast<bool>(options.external_controller), rate});
+  write_summary(res.summary_path, res, sim.scenario(), {drive, static_cast<bool>(options.external_controller), rate});
   return res;
 }
 

@@ -62,6 +62,7 @@ struct RunResult {
   std::string summary_path;
   std::string telemetry_path;
   size_t telemetry_rows = 0;
+  std::vector<RandomDraw> randomized;  // the scenario's `randomize:` draws for this seed (sim/run/randomize.hpp)
   // Motion: base displacement and the slip of ground-contact links per stance phase.
   Eigen::Vector3d displacement_m = Eigen::Vector3d::Zero();
   double distance_m = 0.0;  // horizontal

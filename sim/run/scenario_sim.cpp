@@ -10,6 +10,7 @@
 
 #include "sim/actuators/paw_spring.hpp"
 #include "sim/model/model_error.hpp"
+#include "sim/run/randomize.hpp"
 #include "sim/run/telemetry.hpp"
 #include "sim/twin/controller_params.hpp"
 #include "sim/yaml/yaml_reader.hpp"
@@ -71,6 +72,48 @@ void check_divides(const Scenario& s, int64_t period_us, const std::string& what
   fail_at(s, s.timestep_line, "timestep_s",
           number_text(s.timestep_s) + " s does not divide " + what + " into whole steps: allowed " +
               steps_dividing(period_us, 1.0));
+}
+
+// Every link's mass and inertia times `scale` (the centres of mass stay).
+ModelSpec scaled_link_masses(const ModelSpec& model, const std::optional<double>& scale) {
+  if (!scale) return model;
+  ModelSpec out = model;
+  for (LinkSpec& l : out.links) {
+    l.mass_kg *= *scale;
+    l.inertia_kgm2 *= *scale;
+  }
+  return out;
+}
+
+// The servo and sensor draws on the twin's parameters: stall torque (the winding resistance
+// follows, as for a weak servo: no-load speed kept), deadband, noise sigmas.
+void apply_variation(const Scenario& s, TwinParams& p) {
+  const ModelVariation& v = s.randomize.variation;
+  for (ServoParams& servo : p.servo) {
+    if (v.servo_torque_scale) {
+      servo.stall_torque_Nm *= *v.servo_torque_scale;
+      const MotorConstants m =
+          derive_motor_constants(servo.stall_torque_Nm, servo.no_load_speed_radps, servo.nominal_voltage_V);
+      servo.torque_constant_Nm_per_A = m.torque_constant_Nm_per_A;
+      servo.winding_resistance_ohm = m.winding_resistance_ohm;
+    }
+    if (v.servo_deadband_rad) {
+      if (!(*v.servo_deadband_rad < servo.full_drive_error_rad))
+        fail_at(s, v.servo_deadband_line, "randomize.servo_deadband_deg",
+                "a deadband of " + rounded(*v.servo_deadband_rad * 180.0 / std::numbers::pi) +
+                    " deg is not below the servos' full-drive error of " +
+                    rounded(servo.full_drive_error_rad * 180.0 / std::numbers::pi) + " deg (the model's <servo_type>)");
+      servo.deadband_rad = *v.servo_deadband_rad;
+    }
+  }
+  if (v.sensor_noise_scale) {
+    const double k = *v.sensor_noise_scale;
+    p.imu.accel_noise_mps2 *= k;
+    p.imu.gyro_noise_radps *= k;
+    p.imu.orientation_noise_rad *= k;
+    for (PotParams& pot : p.pot) pot.noise_rad *= k;
+    p.current_sensor.noise_A *= k;
+  }
 }
 
 }  // namespace
@@ -140,11 +183,14 @@ void JointHold::apply(Robot& robot, std::vector<double>& torque) const {
   }
 }
 
-ScenarioSim::ScenarioSim(const Scenario& s, const LoadedModel& file, const ExternalControllerFactory& external)
-    : scenario_(s) {
+ScenarioSim::ScenarioSim(const Scenario& given, const LoadedModel& file, const ExternalControllerFactory& external)
+    : scenario_(resolve_randomization(given)) {
+  const Scenario& s = scenario_;
   check_payloads(file.spec);
-  // The controller's parameters come from the model as built; payloads are unknown to it.
-  const ModelSpec model = with_payloads(file.spec, s.disturbances.payloads);
+  // The controller's parameters come from the model file; payloads and a link mass draw are
+  // unknown to it.
+  const ModelSpec model =
+      with_payloads(scaled_link_masses(file.spec, s.randomize.variation.link_mass_scale), s.disturbances.payloads);
   check_drive(external);
   const WorldParams wp = build_world();
   joint_torque_.assign(model.joints.size(), 0.0);
@@ -162,7 +208,9 @@ ScenarioSim::ScenarioSim(const Scenario& s, const LoadedModel& file, const Exter
 void ScenarioSim::check_payloads(const ModelSpec& model) const {
   const double max_kg = kMaxPayloadRatio * model.total_mass_kg();
   double total_kg = 0.0;
+  const ModelVariation& v = scenario_.randomize.variation;
   for (const Payload& p : scenario_.disturbances.payloads) {
+    if (p.source.key == "randomize.payload_mass_kg") continue;  // its range's max, below
     total_kg += p.mass_kg;
     if (total_kg > max_kg)
       fail_at(scenario_, p.source.line, p.source.key + ".mass_kg",
@@ -171,6 +219,13 @@ void ScenarioSim::check_payloads(const ModelSpec& model) const {
                   " is outside (0, " + number_text(max_kg) + "] kg: at most " + number_text(kMaxPayloadRatio) +
                   " times the model's " + number_text(model.total_mass_kg()) + " kg");
   }
+  // A randomized payload: the range's max with the others, so that no seed can break the cap.
+  if (v.payload_max_kg && total_kg + *v.payload_max_kg > max_kg)
+    fail_at(scenario_, v.payload_line, "randomize.payload_mass_kg",
+            "max " + number_text(*v.payload_max_kg) +
+                (total_kg > 0.0 ? " (payloads in all " + number_text(total_kg + *v.payload_max_kg) + ")" : "") +
+                " is above " + number_text(max_kg) + " kg: at most " + number_text(kMaxPayloadRatio) +
+                " times the model's " + number_text(model.total_mass_kg()) + " kg");
 }
 
 // Joint values the file gives lie within the joints' limits.
@@ -226,6 +281,11 @@ std::vector<double> ScenarioSim::set_up_controller(const LoadedModel& file, cons
   const Scenario& s = scenario_;
   std::vector<double> q0(model.joints.size(), 0.0);
   if (!(s.actuator_models && file.twin)) {
+    const ModelVariation& v = s.randomize.variation;
+    if (!v.twin_key.empty())
+      fail_at(s, v.twin_line, "randomize." + v.twin_key,
+              "needs the actuator and sensor models of a <twin> element (" + model.path +
+                  (s.actuator_models ? " has none)" : ": model.actuator_models is false)"));
     if (s.drive == Drive::kController)
       throw ScenarioError(s.path + ": the controller drive needs the actuator models of a <twin> element (" +
                           model.path + (s.actuator_models ? " has none)" : ": model.actuator_models is false)"));
@@ -255,8 +315,16 @@ std::vector<double> ScenarioSim::set_up_controller(const LoadedModel& file, cons
     cp.gait.balance_shift_x_m = 0.0f;
     cp.gait.walk_lean_m = 0.0f;
   }
+  apply_variation(s, *twin_params_);
   calibration_ = cp.servo;
   rates_.pwm_steps = steps_of(0.020, s.timestep_s, s, "the 50 Hz servo PWM");
+  const ModelVariation& v = s.randomize.variation;
+  if (v.pwm_phase_steps) {
+    if (external)
+      fail_at(s, v.pwm_phase_line, "randomize.pwm_phase_ms",
+              "the firmware in the loop sets its own PWM phase: drop the range for --firmware");
+    rates_.pwm_phase_steps = *v.pwm_phase_steps;
+  }
   if (s.drive != Drive::kController) return q0;
 
   controller_ = std::make_unique<Controller>();

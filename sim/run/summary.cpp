@@ -68,6 +68,12 @@ void write_summary(const std::string& path, const RunResult& res, const Scenario
   j["drive"] = info.drive;
   j["firmware_in_loop"] = info.firmware_in_loop;
   j["seed"] = s.seed;
+  // The scenario's `randomize:` draws for this seed, by key (only when it has the section).
+  if (s.randomize.given) {
+    OrderedJson drawn = OrderedJson::object();
+    for (const RandomDraw& d : s.randomize.draws) drawn[d.name] = json_number(d.value);
+    j["randomized"] = std::move(drawn);
+  }
   j["timestep_s"] = json_number(s.timestep_s);
   j["sim_time_s"] = json_number(res.sim_time_s);
   j["wall_time_s"] = json_number(res.wall_time_s);

@@ -12,6 +12,7 @@
 
 #include "sim/scenario/disturbance_yaml.hpp"
 #include "sim/scenario/expectation_yaml.hpp"
+#include "sim/scenario/randomize_yaml.hpp"
 #include "sim/scenario/terrain_yaml.hpp"
 #include "sim/yaml/yaml_reader.hpp"
 
@@ -186,7 +187,7 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path, const 
   try {
     YamlMap top(root, path, "");
     top.allow({"name", "description", "seed", "duration_s", "timestep_s", "model", "drive", "initial", "hold",
-               "gamepad", "controller", "telemetry", "terrain", "disturbances", "expect"});
+               "gamepad", "controller", "telemetry", "terrain", "disturbances", "expect", "randomize"});
     s.name = top.string("name", fs::path(path).stem().string());
     s.description = top.string("description");
     s.seed = top.unsigned_integer("seed", 1);
@@ -298,6 +299,7 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path, const 
     read_terrain(top, s);
     read_disturbances(top, s);
     read_expectations(top, s);
+    read_randomize(top, s);
 
     // Outputs.
     if (top.has("telemetry")) {

@@ -15,6 +15,7 @@
 #include "sim/expect/expectation.hpp"
 #include "sim/scenario/disturbance.hpp"
 #include "sim/scenario/gamepad.hpp"
+#include "sim/scenario/randomize.hpp"
 #include "sim/terrain/terrain.hpp"
 #include "sim/yaml/scenario_error.hpp"
 
@@ -90,6 +91,7 @@ struct Scenario {
   TerrainSpec terrain;  // default: the z = 0 plane with ground_friction
   Disturbances disturbances;
   std::vector<Expectation> expectations;
+  Randomization randomize;  // ranges drawn per seed (sim/run/randomize.hpp resolves them)
   // Outputs.
   double telemetry_rate_Hz = 100.0;
   bool telemetry_allow_large = false;  // telemetry.csv may exceed kMaxTelemetryBytes

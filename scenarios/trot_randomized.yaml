@@ -1,0 +1,42 @@
+# The short-swing trot of trot_forward.yaml on a robot and ground that differ per seed: the
+# randomize section draws friction, a payload, the link masses, the servos' strength and
+# deadband, the sensor noise, the PWM phase and the start heading from the run's seed
+# (`hyperdog suite scenarios --seeds 5`: five different robots).
+name: trot_randomized
+description: Short-swing trot forward at 40 % stick for 6 s, then stop, with friction, payload, link masses, servo strength and deadband, sensor noise, PWM phase and start yaw drawn per seed.
+model: ../models/hyperdog.urdf
+seed: 1
+duration_s: 10.0
+initial:
+  drop_m: 0.002
+randomize:
+  ground_friction: [0.6, 1.0]
+  robot_friction: [0.8, 1.2]
+  payload_mass_kg: [0.2, 1.0]
+  payload_offset_m: [[-0.03, 0.03], [-0.02, 0.02], [0.03, 0.06]]
+  link_mass_scale: [0.95, 1.05]
+  servo_torque_scale: [0.85, 1.15]
+  servo_deadband_deg: [0.2, 0.5]
+  sensor_noise_scale: [0.5, 2.0]
+  pwm_phase_ms: [0, 19]
+  yaw_deg: [-20, 20]
+gamepad:
+  rate_Hz: 20
+  events:
+    - {t: 0.5, tap: start}
+    - {t: 1.0, tap: y}
+    - {t: 1.5, tap: back}
+    - {t: 2.0, axis: right_y, ramp_to: 0.4, over: 0.5}
+    - {t: 8.0, axis: right_y, ramp_to: 0.0, over: 0.5}
+    - {t: 9.0, tap: back}
+telemetry:
+  rate_Hz: 100
+expect:
+  - no_fall: {}
+  - distance: {min_m: 0.75, max_m: 1.25}   # horizontal: the start heading is drawn
+  - heading_change: {min_deg: -12, max_deg: 12}
+  - max_tilt: {max_deg: 10}
+  - height: {min_m: 0.21, max_m: 0.25}
+  - max_stance_slip: {max_m: 0.05}   # trot_forward: 0.025; seeds 1..30 reach 0.046 (friction 0.6, a 1 kg payload off centre)
+  - max_tracking_error: {max_deg: 25}
+  - event: {event: stopped, within_s: 1.5, after: 9.0}
