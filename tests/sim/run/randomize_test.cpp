@@ -124,7 +124,7 @@ TEST(Randomize, AddingOrRemovingARangeLeavesTheOthersDrawsUnchanged) {
   EXPECT_EQ(both.at("servo_torque_scale"), reordered.at("servo_torque_scale"));
   EXPECT_EQ(both.at("ground_friction"), reordered.at("ground_friction"));
   // Two ranges of one seed are not the same stream: their fractions of the range differ.
-  EXPECT_NE((both.at("ground_friction") - 0.6) / 0.4, (both.at("servo_torque_scale") - 0.8) / 0.4);
+  EXPECT_GT(std::abs((both.at("ground_friction") - 0.6) / 0.4 - (both.at("servo_torque_scale") - 0.8) / 0.4), 1e-6);
 }
 
 TEST(Randomize, DrawsCoverTheirRangesOverManySeeds) {
@@ -326,11 +326,13 @@ TEST(RandomizeEffect, TheBuildChecksWhatTheParserCannot) {
   EXPECT_EQ(construction_error(standing("  servo_deadband_deg: [3.9, 3.9]\n")), "");
   // A payload range whose max, not only its draw, must stay within 3x the model's mass.
   const Scenario heavy = standing("  payload_mass_kg: [1, 20]\n", 1, "disturbances:\n  - payload: {mass_kg: 1}\n");
-  EXPECT_NE(construction_error(heavy).find(":10: key 'randomize.payload_mass_kg': max 20 (payloads in all 21) is above "),
-            std::string::npos)
+  EXPECT_NE(
+      construction_error(heavy).find(":10: key 'randomize.payload_mass_kg': max 20 (payloads in all 21) is above "),
+      std::string::npos)
       << construction_error(heavy);
-  EXPECT_EQ(construction_error(standing("  payload_mass_kg: [1, 10]\n", 1, "disturbances:\n  - payload: {mass_kg: 1}\n")),
-            "");
+  EXPECT_EQ(
+      construction_error(standing("  payload_mass_kg: [1, 10]\n", 1, "disturbances:\n  - payload: {mass_kg: 1}\n")),
+      "");
   // The firmware sets its own PWM phase.
   const Scenario fw = standing("  pwm_phase_ms: [0, 10]\n", 1, "gamepad:\n  events:\n    - {t: 0.1, tap: start}\n");
   EXPECT_NE(construction_error(fw, true).find("key 'randomize.pwm_phase_ms': the firmware in the loop"),
