@@ -34,8 +34,8 @@ struct ModelVariation {
   std::optional<int64_t> pwm_phase_steps;    // the first PWM frame at this physics step (then every 20 ms)
   std::optional<double> payload_max_kg;      // payload_mass_kg's max: the build checks it, not only the draw
   int payload_line = 0;
-  int servo_deadband_line = 0;               // lines of the keys, for the build's checks against the model
-  std::string twin_key;                      // the first key that needs the actuator and sensor models
+  int servo_deadband_line = 0;  // lines of the keys, for the build's checks against the model
+  std::string twin_key;         // the first key that needs the actuator and sensor models
   int twin_line = 0;
   int pwm_phase_line = 0;
 };
