@@ -32,12 +32,13 @@ struct ModelVariation {
   std::optional<double> servo_deadband_rad;  // every servo's position-loop deadband [rad]
   std::optional<double> sensor_noise_scale;  // IMU, potentiometer and current-sensor noise sigma times this, >= 0
   std::optional<int64_t> pwm_phase_steps;    // the first PWM frame at this physics step (then every 20 ms)
-  std::optional<double> payload_max_kg;      // payload_mass_kg's max: the build checks it, not only the draw
+  std::optional<double> payload_max_kg;      // payload_mass_kg's max: the build checks it against the cap
+  // Lines of the keys, and the first key that needs the twin's models, for the build's checks.
   int payload_line = 0;
-  int servo_deadband_line = 0;  // lines of the keys, for the build's checks against the model
-  std::string twin_key;         // the first key that needs the actuator and sensor models
-  int twin_line = 0;
+  int servo_deadband_line = 0;
   int pwm_phase_line = 0;
+  std::string twin_key;
+  int twin_line = 0;
 };
 
 /// The section: its ranges as parsed, then, once resolved for the run's seed, the draws.
