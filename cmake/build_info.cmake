@@ -2,10 +2,10 @@
 # whether the tree had changes, and the firmware source hash. The file is rewritten only when
 # its text changes, so an unchanged tree costs no recompile and no relink.
 #   -DSOURCE_DIR=<repo root> -DOUTPUT=<build_info.cpp> -DMANIFEST=<firmware_sources.sha256>
-#   -DMODEL_PARAMS_HEADER=<generated/hyperdog/model/model_params.hpp> -DGIT=<git or empty>
+#   -DGIT=<git or empty>
 # The firmware hash is the SHA-256 of the manifest: one line "<sha256>  <path>" per file of
-# firmware/cmake/source_hash_files.cmake (sorted by path), then the generated header's line, as
-# `sha256sum` prints them; `sha256sum MANIFEST` gives the same digest.
+# firmware/cmake/source_files.cmake (sorted by path), as `sha256sum` prints them; `sha256sum
+# MANIFEST` gives the same digest, and it equals the cross-built images' source list's.
 cmake_minimum_required(VERSION 3.25)
 
 # Git: the commit and the tree state, "unknown" when the source is not a git checkout.
@@ -37,21 +37,9 @@ if(GIT)
   endif()
 endif()
 
-# The firmware's source manifest and its hash.
-include(${SOURCE_DIR}/firmware/cmake/source_hash_files.cmake)
-set(globs "")
-foreach(g IN LISTS HYPERDOG_FIRMWARE_HASH_GLOBS)
-  list(APPEND globs "${SOURCE_DIR}/${g}")
-endforeach()
-file(GLOB_RECURSE files LIST_DIRECTORIES false RELATIVE ${SOURCE_DIR} ${globs})
-list(SORT files)
-set(manifest "")
-foreach(f IN LISTS files)
-  file(SHA256 ${SOURCE_DIR}/${f} h)
-  string(APPEND manifest "${h}  ${f}\n")
-endforeach()
-file(SHA256 ${MODEL_PARAMS_HEADER} h)
-string(APPEND manifest "${h}  generated/hyperdog/model/model_params.hpp\n")
+# The firmware's source manifest and its hash (the list the cross-built images carry).
+include(${SOURCE_DIR}/firmware/cmake/source_files.cmake)
+hyperdog_firmware_source_list("${SOURCE_DIR}" manifest)
 string(SHA256 firmware_hash "${manifest}")
 
 # Writes `text` to `path` unless it already holds exactly that.

@@ -1,7 +1,8 @@
 # The controller and firmware sources the firmware is built from, hashed: one line per file,
 # "<SHA-256>  <path from the repository root>", in byte order of the paths (sha256sum's format,
 # so `sha256sum -c` checks it from the root). The SHA-256 of this list is the source hash that
-# `hyperdog deploy-check` records. This file holds the one list of what counts as a source.
+# `hyperdog deploy-check` records and the twin reports (firmware_source_sha256()); the list of
+# files is source_files.cmake's.
 # Inputs: -DROOT=<repository root> -DOUT=<list file> [-DHEADER=<C++ header with the hash>]
 # Writes OUT (and HEADER) only when their text changes, so an unchanged tree rebuilds nothing.
 if(NOT ROOT OR NOT OUT)
@@ -9,25 +10,12 @@ if(NOT ROOT OR NOT OUT)
 endif()
 get_filename_component(ROOT "${ROOT}" REALPATH)
 
-# The sources: code, headers, linker scripts and build files of controller/ and firmware/.
-set(patterns)
-foreach(dir controller firmware)
-  foreach(glob *.c *.cpp *.h *.hpp *.ld *.cmake CMakeLists.txt)
-    list(APPEND patterns ${dir}/${glob})
-  endforeach()
-endforeach()
-list(TRANSFORM patterns PREPEND "${ROOT}/")
-file(GLOB_RECURSE files RELATIVE "${ROOT}" LIST_DIRECTORIES false ${patterns})
-list(SORT files COMPARE STRING)
+include(${CMAKE_CURRENT_LIST_DIR}/source_files.cmake)
+hyperdog_firmware_source_files("${ROOT}" files)
 if(NOT files)
   message(FATAL_ERROR "source_hash: no controller/ or firmware/ sources under ${ROOT}")
 endif()
-
-set(text "")
-foreach(f IN LISTS files)
-  file(SHA256 "${ROOT}/${f}" digest)
-  string(APPEND text "${digest}  ${f}\n")
-endforeach()
+hyperdog_firmware_source_list("${ROOT}" text)
 
 function(write_if_changed path content)
   if(EXISTS "${path}")

@@ -16,12 +16,10 @@ set(HYPERDOG_FIRMWARE_MANIFEST ${HYPERDOG_GENERATED_DIR}/firmware_sources.sha256
 add_custom_target(hyperdog_build_info_source
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${HYPERDOG_BUILD_INFO_CPP}
     -DMANIFEST=${HYPERDOG_FIRMWARE_MANIFEST}
-    -DMODEL_PARAMS_HEADER=${HYPERDOG_GENERATED_DIR}/hyperdog/model/model_params.hpp
     -DGIT=${GIT_EXECUTABLE} -P ${PROJECT_SOURCE_DIR}/cmake/build_info.cmake
   BYPRODUCTS ${HYPERDOG_BUILD_INFO_CPP} ${HYPERDOG_FIRMWARE_MANIFEST}
   COMMENT "Build info: git commit, tree state, firmware source hash"
   VERBATIM)
-add_dependencies(hyperdog_build_info_source hyperdog_model_params_header)
 add_library(hyperdog_build_info STATIC ${HYPERDOG_BUILD_INFO_CPP})
 target_include_directories(hyperdog_build_info PUBLIC ${PROJECT_SOURCE_DIR})
 add_dependencies(hyperdog_build_info hyperdog_build_info_source)
@@ -33,18 +31,7 @@ add_library(hyperdog_app STATIC model_info.cpp run.cpp bench.cpp bench_soak.cpp 
 target_include_directories(hyperdog_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hyperdog_app PUBLIC hyperdog_run hyperdog_app_render hyperdog_firmware_host hyperdog_sha256 hyperdog_build_info)
 
-# deploy-check: the hash of the controller and firmware sources this build compiles into the
-# firmware in the loop (firmware/cmake/source_hash.cmake, run at every build; the header
-# changes only with the sources), and where this build's images and scenarios are.
-set(HYPERDOG_APP_GENERATED ${PROJECT_BINARY_DIR}/generated/app)
-add_custom_target(hyperdog_firmware_sources_hash
-  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DOUT=${HYPERDOG_APP_GENERATED}/firmware.sources
-    -DHEADER=${HYPERDOG_APP_GENERATED}/hyperdog/app/firmware_sources.hpp
-    -P ${PROJECT_SOURCE_DIR}/firmware/cmake/source_hash.cmake
-  BYPRODUCTS ${HYPERDOG_APP_GENERATED}/hyperdog/app/firmware_sources.hpp ${HYPERDOG_APP_GENERATED}/firmware.sources
-  VERBATIM)
-add_dependencies(hyperdog_app hyperdog_firmware_sources_hash)
-target_include_directories(hyperdog_app PRIVATE ${HYPERDOG_APP_GENERATED})
+# deploy-check: where this build's images and scenarios are.
 set_source_files_properties(deploy_check.cpp PROPERTIES COMPILE_DEFINITIONS
   "HYPERDOG_BUILD_DIR=\"${PROJECT_BINARY_DIR}\";HYPERDOG_FW_IMAGE_DIR=\"${PROJECT_BINARY_DIR}/firmware-arm\";HYPERDOG_SCENARIO_DIR=\"${HYPERDOG_SCENARIO_DIR}\";HYPERDOG_CMAKE=\"${CMAKE_COMMAND}\"")
 

@@ -14,9 +14,10 @@ const char* git_commit();
 const char* git_tree();
 
 /// The firmware build's source hash: SHA-256 (64 hex digits) of the manifest of the firmware's
-/// and the controller's source files and the generated model parameters header, one
-/// "<sha256>  <path>" line each (the file list: firmware/cmake/source_hash_files.cmake). The
-/// manifest is <build>/generated/firmware_sources.sha256; `sha256sum` of it gives this digest.
+/// and the controller's source files, one "<sha256>  <path>" line each, sorted by path (the
+/// file list: firmware/cmake/source_files.cmake). The manifest is
+/// <build>/generated/firmware_sources.sha256 (the same text as the cross-built images'
+/// hyperdog_firmware.sources); `sha256sum` of it gives this digest.
 const char* firmware_source_sha256();
 
 }  // namespace hyperdog::sim

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "hyperdog/app/firmware_sources.hpp"
+#include "sim/app/build_info.hpp"
 #include "sim/app/commands.hpp"
 #include "sim/app/suite_report.hpp"
 #include "sim/model/sha256.hpp"
@@ -175,15 +175,15 @@ OrderedJson firmware_json(const std::string& dir, const std::string& build_hint)
   const std::string list = (fs::path(dir) / (std::string(kImageStem) + ".sources")).string();
   OrderedJson sources = hashed_file(list, "the images' source list; " + build_hint);
   const std::string images_sha = sources["sha256"];
-  if (images_sha != generated::kFirmwareSourcesSha256)
+  if (images_sha != firmware_source_sha256())
     throw DeployError(list + ": the images were built from other controller/firmware sources (SHA-256 " + images_sha +
-                      ") than this hyperdog's firmware in the loop (" + generated::kFirmwareSourcesSha256 +
+                      ") than this hyperdog's firmware in the loop (" + firmware_source_sha256() +
                       "): rebuild both (cmake --build " HYPERDOG_BUILD_DIR ")");
   fw["sources"] = OrderedJson{{"sha256", images_sha},
                               {"files", count_lines(list)},
                               {"list", sources["path"]},
                               {"computed", kSourcesComputed},
-                              {"twin_sha256", generated::kFirmwareSourcesSha256}};
+                              {"twin_sha256", firmware_source_sha256()}};
   return fw;
 }
 

@@ -382,13 +382,12 @@ TEST(Cli, SummaryRecordsTheBuildTheModelTheDriveAndTheSeed) {
   EXPECT_EQ(fw.at("drive"), "firmware");
   EXPECT_EQ(fw.at("seed"), 7);
   // The firmware hash recomputed from its definition: sha256sum over the manifest of the
-  // firmware's and the controller's sources (sorted by path) and the generated model header.
+  // controller's and the firmware's sources, sorted by path.
   const std::string manifest_cmd =
       "cd '" + src +
-      "' && { find controller/include controller/src firmware/include firmware/src firmware/hal -type f "
-      "\\( -name '*.cpp' -o -name '*.hpp' -o -name '*.ld' \\) | LC_ALL=C sort | xargs sha256sum; "
-      "cd '" HYPERDOG_GENERATED_DIR
-      "/..' && sha256sum generated/hyperdog/model/model_params.hpp; } | sha256sum | cut -c1-64";
+      "' && find controller firmware -type f \\( -name '*.c' -o -name '*.cpp' -o -name '*.h' -o -name '*.hpp' -o "
+      "-name '*.ld' -o -name '*.cmake' -o -name CMakeLists.txt \\) | LC_ALL=C sort | xargs sha256sum | sha256sum | "
+      "cut -c1-64";
   const std::string expected = shell(manifest_cmd);
   ASSERT_EQ(expected.size(), 64u) << manifest_cmd;
   EXPECT_EQ(fw.at("firmware_sha256"), expected);
