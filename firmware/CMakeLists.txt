@@ -62,7 +62,8 @@ if(NOT CMAKE_CROSSCOMPILING)
 
   # The STM32F407 images, cross-built by the plain host build into firmware-arm/ (ELF, .bin,
   # map, and the QEMU image): this same folder configured alone with the ARM toolchain, on the
-  # model header the host build generates.
+  # header the host build generates for it (generated-firmware/: the model's values, and with
+  # -DHYPERDOG_FIRMWARE_PARAMS=FILE that parameter file's over them).
   option(HYPERDOG_FIRMWARE_IMAGES "Cross-build the STM32 firmware images with the host build" ON)
   if(HYPERDOG_FIRMWARE_IMAGES)
     include(ExternalProject)
@@ -73,11 +74,11 @@ if(NOT CMAKE_CROSSCOMPILING)
       CMAKE_ARGS
         -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/cmake/arm-none-eabi.cmake
         -DCMAKE_BUILD_TYPE=Release
-        -DHYPERDOG_GENERATED_DIR=${PROJECT_BINARY_DIR}/generated
+        -DHYPERDOG_GENERATED_DIR=${PROJECT_BINARY_DIR}/generated-firmware
         -DHYPERDOG_FW_QEMU=ON
       BUILD_ALWAYS ON
       INSTALL_COMMAND ""
-      DEPENDS hyperdog_model_params_header
+      DEPENDS hyperdog_firmware_params_header
       LOG_CONFIGURE ON LOG_BUILD ON LOG_OUTPUT_ON_FAILURE ON
       BUILD_BYPRODUCTS ${HYPERDOG_FW_IMAGE_DIR}/hyperdog_firmware.elf ${HYPERDOG_FW_IMAGE_DIR}/hyperdog_firmware_qemu.elf)
   endif()

@@ -10,9 +10,13 @@ target_link_libraries(hyperdog_app_render PUBLIC hyperdog_urdf hyperdog_terrain 
 
 # The commands, as a library the CLI tests link too.
 add_library(hyperdog_app STATIC model_info.cpp run.cpp bench.cpp bench_soak.cpp soak.cpp video.cpp suite.cpp
-  process_pool.cpp suite_report.cpp sweep_stats.cpp junit.cpp merge.cpp firmware_loop.cpp)
+  process_pool.cpp suite_report.cpp sweep_stats.cpp junit.cpp merge.cpp firmware_loop.cpp params_command.cpp)
 target_include_directories(hyperdog_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hyperdog_app PUBLIC hyperdog_run hyperdog_app_render hyperdog_firmware_host)
+
+# The controller's parameters as a generated header (sim/twin/CMakeLists.txt runs it).
+add_executable(hyperdog_gen_params gen_params.cpp)
+target_link_libraries(hyperdog_gen_params PRIVATE hyperdog_controller_params hyperdog_scenario)
 
 # The `hyperdog` command.
 add_executable(hyperdog main.cpp)

@@ -96,6 +96,14 @@ int bench_command(const BenchArgs& args) {
   }
 
   const ModelSpec& model = file.spec;
+  // --params: the controller workloads (and the servo holds' calibration) use these values.
+  ParamSettings params;
+  try {
+    if (!args.params_file.empty()) params = load_params_file(args.params_file);
+  } catch (const ScenarioError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitBadInput;
+  }
 
   // Open-loop stepping in place: diagonal pairs lift in turn (0.5 s cycle), knees +30 deg.
   std::vector<int> upper, lower;
@@ -127,8 +135,10 @@ int bench_command(const BenchArgs& args) {
     workloads.push_back({"twin: trot (controller + servos)", trot_scenario(args.model), none});
   }
 
+  for (Workload& wl : workloads) wl.scenario.controller_params = params;
   std::printf("hyperdog bench: %s, %.0f Hz physics, %.1f s simulated x %d repeats, one core (medians)\n",
               model.name.c_str(), 1000.0, args.seconds, args.repeat);
+  if (!args.params_file.empty()) std::printf("  controller parameters: %s\n", args.params_file.c_str());
   for (Workload& wl : workloads) {
     std::vector<double> rates;
     double final_z = 0.0;
@@ -182,7 +192,8 @@ int bench_command(const BenchArgs& args) {
   if (twin) {
     std::vector<double> slip_us, tracker_us;
     try {
-      const Scenario s = parse_scenario(expectations_yaml(args.model), "(bench)");
+      Scenario s = parse_scenario(expectations_yaml(args.model), "(bench)");
+      s.controller_params = params;
       const auto steps = static_cast<int64_t>(std::llround(s.duration_s / s.timestep_s));
       for (int r = 0; r < args.repeat; ++r) {
         ScenarioSim sim(s, file);

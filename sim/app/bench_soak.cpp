@@ -49,7 +49,9 @@ void print_sample(const Sample& s, const Sample* first, double sample_s) {
 
 int bench_soak_command(const BenchArgs& args) {
   try {
-    const Scenario s = load_scenario(args.soak_scenario);
+    ScenarioOverrides overrides;
+    overrides.params_file = args.params_file;
+    const Scenario s = load_scenario(args.soak_scenario, overrides);
     const auto total_steps = static_cast<int64_t>(std::llround(s.duration_s / s.timestep_s));
     const auto sample_steps = static_cast<int64_t>(std::llround(args.soak_sample_s / s.timestep_s));
     if (sample_steps < 1 || std::abs(static_cast<double>(sample_steps) * s.timestep_s - args.soak_sample_s) > 1e-9)

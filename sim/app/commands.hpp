@@ -28,6 +28,7 @@ struct RunArgs {
   bool quiet = false;            // print nothing but errors
   bool progress = false;         // progress lines on stderr even when it is not a terminal
   VideoArgs video;               // --video / --frames and their render options
+  std::string params_file;       // --params: controller parameters over the scenario's (empty: none)
 };
 int run_command(const RunArgs& args);
 
@@ -44,6 +45,7 @@ struct SuiteArgs {
   int seeds = 0;
   std::string seed_base = "1";   // --seed-base, as given (checked like a scenario's `seed`)
   render::RenderOptions render;  // passed to every run's video
+  std::string params_file;       // --params: passed on to every run
 };
 int suite_command(const SuiteArgs& args);
 
@@ -64,6 +66,7 @@ struct BenchArgs {
   std::string soak_out = "out/soak";  // the run's summary.json and telemetry.csv
   double soak_sample_s = 60.0;        // simulated seconds between memory samples
   double max_rss_growth_KiB = 64.0;   // bound on the growth after the first sample interval
+  std::string params_file;            // --params: controller parameters of the controller workloads and the soak
 };
 /// `hyperdog bench`: the step benchmarks, or with `soak_scenario` the soak (bench_soak_command).
 int bench_command(const BenchArgs& args);
@@ -71,5 +74,15 @@ int bench_command(const BenchArgs& args);
 /// and VmHWM every `soak_sample_s` of simulated time; exit code 1 if either grew by more than
 /// `max_rss_growth_KiB` after the first interval (or an expectation failed), 3 if it diverged.
 int bench_soak_command(const BenchArgs& args);
+
+/// `hyperdog params`: the controller's parameter set of a model as a parameter file
+/// (--dump), or a parameter file checked (--check); `params_file` over the model's (--params).
+struct ParamsArgs {
+  std::string model;
+  bool dump = false;
+  std::string check_file;   // --check FILE: validate only
+  std::string params_file;  // --params FILE: dump the set with these values
+};
+int params_command(const ParamsArgs& args);
 
 }  // namespace hyperdog::sim

@@ -52,6 +52,8 @@ int main(int argc, char** argv) {
       ->type_name("S");
   run_cmd->add_flag("--firmware", run.firmware,
                     "Firmware-in-the-loop: the firmware (host build) drives the twin through emulated chips");
+  run_cmd->add_option("--params", run.params_file,
+                      "Controller parameter file (YAML, `hyperdog params --dump`) over the scenario's parameters");
   run_cmd->add_flag("--quiet,-q", run.quiet, "Print nothing but errors (and no progress)");
   run_cmd->add_flag("--progress", run.progress,
                     "Print progress on stderr (simulated time, x real time, ETA) even when it is not a terminal");
@@ -90,6 +92,7 @@ int main(int argc, char** argv) {
   suite_cmd->add_option("--camera", suite.render.camera, "Camera: follow, fixed, side, top")->capture_default_str();
   suite_cmd->add_option("--width", suite.render.width, "Image width [px]")->capture_default_str();
   suite_cmd->add_option("--height", suite.render.height, "Image height [px]")->capture_default_str();
+  suite_cmd->add_option("--params", suite.params_file, "Controller parameter file passed on to every run");
 
   // merge
   MergeArgs merge;
@@ -124,9 +127,22 @@ int main(int argc, char** argv) {
                    "--soak: exit code 1 if VmRSS or VmHWM grows by more than this after the first sample [KiB]")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  bench_cmd->add_option("--params", bench.params_file,
+                        "Controller parameter file for the controller workloads and --soak");
   bench_cmd->footer(
       "--soak exit codes: 0 memory within the bound and every expectation passed, 1 the memory grew past the bound "
       "or an expectation failed, 2 bad input, 3 the simulation diverged.");
+
+  // params
+  ParamsArgs params;
+  params.model = HYPERDOG_DEFAULT_MODEL;
+  CLI::App* params_cmd =
+      app.add_subcommand("params", "Print the controller's parameter set as a parameter file, or check a file");
+  params_cmd->add_flag("--dump", params.dump, "Print every parameter: value, unit, range and description");
+  params_cmd->add_option("--check", params.check_file, "Check a parameter file (exit code 0 or 2)");
+  params_cmd->add_option("--params", params.params_file, "--dump: the set with this file's values");
+  params_cmd->add_option("--model", params.model, "Model file (the model-derived values)")->capture_default_str();
+  params_cmd->footer("Exit codes: 0 done, 2 bad input (model, parameter file, command line).");
 
   try {
     app.parse(argc, argv);
@@ -143,6 +159,7 @@ int main(int argc, char** argv) {
   if (suite_cmd->parsed()) code = suite_command(suite);
   if (merge_cmd->parsed()) code = merge_command(merge);
   if (bench_cmd->parsed()) code = bench_command(bench);
+  if (params_cmd->parsed()) code = params_command(params);
   // Output that never reached stdout (a redirection to a full disk) fails the command.
   if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
     std::fprintf(stderr, "error: writing the standard output failed: %s\n", std::strerror(errno));

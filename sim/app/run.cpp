@@ -122,6 +122,7 @@ int run_command(const RunArgs& args) {
   try {
     ScenarioOverrides overrides;
     overrides.seed = args.seed;
+    overrides.params_file = args.params_file;
     const Scenario s = load_scenario(args.scenario, overrides);
     RunOptions o;
     o.out_dir = args.out_dir;

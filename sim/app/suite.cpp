@@ -209,6 +209,7 @@ int run_child(const RunArgs& run, const std::string& log) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   std::printf("$ hyperdog run %s --out %s", run.scenario.c_str(), run.out_dir.c_str());
   if (run.seed) std::printf(" --seed %llu", static_cast<unsigned long long>(*run.seed));
+  if (!run.params_file.empty()) std::printf(" --params %s", run.params_file.c_str());
   if (run.video.wanted())
     std::printf(" --video %s --camera %s --fps %s --width %d --height %d", run.video.video_path.c_str(),
                 run.video.render.camera.c_str(), shortest(run.video.render.fps).c_str(), run.video.render.width,
@@ -241,6 +242,7 @@ bool start_run(ProcessPool& pool, const SuiteArgs& args, const Item& item, const
   run.scenario = item.file;
   run.out_dir = out.string();
   if (args.seeds > 0) run.seed = row.seed;
+  run.params_file = args.params_file;
   if (args.video) {
     run.video.video_path = (out / "video.mp4").string();
     run.video.render = args.render;
@@ -298,6 +300,13 @@ int suite_command(const SuiteArgs& args) {
     // Arguments and the selection: every problem here stops the suite before any run.
     int shard_k = 1, shard_n = 1;
     parse_shard(args.shard, shard_k, shard_n);
+    if (!args.params_file.empty()) {  // a bad parameter file would fail every run
+      try {
+        load_params_file(args.params_file);
+      } catch (const ScenarioError& e) {
+        throw SuiteError(e.what());
+      }
+    }
     uint64_t seed_base = 1;
     if (args.seeds < 0) throw SuiteError("--seeds " + std::to_string(args.seeds) + ": must be at least 1");
     if (args.seeds > 0) {

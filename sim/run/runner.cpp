@@ -171,7 +171,11 @@ RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOpt
 
   // Summary.
   const char* drive = s.drive == Drive::kController ? "controller" : (sim.twin() ? "servo hold" : "PD hold");
-  write_summary(res.summary_path, res, s, {drive, static_cast<bool>(options.external_controller), rate});
+  SummaryRunInfo info{drive, static_cast<bool>(options.external_controller), rate, {}};
+  if (const controller::ControllerParams* p = sim.controller_params())
+    info.parameters = {params_sha256(*p), s.controller_params.files,
+                       param_differences(*sim.model_controller_params(), *p)};
+  write_summary(res.summary_path, res, s, info);
   return res;
 }
 

@@ -232,6 +232,16 @@ std::vector<double> ScenarioSim::set_up_controller(const LoadedModel& file, cons
     return q0;
   }
   controller::ControllerParams cp = controller_params_from(file.spec, *file.twin);
+  model_params_ = cp;
+  // Over the model-derived parameters: the scenario's switches, then its parameters and
+  // the command line's (in the order the scenario lists them), then the rules between fields.
+  if (!s.body_lean) {  // the walk gait without its balance shift and sideways lean
+    cp.gait.balance_shift_x_m = 0.0f;
+    cp.gait.walk_lean_m = 0.0f;
+  }
+  cp.feedback.attitude_enabled = s.attitude_feedback;
+  apply_params(s.controller_params, cp, s.path + ": controller parameters");
+  params_ = cp;
   // The step divides what runs periodically into whole steps: the controller (controller
   // drive, every 1 ms), the IMU's samples and the PWM frame (every 20 ms); and is short enough
   // for the paw springs.
@@ -251,17 +261,12 @@ std::vector<double> ScenarioSim::set_up_controller(const LoadedModel& file, cons
             number_text(s.timestep_s) + " s is too long for the actuator models' paw springs (" + e.what() +
                 "): allowed " + steps_dividing(period_us, e.max_dt_s * (1.0 - 1e-12)));
   }
-  if (!s.body_lean) {  // the walk gait without its balance shift and sideways lean
-    cp.gait.balance_shift_x_m = 0.0f;
-    cp.gait.walk_lean_m = 0.0f;
-  }
   calibration_ = cp.servo;
   rates_.pwm_steps = steps_of(0.020, s.timestep_s, s, "the 50 Hz servo PWM");
   if (s.drive != Drive::kController) return q0;
 
   controller_ = std::make_unique<Controller>();
   controller_->params = cp;
-  controller_->params.feedback.attitude_enabled = s.attitude_feedback;
   controller::init(controller_->params, controller_->state);
   rates_.control_steps = steps_of(cp.control_period_us * 1e-6, s.timestep_s, s, "the controller rate");
   rates_.message_steps = steps_of(1.0 / s.gamepad.rate_Hz, s.timestep_s, s, "gamepad.rate_Hz");

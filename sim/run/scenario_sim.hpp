@@ -78,6 +78,13 @@ class ScenarioSim {
   const std::vector<double>& joint_torque() const { return joint_torque_; }
   /// Work [J] the scenario's pushes did on the robot in the last step.
   double push_work_J() const { return disturbances_->push_work_J(); }
+  /// The controller's parameters as resolved for this run (model-derived, the scenario's
+  /// switches and parameters, then --params) and the model-derived ones alone; null for
+  /// models without <twin> or without the actuator models.
+  const controller::ControllerParams* controller_params() const { return params_ ? &*params_ : nullptr; }
+  const controller::ControllerParams* model_controller_params() const {
+    return model_params_ ? &*model_params_ : nullptr;
+  }
   /// The joint-space targets of a hold (PD or servo hold).
   JointHold& hold() { return hold_; }
   const JointHold& hold() const { return hold_; }
@@ -117,6 +124,8 @@ class ScenarioSim {
   std::unique_ptr<ExternalController> external_;  // replaces controller::step when given
   std::unique_ptr<DisturbancePlayer> disturbances_;
   std::array<controller::ServoCalibration, kNumServos> calibration_{};  // for servo holds
+  std::optional<controller::ControllerParams> params_;                  // resolved for this run
+  std::optional<controller::ControllerParams> model_params_;            // model-derived defaults
   std::vector<double> joint_torque_;
   int64_t step_ = 0;
 };

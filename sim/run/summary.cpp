@@ -94,6 +94,14 @@ void write_summary(const std::string& path, const RunResult& res, const Scenario
   j["telemetry"] = res.telemetry_path;
   j["telemetry_rows"] = static_cast<int64_t>(res.telemetry_rows);
   j["telemetry_rate_Hz"] = json_number(info.telemetry_rate_Hz);
+  // The controller's parameter set: its hash, the files, the values unlike the model's.
+  if (info.parameters.sha256.empty()) {
+    j["parameters"] = nullptr;
+  } else {
+    OrderedJson overrides = OrderedJson::object();
+    for (const auto& [name, value] : info.parameters.overrides) overrides[name] = OrderedJson::parse(value);
+    j["parameters"] = {{"sha256", info.parameters.sha256}, {"files", info.parameters.files}, {"overrides", overrides}};
+  }
 
   // Written whole to summary.json.partial, then renamed: a summary.json is always complete.
   try {

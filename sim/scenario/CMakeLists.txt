@@ -4,7 +4,8 @@
 # or the run.
 find_package(PNG REQUIRED)
 
-add_library(hyperdog_scenario STATIC scenario.cpp gamepad.cpp terrain_yaml.cpp disturbance_yaml.cpp expectation_yaml.cpp)
+add_library(hyperdog_scenario STATIC scenario.cpp gamepad.cpp terrain_yaml.cpp disturbance_yaml.cpp expectation_yaml.cpp
+  params_yaml.cpp)
 target_include_directories(hyperdog_scenario PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hyperdog_scenario PUBLIC Eigen3::Eigen hyperdog_yaml hyperdog_expect hyperdog_terrain
-  hyperdog_controller PRIVATE PNG::PNG)
+  hyperdog_controller PRIVATE PNG::PNG hyperdog_sha256)

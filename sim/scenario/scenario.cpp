@@ -279,9 +279,22 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path, const 
     }
     if (top.has("controller")) {
       YamlMap c = top.map("controller");
-      c.allow({"attitude_feedback", "body_lean"});
+      c.allow({"attitude_feedback", "body_lean", "params"});
       s.attitude_feedback = c.boolean("attitude_feedback", s.attitude_feedback);
       s.body_lean = c.boolean("body_lean", s.body_lean);
+      if (c.has("params")) {
+        const YAML::Node params = c.take("params");
+        if (params.IsScalar()) {  // a parameter file, relative to the scenario's folder
+          const fs::path file = params.Scalar();
+          const std::string resolved = file.is_absolute() ? file.string() : (dir / file).string();
+          std::error_code ec;
+          if (!fs::is_regular_file(resolved, ec))
+            c.fail(params, "params", "cannot open the parameter file '" + resolved + "'");
+          s.controller_params = load_params_file(resolved);
+        } else {
+          s.controller_params = parse_params_map(params, path, "controller.params");
+        }
+      }
       c.finish();
     }
     if (top.has("drive")) {
@@ -315,6 +328,8 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path, const 
   } catch (const YAML::Exception& e) {
     throw ScenarioError(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
+  // The command line's parameter file wins over the scenario's own parameters.
+  if (!overrides.params_file.empty()) s.controller_params.append(load_params_file(overrides.params_file));
   return s;
 }
 

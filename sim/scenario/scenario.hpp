@@ -15,6 +15,7 @@
 #include "sim/expect/expectation.hpp"
 #include "sim/scenario/disturbance.hpp"
 #include "sim/scenario/gamepad.hpp"
+#include "sim/scenario/params_yaml.hpp"
 #include "sim/terrain/terrain.hpp"
 #include "sim/yaml/scenario_error.hpp"
 
@@ -86,6 +87,9 @@ struct Scenario {
   GamepadTimeline gamepad;
   bool attitude_feedback = true;  // the controller's IMU levelling
   bool body_lean = true;          // the walk gait's balance shift away from the swing leg
+  // Controller parameters over the model-derived ones (after the two switches above): the
+  // scenario's `controller: params:` (a file or an inline map), then `--params` (CLI).
+  ParamSettings controller_params;
   // The world around the robot, what happens to it, and what the run must show.
   TerrainSpec terrain;  // default: the z = 0 plane with ground_friction
   Disturbances disturbances;
@@ -104,6 +108,7 @@ struct Scenario {
 /// everything derived from them follows (a rough terrain without its own `seed` takes `seed`).
 struct ScenarioOverrides {
   std::optional<uint64_t> seed;  // replaces the top-level `seed` (the file's value is still checked)
+  std::string params_file;       // a controller parameter file applied after the scenario's own (empty: none)
 };
 
 /// Reads and validates a scenario file. Throws ScenarioError.

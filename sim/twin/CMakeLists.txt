@@ -12,8 +12,7 @@ add_library(hyperdog_controller_params STATIC controller_params.cpp)
 target_include_directories(hyperdog_controller_params PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hyperdog_controller_params PUBLIC hyperdog_model hyperdog_controller)
 
-add_executable(hyperdog_gen_params gen_params.cpp)
-target_link_libraries(hyperdog_gen_params PRIVATE hyperdog_controller_params)
+# hyperdog_gen_params (sim/app/, it reads parameter files) writes the header.
 set(HYPERDOG_GENERATED_DIR ${PROJECT_BINARY_DIR}/generated)
 set(HYPERDOG_GENERATED_DIR ${HYPERDOG_GENERATED_DIR} PARENT_SCOPE)
 set(HYPERDOG_MODEL_PARAMS_HEADER ${HYPERDOG_GENERATED_DIR}/hyperdog/model/model_params.hpp)
@@ -28,3 +27,21 @@ add_library(hyperdog_model_params INTERFACE)
 target_include_directories(hyperdog_model_params INTERFACE ${HYPERDOG_GENERATED_DIR})
 target_link_libraries(hyperdog_model_params INTERFACE hyperdog_controller)
 add_dependencies(hyperdog_model_params hyperdog_model_params_header)
+
+# The firmware image's header: the same with the parameter file HYPERDOG_FIRMWARE_PARAMS over
+# the model's values (without one, the same set as the host's header).
+set(HYPERDOG_FIRMWARE_PARAMS "" CACHE FILEPATH "Controller parameter file the firmware images are built with (empty: the model's values)")
+set(HYPERDOG_FIRMWARE_GENERATED_DIR ${PROJECT_BINARY_DIR}/generated-firmware)
+set(HYPERDOG_FIRMWARE_PARAMS_HEADER ${HYPERDOG_FIRMWARE_GENERATED_DIR}/hyperdog/model/model_params.hpp)
+set(params_args "")
+set(params_file "")
+if(HYPERDOG_FIRMWARE_PARAMS)
+  get_filename_component(params_file "${HYPERDOG_FIRMWARE_PARAMS}" ABSOLUTE)
+  set(params_args --params ${params_file})
+endif()
+add_custom_command(OUTPUT ${HYPERDOG_FIRMWARE_PARAMS_HEADER}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${HYPERDOG_FIRMWARE_GENERATED_DIR}/hyperdog/model
+  COMMAND hyperdog_gen_params ${HYPERDOG_MODEL_DIR}/hyperdog.urdf ${HYPERDOG_FIRMWARE_PARAMS_HEADER} ${params_args}
+  DEPENDS hyperdog_gen_params ${HYPERDOG_MODEL_DIR}/hyperdog.urdf ${params_file}
+  COMMENT "Generating the firmware image's controller parameters")
+add_custom_target(hyperdog_firmware_params_header DEPENDS ${HYPERDOG_FIRMWARE_PARAMS_HEADER})

@@ -9,6 +9,7 @@
 
 #include "hyperdog/controller/body_planner.hpp"
 #include "hyperdog/controller/ik.hpp"
+#include "hyperdog/controller/param_table.hpp"
 #include "sim/model/model_error.hpp"
 
 namespace hyperdog::sim {
@@ -148,12 +149,19 @@ LegMassModel leg_masses_from(const ModelSpec& m, const TwinSpec& twin) {
   return out;
 }
 
-std::string controller_params_header(const controller::ControllerParams& p, const LegMassModel& m,
-                                     const std::string& source) {
+std::string controller_params_header(const ParamsHeaderInput& in, const LegMassModel& m) {
+  const controller::ControllerParams& p = in.model;
   std::ostringstream o;
-  o << "// Generated from " << source << " by hyperdog_gen_params. Do not edit: edit the model file.\n"
-    << "#pragma once\n\n#include \"hyperdog/controller/params.hpp\"\n\nnamespace hyperdog::model {\n\n"
-    << "/// The model-derived controller parameters; everything else keeps its named default.\n"
+  o << "// Generated from " << in.model_source
+    << (in.params_source.empty() ? "" : " and the parameter file " + in.params_source)
+    << " by hyperdog_gen_params. Do not edit: edit the model file"
+    << (in.params_source.empty() ? "" : " or the parameter file") << ".\n"
+    << "#pragma once\n\n#include \"hyperdog/controller/params.hpp\"\n\n"
+    << "/// SHA-256 of the parameter set's canonical text (hyperdog params --dump prints the same).\n"
+    << "#define HYPERDOG_PARAMS_SHA256 \"" << in.sha256 << "\"\n\nnamespace hyperdog::model {\n\n"
+    << "inline constexpr char kParamsSha256[] = HYPERDOG_PARAMS_SHA256;\n\n"
+    << "/// The model-derived controller parameters (and a parameter file's values); everything else\n"
+    << "/// keeps its named default.\n"
     << "inline controller::ControllerParams controller_params() {\n  controller::ControllerParams p;\n";
   for (int i = 0; i < controller::kNumLegs; ++i) {
     const controller::LegGeometry& g = p.leg[i];
@@ -172,7 +180,21 @@ std::string controller_params_header(const controller::ControllerParams& p, cons
       << f(s.direction) << ", " << f(s.min_us) << ", " << f(s.max_us) << "};\n";
   }
   o << "  p.feedback.servo_idle_current_A = " << f(p.feedback.servo_idle_current_A) << ";\n";
-  o << "  p.gait.balance_shift_x_m = " << f(p.gait.balance_shift_x_m) << ";\n  return p;\n}\n\n"
+  o << "  p.gait.balance_shift_x_m = " << f(p.gait.balance_shift_x_m) << ";\n";
+  // The parameter file's values, where they differ from the model's.
+  for (const controller::ParamDesc& e : controller::kParamTable) {
+    const double v = controller::param_value(e, in.params);
+    if (v == controller::param_value(e, in.model)) continue;
+    o << "  p." << e.member << " = ";
+    if (e.type == controller::ParamType::kBool)
+      o << (v != 0.0 ? "true" : "false");
+    else if (e.type == controller::ParamType::kUint32)
+      o << static_cast<uint32_t>(v) << "u";
+    else
+      o << f(static_cast<float>(v));
+    o << ";  // " << e.name << "\n";
+  }
+  o << "  return p;\n}\n\n"
     << "/// Link masses [kg]: body, and per leg hip link, upper, lower, paw (all legs alike).\n"
     << "struct LegMasses {\n  double body_kg, hip_link_kg, upper_kg, lower_kg, paw_kg;\n};\n"
     << "inline constexpr LegMasses kLegMasses{" << d(m.body_kg) << ", " << d(m.hip_link_kg) << ", " << d(m.upper_kg)

@@ -28,9 +28,21 @@ controller::ControllerParams controller_params_from(const ModelSpec& model, cons
 /// Link masses of leg 0 and of the root link (the legs are checked to be alike).
 LegMassModel leg_masses_from(const ModelSpec& model, const TwinSpec& twin);
 
-/// C++ header text that rebuilds the same parameters (`hyperdog::model::controller_params()`)
-/// and masses (`hyperdog::model::leg_masses()`), every float printed to round-trip exactly.
-std::string controller_params_header(const controller::ControllerParams& p, const LegMassModel& masses,
-                                     const std::string& source);
+/// What a generated header is made from: the model-derived parameters, the set after a
+/// parameter file (equal to `model` without one) and that set's hash.
+struct ParamsHeaderInput {
+  controller::ControllerParams model;   // controller_params_from the model file
+  controller::ControllerParams params;  // model + the parameter file's values
+  std::string model_source;             // the model file, for the header's first line
+  std::string params_source;            // the parameter file; empty: none
+  std::string sha256;                   // hash of `params` (params_sha256, 64 hex digits)
+};
+
+/// C++ header text that rebuilds the same parameters (`hyperdog::model::controller_params()`:
+/// the model's values, then every tunable the parameter file changed, by the member paths of
+/// controller::kParamTable) and masses (`hyperdog::model::kLegMasses`), every float printed to
+/// round-trip exactly; `hyperdog::model::kParamsSha256` and the macro HYPERDOG_PARAMS_SHA256
+/// hold the set's hash.
+std::string controller_params_header(const ParamsHeaderInput& in, const LegMassModel& masses);
 
 }  // namespace hyperdog::sim

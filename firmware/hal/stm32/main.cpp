@@ -63,10 +63,21 @@ const FirmwareConfig g_config = default_firmware_config(hyperdog::model::control
 Firmware g_fw(g_hal, g_config);
 char g_text[1024];
 
+}  // namespace
+
+/// The controller parameter set's SHA-256 (generated header), findable in the image:
+/// `arm-none-eabi-nm hyperdog_firmware.elf | grep hyperdog_params_sha256` or
+/// `strings hyperdog_firmware.elf | grep hyperdog-params-sha256:`; printed at boot.
+extern "C" const char hyperdog_params_sha256[];
+const char hyperdog_params_sha256[] = "hyperdog-params-sha256:" HYPERDOG_PARAMS_SHA256;
+
+namespace {
+
 void print_boot(const ClockTree& clk, bool watchdog_reset) {
   TextBuffer t(g_text, sizeof g_text);
   t.str("hyperdog-fw: boot core_hz=").u32(clk.core_Hz).str(" pll=").u32(clk.pll).str(" rcc_stub=").u32(clk.stub);
   t.str(" watchdog_reset=").u32(watchdog_reset).str("\n");
+  t.str("hyperdog-fw: params sha256=").str(hyperdog_params_sha256 + sizeof "hyperdog-params-sha256:" - 1).str("\n");
   g_console.print(t.c_str());
 }
 

@@ -1,0 +1,229 @@
+// The tunables' table and the rules between them.
+
+#include "hyperdog/controller/param_table.hpp"
+
+#include <cstring>
+
+namespace hyperdog::controller {
+namespace {
+
+// Angle bounds: pi, pi/2 and pi/4 rounded up to four decimals (readable in messages).
+constexpr double kPi = 3.1416;
+constexpr double kHalfPi = 1.5708;
+constexpr double kQuarterPi = 0.7854;
+
+}  // namespace
+
+// One entry per field; the name is the member path unless given. The table's size is
+// deduced: an entry too many or too few conflicts with kNumParams in the header.
+#define HD_BOOL(field, desc)                                                                                          \
+  {                                                                                                                   \
+#field, #field, ParamType::kBool, "", 0, 1, desc, [](ControllerParams & p) { return &p.field; }, nullptr, nullptr \
+  }
+#define HD_U32(field, unit, lo, hi, desc)                            \
+  {                                                                  \
+#field, #field, ParamType::kUint32, unit, lo, hi, desc, nullptr, \
+        [](ControllerParams & p) { return &p.field; }, nullptr       \
+  }
+#define HD_F32(field, unit, lo, hi, desc)                                    \
+  {                                                                          \
+#field, #field, ParamType::kFloat, unit, lo, hi, desc, nullptr, nullptr, \
+        [](ControllerParams & p) { return &p.field; }                        \
+  }
+#define HD_SERVO_FIELD(ch, key, field, unit, lo, hi, desc)                                                      \
+  {                                                                                                             \
+    "servo." key "." #field, "servo[" #ch "]." #field, ParamType::kFloat, unit, lo, hi, desc, nullptr, nullptr, \
+        [](ControllerParams& p) { return &p.servo[ch].field; }                                                  \
+  }
+#define HD_SERVO(ch, key)                                                                                   \
+  HD_SERVO_FIELD(ch, key, center_us, "us", 100, 3000, "pulse at center_rad"),                               \
+      HD_SERVO_FIELD(ch, key, us_per_rad, "us/rad", 100, 3000, "pulse slope (model: us_per_deg x 180/pi)"), \
+      HD_SERVO_FIELD(ch, key, center_rad, "rad", -kPi, kPi, "servo angle at center_us (servo space)"),      \
+      HD_SERVO_FIELD(ch, key, direction, "", -1, 1, "+1 or -1: the sense of the pulse slope"),              \
+      HD_SERVO_FIELD(ch, key, min_us, "us", 100, 3000, "lowest pulse sent (clamp)"),                        \
+      HD_SERVO_FIELD(ch, key, max_us, "us", 100, 3000, "highest pulse sent (clamp)")
+
+const ParamDesc kParamTable[] = {
+    HD_U32(control_period_us, "us", 500, 20000, "nominal step period of the controller"),
+    // Teleop.
+    HD_U32(teleop.toggle_debounce_us, "us", 0, 2000000, "minimum time between two accepted toggles of one button"),
+    HD_F32(teleop.axis_threshold, "", 0.05, 0.95, "|axis| above which a d-pad or slant axis counts as pressed"),
+    HD_F32(teleop.default_height_m, "m", 0.05, 0.30, "body height at start-up"),
+    HD_F32(teleop.default_swing_height_m, "m", 0, 0.15, "swing height at start-up"),
+    HD_F32(teleop.height_step_m, "m", 0.0005, 0.05, "body height change per gamepad message"),
+    HD_F32(teleop.height_min_m, "m", 0.05, 0.30, "lowest commanded body height"),
+    HD_F32(teleop.height_max_m, "m", 0.05, 0.30, "highest commanded body height"),
+    HD_F32(teleop.swing_height_min_m, "m", 0, 0.15, "lowest swing height"),
+    HD_F32(teleop.swing_height_clearance_m, "m", 0, 0.25, "swing height is at most body height minus this"),
+    HD_F32(teleop.low_walk_height_m, "m", 0.05, 0.30, "walking below this height raises the body to it"),
+    HD_F32(teleop.max_roll_rad, "rad", 0, kHalfPi, "body roll at full stick"),
+    HD_F32(teleop.max_pitch_rad, "rad", 0, kHalfPi, "body pitch at full stick"),
+    HD_F32(teleop.max_yaw_rad, "rad", 0, kHalfPi, "body yaw at full stick"),
+    HD_F32(teleop.max_step_x_m, "m", 0, 0.40, "fore-aft stride at full stick"),
+    HD_F32(teleop.max_step_y_m, "m", 0, 0.30, "sideways stride at full stick"),
+    HD_F32(teleop.slant_step_m, "m", 0, 0.05, "body slant change per gamepad message"),
+    HD_F32(teleop.max_slant_x_m, "m", 0, 0.30, "largest fore-aft body slant"),
+    HD_F32(teleop.max_slant_y_m, "m", 0, 0.30, "largest sideways body slant"),
+    // Gaits.
+    HD_U32(gait.trot_cycle_us, "us", 100000, 10000000, "trot: cycle time"),
+    HD_U32(gait.trot_swing_us, "us", 10000, 5000000, "trot: swing time (at most half the cycle)"),
+    HD_U32(gait.short_trot_cycle_us, "us", 100000, 10000000, "short-swing trot: cycle time"),
+    HD_U32(gait.short_trot_swing_us, "us", 10000, 5000000, "short-swing trot: swing time (at most half the cycle)"),
+    HD_U32(gait.walk_base_cycle_us, "us", 200000, 20000000, "walk: four swing slots, without the two leans"),
+    HD_U32(gait.walk_swing_us, "us", 10000, 5000000, "walk: swing time (at most one slot, a quarter base cycle)"),
+    HD_U32(gait.walk_lean_us, "us", 10000, 5000000, "walk: duration of each of the two sideways body shifts"),
+    HD_F32(gait.walk_lean_m, "m", 0, 0.10, "walk: sideways body shift amplitude"),
+    HD_F32(gait.balance_shift_x_m, "m", -0.10, 0.10,
+           "walk: fore-aft body shift held while walking (model: centre of mass over the support)"),
+    HD_F32(gait.walk_max_step_fwd_m, "m", 0, 0.40, "walk: largest forward stride"),
+    HD_F32(gait.walk_max_step_back_m, "m", 0, 0.40, "walk: largest backward stride"),
+    HD_F32(gait.walk_max_step_y_m, "m", 0, 0.30, "walk: largest sideways or turning stride"),
+    HD_F32(gait.walk_lean_rate_mps, "m/s", 0.01, 2, "walk: rate limit of the body shift"),
+    HD_F32(gait.shift_return_rate_mps, "m/s", 0.01, 2, "rate of the body shift back to 0 after stopping"),
+    HD_F32(gait.give_hand_shift_x_m, "m", -0.10, 0.10, "give hand: fore-aft body shift before lifting FR"),
+    HD_F32(gait.give_hand_shift_y_m, "m", -0.10, 0.10, "give hand: sideways body shift before lifting FR"),
+    HD_F32(gait.give_hand_lift_m, "m", 0, 0.20, "give hand: FR paw height"),
+    HD_F32(gait.give_hand_reach, "", 0, 1, "give hand: paw offset per unit stride command"),
+    HD_F32(gait.give_hand_paw_rate_mps, "m/s", 0.01, 2, "give hand: FR paw speed"),
+    // Body planner.
+    HD_F32(planner.angle_rate_radps, "rad/s", 0.01, 20, "rate limit of the body roll, pitch and yaw"),
+    HD_F32(planner.height_rate_mps, "m/s", 0.01, 2, "rate limit of the body height"),
+    HD_F32(planner.slant_rate_mps, "m/s", 0.01, 2, "rate limit of the body slant"),
+    // Feedback.
+    HD_BOOL(feedback.attitude_enabled, "IMU levelling on or off"),
+    HD_F32(feedback.attitude_gain_per_s, "1/s", 0, 20, "levelling: integral gain on the IMU roll and pitch"),
+    HD_F32(feedback.attitude_max_correction_rad, "rad", 0, kQuarterPi, "levelling: largest correction"),
+    HD_F32(feedback.servo_idle_current_A, "A", 0, 2, "contact: servo current without load (model: idle_current_A)"),
+    HD_F32(feedback.contact_current_ref_A, "A", 0.01, 5, "contact: load current worth score 1"),
+    HD_F32(feedback.contact_compression_ref_m, "m", 0.0001, 0.05, "contact: leg compression worth score 1"),
+    HD_F32(feedback.contact_on_score, "", 0.05, 10, "contact: score at which a paw touches down"),
+    HD_F32(feedback.contact_off_score, "", 0, 10, "contact: score at which a paw lifts off (below the on score)"),
+    // Failsafes.
+    HD_U32(failsafe.link_hold_us, "us", 10000, 60000000, "no gamepad message this long: gait stops, pose held"),
+    HD_U32(failsafe.link_lost_us, "us", 10000, 60000000, "no gamepad message this long: body lowered, teleop off"),
+    HD_F32(failsafe.link_lost_height_m, "m", 0.05, 0.30, "body height after link loss"),
+    HD_F32(failsafe.fall_tilt_rad, "rad", 0.17, kHalfPi, "tilt counting as a fall"),
+    HD_U32(failsafe.fall_time_us, "us", 0, 10000000, "tilt held this long: outputs frozen, servos off"),
+    // Servo calibration per channel (3 * leg + k; servo space).
+    HD_SERVO(0, "FR_hip"),
+    HD_SERVO(1, "FR_upper"),
+    HD_SERVO(2, "FR_knee"),
+    HD_SERVO(3, "FL_hip"),
+    HD_SERVO(4, "FL_upper"),
+    HD_SERVO(5, "FL_knee"),
+    HD_SERVO(6, "BR_hip"),
+    HD_SERVO(7, "BR_upper"),
+    HD_SERVO(8, "BR_knee"),
+    HD_SERVO(9, "BL_hip"),
+    HD_SERVO(10, "BL_upper"),
+    HD_SERVO(11, "BL_knee"),
+};
+
+#undef HD_SERVO
+#undef HD_SERVO_FIELD
+#undef HD_F32
+#undef HD_U32
+#undef HD_BOOL
+
+const ParamDesc* find_param(const char* name) {
+  for (const ParamDesc& d : kParamTable)
+    if (std::strcmp(d.name, name) == 0) return &d;
+  return nullptr;
+}
+
+double param_value(const ParamDesc& d, const ControllerParams& p) {
+  ControllerParams& q = const_cast<ControllerParams&>(p);  // the accessors only read here
+  switch (d.type) {
+    case ParamType::kBool:
+      return *d.as_bool(q) ? 1.0 : 0.0;
+    case ParamType::kUint32:
+      return static_cast<double>(*d.as_uint32(q));
+    case ParamType::kFloat:
+      return static_cast<double>(*d.as_float(q));
+  }
+  return 0.0;
+}
+
+void set_param_value(const ParamDesc& d, ControllerParams& p, double v) {
+  switch (d.type) {
+    case ParamType::kBool:
+      *d.as_bool(p) = v != 0.0;
+      break;
+    case ParamType::kUint32:
+      *d.as_uint32(p) = static_cast<uint32_t>(v);
+      break;
+    case ParamType::kFloat:
+      *d.as_float(p) = static_cast<float>(v);
+      break;
+  }
+}
+
+bool param_in_range(const ParamDesc& d, double v) {
+  if (d.type == ParamType::kFloat) {
+    const float f = static_cast<float>(v);
+    return f >= static_cast<float>(d.min) && f <= static_cast<float>(d.max);
+  }
+  return v >= d.min && v <= d.max;
+}
+
+namespace {
+
+// Collects broken rules up to the caller's capacity and counts all of them.
+struct Conflicts {
+  ParamConflict* out;
+  int max;
+  int n = 0;
+  void add(const ParamDesc* key, const char* rule, const ParamDesc* other) {
+    if (n < max) out[n] = {key, rule, other};
+    ++n;
+  }
+};
+
+const ParamDesc* param(const char* name) {
+  return find_param(name);
+}
+
+}  // namespace
+
+int check_param_relations(const ControllerParams& p, ParamConflict* out, int max) {
+  Conflicts c{out, max};
+  const GaitParams& g = p.gait;
+  const TeleopParams& t = p.teleop;
+  // Each trot pair swings while the other stands; a walk swing fits its slot.
+  if (g.trot_swing_us > g.trot_cycle_us / 2)
+    c.add(param("gait.trot_swing_us"), "must be at most half of", param("gait.trot_cycle_us"));
+  if (g.short_trot_swing_us > g.short_trot_cycle_us / 2)
+    c.add(param("gait.short_trot_swing_us"), "must be at most half of", param("gait.short_trot_cycle_us"));
+  if (g.walk_swing_us > g.walk_base_cycle_us / 4)
+    c.add(param("gait.walk_swing_us"), "must be at most a quarter of", param("gait.walk_base_cycle_us"));
+  // Heights within the commanded range.
+  if (!(t.height_min_m < t.height_max_m))
+    c.add(param("teleop.height_min_m"), "must be less than", param("teleop.height_max_m"));
+  if (t.default_height_m < t.height_min_m)
+    c.add(param("teleop.default_height_m"), "must be at least", param("teleop.height_min_m"));
+  if (t.default_height_m > t.height_max_m)
+    c.add(param("teleop.default_height_m"), "must be at most", param("teleop.height_max_m"));
+  if (t.default_swing_height_m < t.swing_height_min_m)
+    c.add(param("teleop.default_swing_height_m"), "must be at least", param("teleop.swing_height_min_m"));
+  if (p.failsafe.link_lost_height_m < t.height_min_m)
+    c.add(param("failsafe.link_lost_height_m"), "must be at least", param("teleop.height_min_m"));
+  if (p.failsafe.link_lost_height_m > t.height_max_m)
+    c.add(param("failsafe.link_lost_height_m"), "must be at most", param("teleop.height_max_m"));
+  // Failsafe stages in order; contact hysteresis.
+  if (!(p.failsafe.link_hold_us < p.failsafe.link_lost_us))
+    c.add(param("failsafe.link_hold_us"), "must be less than", param("failsafe.link_lost_us"));
+  if (!(p.feedback.contact_off_score < p.feedback.contact_on_score))
+    c.add(param("feedback.contact_off_score"), "must be less than", param("feedback.contact_on_score"));
+  // Servo channels: a sign, and the centre inside the clamp.
+  for (int ch = 0; ch < kNumJoints; ++ch) {
+    const ServoCalibration& s = p.servo[ch];
+    const ParamDesc* e = &kParamTable[kServoParamBase + 6 * ch];
+    if (s.direction != 1.0f && s.direction != -1.0f) c.add(e + 3, "must be -1 or +1", nullptr);
+    if (!(s.min_us < s.max_us)) c.add(e + 4, "must be less than", e + 5);
+    if (s.center_us < s.min_us) c.add(e, "must be at least", e + 4);
+    if (s.center_us > s.max_us) c.add(e, "must be at most", e + 5);
+  }
+  return c.n;
+}
+
+}  // namespace hyperdog::controller
