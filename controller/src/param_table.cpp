@@ -47,7 +47,7 @@ const ParamDesc kParamTable[] = {
     HD_U32(control_period_us, "us", 500, 20000, "nominal step period of the controller"),
     // Teleop.
     HD_U32(teleop.toggle_debounce_us, "us", 0, 2000000, "minimum time between two accepted toggles of one button"),
-    HD_F32(teleop.axis_threshold, "", 0.05, 0.95, "|axis| above which a d-pad or slant axis counts as pressed"),
+    HD_F32(teleop.axis_threshold, "", 0.05, 0.95, "axis magnitude above which a d-pad or slant axis counts as pressed"),
     HD_F32(teleop.default_height_m, "m", 0.05, 0.30, "body height at start-up"),
     HD_F32(teleop.default_swing_height_m, "m", 0, 0.15, "swing height at start-up"),
     HD_F32(teleop.height_step_m, "m", 0.0005, 0.05, "body height change per gamepad message"),

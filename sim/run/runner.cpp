@@ -171,11 +171,10 @@ RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOpt
 
   // Summary.
   const char* drive = s.drive == Drive::kController ? "controller" : (sim.twin() ? "servo hold" : "PD hold");
-  SummaryRunInfo info{drive, static_cast<bool>(options.external_controller), rate, {}};
+  SummaryParameters parameters;
   if (const controller::ControllerParams* p = sim.controller_params())
-    info.parameters = {params_sha256(*p), s.controller_params.files,
-                       param_differences(*sim.model_controller_params(), *p)};
-  write_summary(res.summary_path, res, s, info);
+    parameters = {params_sha256(*p), s.controller_params.files, param_differences(*sim.model_controller_params(), *p)};
+  write_summary(res.summary_path, res, s, {drive, static_cast<bool>(options.external_controller), rate}, parameters);
   return res;
 }
 

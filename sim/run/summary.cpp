@@ -24,7 +24,8 @@ OrderedJson non_finite_or_number(double v) {
 
 }  // namespace
 
-void write_summary(const std::string& path, const RunResult& res, const Scenario& s, const SummaryRunInfo& info) {
+void write_summary(const std::string& path, const RunResult& res, const Scenario& s, const SummaryRunInfo& info,
+                   const SummaryParameters& parameters) {
   // The scenario and its verdicts.
   OrderedJson j = OrderedJson::object();
   j["scenario"] = s.name;
@@ -95,12 +96,12 @@ void write_summary(const std::string& path, const RunResult& res, const Scenario
   j["telemetry_rows"] = static_cast<int64_t>(res.telemetry_rows);
   j["telemetry_rate_Hz"] = json_number(info.telemetry_rate_Hz);
   // The controller's parameter set: its hash, the files, the values unlike the model's.
-  if (info.parameters.sha256.empty()) {
+  if (parameters.sha256.empty()) {
     j["parameters"] = nullptr;
   } else {
     OrderedJson overrides = OrderedJson::object();
-    for (const auto& [name, value] : info.parameters.overrides) overrides[name] = OrderedJson::parse(value);
-    j["parameters"] = {{"sha256", info.parameters.sha256}, {"files", info.parameters.files}, {"overrides", overrides}};
+    for (const auto& [name, value] : parameters.overrides) overrides[name] = OrderedJson::parse(value);
+    j["parameters"] = {{"sha256", parameters.sha256}, {"files", parameters.files}, {"overrides", overrides}};
   }
 
   // Written whole to summary.json.partial, then renamed: a summary.json is always complete.

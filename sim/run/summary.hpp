@@ -23,12 +23,12 @@ struct SummaryRunInfo {
   std::string drive;               // "controller", "servo hold" or "PD hold"
   bool firmware_in_loop = false;   // the firmware (host build) ran the controller drive
   double telemetry_rate_Hz = 0.0;  // the rate the telemetry was sampled at
-  SummaryParameters parameters;    // the controller's parameter set
 };
 
 /// Writes the summary of a finished run: SUMMARY.partial, then renamed to `path` (an earlier
 /// summary is replaced at once, never truncated). Throws RunError if it cannot.
+/// `parameters`: the controller's parameter set ("parameters": null when its sha256 is empty).
 void write_summary(const std::string& path, const RunResult& result, const Scenario& scenario,
-                   const SummaryRunInfo& info);
+                   const SummaryRunInfo& info, const SummaryParameters& parameters = {});
 
 }  // namespace hyperdog::sim
