@@ -35,6 +35,20 @@ add_test(NAME firmware_images
     -P ${CMAKE_CURRENT_SOURCE_DIR}/images_check.cmake)
 set_tests_properties(firmware_images PROPERTIES LABELS "firmware;cross")
 
+# The images record the hash of the parameter set they were built with (HYPERDOG_FIRMWARE_PARAMS),
+# the one the host computes; and the check fails on a set the image was not built with.
+foreach(image hyperdog_firmware hyperdog_firmware_qemu)
+  add_test(NAME firmware_image_params_hash_${image}
+    COMMAND ${CMAKE_COMMAND} -DHYPERDOG=$<TARGET_FILE:hyperdog> -DELF=${HYPERDOG_FW_IMAGE_DIR}/${image}.elf
+      -DPARAMS=${HYPERDOG_FIRMWARE_PARAMS} -P ${CMAKE_CURRENT_SOURCE_DIR}/image_params_check.cmake)
+  set_tests_properties(firmware_image_params_hash_${image} PROPERTIES LABELS "firmware;cross")
+endforeach()
+add_test(NAME firmware_image_params_hash_catches_another_set
+  COMMAND ${CMAKE_COMMAND} -DHYPERDOG=$<TARGET_FILE:hyperdog> -DELF=${HYPERDOG_FW_IMAGE_DIR}/hyperdog_firmware.elf
+    -DPARAMS=${CMAKE_CURRENT_SOURCE_DIR}/data/other_params.yaml -P ${CMAKE_CURRENT_SOURCE_DIR}/image_params_check.cmake)
+set_tests_properties(firmware_image_params_hash_catches_another_set PROPERTIES LABELS "firmware;cross"
+  PASS_REGULAR_EXPRESSION "has parameter set [0-9a-f]+; the host computes [0-9a-f]+")
+
 # The firmware folder alone, configured and built from nothing with the ARM toolchain, as
 # firmware/README.md does by hand.
 set(HYPERDOG_FW_CROSS_DIR ${CMAKE_CURRENT_BINARY_DIR}/cross)

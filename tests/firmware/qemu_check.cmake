@@ -49,6 +49,7 @@ endif()
 # Required lines.
 foreach(pattern
     "hyperdog-fw: boot core_hz=168000000 pll=1 rcc_stub=1"
+    "hyperdog-fw: params sha256="
     "hyperdog-fw: init ok pca9685=1 prescale=121"
     "hyperdog-fw: status ticks=${TICKS} "
     "armed=1 outputs=1 faults=0x000"

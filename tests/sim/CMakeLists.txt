@@ -23,6 +23,17 @@ hyperdog_sim_test(stand_test run/stand_test.cpp)
 hyperdog_sim_test(cli_test app/cli_test.cpp)
 add_dependencies(cli_test hyperdog)
 hyperdog_sim_test(twin_test twin/twin_test.cpp)
+# A header generated with a parameter file, compiled into the test (hyperdog/tuned/model_params.hpp).
+set(tuned_dir ${CMAKE_CURRENT_BINARY_DIR}/tuned_params)
+set(tuned_params ${CMAKE_CURRENT_SOURCE_DIR}/twin/data/tuned_params.yaml)
+add_custom_command(OUTPUT ${tuned_dir}/hyperdog/tuned/model_params.hpp
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${tuned_dir}/hyperdog/tuned
+  COMMAND hyperdog_gen_params ${HYPERDOG_MODEL_DIR}/hyperdog.urdf ${tuned_dir}/hyperdog/tuned/model_params.hpp
+    --params ${tuned_params}
+  DEPENDS hyperdog_gen_params ${HYPERDOG_MODEL_DIR}/hyperdog.urdf ${tuned_params})
+hyperdog_sim_test(generated_params_test twin/generated_params_test.cpp ${tuned_dir}/hyperdog/tuned/model_params.hpp)
+target_include_directories(generated_params_test PRIVATE ${tuned_dir})
+target_compile_definitions(generated_params_test PRIVATE HYPERDOG_TUNED_PARAMS="${tuned_params}")
 hyperdog_sim_test(firmware_loop_test app/firmware_loop_test.cpp)
 target_link_libraries(firmware_loop_test PRIVATE hyperdog_app)
 hyperdog_sim_test(trot_test run/trot_test.cpp)
@@ -36,6 +47,9 @@ set_tests_properties(sim.BundledSuite PROPERTIES LABELS "sim;suite" PROCESSORS 2
 hyperdog_sim_test(disturbance_yaml_test scenario/disturbance_yaml_test.cpp)
 hyperdog_sim_test(disturbance_test run/disturbance_test.cpp)
 target_link_libraries(disturbance_test PRIVATE hyperdog_app)
+hyperdog_sim_test(params_cli_test app/params_cli_test.cpp)
+add_dependencies(params_cli_test hyperdog hyperdog_gen_params)
+target_compile_definitions(params_cli_test PRIVATE HYPERDOG_GEN_PARAMS="$<TARGET_FILE:hyperdog_gen_params>")
 hyperdog_sim_test(suite_test app/suite_test.cpp)
 add_dependencies(suite_test hyperdog)
 find_package(tinyxml2 CONFIG REQUIRED)
@@ -51,6 +65,7 @@ hyperdog_sim_test(expectation_yaml_test scenario/expectation_yaml_test.cpp)
 hyperdog_sim_test(expectations_test run/expectations_test.cpp)
 hyperdog_sim_test(terrain_yaml_test scenario/terrain_yaml_test.cpp)
 hyperdog_sim_test(scenario_ranges_test scenario/ranges_test.cpp)
+hyperdog_sim_test(params_yaml_test scenario/params_yaml_test.cpp)
 hyperdog_sim_test(initial_state_test run/initial_state_test.cpp)
 target_compile_definitions(terrain_yaml_test PRIVATE HYPERDOG_TERRAIN_DATA="${CMAKE_CURRENT_SOURCE_DIR}/scenario/data/terrain")
 # Zero-allocation tests: not under the sanitizers, where the guard is not built (tests/common).
