@@ -127,9 +127,12 @@ TEST(ParamTable, NamesAreUniqueGroupedAndMatchTheLayout) {
 }
 
 TEST(ParamTable, DefaultsAreWithinTheRangesAndTheRules) {
-  for (const ControllerParams& p : {ControllerParams{}, test::model_params()}) {
-    for (const ParamDesc& d : kParamTable) EXPECT_TRUE(param_in_range(d, param_value(d, p))) << d.name;
-  }
+  // The compiled defaults (servo calibration has none: the model gives it) and the model's set.
+  const ControllerParams compiled{};
+  for (int i = 0; i < kServoParamBase; ++i)
+    EXPECT_TRUE(param_in_range(kParamTable[i], param_value(kParamTable[i], compiled))) << kParamTable[i].name;
+  const ControllerParams model = test::model_params();
+  for (const ParamDesc& d : kParamTable) EXPECT_TRUE(param_in_range(d, param_value(d, model))) << d.name;
   ParamConflict c[4];
   EXPECT_EQ(check_param_relations(test::model_params(), c, 4), 0);
 }
