@@ -1,7 +1,8 @@
 # sim/scenario/: the scenario file format (scenarios/README.md), strict, with file and line
-# in every error. May depend on: sim/yaml, sim/expect (the kinds parse their own keys),
-# sim/terrain, controller/ (gamepad types), yaml-cpp, libpng (heightfields). Never on physics
-# or the run.
+# in every error, and controller parameter files. May depend on: sim/yaml, sim/expect (the
+# kinds parse their own keys), sim/terrain, sim/model (SHA-256 of a parameter set), controller/
+# (gamepad types, the parameter table), yaml-cpp, libpng (heightfields). Never on physics or
+# the run.
 find_package(PNG REQUIRED)
 
 add_library(hyperdog_scenario STATIC scenario.cpp gamepad.cpp terrain_yaml.cpp disturbance_yaml.cpp expectation_yaml.cpp
