@@ -96,9 +96,7 @@ void write_summary(const std::string& path, const RunResult& res, const Scenario
   j["telemetry_rows"] = static_cast<int64_t>(res.telemetry_rows);
   j["telemetry_rate_Hz"] = json_number(info.telemetry_rate_Hz);
   // The controller's parameter set: its hash, the files, the values unlike the model's.
-  if (parameters.sha256.empty()) {
-    j["parameters"] = nullptr;
-  } else {
+  if (!parameters.sha256.empty()) {
     OrderedJson overrides = OrderedJson::object();
     for (const auto& [name, value] : parameters.overrides) overrides[name] = OrderedJson::parse(value);
     j["parameters"] = {{"sha256", parameters.sha256}, {"files", parameters.files}, {"overrides", overrides}};

@@ -11,7 +11,7 @@
 
 namespace hyperdog::sim {
 
-/// The controller's parameter set of a run (summary "parameters"; null when sha256 is empty).
+/// The controller's parameter set of a run (summary "parameters"; left out when sha256 is empty).
 struct SummaryParameters {
   std::string sha256;              // params_sha256 of the resolved set; empty: no controller parameters
   std::vector<std::string> files;  // parameter files read (the scenario's, then --params)
@@ -27,7 +27,7 @@ struct SummaryRunInfo {
 
 /// Writes the summary of a finished run: SUMMARY.partial, then renamed to `path` (an earlier
 /// summary is replaced at once, never truncated). Throws RunError if it cannot.
-/// `parameters`: the controller's parameter set ("parameters": null when its sha256 is empty).
+/// `parameters`: the controller's parameter set (no "parameters" key when its sha256 is empty).
 void write_summary(const std::string& path, const RunResult& result, const Scenario& scenario,
                    const SummaryRunInfo& info, const SummaryParameters& parameters = {});
 
