@@ -24,7 +24,8 @@ OrderedJson non_finite_or_number(double v) {
 
 }  // namespace
 
-void write_summary(const std::string& path, const RunResult& res, const Scenario& s, const SummaryRunInfo& info) {
+void write_summary(const std::string& path, const RunResult& res, const Scenario& s, const SummaryRunInfo& info,
+                   const SummaryParameters& parameters) {
   // The scenario and its verdicts.
   OrderedJson j = OrderedJson::object();
   j["scenario"] = s.name;
@@ -124,6 +125,12 @@ void write_summary(const std::string& path, const RunResult& res, const Scenario
   }
   j["events"] = std::move(events);
   j["events_dropped"] = static_cast<int64_t>(res.events_dropped);
+  // The controller's parameter set: its hash, the files, the values unlike the model's.
+  if (!parameters.sha256.empty()) {
+    OrderedJson overrides = OrderedJson::object();
+    for (const auto& [name, value] : parameters.overrides) overrides[name] = OrderedJson::parse(value);
+    j["parameters"] = {{"sha256", parameters.sha256}, {"files", parameters.files}, {"overrides", overrides}};
+  }
 
   // Written whole to summary.json.partial, then renamed: a summary.json is always complete.
   try {
