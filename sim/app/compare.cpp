@@ -20,7 +20,6 @@
 namespace hyperdog::sim {
 namespace fs = std::filesystem;
 
-
 namespace {
 
 const double kNaN = std::nan("");

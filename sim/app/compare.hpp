@@ -138,5 +138,4 @@ void print_comparison(const Comparison& c, FILE* out);
 std::string comparison_json(const Comparison& c, const std::string& report_counts_json);
 std::string comparison_markdown(const Comparison& c);
 
-
 }  // namespace hyperdog::sim

@@ -85,7 +85,8 @@ int compare_command(const CompareArgs& args) {
         const fs::path left = fs::path(run_dir(base, *s.base->plot_seed)) / "video.mp4";
         const fs::path right = fs::path(run_dir(cand, *s.cand->plot_seed)) / "video.mp4";
         for (const fs::path& v : {left, right})
-          if (!fs::exists(v)) throw CompareError(v.string() + ": not found (--video needs both suites run with --video)");
+          if (!fs::exists(v))
+            throw CompareError(v.string() + ": not found (--video needs both suites run with --video)");
         try {
           write_side_by_side(left.string(), right.string(), (out / (s.name + ".mp4")).string(), "baseline",
                              "candidate");

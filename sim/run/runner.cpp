@@ -193,7 +193,8 @@ RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOpt
   SummaryParameters parameters;
   if (const controller::ControllerParams* p = sim.controller_params())
     parameters = {params_sha256(*p), s.controller_params.files, param_differences(*sim.model_controller_params(), *p)};
-  write_summary(res.summary_path, res, sim.scenario(), {drive, static_cast<bool>(options.external_controller), rate}, parameters);
+  write_summary(res.summary_path, res, sim.scenario(), {drive, static_cast<bool>(options.external_controller), rate},
+                parameters);
   return res;
 }
 

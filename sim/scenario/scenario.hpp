@@ -15,8 +15,8 @@
 #include "sim/expect/expectation.hpp"
 #include "sim/scenario/disturbance.hpp"
 #include "sim/scenario/gamepad.hpp"
-#include "sim/scenario/randomize.hpp"
 #include "sim/scenario/params_yaml.hpp"
+#include "sim/scenario/randomize.hpp"
 #include "sim/terrain/terrain.hpp"
 #include "sim/yaml/scenario_error.hpp"
 
