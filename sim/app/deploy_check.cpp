@@ -165,6 +165,18 @@ size_t count_lines(const std::string& path) {
 
 // The images and their source list in `dir`; the list must be the one this binary was built
 // from, or the suite would test other code than the images hold.
+// The parameter set's SHA-256 the image carries (firmware/hal/stm32/main.cpp:
+// "hyperdog-params-sha256:<64 hex>"), or "" when the image holds no such string.
+std::string image_params_sha256(const std::string& bin) {
+  std::ifstream in(bin, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  static constexpr char kMarker[] = "hyperdog-params-sha256:";
+  const size_t at = bytes.find(kMarker);
+  if (at == std::string::npos || bytes.size() < at + sizeof kMarker - 1 + 64) return "";
+  const std::string hex = bytes.substr(at + sizeof kMarker - 1, 64);
+  return hex.find_first_not_of("0123456789abcdef") == std::string::npos ? hex : "";
+}
+
 OrderedJson firmware_json(const std::string& dir, const std::string& build_hint) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
@@ -184,6 +196,8 @@ OrderedJson firmware_json(const std::string& dir, const std::string& build_hint)
                               {"list", sources["path"]},
                               {"computed", kSourcesComputed},
                               {"twin_sha256", firmware_source_sha256()}};
+  const std::string params_sha = image_params_sha256((fs::path(dir) / (std::string(kImageStem) + ".bin")).string());
+  fw["params_sha256"] = params_sha.empty() ? OrderedJson(nullptr) : OrderedJson(params_sha);
   return fw;
 }
 
@@ -247,7 +261,7 @@ int check(const DeployCheckArgs& args) {
     if (!help_lists(exe, {"suite"}, "--params"))
       throw DeployError("--params " + args.params + ": this hyperdog's suite has no --params (parameter files)");
     try {
-      // parameter_set_sha256: the parameter set's own hash, as the runs record it; null here.
+      // parameter_set_sha256: the set's own hash as the runs record it (filled after the suite).
       params = OrderedJson{{"file", absolute(args.params)},
                            {"file_sha256", sha256_file_hex(args.params)},
                            {"parameter_set_sha256", nullptr}};
@@ -318,6 +332,20 @@ int check(const DeployCheckArgs& args) {
   OrderedJson results = suite_results(report, not_passed);
   int code = s.signal ? 128 + s.signal : s.exit_code;
 
+  // The parameter sets the runs used, against the one the image was built with: a run whose set
+  // differs (a scenario's own `controller:` switches or params) did not test the image's.
+  OrderedJson sets = OrderedJson::object();
+  std::vector<std::string> other_sets;
+  const OrderedJson& image_sha = firmware["params_sha256"];
+  for (const SuiteRow& row : report.rows) {
+    if (row.params_sha256.empty()) continue;
+    if (!sets.contains(row.params_sha256)) sets[row.params_sha256] = OrderedJson::array();
+    sets[row.params_sha256].push_back(run_name(report, row));
+    if (!image_sha.is_null() && row.params_sha256 != image_sha.get<std::string>())
+      other_sets.push_back(run_name(report, row));
+  }
+  if (!params.is_null() && sets.size() == 1) params["parameter_set_sha256"] = sets.begin().key();
+
   // The comparison with the baseline's suite.
   OrderedJson baseline = nullptr;
   bool regressed = false;
@@ -350,6 +378,8 @@ int check(const DeployCheckArgs& args) {
   m["exit_code"] = code;
   m["firmware"] = firmware;
   m["params"] = params;
+  m["parameter_sets"] = sets;
+  m["runs_with_other_parameters"] = other_sets;
   m["suite"] = OrderedJson{{"dir", absolute(suite_dir.string())},
                            {"command", command_line(suite)},
                            {"exit_code", s.signal ? 128 + s.signal : s.exit_code},
@@ -362,6 +392,11 @@ int check(const DeployCheckArgs& args) {
     throw DeployError(e.what());
   }
   const SuiteTotals t = totals(report);
+  if (!other_sets.empty()) {
+    std::printf("deploy-check: note: %zu of %zu runs used a controller parameter set other than the image's (%s):\n",
+                other_sets.size(), report.rows.size(), image_sha.get<std::string>().c_str());
+    for (const std::string& n : other_sets) std::printf("  %s\n", n.c_str());
+  }
   if (not_passed.empty() && !regressed) {
     std::printf("deploy-check: PASS: %d of %zu runs passed with the firmware in the loop%s; %s\n", t.passed,
                 report.rows.size(), base_suite.empty() ? "" : ", no regression against the baseline",

@@ -141,6 +141,10 @@ void write_junit(const SuiteReport& r, const std::string& path) {
                                                               {"model_sha256", row.model_sha256},
                                                               {"events", std::to_string(row.events)}};
     if (!row.first_event.empty()) props.push_back({"first_event", row.first_event});
+    if (!row.params_sha256.empty()) {
+      props.push_back({"params_sha256", row.params_sha256});
+      props.push_back({"params_overrides", row.params_overrides});
+    }
     for (const MetricValue& m : row.metrics) {
       props.push_back({"expectation." + m.name + ".metric", m.metric});
       props.push_back({"expectation." + m.name + ".value", value_text(m.value)});

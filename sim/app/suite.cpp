@@ -223,6 +223,10 @@ void read_summary(const fs::path& path, int code, SuiteRow& row) {
       row.model_sha256 = pv->at("model_sha256").get<std::string>();
       row.drive = pv->at("drive").get<std::string>();
     }
+    if (const auto pa = s.find("parameters"); pa != s.end()) {
+      row.params_sha256 = pa->at("sha256").get<std::string>();
+      row.params_overrides = pa->at("overrides").dump();
+    }
     if (const auto ev = s.find("events"); ev != s.end()) {
       if (!ev->is_array()) throw std::runtime_error("events: not an array");
       row.events = static_cast<int64_t>(ev->size()) + s.value("events_dropped", int64_t{0});

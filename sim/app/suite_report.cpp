@@ -41,6 +41,12 @@ class Fields {
     if (it == node_.end() || it->is_null()) fail(key, "missing");
     return *it;
   }
+  // A key that must be present and may be null: null gives nullptr.
+  const nlohmann::json* nullable(const char* key) const {
+    const auto it = node_.find(key);
+    if (it == node_.end()) fail(key, "missing");
+    return it->is_null() ? nullptr : &*it;
+  }
   std::string string(const char* key) const {
     const nlohmann::json& n = get(key);
     if (!n.is_string()) fail(key, "must be a string");
@@ -357,6 +363,9 @@ void write_suite_json(const SuiteReport& r, const std::string& path) {
     x["drive"] = row.drive;
     x["events"] = row.events;
     x["first_event"] = row.first_event;
+    x["params_sha256"] = row.params_sha256.empty() ? OrderedJson(nullptr) : OrderedJson(row.params_sha256);
+    x["params_overrides"] =
+        row.params_overrides.empty() ? OrderedJson(nullptr) : OrderedJson::parse(row.params_overrides);
     OrderedJson metrics = OrderedJson::array();
     for (const MetricValue& m : row.metrics)
       metrics.push_back({{"name", m.name},
@@ -511,6 +520,13 @@ SuiteReport read_suite_json(const std::string& path) {
       row.drive = f.string("drive");
       row.events = f.number<int64_t>("events");
       row.first_event = f.string("first_event");
+      if (const nlohmann::json* h = f.nullable("params_sha256")) {
+        if (!h->is_string()) f.fail("params_sha256", "must be a string or null");
+        row.params_sha256 = h->get<std::string>();
+        const nlohmann::json* o = f.nullable("params_overrides");
+        if (!o || !o->is_object()) f.fail("params_overrides", "must be an object when params_sha256 is given");
+        row.params_overrides = o->dump();
+      }
     }
     r.rows.push_back(std::move(row));
   }

@@ -68,11 +68,13 @@ struct SuiteRow {
                          // "run diverged at t = ...", "run interrupted at t = ...")
   std::string log_tail;  // kError, kDiverged: the last lines of run.log (empty if not run)
   // From the run's summary.json (empty, 0 without one):
-  std::string model;         // the model file the run used
-  std::string model_sha256;  // its SHA-256
-  std::string drive;         // "controller", "firmware", "servo hold", "PD hold" (skipped: the scenario's)
-  int64_t events = 0;        // protection events the run recorded
-  std::string first_event;   // the first one's message, e.g. "firmware latched ... at t = 1.230 s"
+  std::string model;             // the model file the run used
+  std::string model_sha256;      // its SHA-256
+  std::string drive;             // "controller", "firmware", "servo hold", "PD hold" (skipped: the scenario's)
+  int64_t events = 0;            // protection events the run recorded
+  std::string first_event;       // the first one's message, e.g. "firmware latched ... at t = 1.230 s"
+  std::string params_sha256;     // the controller parameter set's SHA-256 (empty: a hold drive)
+  std::string params_overrides;  // its values unlike the model's, as compact JSON ({"key": value, ...})
 };
 
 /// A suite run or a merge of shards. Rows are sorted by index.

@@ -268,40 +268,50 @@ TEST(DeployCheck, AnInterruptIsPassedOnAndTheManifestStillWritten) {
 // The parameter file's hash and the baseline comparison, on a hyperdog with or without the
 // commands they need (suite --params, compare): recorded when there, exit code 2 and a message
 // when not.
-TEST(DeployCheck, ParamsAndBaselineNeedTheirCommands) {
+// The parameter set's hash `hyperdog params --check FILE` prints.
+std::string params_hash(const fs::path& file) {
+  const Result r = shell(std::string(HYPERDOG_BIN) + " params --check '" + file.string() + "'");
+  const size_t at = r.out.find("sha256 ");
+  return r.code == 0 && at != std::string::npos ? r.out.substr(at + 7, 64) : "params --check failed: " + r.out;
+}
+
+// The parameter set the image was built with, the sets the runs used, --params, and the
+// comparison with a baseline manifest.
+TEST(DeployCheck, ParameterSetsAndTheBaselineComparison) {
   const fs::path d = temp_dir("needs");
   const std::string scenario = " " + (kScenarios / kPassInLoop[0]).string();
   const Result first = deploy_check("--out " + (d / "base").string() + scenario);
   ASSERT_EQ(first.code, 0) << first.out;
+  // The image holds the model's own set; the run used it.
+  const Result dump = shell(std::string(HYPERDOG_BIN) + " params --dump > '" + (d / "model.yaml").string() + "'");
+  ASSERT_EQ(dump.code, 0);
+  const std::string model_set = params_hash(d / "model.yaml");
+  nlohmann::json m = read_json(d / "base" / "manifest.json");
+  EXPECT_EQ(m["firmware"]["params_sha256"], model_set);
+  ASSERT_EQ(m["parameter_sets"].size(), 1u) << m["parameter_sets"].dump();
+  EXPECT_EQ(m["parameter_sets"].begin().key(), model_set);
+  EXPECT_TRUE(m["runs_with_other_parameters"].empty());
 
-  const Result suite_help = shell(std::string(HYPERDOG_BIN) + " suite --help");
-  std::ofstream(d / "params.yaml") << "# a parameter file\n";
-  Result r = deploy_check("--params " + (d / "params.yaml").string() + " --out " + (d / "params").string() + scenario);
-  if (has(suite_help.out, "--params")) {
-    EXPECT_NE(r.code, 2) << r.out;
-    if (fs::exists(d / "params" / "manifest.json")) {
-      const nlohmann::json m = read_json(d / "params" / "manifest.json");
-      EXPECT_EQ(m["params"]["file_sha256"], sha256sum(d / "params.yaml"));
-    }
-  } else {
-    EXPECT_EQ(r.code, 2) << r.out;
-    EXPECT_TRUE(has(r.out, "this hyperdog's suite has no --params")) << r.out;
-  }
+  // A tuned set for the runs: recorded, and the runs named as not testing the image's set.
+  std::ofstream(d / "params.yaml") << "failsafe:\n  link_hold_us: 600000\n";
+  const Result r =
+      deploy_check("--params " + (d / "params.yaml").string() + " --out " + (d / "params").string() + scenario);
+  EXPECT_EQ(r.code, 0) << r.out;
+  m = read_json(d / "params" / "manifest.json");
+  EXPECT_EQ(m["params"]["file_sha256"], sha256sum(d / "params.yaml"));
+  EXPECT_EQ(m["params"]["parameter_set_sha256"], params_hash(d / "params.yaml"));
+  EXPECT_NE(m["params"]["parameter_set_sha256"], model_set);
+  EXPECT_EQ(m["runs_with_other_parameters"], nlohmann::json::array({"push_standing"}));
+  EXPECT_TRUE(has(r.out, "1 of 1 runs used a controller parameter set other than the image's")) << r.out;
 
-  const Result help = shell(std::string(HYPERDOG_BIN) + " --help");
-  r = deploy_check("--baseline " + (d / "base" / "manifest.json").string() + " --out " + (d / "cand").string() +
-                   scenario);
-  if (has(help.out, "\n  compare ")) {
-    EXPECT_EQ(r.code, 0) << r.out;  // the same firmware and scenario: no regression
-    const nlohmann::json m = read_json(d / "cand" / "manifest.json");
-    EXPECT_EQ(m["baseline"]["exit_code"], 0);
-    EXPECT_EQ(m["baseline"]["regressed"], false);
-    EXPECT_EQ(m["baseline"]["suite_dir"], read_json(d / "base" / "manifest.json")["suite"]["dir"]);
-  } else {
-    EXPECT_EQ(r.code, 2) << r.out;
-    EXPECT_TRUE(has(r.out, "this hyperdog has no compare command")) << r.out;
-    EXPECT_FALSE(fs::exists(d / "cand" / "manifest.json"));
-  }
+  // The same firmware and scenario against the first manifest: no regression.
+  const Result c = deploy_check("--baseline " + (d / "base" / "manifest.json").string() + " --out " +
+                                (d / "cand").string() + scenario);
+  EXPECT_EQ(c.code, 0) << c.out;
+  m = read_json(d / "cand" / "manifest.json");
+  EXPECT_EQ(m["baseline"]["exit_code"], 0);
+  EXPECT_EQ(m["baseline"]["regressed"], false);
+  EXPECT_EQ(m["baseline"]["suite_dir"], read_json(d / "base" / "manifest.json")["suite"]["dir"]);
 }
 
 }  // namespace

@@ -873,6 +873,31 @@ nlohmann::json read_json(const fs::path& p) {
   return nlohmann::json::parse(read(p));
 }
 
+// The controller parameter set of each run: its hash and the values unlike the model's, from
+// summary.json into the suite.json row and the testcase's properties; read back by merge.
+TEST(Suite, SuiteJsonAndJunitRecordTheParameterSet) {
+  const fs::path d = temp_dir("params_set");
+  std::ofstream(d / "tuned.yaml") << "failsafe:\n  link_hold_us: 600000\n";
+  const Result r = hyperdog("suite " + kScenarios + "/trot_short.yaml --params " + (d / "tuned.yaml").string() +
+                            " --out " + (d / "out").string() + " --junit " + (d / "junit.xml").string());
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  const nlohmann::json summary = read_json(d / "out" / "trot_short" / "summary.json");
+  const nlohmann::json row = read_json(d / "out" / "suite.json").at("results")[0];
+  EXPECT_EQ(row.at("params_sha256"), summary.at("parameters").at("sha256"));
+  EXPECT_EQ(row.at("params_sha256").get<std::string>().size(), 64u);
+  EXPECT_EQ(row.at("params_overrides"), nlohmann::json({{"failsafe.link_hold_us", 600000}}));
+  tinyxml2::XMLDocument doc;
+  ASSERT_EQ(doc.LoadFile((d / "junit.xml").string().c_str()), tinyxml2::XML_SUCCESS);
+  const auto props =
+      properties_of(doc.FirstChildElement("testsuites")->FirstChildElement("testsuite")->FirstChildElement("testcase"));
+  EXPECT_EQ(props.at("params_sha256"), row.at("params_sha256"));
+  EXPECT_EQ(nlohmann::json::parse(props.at("params_overrides")), row.at("params_overrides"));
+  // merge reads the row back with its set.
+  const Result m = hyperdog("merge " + (d / "out").string() + " --out " + (d / "merged").string());
+  ASSERT_EQ(m.code, 0) << m.out << m.err;
+  EXPECT_EQ(read_json(d / "merged" / "suite.json").at("results")[0].at("params_sha256"), row.at("params_sha256"));
+}
+
 TEST(Suite, SuiteJsonAndJunitRecordProvenanceAndEveryExpectationsValue) {
   const fs::path d = temp_dir("provenance");
   const Result r = hyperdog("suite " + kScenarios + "/expect --seeds 2 --out " + (d / "out").string() + " --junit " +
