@@ -1,9 +1,10 @@
 # The short-swing trot of trot_forward.yaml on a robot and ground that differ per seed: the
 # randomize section draws friction, a payload, the link masses, the servos' strength and
-# deadband, the sensor noise, the PWM phase and the start heading from the run's seed
-# (`hyperdog suite scenarios --seeds 5`: five different robots).
+# deadband, the sensor noise and the start heading from the run's seed (`hyperdog suite
+# scenarios --seeds 5`: five different robots). No PWM phase range: the firmware in the loop
+# sets its own phase, and this scenario runs there too (`suite --firmware`).
 name: trot_randomized
-description: Short-swing trot forward at 40 % stick for 6 s, then stop, with friction, payload, link masses, servo strength and deadband, sensor noise, PWM phase and start yaw drawn per seed.
+description: Short-swing trot forward at 40 % stick for 6 s, then stop, with friction, payload, link masses, servo strength and deadband, sensor noise and start yaw drawn per seed.
 model: ../models/hyperdog.urdf
 seed: 1
 duration_s: 10.0
@@ -18,7 +19,6 @@ randomize:
   servo_torque_scale: [0.85, 1.15]
   servo_deadband_deg: [0.2, 0.5]
   sensor_noise_scale: [0.5, 2.0]
-  pwm_phase_ms: [0, 19]
   yaw_deg: [-20, 20]
 gamepad:
   rate_Hz: 20
@@ -37,6 +37,6 @@ expect:
   - heading_change: {min_deg: -12, max_deg: 12}
   - max_tilt: {max_deg: 10}
   - height: {min_m: 0.21, max_m: 0.25}
-  - max_stance_slip: {max_m: 0.05}   # trot_forward: 0.025; seeds 1..30 reach 0.046 (friction 0.6, a 1 kg payload off centre)
+  - max_stance_slip: {max_m: 0.05}   # trot_forward: 0.025; seeds 1..30 reach 0.041
   - max_tracking_error: {max_deg: 25}
   - event: {event: stopped, within_s: 1.5, after: 9.0}
