@@ -69,11 +69,6 @@ hyperdog_sim_test(suite_test app/suite_test.cpp)
 add_dependencies(suite_test hyperdog)
 find_package(tinyxml2 CONFIG REQUIRED)
 target_link_libraries(suite_test PRIVATE tinyxml2::tinyxml2)
-if(HYPERDOG_SANITIZE)
-  # GCC 12 with -fsanitize warns inside libstdc++'s std::regex (std::function's members "may
-  # be used uninitialized"): a known false positive of the instrumented inliner.
-  target_compile_options(suite_test PRIVATE -Wno-maybe-uninitialized)
-endif()
 target_compile_definitions(suite_test PRIVATE HYPERDOG_SUITE_SCENARIOS="${CMAKE_CURRENT_SOURCE_DIR}/app/suite_scenarios")
 hyperdog_sim_test(terrain_test physics/terrain_test.cpp)
 hyperdog_sim_test(expectation_yaml_test scenario/expectation_yaml_test.cpp)
@@ -154,3 +149,12 @@ hyperdog_sim_test(compare_test app/compare_test.cpp)
 add_dependencies(compare_test hyperdog)
 target_compile_definitions(compare_test PRIVATE HYPERDOG_COMPARE_SCENARIOS="${CMAKE_CURRENT_SOURCE_DIR}/app/compare_scenarios"
                            HYPERDOG_COMPARE_WORK="${CMAKE_CURRENT_BINARY_DIR}/compare_work")
+
+if(HYPERDOG_SANITIZE)
+  # GCC 12 with -fsanitize warns inside libstdc++'s std::regex (std::function's members "may
+  # be used uninitialized"): a known false positive of the instrumented inliner. The tests that
+  # use std::regex.
+  foreach(t suite_test compare_test params_cli_test)
+    target_compile_options(${t} PRIVATE -Wno-maybe-uninitialized)
+  endforeach()
+endif()
