@@ -47,7 +47,7 @@ add_test(NAME firmware_image_params_hash_catches_another_set
   COMMAND ${CMAKE_COMMAND} -DHYPERDOG=$<TARGET_FILE:hyperdog> -DELF=${HYPERDOG_FW_IMAGE_DIR}/hyperdog_firmware.elf
     -DPARAMS=${CMAKE_CURRENT_SOURCE_DIR}/data/other_params.yaml -P ${CMAKE_CURRENT_SOURCE_DIR}/image_params_check.cmake)
 set_tests_properties(firmware_image_params_hash_catches_another_set PROPERTIES LABELS "firmware;cross"
-  PASS_REGULAR_EXPRESSION "has parameter set[ \t\r\n]+[0-9a-f]+")
+  PASS_REGULAR_EXPRESSION "has[ \t\r\n]+parameter[ \t\r\n]+set[ \t\r\n]+[0-9a-f]+")
 
 # The firmware folder alone, configured and built from nothing with the ARM toolchain, as
 # firmware/README.md does by hand.
