@@ -72,8 +72,10 @@ const fs::path& suites() {
                        fs::last_write_time(stamp) >= fs::last_write_time(kScenarios + "/cand/trot_c.yaml");
     if (!fresh) {
       fs::remove(stamp);
-      const Result b = hyperdog("suite " + kScenarios + "/base --seeds 3 --jobs 2 --out " + (kWork / "base").string());
-      const Result c = hyperdog("suite " + kScenarios + "/cand --seeds 3 --jobs 2 --out " + (kWork / "cand").string());
+      const Result b =
+          hyperdog("suite " + kScenarios + "/base --seeds 3 --jobs 2 --force --out " + (kWork / "base").string());
+      const Result c =
+          hyperdog("suite " + kScenarios + "/cand --seeds 3 --jobs 2 --force --out " + (kWork / "cand").string());
       const Result o = hyperdog("suite " + kScenarios + "/base --seeds 2 --seed-base 11 --jobs 2 --force --out " +
                                 (kWork / "other_seeds").string());
       // The baseline passes; the candidate's trot fails its distance.
