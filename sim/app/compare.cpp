@@ -306,19 +306,28 @@ const ScenarioRuns* LoadedSuite::find(const std::string& name) const {
   return nullptr;
 }
 
-LoadedSuite load_suite(const std::string& dir, const std::map<std::string, uint64_t>& plot_seed) {
-  LoadedSuite L;
-  L.dir = dir;
+SuiteReport read_suite_dir(const std::string& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw CompareError(dir + ": no such folder (a suite's --out folder)");
   const fs::path suite_json = fs::path(dir) / "suite.json";
   if (!fs::exists(suite_json, ec))
     throw CompareError(suite_json.string() + ": not found (is " + dir + " a suite's --out folder?)");
   try {
-    L.report = read_suite_json(suite_json.string());
+    return read_suite_json(suite_json.string());
   } catch (const SuiteError& e) {
     throw CompareError(e.what());
   }
+}
+
+LoadedSuite load_suite(const std::string& dir, const std::map<std::string, uint64_t>& plot_seed) {
+  return load_suite(dir, read_suite_dir(dir), plot_seed);
+}
+
+LoadedSuite load_suite(const std::string& dir, SuiteReport report, const std::map<std::string, uint64_t>& plot_seed) {
+  LoadedSuite L;
+  L.dir = dir;
+  L.report = std::move(report);
+  const fs::path suite_json = fs::path(dir) / "suite.json";
   // The provenance block, read tolerantly: any object, shown as it is.
   const nlohmann::json raw = read_json_file(suite_json);
   if (raw.is_object() && raw.contains("provenance")) flatten(raw["provenance"], "", L.provenance);

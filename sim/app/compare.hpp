@@ -95,6 +95,11 @@ struct LoadedSuite {
 /// Reads DIR/suite.json and every run's summary.json and telemetry.csv. The telemetry of the
 /// run with `plot_seed` (per scenario, when it has one) is kept for the plots; with none, each
 /// scenario's first seed. Throws CompareError (no folder, no or a bad suite.json).
+/// A suite's --out folder's suite.json, read strictly; CompareError naming the folder or file.
+SuiteReport read_suite_dir(const std::string& dir);
+/// `report` is read_suite_dir(dir)'s (read once by a caller that needs it first).
+LoadedSuite load_suite(const std::string& dir, SuiteReport report,
+                       const std::map<std::string, uint64_t>& plot_seed = {});
 LoadedSuite load_suite(const std::string& dir, const std::map<std::string, uint64_t>& plot_seed = {});
 
 /// One metric of one scenario, baseline against candidate.

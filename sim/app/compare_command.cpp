@@ -36,28 +36,17 @@ std::map<std::string, uint64_t> first_common_seeds(const SuiteReport& a, const S
   return out;
 }
 
-SuiteReport read_report(const std::string& dir) {
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw CompareError(dir + ": no such folder (a suite's --out folder)");
-  const fs::path p = fs::path(dir) / "suite.json";
-  if (!fs::exists(p, ec)) throw CompareError(p.string() + ": not found (is " + dir + " a suite's --out folder?)");
-  try {
-    return read_suite_json(p.string());
-  } catch (const SuiteError& e) {
-    throw CompareError(e.what());
-  }
-}
-
 }  // namespace
 
 int compare_command(const CompareArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
   try {
     const Tolerances tol = args.tolerances.empty() ? default_tolerances() : read_tolerances(args.tolerances);
-    const std::map<std::string, uint64_t> plot =
-        first_common_seeds(read_report(args.baseline), read_report(args.candidate));
-    const LoadedSuite base = load_suite(args.baseline, plot);
-    const LoadedSuite cand = load_suite(args.candidate, plot);
+    SuiteReport base_report = read_suite_dir(args.baseline);
+    SuiteReport cand_report = read_suite_dir(args.candidate);
+    const std::map<std::string, uint64_t> plot = first_common_seeds(base_report, cand_report);
+    const LoadedSuite base = load_suite(args.baseline, std::move(base_report), plot);
+    const LoadedSuite cand = load_suite(args.candidate, std::move(cand_report), plot);
     const Comparison c = compare_suites(base, &cand, tol, args.bootstrap);
     // The outputs.
     const fs::path out = args.out_dir.empty() ? fs::path(args.candidate) / "compare" : fs::path(args.out_dir);
