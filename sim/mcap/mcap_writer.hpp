@@ -1,0 +1,69 @@
+#pragma once
+// An MCAP file writer (the log format Foxglove and `ros2 bag` read): header, schemas,
+// channels and messages in chunks (optionally zstd-compressed), each chunk followed by its
+// message indexes; then the summary section (schemas, channels, statistics, chunk indexes),
+// the summary offsets and the footer, with the CRC-32 of every chunk, of the data section and
+// of the summary. Generic: it knows nothing of the robot; messages are opaque bytes.
+
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <stdexcept>
+#include <string>
+
+namespace hyperdog::mcap {
+
+/// A file that could not be written, or a call out of order; the message names the file.
+class McapError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class Compression { kNone, kZstd };
+
+struct WriterOptions {
+  std::string profile = "ros2";           // the header's profile
+  std::string library = "hyperdog-twin";  // the header's library
+  Compression compression = Compression::kNone;
+  /// A chunk is closed once its uncompressed records reach this many bytes.
+  uint64_t chunk_size_bytes = 1 << 20;
+};
+
+class McapWriter {
+ public:
+  McapWriter() = default;
+  ~McapWriter();  // an open writer is closed without throwing; errors are lost then
+  McapWriter(const McapWriter&) = delete;
+  McapWriter& operator=(const McapWriter&) = delete;
+
+  /// Creates PATH.partial and writes the magic and the header. Throws McapError.
+  void open(const std::string& path, const WriterOptions& options = {});
+  bool is_open() const;
+
+  /// Registers a schema (e.g. name "sensor_msgs/msg/Imu", encoding "ros2msg", data the
+  /// concatenated message definitions); returns its id (1, 2, ...).
+  uint16_t add_schema(const std::string& name, const std::string& encoding, const std::string& data);
+  /// Registers a channel on a schema (e.g. topic "/imu/data", message encoding "cdr"); returns
+  /// its id (0, 1, ...).
+  uint16_t add_channel(uint16_t schema_id, const std::string& topic, const std::string& message_encoding,
+                       const std::map<std::string, std::string>& metadata = {});
+  /// Appends one message; log times of a channel never decrease.
+  void write_message(uint16_t channel_id, uint32_t sequence, uint64_t log_time_ns, uint64_t publish_time_ns,
+                     const void* data, size_t size);
+  /// A metadata record (name and key/value pairs), indexed in the summary.
+  void write_metadata(const std::string& name, const std::map<std::string, std::string>& entries);
+  /// Writes any records buffered in the current chunk as a chunk and flushes the file, so a crash
+  /// later keeps everything written so far readable by a streaming reader.
+  void flush();
+  /// Closes the last chunk, writes the data end, the summary, the summary offsets and the
+  /// footer, and renames PATH.partial to PATH. Throws McapError.
+  void close();
+
+  uint64_t messages() const;
+
+ private:
+  struct Impl;
+  Impl* impl_ = nullptr;
+};
+
+}  // namespace hyperdog::mcap
