@@ -21,3 +21,16 @@ add_test(NAME style.clang_format_catches_misformatting
 set_tests_properties(style.clang_format PROPERTIES LABELS style)
 set_tests_properties(style.clang_format_catches_misformatting PROPERTIES LABELS style
   PASS_REGULAR_EXPRESSION "clang-format: 1 file\\(s\\) not formatted")
+
+# Documents: every Markdown file links only to files inside the repository (no web links, no
+# path out of the clone, headings that exist), and the check catches each kind of bad link
+# (doc_links_fixture/README.md: eight of them).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME docs.links_resolve
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/doc_links.py ${PROJECT_SOURCE_DIR}
+    --exclude tests/architecture/doc_links_fixture)
+add_test(NAME docs.links_catch_violations
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/doc_links.py ${CMAKE_CURRENT_SOURCE_DIR}/doc_links_fixture)
+set_tests_properties(docs.links_resolve PROPERTIES LABELS docs)
+set_tests_properties(docs.links_catch_violations PROPERTIES LABELS docs
+  PASS_REGULAR_EXPRESSION "doc links: 8 problem\\(s\\)")

@@ -24,7 +24,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg_rad = kPi / 180.0;
 
-// Robot numbers from the spec (shared/spec/robot.md) and models/README.md.
+// Robot numbers from the spec (docs/robot.md) and models/README.md.
 constexpr double kTotalMass_kg = 5.0;
 constexpr double kLegMass_kg = 0.95;
 constexpr double kMassTolerance = 0.01;  // relative
