@@ -21,6 +21,9 @@ packages=(
   clang libclang-rt-14-dev
   # an independent JSON reader for the summary tests
   python3
+  # MCAP recording: zstd chunks (sim/mcap); the independent MCAP reader of the tests runs on
+  # nodejs (tools/mcap-reader; npm comes with some nodejs builds, else Debian's `npm` below)
+  libzstd-dev nodejs
   # controller / firmware cross-build and emulation
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
   # off-screen rendering and video
@@ -31,11 +34,25 @@ missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-[ ${#missing[@]} -eq 0 ] && exit 0
+command -v npm >/dev/null || dpkg-query -W -f='${Status}' npm 2>/dev/null | grep -q "install ok installed" ||
+  missing+=(npm)
 
-echo "install-deps: installing ${#missing[@]} package(s): ${missing[*]}"
-sudo_cmd=()
-[ "$(id -u)" -ne 0 ] && sudo_cmd=(sudo)
-export DEBIAN_FRONTEND=noninteractive
-"${sudo_cmd[@]}" apt-get update -qq >/dev/null
-"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "install-deps: installing ${#missing[@]} package(s): ${missing[*]}"
+  sudo_cmd=()
+  [ "$(id -u)" -ne 0 ] && sudo_cmd=(sudo)
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo_cmd[@]}" apt-get update -qq >/dev/null
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+# The MCAP reader's npm modules at its lock file's exact versions, into
+# tools/mcap-reader/node_modules (git-ignored; tools/mcap-reader/README.md). The only use of the
+# npm registry: the build and the tests never download. Again only when the lock file changed.
+reader="$(cd "$(dirname "$0")" && pwd)/mcap-reader"
+lock_sha=$(sha256sum "$reader/package-lock.json" | cut -d' ' -f1)
+if [ "$(cat "$reader/node_modules/.hyperdog-lock.sha256" 2>/dev/null)" != "$lock_sha" ]; then
+  echo "install-deps: npm ci in tools/mcap-reader (its package-lock.json)"
+  (cd "$reader" && npm ci --ignore-scripts --no-audit --no-fund --loglevel=error >/dev/null)
+  echo "$lock_sha" >"$reader/node_modules/.hyperdog-lock.sha256"
+fi
