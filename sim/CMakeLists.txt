@@ -1,9 +1,9 @@
 # sim/: the simulator, one library per folder, plain data below the code that uses it:
-#   model, terrain, yaml  ->  expect  ->  scenario;  actuators, sensors, physics  ->  twin  ->  run  ->  app
+#   mcap (the MCAP writer, below everything);  model, terrain, yaml  ->  expect  ->  scenario;  actuators, sensors, physics  ->  twin  ->  run  ->  app
 # Only app/ (the `hyperdog` program) knows render/ and the firmware's host build.
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
-foreach(dir model terrain yaml expect actuators sensors physics scenario twin run app)
+foreach(dir mcap model terrain yaml expect actuators sensors physics scenario twin run app)
   add_subdirectory(${dir})
 endforeach()

@@ -15,3 +15,18 @@ endif()
 # files (fail_io_preload.cpp), for the fault-injection tests of the runner's outputs.
 add_library(hyperdog_fail_io MODULE fail_io_preload.cpp)
 target_link_libraries(hyperdog_fail_io PRIVATE ${CMAKE_DL_LIBS})
+
+# hyperdog_test_mcap_reader: the independent MCAP reader (tools/mcap-reader/mcap_dump.mjs under
+# nodejs) for the tests of MCAP files (mcap_reader.hpp). Node not found is no error here: the
+# tests that read MCAP then fail, saying to run tools/install-deps.sh.
+find_program(HYPERDOG_NODE NAMES node nodejs)
+find_package(nlohmann_json 3.11 REQUIRED)
+add_library(hyperdog_test_mcap_reader STATIC mcap_reader.cpp)
+target_include_directories(hyperdog_test_mcap_reader PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hyperdog_test_mcap_reader PUBLIC GTest::gtest nlohmann_json::nlohmann_json)
+target_compile_definitions(hyperdog_test_mcap_reader PUBLIC HYPERDOG_NODE="${HYPERDOG_NODE}"
+  HYPERDOG_MCAP_DUMP="${PROJECT_SOURCE_DIR}/tools/mcap-reader/mcap_dump.mjs")
+if(NOT HYPERDOG_NODE OR NOT EXISTS ${PROJECT_SOURCE_DIR}/tools/mcap-reader/node_modules/.hyperdog-lock.sha256)
+  message(WARNING "nodejs or the MCAP reader's npm modules (tools/mcap-reader/node_modules) are missing: "
+                  "run tools/install-deps.sh, or the tests of MCAP files fail")
+endif()

@@ -1,0 +1,1 @@
+#include "sim/run/output_file.hpp"
