@@ -292,6 +292,28 @@ function checkIndexed(bytes, reader, messages, stream) {
   return checks;
 }
 
+// For a chunk CRC mismatch: " (the chunk at byte N)", the first chunk whose records do not
+// match their CRC (the library's message names no chunk).
+function whichChunk(bytes, reader, message) {
+  if (!/chunk CRC/.test(message)) return "";
+  const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+  for (const ci of reader.chunkIndexes) {
+    const at = Number(ci.chunkStartOffset) + 9;
+    const size = view.getBigUint64(at + 16, true);
+    const crc = view.getUint32(at + 24, true);
+    const compressionLength = view.getUint32(at + 28, true);
+    const recordsAt = at + 32 + compressionLength + 8;
+    let records = bytes.subarray(recordsAt, recordsAt + Number(ci.compressedSize));
+    try {
+      if (ci.compression !== "") records = decompressHandlers[ci.compression](records, size);
+    } catch {
+      return ` (the chunk at byte ${ci.chunkStartOffset})`;
+    }
+    if (crc !== 0 && crc32(records) !== crc) return ` (the chunk at byte ${ci.chunkStartOffset})`;
+  }
+  return "";
+}
+
 async function dumpIndexed(path, bytes, summaryOnly) {
   const readable = {
     size: async () => BigInt(bytes.byteLength),
@@ -304,7 +326,11 @@ async function dumpIndexed(path, bytes, summaryOnly) {
   const reader = await McapIndexedReader.Initialize({ readable, decompressHandlers });
   const decoders = new Decoders(reader.schemasById);
   const messages = [];
-  for await (const m of reader.readMessages({ validateCrcs: true })) messages.push(m);
+  try {
+    for await (const m of reader.readMessages({ validateCrcs: true })) messages.push(m);
+  } catch (e) {
+    throw new DumpError(e.message + whichChunk(bytes, reader, e.message));
+  }
   const metadata = [];
   for await (const m of reader.readMetadata()) metadata.push({ name: m.name, metadata: m.metadata });
   const stream = streamRead(bytes, { keepMessages: false });

@@ -249,7 +249,9 @@ TEST_F(McapCorruptionTest, AByteChangedInAChunkFailsItsCrc) {
   const json& chunk = good_.json["chunk_indexes"][2];
   const auto records_at = chunk["chunk_start_offset"].get<size_t>() + 9 + 40;
   const auto flip = [&](std::string& b) { b[records_at + 100] ^= 0x10; };
-  expect_failure(dump_changed(flip, false), "Incorrect chunk CRC");
+  const McapDump d = dump_changed(flip, false);
+  expect_failure(d, "Incorrect chunk CRC");
+  expect_failure(d, "(the chunk at byte " + std::to_string(chunk["chunk_start_offset"].get<size_t>()) + ")");
   expect_failure(dump_changed(flip, false, {.stream = true}), "Incorrect chunk CRC");
 }
 
