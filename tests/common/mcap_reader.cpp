@@ -42,6 +42,10 @@ McapDump mcap_dump(const std::string& path, McapDumpOptions options) {
   std::vector<std::string> args = {node, script};
   if (options.stream) args.push_back("--stream");
   if (options.summary_only) args.push_back("--summary-only");
+  for (const std::string& topic : options.topics) {
+    args.push_back("--topic");
+    args.push_back(topic);
+  }
   args.push_back(path);
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());

@@ -17,8 +17,9 @@
 namespace hyperdog::test {
 
 struct McapDumpOptions {
-  bool stream = false;        // --stream: McapStreamReader only (recovers a truncated file)
-  bool summary_only = false;  // --summary-only: no messages in the JSON
+  bool stream = false;                   // --stream: McapStreamReader only (recovers a truncated file)
+  bool summary_only = false;             // --summary-only: no messages in the JSON
+  std::vector<std::string> topics = {};  // --topic T for each: only these topics' messages in the JSON
 };
 
 struct McapDump {

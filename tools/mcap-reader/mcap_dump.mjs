@@ -4,7 +4,7 @@
 // decodes CDR), printed as one JSON document. An independent check of a writer: CRCs, indexes,
 // summary offsets and statistics are verified, and any fault is an error (exit 2).
 //
-//   node mcap_dump.mjs [--stream] [--summary-only] FILE
+//   node mcap_dump.mjs [--stream] [--summary-only] [--topic TOPIC]... FILE
 //
 // Default: McapIndexedReader (footer -> summary -> chunk indexes -> message indexes -> chunks),
 // plus checks the library leaves to its user: the data section CRC, every summary offset group,
@@ -39,7 +39,7 @@ const { parse: parseRosMsg } = await import("@foxglove/rosmsg");
 const { MessageReader } = await import("@foxglove/rosmsg2-serialization");
 const { decompress: zstdDecompress } = await import("fzstd");
 
-const kUsage = "usage: mcap_dump.mjs [--stream] [--summary-only] FILE";
+const kUsage = "usage: mcap_dump.mjs [--stream] [--summary-only] [--topic TOPIC]... FILE";
 const kOpcodeNames = {
   1: "Header", 2: "Footer", 3: "Schema", 4: "Channel", 5: "Message", 6: "Chunk", 7: "MessageIndex",
   8: "ChunkIndex", 9: "Attachment", 10: "AttachmentIndex", 11: "Statistics", 12: "Metadata",
@@ -115,6 +115,19 @@ class Decoders {
       throw new DumpError(`${where}: ${trailing} bytes left after decoding with schema ${schema.name}`);
     return fields;
   }
+}
+
+// The messages (on TOPICS only, when given) with their decoded fields; every message's index in
+// the file's reading order names it in an error.
+function decodeAll(messages, channelsById, decoders, topics) {
+  const known = new Set([...channelsById.values()].map((c) => c.topic));
+  for (const t of topics ?? []) if (!known.has(t)) throw new DumpError(`--topic ${t}: no channel on that topic`);
+  const out = [];
+  messages.forEach((m, i) => {
+    const channel = channelsById.get(m.channelId);
+    if (!topics || topics.has(channel.topic)) out.push(messageJson(channel, m, decoders.decode(channel, m, i)));
+  });
+  return out;
 }
 
 function schemaJson(s) {
@@ -280,8 +293,10 @@ function checkIndexed(bytes, reader, messages, stream) {
 
   // The streaming pass: the same messages per channel, and a complete file.
   if (!stream.complete) throw new DumpError(`streaming pass: the file ends before its footer (stopped at byte ${stream.stopped_at_byte})`);
-  for (const id of new Set([...stream.counts.keys(), ...messages.map((m) => m.channelId)])) {
-    const indexed = BigInt(messages.filter((m) => m.channelId === id).length);
+  const indexedCounts = new Map();
+  for (const m of messages) indexedCounts.set(m.channelId, (indexedCounts.get(m.channelId) ?? 0n) + 1n);
+  for (const id of new Set([...stream.counts.keys(), ...indexedCounts.keys()])) {
+    const indexed = indexedCounts.get(id) ?? 0n;
     const streamed = stream.counts.get(id) ?? 0n;
     if (indexed !== streamed)
       throw new DumpError(`channel ${id}: ${indexed} messages through the indexes, ${streamed} front to back (a message missing from a message index?)`);
@@ -314,7 +329,7 @@ function whichChunk(bytes, reader, message) {
   return "";
 }
 
-async function dumpIndexed(path, bytes, summaryOnly) {
+async function dumpIndexed(path, bytes, { summaryOnly, topics }) {
   const readable = {
     size: async () => BigInt(bytes.byteLength),
     read: async (offset, length) => {
@@ -353,14 +368,11 @@ async function dumpIndexed(path, bytes, summaryOnly) {
     })),
     metadata,
     checks,
-    messages: summaryOnly ? null : messages.map((m, i) => {
-      const channel = reader.channelsById.get(m.channelId);
-      return messageJson(channel, m, decoders.decode(channel, m, i));
-    }),
+    messages: summaryOnly ? null : decodeAll(messages, reader.channelsById, decoders, topics),
   };
 }
 
-function dumpStream(path, bytes, summaryOnly) {
+function dumpStream(path, bytes, { summaryOnly, topics }) {
   const found = streamRead(bytes, { keepMessages: true });
   if (!found.header) throw new DumpError(`no complete header (the file has ${bytes.byteLength} bytes)`);
   const decoders = new Decoders(found.schemas);
@@ -374,18 +386,21 @@ function dumpStream(path, bytes, summaryOnly) {
     statistics: statisticsJson(found.statistics),
     metadata: found.metadata.map((m) => ({ name: m.name, metadata: m.metadata })),
     message_counts: Object.fromEntries([...found.channels.values()].map((c) => [c.topic, found.counts.get(c.id) ?? 0n])),
-    messages: summaryOnly ? null : found.messages.map((m, i) => {
-      const channel = found.channels.get(m.channelId);
-      return messageJson(channel, m, decoders.decode(channel, m, i));
-    }),
+    messages: summaryOnly ? null : decodeAll(found.messages, found.channels, decoders, topics),
   };
 }
 
 async function main(argv) {
   let stream = false, summaryOnly = false, path;
-  for (const a of argv) {
+  const topics = [];
+  for (let i = 0; i < argv.length; ++i) {
+    const a = argv[i];
     if (a === "--stream") stream = true;
     else if (a === "--summary-only") summaryOnly = true;
+    else if (a === "--topic") {
+      if (i + 1 >= argv.length) { process.stderr.write(`mcap_dump: --topic needs a topic\n${kUsage}\n`); return 2; }
+      topics.push(argv[++i]);
+    }
     else if (a === "--help" || a === "-h") { process.stdout.write(kUsage + "\n"); return 0; }
     else if (a.startsWith("-")) { process.stderr.write(`mcap_dump: unknown option ${a}\n${kUsage}\n`); return 2; }
     else if (path !== undefined) { process.stderr.write(`mcap_dump: one FILE only (got ${path} and ${a})\n${kUsage}\n`); return 2; }
@@ -400,7 +415,8 @@ async function main(argv) {
     return 2;
   }
   try {
-    const out = stream ? dumpStream(path, bytes, summaryOnly) : await dumpIndexed(path, bytes, summaryOnly);
+    const options = { summaryOnly, topics: topics.length > 0 ? new Set(topics) : null };
+    const out = stream ? dumpStream(path, bytes, options) : await dumpIndexed(path, bytes, options);
     process.stdout.write(toJson(out) + "\n");
     return 0;
   } catch (e) {

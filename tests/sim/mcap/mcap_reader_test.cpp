@@ -445,6 +445,18 @@ TEST_F(McapReaderTest, AWriterDestroyedWithoutCloseKeepsItsLastChunk) {
   EXPECT_EQ(mcap_messages_on(d, "/chatter").size(), 57u);
 }
 
+// --topic: the messages of the topics asked for, in full; an unknown topic is an error.
+TEST_F(McapReaderTest, TopicsSelectTheMessagesPrinted) {
+  write_sample(file("a.mcap"), {}, 20);
+  const McapDump d = mcap_dump(file("a.mcap"), {.topics = {"/mixed", "/robot_description"}});
+  ASSERT_TRUE(d.ok()) << d.err;
+  EXPECT_EQ(d.json["messages"].size(), 10u + 1);
+  EXPECT_EQ(mcap_messages_on(d, "/mixed").size(), 10u);
+  EXPECT_TRUE(mcap_messages_on(d, "/chatter").empty());
+  EXPECT_EQ(d.json["statistics"]["message_count"], 20 + 20 + 10 + 1);
+  expect_failure(mcap_dump(file("a.mcap"), {.topics = {"/nope"}}), "--topic /nope: no channel on that topic");
+}
+
 // The reader's own errors: a file that is missing, empty or not MCAP, and bad options (exit 2).
 TEST_F(McapReaderTest, BadFilesAndOptionsExit2) {
   const McapDump missing = mcap_dump(file("none.mcap"));
