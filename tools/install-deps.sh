@@ -21,6 +21,8 @@ packages=(
   clang libclang-rt-14-dev
   # an independent JSON reader for the summary tests
   python3
+  # the README's sharded-sweep recipes, run by tests/cluster/: GNU parallel, a single-node Slurm
+  parallel slurm-wlm munge
   # controller / firmware cross-build and emulation
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
   # off-screen rendering and video

@@ -1,0 +1,22 @@
+# The README's sharded-sweep recipes run for real (label cluster): GNU parallel, and a Slurm job
+# array on a single-node Slurm the test starts and stops. Both compare their merged JUnit with one
+# unsharded suite run (the fixture cluster.single_run). They run the bundled scenarios with the
+# machine's every core, so they hold the lock `cluster` and take both processors. They check the
+# recipes, not the code (covered by tests/sim/app/suite_test.cpp), so sanitizer builds, where
+# every run is several times slower, leave them out.
+if(HYPERDOG_SANITIZE)
+  return()
+endif()
+set(single ${CMAKE_CURRENT_BINARY_DIR}/single)
+add_test(NAME cluster.single_run
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/single_run.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:hyperdog>
+                 ${single})
+set_tests_properties(cluster.single_run PROPERTIES LABELS cluster TIMEOUT 600 PROCESSORS 2
+                     RESOURCE_LOCK cluster FIXTURES_SETUP cluster_single)
+foreach(recipe parallel slurm)
+  add_test(NAME cluster.${recipe}_recipe
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${recipe}_test.sh ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE:hyperdog> ${single} ${CMAKE_CURRENT_BINARY_DIR}/${recipe})
+  set_tests_properties(cluster.${recipe}_recipe PROPERTIES LABELS cluster TIMEOUT 1200 PROCESSORS 2
+                       RESOURCE_LOCK cluster FIXTURES_REQUIRED cluster_single SKIP_RETURN_CODE 77)
+endforeach()
