@@ -236,6 +236,10 @@ merge_line=$(grep -E "^JobId=$merge_id " "$work/jobs.txt")
 single_rc=$(cat "$3/exit_code" 2>/dev/null)
 merge_rc=$(field "$merge_line" ExitCode)
 merge_rc=${merge_rc%%:*}
+# afterany: the merge started once every shard had ended (ISO times compare as text).
+last_end=$(grep 'ArrayTaskId=' "$work/jobs.txt" | tr ' ' '\n' | sed -n 's/^EndTime=//p' | sort | tail -1)
+merge_start=$(field "$merge_line" StartTime)
+[[ ! "$merge_start" < "$last_end" ]] || fail "the merge job started at $merge_start, before the last shard ended ($last_end)"
 [ "$merge_rc" = "$single_rc" ] ||
   fail "the merge job exits with ${merge_rc:-?}, the single run with ${single_rc:-?}: $(cat "$recipe"/slurm-"$merge_id".out 2>/dev/null)"
 
