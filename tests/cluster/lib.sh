@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # Shared by the cluster tests: the README's sweep recipes taken from its code blocks, the work
 # folder they run in, the JUnit comparison and the process bookkeeping. Sourced, not run.
 
@@ -99,8 +100,8 @@ describe_pids() {
 
 # kill_marked WORK: SIGKILL every process carrying WORK's marker, until none is left (10 s).
 kill_marked() {
-  local pids i
-  for i in $(seq 1 20); do
+  local pids
+  for _ in $(seq 1 20); do
     pids=$(marked_pids "$1")
     [ -z "$pids" ] && return 0
     # shellcheck disable=SC2086
@@ -117,13 +118,13 @@ start_watchdog() {
   local work=$1 pidfile=$2 dir=${3:-} lib
   lib=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)/lib.sh
   rm -f "$pidfile"
+  # shellcheck disable=SC2016 # expanded by the watchdog's shell
   setsid --fork bash -c 'echo $$ >"$4"; . "$1"
     while kill -0 "$2" 2>/dev/null; do sleep 1; done; kill_marked "$3"; [ -z "$5" ] || rm -rf "$5"' \
     watchdog "$lib" "$$" "$work" "$pidfile" "$dir" </dev/null >/dev/null 2>&1
 }
 stop_watchdog() {
-  local i
-  for i in $(seq 1 20); do [ -s "$1" ] && break; sleep 0.1; done
+  for _ in $(seq 1 20); do [ -s "$1" ] && break; sleep 0.1; done
   [ -s "$1" ] && kill "$(cat "$1")" 2>/dev/null
   rm -f "$1"
 }

@@ -8,7 +8,7 @@
 set -uo pipefail
 src=$1 work=$2
 here=$(cd "$(dirname "$0")" && pwd)
-# shellcheck source=lib.sh
+# shellcheck source-path=SCRIPTDIR source=lib.sh
 . "$here/lib.sh"
 rm -rf "$work" && mkdir -p "$work" || exit 1
 errors=0
@@ -79,6 +79,7 @@ grep -c '<testcase' "$work/catches/dropped.xml" | grep -qx 1 || bad "dropped.xml
 grep -q '<failure message="altered"/>' "$work/catches/altered.xml" || bad "altered.xml holds no failure"
 # With a comparison that cannot fail, both alterations pass unnoticed: the guard must say so.
 (
+  # shellcheck disable=SC2317 # called by check_comparison_catches
   same_junit_but_times() { return 0; }
   failures=0
   check_comparison_catches "$work/a.xml" "$work/b.xml" "$work/blind" 2>"$work/blind.err"
@@ -98,7 +99,7 @@ kill_marked "$proc" || bad "kill_marked failed"
 bash -c '. "$1"; start_watchdog "$2" "$3/watchdog.pid"; env "$4" setsid --fork sleep 300 </dev/null >/dev/null 2>&1
   sleep 0.5; kill -KILL $$' shell "$here/lib.sh" "$proc" "$work" "$mark" 2>/dev/null
 [ -n "$(marked_pids "$proc")" ] || bad "no marked process right after the shell was killed (the fixture did not start one)"
-for i in $(seq 1 20); do
+for _ in $(seq 1 20); do
   [ -z "$(marked_pids "$proc")" ] && break
   sleep 0.25
 done

@@ -10,7 +10,7 @@ set -uo pipefail
 src=$1 hyperdog=$2 single=$3/out/suite/junit.xml work=$4
 readme=$src/README.md
 here=$(cd "$(dirname "$0")" && pwd)
-# shellcheck source=lib.sh
+# shellcheck source-path=SCRIPTDIR source=lib.sh
 . "$here/lib.sh"
 
 command -v parallel >/dev/null ||

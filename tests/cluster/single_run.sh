@@ -9,7 +9,7 @@
 set -uo pipefail
 src=$1 hyperdog=$2 work=$3
 here=$(cd "$(dirname "$0")" && pwd)
-# shellcheck source=lib.sh
+# shellcheck source-path=SCRIPTDIR source=lib.sh
 . "$here/lib.sh"
 make_workdir "$work" "$hyperdog" "$src" || exit 1
 command=$(readme_block "$src/README.md" '^build/bin/hyperdog suite scenarios/ --out out/suite --junit' |

@@ -11,7 +11,7 @@ set -uo pipefail
 src=$1 hyperdog=$2 single=$3/out/suite/junit.xml work=$4
 readme=$src/README.md
 here=$(cd "$(dirname "$0")" && pwd)
-# shellcheck source=lib.sh
+# shellcheck source-path=SCRIPTDIR source=lib.sh
 . "$here/lib.sh"
 
 for tool in munged mungekey slurmctld slurmd sbatch squeue scontrol sinfo scancel python3; do
@@ -42,8 +42,7 @@ stop_cluster() {
   stopped=1
   if [ -s "$var/run/slurmctld.pid" ]; then
     scancel --quiet --user="$(id -un)" 2>/dev/null
-    local i
-    for i in $(seq 1 20); do
+    for _ in $(seq 1 20); do
       [ -z "$(squeue -h -o %i 2>/dev/null)" ] && break
       sleep 0.5
     done
@@ -53,7 +52,7 @@ stop_cluster() {
     [ -s "$var/run/$f.pid" ] || continue
     pid=$(cat "$var/run/$f.pid")
     kill -TERM "$pid" 2>/dev/null
-    for i in $(seq 1 20); do
+    for _ in $(seq 1 20); do
       kill -0 "$pid" 2>/dev/null || break
       sleep 0.5
     done
@@ -164,7 +163,7 @@ ctld_pid=$!
 env "$mark" setsid slurmd -D -N "$node" </dev/null >"$slurm/log/slurmd.out" 2>&1 &
 slurmd_pid=$!
 state=
-for i in $(seq 1 60); do
+for _ in $(seq 1 60); do
   for daemon in slurmctld:$ctld_pid slurmd:$slurmd_pid; do
     kill -0 "${daemon#*:}" 2>/dev/null && continue
     wait "${daemon#*:}"
@@ -224,10 +223,12 @@ tasks=$(grep -c 'ArrayTaskId=' "$work/jobs.txt")
 [ "$tasks" -eq 4 ] || fail "the job array has $tasks tasks, expected 4"
 for k in 1 2 3 4; do
   line=$(grep -E "ArrayTaskId=$k " "$work/jobs.txt")
-  grep -qE '^(COMPLETED|FAILED)$' <<<"$(field "$line" JobState)" && grep -qE '^[01]:0$' <<<"$(field "$line" ExitCode)" ||
+  if ! grep -qE '^(COMPLETED|FAILED)$' <<<"$(field "$line" JobState)" ||
+    ! grep -qE '^[01]:0$' <<<"$(field "$line" ExitCode)"; then
     fail "shard $k did not run to the end: $(field "$line" JobState) ($(field "$line" Reason)), exit code $(field "$line" ExitCode)"
-  log=$(ls "$recipe"/out/slurm-*_"$k".log 2>/dev/null | head -1)
-  [ -n "$log" ] || { fail "shard $k: no out/slurm-*_$k.log"; continue; }
+  fi
+  log=$(field "$line" StdOut)
+  [ -s "$log" ] || { fail "shard $k: no log ${log:-(none named)}"; continue; }
   grep -qE ", $cpus jobs?, " "$log" || fail "shard $k did not run $cpus job(s) at once (the CPUs Slurm gave it): $(grep -m1 ' job' "$log")"
   [ -s "$recipe/out/shard-$k/suite.json" ] || fail "shard $k: no out/shard-$k/suite.json"
 done
