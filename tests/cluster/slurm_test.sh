@@ -14,7 +14,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 # shellcheck source-path=SCRIPTDIR source=lib.sh
 . "$here/lib.sh"
 
-for tool in munged mungekey slurmctld slurmd sbatch squeue scontrol sinfo scancel python3; do
+for tool in munged mungekey munge unmunge slurmctld slurmd sbatch squeue scontrol sinfo scancel python3; do
   command -v "$tool" >/dev/null || {
     echo "FAIL: $tool not found (Debian slurm-wlm and munge; tools/install-deps.sh installs them)" >&2
     exit 1
@@ -199,11 +199,11 @@ cat "$work/submit.out" >&2
 merge_id=$(sed -nE 's/^Submitted batch job ([0-9]+)$/\1/p' "$work/submit.out")
 [ -n "$merge_id" ] || { echo "FAIL: no merge job id in the submit output" >&2; finish 1; }
 
-# Wait for every job (the array and the merge after it), 15 minutes at most.
+# Wait for every job (the array and the merge after it), 10 minutes at most.
 while [ -n "$(squeue -h -o %i)" ]; do
-  [ $((SECONDS - start)) -lt 900 ] || {
+  [ $((SECONDS - start)) -lt 600 ] || {
     squeue >&2
-    echo "FAIL: jobs still queued or running after 900 s" >&2
+    echo "FAIL: jobs still queued or running after 600 s" >&2
     finish 1
   }
   sleep 1
@@ -213,7 +213,8 @@ scontrol show job -o >"$work/jobs.txt"
 # field LINE NAME: the value of NAME=... in one line of `scontrol show job -o`.
 field() { tr ' ' '\n' <<<"$1" | sed -n "s/^$2=//p" | head -1; }
 while read -r line; do
-  echo "  job $(field "$line" JobId) $(field "$line" JobName) task $(field "$line" ArrayTaskId || echo -):" \
+  task=$(field "$line" ArrayTaskId)
+  echo "  job $(field "$line" JobId) $(field "$line" JobName) task ${task:--}:" \
     "$(field "$line" JobState), exit code $(field "$line" ExitCode)" >&2
 done <"$work/jobs.txt"
 
@@ -250,7 +251,7 @@ else
   fail "the merged JUnit ($recipe/out/junit.xml) differs from the single run's ($single)"
 fi
 [ -s "$recipe/out/junit.xml" ] && check_comparison_catches "$recipe/out/junit.xml" "$single" "$work/altered"
-# Shard 4 lost: the README's merge command over the other three must refuse.
+# Shard 4 lost: a merge of the other three must refuse.
 (cd "$recipe" && build/bin/hyperdog merge out/shard-1 out/shard-2 out/shard-3 --junit "$work/three.xml") >"$work/three.out" 2>&1
 rc=$?
 [ $rc -eq 2 ] || fail "merge of 3 of 4 shards exits with $rc, expected 2: $(cat "$work/three.out")"
