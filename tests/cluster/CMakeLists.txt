@@ -21,6 +21,6 @@ foreach(recipe parallel slurm)
   add_test(NAME cluster.${recipe}_recipe
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${recipe}_test.sh ${PROJECT_SOURCE_DIR}
                    $<TARGET_FILE:hyperdog> ${single} ${CMAKE_CURRENT_BINARY_DIR}/${recipe})
-  set_tests_properties(cluster.${recipe}_recipe PROPERTIES LABELS cluster TIMEOUT 1200 PROCESSORS 2
+  set_tests_properties(cluster.${recipe}_recipe PROPERTIES LABELS cluster TIMEOUT 900 PROCESSORS 2
                        RESOURCE_LOCK cluster FIXTURES_REQUIRED cluster_single SKIP_RETURN_CODE 77)
 endforeach()
