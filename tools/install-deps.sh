@@ -24,6 +24,8 @@ packages=(
   # MCAP recording: zstd chunks (sim/mcap); the independent MCAP reader of the tests runs on
   # nodejs (tools/mcap-reader; npm comes with some nodejs builds, else Debian's `npm` below)
   libzstd-dev nodejs
+  # the README's sharded-sweep recipes, run by tests/cluster/: GNU parallel, a single-node Slurm
+  parallel slurm-wlm munge
   # controller / firmware cross-build and emulation
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
   # off-screen rendering and video
