@@ -19,6 +19,16 @@ constexpr int kExitDiverged = 3;  // the simulation diverged (a non-finite or im
 
 int model_info_command(const std::string& urdf_path);
 
+/// `hyperdog render-check`: a model's visuals against its collisions, rendered (render_check.hpp).
+struct RenderCheckArgs {
+  std::string urdf;
+  double min_iou = 0.5;            // per link and view
+  double min_shadow_iou = 0.5;     // the shadow
+  bool raw_mesh_vertices = false;  // meshes without their scene graph (to see what the check catches)
+  std::string out_dir;             // not empty: the views as PNG files
+};
+int render_check_command(const RenderCheckArgs& args);
+
 struct RunArgs {
   std::string scenario;
   std::string out_dir;

@@ -47,6 +47,23 @@ int main(int argc, char** argv) {
   CLI::App* info = app.add_subcommand("model-info", "Print a model's links, joints, limits and masses");
   info->add_option("URDF", urdf, "Model file")->required();
 
+  // render-check
+  RenderCheckArgs rcheck;
+  CLI::App* rcheck_cmd = app.add_subcommand(
+      "render-check", "Render a model's visuals against its collision geometry: each link's silhouettes, the shadow");
+  rcheck_cmd->add_option("URDF", rcheck.urdf, "Model file")->required();
+  rcheck_cmd->add_option("--min-iou", rcheck.min_iou, "Least overlap (intersection over union) of a link's silhouettes")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  rcheck_cmd
+      ->add_option("--min-shadow-iou", rcheck.min_shadow_iou, "Least overlap of the visuals' and collisions' shadows")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  rcheck_cmd->add_flag("--raw-mesh-vertices", rcheck.raw_mesh_vertices,
+                       "Meshes as stored, without node transforms, unit or up axis (what the check catches)");
+  rcheck_cmd->add_option("--out", rcheck.out_dir, "Each view as PNG: visual red, collision blue, both white");
+  rcheck_cmd->footer("Exit codes: 0 visuals and collisions agree, 1 a mismatch, 2 bad input (model, mesh, options).");
+
   // run
   RunArgs run;
   CLI::App* run_cmd = app.add_subcommand("run", "Run one scenario headless and write summary.json and telemetry.csv");
@@ -239,6 +256,7 @@ int main(int argc, char** argv) {
   std::signal(SIGXFSZ, SIG_IGN);
   int code = kExitBadInput;
   if (info->parsed()) code = model_info_command(urdf);
+  if (rcheck_cmd->parsed()) code = render_check_command(rcheck);
   if (run_cmd->parsed()) code = run_command(run);
   if (suite_cmd->parsed()) code = suite_command(suite);
   if (merge_cmd->parsed()) code = merge_command(merge);

@@ -1,4 +1,4 @@
-// ModelSpec visuals -> render::RobotScene.
+// ModelSpec visuals (or collisions) -> render::RobotScene.
 
 #include "sim/app/robot_scene.hpp"
 
@@ -6,7 +6,6 @@
 #include <string>
 
 #include "render/options.hpp"
-#include "sim/model/mesh.hpp"
 #include "sim/model/model_error.hpp"
 
 namespace hyperdog::sim {
@@ -28,40 +27,47 @@ render::ShapeKind shape_kind(ShapeType type) {
 
 }  // namespace
 
-render::RobotScene robot_scene(const ModelSpec& model) {
+render::RobotScene robot_scene(const ModelSpec& model, SceneGeometry geometry, MeshFrame mesh_frame) {
   render::RobotScene scene;
   scene.name = model.name;
   scene.link_count = static_cast<int>(model.links.size());
+  const bool visual = geometry == SceneGeometry::kVisual;
   // Mesh files by path and scale: each is loaded once and shared by its visuals.
   std::map<std::string, int> mesh_by_key;
-  for (size_t link = 0; link < model.links.size(); ++link) {
-    for (const VisualSpec& v : model.links[link].visuals) {
-      render::RobotVisual r;
-      r.link = static_cast<int>(link);
-      r.origin = v.shape.origin;
-      r.kind = shape_kind(v.shape.type);
-      r.box_size_m = v.shape.box_size_m;
-      r.radius_m = v.shape.radius_m;
-      r.length_m = v.shape.length_m;
-      r.rgba = v.rgba;
-      if (v.shape.type == ShapeType::kMesh) {
-        const Eigen::Vector3d& s = v.shape.mesh_scale;
-        const std::string key =
-            v.shape.mesh_path + "|" + std::to_string(s.x()) + "," + std::to_string(s.y()) + "," + std::to_string(s.z());
-        auto it = mesh_by_key.find(key);
-        if (it == mesh_by_key.end()) {
-          TriangleMesh mesh;
-          try {
-            mesh = load_mesh(v.shape.mesh_path, s);
-          } catch (const ModelError& e) {
-            throw render::RenderError("loading a visual mesh of link " + model.links[link].name + ": " + e.what());
-          }
-          scene.meshes.push_back({std::move(mesh.vertices), std::move(mesh.normals), std::move(mesh.indices)});
-          it = mesh_by_key.emplace(key, static_cast<int>(scene.meshes.size()) - 1).first;
+  const auto add = [&](size_t link, const ShapeSpec& shape, const Eigen::Vector4d& rgba) {
+    render::RobotVisual r;
+    r.link = static_cast<int>(link);
+    r.origin = shape.origin;
+    r.kind = shape_kind(shape.type);
+    r.box_size_m = shape.box_size_m;
+    r.radius_m = shape.radius_m;
+    r.length_m = shape.length_m;
+    r.rgba = rgba;
+    if (shape.type == ShapeType::kMesh) {
+      const Eigen::Vector3d& s = shape.mesh_scale;
+      const std::string key =
+          shape.mesh_path + "|" + std::to_string(s.x()) + "," + std::to_string(s.y()) + "," + std::to_string(s.z());
+      auto it = mesh_by_key.find(key);
+      if (it == mesh_by_key.end()) {
+        TriangleMesh mesh;
+        try {
+          mesh = load_mesh(shape.mesh_path, s, mesh_frame);
+        } catch (const ModelError& e) {
+          throw render::RenderError(std::string("loading a ") + (visual ? "visual" : "collision") + " mesh of link " +
+                                    model.links[link].name + ": " + e.what());
         }
-        r.mesh = it->second;
+        scene.meshes.push_back({std::move(mesh.vertices), std::move(mesh.normals), std::move(mesh.indices)});
+        it = mesh_by_key.emplace(key, static_cast<int>(scene.meshes.size()) - 1).first;
       }
-      scene.visuals.push_back(r);
+      r.mesh = it->second;
+    }
+    scene.visuals.push_back(r);
+  };
+  for (size_t link = 0; link < model.links.size(); ++link) {
+    if (visual) {
+      for (const VisualSpec& v : model.links[link].visuals) add(link, v.shape, v.rgba);
+    } else {
+      for (const ShapeSpec& c : model.links[link].collisions) add(link, c, Eigen::Vector4d(0.5, 0.5, 0.5, 1.0));
     }
   }
   return scene;

@@ -29,7 +29,19 @@ struct ElementLines {
   std::map<std::string, int> link_line;
   std::map<std::string, int> joint_line;
   std::vector<std::string> joint_order;  // document order
+  // Per link, the line of each <collision> and <visual> shape (its <geometry>'s element), in
+  // document order, as urdfdom keeps them.
+  std::map<std::string, std::vector<int>> collision_lines;
+  std::map<std::string, std::vector<int>> visual_lines;
 };
+
+// Line of the shape inside a <collision> or <visual>: its <geometry>'s element, else the nearest one there is.
+int shape_line(const tinyxml2::XMLElement* e) {
+  const tinyxml2::XMLElement* g = e->FirstChildElement("geometry");
+  if (!g) return e->GetLineNum();
+  const tinyxml2::XMLElement* shape = g->FirstChildElement();
+  return (shape ? shape : g)->GetLineNum();
+}
 
 // Collects urdfdom's console output while it parses, instead of printing it.
 class CapturingHandler : public console_bridge::OutputHandler {
@@ -179,6 +191,10 @@ ElementLines check_structure(const tinyxml2::XMLDocument& doc, const std::string
     if (!name || !*name) fail(path, e->GetLineNum(), "<link> without a name");
     if (!lines.link_line.emplace(name, e->GetLineNum()).second)
       fail(path, e->GetLineNum(), "link " + in_quotes(name) + " is defined twice");
+    for (auto* c = e->FirstChildElement("collision"); c; c = c->NextSiblingElement("collision"))
+      lines.collision_lines[name].push_back(shape_line(c));
+    for (auto* v = e->FirstChildElement("visual"); v; v = v->NextSiblingElement("visual"))
+      lines.visual_lines[name].push_back(shape_line(v));
   }
   if (lines.link_line.empty()) fail(path, robot->GetLineNum(), "robot has no links");
   screen_for_urdfdom(robot, path);
@@ -244,33 +260,67 @@ bool finite(const Eigen::Isometry3d& t) {
   return t.matrix().allFinite();
 }
 
-// package://NAME/REST, file://ABS, or a path relative to the URDF's folder.
-std::string resolve_mesh(const std::string& uri, const std::string& dir) {
+// One place a mesh URI may name, and why it is tried (said when none holds the file).
+struct MeshCandidate {
+  fs::path path;
+  std::string why;
+  bool shorten = false;  // found: reported in its shortest spelling (no "..")
+};
+
+// Where a mesh URI may point, in the order tried. package://NAME/REST: REST under each
+// ancestor of the URDF's folder named NAME (nearest first), then under the URDF's folder, then
+// under its parent (a package's urdf/ beside its meshes/). file://ABS: ABS. Anything else: a
+// path, relative to the URDF's folder unless absolute.
+std::vector<MeshCandidate> mesh_candidates(const std::string& uri, const std::string& dir, std::string& note) {
   const std::string pkg = "package://", file = "file://";
-  if (uri.rfind(file, 0) == 0) return uri.substr(file.size());
-  if (uri.rfind(pkg, 0) == 0) {
-    const std::string rest = uri.substr(pkg.size());
-    const auto slash = rest.find('/');
-    const std::string name = rest.substr(0, slash);
-    const std::string sub = slash == std::string::npos ? "" : rest.substr(slash + 1);
-    // The package folder is the URDF's folder, an ancestor with the package's name, or the parent.
-    // File-system errors (a name too long, no permission) count as "not there".
-    std::error_code ec;
-    fs::path start = fs::absolute(dir, ec);
-    if (ec) start = dir;
-    for (fs::path p = start; !p.empty(); p = p.parent_path()) {
-      if (p.filename() == name && fs::exists(p / sub, ec)) return (p / sub).string();
-      if (p == p.parent_path()) break;
-    }
-    for (const fs::path& base : {fs::path(dir), fs::path(dir) / ".."}) {
-      if (!fs::exists(base / sub, ec)) continue;
-      const fs::path canonical = fs::weakly_canonical(base / sub, ec);
-      return (ec ? (base / sub).lexically_normal() : canonical).string();
-    }
-    return (fs::path(dir) / sub).string();
+  if (uri.rfind(file, 0) == 0) return {{uri.substr(file.size()), "file:// URI"}};
+  if (uri.rfind(pkg, 0) != 0) {
+    const fs::path p(uri);
+    if (p.is_absolute()) return {{p.lexically_normal(), "absolute path"}};
+    return {{(fs::path(dir) / p).lexically_normal(), "relative to the URDF's folder"}};
   }
-  const fs::path p(uri);
-  return (p.is_absolute() ? p : fs::path(dir) / p).lexically_normal().string();
+  const std::string rest = uri.substr(pkg.size());
+  const auto slash = rest.find('/');
+  const std::string name = rest.substr(0, slash);
+  const std::string sub = slash == std::string::npos ? "" : rest.substr(slash + 1);
+  std::vector<MeshCandidate> out;
+  // File-system errors (a name too long, no permission) make a folder count as "not there".
+  std::error_code ec;
+  fs::path start = fs::absolute(dir, ec);
+  if (ec) start = dir;
+  for (fs::path p = start; !p.empty(); p = p.parent_path()) {
+    if (p.filename() == name) out.push_back({p / sub, "folder above the URDF named " + in_quotes(name)});
+    if (p == p.parent_path()) break;
+  }
+  if (out.empty()) note = "no folder above the URDF is named " + in_quotes(name);
+  out.push_back({fs::path(dir) / sub, "in the URDF's folder", true});
+  out.push_back({fs::path(dir) / ".." / sub, "in the URDF folder's parent", true});
+  return out;
+}
+
+// The first candidate that is a file, as a path string; throws naming every candidate tried.
+std::string resolve_mesh(const std::string& uri, const std::string& dir, const std::string& path, int line,
+                         const std::string& what) {
+  std::string note;
+  const std::vector<MeshCandidate> candidates = mesh_candidates(uri, dir, note);
+  std::string tried;
+  for (const MeshCandidate& c : candidates) {
+    std::error_code ec;
+    if (fs::is_regular_file(c.path, ec)) {
+      if (!c.shorten) return c.path.string();
+      const fs::path canonical = fs::weakly_canonical(c.path, ec);
+      return (ec ? c.path.lexically_normal() : canonical).string();
+    }
+    const bool missing = !ec || ec == std::errc::no_such_file_or_directory || ec == std::errc::not_a_directory;
+    std::error_code ec_dir;
+    const std::string state = !missing                           ? ": " + ec.message()
+                              : fs::is_directory(c.path, ec_dir) ? ": a folder, not a file"
+                                                                 : "";
+    tried += (tried.empty() ? "" : ", ") + c.path.string() + " (" + c.why + state + ")";
+  }
+  fail(path, line,
+       what + ": mesh file " + in_quotes(uri) + " not found; tried, in order: " + tried +
+           (note.empty() ? "" : "; " + note));
 }
 
 ShapeSpec convert_geometry(const urdf::GeometrySharedPtr& g, const urdf::Pose& origin, const std::string& dir,
@@ -308,16 +358,9 @@ ShapeSpec convert_geometry(const urdf::GeometrySharedPtr& g, const urdf::Pose& o
     case urdf::Geometry::MESH: {
       const auto& m = static_cast<const urdf::Mesh&>(*g);
       s.type = ShapeType::kMesh;
-      s.mesh_path = resolve_mesh(m.filename, dir);
       s.mesh_scale = Eigen::Vector3d(m.scale.x, m.scale.y, m.scale.z);
       for (int i = 0; i < 3; ++i) positive(s.mesh_scale[i], "mesh scale");
-      std::error_code ec;
-      if (!fs::is_regular_file(s.mesh_path, ec)) {
-        const bool missing = !ec || ec == std::errc::no_such_file_or_directory || ec == std::errc::not_a_directory;
-        fail(path, line,
-             what + ": mesh file " + in_quotes(m.filename) + (missing ? " not found" : ": " + ec.message()) +
-                 " (looked for " + s.mesh_path + ")");
-      }
+      s.mesh_path = resolve_mesh(m.filename, dir, path, line, what);
       break;
     }
   }
@@ -519,11 +562,21 @@ ModelSpec parse_urdf(const std::string& xml, const std::string& path) {
       check_inertial(l, path);
     }
     const std::string what = "link " + in_quotes(name);
-    for (const auto& c : ul->collision_array)
-      l.collisions.push_back(convert_geometry(c->geometry, c->origin, m.directory, path, l.line, what + " collision"));
-    for (const auto& v : ul->visual_array) {
+    // Each shape's line as the document has it (the link's when urdfdom holds more than it saw).
+    const auto shape_line_of = [&](const std::map<std::string, std::vector<int>>& lines_of, size_t k) {
+      const auto it = lines_of.find(name);
+      return it != lines_of.end() && k < it->second.size() ? it->second[k] : l.line;
+    };
+    for (size_t k = 0; k < ul->collision_array.size(); ++k) {
+      const auto& c = ul->collision_array[k];
+      l.collisions.push_back(convert_geometry(c->geometry, c->origin, m.directory, path,
+                                              shape_line_of(lines.collision_lines, k), what + " collision"));
+    }
+    for (size_t k = 0; k < ul->visual_array.size(); ++k) {
+      const auto& v = ul->visual_array[k];
       VisualSpec vs;
-      vs.shape = convert_geometry(v->geometry, v->origin, m.directory, path, l.line, what + " visual");
+      vs.shape = convert_geometry(v->geometry, v->origin, m.directory, path, shape_line_of(lines.visual_lines, k),
+                                  what + " visual");
       vs.material = v->material_name;
       if (v->material)
         vs.rgba =

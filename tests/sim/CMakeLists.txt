@@ -17,6 +17,8 @@ function(hyperdog_sim_test name)
 endfunction()
 
 hyperdog_sim_test(urdf_model_test model/urdf_model_test.cpp)
+# Mesh files through assimp's scene graph: units, up axes, nested nodes, STL, OBJ, <mesh scale>.
+hyperdog_sim_test(mesh_test model/mesh_test.cpp)
 hyperdog_sim_test(loaded_model_test model/loaded_model_test.cpp)
 hyperdog_sim_test(world_test physics/world_test.cpp)
 hyperdog_sim_test(stand_test run/stand_test.cpp)
@@ -96,6 +98,18 @@ gtest_discover_tests(robot_render_test TEST_PREFIX "sim." DISCOVERY_TIMEOUT 60
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/robot_render_labels.cmake
      "foreach(t IN LISTS robot_render_test_TESTS)\n  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"sim;render\")\nendforeach()\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/robot_render_labels.cmake)
+
+# A model's visuals against its collisions, rendered (check_render, `hyperdog render-check`) on
+# fixture meshes in every form (labels sim, render).
+add_executable(render_check_test app/render_check_test.cpp)
+target_link_libraries(render_check_test PRIVATE hyperdog_app_render GTest::gtest_main)
+target_compile_definitions(render_check_test PRIVATE ${HYPERDOG_TEST_DEFS})
+add_dependencies(render_check_test hyperdog)
+gtest_discover_tests(render_check_test TEST_PREFIX "sim." DISCOVERY_TIMEOUT 60
+                     PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp:print_suppressions=0")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/render_check_labels.cmake
+     "foreach(t IN LISTS render_check_test_TESTS)\n  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"sim;render\")\nendforeach()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/render_check_labels.cmake)
 
 # summary.json, suite.json and the suite's process pool.
 hyperdog_sim_test(summary_test run/summary_test.cpp)

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +15,8 @@
 
 namespace hyperdog::sim {
 namespace {
+
+namespace fs = std::filesystem;
 
 constexpr char kInertia[] =
     R"(<inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>)";
@@ -267,6 +270,93 @@ TEST(UrdfModelErrors, UnreadableFile) {
   } catch (const ModelError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/robot.urdf: cannot open"), std::string::npos);
   }
+}
+
+// Mesh URIs: a file that is not there names every path tried, in order, and why each was tried,
+// at the line of its <mesh> element.
+class MeshUri : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() / ("hyperdog_mesh_uri_" + std::to_string(::getpid()));
+    fs::remove_all(root_);
+    // Two folders above the URDF are named like the package: ROOT/mypkg/ws/mypkg/urdf/robot.urdf.
+    urdf_dir_ = root_ / "mypkg" / "ws" / "mypkg" / "urdf";
+    fs::create_directories(urdf_dir_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+  // The URDF with one visual mesh `uri` on line 5; its load error, or "" when it loads.
+  std::string load_error(const std::string& uri) {
+    const fs::path urdf = urdf_dir_ / "robot.urdf";
+    std::ofstream(urdf) << "<robot name=\"t\">\n<link name=\"base\">\n"
+                        << kInertia << "\n<visual><geometry>\n<mesh filename=\"" << uri
+                        << "\"/>\n</geometry></visual>\n</link>\n</robot>\n";
+    try {
+      load_urdf(urdf.string());
+    } catch (const ModelError& e) {
+      return e.what();
+    }
+    return "";
+  }
+  static void touch(const fs::path& p) {
+    fs::create_directories(p.parent_path());
+    std::ofstream(p) << "solid x\nendsolid x\n";
+  }
+  fs::path root_, urdf_dir_;
+};
+
+TEST_F(MeshUri, PackageNotFoundListsEveryCandidateInOrder) {
+  const std::string e = load_error("package://mypkg/meshes/none.dae");
+  const fs::path near = root_ / "mypkg" / "ws" / "mypkg", far = root_ / "mypkg";
+  const std::string want = (urdf_dir_ / "robot.urdf").string() +
+                           ":5: link 'base' visual: mesh file 'package://mypkg/meshes/none.dae' not found; tried, in "
+                           "order: " +
+                           (near / "meshes/none.dae").string() + " (folder above the URDF named 'mypkg'), " +
+                           (far / "meshes/none.dae").string() + " (folder above the URDF named 'mypkg'), " +
+                           (urdf_dir_ / "meshes/none.dae").string() + " (in the URDF's folder), " +
+                           (urdf_dir_ / ".." / "meshes/none.dae").string() + " (in the URDF folder's parent)";
+  EXPECT_EQ(e, want);
+}
+
+TEST_F(MeshUri, PackageWithoutSuchFolderSaysSo) {
+  const std::string e = load_error("package://otherpkg/m.stl");
+  EXPECT_NE(e.find("tried, in order: " + (urdf_dir_ / "m.stl").string() + " (in the URDF's folder), " +
+                   (urdf_dir_ / ".." / "m.stl").string() +
+                   " (in the URDF folder's parent); no folder above the URDF "
+                   "is named 'otherpkg'"),
+            std::string::npos)
+      << e;
+}
+
+TEST_F(MeshUri, PackageTakesTheFirstCandidateThatIsAFile) {
+  // In the far package folder and in the URDF's folder: the earlier candidate (the package) wins.
+  touch(root_ / "mypkg" / "meshes" / "a.stl");
+  touch(urdf_dir_ / "meshes" / "a.stl");
+  EXPECT_EQ(load_error("package://mypkg/meshes/a.stl"), "");
+  const ModelSpec m = load_urdf((urdf_dir_ / "robot.urdf").string());
+  EXPECT_EQ(m.links[0].visuals[0].shape.mesh_path, (root_ / "mypkg" / "meshes" / "a.stl").string());
+  // No folder named like the package, the file beside the URDF's folder: found, spelt without "..".
+  touch(urdf_dir_.parent_path() / "meshes" / "b.stl");
+  EXPECT_EQ(load_error("package://otherpkg/meshes/b.stl"), "");
+  EXPECT_EQ(load_urdf((urdf_dir_ / "robot.urdf").string()).links[0].visuals[0].shape.mesh_path,
+            (urdf_dir_.parent_path() / "meshes" / "b.stl").string());
+}
+
+TEST_F(MeshUri, FileAndRelativeUrisNameTheirPath) {
+  const std::string file = load_error("file:///no/such/mesh.dae");
+  EXPECT_NE(file.find(":5: link 'base' visual: mesh file 'file:///no/such/mesh.dae' not found; tried, in order: "
+                      "/no/such/mesh.dae (file:// URI)"),
+            std::string::npos)
+      << file;
+  const std::string rel = load_error("meshes/../m/none.obj");
+  EXPECT_NE(rel.find("not found; tried, in order: " + (urdf_dir_ / "m/none.obj").string() +
+                     " (relative to the URDF's folder)"),
+            std::string::npos)
+      << rel;
+  fs::create_directories(urdf_dir_ / "dir.stl");
+  const std::string folder = load_error("dir.stl");
+  EXPECT_NE(folder.find((urdf_dir_ / "dir.stl").string() + " (relative to the URDF's folder: a folder, not a file)"),
+            std::string::npos)
+      << folder;
 }
 
 }  // namespace
