@@ -563,8 +563,9 @@ ModelSpec parse_urdf(const std::string& xml, const std::string& path) {
     }
     const std::string what = "link " + in_quotes(name);
     // Each shape's line as the document has it (the link's when urdfdom holds more than it saw).
-    const auto shape_line_of = [&](const std::map<std::string, std::vector<int>>& lines_of, size_t k) {
-      const auto it = lines_of.find(name);
+    const auto shape_line_of = [&, link_name = name](const std::map<std::string, std::vector<int>>& lines_of,
+                                                     size_t k) {
+      const auto it = lines_of.find(link_name);
       return it != lines_of.end() && k < it->second.size() ? it->second[k] : l.line;
     };
     for (size_t k = 0; k < ul->collision_array.size(); ++k) {

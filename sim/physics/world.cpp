@@ -63,6 +63,9 @@ btQuaternion bt_quat(const Eigen::Matrix3d& m) {
   return btQuaternion(q.x(), q.y(), q.z(), q.w());
 }
 
+// Collision margin of a mesh's convex hull [m] (Bullet puts it outside the hull's points).
+constexpr double kHullMargin_m = 0.001;
+
 // Joint limits enter the solver only within this distance of a limit (plus two steps of travel).
 constexpr double kLimitMarginAngular_rad = 0.05;
 constexpr double kLimitMarginLinear_m = 0.002;
@@ -463,10 +466,13 @@ Robot& World::add_robot(const ModelSpec& model, const RobotOptions& options) {
         r.shapes.push_back(std::make_unique<btSphereShape>(s.radius_m));
         break;
       case ShapeType::kMesh: {
-        // Moving links collide through the convex hull of their mesh.
+        // Moving links collide through the convex hull of their mesh. Bullet adds a hull's
+        // margin outside its points (4 cm by default: the body would float that high above
+        // where its mesh is drawn); kept to 1 mm, as the terrain's.
         const TriangleMesh mesh = load_mesh(s.mesh_path, s.mesh_scale);
         auto hull = std::make_unique<btConvexHullShape>();
         for (const auto& v : mesh.vertices) hull->addPoint(btVector3(v.x(), v.y(), v.z()), false);
+        hull->setMargin(kHullMargin_m);
         hull->recalcLocalAabb();
         hull->optimizeConvexHull();
         r.shapes.push_back(std::move(hull));

@@ -110,6 +110,9 @@ gtest_discover_tests(render_check_test TEST_PREFIX "sim." DISCOVERY_TIMEOUT 60
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/render_check_labels.cmake
      "foreach(t IN LISTS render_check_test_TESTS)\n  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"sim;render\")\nendforeach()\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/render_check_labels.cmake)
+# The bundled model's visuals against its collisions (any URDF checks the same way).
+add_test(NAME sim.RenderCheckHyperDog COMMAND hyperdog render-check ${HYPERDOG_MODEL_DIR}/hyperdog.urdf)
+set_tests_properties(sim.RenderCheckHyperDog PROPERTIES LABELS "sim;render")
 
 # summary.json, suite.json and the suite's process pool.
 hyperdog_sim_test(summary_test run/summary_test.cpp)

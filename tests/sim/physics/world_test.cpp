@@ -1,5 +1,6 @@
 // The Bullet world against analytic oracles: free fall, a pendulum, a two-link chain, contact
-// penetration of spheres placed into the ground, the energy of a spinning body and a pendulum.
+// penetration of spheres placed into the ground, the energy of a spinning body and a pendulum,
+// a mesh collision resting on the loaded mesh.
 
 #include "sim/physics/world.hpp"
 
@@ -7,7 +8,10 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <numbers>
+
+#include "tests/sim/model/mesh_fixtures.hpp"
 
 namespace hyperdog::sim {
 namespace {
@@ -128,6 +132,36 @@ TEST(World, FixedChildrenMergeIntoParent) {
   EXPECT_NEAR(r.base_pose().translation().z(), 0.05, 2e-3);
   EXPECT_NEAR(r.contact_force(m.find_link("a")).z(), 2.0 * kG, 0.05);
   EXPECT_NEAR((r.link_pose(m.find_link("b")).translation() - r.base_pose().translation()).norm(), 0.1, 1e-9);
+}
+
+// A mesh collision is the convex hull of the loaded mesh, in metres and z up: a Collada box of
+// 300 x 120 x 60 mm stored off-centre, placed by nested nodes, rests with its centre 30 mm up;
+// the same box as a Y_UP file in metres (its height along the file's y) too.
+TEST(World, MeshCollisionRestsOnTheLoadedMesh) {
+  const std::filesystem::path dir = test::fresh_dir("world_mesh");
+  const std::string zup =
+      test::write_file(dir / "box_mm.dae",
+                       test::collada(test::box_mesh({0, 0, 0}, {120, 300, 60}), 0.001, "Z_UP",
+                                     R"(<node id="o" name="o"><translate>150 -60 0</translate><rotate>0 0 1 90</rotate>
+                         <node id="i" name="i"><translate>0 0 -30</translate><instance_geometry url="#box"/></node></node>)"));
+  const std::string yup = test::write_file(
+      dir / "box_yup.dae", test::collada(test::box_mesh({-0.15, -0.03, -0.06}, {0.15, 0.03, 0.06}), 1.0, "Y_UP",
+                                         R"(<node id="n" name="n"><instance_geometry url="#box"/></node>)"));
+  for (const std::string& mesh : {zup, yup}) {
+    const ModelSpec m = parse_urdf(R"(<robot name="m"><link name="a">
+        <inertial><mass value="1"/><inertia ixx="0.001" iyy="0.001" izz="0.001" ixy="0" ixz="0" iyz="0"/></inertial>
+        <collision><geometry><mesh filename=")" +
+                                       mesh + R"("/></geometry></collision></link></robot>)",
+                                   (dir / "m.urdf").string());
+    World w;
+    RobotOptions o;
+    o.base_pose.translation() = Eigen::Vector3d(0, 0, 0.1);
+    Robot& r = w.add_robot(m, o);
+    for (int k = 0; k < 2000; ++k) w.step();
+    EXPECT_NEAR(r.base_pose().translation().z(), 0.03, 2e-3) << mesh;
+    EXPECT_NEAR(r.contact_force(0).z(), kG, 0.05) << mesh;
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(World, OffDiagonalInertiaKeepsTheFreeBodyRotationalEnergy) {
