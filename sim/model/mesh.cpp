@@ -25,15 +25,16 @@ Eigen::Matrix4d to_eigen(const aiMatrix4x4& m) {
   return e;
 }
 
-// assimp's Collada importer scales the root node by the file's <unit meter> and turns a Z_UP or
-// X_UP scene to y up (its own convention); URDF frames are z up. This rotation (+90 deg about x,
-// y -> z) undoes the turn for a Z_UP file and stands a Y_UP (or X_UP) file up.
+// Whether assimp's Collada importer read the scene (it names itself in the metadata).
 bool from_collada(const aiScene& scene) {
   aiString format;
   return scene.mMetaData && scene.mMetaData->Get(AI_METADATA_SOURCE_FORMAT, format) &&
          std::string_view(format.C_Str()).find("Collada") != std::string_view::npos;
 }
 
+// assimp's Collada importer scales the root node by the file's <unit meter> and turns a Z_UP or
+// X_UP scene to y up (its own convention); URDF frames are z up. This rotation (+90 deg about x,
+// y -> z) above the root undoes the turn for a Z_UP file and stands a Y_UP (or X_UP) file up.
 Eigen::Matrix4d y_up_to_z_up() {
   Eigen::Matrix4d r = Eigen::Matrix4d::Identity();
   r.block<3, 3>(0, 0) << 1, 0, 0, 0, 0, -1, 0, 1, 0;

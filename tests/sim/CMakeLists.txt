@@ -110,9 +110,14 @@ gtest_discover_tests(render_check_test TEST_PREFIX "sim." DISCOVERY_TIMEOUT 60
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/render_check_labels.cmake
      "foreach(t IN LISTS render_check_test_TESTS)\n  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"sim;render\")\nendforeach()\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/render_check_labels.cmake)
-# The bundled model's visuals against its collisions (any URDF checks the same way).
-add_test(NAME sim.RenderCheckHyperDog COMMAND hyperdog render-check ${HYPERDOG_MODEL_DIR}/hyperdog.urdf)
-set_tests_properties(sim.RenderCheckHyperDog PROPERTIES LABELS "sim;render")
+# Every bundled model's visuals against its collisions: models/hyperdog.urdf and each
+# models/<folder>/<name>.urdf, as sim.RenderCheck.<name> (any URDF checks the same way).
+file(GLOB bundled_urdfs ${HYPERDOG_MODEL_DIR}/hyperdog.urdf ${HYPERDOG_MODEL_DIR}/*/*.urdf)
+foreach(urdf IN LISTS bundled_urdfs)
+  get_filename_component(name ${urdf} NAME_WE)
+  add_test(NAME sim.RenderCheck.${name} COMMAND hyperdog render-check ${urdf})
+  set_tests_properties(sim.RenderCheck.${name} PROPERTIES LABELS "sim;render")
+endforeach()
 
 # summary.json, suite.json and the suite's process pool.
 hyperdog_sim_test(summary_test run/summary_test.cpp)
