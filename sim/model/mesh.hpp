@@ -28,8 +28,8 @@ enum class MeshFrame {
 };
 
 /// Loads and triangulates a mesh file, then scales each vertex per axis (URDF `<mesh
-/// scale>`) in the file's frame. A transform that mirrors (negative determinant) keeps the
-/// triangles facing out. Throws ModelError naming the file.
+/// scale>`) in the URDF's frame, after the node transforms, unit and up axis. A transform that
+/// mirrors (negative determinant) keeps the triangles facing out. Throws ModelError naming the file.
 TriangleMesh load_mesh(const std::string& path, const Eigen::Vector3d& scale = Eigen::Vector3d::Ones(),
                        MeshFrame frame = MeshFrame::kSceneGraph);
 

@@ -123,6 +123,11 @@ TEST_F(MeshFiles, ColladaYUpStandsUp) {
   EXPECT_NEAR(got.lo.z(), 2.0, 1e-6);
   EXPECT_NEAR(got.hi.z(), 2.2, 1e-6);
   EXPECT_NEAR(got.lo.y(), -3.3, 1e-6);
+  // The URDF's scale acts in the URDF's frame, after the turn: its z scales the file's y.
+  const Bounds scaled = bounds_of(load_mesh(path, Eigen::Vector3d(1, 2, 3)));
+  const Bounds want_scaled =
+      expected(box, Eigen::Affine3d(Eigen::Scaling(1.0, 2.0, 3.0)) * rotate({1, 0, 0}, 90) * translate(1, 2, 3));
+  EXPECT_TRUE(same(scaled, want_scaled)) << text(scaled) << " want " << text(want_scaled);
 }
 
 // Z_UP keeps the file's axes; X_UP turns the file's +x up, +y to -x, +z to -y (Collada's axis table).
