@@ -1,9 +1,10 @@
 # sim/: the simulator, one library per folder, plain data below the code that uses it:
 #   model, terrain, yaml  ->  expect  ->  scenario;  actuators, sensors, physics  ->  twin  ->  run  ->  app
+#   mcap (MCAP files of ROS 2 messages; generic)  ->  run
 # Only app/ (the `hyperdog` program) knows render/ and the firmware's host build.
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
-foreach(dir model terrain yaml expect actuators sensors physics scenario twin run app)
+foreach(dir model terrain yaml expect actuators sensors physics scenario twin mcap run app)
   add_subdirectory(${dir})
 endforeach()

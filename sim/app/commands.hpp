@@ -23,12 +23,14 @@ struct RunArgs {
   std::string scenario;
   std::string out_dir;
   double telemetry_rate_Hz = 0.0;
-  std::optional<uint64_t> seed;  // --seed: replaces the scenario's `seed`; none: the scenario's
-  bool firmware = false;         // firmware-in-the-loop
-  bool quiet = false;            // print nothing but errors
-  bool progress = false;         // progress lines on stderr even when it is not a terminal
-  VideoArgs video;               // --video / --frames and their render options
-  std::string params_file;       // --params: controller parameters over the scenario's (empty: none)
+  std::optional<uint64_t> seed;           // --seed: replaces the scenario's `seed`; none: the scenario's
+  bool firmware = false;                  // firmware-in-the-loop
+  bool quiet = false;                     // print nothing but errors
+  bool progress = false;                  // progress lines on stderr even when it is not a terminal
+  VideoArgs video;                        // --video / --frames and their render options
+  std::string params_file;                // --params: controller parameters over the scenario's (empty: none)
+  std::string mcap_path;                  // --mcap: the run as an MCAP file of ROS 2 messages (empty: none)
+  std::string mcap_compression = "zstd";  // --mcap-compression: none or zstd
 };
 int run_command(const RunArgs& args);
 
@@ -48,6 +50,8 @@ struct SuiteArgs {
   bool force = false;            // --force: write into an --out that holds another run's results
   bool firmware = false;         // --firmware: every run with the firmware in the loop (hold drives skipped)
   std::string params_file;       // --params: passed on to every run
+  bool mcap = false;             // --mcap: OUT/<scenario>/run.mcap per run
+  std::string mcap_compression = "zstd";
 };
 int suite_command(const SuiteArgs& args);
 

@@ -62,6 +62,12 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--width", run.video.render.width, "Image width [px]")->capture_default_str();
   run_cmd->add_option("--height", run.video.render.height, "Image height [px]")->capture_default_str();
   add_hud_options(run_cmd, run.video.render);
+  run_cmd->add_option(
+      "--mcap", run.mcap_path,
+      "Record the run as an MCAP file of ROS 2 messages (Foxglove, ros2 bag): PATH.partial until the end");
+  run_cmd->add_option("--mcap-compression", run.mcap_compression, "MCAP chunk compression: none or zstd")
+      ->check(CLI::IsMember({"none", "zstd"}))
+      ->capture_default_str();
   run_cmd
       ->add_option_function<std::string>(
           "--seed",
@@ -124,6 +130,10 @@ int main(int argc, char** argv) {
   suite_cmd->add_option("--width", suite.render.width, "Image width [px]")->capture_default_str();
   suite_cmd->add_option("--height", suite.render.height, "Image height [px]")->capture_default_str();
   add_hud_options(suite_cmd, suite.render);
+  suite_cmd->add_flag("--mcap", suite.mcap, "Record OUT/<scenario>/run.mcap (ROS 2 messages) for every run");
+  suite_cmd->add_option("--mcap-compression", suite.mcap_compression, "With --mcap: none or zstd")
+      ->check(CLI::IsMember({"none", "zstd"}))
+      ->capture_default_str();
 
   // video-compare
   VideoCompareArgs vcmp;

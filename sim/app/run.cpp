@@ -110,6 +110,9 @@ void print_report(const RunArgs& args, const RunResult& r, const RunRecorder* re
                 r.mean_power_W, r.mean_current_A, r.projected_runtime_min);
   std::printf("  summary:   %s\n  telemetry: %s (%zu rows)\n", r.summary_path.c_str(), r.telemetry_path.c_str(),
               r.telemetry_rows);
+  if (!r.mcap_path.empty())
+    std::printf("  mcap:      %s (%llu messages)\n", r.mcap_path.c_str(),
+                static_cast<unsigned long long>(r.mcap_messages));
   if (recorder && video_error.empty()) {
     if (!args.video.video_path.empty())
       std::printf("  video:     %s (%lld frames)\n", args.video.video_path.c_str(),
@@ -162,6 +165,8 @@ int run_command(const RunArgs& args) {
     }
     const StopSignals stop_signals;
     o.stop_signal = &g_stop_signal;
+    o.mcap_path = args.mcap_path;
+    o.mcap_compression = args.mcap_compression == "none" ? mcap::Compression::kNone : mcap::Compression::kZstd;
     const RunResult r = run_scenario(s, model, o);
     if (progress) progress->finish();
     std::string video_error = r.observer_error;

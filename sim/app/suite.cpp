@@ -160,7 +160,8 @@ void check_out_dir_free(const SuiteArgs& args) {
 // Removes a run folder's outputs of an earlier run.
 void remove_stale_outputs(const fs::path& out) {
   std::error_code ec;
-  for (const char* f : {"summary.json", "summary.json.partial", "telemetry.csv", "telemetry.csv.partial", "video.mp4"})
+  for (const char* f : {"summary.json", "summary.json.partial", "telemetry.csv", "telemetry.csv.partial", "video.mp4",
+                        "run.mcap", "run.mcap.partial"})
     fs::remove(out / f, ec);
 }
 
@@ -278,6 +279,8 @@ int run_child(const RunArgs& run, const std::string& log) {
   if (run.seed) std::printf(" --seed %llu", static_cast<unsigned long long>(*run.seed));
   if (run.firmware) std::printf(" --firmware");
   if (!run.params_file.empty()) std::printf(" --params %s", run.params_file.c_str());
+  if (!run.mcap_path.empty())
+    std::printf(" --mcap %s --mcap-compression %s", run.mcap_path.c_str(), run.mcap_compression.c_str());
   if (run.video.wanted())
     std::printf(" --video %s --camera %s --fps %s --width %d --height %d", run.video.video_path.c_str(),
                 run.video.render.camera.c_str(), shortest(run.video.render.fps).c_str(), run.video.render.width,
@@ -317,6 +320,10 @@ bool start_run(ProcessPool& pool, const SuiteArgs& args, const Item& item, const
   if (args.video) {
     run.video.video_path = (out / "video.mp4").string();
     run.video.render = args.render;
+  }
+  if (args.mcap) {
+    run.mcap_path = (out / "run.mcap").string();
+    run.mcap_compression = args.mcap_compression;
   }
   const std::string log = (out / "run.log").string();
   std::string error;

@@ -8,9 +8,9 @@
 namespace hyperdog::mcap {
 
 void CdrWriter::begin() {
-  buf_.clear();
   // Encapsulation: CDR_LE (0x0001), options 0.
-  buf_.insert(buf_.end(), {0x00, 0x01, 0x00, 0x00});
+  buf_.assign(kHeaderBytes, 0);
+  buf_[1] = 0x01;
 }
 
 void CdrWriter::write_count(size_t n) {
@@ -20,8 +20,9 @@ void CdrWriter::write_count(size_t n) {
 
 void CdrWriter::write_string(std::string_view s) {
   write_count(s.size() + 1);
-  buf_.insert(buf_.end(), s.begin(), s.end());
-  buf_.push_back(0);
+  const size_t at = buf_.size();
+  buf_.resize(at + s.size() + 1);  // the NUL is the resize's zero
+  if (!s.empty()) std::memcpy(buf_.data() + at, s.data(), s.size());
 }
 
 void CdrWriter::write_f32_sequence(std::span<const float> v) {

@@ -40,9 +40,9 @@ const std::map<std::string, std::string>& standard_definitions() {
 }
 
 bool is_primitive(std::string_view t) {
-  static const std::set<std::string_view> kPrimitives = {
-      "bool",   "byte",   "char",  "float32", "float64", "int8",   "uint8",  "int16",
-      "uint16", "int32",  "uint32", "int64",  "uint64",  "string", "wstring"};
+  static const std::set<std::string_view> kPrimitives = {"bool",   "byte",  "char",   "float32", "float64",
+                                                         "int8",   "uint8", "int16",  "uint16",  "int32",
+                                                         "uint32", "int64", "uint64", "string",  "wstring"};
   return kPrimitives.count(t) > 0;
 }
 
@@ -79,7 +79,9 @@ std::vector<std::string> field_types_in(const std::string& text, std::string_vie
   return out;
 }
 
-std::string_view package_of(const std::string& name) { return std::string_view(name).substr(0, name.find('/')); }
+std::string_view package_of(const std::string& name) {
+  return std::string_view(name).substr(0, name.find('/'));
+}
 
 }  // namespace
 
@@ -194,11 +196,12 @@ void encode_imu(CdrWriter& w, const Imu& imu) {
   w.write_f64_array(imu.linear_acceleration_covariance);
 }
 
-void encode_joint_state(CdrWriter& w, uint64_t stamp_ns, std::string_view frame_id,
-                        std::span<const std::string> names, std::span<const double> position,
-                        std::span<const double> velocity, std::span<const double> effort) {
+void encode_joint_state(CdrWriter& w, uint64_t stamp_ns, std::string_view frame_id, std::span<const std::string> names,
+                        std::span<const double> position, std::span<const double> velocity,
+                        std::span<const double> effort) {
   for (size_t n : {position.size(), velocity.size(), effort.size()})
-    if (n != 0 && n != names.size()) throw std::invalid_argument("JointState: a value array's size differs from the names'");
+    if (n != 0 && n != names.size())
+      throw std::invalid_argument("JointState: a value array's size differs from the names'");
   w.begin();
   write_header(w, stamp_ns, frame_id);
   w.write_count(names.size());

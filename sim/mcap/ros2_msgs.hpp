@@ -90,9 +90,9 @@ void encode_joy(CdrWriter& w, uint64_t stamp_ns, std::string_view frame_id, std:
                 std::span<const int32_t> buttons);  // sensor_msgs/msg/Joy
 void encode_imu(CdrWriter& w, const Imu& imu);      // sensor_msgs/msg/Imu
 /// sensor_msgs/msg/JointState; position, velocity and effort each empty or one per name.
-void encode_joint_state(CdrWriter& w, uint64_t stamp_ns, std::string_view frame_id,
-                        std::span<const std::string> names, std::span<const double> position,
-                        std::span<const double> velocity, std::span<const double> effort);
+void encode_joint_state(CdrWriter& w, uint64_t stamp_ns, std::string_view frame_id, std::span<const std::string> names,
+                        std::span<const double> position, std::span<const double> velocity,
+                        std::span<const double> effort);
 void encode_tf_message(CdrWriter& w, std::span<const TransformStamped> transforms);  // tf2_msgs/msg/TFMessage
 /// std_msgs/msg/Float32MultiArray with one dimension named `label` (size = stride = data size).
 void encode_float32_multi_array(CdrWriter& w, std::span<const float> data, std::string_view label);

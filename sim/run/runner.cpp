@@ -13,6 +13,7 @@
 
 #include "sim/model/sha256.hpp"
 #include "sim/run/expectations.hpp"
+#include "sim/run/mcap_recording.hpp"
 #include "sim/run/output_file.hpp"
 #include "sim/run/stance_slip.hpp"
 #include "sim/run/summary.hpp"
@@ -91,6 +92,18 @@ RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOpt
     throw RunError(e.what());
   }
 
+  // The MCAP recording: an earlier file at its path goes first; a bad path fails here.
+  std::unique_ptr<McapRecording> mcap;
+  if (!options.mcap_path.empty()) {
+    if (fs::symlink_status(options.mcap_path, ec).type() == fs::file_type::regular) fs::remove(options.mcap_path, ec);
+    try {
+      mcap = std::make_unique<McapRecording>(sim, options.mcap_path, options.mcap_compression, s.model_path);
+    } catch (const std::exception& e) {
+      throw RunError(e.what());
+    }
+    res.mcap_path = options.mcap_path;
+  }
+
   // The loop: simulated time only; the wall clock is only measured.
   StanceSlip slip(model.spec);
   ExpectationTracker expectations(s, sim);
@@ -108,11 +121,18 @@ RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOpt
   };
   const auto t0 = std::chrono::steady_clock::now();
   const auto stop_requested = [&] { return options.stop_signal != nullptr && *options.stop_signal != 0; };
-  // A failed telemetry write (a full disk, an I/O error) ends the run there: bad output.
+  // A failed telemetry or MCAP write (a full disk, an I/O error) ends the run there: bad output.
+  const auto stopped_at = [&] {
+    char at[96];
+    std::snprintf(at, sizeof at, "; the run stopped at t = %.3f s (step %lld)", sim.world().time_s(),
+                  static_cast<long long>(sim.world().steps()));
+    return std::string(at);
+  };
   try {
     // The initial state is checked too: the reference of the first step's energy balance.
     if (!divergence.check(sim)) res.status = RunStatus::kDiverged;
     layout.write(sim, csv);
+    if (mcap) mcap->start(sim, expectations);
     if (res.status != RunStatus::kDiverged) observe(0);
     // A stop (divergence or signal) ends the run after its step; the telemetry ends with that
     // step's row, whether or not it is a sample time.
@@ -131,16 +151,21 @@ RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOpt
       slip.update(sim.robot(), s.timestep_s);
       protections.update(sim);
       expectations.update(sim, slip);
-      if (k % steps_per_sample == 0 || res.status != RunStatus::kCompleted) layout.write(sim, csv);
+      const bool row = k % steps_per_sample == 0 || res.status != RunStatus::kCompleted;
+      if (row) layout.write(sim, csv);
+      if (mcap) {
+        mcap->after_step(sim, row, protections, expectations);
+        // As the telemetry: what is recorded reaches the file at a steady pace.
+        if (row && csv.rows() % 256 == 0) mcap->flush();
+      }
       if (res.status != RunStatus::kDiverged) observe(k);  // a renderer gets no NaN state
       if (options.progress && k % options.progress_steps == 0) options.progress(k, total_steps, sim.world().time_s());
     }
     csv.commit();
   } catch (const OutputError& e) {
-    char at[96];
-    std::snprintf(at, sizeof at, "; the run stopped at t = %.3f s (step %lld)", sim.world().time_s(),
-                  static_cast<long long>(sim.world().steps()));
-    throw RunError(e.what() + std::string(at));
+    throw RunError(e.what() + stopped_at());
+  } catch (const mcap::McapError& e) {
+    throw RunError(e.what() + stopped_at());
   }
   res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   res.steps = sim.world().steps();
@@ -175,6 +200,15 @@ RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOpt
       e.reason = res.stop_reason;
     }
     res.passed = false;
+  }
+  // The MCAP file ends with the final verdicts.
+  if (mcap) {
+    try {
+      mcap->finish(static_cast<uint64_t>(res.steps) * sim.rates().dt_us * 1000, res.expectations);
+    } catch (const std::exception& e) {
+      throw RunError(e.what());
+    }
+    res.mcap_messages = mcap->messages();
   }
   if (const HyperdogTwin* twin = sim.twin()) {
     // Energy, and the runtime a full battery gives at this run's mean current.

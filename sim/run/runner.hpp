@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/mcap/mcap_writer.hpp"
 #include "sim/model/loaded_model.hpp"
 #include "sim/physics/world.hpp"
 #include "sim/run/divergence.hpp"
@@ -61,6 +62,10 @@ struct RunOptions {
   /// Called every progress_steps steps (and not at all when empty), e.g. for a progress line.
   std::function<void(int64_t steps_done, int64_t total_steps, double sim_time_s)> progress;
   int64_t progress_steps = 100;
+  /// Records the run as an MCAP file of ROS 2 messages here (sim/run/mcap_recording.hpp):
+  /// PATH.partial while it runs, renamed at the end; empty: none.
+  std::string mcap_path;
+  mcap::Compression mcap_compression = mcap::Compression::kZstd;
 };
 
 /// How a run ended: every step done, stopped at a diverged step, or stopped by a signal.
@@ -77,6 +82,8 @@ struct RunResult {
   std::string summary_path;
   std::string telemetry_path;
   size_t telemetry_rows = 0;
+  std::string mcap_path;  // the MCAP file written; empty: none
+  uint64_t mcap_messages = 0;
   std::vector<RandomDraw> randomized;  // the scenario's `randomize:` draws for this seed (sim/run/randomize.hpp)
   // Motion: base displacement and the slip of ground-contact links per stance phase.
   Eigen::Vector3d displacement_m = Eigen::Vector3d::Zero();

@@ -73,13 +73,19 @@ TEST(Ros2Msgs, ImuSchemaAsRos2BagWritesIt) {
 }
 
 TEST(Ros2Msgs, TfDependenciesOncePerType) {
-  // TransformStamped -> Header -> Time, Transform -> Vector3, Quaternion: five sections.
+  // TFMessage, then TransformStamped -> Header -> Time, Transform -> Vector3, Quaternion.
   const std::string s = MessageDefinitions().schema("tf2_msgs/msg/TFMessage");
-  EXPECT_EQ(sections("tf2_msgs/msg/TFMessage", s).size(), 6u);
+  std::vector<std::string> names;
+  for (const auto& [name, text] : sections("tf2_msgs/msg/TFMessage", s)) names.push_back(name);
+  EXPECT_EQ(names, (std::vector<std::string>{"tf2_msgs/msg/TFMessage", "geometry_msgs/msg/TransformStamped",
+                                             "std_msgs/msg/Header", "builtin_interfaces/msg/Time",
+                                             "geometry_msgs/msg/Transform", "geometry_msgs/msg/Vector3",
+                                             "geometry_msgs/msg/Quaternion"}));
 }
 
 TEST(Ros2Msgs, FieldTypes) {
-  EXPECT_EQ(field_types("# c\n  std_msgs/Header header # x\nfloat64[9] a\nPoint[] p\nstring<=5 s\nuint8 K=3\n", "geometry_msgs"),
+  EXPECT_EQ(field_types("# c\n  std_msgs/Header header # x\nfloat64[9] a\nPoint[] p\nstring<=5 s\nuint8 K=3\n",
+                        "geometry_msgs"),
             (std::vector<std::string>{"std_msgs/msg/Header", "geometry_msgs/msg/Point"}));
 }
 
