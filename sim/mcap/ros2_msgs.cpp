@@ -13,28 +13,28 @@ namespace {
 const std::map<std::string, std::string>& standard_definitions() {
   static const std::map<std::string, std::string> defs = {
       {"builtin_interfaces/msg/Time", "int32 sec\nuint32 nanosec\n"},
-      {"std_msgs/msg/Header", "builtin_interfaces/Time stamp\nstring frame_id\n"},
+      {"std_msgs/msg/Header", "builtin_interfaces/msg/Time stamp\nstring frame_id\n"},
       {"std_msgs/msg/String", "string data\n"},
       {"std_msgs/msg/MultiArrayDimension", "string label\nuint32 size\nuint32 stride\n"},
-      {"std_msgs/msg/MultiArrayLayout", "std_msgs/MultiArrayDimension[] dim\nuint32 data_offset\n"},
-      {"std_msgs/msg/Float32MultiArray", "std_msgs/MultiArrayLayout layout\nfloat32[] data\n"},
+      {"std_msgs/msg/MultiArrayLayout", "std_msgs/msg/MultiArrayDimension[] dim\nuint32 data_offset\n"},
+      {"std_msgs/msg/Float32MultiArray", "std_msgs/msg/MultiArrayLayout layout\nfloat32[] data\n"},
       {"geometry_msgs/msg/Vector3", "float64 x\nfloat64 y\nfloat64 z\n"},
       {"geometry_msgs/msg/Point", "float64 x\nfloat64 y\nfloat64 z\n"},
       {"geometry_msgs/msg/Point32", "float32 x\nfloat32 y\nfloat32 z\n"},
       {"geometry_msgs/msg/Quaternion", "float64 x 0\nfloat64 y 0\nfloat64 z 0\nfloat64 w 1\n"},
-      {"geometry_msgs/msg/Pose", "geometry_msgs/Point position\ngeometry_msgs/Quaternion orientation\n"},
-      {"geometry_msgs/msg/Transform", "geometry_msgs/Vector3 translation\ngeometry_msgs/Quaternion rotation\n"},
+      {"geometry_msgs/msg/Pose", "geometry_msgs/msg/Point position\ngeometry_msgs/msg/Quaternion orientation\n"},
+      {"geometry_msgs/msg/Transform", "geometry_msgs/msg/Vector3 translation\ngeometry_msgs/msg/Quaternion rotation\n"},
       {"geometry_msgs/msg/TransformStamped",
-       "std_msgs/Header header\nstring child_frame_id\ngeometry_msgs/Transform transform\n"},
-      {"tf2_msgs/msg/TFMessage", "geometry_msgs/TransformStamped[] transforms\n"},
-      {"sensor_msgs/msg/Joy", "std_msgs/Header header\nfloat32[] axes\nint32[] buttons\n"},
+       "std_msgs/msg/Header header\nstring child_frame_id\ngeometry_msgs/msg/Transform transform\n"},
+      {"tf2_msgs/msg/TFMessage", "geometry_msgs/msg/TransformStamped[] transforms\n"},
+      {"sensor_msgs/msg/Joy", "std_msgs/msg/Header header\nfloat32[] axes\nint32[] buttons\n"},
       {"sensor_msgs/msg/Imu",
-       "std_msgs/Header header\n"
-       "geometry_msgs/Quaternion orientation\nfloat64[9] orientation_covariance\n"
-       "geometry_msgs/Vector3 angular_velocity\nfloat64[9] angular_velocity_covariance\n"
-       "geometry_msgs/Vector3 linear_acceleration\nfloat64[9] linear_acceleration_covariance\n"},
+       "std_msgs/msg/Header header\n"
+       "geometry_msgs/msg/Quaternion orientation\nfloat64[9] orientation_covariance\n"
+       "geometry_msgs/msg/Vector3 angular_velocity\nfloat64[9] angular_velocity_covariance\n"
+       "geometry_msgs/msg/Vector3 linear_acceleration\nfloat64[9] linear_acceleration_covariance\n"},
       {"sensor_msgs/msg/JointState",
-       "std_msgs/Header header\nstring[] name\nfloat64[] position\nfloat64[] velocity\nfloat64[] effort\n"},
+       "std_msgs/msg/Header header\nstring[] name\nfloat64[] position\nfloat64[] velocity\nfloat64[] effort\n"},
   };
   return defs;
 }

@@ -24,17 +24,17 @@ constexpr char kJoyCtrlCmds[] =
     "uint8 gait_type\n"
     "# pose.position: slant x, slant y [m], body height above the paws [m];\n"
     "# pose.orientation: x roll, y pitch, z yaw [rad], w unused (0)\n"
-    "geometry_msgs/Pose pose\n"
+    "geometry_msgs/msg/Pose pose\n"
     "# x, y: step length per stride [m]; z: swing height [m]\n"
-    "geometry_msgs/Vector3 gait_step\n";
+    "geometry_msgs/msg/Vector3 gait_step\n";
 constexpr char kGeometry[] =
     "# paw targets in the body frame [m], per leg\n"
-    "geometry_msgs/Point32 fr\n"
-    "geometry_msgs/Point32 fl\n"
-    "geometry_msgs/Point32 br\n"
-    "geometry_msgs/Point32 bl\n"
+    "geometry_msgs/msg/Point32 fr\n"
+    "geometry_msgs/msg/Point32 fl\n"
+    "geometry_msgs/msg/Point32 br\n"
+    "geometry_msgs/msg/Point32 bl\n"
     "# body attitude over the paws: x roll, y pitch, z yaw [rad], w unused (0)\n"
-    "geometry_msgs/Quaternion euler_ang\n";
+    "geometry_msgs/msg/Quaternion euler_ang\n";
 constexpr char kExpectationVerdict[] =
     "string name\n"
     "string kind\n"
@@ -46,12 +46,12 @@ constexpr char kExpectationVerdict[] =
     "string unit\n"
     "string reason\n";
 constexpr char kExpectationVerdicts[] =
-    "std_msgs/Header header\n"
+    "std_msgs/msg/Header header\n"
     "# true: the run's results\n"
     "bool final\n"
-    "hyperdog_msgs/ExpectationVerdict[] expectations\n";
+    "hyperdog_msgs/msg/ExpectationVerdict[] expectations\n";
 constexpr char kProtectionEvent[] =
-    "std_msgs/Header header\n"
+    "std_msgs/msg/Header header\n"
     "# current_latch, watchdog_reset, rejected_command, link_hold, link_lost, fallen, failsafe_cleared\n"
     "string kind\n"
     "# current_latch: the servo channel's joint and number; else empty and -1\n"

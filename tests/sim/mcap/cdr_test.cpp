@@ -99,11 +99,7 @@ TEST(Cdr, Float32MultiArrayOneDimension) {
 
 TEST(Cdr, TfMessageAlignsTheTransformAfterTheFrameNames) {
   CdrWriter w;
-  TransformStamped t;
-  t.stamp_ns = 2'000'000'001;
-  t.frame_id = "w";
-  t.child_frame_id = "b";
-  t.transform.translation = {1.0, 0.0, 0.0};
+  const TransformStamped t{2'000'000'001, std::string(1, 'w'), std::string(1, 'b'), {{1.0, 0.0, 0.0}, {}}};
   encode_tf_message(w, std::span<const TransformStamped>(&t, 1));
   std::vector<uint8_t> expected = {0, 1, 0, 0,                             //
                                    1, 0, 0, 0,                             // 1 transform

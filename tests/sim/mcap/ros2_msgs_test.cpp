@@ -61,10 +61,10 @@ TEST(Ros2Msgs, EveryHyperdogSchemaIsWellFormed) {
 TEST(Ros2Msgs, ImuSchemaAsRos2BagWritesIt) {
   const std::string sep = "\n" + kSeparator + "\n";
   const std::string expected =
-      "std_msgs/Header header\n"
-      "geometry_msgs/Quaternion orientation\nfloat64[9] orientation_covariance\n"
-      "geometry_msgs/Vector3 angular_velocity\nfloat64[9] angular_velocity_covariance\n"
-      "geometry_msgs/Vector3 linear_acceleration\nfloat64[9] linear_acceleration_covariance\n" +
+      "std_msgs/msg/Header header\n"
+      "geometry_msgs/msg/Quaternion orientation\nfloat64[9] orientation_covariance\n"
+      "geometry_msgs/msg/Vector3 angular_velocity\nfloat64[9] angular_velocity_covariance\n"
+      "geometry_msgs/msg/Vector3 linear_acceleration\nfloat64[9] linear_acceleration_covariance\n" +
       kSeparator + "\nMSG: std_msgs/msg/Header\nbuiltin_interfaces/Time stamp\nstring frame_id\n" + kSeparator +
       "\nMSG: builtin_interfaces/msg/Time\nint32 sec\nuint32 nanosec\n" + kSeparator +
       "\nMSG: geometry_msgs/msg/Quaternion\nfloat64 x 0\nfloat64 y 0\nfloat64 z 0\nfloat64 w 1\n" + kSeparator +
@@ -91,7 +91,7 @@ TEST(Ros2Msgs, FieldTypes) {
 
 TEST(Ros2Msgs, UnknownAndDuplicateTypesAreNamed) {
   MessageDefinitions defs;
-  defs.add("my_msgs/msg/A", "my_msgs/B b\n");
+  defs.add("my_msgs/msg/A", "my_msgs/msg/B b\n");
   try {
     defs.schema("my_msgs/msg/A");
     FAIL() << "no error";
@@ -99,7 +99,7 @@ TEST(Ros2Msgs, UnknownAndDuplicateTypesAreNamed) {
     EXPECT_NE(std::string(e.what()).find("'my_msgs/msg/B' (used by 'my_msgs/msg/A')"), std::string::npos) << e.what();
   }
   EXPECT_THROW(defs.add("my_msgs/msg/A", "int32 x\n"), std::invalid_argument);
-  EXPECT_THROW(defs.add("my_msgs/A", "int32 x\n"), std::invalid_argument);
+  EXPECT_THROW(defs.add("my_msgs/msg/A", "int32 x\n"), std::invalid_argument);
   EXPECT_THROW(defs.definition("nope/msg/X"), std::invalid_argument);
 }
 

@@ -2,7 +2,7 @@
 // and @foxglove/rosmsg2-serialization by the file's own schemas), with the same run's
 // telemetry.csv and summary.json: message counts, log times and values.
 //   node mcap_vs_csv.mjs MESSAGES.json RUN_DIR MODEL_FILE
-// MESSAGES.json: the reader's decoded messages. Exit 0 when everything matches, 1 with one line
+// MESSAGES.json: what `node tools/mcap-reader/mcap_dump.mjs FILE` printed. Exit 0 when everything matches, 1 with one line
 // per mismatch (the first 20) otherwise.
 import { readFileSync } from "node:fs";
 import { join } from "node:path";
@@ -165,7 +165,7 @@ function angleDiff(a, b) {
 
 function loadMessages(path) {
   // The reader's output, normalized to { topic, logTime (BigInt ns), message }.
+  // mcap_dump.mjs prints NaN as "NaN" and 64-bit integers exactly (log times stay below 2^53).
   const raw = JSON.parse(readFileSync(path, "utf8"));
-  const list = Array.isArray(raw) ? raw : raw.messages;
-  return list.map((m) => ({ topic: m.topic, logTime: BigInt(m.logTime ?? m.log_time), message: m.message }));
+  return raw.messages.map((m) => ({ topic: m.topic, logTime: BigInt(m.log_time), message: m.data }));
 }
