@@ -2,7 +2,7 @@
 # optional zstd, indexes, summary), the CDR serializer and the standard ROS 2 message
 # definitions and encoders. Generic and below everything: may depend on the standard library
 # and zstd only.
-pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET GLOBAL libzstd)  # GLOBAL: its tests read zstd too
 add_library(hyperdog_mcap STATIC
   crc32.cpp
   mcap_writer.cpp
