@@ -58,14 +58,14 @@ TEST(Ros2Msgs, EveryHyperdogSchemaIsWellFormed) {
   for (const std::string& type : defs.names()) expect_well_formed(defs, type);
 }
 
-TEST(Ros2Msgs, ImuSchemaAsRos2BagWritesIt) {
-  const std::string sep = "\n" + kSeparator + "\n";
+TEST(Ros2Msgs, ImuSchemaDependenciesDepthFirst) {
+  // Header, then what Header uses (Time), then Quaternion and Vector3 in order of first use.
   const std::string expected =
       "std_msgs/msg/Header header\n"
       "geometry_msgs/msg/Quaternion orientation\nfloat64[9] orientation_covariance\n"
       "geometry_msgs/msg/Vector3 angular_velocity\nfloat64[9] angular_velocity_covariance\n"
       "geometry_msgs/msg/Vector3 linear_acceleration\nfloat64[9] linear_acceleration_covariance\n" +
-      kSeparator + "\nMSG: std_msgs/msg/Header\nbuiltin_interfaces/Time stamp\nstring frame_id\n" + kSeparator +
+      kSeparator + "\nMSG: std_msgs/msg/Header\nbuiltin_interfaces/msg/Time stamp\nstring frame_id\n" + kSeparator +
       "\nMSG: builtin_interfaces/msg/Time\nint32 sec\nuint32 nanosec\n" + kSeparator +
       "\nMSG: geometry_msgs/msg/Quaternion\nfloat64 x 0\nfloat64 y 0\nfloat64 z 0\nfloat64 w 1\n" + kSeparator +
       "\nMSG: geometry_msgs/msg/Vector3\nfloat64 x\nfloat64 y\nfloat64 z\n";
