@@ -84,6 +84,8 @@ if(TARGET hyperdog_test_alloc)
   hyperdog_sim_test(scenario_sim_alloc_test run/scenario_sim_alloc_test.cpp)
   target_link_libraries(disturbance_alloc_test PRIVATE hyperdog_test_alloc)
   target_link_libraries(scenario_sim_alloc_test PRIVATE hyperdog_test_alloc)
+  hyperdog_sim_test(mcap_recording_alloc_test run/mcap_recording_alloc_test.cpp)
+  target_link_libraries(mcap_recording_alloc_test PRIVATE hyperdog_test_alloc)
 endif()
 
 # The model's visuals through sim/app's adapter, and the HyperDog rendered (labels sim, render).
