@@ -35,8 +35,8 @@ TEST(McapRecordingAlloc, StepsBetweenTelemetryRowsAllocateNothing) {
     expectations.update(sim, slip);
     rec.after_step(sim, row, events, expectations);
   };
-  // Five simulated seconds with every topic (the writer has closed chunks), then the trot's steps without rows,
-  // guarded.
+  // Five simulated seconds with every topic (the writer has closed chunks, its buffers are at
+  // their size), then the trot's steps without rows, guarded (no chunk closes in them).
   for (int64_t k = 1; k <= 5000; ++k) step(k % 10 == 0);
   {
     hyperdog::test::LimitMalloc guard;
