@@ -26,7 +26,7 @@ gtest_discover_tests(sim_mcap_cdr_test TEST_PREFIX "mcap." DISCOVERY_TIMEOUT 30 
 # End to end (mcap_test.sh): `hyperdog run/suite --mcap` read by the independent reader
 # (tools/mcap-reader/mcap_dump.mjs) and compared with the same run's telemetry.csv and
 # summary.json (mcap_vs_csv.mjs).
-foreach(case run mismatch suite bad_path killed)
+foreach(case run mismatch suite bad_path killed interrupted)
   add_test(NAME mcap.end_to_end.${case}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mcap_test.sh ${case} $<TARGET_FILE:hyperdog> ${HYPERDOG_NODE}
                    ${PROJECT_SOURCE_DIR}/tools/mcap-reader/mcap_dump.mjs ${HYPERDOG_SCENARIO_DIR}

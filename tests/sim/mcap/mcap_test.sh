@@ -5,7 +5,8 @@
 #   mcap_test.sh CASE HYPERDOG NODE READER SCENARIO_DIR MODEL WORK_DIR
 # CASE: run (none and zstd, each compared with the run's CSV), mismatch (the comparison fails
 # against another seed's CSV and a CSV with one value off), suite (--mcap, a seed sweep),
-# bad_path (exit 2 naming the path), killed (a SIGKILLed run's .partial read up to its last chunk).
+# bad_path (exit 2 naming the path), killed (a SIGKILLed run's .partial read up to its last chunk),
+# interrupted (a SIGTERMed run's file closed).
 set -euo pipefail
 case_=$1 hyperdog=$2 node=$3 reader=$4 scenarios=$5 model=$6 work=$7
 here=$(cd "$(dirname "$0")" && pwd)
@@ -91,6 +92,25 @@ case $case_ in
       const js=l.filter(x=>x.topic==="/joint_states").length;
       if (js<10) { console.log("FAIL: "+js+" joint states recovered"); process.exit(1); }
       console.log("recovered "+l.length+" messages, "+js+" joint states, from the killed run");' "$work/k/messages.json"
+    ;;
+  interrupted)
+    # SIGTERM mid-run (a background job ignores SIGINT): exit 143, and the file still closed
+    # (renamed, with its summary and the final verdicts).
+    "$hyperdog" run "$scenarios/walk_forward.yaml" --out "$work/i" --mcap "$work/i/run.mcap" --quiet &
+    pid=$!
+    for _ in $(seq 1 600); do
+      test -s "$work/i/telemetry.csv.partial" && test "$(wc -l < "$work/i/telemetry.csv.partial")" -gt 300 && break
+      sleep 0.05
+    done
+    kill -TERM $pid
+    set +e
+    wait $pid
+    code=$?
+    set -e
+    test $code = 143 || { echo "FAIL: exit $code after SIGTERM"; exit 1; }
+    test -f "$work/i/run.mcap" && test ! -e "$work/i/run.mcap.partial"
+    read_mcap "$work/i/run.mcap" "$work/i/messages.json"
+    "$node" "$compare" "$work/i/messages.json" "$work/i" "$model"
     ;;
   *) echo "unknown case $case_"; exit 2 ;;
 esac

@@ -19,8 +19,10 @@ const rows = csvLines.slice(1).map((l) => l.split(",").map(Number));
 const summary = JSON.parse(readFileSync(join(runDir, "summary.json"), "utf8"));
 const rowNs = rows.map((r) => BigInt(Math.round(r[col.t_s] * 1e9)));
 
-// --- the messages, by topic, in log-time order
-const messages = loadMessages(messagesPath);
+// --- the messages, by topic, in log-time order (mcap_dump.mjs prints NaN as "NaN" and 64-bit
+// integers exactly; log times stay below 2^53)
+const dump = JSON.parse(readFileSync(messagesPath, "utf8"));
+const messages = dump.messages.map((m) => ({ topic: m.topic, logTime: BigInt(m.log_time), message: m.data }));
 const byTopic = {};
 for (const m of messages) (byTopic[m.topic] ??= []).push(m);
 const topic = (t) => byTopic[t] ?? [];
@@ -120,6 +122,16 @@ if (equalOrFail("/robot_description count", rd.length, 1)) {
   if (rd[0].message.data !== readFileSync(modelPath, "utf8")) fail("/robot_description is not the model file's text");
 }
 
+// Channels: CDR with ros2msg schemas named as their type; offered QoS as `ros2 bag` writes it,
+// /robot_description transient local (durability 1, latched), the others volatile (2).
+for (const c of dump.channels) {
+  const schema = dump.schemas.find((x) => x.id === c.schema_id);
+  if (c.message_encoding !== "cdr" || schema?.encoding !== "ros2msg") fail(`${c.topic}: not cdr with a ros2msg schema`);
+  const durability = /durability: (\d)/.exec(c.metadata.offered_qos_profiles ?? "")?.[1];
+  if (durability !== (c.topic === "/robot_description" ? "1" : "2"))
+    fail(`${c.topic}: offered_qos_profiles durability ${durability}`);
+}
+
 // /hyperdog/expectations ends with the summary's verdicts; /hyperdog/events as the summary's.
 const ex = topic("/hyperdog/expectations");
 const last = ex[ex.length - 1]?.message;
@@ -161,11 +173,4 @@ function angleDiff(a, b) {
   while (d > Math.PI) d -= 2 * Math.PI;
   while (d < -Math.PI) d += 2 * Math.PI;
   return d;
-}
-
-function loadMessages(path) {
-  // The reader's output, normalized to { topic, logTime (BigInt ns), message }.
-  // mcap_dump.mjs prints NaN as "NaN" and 64-bit integers exactly (log times stay below 2^53).
-  const raw = JSON.parse(readFileSync(path, "utf8"));
-  return raw.messages.map((m) => ({ topic: m.topic, logTime: BigInt(m.log_time), message: m.data }));
 }
