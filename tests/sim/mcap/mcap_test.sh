@@ -29,6 +29,9 @@ case $case_ in
     msgs='console.log(JSON.stringify(require(process.argv[1]).messages))'
     cmp <("$node" -e "$msgs" "$work/none/messages.json") <("$node" -e "$msgs" "$work/zstd/messages.json")
     echo "zstd $(stat -c %s "$work/zstd/run.mcap") bytes, none $(stat -c %s "$work/none/run.mcap") bytes"
+    # Recording never changes the simulation: the same telemetry without --mcap, bit for bit.
+    "$hyperdog" run "$scenario" --out "$work/plain" --quiet || true
+    cmp "$work/plain/telemetry.csv" "$work/zstd/telemetry.csv"
     ;;
   mismatch)
     "$hyperdog" run "$scenario" --out "$work/s1" --seed 1 --mcap "$work/s1/run.mcap" --quiet || true
