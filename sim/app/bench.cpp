@@ -197,7 +197,7 @@ int bench_command(const BenchArgs& args) {
       const auto steps = static_cast<int64_t>(std::llround(s.duration_s / s.timestep_s));
       for (int r = 0; r < args.repeat; ++r) {
         ScenarioSim sim(s, file);
-        StanceSlip slip(model);
+        StanceSlip slip(sim.model(), sim.feet().links);
         ExpectationTracker tracker(s, sim);
         double slip_s = 0.0, tracker_s = 0.0;
         for (int64_t k = 0; k < steps; ++k) {

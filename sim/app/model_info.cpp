@@ -1,23 +1,73 @@
 // hyperdog model-info: what a model file contains.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 
 #include "sim/app/commands.hpp"
+#include "sim/model/feet.hpp"
+#include "sim/model/loaded_model.hpp"
 #include "sim/model/model_error.hpp"
-#include "sim/model/urdf_model.hpp"
 
 namespace hyperdog::sim {
 
+namespace {
+
+const char* shape_name(ShapeType t) {
+  switch (t) {
+    case ShapeType::kBox:
+      return "box";
+    case ShapeType::kCylinder:
+      return "cylinder";
+    case ShapeType::kSphere:
+      return "sphere";
+    case ShapeType::kMesh:
+      return "mesh";
+  }
+  return "?";
+}
+
+// "sphere r 0.018 m", "box, cylinder".
+std::string collision_text(const LinkSpec& l) {
+  std::string out;
+  for (const ShapeSpec& c : l.collisions) {
+    out += out.empty() ? "" : ", ";
+    out += shape_name(c.type);
+    if (c.type == ShapeType::kSphere) {
+      char r[32];
+      std::snprintf(r, sizeof r, " r %.4g m", c.radius_m);
+      out += r;
+    }
+  }
+  return out;
+}
+
+// The feet the default rule picks (a scenario may name others) and the end links it left out.
+void print_feet(const ModelSpec& m, const Feet& feet) {
+  std::printf("\nfeet (%zu, rule \"%s\": %s; a scenario's model: feet: names others)\n", feet.links.size(),
+              to_string(feet.rule), describe(feet.rule));
+  for (int l : feet.links) std::printf("  %-22s %s\n", m.links[l].name.c_str(), collision_text(m.links[l]).c_str());
+  std::string others;
+  for (int l : collision_end_links(m))
+    if (std::find(feet.links.begin(), feet.links.end(), l) == feet.links.end())
+      others += (others.empty() ? "" : ", ") + m.links[l].name + " (" + collision_text(m.links[l]) + ")";
+  if (!others.empty()) std::printf("  not feet: end links %s\n", others.c_str());
+}
+
+}  // namespace
+
 int model_info_command(const std::string& path) {
-  ModelSpec m;
+  LoadedModel file;
+  Feet feet;
   try {
-    m = load_urdf(path);
+    file = load_model(path);
+    feet = default_feet(file.spec, file.twin ? &*file.twin : nullptr);
   } catch (const ModelError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitBadInput;
   }
+  const ModelSpec& m = file.spec;
   constexpr double kRadToDeg = 180.0 / std::numbers::pi;
   std::printf("model %s (%s)\n\n", m.name.c_str(), m.path.c_str());
 
@@ -49,6 +99,7 @@ int model_info_command(const std::string& path) {
   for (int j : m.links[0].child_joints)
     std::printf("  subtree %-20s %.4f kg\n", m.links[m.joints[j].child_link].name.c_str(),
                 m.subtree_mass_kg(m.joints[j].child_link));
+  print_feet(m, feet);
   return kExitOk;
 }
 

@@ -15,8 +15,8 @@ add_library(hyperdog_urdf STATIC urdf_model.cpp mesh.cpp)
 target_include_directories(hyperdog_urdf PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hyperdog_urdf PUBLIC Eigen3::Eigen PRIVATE PkgConfig::URDFDOM tinyxml2::tinyxml2 assimp::assimp)
 
-# The model file read once: ModelSpec + TwinSpec from the same text.
-add_library(hyperdog_model STATIC loaded_model.cpp)
+# The model file read once: ModelSpec + TwinSpec from the same text; the feet rules over both.
+add_library(hyperdog_model STATIC loaded_model.cpp feet.cpp)
 target_link_libraries(hyperdog_model PUBLIC hyperdog_urdf hyperdog_twin_spec hyperdog_sha256)
 
 # SHA-256 of text and files (provenance: model file, parameter set, firmware build).

@@ -38,7 +38,8 @@ std::string Divergence::reason() const {
   return t + quantity + " = " + number(value) + u + " > " + number(limit) + u;
 }
 
-DivergenceChecker::DivergenceChecker(const ModelSpec& model, const TwinSpec* twin, const DivergenceLimits& limits)
+DivergenceChecker::DivergenceChecker(const ModelSpec& model, const TwinSpec* twin, const std::vector<int>& feet,
+                                     const DivergenceLimits& limits)
     : limits_(limits) {
   // Moving joints: their rated speed from the servo that drives them, else the URDF.
   for (size_t j = 0; j < model.joints.size(); ++j) {
@@ -57,7 +58,7 @@ DivergenceChecker::DivergenceChecker(const ModelSpec& model, const TwinSpec* twi
     joint_prismatic_.push_back(js.type == JointType::kPrismatic);
     joint_limit_.push_back(rated > 0.0 ? limits_.joint_speed_factor * rated : limits_.max_unrated_joint_speed);
   }
-  for (int l : contact_links(model)) {
+  for (int l : feet) {
     links_.push_back(l);
     link_names_.push_back(model.links[static_cast<size_t>(l)].name);
   }

@@ -24,7 +24,7 @@ class ScenarioSim;
 /// gives (a 1e9 N push: 1,700 m/s). Measured figures: sim/README.md, "Divergence".
 struct DivergenceLimits {
   double max_base_speed_mps = 50.0;             // base origin, world frame (a 127 m free fall)
-  double max_link_speed_mps = 50.0;             // each contact (leaf) link's origin, world frame
+  double max_link_speed_mps = 50.0;             // each foot's origin, world frame
   double max_base_angular_speed_radps = 200.0;  // base angular speed (Bullet clamps at 1000)
   /// A joint's speed limit is this factor times its rated speed: the no-load speed of its
   /// servo (the model's <twin> servo type), else the URDF <limit velocity>.
@@ -84,10 +84,11 @@ struct Divergence {
 
 class DivergenceChecker {
  public:
-  /// Checks the moving joints, the contact links and the bodies (each moving link with its
-  /// fixed-joint children) of `model`; the joints' rated speeds and the paws' travel come from
-  /// `twin` (may be null) and the URDF.
-  DivergenceChecker(const ModelSpec& model, const TwinSpec* twin, const DivergenceLimits& limits = {});
+  /// Checks the moving joints, the feet (ModelSpec link indices: ScenarioSim::feet().links) and
+  /// the bodies (each moving link with its fixed-joint children) of `model`; the joints' rated
+  /// speeds and the paws' travel come from `twin` (may be null) and the URDF.
+  DivergenceChecker(const ModelSpec& model, const TwinSpec* twin, const std::vector<int>& feet,
+                    const DivergenceLimits& limits = {});
 
   /// A sample with every vector sized for this checker.
   DivergenceSample make_sample() const;
@@ -118,7 +119,7 @@ class DivergenceChecker {
   /// The penetration limit [m] of every body.
   double penetration_limit_m() const { return penetration_limit_; }
   const std::vector<int>& joints() const { return joints_; }  // ModelSpec joint indices
-  const std::vector<int>& links() const { return links_; }    // ModelSpec link indices
+  const std::vector<int>& links() const { return links_; }    // the feet, ModelSpec link indices
   /// The bodies by their moving link (the root link first), ModelSpec link indices.
   const std::vector<int>& bodies() const { return bodies_; }
 

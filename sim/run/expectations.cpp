@@ -17,7 +17,7 @@ struct ExpectationTracker::Impl {
   RunSetup run;  // the monitors keep a reference: Impl is never moved
   ObservationNeeds needs;
   std::vector<std::unique_ptr<ExpectationMonitor>> monitors;  // scenario file order
-  std::vector<int> feet;                                      // contact links (StanceSlip's order)
+  std::vector<int> feet;                                      // ScenarioSim::feet() (StanceSlip's order)
   std::vector<int> pd_joints;  // PD models: the revolute joints the PD drives (against ScenarioSim::hold())
   // The Observation's buffers, sized at construction.
   std::vector<double> foot_force_z_N, tracking_error_deg, slip_speed_mps, link_height_m;
@@ -42,7 +42,7 @@ ExpectationTracker::ExpectationTracker(const Scenario& s, const ScenarioSim& sim
   run.controller = sim.controller_output() != nullptr;
   run.model_name = model.name;
   for (const auto& link : model.links) run.links.push_back(link.name);
-  m.feet = contact_links(model);
+  m.feet = sim.feet().links;
   for (int l : m.feet) run.feet.push_back(model.links[l].name);
   if (twin) {
     for (int c = 0; c < kNumServos; ++c)

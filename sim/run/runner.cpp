@@ -92,10 +92,10 @@ RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOpt
   }
 
   // The loop: simulated time only; the wall clock is only measured.
-  StanceSlip slip(model.spec);
+  StanceSlip slip(sim.model(), sim.feet().links);
   ExpectationTracker expectations(s, sim);
   ProtectionEvents protections(sim);
-  DivergenceChecker divergence(sim.model(), model.twin ? &*model.twin : nullptr, options.divergence);
+  DivergenceChecker divergence(sim.model(), model.twin ? &*model.twin : nullptr, sim.feet().links, options.divergence);
   const Eigen::Vector3d start = sim.robot().base_pose().translation();
   // The observer (video) must never cost the run its outputs.
   auto observe = [&](int64_t steps_done) {

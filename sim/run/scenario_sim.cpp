@@ -32,10 +32,10 @@ bool moving(const JointSpec& j) {
   return j.type != JointType::kFixed;
 }
 
-// Lowest point of the ground-contact geometry at joint positions q, in the root link frame.
-double lowest_contact_z(const ModelSpec& m, const std::vector<double>& q) {
+// Lowest point of the feet's collision geometry at joint positions q, in the root link frame.
+double lowest_contact_z(const ModelSpec& m, const std::vector<int>& feet, const std::vector<double>& q) {
   double lowest = 0.0;
-  for (int l : contact_links(m))
+  for (int l : feet)
     for (const ShapeSpec& c : m.links[l].collisions) {
       const double r = c.type == ShapeType::kSphere ? c.radius_m : 0.0;
       lowest = std::min(lowest, (m.link_pose_in_root(l, &q) * c.origin).translation().z() - r);
@@ -162,11 +162,21 @@ std::vector<double> resolve_joint_values(const ModelSpec& model, const std::vect
   return out;
 }
 
-std::vector<int> contact_links(const ModelSpec& model) {
-  std::vector<int> out;
-  for (size_t l = 0; l < model.links.size(); ++l)
-    if (model.links[l].child_joints.empty() && !model.links[l].collisions.empty()) out.push_back(static_cast<int>(l));
-  return out;
+Feet resolve_feet(const Scenario& s, const ModelSpec& model, const TwinSpec* twin) {
+  if (s.feet.empty()) return default_feet(model, twin);
+  Feet f;
+  f.rule = FeetRule::kNamed;
+  for (const FootName& name : s.feet) {
+    const std::string problem = foot_problem(model, name.link);
+    if (!problem.empty()) {
+      std::string ends;
+      for (int l : collision_end_links(model)) ends += (ends.empty() ? "" : ", ") + model.links[l].name;
+      fail_at(s, name.line, "model.feet",
+              "link '" + name.link + "' " + problem + " (the model's end links with collision geometry: " + ends + ")");
+    }
+    f.links.push_back(model.find_link(name.link));
+  }
+  return f;
 }
 
 void JointHold::apply(Robot& robot, std::vector<double>& torque) const {
@@ -198,6 +208,7 @@ ScenarioSim::ScenarioSim(const Scenario& given, const LoadedModel& file, const E
   std::vector<double> q0 = set_up_controller(file, model, wp, external);
   q0 = resolve_joint_values(model, s.initial_joints, q0, s.path);
   check_initial_joints(model);
+  feet_ = resolve_feet(s, model, file.twin ? &*file.twin : nullptr);
   place_robot(model, q0);
   set_hold(model, q0);
   attach_models(external != nullptr);
@@ -353,7 +364,7 @@ std::vector<double> ScenarioSim::set_up_controller(const LoadedModel& file, cons
 }
 
 // The robot: on the terrain at its initial joints unless a height is given (the highest
-// surface under its base and its contact links at the start pose).
+// surface under its base and its feet at the start pose).
 void ScenarioSim::place_robot(const ModelSpec& model, const std::vector<double>& q0) {
   const Scenario& s = scenario_;
   RobotOptions ro;
@@ -361,12 +372,12 @@ void ScenarioSim::place_robot(const ModelSpec& model, const std::vector<double>&
   if (!s.base_height_given) {
     const Eigen::Isometry3d start = pose_from(Eigen::Vector3d(base.x(), base.y(), 0.0), s.base_rpy_rad);
     double ground = world_->terrain_height(base.x(), base.y());
-    for (int l : contact_links(model)) {
+    for (int l : feet_.links) {
       const Eigen::Vector3d p = start * model.link_pose_in_root(l, &q0).translation();
       ground = std::max(ground, world_->terrain_height(p.x(), p.y()));
     }
     if (!std::isfinite(ground)) ground = 0.0;
-    base.z() = ground - lowest_contact_z(model, q0) + s.drop_m;
+    base.z() = ground - lowest_contact_z(model, feet_.links, q0) + s.drop_m;
   } else {
     check_above_terrain(model, q0);
   }
@@ -378,7 +389,7 @@ void ScenarioSim::place_robot(const ModelSpec& model, const std::vector<double>&
   for (size_t j = 0; j < q0.size(); ++j) robot_->set_joint_position(static_cast<int>(j), q0[j]);
 }
 
-// A given start position: the base origin and the contact links not below the terrain under them.
+// A given start position: the base origin and the feet not below the terrain under them.
 void ScenarioSim::check_above_terrain(const ModelSpec& model, const std::vector<double>& q0) const {
   const Scenario& s = scenario_;
   const std::string key = "initial.base_position_m";
@@ -391,7 +402,7 @@ void ScenarioSim::check_above_terrain(const ModelSpec& model, const std::vector<
   // Contact geometry may start at most this deep in the terrain.
   constexpr double kMaxStartDepth_m = 0.005;
   const Eigen::Isometry3d start = pose_from(base, s.base_rpy_rad);
-  for (int l : contact_links(model))
+  for (int l : feet_.links)
     for (const ShapeSpec& c : model.links[l].collisions) {
       const Eigen::Vector3d p = start * (model.link_pose_in_root(l, &q0) * c.origin).translation();
       const double low = p.z() - (c.type == ShapeType::kSphere ? c.radius_m : 0.0);

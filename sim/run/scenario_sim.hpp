@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "hyperdog/controller/controller.hpp"
+#include "sim/model/feet.hpp"
 #include "sim/model/loaded_model.hpp"
 #include "sim/physics/world.hpp"
 #include "sim/run/disturbance_player.hpp"
@@ -63,6 +64,9 @@ class ScenarioSim {
   const ModelSpec& model() const { return robot_->model(); }
   const Scenario& scenario() const { return scenario_; }
   const TickRates& rates() const { return rates_; }
+  /// The links the robot stands on (resolve_feet): the one list of feet for the telemetry,
+  /// stance slip, the expectations, the divergence checker and the placement on the terrain.
+  const Feet& feet() const { return feet_; }
 
   /// The twin's parts (servos, paws, battery, sensors); null for models without <twin>.
   const HyperdogTwin* twin() const { return twin_.get(); }
@@ -117,6 +121,7 @@ class ScenarioSim {
   std::unique_ptr<World> world_;
   Robot* robot_ = nullptr;
   TickRates rates_;
+  Feet feet_;
   JointHold hold_;
   std::unique_ptr<HyperdogTwin> twin_;
   std::optional<TwinParams> twin_params_;
@@ -144,7 +149,9 @@ int64_t steps_of(double period_s, double dt_s, const Scenario& scenario, const s
 /// telemetry (`telemetry: {allow_large: true}`).
 void check_telemetry_size(const Scenario& scenario, size_t columns, double rate_Hz);
 
-/// Links that touch the ground in telemetry: leaf links with collision geometry.
-std::vector<int> contact_links(const ModelSpec& model);
+/// The feet of a run: the scenario's `model: feet:` in its order, else the model's default rule
+/// (sim/model/feet.hpp; `twin` may be null). A named link that is not in the model or has no
+/// collision geometry is a ScenarioError naming the scenario file, the line and the key.
+Feet resolve_feet(const Scenario& scenario, const ModelSpec& model, const TwinSpec* twin);
 
 }  // namespace hyperdog::sim

@@ -1,14 +1,12 @@
-// Stance slip per ground-contact link.
+// Stance slip per foot.
 
 #include "sim/run/stance_slip.hpp"
 
 #include <algorithm>
 
-#include "sim/run/scenario_sim.hpp"
-
 namespace hyperdog::sim {
 
-StanceSlip::StanceSlip(const ModelSpec& m) : feet_(contact_links(m)) {
+StanceSlip::StanceSlip(const ModelSpec& m, const std::vector<int>& feet) : feet_(feet) {
   for (int l : feet_) {
     double r = 0.0;
     for (const ShapeSpec& c : m.links[l].collisions)

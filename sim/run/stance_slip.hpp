@@ -1,6 +1,6 @@
 #pragma once
-// Stance slip of each ground-contact link: the tangential speed of its lowest point (the
-// contact point of a sphere on the ground) integrated over each stance phase. Rolling moves
+// Stance slip of each foot: the tangential speed of its lowest point (the contact point of a
+// sphere on the ground) integrated over each stance phase. Rolling moves
 // a paw's centre but not its contact point, so only true sliding counts.
 
 #include <cstddef>
@@ -11,7 +11,7 @@
 
 namespace hyperdog::sim {
 
-/// The completed stance phases of all contact links together, as running statistics: the
+/// The completed stance phases of all feet together, as running statistics: the
 /// same size for a run of any length.
 struct SlipStats {
   size_t phases = 0;   // completed stance phases
@@ -22,7 +22,8 @@ struct SlipStats {
 
 class StanceSlip {
  public:
-  explicit StanceSlip(const ModelSpec& m);
+  /// For the feet `feet` (ModelSpec link indices: ScenarioSim::feet().links) of `m`.
+  StanceSlip(const ModelSpec& m, const std::vector<int>& feet);
 
   /// After each physics step. Allocates nothing.
   void update(const Robot& robot, double dt_s);

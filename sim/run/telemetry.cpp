@@ -50,7 +50,7 @@ TelemetryLayout::TelemetryLayout(const ScenarioSim& sim) {
     if (m.joints[j].type != JointType::kFixed) joints_.push_back(static_cast<int>(j));
   for (int j : joints_)
     for (const char* q : {"_q", "_qd", "_tau"}) columns_.push_back(m.joints[j].name + q);
-  feet_ = contact_links(m);
+  feet_ = sim.feet().links;
   for (int l : feet_)
     for (const char* f : {"_x_m", "_y_m", "_z_m", "_fx_N", "_fy_N", "_fz_N"}) columns_.push_back(m.links[l].name + f);
   if (const HyperdogTwin* twin = sim.twin()) {

@@ -47,7 +47,7 @@ class CsvWriter {
 class ScenarioSim;
 
 /// The telemetry columns of one simulation, fixed at its start: time, base pose and twist,
-/// each moving joint's q, qd and tau, each contact link's position and contact force, and
+/// each moving joint's q, qd and tau, each foot's (ScenarioSim::feet()) position and contact force, and
 /// with the twin its servos, paws and battery, with the controller its output, with an
 /// external controller its protections (fw_current_latched, fw_rejected_commands,
 /// fw_watchdog_resets).
@@ -61,7 +61,7 @@ class TelemetryLayout {
  private:
   std::vector<std::string> columns_;
   std::vector<int> joints_;  // ModelSpec indices of the moving joints
-  std::vector<int> feet_;    // ModelSpec indices of the contact links
+  std::vector<int> feet_;    // ModelSpec indices of the feet
 };
 
 }  // namespace hyperdog::sim

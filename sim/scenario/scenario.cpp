@@ -41,6 +41,24 @@ void read_joint_values(YamlMap& parent, const std::string& key, bool angular, st
   m.finish();
 }
 
+// `feet: [FR_foot, FL_foot, ...]`: link names, at least one, each once. Whether they are links
+// with collision geometry is checked against the model when the run is built.
+void read_feet(YamlMap& m, std::vector<FootName>& out) {
+  const YAML::Node list = m.take("feet");
+  if (!list.IsSequence() || list.size() == 0)
+    m.fail(list, "feet", "must be a list of one or more link names, e.g. [FR_foot, FL_foot, RR_foot, RL_foot]");
+  for (size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node n = list[i];
+    const std::string key = "feet[" + std::to_string(i) + "]";
+    if (!n.IsScalar() || n.Scalar().empty()) m.fail(n, key, "must be a link name");
+    const int line = n.Mark().line + 1;
+    for (const FootName& f : out)
+      if (f.link == n.Scalar())
+        m.fail(n, key, "link '" + f.link + "' is named twice (first at line " + std::to_string(f.line) + ")");
+    out.push_back({n.Scalar(), line});
+  }
+}
+
 // A button or axis given by name or raw index.
 int input_index(YamlMap& m, const YAML::Node& n, const std::string& key, bool axis) {
   const int count = axis ? kGamepadAxes : kGamepadButtons;
@@ -205,7 +223,7 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path, const 
     std::string model;
     if (top.has("model") && top.take("model").IsMap()) {
       YamlMap mm = top.map("model");
-      mm.allow({"file", "fixed_base", "self_collision", "actuator_models", "friction", "ground_friction"});
+      mm.allow({"file", "fixed_base", "self_collision", "actuator_models", "friction", "ground_friction", "feet"});
       model = mm.string("file");
       s.self_collision = mm.boolean("self_collision", s.self_collision);
       s.actuator_models = mm.boolean("actuator_models", s.actuator_models);
@@ -216,6 +234,7 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path, const 
       if (s.ground_friction < 0.0) mm.fail("ground_friction", "must be >= 0");
       mm.check("friction", s.robot_friction, {0.0, kMaxFriction});
       mm.check("ground_friction", s.ground_friction, {0.0, kMaxFriction});
+      if (mm.has("feet")) read_feet(mm, s.feet);
       mm.finish();
     } else {
       model = top.string("model");

@@ -54,6 +54,12 @@ struct JointValue {
   int line = 0;         // 1-based line in the scenario file
 };
 
+/// A link named as a foot (`model: feet:`).
+struct FootName {
+  std::string link;
+  int line = 0;  // 1-based line in the scenario file
+};
+
 /// What commands the robot: joint targets held by the servos (or a PD for models without
 /// a <twin> element), or the controller library driven by the scripted gamepad.
 enum class Drive { kHold, kController };
@@ -68,6 +74,7 @@ struct Scenario {
   bool actuator_models = true;   // servo/paw/battery/sensor models when the model has <twin>
   double robot_friction = 1.0;   // Coulomb coefficient of the robot's surfaces
   double ground_friction = 1.0;  // Coulomb coefficient of the ground
+  std::vector<FootName> feet;    // the links the robot stands on; empty: the default rule (sim/model/feet.hpp)
   uint64_t seed = 1;
   double duration_s = 0.0;
   double timestep_s = 0.001;   // physics step

@@ -32,6 +32,12 @@ const LoadedModel& model() {
   return m;
 }
 
+// The HyperDog's feet: its <twin> paws.
+const std::vector<int>& paws() {
+  static const std::vector<int> f = default_feet(model().spec, &*model().twin).links;
+  return f;
+}
+
 int joint_slot(const DivergenceChecker& c, const std::string& name) {
   for (size_t i = 0; i < c.joints().size(); ++i)
     if (model().spec.joints[static_cast<size_t>(c.joints()[i])].name == name) return static_cast<int>(i);
@@ -48,14 +54,14 @@ int body_slot(const DivergenceChecker& c, const std::string& link) {
 
 // A fresh checker's verdict on `s`, and what tripped.
 std::optional<Divergence> verdict(const DivergenceSample& s) {
-  DivergenceChecker c(model().spec, &*model().twin);
+  DivergenceChecker c(model().spec, &*model().twin, paws());
   const bool ok = c.check(s, 42, 0.042);
   EXPECT_EQ(ok, !c.divergence().has_value());
   return c.divergence();
 }
 
 TEST(Divergence, EveryNonFiniteQuantityTrips) {
-  const DivergenceChecker c(model().spec, &*model().twin);
+  const DivergenceChecker c(model().spec, &*model().twin, paws());
   const DivergenceSample rest = c.make_sample();
   ASSERT_FALSE(verdict(rest)) << "a robot at rest is finite and still";
   const int hip = joint_slot(c, "FR_hip_joint"), paw = joint_slot(c, "BL_paw_joint");
@@ -98,7 +104,7 @@ TEST(Divergence, EveryNonFiniteQuantityTrips) {
 
 TEST(Divergence, EverySpeedTripsAboveItsLimitAndNotBelow) {
   const DivergenceLimits lim;
-  DivergenceChecker c(model().spec, &*model().twin);
+  DivergenceChecker c(model().spec, &*model().twin, paws());
   const DivergenceSample rest = c.make_sample();
   const int knee = joint_slot(c, "FL_lower_joint"), paw = joint_slot(c, "FR_paw_joint");
   const double knee_limit = c.joint_speed_limits()[static_cast<size_t>(knee)];
@@ -136,7 +142,7 @@ TEST(Divergence, EverySpeedTripsAboveItsLimitAndNotBelow) {
 TEST(Divergence, JointLimitsComeFromTheServoTypeElseTheUrdf) {
   // RDS5160: 0.15 s per 60 deg, so 6.98 rad/s; the paw joints have no servo: URDF 5 m/s.
   const DivergenceLimits lim;
-  const DivergenceChecker c(model().spec, &*model().twin);
+  const DivergenceChecker c(model().spec, &*model().twin, paws());
   const double servo_radps = (M_PI / 3.0) / 0.15;
   EXPECT_NEAR(c.joint_speed_limits()[static_cast<size_t>(joint_slot(c, "BR_upper_joint"))],
               lim.joint_speed_factor * servo_radps, 1e-9);
@@ -145,22 +151,22 @@ TEST(Divergence, JointLimitsComeFromTheServoTypeElseTheUrdf) {
   // A slower servo type halves the limit of the joints it drives.
   TwinSpec slow = *model().twin;
   for (ServoTypeSpec& t : slow.servo_types) t.no_load_speed_s_per_60deg *= 2.0;
-  const DivergenceChecker s(model().spec, &slow);
+  const DivergenceChecker s(model().spec, &slow, paws());
   EXPECT_NEAR(s.joint_speed_limits()[static_cast<size_t>(joint_slot(s, "BR_upper_joint"))],
               lim.joint_speed_factor * servo_radps / 2.0, 1e-9);
   // Without a <twin>: the URDF's velocity limit (6.981 rad/s); without that either, the fallback.
   ModelSpec bare = model().spec;
-  const DivergenceChecker u(bare, nullptr);
+  const DivergenceChecker u(bare, nullptr, paws());
   EXPECT_NEAR(u.joint_speed_limits()[static_cast<size_t>(joint_slot(u, "BR_upper_joint"))],
               lim.joint_speed_factor * 6.981, 1e-9);
   for (JointSpec& j : bare.joints) j.velocity = 0.0;
-  const DivergenceChecker none(bare, nullptr);
+  const DivergenceChecker none(bare, nullptr, paws());
   EXPECT_EQ(none.joint_speed_limits()[static_cast<size_t>(joint_slot(none, "BR_upper_joint"))],
             lim.max_unrated_joint_speed);
 }
 
 TEST(Divergence, APenetrationPastTheLimitTripsAndOneWithinDoesNot) {
-  DivergenceChecker c(model().spec, &*model().twin);
+  DivergenceChecker c(model().spec, &*model().twin, paws());
   const double limit = c.penetration_limit_m();
   EXPECT_EQ(limit, 0.010) << "the HyperDog paws' travel";
   ASSERT_EQ(c.bodies().size(), 17u) << "the base and one body per moving joint";
@@ -189,20 +195,21 @@ TEST(Divergence, APenetrationPastTheLimitTripsAndOneWithinDoesNot) {
 TEST(Divergence, ThePenetrationLimitIsTheLongestPawTravelElseTheDefaultUnlessGiven) {
   TwinSpec longer = *model().twin;
   longer.paws.at(2).travel_m = 0.015;
-  EXPECT_EQ(DivergenceChecker(model().spec, &longer).penetration_limit_m(), 0.015);
-  EXPECT_EQ(DivergenceChecker(model().spec, nullptr).penetration_limit_m(), DivergenceLimits::kDefaultMaxPenetration_m);
+  EXPECT_EQ(DivergenceChecker(model().spec, &longer, paws()).penetration_limit_m(), 0.015);
+  EXPECT_EQ(DivergenceChecker(model().spec, nullptr, paws()).penetration_limit_m(),
+            DivergenceLimits::kDefaultMaxPenetration_m);
   TwinSpec no_paws = *model().twin;
   no_paws.paws.clear();
-  EXPECT_EQ(DivergenceChecker(model().spec, &no_paws).penetration_limit_m(),
+  EXPECT_EQ(DivergenceChecker(model().spec, &no_paws, paws()).penetration_limit_m(),
             DivergenceLimits::kDefaultMaxPenetration_m);
   DivergenceLimits given;
   given.max_penetration_m = 0.003;
-  EXPECT_EQ(DivergenceChecker(model().spec, &*model().twin, given).penetration_limit_m(), 0.003);
+  EXPECT_EQ(DivergenceChecker(model().spec, &*model().twin, paws(), given).penetration_limit_m(), 0.003);
 }
 
 TEST(Divergence, AnEnergyRiseTripsOnlyBeyondTheWorkThatExplainsIt) {
   const DivergenceLimits lim;
-  const DivergenceChecker probe(model().spec, &*model().twin);
+  const DivergenceChecker probe(model().spec, &*model().twin, paws());
   const int knee = joint_slot(probe, "FR_lower_joint");
   // A step of 2 ms: the knee speeds up from 1 to 3 rad/s under 100 N·m (work 100 * 2 * 0.002 =
   // 0.4 J) and a push does 0.3 J.
@@ -216,7 +223,7 @@ TEST(Divergence, AnEnergyRiseTripsOnlyBeyondTheWorkThatExplainsIt) {
   const double explained_J = 0.4 + 0.3;
   // The energy check's verdict on `after` with the energy `e`, following `before`.
   auto verdict_after = [&](const DivergenceSample& a, double e) {
-    DivergenceChecker c(model().spec, &*model().twin);
+    DivergenceChecker c(model().spec, &*model().twin, paws());
     EXPECT_TRUE(c.check(before, 10, 0.010));
     DivergenceSample s = a;
     s.energy_J = e;
@@ -255,7 +262,7 @@ TEST(Divergence, AStepFromAJointPastItsLimitIsNotEnergyChecked) {
   // The same 5 J rise from a sample with a joint past its limit (the limit's correction adds
   // energy on purpose) and from one without.
   auto trips = [&](bool past_limit) {
-    DivergenceChecker c(model().spec, &*model().twin);
+    DivergenceChecker c(model().spec, &*model().twin, paws());
     DivergenceSample s = c.make_sample();
     s.joint_past_limit = past_limit;
     EXPECT_TRUE(c.check(s, 1, 0.001));
@@ -268,7 +275,7 @@ TEST(Divergence, AStepFromAJointPastItsLimitIsNotEnergyChecked) {
 }
 
 TEST(Divergence, TheFirstTripIsKept) {
-  DivergenceChecker c(model().spec, &*model().twin);
+  DivergenceChecker c(model().spec, &*model().twin, paws());
   DivergenceSample s = c.make_sample();
   s.base_velocity_mps.x() = 1000.0;
   EXPECT_FALSE(c.check(s, 7, 0.007));

@@ -352,7 +352,7 @@ TEST(Expectations, AKindIsOneRow) {
   // The run, against the speed the robot reports (an independent reading of the same run).
   const LoadedModel m = load_model(s.model_path);
   ScenarioSim sim(s, m);
-  StanceSlip slip(m.spec);
+  StanceSlip slip(sim.model(), sim.feet().links);
   ExpectationTracker tracker(s, sim);
   double max_speed_mps = 0.0, at_s = 0.0;
   bool failed_live = false;

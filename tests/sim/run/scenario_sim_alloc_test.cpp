@@ -88,9 +88,9 @@ TEST(ScenarioSimAlloc, RunnerLoopWithSlipAndExpectationsAllocatesNothing) {
   const LoadedModel m = load_model(s.model_path);
   ScenarioSim sim(s, m);
   const auto total = static_cast<int64_t>(s.duration_s / s.timestep_s + 0.5);
-  StanceSlip slip(m.spec);
+  StanceSlip slip(sim.model(), sim.feet().links);
   ExpectationTracker expectations(s, sim);
-  DivergenceChecker divergence(sim.model(), m.twin ? &*m.twin : nullptr);
+  DivergenceChecker divergence(sim.model(), m.twin ? &*m.twin : nullptr, sim.feet().links);
   bool finite = true;
   const auto loop_step = [&] {
     sim.step();

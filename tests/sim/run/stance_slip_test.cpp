@@ -20,7 +20,7 @@ TEST(StanceSlip, StatisticsAreThoseOfEveryCompletedPhase) {
   const Scenario s = load_scenario(HYPERDOG_SCENARIO_DIR "/trot_forward.yaml");
   const LoadedModel m = load_model(s.model_path);
   ScenarioSim sim(s, m);
-  StanceSlip slip(m.spec);
+  StanceSlip slip(sim.model(), sim.feet().links);
   ASSERT_EQ(slip.feet(), 4u);
   EXPECT_EQ(slip.stats().phases, 0u);
   EXPECT_EQ(slip.stats().mean_m(), 0.0);
