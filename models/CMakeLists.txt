@@ -16,3 +16,19 @@ add_test(NAME model.meshes_up_to_date
     -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/meshes
     -DCOMMITTED_DIR=${CMAKE_CURRENT_SOURCE_DIR}/meshes
     -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/compare_meshes.cmake)
+
+# The bundled third-party model's meshes (std only): minidog_mesh_gen <out_dir> writes
+# models/minidog/meshes/*.dae and *.stl; the same update target and up-to-date test.
+add_executable(minidog_mesh_gen tools/minidog_mesh_gen.cpp)
+add_custom_target(minidog_meshes_update
+  COMMAND minidog_mesh_gen ${CMAKE_CURRENT_SOURCE_DIR}/minidog/meshes
+  COMMENT "Regenerating models/minidog/meshes/*.dae, *.stl"
+  VERBATIM)
+add_test(NAME model.minidog_meshes_up_to_date
+  COMMAND ${CMAKE_COMMAND}
+    -DGENERATOR=$<TARGET_FILE:minidog_mesh_gen>
+    -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/minidog_meshes
+    -DCOMMITTED_DIR=${CMAKE_CURRENT_SOURCE_DIR}/minidog/meshes
+    "-DPATTERNS=*.dae;*.stl"
+    -DUPDATE_TARGET=minidog_meshes_update
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/compare_meshes.cmake)

@@ -1,5 +1,13 @@
-# Runs the mesh generator into OUT_DIR and fails unless its files equal COMMITTED_DIR's .obj.
-#   cmake -DGENERATOR=<exe> -DOUT_DIR=<dir> -DCOMMITTED_DIR=<dir> -P compare_meshes.cmake
+# Runs the mesh generator into OUT_DIR and fails unless its files equal COMMITTED_DIR's mesh
+# files (PATTERNS, default *.obj; UPDATE_TARGET names the target that rewrites them).
+#   cmake -DGENERATOR=<exe> -DOUT_DIR=<dir> -DCOMMITTED_DIR=<dir> [-DPATTERNS=*.dae;*.stl]
+#         [-DUPDATE_TARGET=<target>] -P compare_meshes.cmake
+if(NOT DEFINED PATTERNS)
+  set(PATTERNS "*.obj")
+endif()
+if(NOT DEFINED UPDATE_TARGET)
+  set(UPDATE_TARGET hyperdog_meshes_update)
+endif()
 
 # Fresh output folder, then one generator run.
 file(REMOVE_RECURSE ${OUT_DIR})
@@ -10,8 +18,14 @@ if(NOT gen_rc EQUAL 0)
 endif()
 
 # Same file names on both sides.
-file(GLOB generated RELATIVE ${OUT_DIR} ${OUT_DIR}/*.obj)
-file(GLOB committed RELATIVE ${COMMITTED_DIR} ${COMMITTED_DIR}/*.obj)
+set(generated "")
+set(committed "")
+foreach(pattern IN LISTS PATTERNS)
+  file(GLOB g RELATIVE ${OUT_DIR} ${OUT_DIR}/${pattern})
+  file(GLOB c RELATIVE ${COMMITTED_DIR} ${COMMITTED_DIR}/${pattern})
+  list(APPEND generated ${g})
+  list(APPEND committed ${c})
+endforeach()
 list(SORT generated)
 list(SORT committed)
 if(NOT generated STREQUAL committed)
@@ -29,6 +43,6 @@ foreach(name IN LISTS generated)
 endforeach()
 if(stale)
   message(FATAL_ERROR "committed meshes out of date: ${stale}; "
-    "run `cmake --build <build> --target hyperdog_meshes_update`")
+    "run `cmake --build <build> --target ${UPDATE_TARGET}`")
 endif()
 message(STATUS "${generated}: up to date")

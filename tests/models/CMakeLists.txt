@@ -13,3 +13,11 @@ target_link_libraries(hyperdog_urdf_test PRIVATE
 
 # Test names start with "model." so `ctest -R model` selects them.
 gtest_discover_tests(hyperdog_urdf_test TEST_PREFIX "model.")
+
+# models/minidog/minidog.urdf, the bundled third-party model: masses and inertias against its
+# collision primitives, meshes (Collada, STL) placed with their transforms against them.
+add_executable(minidog_urdf_test minidog_urdf_test.cpp)
+target_compile_definitions(minidog_urdf_test PRIVATE HYPERDOG_MODEL_DIR="${HYPERDOG_MODEL_DIR}")
+target_link_libraries(minidog_urdf_test PRIVATE
+  urdfdom::urdfdom_model assimp::assimp tinyxml2::tinyxml2 Eigen3::Eigen GTest::gtest_main)
+gtest_discover_tests(minidog_urdf_test TEST_PREFIX "model.")
