@@ -26,6 +26,7 @@
 #include "sim/app/process_pool.hpp"
 #include "sim/app/report_html.hpp"
 #include "sim/app/suite_report.hpp"
+#include "sim/model/loaded_model.hpp"
 #include "sim/run/output_file.hpp"
 #include "sim/scenario/scenario.hpp"
 
@@ -98,7 +99,10 @@ std::vector<Item> collect(const std::vector<std::string>& inputs) {
       const Scenario s = load_scenario(it.file);
       it.name = s.name;
       it.seed = s.seed;
-      it.drive = s.drive == Drive::kController ? "controller" : s.drive == Drive::kHold ? "servo hold" : "PD hold";
+      // A hold is the servo models' with a <twin> element and actuator models, else a PD.
+      it.drive = s.drive == Drive::kController                        ? "controller"
+                 : s.actuator_models && load_model(s.model_path).twin ? "servo hold"
+                                                                      : "PD hold";
       if (!folder_name_ok(it.name)) it.error = it.file + ": name '" + it.name + "' cannot be an output folder name";
     } catch (const std::exception& e) {
       it.error = e.what();
