@@ -151,6 +151,8 @@ RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOpt
   res.randomized = sim.scenario().randomize.draws;
   res.distance_m = (res.final_base_pose.translation() - start).head<2>().norm();
   res.displacement_m = res.final_base_pose.translation() - start;
+  for (int l : sim.feet().links) res.feet.push_back(sim.model().links[static_cast<size_t>(l)].name);
+  res.feet_rule = to_string(sim.feet().rule);
   res.stance_phases = slip.stats().phases;
   res.mean_slip_m = slip.stats().mean_m();
   res.max_slip_m = slip.stats().max_m;

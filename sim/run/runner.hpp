@@ -78,7 +78,9 @@ struct RunResult {
   std::string telemetry_path;
   size_t telemetry_rows = 0;
   std::vector<RandomDraw> randomized;  // the scenario's `randomize:` draws for this seed (sim/run/randomize.hpp)
-  // Motion: base displacement and the slip of ground-contact links per stance phase.
+  // Motion: base displacement and the slip of the feet per stance phase.
+  std::vector<std::string> feet;  // the run's feet (ScenarioSim::feet()), link names
+  std::string feet_rule;          // why they are the feet: "named", "twin paws", ... (sim/model/feet.hpp)
   Eigen::Vector3d displacement_m = Eigen::Vector3d::Zero();
   double distance_m = 0.0;  // horizontal
   size_t stance_phases = 0;

@@ -87,7 +87,9 @@ void write_summary(const std::string& path, const RunResult& res, const Scenario
   j["final_base_pose"] = {{"position_m", numbers({p.x(), p.y(), p.z()})},
                           {"rpy_rad", numbers({rpy.x(), rpy.y(), rpy.z()})}};
   const Eigen::Vector3d& d = res.displacement_m;
-  j["motion"] = {{"displacement_m", numbers({d.x(), d.y(), d.z()})},
+  j["motion"] = {{"feet", res.feet},
+                 {"feet_rule", res.feet_rule},
+                 {"displacement_m", numbers({d.x(), d.y(), d.z()})},
                  {"stance_phases", static_cast<int64_t>(res.stance_phases)},
                  {"mean_stance_slip_m", json_number(res.mean_slip_m)},
                  {"max_stance_slip_m", json_number(res.max_slip_m)}};

@@ -137,6 +137,11 @@ TEST(RunFeet, TheMinidogStandScenarioPassesAndItsFeetCarryItsWeight) {
   EXPECT_TRUE(r.passed);
   for (const ExpectationResult& e : r.expectations) EXPECT_TRUE(e.passed) << e.name << ": " << e.reason;
   EXPECT_EQ(r.provenance.drive, "PD hold");
+  // summary.json names the feet and the rule that chose them.
+  EXPECT_EQ(r.feet, kFeet);
+  const std::string summary = text_of(r.summary_path);
+  EXPECT_NE(summary.find("\"feet_rule\": \"foot names\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"RL_foot\""), std::string::npos) << summary;
   // The last telemetry row: the four feet's normal forces add up to the robot's weight
   // (3.701 kg, standing still), an independent check that the columns are the feet.
   std::ifstream in(r.telemetry_path);
@@ -166,7 +171,10 @@ TEST(RunFeet, NamedFeetAreTheFeetInTheOrderNamed) {
   const auto at = [&](const std::string& c) { return std::find(cols.begin(), cols.end(), c) - cols.begin(); };
   EXPECT_LT(at("RL_foot_x_m"), at("FR_foot_x_m"));
   EXPECT_LT(at("RR_foot_x_m"), at("FL_foot_x_m"));
-  EXPECT_TRUE(run(s, "named").passed);
+  const RunResult r = run(s, "named");
+  EXPECT_TRUE(r.passed);
+  EXPECT_EQ(r.feet, order);
+  EXPECT_EQ(r.feet_rule, "named");
 }
 
 // With every leaf link with collision geometry as a foot, as before feet could be named, the
