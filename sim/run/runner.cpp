@@ -105,10 +105,10 @@ RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOpt
   }
 
   // The loop: simulated time only; the wall clock is only measured.
-  StanceSlip slip(model.spec);
+  StanceSlip slip(sim.model(), sim.feet().links);
   ExpectationTracker expectations(s, sim);
   ProtectionEvents protections(sim);
-  DivergenceChecker divergence(sim.model(), model.twin ? &*model.twin : nullptr, options.divergence);
+  DivergenceChecker divergence(sim.model(), model.twin ? &*model.twin : nullptr, sim.feet().links, options.divergence);
   const Eigen::Vector3d start = sim.robot().base_pose().translation();
   // The observer (video) must never cost the run its outputs.
   auto observe = [&](int64_t steps_done) {
@@ -176,6 +176,8 @@ RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOpt
   res.randomized = sim.scenario().randomize.draws;
   res.distance_m = (res.final_base_pose.translation() - start).head<2>().norm();
   res.displacement_m = res.final_base_pose.translation() - start;
+  for (int l : sim.feet().links) res.feet.push_back(sim.model().links[static_cast<size_t>(l)].name);
+  res.feet_rule = to_string(sim.feet().rule);
   res.stance_phases = slip.stats().phases;
   res.mean_slip_m = slip.stats().mean_m();
   res.max_slip_m = slip.stats().max_m;
