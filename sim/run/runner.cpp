@@ -99,6 +99,7 @@ RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOpt
     try {
       mcap = std::make_unique<McapRecording>(sim, options.mcap_path, options.mcap_compression, s.model_path);
     } catch (const std::exception& e) {
+      csv.discard();  // the run never started: no telemetry.csv.partial is left
       throw RunError(e.what());
     }
     res.mcap_path = options.mcap_path;

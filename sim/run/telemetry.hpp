@@ -34,6 +34,8 @@ class CsvWriter {
   void flush() { out_.flush(); }
   /// Flushes, syncs and renames PATH.partial to PATH: the file is complete.
   void commit() { out_.commit(); }
+  /// Closes and removes PATH.partial: a run that could not start leaves no telemetry behind.
+  void discard() { out_.discard(); }
   size_t rows() const { return rows_; }
 
  private:

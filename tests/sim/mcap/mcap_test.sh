@@ -70,8 +70,9 @@ case $case_ in
       set -e
       test $code = 2 || { echo "FAIL: exit $code for --mcap $p"; cat "$work/err.txt"; exit 1; }
       grep -qF "$p" "$work/err.txt" || { echo "FAIL: the error does not name $p"; cat "$work/err.txt"; exit 1; }
-      # Before the run: no telemetry rows beyond the header.
+      # Before the run: no summary, and no telemetry left behind.
       test ! -e "$work/bad/summary.json"
+      test ! -e "$work/bad/telemetry.csv.partial" || { echo "FAIL: telemetry.csv.partial left for --mcap $p"; exit 1; }
     done
     set +e
     "$hyperdog" run "$scenario" --out "$work/bad" --mcap "$work/x.mcap" --mcap-compression lz4 2> "$work/err.txt"

@@ -22,7 +22,7 @@ TEST(McapRecordingAlloc, StepsBetweenTelemetryRowsAllocateNothing) {
   const Scenario s = load_scenario(HYPERDOG_SCENARIO_DIR "/trot_forward.yaml");
   const LoadedModel m = load_model(s.model_path);
   ScenarioSim sim(s, m);
-  StanceSlip slip(m.spec);
+  StanceSlip slip(sim.model(), sim.feet().links);
   ExpectationTracker expectations(s, sim);
   ProtectionEvents events(sim);
   const std::string path = (std::filesystem::temp_directory_path() / "mcap_recording_alloc_test.mcap").string();
