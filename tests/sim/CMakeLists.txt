@@ -121,7 +121,8 @@ file(GLOB bundled_urdfs ${HYPERDOG_MODEL_DIR}/hyperdog.urdf ${HYPERDOG_MODEL_DIR
 foreach(urdf IN LISTS bundled_urdfs)
   get_filename_component(name ${urdf} NAME_WE)
   add_test(NAME sim.RenderCheck.${name} COMMAND hyperdog render-check ${urdf})
-  set_tests_properties(sim.RenderCheck.${name} PROPERTIES LABELS "sim;render")
+  set_tests_properties(sim.RenderCheck.${name} PROPERTIES LABELS "sim;render"
+                       ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp:print_suppressions=0")
 endforeach()
 
 # summary.json, suite.json and the suite's process pool.

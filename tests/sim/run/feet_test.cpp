@@ -167,7 +167,8 @@ TEST(RunFeet, NamedFeetAreTheFeetInTheOrderNamed) {
   const ScenarioSim sim(s, load_model(s.model_path));
   EXPECT_EQ(sim.feet().rule, FeetRule::kNamed);
   EXPECT_EQ(names(sim.model(), sim.feet().links), order);
-  const std::vector<std::string>& cols = TelemetryLayout(sim).columns();
+  const TelemetryLayout layout(sim);
+  const std::vector<std::string>& cols = layout.columns();
   const auto at = [&](const std::string& c) { return std::find(cols.begin(), cols.end(), c) - cols.begin(); };
   EXPECT_LT(at("RL_foot_x_m"), at("FR_foot_x_m"));
   EXPECT_LT(at("RR_foot_x_m"), at("FL_foot_x_m"));
