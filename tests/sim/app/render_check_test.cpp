@@ -13,6 +13,7 @@
 
 #include "render/renderer.hpp"
 #include "sim/app/robot_scene.hpp"
+#include "tests/common/run_command.hpp"
 #include "tests/sim/model/mesh_fixtures.hpp"
 
 namespace hyperdog::sim {
@@ -153,21 +154,10 @@ TEST_F(RenderCheckTest, ShadowSitsUnderTheCollisionBox) {
   EXPECT_GT((raw.visual_shadow_centroid_px - want).norm(), 10.0);
 }
 
-struct Result {
-  int code = -1;
-  std::string output;  // stdout and stderr
-};
+using Result = hyperdog::test::CommandResult;
 
 Result run(const std::string& args) {
-  Result r;
-  FILE* p = popen((std::string(HYPERDOG_BIN) + " " + args + " 2>&1").c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return hyperdog::test::run_command(std::string(HYPERDOG_BIN) + " " + args);
 }
 
 TEST_F(RenderCheckTest, CommandExitCodes) {
