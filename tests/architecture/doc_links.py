@@ -6,7 +6,8 @@ folders) is read; outside fenced code blocks and inline code, each link target
 ([text](target), ![alt](target), [label]: target, <a href>, <img src>) must be a relative path
 to a file or folder that exists inside ROOT, and a #fragment must name a heading of the
 target Markdown file (GitHub's heading anchors). Links with a scheme (https:, mailto:, ...)
-and absolute paths are errors, as is any mention of a path outside the clone (../shared).
+and absolute paths are errors, as is a path written in the text (not linked) that climbs out of
+the repository from the file's folder (`../../outside/file.md` in a top-level README).
 Prints one line per problem, FILE:LINE: what, then the count; exit 1 if there is any.
 """
 import os
@@ -18,7 +19,7 @@ INLINE = re.compile(r"!?\[(?:[^\[\]]|\[[^\]]*\])*\]\(\s*<?([^)\s>]*)>?(?:\s+\"[^
 REFDEF = re.compile(r"^\s{0,3}\[[^\]]+\]:\s*<?(\S+?)>?(?:\s+.*)?$")
 HTML = re.compile(r"<(?:a|img)\b[^>]*?\b(?:href|src)\s*=\s*\"([^\"]*)\"", re.I)
 SCHEME = re.compile(r"^[A-Za-z][A-Za-z0-9+.-]*:")
-OUTSIDE = re.compile(r"\.\./shared\b")
+OUTSIDE = re.compile(r"(?<![\w./-])((?:\.\./)+[\w.-][\w./-]*)")
 
 
 def markdown_files(root, excludes):
@@ -71,8 +72,11 @@ def check(root, excludes):
             if fenced:
                 continue
             text = re.sub(r"`[^`]*`", "", line)
-            if OUTSIDE.search(text):
-                problems.append(f"{rel_md}:{n}: names a path outside the repository (../shared)")
+            prose = HTML.sub("", INLINE.sub("", text))
+            for mention in (m.rstrip(".") for m in OUTSIDE.findall(prose)):
+                where = os.path.realpath(os.path.join(os.path.dirname(md), mention))
+                if os.path.commonpath([root, where]) != root:
+                    problems.append(f"{rel_md}:{n}: names a path outside the repository: {mention}")
             targets = INLINE.findall(text) + HTML.findall(text)
             m = REFDEF.match(text)
             if m:
