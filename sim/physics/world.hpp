@@ -15,6 +15,12 @@ class btMultiBodyDynamicsWorld;
 
 namespace hyperdog::sim {
 
+/// How sphere colliders (the paws) meet the ground and terrain (sim/README.md, "Paw contact").
+enum class ContactModel {
+  kSolver,     // Bullet's constraint rows: a normal and two friction rows per contact point
+  kCompliant,  // spring-damper normal and stick-slip friction forces, applied before the step
+};
+
 /// Constant world settings. Each solver choice is explained in sim/README.md.
 struct WorldParams {
   double timestep_s = 0.001;  // fixed physics step (1 kHz)
@@ -27,6 +33,7 @@ struct WorldParams {
   double ground_friction = 1.0;     // Coulomb coefficient of the ground
   double ground_restitution = 0.0;  // no bounce
   bool ground_plane = true;         // add the z = 0 plane
+  ContactModel contact_model = ContactModel::kSolver;
 };
 
 /// Per-robot build options.
