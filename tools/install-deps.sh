@@ -13,6 +13,8 @@ packages=(
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # the side-by-side benchmark against MuJoCo 2.2 (hyperdog_bench_vs_mujoco, sim/mujoco/; benchmark-only)
+  libmujoco-dev
   # the compare report's browser test (headless)
   chromium
   # formatting (the style.clang_format test)

@@ -25,13 +25,17 @@ add_library(hyperdog_build_info STATIC ${HYPERDOG_BUILD_INFO_CPP})
 target_include_directories(hyperdog_build_info PUBLIC ${PROJECT_SOURCE_DIR})
 add_dependencies(hyperdog_build_info hyperdog_build_info_source)
 
+# The step benchmarks' workloads: `hyperdog bench` and hyperdog_bench_vs_mujoco share them.
+add_library(hyperdog_bench_workloads STATIC bench_workloads.cpp)
+target_link_libraries(hyperdog_bench_workloads PUBLIC hyperdog_run)
+
 # The commands, as a library the CLI tests link too.
-add_library(hyperdog_app STATIC model_info.cpp run.cpp bench.cpp bench_soak.cpp soak.cpp video.cpp video_compare.cpp suite.cpp
+add_library(hyperdog_app STATIC model_info.cpp run.cpp bench.cpp bench_soak.cpp bench_vs_mujoco_launch.cpp soak.cpp video.cpp video_compare.cpp suite.cpp
   process_pool.cpp suite_report.cpp sweep_stats.cpp junit.cpp merge.cpp firmware_loop.cpp deploy_check.cpp
   compare.cpp compare_command.cpp compare_stats.cpp report_html.cpp run_trace.cpp params_command.cpp
   render_check_command.cpp)
 target_include_directories(hyperdog_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hyperdog_app PUBLIC hyperdog_run hyperdog_app_render hyperdog_firmware_host hyperdog_sha256 hyperdog_build_info)
+target_link_libraries(hyperdog_app PUBLIC hyperdog_run hyperdog_bench_workloads hyperdog_app_render hyperdog_firmware_host hyperdog_sha256 hyperdog_build_info)
 
 # deploy-check: where this build's images and scenarios are.
 set_source_files_properties(deploy_check.cpp PROPERTIES COMPILE_DEFINITIONS
@@ -46,6 +50,17 @@ add_executable(hyperdog main.cpp)
 target_compile_definitions(hyperdog PRIVATE HYPERDOG_DEFAULT_MODEL="${HYPERDOG_MODEL_DIR}/hyperdog.urdf")
 target_link_libraries(hyperdog PRIVATE hyperdog_app CLI11::CLI11)
 set_target_properties(hyperdog PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# The side-by-side benchmark against MuJoCo: the only program that links MuJoCo (sim/mujoco/),
+# beside `hyperdog`, which runs it for `bench --vs-mujoco`. The drive is the twin's tick on
+# MuJoCo's robot (the tests link it too).
+add_library(hyperdog_mujoco_drive STATIC mujoco_drive.cpp)
+target_link_libraries(hyperdog_mujoco_drive PUBLIC hyperdog_run hyperdog_mujoco)
+add_executable(hyperdog_bench_vs_mujoco bench_vs_mujoco.cpp)
+target_compile_definitions(hyperdog_bench_vs_mujoco PRIVATE HYPERDOG_DEFAULT_MODEL="${HYPERDOG_MODEL_DIR}/hyperdog.urdf")
+target_link_libraries(hyperdog_bench_vs_mujoco PRIVATE hyperdog_mujoco_drive hyperdog_bench_workloads CLI11::CLI11)
+set_target_properties(hyperdog_bench_vs_mujoco PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+add_dependencies(hyperdog hyperdog_bench_vs_mujoco)
 
 # Picture tool and render benchmark on the HyperDog model.
 add_subdirectory(tools)

@@ -5,9 +5,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <functional>
-#include <numbers>
 
+#include "sim/app/bench_workloads.hpp"
 #include "sim/app/commands.hpp"
 #include "sim/model/model_error.hpp"
 #include "sim/run/expectations.hpp"
@@ -16,32 +15,6 @@
 
 namespace hyperdog::sim {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
-
-// The standing pose: knees bent 90 deg, paws 5 mm above the ground.
-Scenario stand_scenario(const std::string& model_path, bool actuator_models) {
-  Scenario s;
-  s.path = "(bench)";
-  s.model_path = model_path;
-  s.duration_s = 1.0;
-  s.drop_m = 0.005;
-  s.actuator_models = actuator_models;
-  s.initial_joints = {{"*_upper_joint", -45 * kDeg, true, 0}, {"*_lower_joint", 90 * kDeg, true, 0}};
-  return s;
-}
-
-// Trot forward with the controller: Start, Back (walk), right stick forward.
-Scenario trot_scenario(const std::string& model_path) {
-  Scenario s;
-  s.path = "(bench)";
-  s.model_path = model_path;
-  s.duration_s = 1000.0;
-  s.drive = Drive::kController;
-  using K = GamepadEvent::Kind;
-  s.gamepad.events = {{0.1, K::kTap, 7, 0, 0, 0}, {0.5, K::kTap, 6, 0, 0, 0}, {0.6, K::kSet, 4, 0.4, 0, 0}};
-  return s;
-}
 
 // A trot with a link loss and ten expectations, one of each kind a run can measure.
 std::string expectations_yaml(const std::string& model_path) {
@@ -72,20 +45,10 @@ std::string expectations_yaml(const std::string& model_path) {
 
 constexpr int kUpdateRepeats = 10;  // calls per step when a per-step update is timed alone
 
-struct Workload {
-  const char* name;
-  Scenario scenario;
-  std::function<void(ScenarioSim&)> targets;  // updates the hold's joint targets per step
-};
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
 }  // namespace
 
 int bench_command(const BenchArgs& args) {
+  if (args.vs_mujoco) return bench_vs_mujoco_command(args);
   if (!args.soak_scenario.empty()) return bench_soak_command(args);
   LoadedModel file;
   try {
@@ -105,52 +68,23 @@ int bench_command(const BenchArgs& args) {
     return kExitBadInput;
   }
 
-  // Open-loop stepping in place: diagonal pairs lift in turn (0.5 s cycle), knees +30 deg.
-  std::vector<int> upper, lower;
-  std::vector<double> phase;
-  for (size_t j = 0; j < model.joints.size(); ++j) {
-    const std::string& n = model.joints[j].name;
-    const bool diagonal_a = n.rfind("FR", 0) == 0 || n.rfind("BL", 0) == 0;
-    if (matches("*_upper_joint", n))
-      upper.push_back(static_cast<int>(j)), phase.push_back(diagonal_a ? 0.0 : std::numbers::pi);
-    if (matches("*_lower_joint", n)) lower.push_back(static_cast<int>(j));
-  }
-  const auto step_in_place = [&](ScenarioSim& sim) {
-    const double t = sim.world().time_s();
-    for (size_t i = 0; i < upper.size() && i < lower.size(); ++i) {
-      const double lift = std::max(0.0, std::sin(2 * std::numbers::pi * t / 0.5 + phase[i]));
-      sim.hold().target[upper[i]] = (-45 - 15 * lift) * kDeg;
-      sim.hold().target[lower[i]] = (90 + 30 * lift) * kDeg;
-    }
-  };
-  const auto none = [](ScenarioSim&) {};
   const bool twin = file.twin.has_value();
-  std::vector<Workload> workloads = {
-      {"physics: stand (PD hold)", stand_scenario(args.model, false), none},
-      {"physics: step in place (PD, open loop)", stand_scenario(args.model, false), step_in_place},
-  };
-  if (twin) {
-    workloads.push_back({"twin: stand (servo models hold)", stand_scenario(args.model, true), none});
-    workloads.push_back({"twin: step in place (servos, open loop)", stand_scenario(args.model, true), step_in_place});
-    workloads.push_back({"twin: trot (controller + servos)", trot_scenario(args.model), none});
-  }
-
-  for (Workload& wl : workloads) wl.scenario.controller_params = params;
+  std::vector<BenchWorkload> workloads = bench_workloads(file, args.model, params);
   std::printf("hyperdog bench: %s, %.0f Hz physics, %.1f s simulated x %d repeats, one core (medians)\n",
               model.name.c_str(), 1000.0, args.seconds, args.repeat);
   if (!args.params_file.empty()) std::printf("  controller parameters: %s\n", args.params_file.c_str());
-  for (Workload& wl : workloads) {
+  for (BenchWorkload& wl : workloads) {
     std::vector<double> rates;
     double final_z = 0.0;
     try {
       for (int r = 0; r < args.repeat; ++r) {
         ScenarioSim sim(wl.scenario, file);
         // Settle for 1 s untimed, then time the workload.
-        for (int k = 0; k < 1000; ++k) sim.step();
+        for (int k = 0; k < kBenchSettleSteps; ++k) sim.step();
         const auto steps = static_cast<int64_t>(std::llround(args.seconds / wl.scenario.timestep_s));
         const auto t0 = std::chrono::steady_clock::now();
         for (int64_t k = 0; k < steps; ++k) {
-          wl.targets(sim);
+          if (wl.targets) wl.targets(sim.world().time_s(), sim.hold().target);
           sim.step();
         }
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -161,15 +95,17 @@ int bench_command(const BenchArgs& args) {
       std::fprintf(stderr, "error: %s\n", e.what());
       return kExitBadInput;
     }
-    std::printf("  %-42s %8.0f steps/s  %6.1f us/step  (min %.0f, max %.0f; base z %.3f m)\n", wl.name, median(rates),
-                1e6 / median(rates), *std::min_element(rates.begin(), rates.end()),
+    std::printf("  %-42s %8.0f steps/s  %6.1f us/step  (min %.0f, max %.0f; base z %.3f m)\n", wl.name.c_str(),
+                bench_median(rates), 1e6 / bench_median(rates), *std::min_element(rates.begin(), rates.end()),
                 *std::max_element(rates.begin(), rates.end()), final_z);
   }
 
   // The twin's own cost: servo, paw, battery and sensor models alone, per step, against a
   // standing robot (the same calls ScenarioSim makes around each physics step).
   if (twin) {
-    ScenarioSim sim(stand_scenario(args.model, true), file);
+    const auto stand =
+        std::find_if(workloads.begin(), workloads.end(), [](const BenchWorkload& w) { return w.key == "stand"; });
+    ScenarioSim sim(stand->scenario, file);
     for (int k = 0; k < 1000; ++k) sim.step();
     HyperdogTwin models(sim.twin()->params(), sim.robot(), 1);
     std::vector<double> per_step_us;
@@ -184,7 +120,7 @@ int bench_command(const BenchArgs& args) {
                             1e6);
     }
     std::printf("  %-42s %8.2f us/step (median; the robot is not stepped here)\n",
-                "twin models alone (servos+paws+battery+sensors)", median(per_step_us));
+                "twin models alone (servos+paws+battery+sensors)", bench_median(per_step_us));
   }
 
   // The runner's per-step work besides the step, on the ten-expectation trot: the stance slip
@@ -217,8 +153,9 @@ int bench_command(const BenchArgs& args) {
       std::fprintf(stderr, "error: %s\n", e.what());
       return kExitBadInput;
     }
-    std::printf("  %-42s %8.3f us/step (median)\n", "stance slip update (4 paws)", median(slip_us));
-    std::printf("  %-42s %8.3f us/step (median)\n", "expectation tracker update (10 expectations)", median(tracker_us));
+    std::printf("  %-42s %8.3f us/step (median)\n", "stance slip update (4 paws)", bench_median(slip_us));
+    std::printf("  %-42s %8.3f us/step (median)\n", "expectation tracker update (10 expectations)",
+                bench_median(tracker_us));
   }
   return kExitOk;
 }

@@ -113,6 +113,7 @@ struct BenchArgs {
   double soak_sample_s = 60.0;        // simulated seconds between memory samples
   double max_rss_growth_KiB = 64.0;   // bound on the growth after the first sample interval
   std::string params_file;            // --params: controller parameters of the controller workloads and the soak
+  bool vs_mujoco = false;             // --vs-mujoco: the side-by-side benchmark against MuJoCo instead
 };
 /// `hyperdog bench`: the step benchmarks, or with `soak_scenario` the soak (bench_soak_command).
 int bench_command(const BenchArgs& args);
@@ -120,6 +121,10 @@ int bench_command(const BenchArgs& args);
 /// and VmHWM every `soak_sample_s` of simulated time; exit code 1 if either grew by more than
 /// `max_rss_growth_KiB` after the first interval (or an expectation failed), 3 if it diverged.
 int bench_soak_command(const BenchArgs& args);
+/// `hyperdog bench --vs-mujoco`: runs hyperdog_bench_vs_mujoco from this binary's folder with
+/// --model, --seconds, --repeat and --params (it replaces this process); exit code 2 when it
+/// is missing or the options conflict.
+int bench_vs_mujoco_command(const BenchArgs& args);
 
 /// `hyperdog params`: the controller's parameter set of a model as a parameter file
 /// (--dump), or a parameter file checked (--check); `params_file` over the model's (--params).

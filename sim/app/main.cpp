@@ -218,6 +218,9 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   bench_cmd->add_option("--params", bench.params_file,
                         "Controller parameter file for the controller workloads and --soak");
+  bench_cmd->add_flag("--vs-mujoco", bench.vs_mujoco,
+                      "Side by side with MuJoCo instead: runs hyperdog_bench_vs_mujoco, beside this program, with "
+                      "--model, --seconds, --repeat, --params (sim/mujoco/README.md)");
   bench_cmd->footer(
       "--soak exit codes: 0 memory within the bound and every expectation passed, 1 the memory grew past the bound "
       "or an expectation failed, 2 bad input, 3 the simulation diverged.");

@@ -5,9 +5,9 @@ add_test(NAME architecture.include_rules
 add_test(NAME architecture.include_rules_catch_violations
   COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/bad_tree -P ${CMAKE_CURRENT_SOURCE_DIR}/include_rules.cmake)
 set_tests_properties(architecture.include_rules PROPERTIES LABELS architecture)
-# Eight includes in bad_tree/ break a rule: all eight are found (and named in the output).
+# Nine includes in bad_tree/ break a rule: all nine are found (and named in the output).
 set_tests_properties(architecture.include_rules_catch_violations PROPERTIES LABELS architecture
-  PASS_REGULAR_EXPRESSION "include rules: 8 violation\\(s\\)")
+  PASS_REGULAR_EXPRESSION "include rules: 9 violation\\(s\\)")
 
 # Formatting: every source as the committed .clang-format says; a misformatted file is caught.
 find_program(HYPERDOG_CLANG_FORMAT NAMES clang-format clang-format-14 REQUIRED)

@@ -21,6 +21,7 @@ set(rules
   "sim/actuators~^sim/(physics|scenario|twin|run|app)/~actuator models are physics-free"
   "sim/sensors~^sim/(physics|scenario|twin|run|app)/~sensor models are physics-free"
   "sim/twin~^sim/(scenario|run|app)/~the twin binds models to a Robot"
+  "sim/mujoco~^sim/(terrain|yaml|expect|physics|sensors|scenario|twin|run|app)/~^(bt|Bullet)~^(render|firmware|host)/~the MJCF writer and MuJoCo loader know the model and the actuator parameters only"
   "sim/run~^sim/app/~^render/~^hyperdog/firmware/~^host/~the run never includes render/ or the firmware: only sim/app does"
   "sim/mcap~^sim/(model|terrain|yaml|expect|physics|actuators|sensors|scenario|twin|run|app)/~^(controller|render|firmware|host|hyperdog)/~^(bt|Bullet|Eigen|yaml-cpp|nlohmann|urdf|assimp|tinyxml2|CLI)~the MCAP writer depends on the standard library and zstd only")
 

@@ -1,5 +1,5 @@
 # Tests of sim/: one executable per folder, discovered by CTest.
-foreach(dir model actuators sensors expect mcap)
+foreach(dir model actuators sensors expect mcap mujoco)
   add_subdirectory(${dir})
 endforeach()
 

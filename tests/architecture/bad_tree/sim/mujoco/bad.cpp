@@ -1,0 +1,2 @@
+// Breaks the mujoco/ rule: the MJCF writer may not know the Bullet world.
+#include "sim/physics/world.hpp"
