@@ -30,7 +30,8 @@ struct Options {
   double seconds = 5.0;  // simulated seconds timed per run
   int repeat = 5;        // pairs (one MuJoCo run and one twin run each)
   std::string params_file;
-  std::string write_mjcf;  // not empty: write the MJCF there and stop
+  std::string write_mjcf;             // not empty: write the MJCF there and stop
+  std::string friction = "explicit";  // explicit: the twin's friction laws as forces; constraint: frictionloss
   MjcfOptions mjcf;
 };
 
@@ -62,8 +63,9 @@ std::string load_average() {
 
 using Clock = std::chrono::steady_clock;
 
-RunResult run_mujoco(const BenchWorkload& wl, const ScenarioSim& start, MujocoRobot& robot, int64_t steps) {
-  MujocoDrive drive(start, robot);
+RunResult run_mujoco(const BenchWorkload& wl, const ScenarioSim& start, MujocoRobot& robot, int64_t steps,
+                     bool robot_friction_loss) {
+  MujocoDrive drive(start, robot, !robot_friction_loss);
   for (int k = 0; k < kBenchSettleSteps; ++k) drive.step();
   RunResult r;
   r.start_z_m = robot.base_pose().translation().z();
@@ -162,9 +164,12 @@ int bench(const Options& opt) {
               opt.seconds, kBenchSettleSteps / 1000, opt.repeat);
   std::printf("  CPU: %s; load average %s\n", first_line_with("/proc/cpuinfo", "model name").c_str(),
               load_average().c_str());
-  std::printf("  MuJoCo: Euler, %s, %s cone, at most %d iterations, tolerance %g, contact solref %g, limits %g\n",
-              opt.mjcf.solver.c_str(), opt.mjcf.cone.c_str(), opt.mjcf.iterations, opt.mjcf.tolerance,
-              opt.mjcf.contact_timeconst_s, opt.mjcf.limit_timeconst_s);
+  std::printf(
+      "  MuJoCo: Euler, %s, %s cone, at most %d iterations, tolerance %g, contact solref %g, limits %g, friction: "
+      "%s\n",
+      opt.mjcf.solver.c_str(), opt.mjcf.cone.c_str(), opt.mjcf.iterations, opt.mjcf.tolerance,
+      opt.mjcf.contact_timeconst_s, opt.mjcf.limit_timeconst_s,
+      opt.mjcf.friction_loss ? "frictionloss constraints" : "the twin's law, explicit");
   bool all_up = true;
   try {
     for (const BenchWorkload& wl : workloads) {
@@ -176,9 +181,9 @@ int bench(const Options& opt) {
       std::vector<RunResult> mj, tw;
       for (int pair = 0; pair < opt.repeat; ++pair) {
         // Alternate which engine goes first, so neither always runs on a warmer cache.
-        if (pair % 2 == 0) mj.push_back(run_mujoco(wl, start, robot, steps));
+        if (pair % 2 == 0) mj.push_back(run_mujoco(wl, start, robot, steps, opt.mjcf.friction_loss));
         tw.push_back(run_twin(wl, file, steps));
-        if (pair % 2 == 1) mj.push_back(run_mujoco(wl, start, robot, steps));
+        if (pair % 2 == 1) mj.push_back(run_mujoco(wl, start, robot, steps, opt.mjcf.friction_loss));
         ratios.push_back(tw.back().steps_per_s / mj.back().steps_per_s);
       }
       std::vector<double> mj_rates, tw_rates;
@@ -229,6 +234,11 @@ int main(int argc, char** argv) {
   app.add_option("--iterations", opt.mjcf.iterations, "MuJoCo's solver iterations per step, at most")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
+  app.add_option("--friction", opt.friction,
+                 "MuJoCo's joint and servo friction: the twin's law as explicit forces, or MuJoCo's frictionloss "
+                 "constraints")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"explicit", "constraint"}));
   app.footer("Exit codes: 0 done, 1 a robot fell on either engine (the figures are no benchmark), 2 bad input.");
   try {
     app.parse(argc, argv);
@@ -236,5 +246,6 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : kExitBadInput;
   }
+  opt.mjcf.friction_loss = opt.friction == "constraint";
   return hyperdog::sim::bench(opt);
 }

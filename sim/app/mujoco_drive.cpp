@@ -2,14 +2,22 @@
 
 #include "sim/app/mujoco_drive.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "hyperdog/controller/servo_map.hpp"
 #include "sim/actuators/linkage.hpp"
 
 namespace hyperdog::sim {
+namespace {
 
-MujocoDrive::MujocoDrive(const ScenarioSim& twin, MujocoRobot& robot)
+// The joints' Coulomb friction is regularized below this speed, as sim/physics/world.cpp does.
+constexpr double kJointFrictionRegularization_radps = 0.02;
+
+}  // namespace
+
+MujocoDrive::MujocoDrive(const ScenarioSim& twin, MujocoRobot& robot, bool explicit_friction)
     : robot_(robot),
       scenario_(twin.scenario()),
       twin_(twin.twin() ? twin.twin()->params() : throw std::invalid_argument("MuJoCo drive: the run has no twin")),
@@ -19,6 +27,13 @@ MujocoDrive::MujocoDrive(const ScenarioSim& twin, MujocoRobot& robot)
   if (!robot_.has_servos()) throw std::invalid_argument("MuJoCo drive: the MJCF has no servo actuators");
   if (!twin.controller_params()) throw std::invalid_argument("MuJoCo drive: the run has no controller parameters");
   calibration_ = twin.controller_params()->servo;
+  if (explicit_friction) {
+    for (const JointSpec& j : twin.model().joints) {
+      moving_.push_back(j.type != JointType::kFixed);
+      joint_friction_.push_back(moving_.back() ? j.friction : 0.0);
+    }
+    joint_force_.assign(joint_friction_.size(), 0.0);
+  }
   if (twin.controller_output()) {
     controller_ = std::make_unique<controller::ControllerParams>(*twin.controller_params());
     controller::init(*controller_, state_);
@@ -73,9 +88,32 @@ void MujocoDrive::step() {
     }
     set_pulses(pulse);
   }
+  if (!joint_friction_.empty()) apply_friction();
   robot_.step();
   update_sensors();
   ++step_;
+}
+
+// The twin's friction laws on MuJoCo's velocities, explicitly: each joint's regularized Coulomb
+// friction (World::step) and each servo's gear friction in servo space, through the knee
+// linkage (servo_step).
+void MujocoDrive::apply_friction() {
+  std::fill(joint_force_.begin(), joint_force_.end(), 0.0);
+  for (size_t j = 0; j < joint_friction_.size(); ++j) {
+    const double qd = moving_[j] ? robot_.joint_velocity(static_cast<int>(j)) : 0.0;
+    joint_force_[j] = -joint_friction_[j] * std::clamp(qd / kJointFrictionRegularization_radps, -1.0, 1.0);
+  }
+  ServoVec12d qd{}, tau{};
+  for (int c = 0; c < kNumServos; ++c) qd[c] = robot_.joint_velocity(twin_.servo_joint[c]);
+  const ServoVec12d w = servo_from_joint(qd);
+  for (int c = 0; c < kNumServos; ++c) {
+    const ServoParams& p = twin_.servo[c];
+    tau[c] = -p.gear_friction_Nm * w[c] / (std::abs(w[c]) + p.friction_smoothing_radps);
+  }
+  const ServoVec12d q_tau = joint_torque_from_servo(tau);
+  for (int c = 0; c < kNumServos; ++c) joint_force_[twin_.servo_joint[c]] += q_tau[c];
+  for (size_t j = 0; j < joint_force_.size(); ++j)
+    if (moving_[j]) robot_.set_joint_force(static_cast<int>(j), joint_force_[j]);
 }
 
 // The twin's sensor models on MuJoCo's state (HyperdogTwin::update_sensors).

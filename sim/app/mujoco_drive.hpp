@@ -20,7 +20,9 @@ class MujocoDrive {
  public:
   /// The drive of the twin `twin` (just built, at its initial state: its parameters, rates,
   /// gamepad script, hold targets) on `robot`, which it sets to the twin's initial state.
-  MujocoDrive(const ScenarioSim& twin, MujocoRobot& robot);
+  /// `explicit_friction`: the twin's Coulomb friction laws (joints, servo gears) applied as
+  /// forces every step, for an MJCF written without frictionloss.
+  MujocoDrive(const ScenarioSim& twin, MujocoRobot& robot, bool explicit_friction = true);
 
   /// One physics step with everything that is due in it.
   void step();
@@ -33,6 +35,7 @@ class MujocoDrive {
   void run_controller();
   void set_pulses(const std::array<float, kNumServos>& pulse_us);
   void update_sensors();
+  void apply_friction();
 
   MujocoRobot& robot_;
   const Scenario& scenario_;
@@ -40,6 +43,10 @@ class MujocoDrive {
   TickRates rates_;
   std::array<controller::ServoCalibration, kNumServos> calibration_{};
   std::vector<double> hold_target_;
+  // Explicit friction (empty: none applied), per ModelSpec joint.
+  std::vector<double> joint_friction_;  // the URDF's Coulomb friction [N·m or N]
+  std::vector<bool> moving_;            // not a fixed joint
+  std::vector<double> joint_force_;     // this step's friction force [N·m or N]
   // The controller (controller drive only).
   std::unique_ptr<controller::ControllerParams> controller_;
   controller::ControllerState state_{};

@@ -49,7 +49,9 @@ class Writer {
   Mjcf write() {
     std::string& x = out_.xml;
     x += "<mujoco model=\"" + m_.name + "\">\n";
-    x += "  <!-- Written by hyperdog_bench_vs_mujoco from " + m_.path + " (sim/mujoco/README.md) -->\n";
+    x += "  <!-- Written by hyperdog_bench_vs_mujoco from " + m_.path + " (sim/mujoco/README.md)" +
+         (o_.friction_loss ? "" : "; joint and servo friction are applied by the benchmark as explicit forces") +
+         " -->\n";
     x += "  <compiler angle=\"radian\" coordinate=\"local\" inertiafromgeom=\"false\"/>\n";
     x += "  <option timestep=\"" + num(o_.timestep_s) + "\" gravity=\"" + vec(o_.gravity_mps2) +
          "\" integrator=\"Euler\" solver=\"" + o_.solver + "\" cone=\"" + o_.cone + "\" iterations=\"" +
@@ -96,7 +98,8 @@ class Writer {
         // The knee servo turns upper + knee (sim/actuators/linkage.hpp): a fixed tendon.
         joint_index(s.upper_joint, s.source);
         const std::string tendon = mjcf_servo_actuator_name(s.joint);
-        tendons_ += "    <fixed name=\"" + tendon + "\" frictionloss=\"" + num(p.gear_friction_Nm) + "\">\n";
+        tendons_ += "    <fixed name=\"" + tendon + "\" frictionloss=\"" +
+                    num(o_.friction_loss ? p.gear_friction_Nm : 0.0) + "\">\n";
         tendons_ += "      <joint joint=\"" + s.upper_joint + "\" coef=\"1\"/>\n";
         tendons_ += "      <joint joint=\"" + s.joint + "\" coef=\"1\"/>\n    </fixed>\n";
         target = "tendon=\"" + tendon + "\"";
@@ -138,7 +141,8 @@ class Writer {
     else
       x += " limited=\"false\"";
     const double damping = e.paw ? e.damping_Ns_per_m : js.damping;
-    x += " damping=\"" + num(damping) + "\" frictionloss=\"" + num(js.friction + e.frictionloss) + "\"";
+    const double friction = o_.friction_loss ? js.friction + e.frictionloss : 0.0;
+    x += " damping=\"" + num(damping) + "\" frictionloss=\"" + num(friction) + "\"";
     if (e.paw) x += " stiffness=\"" + num(e.stiffness_N_per_m) + "\" springref=\"" + num(e.springref_m) + "\"";
     x += "/>\n";
     ++out_.moving_joints;

@@ -19,12 +19,15 @@ struct MjcfOptions {
   Eigen::Vector3d gravity_mps2 = Eigen::Vector3d(0, 0, -9.81);  // WorldParams' gravity
   double ground_friction = 1.0;                                 // the scenario's ground coefficient
   double robot_friction = 1.0;                                  // the scenario's robot coefficient
-  std::string solver = "Newton";                                // PGS, CG or Newton
+  std::string solver = "PGS";                                   // PGS, CG or Newton
   int iterations = 10;                                          // solver iterations per step, at most
   double tolerance = 1e-8;                                      // solver early exit
   std::string cone = "elliptic";                                // Bullet's implicit friction cone
   double contact_timeconst_s = 0.005;                           // dt / ERP 0.2: Bullet's correction rate
   double limit_timeconst_s = 0.002;                             // joint limits, as stiff as MuJoCo allows at 1 ms
+  // The joints' and servos' Coulomb friction as MuJoCo's frictionloss (constraint rows); false:
+  // none in the MJCF, the benchmark's drive applies the twin's explicit law instead.
+  bool friction_loss = false;
   double servo_gain_scale = 1.0;                                // times the servos' kp and kv (0: switched off)
   Eigen::Isometry3d base_pose = Eigen::Isometry3d::Identity();  // root body's pose in the file
 };

@@ -41,6 +41,9 @@ class MujocoRobot {
   Eigen::Vector3d base_linear_velocity_world() const;  // [m/s]
   Eigen::Vector3d base_angular_velocity_body() const;  // [rad/s], in the base frame
 
+  /// A generalized force on a joint for the next step [N·m or N] (mjData's qfrc_applied).
+  void set_joint_force(int joint, double force) { d_->qfrc_applied[dof_[joint]] = force; }
+
   /// Whether the MJCF has a position actuator per servo of the <twin> element.
   bool has_servos() const { return has_servos_; }
   /// A servo's servo-space target [rad] (the knee servo's is upper + knee).

@@ -84,7 +84,9 @@ TEST(Mjcf, EveryBodyHasItsLinksCentreOfMassAndPrincipalInertia) {
 }
 
 TEST(Mjcf, JointsHaveTheUrdfsAxesLimitsDampingAndThePawSpring) {
-  MujocoRobot robot(write_mjcf(hyperdog()).xml, hyperdog());
+  MjcfOptions with_friction_loss;
+  with_friction_loss.friction_loss = true;
+  MujocoRobot robot(write_mjcf(hyperdog(), with_friction_loss).xml, hyperdog());
   const mjModel* m = robot.model();
   const JointSpec& hip = hyperdog().spec.joints[hyperdog().spec.find_joint("FR_hip_joint")];
   const int h = mj_name2id(m, mjOBJ_JOINT, "FR_hip_joint");
@@ -93,6 +95,12 @@ TEST(Mjcf, JointsHaveTheUrdfsAxesLimitsDampingAndThePawSpring) {
   EXPECT_NEAR(m->jnt_range[2 * h + 1], hip.upper, 1e-12);
   EXPECT_NEAR(m->dof_damping[m->jnt_dofadr[h]], hip.damping, 1e-12);
   EXPECT_NEAR(m->dof_frictionloss[m->jnt_dofadr[h]], hip.friction + 0.05, 1e-12);  // + the servo's gear friction
+  const int tendon = mj_name2id(m, mjOBJ_TENDON, mjcf_servo_actuator_name("FR_lower_joint").c_str());
+  ASSERT_GE(tendon, 0);
+  EXPECT_NEAR(m->tendon_frictionloss[tendon], 0.05, 1e-12);
+  // By default the friction is the drive's explicit force, none in the MJCF.
+  MujocoRobot plain(write_mjcf(hyperdog()).xml, hyperdog());
+  for (int d = 0; d < plain.model()->nv; ++d) EXPECT_EQ(plain.model()->dof_frictionloss[d], 0.0);
   // Paw: spring rate and preload from <paw> (148 N at c = 0), limits 0 .. travel.
   const int p = mj_name2id(m, mjOBJ_JOINT, "FR_paw_joint");
   EXPECT_NEAR(m->jnt_stiffness[p], 10000.0, 1e-9);
@@ -129,7 +137,7 @@ TEST(MujocoStand, FallsWithTheServoGainsOff) {
   MjcfOptions off;
   off.servo_gain_scale = 0.0;
   const Outcome mj = run_on_mujoco("stand", 2.0, off);
-  EXPECT_LT(mj.z_m, 0.15);
+  EXPECT_LT(mj.z_m, 0.15) << "the servo gains do not matter";
 }
 
 // The shared controller trots the MuJoCo robot forward, as far as the twin within a factor 2.
