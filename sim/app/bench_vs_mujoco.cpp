@@ -22,7 +22,7 @@
 namespace hyperdog::sim {
 namespace {
 
-// A standing robot's base may sink to this fraction of its height after the settling second.
+// A standing robot's base may sink to this fraction of its height at the start.
 constexpr double kMinHeightFraction = 0.7;
 
 struct Options {
@@ -38,6 +38,7 @@ struct Options {
 // One timed run of either engine.
 struct RunResult {
   double steps_per_s = 0;
+  double initial_z_m = 0;             // base height at the start, before settling [m]
   double start_z_m = 0, end_z_m = 0;  // base height after settling and at the end [m]
   double forward_m = 0;               // base x travelled while timed [m]
   double solver_iterations = 0;       // MuJoCo: mean per step
@@ -66,8 +67,9 @@ using Clock = std::chrono::steady_clock;
 RunResult run_mujoco(const BenchWorkload& wl, const ScenarioSim& start, MujocoRobot& robot, int64_t steps,
                      bool robot_friction_loss) {
   MujocoDrive drive(start, robot, !robot_friction_loss);
-  for (int k = 0; k < kBenchSettleSteps; ++k) drive.step();
   RunResult r;
+  r.initial_z_m = robot.base_pose().translation().z();
+  for (int k = 0; k < kBenchSettleSteps; ++k) drive.step();
   r.start_z_m = robot.base_pose().translation().z();
   const double x0 = robot.base_pose().translation().x();
   int64_t iterations = 0, contacts = 0;
@@ -90,8 +92,9 @@ RunResult run_mujoco(const BenchWorkload& wl, const ScenarioSim& start, MujocoRo
 // Exactly what `hyperdog bench` times for a twin workload.
 RunResult run_twin(const BenchWorkload& wl, const LoadedModel& file, int64_t steps) {
   ScenarioSim sim(wl.scenario, file);
-  for (int k = 0; k < kBenchSettleSteps; ++k) sim.step();
   RunResult r;
+  r.initial_z_m = sim.robot().base_pose().translation().z();
+  for (int k = 0; k < kBenchSettleSteps; ++k) sim.step();
   r.start_z_m = sim.robot().base_pose().translation().z();
   const double x0 = sim.robot().base_pose().translation().x();
   const auto t0 = Clock::now();
@@ -116,7 +119,7 @@ MjcfOptions options_for(const MjcfOptions& base, const ScenarioSim& start) {
 }
 
 bool standing(const RunResult& r) {
-  return r.end_z_m >= kMinHeightFraction * r.start_z_m;
+  return r.start_z_m >= kMinHeightFraction * r.initial_z_m && r.end_z_m >= kMinHeightFraction * r.initial_z_m;
 }
 
 int write_mjcf_file(const Options& opt, const LoadedModel& file, const std::vector<BenchWorkload>& workloads) {
@@ -239,6 +242,10 @@ int main(int argc, char** argv) {
                  "constraints")
       ->capture_default_str()
       ->check(CLI::IsMember({"explicit", "constraint"}));
+  app.add_option("--servo-gain-scale", opt.mjcf.servo_gain_scale,
+                 "MuJoCo's servo kp and kv times this (0: off; the robot then falls and the run says DOWN)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   app.footer("Exit codes: 0 done, 1 a robot fell on either engine (the figures are no benchmark), 2 bad input.");
   try {
     app.parse(argc, argv);

@@ -38,6 +38,13 @@ TEST(BenchVsMujoco, ShortRunPrintsEveryWorkloadWithARatio) {
   expect_every_workload(r.output);
 }
 
+// The check that both robots stand: with MuJoCo's servos off its robot falls, and the run says so.
+TEST(BenchVsMujoco, AFallenRobotIsDownAndExitCodeOne) {
+  const auto r = run_command(kBench + " --seconds 0.2 --repeat 1 --servo-gain-scale 0");
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("DOWN"), std::string::npos) << r.output;
+}
+
 TEST(BenchVsMujoco, HyperdogBenchRunsTheProgramBesideIt) {
   const auto r = run_command(kHyperdog + " bench --vs-mujoco --seconds 0.2 --repeat 2");
   EXPECT_EQ(r.code, 0) << r.output;
