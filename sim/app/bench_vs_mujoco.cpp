@@ -203,6 +203,13 @@ int bench(const Options& opt) {
                   m.start_z_m, t.start_z_m);
       if (wl.scenario.drive == Drive::kController)
         std::printf("; forward MuJoCo %.3f m, twin %.3f m", m.forward_m, t.forward_m);
+      // MuJoCo's own warnings (e.g. too many contacts for its buffers) make the run no benchmark either.
+      int warnings = 0;
+      for (const mjWarningStat& w : robot.data()->warning) warnings += w.number;
+      if (warnings > 0) {
+        std::printf("; MuJoCo warned %d times (mjData::warning)", warnings);
+        all_up = false;
+      }
       std::printf("; MuJoCo %.2f solver iterations, %.1f contacts per step%s\n", m.solver_iterations, m.contacts,
                   up ? "" : "; DOWN: a robot fell, this workload's figures are not a benchmark");
     }
@@ -246,7 +253,9 @@ int main(int argc, char** argv) {
                  "MuJoCo's servo kp and kv times this (0: off; the robot then falls and the run says DOWN)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  app.footer("Exit codes: 0 done, 1 a robot fell on either engine (the figures are no benchmark), 2 bad input.");
+  app.footer(
+      "Exit codes: 0 done, 1 a robot fell on either engine or MuJoCo warned (the figures are no benchmark), 2 bad "
+      "input.");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
