@@ -49,7 +49,7 @@ MujocoRobot::MujocoRobot(const std::string& xml, const LoadedModel& file) {
     }
     has_servos_ = file.twin && m_->nu > 0;
     if (has_servos_)
-      for (int c = 0; c < 12; ++c)
+      for (int c = 0; c < kNumServos; ++c)
         actuator_[c] = id_of(m_, mjOBJ_ACTUATOR, mjcf_servo_actuator_name(file.twin->servos[c].joint), "actuator");
   } catch (...) {
     mj_deleteData(d_);

@@ -62,8 +62,8 @@ class MujocoRobot {
   mjModel* m_ = nullptr;
   mjData* d_ = nullptr;
   int base_qpos_ = 0, base_dof_ = 0;
-  std::vector<int> qpos_, dof_;  // per ModelSpec joint; -1 for fixed joints
-  std::array<int, 12> actuator_{};
+  std::vector<int> qpos_, dof_;             // per ModelSpec joint; -1 for fixed joints
+  std::array<int, kNumServos> actuator_{};  // per servo channel
   bool has_servos_ = false;
 };
 
