@@ -127,6 +127,8 @@ int write_mjcf_file(const Options& opt, const LoadedModel& file, const std::vect
   const ScenarioSim start(workloads.front().scenario, file);
   MjcfOptions o = options_for(opt.mjcf, start);
   o.base_pose = start.robot().base_pose();
+  for (size_t j = 0; j < file.spec.joints.size(); ++j)
+    o.start_joints.push_back(start.robot().joint_position(static_cast<int>(j)));
   const Mjcf mjcf = write_mjcf(file, o);
   std::ofstream out(opt.write_mjcf);
   out << mjcf.xml;

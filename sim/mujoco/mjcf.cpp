@@ -69,6 +69,12 @@ class Writer {
     x += "  </worldbody>\n";
     if (!tendons_.empty()) x += "  <tendon>\n" + tendons_ + "  </tendon>\n";
     if (!actuators_.empty()) x += "  <actuator>\n" + actuators_ + "  </actuator>\n";
+    if (!o_.start_joints.empty()) {
+      // qpos in MuJoCo's order: the free joint (position, quaternion w x y z), then the joints as written.
+      const Eigen::Quaterniond q(o_.base_pose.linear());
+      x += "  <keyframe>\n    <key name=\"start\" qpos=\"" + vec(o_.base_pose.translation()) + " " + num(q.w()) + " " +
+           num(q.x()) + " " + num(q.y()) + " " + num(q.z()) + start_qpos_ + "\"/>\n  </keyframe>\n";
+    }
     x += "</mujoco>\n";
     return out_;
   }
@@ -146,6 +152,7 @@ class Writer {
     if (e.paw) x += " stiffness=\"" + num(e.stiffness_N_per_m) + "\" springref=\"" + num(e.springref_m) + "\"";
     x += "/>\n";
     ++out_.moving_joints;
+    if (static_cast<size_t>(j) < o_.start_joints.size()) start_qpos_ += " " + num(o_.start_joints[j]);
   }
 
   void geom(const LinkSpec& l, const ShapeSpec& s, int n, int indent) {
@@ -195,6 +202,7 @@ class Writer {
   const MjcfOptions& o_;
   std::vector<JointExtras> extras_;  // per ModelSpec joint
   std::string tendons_, actuators_;
+  std::string start_qpos_;  // the keyframe's joint positions, in the order the joints are written
   Mjcf out_;
 };
 

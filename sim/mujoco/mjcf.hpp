@@ -30,6 +30,9 @@ struct MjcfOptions {
   bool friction_loss = false;
   double servo_gain_scale = 1.0;                                // times the servos' kp and kv (0: switched off)
   Eigen::Isometry3d base_pose = Eigen::Isometry3d::Identity();  // root body's pose in the file
+  // Not empty: a keyframe "start" with base_pose and these joint positions (per ModelSpec
+  // joint [rad or m]), for MuJoCo's own tools.
+  std::vector<double> start_joints;
 };
 
 /// What was written.

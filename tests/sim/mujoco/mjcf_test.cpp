@@ -114,6 +114,22 @@ TEST(Mjcf, JointsHaveTheUrdfsAxesLimitsDampingAndThePawSpring) {
   EXPECT_NEAR(m->actuator_forcerange[2 * knee + 1], 7.0, 1e-12);
 }
 
+// The keyframe "start" holds the base pose and the joints in MuJoCo's qpos order.
+TEST(Mjcf, StartKeyframeHasTheGivenPose) {
+  MjcfOptions o;
+  o.base_pose.translation() = Eigen::Vector3d(0.1, 0.2, 0.3);
+  o.start_joints.assign(hyperdog().spec.joints.size(), 0.0);
+  const int knee = hyperdog().spec.find_joint("BL_lower_joint");
+  o.start_joints[knee] = 1.5;
+  MujocoRobot robot(write_mjcf(hyperdog(), o).xml, hyperdog());
+  const mjModel* m = robot.model();
+  ASSERT_EQ(m->nkey, 1);
+  EXPECT_EQ(m->key_qpos[2], 0.3);
+  EXPECT_EQ(m->key_qpos[3], 1.0);
+  EXPECT_EQ(m->key_qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "BL_lower_joint")]], 1.5);
+  EXPECT_EQ(m->key_qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "BL_upper_joint")]], 0.0);
+}
+
 TEST(Mjcf, BadMjcfIsAnErrorWithMujocosMessage) {
   try {
     MujocoRobot robot("<mujoco><worldbody><body><geom type=\"nonsense\"/></body></worldbody></mujoco>", hyperdog());
