@@ -141,6 +141,41 @@ struct TerrainObject {
   btCollisionObject object;
 };
 
+// A sphere collider on the compliant contact model, and its friction springs, one per surface
+// it touches (a paw on a stair edge touches two).
+struct CompliantSphere {
+  static constexpr int kSlots = 2;
+  struct Slot {
+    const btCollisionObject* other = nullptr;  // null: free
+    btVector3 stretch{0, 0, 0};                // the friction spring's tangential stretch [m, world]
+    double normal_N = 0.0;                     // the normal force of the last step
+    double inverse_mass[2] = {0.0, 0.0};       // along the tangents (btPlaneSpace1 of the normal) [1/kg]
+    int age = 0;                               // steps since the contact started
+    bool seen = false;                         // touched in this step
+  };
+  int body = 0;
+  double radius_m = 0.0;
+  Slot slots[kSlots];
+};
+
+// The multibody world with two calls added around the forward dynamics of a step, after
+// collision detection and before the constraint solver: there the compliant contacts turn this
+// step's contact points into forces and impulses (the same contact points, positions and
+// velocities that Bullet's solver rows would see).
+class CompliantWorld : public btMultiBodyDynamicsWorld {
+ public:
+  using btMultiBodyDynamicsWorld::btMultiBodyDynamicsWorld;
+  void (*before_dynamics)(void*) = nullptr;  // adds forces for this step's dynamics
+  void (*after_dynamics)(void*) = nullptr;   // applies impulses to the velocities it gave
+  void* hook_data = nullptr;
+
+  void solveExternalForces(btContactSolverInfo& info) override {
+    if (before_dynamics) before_dynamics(hook_data);
+    btMultiBodyDynamicsWorld::solveExternalForces(info);
+    if (after_dynamics) after_dynamics(hook_data);
+  }
+};
+
 }  // namespace
 
 struct World::Impl {
@@ -148,11 +183,26 @@ struct World::Impl {
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
   ReservedSolver solver;
-  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  CompliantWorld world{&dispatcher, &broadphase, &solver, &config};
   btStaticPlaneShape ground_shape{btVector3(0, 0, 1), 0};
   btCollisionObject ground;
   bool ground_added = false;
   std::string ground_surface = "ground";
+  // This step's compliant contacts, found before the dynamics, pushed apart after it.
+  struct Touch {
+    Robot::Impl* robot;
+    int body;
+    btVector3 point, normal;
+    double depth_m;
+    CompliantSphere::Slot* slot = nullptr;  // null beyond the sphere's slots
+  };
+  std::vector<Touch> touches;
+  double inverse_mass(btMultiBody& mb, int link, const btVector3& point, const btVector3& dir);
+  // Scratch of inverse_mass: a contact jacobian and M^-1 J^T.
+  btAlignedObjectArray<btScalar> scratch_r;
+  btAlignedObjectArray<btVector3> scratch_v;
+  btAlignedObjectArray<btMatrix3x3> scratch_m;
+  std::vector<btScalar> jacobian, delta_v;
   // Terrain pieces, in insertion order; boxes and grids as given, for the analytic heights.
   std::vector<TerrainBox> boxes;
   std::vector<std::unique_ptr<TerrainGrid>> grids;
@@ -199,6 +249,12 @@ World::World(const WorldParams& params) : params_(params), impl_(std::make_uniqu
   i.ground.setFriction(params.ground_friction);
   i.ground.setRestitution(params.ground_restitution);
   i.set_ground(params.ground_plane, kDynamicGroup | kRobotGroup);
+  if (params.contact_model == ContactModel::kCompliant) {
+    i.world.before_dynamics = [](void* w) { static_cast<World*>(w)->compliant_friction(); };
+    i.world.after_dynamics = [](void* w) { static_cast<World*>(w)->compliant_normal(); };
+    i.world.hook_data = this;
+    i.touches.reserve(64);
+  }
 }
 
 btMultiBodyDynamicsWorld& World::bullet() {
@@ -307,10 +363,14 @@ struct Robot::Impl {
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
-  std::vector<NearLimitConstraint*> limit;     // per ModelSpec joint, null without limits
-  std::vector<Eigen::Vector3d> contact_force;  // per body, last step [N]
-  std::vector<char> contact;                   // per body, last step
-  std::vector<double> penetration;             // per body, last step, deepest [m]
+  std::vector<NearLimitConstraint*> limit;       // per ModelSpec joint, null without limits
+  std::vector<Eigen::Vector3d> contact_force;    // per body, last step [N]
+  std::vector<char> contact;                     // per body, last step
+  std::vector<double> penetration;               // per body, last step, deepest [m]
+  std::vector<CompliantSphere> spheres;          // the bodies on the compliant contact model
+  std::vector<int> sphere_of_body;               // body -> index in spheres, -1 if none
+  std::vector<Eigen::Vector3d> compliant_force;  // per body, this step's compliant contact force [N]
+  std::vector<char> compliant_contact;           // per body, touching in this step
   // Scratch for forward kinematics, sized once.
   mutable std::vector<btVector3> scratch_omega, scratch_vel;  // per body, local frames
   mutable btAlignedObjectArray<btQuaternion> scratch_q;
@@ -318,6 +378,14 @@ struct Robot::Impl {
 
   int link_index(int body) const { return body - 1; }  // Bullet link index, -1 = base
 
+  // Link velocities (scratch_omega, scratch_vel) are computed on the first query after a step
+  // or a state change, not on every query.
+  mutable bool velocities_current = false;
+  void update_velocities() const {
+    if (velocities_current) return;
+    mb->compTreeLinkVelocities(scratch_omega.data(), scratch_vel.data());
+    velocities_current = true;
+  }
   // Link frames are computed on the first query after a step, not on every step.
   mutable bool links_current = false;
   Eigen::Isometry3d body_com_pose(int body) const {
@@ -422,6 +490,7 @@ Robot::Robot(const ModelSpec& model, World& world, bool fixed_base) : model_(mod
   r.mb->setUseGyroTerm(true);
   r.mb->setMaxCoordinateVelocity(1000.0);
   r.mb->setHasSelfCollision(false);
+  r.mb->setUserPointer(&r);
   r.mb->setBaseWorldTransform(bt(Eigen::Isometry3d(Eigen::Isometry3d::Identity() * base.com_in_anchor)));
   r.world->addMultiBody(r.mb.get());
   r.damping.assign(m.joints.size(), 0.0);
@@ -436,6 +505,9 @@ Robot::Robot(const ModelSpec& model, World& world, bool fixed_base) : model_(mod
   r.contact_force.assign(r.bodies.size(), Eigen::Vector3d::Zero());
   r.contact.assign(r.bodies.size(), 0);
   r.penetration.assign(r.bodies.size(), 0.0);
+  r.sphere_of_body.assign(r.bodies.size(), -1);
+  r.compliant_force.assign(r.bodies.size(), Eigen::Vector3d::Zero());
+  r.compliant_contact.assign(r.bodies.size(), 0);
 }
 
 Robot::~Robot() {
@@ -509,6 +581,17 @@ Robot& World::add_robot(const ModelSpec& model, const RobotOptions& options) {
     const int li = r.link_index(static_cast<int>(b));
     auto collider = std::make_unique<btMultiBodyLinkCollider>(r.mb.get(), li);
     collider->setCollisionShape(shape);
+    // A body that is one sphere at its centre of mass meets the world through the compliant
+    // force laws: its contact points stay (collision detection, penetration) but make no
+    // solver rows.
+    if (params_.contact_model == ContactModel::kCompliant && shape->getShapeType() == SPHERE_SHAPE_PROXYTYPE) {
+      collider->setCollisionFlags(collider->getCollisionFlags() | btCollisionObject::CF_NO_CONTACT_RESPONSE);
+      CompliantSphere sphere;
+      sphere.body = static_cast<int>(b);
+      sphere.radius_m = static_cast<const btSphereShape*>(shape)->getRadius();
+      r.sphere_of_body[b] = static_cast<int>(r.spheres.size());
+      r.spheres.push_back(sphere);
+    }
     collider->setFriction(options.friction);
     collider->setRestitution(options.restitution);
     r.world->addCollisionObject(collider.get(), parts.empty() ? 0 : kRobotGroup, parts.empty() ? 0 : mask);
@@ -534,6 +617,169 @@ Robot& World::add_robot(const ModelSpec& model, const RobotOptions& options) {
   }
   robot.set_base_pose(options.base_pose);
   return robot;
+}
+
+// Compliant contacts (ContactModel::kCompliant), in two parts around Bullet's forward dynamics
+// of the step (gravity, drives, pushes), before its constraint solver (joint limits, the other
+// bodies' contacts). Each touching sphere has, per surface it touches, one contact at that
+// manifold's deepest point: a sphere touches a smooth surface in one point, and the manifold's
+// other points are kept from earlier steps (they lie higher on a sphere that has rolled or slid).
+//
+// A spring k and damper c along a direction d of the contact, with the contact's velocity v and
+// effective inverse mass w = J_d M^-1 J_d^T, give at the end of the step, F = -k (x + dt v') -
+// c v' with v' = v + dt w F,
+//   F = -(k x + (k dt + c) v) / (1 + (k dt + c) dt w)        (implicit_force)
+// which is stable for any stiffness: the paw's 2 kHz mode between the ground and its preload
+// stop, which an explicit contact force drives unstable at 1 kHz, is damped out.
+//
+// Friction (compliant_friction, before the dynamics): x is the friction spring's stretch, which
+// follows the contact's material point (a rolling sphere's is still); v is the material point's
+// tangential velocity at the start of the step, and w per tangent is refreshed every
+// kInverseMassRefresh steps (it follows the legs' configuration, slowly). The force, capped at mu
+// times the last step's normal force, is applied at the contact point as a force on the body;
+// while it slides the stretch is where the spring alone gives the capped force.
+// Normal (compliant_normal, after the dynamics): x = -depth, v the normal velocity that the
+// dynamics gave (gravity and drives included, so a standing robot sinks only the depth its
+// weight needs), w exact, never pulling; applied as the impulse F dt through M^-1 J^T, as
+// Bullet's solver applies a row, one contact after another.
+namespace {
+
+constexpr int kInverseMassRefresh = 8;
+
+double implicit_force(double k, double c, double x, double v, double w, double dt) {
+  return -(k * x + (k * dt + c) * v) / (1.0 + (k * dt + c) * dt * w);
+}
+
+}  // namespace
+
+// J_d M^-1 J_d^T of one direction at a point of a link, with M^-1 J_d^T left in `delta_v`.
+double World::Impl::inverse_mass(btMultiBody& mb, int link, const btVector3& point, const btVector3& dir) {
+  const size_t ndof = static_cast<size_t>(mb.getNumDofs()) + 6;
+  if (jacobian.size() < ndof) {
+    jacobian.resize(ndof);
+    delta_v.resize(ndof);
+  }
+  mb.fillContactJacobianMultiDof(link, point, dir, jacobian.data(), scratch_r, scratch_v, scratch_m);
+  mb.calcAccelerationDeltasMultiDof(jacobian.data(), delta_v.data(), scratch_r, scratch_v);
+  double w = 0.0;
+  for (size_t i = 0; i < ndof; ++i) w += jacobian[i] * delta_v[i];
+  return w;
+}
+
+void World::compliant_friction() {
+  const WorldParams& p = params_;
+  Impl& im = *impl_;
+  const double dt = p.timestep_s;
+  im.touches.clear();
+  for (auto& robot : robots_) {
+    Robot::Impl& r = *robot->impl_;
+    for (CompliantSphere& s : r.spheres) {
+      for (CompliantSphere::Slot& slot : s.slots) slot.seen = false;
+      r.compliant_force[s.body].setZero();
+      r.compliant_contact[s.body] = 0;
+    }
+  }
+  btCollisionDispatcher& d = im.dispatcher;
+  for (int m = 0; m < d.getNumManifolds(); ++m) {
+    const btPersistentManifold* pm = d.getManifoldByIndexInternal(m);
+    if (pm->getNumContacts() == 0) continue;
+    for (int side = 0; side < 2; ++side) {
+      const auto* col = btMultiBodyLinkCollider::upcast(side == 0 ? pm->getBody0() : pm->getBody1());
+      if (!col || !col->m_multiBody->getUserPointer()) continue;
+      auto& r = *static_cast<Robot::Impl*>(col->m_multiBody->getUserPointer());
+      const int body = col->m_link + 1;
+      const int si = r.sphere_of_body[body];
+      if (si < 0) continue;
+      CompliantSphere& s = r.spheres[si];
+      int deepest = 0;
+      for (int c = 1; c < pm->getNumContacts(); ++c)
+        if (pm->getContactPoint(c).getDistance() < pm->getContactPoint(deepest).getDistance()) deepest = c;
+      const btManifoldPoint& pt = pm->getContactPoint(deepest);
+      const double depth = -pt.getDistance();
+      if (depth <= 0.0) continue;
+      const btCollisionObject* other = side == 0 ? pm->getBody1() : pm->getBody0();
+      // The normal points from body1 to body0: out of the other surface toward the sphere.
+      const btVector3 n = side == 0 ? pt.m_normalWorldOnB : -pt.m_normalWorldOnB;
+      const btTransform& frame = col->getWorldTransform();  // the body's COM frame
+      const btVector3 point = frame.getOrigin() - n * s.radius_m;
+      btMultiBody& mb = *r.mb;
+      const int link = r.link_index(body);
+      im.touches.push_back({&r, body, point, n, depth});
+
+      // The slot of this surface, taken (unstretched) if new; no friction beyond the slots.
+      CompliantSphere::Slot* slot = nullptr;
+      for (CompliantSphere::Slot& sl : s.slots)
+        if (sl.other == other) slot = &sl;
+      if (!slot)
+        for (CompliantSphere::Slot& sl : s.slots)
+          if (!sl.other) {
+            slot = &sl;
+            *slot = CompliantSphere::Slot{};
+            slot->other = other;
+            break;
+          }
+      if (!slot) continue;
+      slot->seen = true;
+      im.touches.back().slot = slot;
+      // Before the first step Bullet has no articulated inertia to give inverse masses from.
+      if (steps_ == 0) continue;
+      btVector3 t[2];
+      btPlaneSpace1(n, t[0], t[1]);
+      if (slot->age++ % kInverseMassRefresh == 0)
+        for (int i = 0; i < 2; ++i) slot->inverse_mass[i] = im.inverse_mass(mb, link, point, t[i]);
+      r.update_velocities();
+      const btVector3 w = frame.getBasis() * r.scratch_omega[body];
+      const btVector3 v = frame.getBasis() * r.scratch_vel[body] + w.cross(point - frame.getOrigin());
+      btVector3 ft(0, 0, 0);
+      for (int i = 0; i < 2; ++i)
+        ft += t[i] * implicit_force(p.friction_stiffness_N_per_m, p.friction_damping_Ns_per_m, slot->stretch.dot(t[i]),
+                                    v.dot(t[i]), slot->inverse_mass[i], dt);
+      const double limit = pt.m_combinedFriction * slot->normal_N;
+      const double f = ft.length();
+      btVector3& stretch = slot->stretch;
+      stretch += (v - n * v.dot(n)) * dt;
+      stretch -= n * stretch.dot(n);
+      if (f > limit) {
+        // Sliding: the force at the cone, the stretch where the spring alone gives it.
+        ft = f > 0.0 ? ft * (limit / f) : btVector3(0, 0, 0);
+        stretch = -ft / p.friction_stiffness_N_per_m;
+      }
+      const btVector3 torque = (point - frame.getOrigin()).cross(ft);
+      if (link < 0) {
+        mb.addBaseForce(ft);
+        mb.addBaseTorque(torque);
+      } else {
+        mb.addLinkForce(link, ft);
+        mb.addLinkTorque(link, torque);
+      }
+      r.compliant_force[body] += eig(ft);
+    }
+  }
+  // A surface no longer touched lets go of its friction spring.
+  for (auto& robot : robots_)
+    for (CompliantSphere& s : robot->impl_->spheres)
+      for (CompliantSphere::Slot& slot : s.slots)
+        if (!slot.seen) slot.other = nullptr;
+}
+
+void World::compliant_normal() {
+  const WorldParams& p = params_;
+  Impl& im = *impl_;
+  for (const Impl::Touch& t : im.touches) {
+    Robot::Impl& r = *t.robot;
+    btMultiBody& mb = *r.mb;
+    const double w = im.inverse_mass(mb, r.link_index(t.body), t.point, t.normal);
+    const size_t ndof = static_cast<size_t>(mb.getNumDofs()) + 6;
+    const btScalar* vel = mb.getVelocityVector();
+    double vn = 0.0;
+    for (size_t i = 0; i < ndof; ++i) vn += im.jacobian[i] * vel[i];
+    const double fn = std::max(
+        0.0, implicit_force(p.contact_stiffness_N_per_m, p.contact_damping_Ns_per_m, -t.depth_m, vn, w, p.timestep_s));
+    mb.applyDeltaVeeMultiDof(im.delta_v.data(), fn * p.timestep_s);
+    if (t.slot) t.slot->normal_N = fn;
+    r.compliant_force[t.body] += eig(t.normal * fn);
+    r.compliant_contact[t.body] = 1;
+  }
 }
 
 World::~World() {
@@ -583,7 +829,12 @@ void World::step() {
         }
       }
     }
+    for (const CompliantSphere& s : r.spheres) {
+      r.contact_force[s.body] += r.compliant_force[s.body];
+      if (r.compliant_contact[s.body]) r.contact[s.body] = 1;
+    }
     r.links_current = false;
+    r.velocities_current = false;
   }
 }
 
@@ -598,6 +849,7 @@ double Robot::joint_velocity(int joint) const {
 }
 
 void Robot::set_joint_position(int joint, double q) {
+  impl_->velocities_current = false;
   const int b = impl_->body_of_joint[joint];
   if (b <= 0) return;
   impl_->mb->setJointPos(b - 1, q);
@@ -654,6 +906,7 @@ Eigen::Vector3d Robot::base_angular_velocity() const {
 }
 
 void Robot::set_base_pose(const Eigen::Isometry3d& pose) {
+  impl_->velocities_current = false;
   impl_->mb->setBaseWorldTransform(bt(Eigen::Isometry3d(pose * impl_->bodies[0].com_in_anchor)));
   impl_->mb->forwardKinematics(impl_->scratch_q, impl_->scratch_m);
   impl_->mb->updateCollisionObjectWorldTransforms(impl_->scratch_q, impl_->scratch_m);
@@ -661,6 +914,7 @@ void Robot::set_base_pose(const Eigen::Isometry3d& pose) {
 }
 
 void Robot::set_base_velocity(const Eigen::Vector3d& v, const Eigen::Vector3d& w) {
+  impl_->velocities_current = false;
   // The given linear velocity is the root link origin's; Bullet wants the COM's.
   const Eigen::Vector3d com = impl_->body_com_pose(0).translation();
   impl_->mb->setBaseVel(bt(Eigen::Vector3d(v + w.cross(com - base_pose().translation()))));
@@ -674,14 +928,14 @@ Eigen::Isometry3d Robot::link_pose(int link) const {
 
 Eigen::Vector3d Robot::link_angular_velocity(int link) const {
   const int b = impl_->body_of_link[link];
-  impl_->mb->compTreeLinkVelocities(impl_->scratch_omega.data(), impl_->scratch_vel.data());
+  impl_->update_velocities();
   // Bullet returns each body's rates in its own (COM) frame.
   return impl_->body_com_pose(b).linear() * eig(impl_->scratch_omega[b]);
 }
 
 Eigen::Vector3d Robot::link_point_velocity(int link, const Eigen::Vector3d& p) const {
   const int b = impl_->body_of_link[link];
-  impl_->mb->compTreeLinkVelocities(impl_->scratch_omega.data(), impl_->scratch_vel.data());
+  impl_->update_velocities();
   const Eigen::Isometry3d com = impl_->body_com_pose(b);
   const Eigen::Vector3d w = com.linear() * eig(impl_->scratch_omega[b]);
   const Eigen::Vector3d v = com.linear() * eig(impl_->scratch_vel[b]);
@@ -702,7 +956,7 @@ double Robot::kinetic_energy_J() const {
   // Bullet's rates per body in its principal COM frame: 1/2 m v.v + 1/2 sum I_k w_k^2.
   const Impl& r = *impl_;
   btMultiBody& mb = *r.mb;
-  mb.compTreeLinkVelocities(r.scratch_omega.data(), r.scratch_vel.data());
+  r.update_velocities();
   double e = 0.0;
   for (size_t b = 0; b < r.bodies.size(); ++b) {
     const int li = r.link_index(static_cast<int>(b));

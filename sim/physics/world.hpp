@@ -34,6 +34,14 @@ struct WorldParams {
   double ground_restitution = 0.0;  // no bounce
   bool ground_plane = true;         // add the z = 0 plane
   ContactModel contact_model = ContactModel::kSolver;
+  // kCompliant: the force laws of a sphere collider against anything it touches (sim/README.md,
+  // "Paw contact"). Normal: k depth - c depth_rate, never pulling. Friction: a tangential spring
+  // to the point where the contact started sticking, with damping, capped at mu times the normal
+  // force (sliding moves that point along).
+  double contact_stiffness_N_per_m = 150000.0;
+  double contact_damping_Ns_per_m = 100.0;
+  double friction_stiffness_N_per_m = 150000.0;
+  double friction_damping_Ns_per_m = 100.0;
 };
 
 /// Per-robot build options.
@@ -137,6 +145,10 @@ class World {
  private:
   friend class Robot;
   struct Impl;
+  // ContactModel::kCompliant: this step's contacts of the sphere colliders, friction before
+  // Bullet's forward dynamics of the step, the normal after it.
+  void compliant_friction();
+  void compliant_normal();
   WorldParams params_;
   int64_t steps_ = 0;
   std::unique_ptr<Impl> impl_;
