@@ -18,7 +18,7 @@ namespace hyperdog::sim {
 /// How sphere colliders (the paws) meet the ground and terrain (sim/README.md, "Paw contact").
 enum class ContactModel {
   kSolver,     // Bullet's constraint rows: a normal and two friction rows per contact point
-  kCompliant,  // spring-damper normal and stick-slip friction forces, applied before the step
+  kCompliant,  // spring-damper normal and friction-spring forces of their own, no solver rows
 };
 
 /// Constant world settings. Each solver choice is explained in sim/README.md.
@@ -34,10 +34,10 @@ struct WorldParams {
   double ground_restitution = 0.0;  // no bounce
   bool ground_plane = true;         // add the z = 0 plane
   ContactModel contact_model = ContactModel::kSolver;
-  // kCompliant: the force laws of a sphere collider against anything it touches (sim/README.md,
-  // "Paw contact"). Normal: k depth - c depth_rate, never pulling. Friction: a tangential spring
-  // to the point where the contact started sticking, with damping, capped at mu times the normal
-  // force (sliding moves that point along).
+  // kCompliant: the laws of a sphere collider's contact with anything it touches, each solved
+  // implicitly (sim/README.md, "Paw contact"). Normal: a spring on the depth and a damper, never
+  // pulling. Friction: a tangential spring that stretches with the contact's material point, and
+  // a damper, capped at mu times the normal force.
   double contact_stiffness_N_per_m = 150000.0;
   double contact_damping_Ns_per_m = 100.0;
   double friction_stiffness_N_per_m = 150000.0;
