@@ -26,7 +26,7 @@ target_include_directories(hyperdog_build_info PUBLIC ${PROJECT_SOURCE_DIR})
 add_dependencies(hyperdog_build_info hyperdog_build_info_source)
 
 # The commands, as a library the CLI tests link too.
-add_library(hyperdog_app STATIC model_info.cpp run.cpp bench.cpp bench_soak.cpp soak.cpp video.cpp video_compare.cpp suite.cpp
+add_library(hyperdog_app STATIC model_info.cpp run.cpp bench.cpp bench_pipeline.cpp bench_soak.cpp launch_order.cpp soak.cpp video.cpp video_compare.cpp suite.cpp
   process_pool.cpp suite_report.cpp sweep_stats.cpp junit.cpp merge.cpp firmware_loop.cpp deploy_check.cpp
   compare.cpp compare_command.cpp compare_stats.cpp report_html.cpp run_trace.cpp params_command.cpp
   render_check_command.cpp)
@@ -36,6 +36,9 @@ target_link_libraries(hyperdog_app PUBLIC hyperdog_run hyperdog_app_render hyper
 # deploy-check: where this build's images and scenarios are.
 set_source_files_properties(deploy_check.cpp PROPERTIES COMPILE_DEFINITIONS
   "HYPERDOG_BUILD_DIR=\"${PROJECT_BINARY_DIR}\";HYPERDOG_FW_IMAGE_DIR=\"${PROJECT_BINARY_DIR}/firmware-arm\";HYPERDOG_SCENARIO_DIR=\"${HYPERDOG_SCENARIO_DIR}\";HYPERDOG_CMAKE=\"${CMAKE_COMMAND}\"")
+
+# bench: the bundled scenario of the whole-pipeline figure.
+set_source_files_properties(bench_pipeline.cpp PROPERTIES COMPILE_DEFINITIONS "HYPERDOG_SCENARIO_DIR=\"${HYPERDOG_SCENARIO_DIR}\"")
 
 # The controller's parameters as a generated header (sim/twin/CMakeLists.txt runs it).
 add_executable(hyperdog_gen_params gen_params.cpp)

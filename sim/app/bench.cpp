@@ -8,6 +8,7 @@
 #include <functional>
 #include <numbers>
 
+#include "sim/app/bench_pipeline.hpp"
 #include "sim/app/commands.hpp"
 #include "sim/model/model_error.hpp"
 #include "sim/run/expectations.hpp"
@@ -220,6 +221,7 @@ int bench_command(const BenchArgs& args) {
     std::printf("  %-42s %8.3f us/step (median)\n", "stance slip update (4 paws)", median(slip_us));
     std::printf("  %-42s %8.3f us/step (median)\n", "expectation tracker update (10 expectations)", median(tracker_us));
   }
+  if (twin) return bench_pipeline(args, file, workloads.back().scenario);  // the last workload: the trot
   return kExitOk;
 }
 

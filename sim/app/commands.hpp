@@ -113,6 +113,7 @@ struct BenchArgs {
   double soak_sample_s = 60.0;        // simulated seconds between memory samples
   double max_rss_growth_KiB = 64.0;   // bound on the growth after the first sample interval
   std::string params_file;            // --params: controller parameters of the controller workloads and the soak
+  std::string pipeline_scenario;      // --pipeline: the run-loop figure's scenario (empty: the bundled trot_forward)
 };
 /// `hyperdog bench`: the step benchmarks, or with `soak_scenario` the soak (bench_soak_command).
 int bench_command(const BenchArgs& args);

@@ -218,6 +218,10 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   bench_cmd->add_option("--params", bench.params_file,
                         "Controller parameter file for the controller workloads and --soak");
+  bench_cmd
+      ->add_option("--pipeline", bench.pipeline_scenario,
+                   "Scenario of the whole-pipeline figure, run as `hyperdog run` (default: the bundled trot_forward)")
+      ->check(CLI::ExistingFile);
   bench_cmd->footer(
       "--soak exit codes: 0 memory within the bound and every expectation passed, 1 the memory grew past the bound "
       "or an expectation failed, 2 bad input, 3 the simulation diverged.");
