@@ -23,6 +23,7 @@
 #include "sim/app/build_info.hpp"
 #include "sim/app/commands.hpp"
 #include "sim/app/junit.hpp"
+#include "sim/app/launch_order.hpp"
 #include "sim/app/process_pool.hpp"
 #include "sim/app/report_html.hpp"
 #include "sim/app/suite_report.hpp"
@@ -47,6 +48,7 @@ struct Item {
   std::string error;             // why it cannot run; empty: it can
   std::optional<uint64_t> seed;  // the scenario's own `seed`; none if it does not parse
   std::string drive;             // "controller", "servo hold", "PD hold"; empty if it does not parse
+  double steps = 0.0;            // physics steps of one run (duration / timestep); 0 if it does not parse
 };
 
 // "K/N" with 1 <= K <= N.
@@ -99,6 +101,7 @@ std::vector<Item> collect(const std::vector<std::string>& inputs) {
       const Scenario s = load_scenario(it.file);
       it.name = s.name;
       it.seed = s.seed;
+      it.steps = s.duration_s / s.timestep_s;
       // A hold is the servo models' with a <twin> element and actuator models, else a PD.
       it.drive = s.drive == Drive::kController                        ? "controller"
                  : s.actuator_models && load_model(s.model_path).twin ? "servo hold"
@@ -463,7 +466,15 @@ int suite_command(const SuiteArgs& args) {
     std::fprintf(stderr, ", %d job%s, %s, outputs in %s/\n", jobs, jobs == 1 ? "" : "s",
                  args.firmware ? "firmware in the loop" : "in-process controller", args.out_dir.c_str());
 
-    // The run loop: keep `jobs` children busy; bad scenarios are done at once.
+    // The run loop: keep `jobs` children busy, the longest runs first (so that the last to
+    // start are short and the jobs end together); bad scenarios are done at once.
+    // A scenario that cannot run costs nothing and is reported first.
+    std::vector<double> steps;
+    for (const SuiteRow& row : report.rows) {
+      const Item& item = all[static_cast<size_t>(row.index) / per_scenario];
+      steps.push_back(item.error.empty() ? item.steps : std::numeric_limits<double>::infinity());
+    }
+    const std::vector<size_t> order = longest_first(steps);
     size_t done = 0;
     const auto t0 = Clock::now();
     ProcessPool pool(static_cast<size_t>(jobs));
@@ -471,7 +482,7 @@ int suite_command(const SuiteArgs& args) {
     int stop_signal = 0;
     while (next < report.rows.size() || pool.running() > 0) {
       while (!pool.full() && next < report.rows.size()) {
-        const size_t r = next++;
+        const size_t r = order[next++];
         SuiteRow& row = report.rows[r];
         const Item& item = all[static_cast<size_t>(row.index) / per_scenario];
         if (!item.error.empty()) {
@@ -513,9 +524,10 @@ int suite_command(const SuiteArgs& args) {
         finish(d.status, run_dir(row), row, stop_signal);
         print_progress(++done, report.rows.size(), name_width, report, row);
       }
-      for (size_t r = next; r < report.rows.size(); ++r) {
-        report.rows[r].outcome = Outcome::kNotRun;
-        report.rows[r].error = std::string("not run: the suite was interrupted (") + strsignal(stop_signal) + ")";
+      for (size_t i = next; i < order.size(); ++i) {
+        report.rows[order[i]].outcome = Outcome::kNotRun;
+        report.rows[order[i]].error =
+            std::string("not run: the suite was interrupted (") + strsignal(stop_signal) + ")";
       }
       std::fprintf(stderr, "interrupted (%s): stopped %zu running scenario%s, %zu of %zu finished before\n",
                    strsignal(stop_signal), stopped, stopped == 1 ? "" : "s", finished, report.rows.size());

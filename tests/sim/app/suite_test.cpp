@@ -626,7 +626,7 @@ TEST_P(SuiteChildDies, AsAnErrorForThatScenarioOnlyWithItsLogTail) {
   setenv("ASAN_OPTIONS", "handle_segv=0", 1);
   const pid_t suite = start_suite({d.string(), "--jobs", "1", "--out", out.string()}, d / "log.txt");
   ASSERT_GT(suite, 0);
-  // One run at a time, in name order: once b_long is writing telemetry, the suite's one child is it.
+  // One run at a time, the longest first: once b_long is writing telemetry, the suite's one child is it.
   std::vector<pid_t> kids;
   ASSERT_TRUE(wait_until([&] {
     kids = children_of(suite);
@@ -660,7 +660,7 @@ INSTANTIATE_TEST_SUITE_P(Suite, SuiteChildDies, testing::Values(SIGSEGV, SIGKILL
                            return p.param == SIGKILL ? "Sigkill" : "Sigsegv";
                          });
 
-TEST(Suite, InterruptStopsEveryRunAndKeepsTheFinishedResults) {
+TEST(Suite, InterruptStopsEveryRunAndReportsTheOnesNotStarted) {
   const fs::path d = temp_dir("interrupt");
   write_scenario(d / "a_short.yaml", 0.5);
   write_scenario(d / "long_a.yaml", 600.0);
@@ -670,13 +670,13 @@ TEST(Suite, InterruptStopsEveryRunAndKeepsTheFinishedResults) {
   const pid_t suite = start_suite(
       {d.string(), "--jobs", "2", "--out", out.string(), "--junit", (d / "junit.xml").string()}, d / "log.txt");
   ASSERT_GT(suite, 0);
-  // a_short done, both long runs going (their telemetry being written: past their set-up), zz_later
-  // waiting; then SIGINT to the suite alone.
+  // The longest first: both long runs going (their telemetry being written: past their set-up),
+  // the short ones waiting; then SIGINT to the suite alone.
   std::vector<pid_t> kids;
   ASSERT_TRUE(wait_until([&] {
     kids = children_of(suite);
-    return kids.size() == 2 && fs::exists(out / "a_short" / "summary.json") &&
-           fs::exists(out / "long_a" / "telemetry.csv.partial") && fs::exists(out / "long_b" / "telemetry.csv.partial");
+    return kids.size() == 2 && fs::exists(out / "long_a" / "telemetry.csv.partial") &&
+           fs::exists(out / "long_b" / "telemetry.csv.partial");
   })) << read(d / "log.txt");
   kill(suite, SIGINT);
   int status = 0;
@@ -684,37 +684,36 @@ TEST(Suite, InterruptStopsEveryRunAndKeepsTheFinishedResults) {
   const std::string log = read(d / "log.txt");
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 128 + SIGINT) << status << log;
   for (pid_t k : kids) EXPECT_TRUE(kill(k, 0) == -1 && errno == ESRCH) << k << " still runs";
-  EXPECT_TRUE(has(log, "interrupted (Interrupt): stopped 2 running scenarios, 1 of 4 finished before")) << log;
+  EXPECT_TRUE(has(log, "interrupted (Interrupt): stopped 2 running scenarios, 0 of 4 finished before")) << log;
   // The long runs got the signal, stopped after a step and wrote their summaries.
   for (const char* name : {"long_a", "long_b"}) {
     const std::string summary = read(out / name / "summary.json");
     EXPECT_TRUE(has(summary, "\"status\": \"interrupted\"")) << name << summary;
     EXPECT_TRUE(has(summary, "\"signal\": 2,")) << name << summary;
   }
-  // The report: the finished result kept, the stopped ones interrupted, the last not run.
-  EXPECT_TRUE(has(log, "1 passed, 0 failed, 0 errors, 2 interrupted, 1 not run of 4")) << log;
+  // The report: the stopped ones interrupted, the short ones not run.
+  EXPECT_TRUE(has(log, "0 passed, 0 failed, 0 errors, 2 interrupted, 2 not run of 4")) << log;
   EXPECT_TRUE(std::regex_search(log, std::regex("long_a +INTERRUPTED .* run interrupted at t = [0-9.]+ s \\(step "
                                                 "[0-9]+\\) by signal 2 \\(Interrupt\\)")))
       << log;
   const std::string suite_json = read(out / "suite.json");
-  for (const char* part : {"\"name\": \"a_short\",\n      \"file\"", "\"result\": \"pass\"", "\"passed\": 1,",
-                           "\"interrupted\": 2,", "\"not_run\": 1,", "\"exit_code\": 130,"})
+  for (const char* part :
+       {"\"name\": \"a_short\",\n      \"file\"", "\"interrupted\": 2,", "\"not_run\": 2,", "\"exit_code\": 130,"})
     EXPECT_TRUE(has(suite_json, part)) << part << "\n" << suite_json;
   const Junit j = read_junit(d / "junit.xml");
   ASSERT_TRUE(j.parsed) << read(d / "junit.xml");
   EXPECT_EQ(j.tests, 4);
   EXPECT_EQ(j.errors, 2);
-  EXPECT_EQ(j.skipped, 1);
-  ASSERT_EQ(j.cases.size(), 4u);
-  EXPECT_EQ(j.cases[0].result, "pass");
+  EXPECT_EQ(j.skipped, 2);
+  ASSERT_EQ(j.cases.size(), 4u);  // in name order, whatever the order they ran in
   for (size_t i : {1u, 2u}) {
     EXPECT_EQ(j.cases[i].result, "error");
     EXPECT_EQ(j.cases[i].type, "interrupted");
     EXPECT_EQ(j.cases[i].message.rfind("run interrupted at t = ", 0), 0u) << j.cases[i].message;
   }
+  for (size_t i : {0u, 3u}) EXPECT_EQ(j.cases[i].result, "skipped") << j.cases[i].name;
   EXPECT_EQ(j.cases[3].name, "zz_later");
-  EXPECT_EQ(j.cases[3].result, "skipped");
-  EXPECT_FALSE(fs::exists(out / "zz_later" / "run.log"));  // never started
+  for (const char* name : {"a_short", "zz_later"}) EXPECT_FALSE(fs::exists(out / name / "run.log"));  // never started
 }
 
 // The rows of a telemetry file: their t_s values.

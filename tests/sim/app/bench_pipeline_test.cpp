@@ -1,0 +1,101 @@
+// hyperdog bench's whole-pipeline figure: a short scenario through the run loop, its figures
+// and what the bench prints.
+
+#include "sim/app/bench_pipeline.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "sim/model/loaded_model.hpp"
+#include "tests/common/run_command.hpp"
+
+namespace hyperdog::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The bench's trot workload, shortened: Start, Back (walk), right stick forward.
+Scenario trot(const std::string& model_path) {
+  Scenario s;
+  s.path = "(test)";
+  s.model_path = model_path;
+  s.duration_s = 100.0;
+  s.drive = Drive::kController;
+  using K = GamepadEvent::Kind;
+  s.gamepad.events = {{0.1, K::kTap, 7, 0, 0, 0}, {0.5, K::kTap, 6, 0, 0, 0}, {0.6, K::kSet, 4, 0.4, 0, 0}};
+  return s;
+}
+
+// trot_forward, shortened to 2 s, with three expectations; written once into the test's folder.
+std::string pipeline_scenario() {
+  const fs::path dir = fs::temp_directory_path() / "hyperdog_bench_pipeline_test";
+  fs::create_directories(dir);
+  const fs::path file = dir / "trot_2s.yaml";
+  std::ofstream(file) << "name: trot_2s\nmodel: " << HYPERDOG_MODEL
+                      << "\nseed: 1\nduration_s: 2.0\ninitial: {drop_m: 0.002}\n"
+                         "gamepad:\n  rate_Hz: 20\n  events:\n    - {t: 0.2, tap: start}\n    - {t: 0.5, tap: y}\n"
+                         "    - {t: 0.8, tap: back}\n    - {t: 1.0, axis: right_y, ramp_to: 0.4, over: 0.5}\n"
+                         "telemetry: {rate_Hz: 100}\n"
+                         "expect:\n  - no_fall: {}\n  - max_tilt: {max_deg: 20}\n  - max_stance_slip: {max_m: 0.5}\n";
+  return file.string();
+}
+
+size_t temp_folders() {
+  size_t n = 0;
+  for (const auto& e : fs::directory_iterator(fs::temp_directory_path()))
+    if (e.path().filename().string().rfind("hyperdog-bench-", 0) == 0) ++n;
+  return n;
+}
+
+TEST(BenchPipeline, RunsTheScenarioAsARunAndLeavesNoFolder) {
+  BenchArgs args;
+  args.seconds = 0.2;
+  args.repeat = 3;
+  args.pipeline_scenario = pipeline_scenario();
+  const LoadedModel model = load_model(HYPERDOG_MODEL);
+  const size_t before = temp_folders();
+  const PipelineFigures f = measure_pipeline(args, model, trot(HYPERDOG_MODEL));
+  EXPECT_EQ(f.scenario, "trot_2s");
+  EXPECT_EQ(f.steps, 2000);
+  EXPECT_EQ(f.rows, 201u);  // 100 Hz over 2 s and the initial row: the run wrote its telemetry
+  EXPECT_EQ(f.expectations, 3u);
+  for (double rate : {f.bench_trot, f.bare, f.loop, f.whole}) {
+    EXPECT_GT(rate, 100.0);
+    EXPECT_LT(rate, 1e7);
+  }
+  // The whole run does the loop's work and more; the ratio is the loop's against the trot.
+  EXPECT_LT(f.whole, f.loop * 1.05);
+  EXPECT_GT(f.ratio, 0.05);
+  EXPECT_LT(f.ratio, 20.0);
+  EXPECT_EQ(temp_folders(), before);
+}
+
+TEST(BenchPipeline, AScenarioThatCannotRunIsAnError) {
+  BenchArgs args;
+  args.seconds = 0.1;
+  args.repeat = 1;
+  args.pipeline_scenario = "/nonexistent/scenario.yaml";
+  const LoadedModel model = load_model(HYPERDOG_MODEL);
+  EXPECT_THROW(measure_pipeline(args, model, trot(HYPERDOG_MODEL)), ScenarioError);
+  EXPECT_EQ(bench_pipeline(args, model, trot(HYPERDOG_MODEL)), kExitBadInput);
+}
+
+// The bench's last lines: the pipeline against the trot, and their ratio.
+TEST(BenchPipeline, TheBenchPrintsTheFigureAndTheRatio) {
+  const test::CommandResult r = test::run_command(std::string(HYPERDOG_BIN) +
+                                                  " bench --seconds 0.05 --repeat 1 --pipeline " + pipeline_scenario());
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* line : {"pipeline: trot_2s (", "as `hyperdog run`: 2000 steps, 201 telemetry rows, 3 expectations",
+                           "bench trot, alternating with the run", "the scenario's steps alone",
+                           "the run's loop (as `hyperdog run` prints)", "the run's own work", "run loop / bench trot"})
+    EXPECT_NE(r.output.find(line), std::string::npos) << line << "\n" << r.output;
+  const test::CommandResult bad = test::run_command(std::string(HYPERDOG_BIN) + " bench --pipeline /nonexistent.yaml");
+  EXPECT_EQ(bad.code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("/nonexistent.yaml"), std::string::npos) << bad.output;
+}
+
+}  // namespace
+}  // namespace hyperdog::sim
