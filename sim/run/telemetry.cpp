@@ -21,6 +21,7 @@ Eigen::Vector3d rpy_of(const Eigen::Matrix3d& r) {
 void CsvWriter::open(const std::string& path, const std::vector<std::string>& columns) {
   out_.open(path);
   columns_ = columns.size();
+  cells_.assign(columns_, Cell{});
   std::string header;
   for (size_t i = 0; i < columns.size(); ++i) header += (i ? "," : "") + columns[i];
   header += '\n';

@@ -3,8 +3,10 @@
 // crash later keeps the rows there) and renamed to telemetry.csv when the run ends; the row
 // layout (TelemetryLayout) says which columns a simulation has and fills them.
 
+#include <bit>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -21,12 +23,24 @@ class CsvWriter {
   void open(const std::string& path, const std::vector<std::string>& columns);
   bool is_open() const { return out_.is_open(); }
   size_t columns() const { return columns_; }
-  /// Appends one value to the current row (shortest round-trip decimal form).
+  /// Appends one value to the current row: its shortest round-trip decimal form (std::to_chars,
+  /// "nan", "-nan", "inf", "-inf" for the non-finite). Each column keeps its last value's bits and
+  /// text, so that a value as in the row before is copied, not formatted again.
   void add(double v) {
-    char buf[32];
-    if (col_++ > 0) line_ += ',';
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    line_.append(buf, r.ptr);
+    if (col_ > 0) line_ += ',';
+    if (col_ < cells_.size()) {
+      Cell& c = cells_[col_];
+      const auto bits = std::bit_cast<uint64_t>(v);
+      if (c.size == 0 || c.bits != bits) {
+        c.bits = bits;
+        c.size = static_cast<uint8_t>(std::to_chars(c.text, c.text + sizeof c.text, v).ptr - c.text);
+      }
+      line_.append(c.text, c.size);
+    } else {  // more values than columns: end_row() reports it
+      char buf[32];
+      line_.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+    }
+    ++col_;
   }
   /// Writes the row; the number of values must match the header.
   void end_row();
@@ -39,7 +53,14 @@ class CsvWriter {
   size_t rows() const { return rows_; }
 
  private:
+  // One column's last value: its bits and text (at most 24 characters: "-2.2250738585072014e-308").
+  struct Cell {
+    uint64_t bits = 0;
+    uint8_t size = 0;  // 0: no value yet
+    char text[31] = {};
+  };
   OutputFile out_;
+  std::vector<Cell> cells_;  // per column
   std::string line_;
   size_t columns_ = 0;
   size_t col_ = 0;

@@ -151,6 +151,8 @@ hyperdog_sim_test(fault_injection_test app/fault_injection_test.cpp)
 add_dependencies(fault_injection_test hyperdog hyperdog_fail_io)
 target_compile_definitions(fault_injection_test PRIVATE HYPERDOG_FAIL_IO="$<TARGET_FILE:hyperdog_fail_io>")
 hyperdog_sim_test(output_file_test run/output_file_test.cpp)
+# The telemetry writer's number format.
+hyperdog_sim_test(telemetry_test run/telemetry_test.cpp)
 
 # Soak measurements, and the suite's parent over many short scenarios: 60 here, 200 under the
 # label `long` (tests/README.md, "Soak"), which the default test preset leaves out.
