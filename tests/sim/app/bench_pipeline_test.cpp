@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -43,34 +45,36 @@ std::string pipeline_scenario() {
   return file.string();
 }
 
-size_t temp_folders() {
-  size_t n = 0;
-  for (const auto& e : fs::directory_iterator(fs::temp_directory_path()))
-    if (e.path().filename().string().rfind("hyperdog-bench-", 0) == 0) ++n;
-  return n;
-}
-
 TEST(BenchPipeline, RunsTheScenarioAsARunAndLeavesNoFolder) {
   BenchArgs args;
   args.seconds = 0.2;
   args.repeat = 3;
   args.pipeline_scenario = pipeline_scenario();
   const LoadedModel model = load_model(HYPERDOG_MODEL);
-  const size_t before = temp_folders();
+  // The run's temporary folder goes under TMPDIR: one of the test's own, empty at the end.
+  const fs::path tmp = fs::temp_directory_path() / "hyperdog_bench_pipeline_test" / "tmp";
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  const char* old_tmpdir = std::getenv("TMPDIR");
+  const std::string saved = old_tmpdir ? old_tmpdir : "";
+  setenv("TMPDIR", tmp.c_str(), 1);
   const PipelineFigures f = measure_pipeline(args, model, trot(HYPERDOG_MODEL));
+  if (old_tmpdir)
+    setenv("TMPDIR", saved.c_str(), 1);
+  else
+    unsetenv("TMPDIR");
   EXPECT_EQ(f.scenario, "trot_2s");
   EXPECT_EQ(f.steps, 2000);
   EXPECT_EQ(f.rows, 201u);  // 100 Hz over 2 s and the initial row: the run wrote its telemetry
   EXPECT_EQ(f.expectations, 3u);
-  for (double rate : {f.bench_trot, f.bare, f.loop, f.whole}) {
-    EXPECT_GT(rate, 100.0);
-    EXPECT_LT(rate, 1e7);
+  // Rates, not bounds on them (no test asserts on wall-clock time): positive and finite; the whole
+  // run does the loop's work and more, so its rate is the lower.
+  for (double rate : {f.bench_trot, f.bare, f.loop, f.whole, f.ratio}) {
+    EXPECT_GT(rate, 0.0);
+    EXPECT_TRUE(std::isfinite(rate));
   }
-  // The whole run does the loop's work and more; the ratio is the loop's against the trot.
-  EXPECT_LT(f.whole, f.loop * 1.05);
-  EXPECT_GT(f.ratio, 0.05);
-  EXPECT_LT(f.ratio, 20.0);
-  EXPECT_EQ(temp_folders(), before);
+  EXPECT_LT(f.whole, f.loop);
+  EXPECT_TRUE(fs::is_empty(tmp)) << fs::directory_iterator(tmp)->path();
 }
 
 TEST(BenchPipeline, AScenarioThatCannotRunIsAnError) {
