@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sim/app/bench_pipeline.hpp"
 #include "sim/app/bench_workloads.hpp"
 #include "sim/app/commands.hpp"
 #include "sim/model/model_error.hpp"
@@ -157,6 +158,7 @@ int bench_command(const BenchArgs& args) {
     std::printf("  %-42s %8.3f us/step (median)\n", "expectation tracker update (10 expectations)",
                 bench_median(tracker_us));
   }
+  if (twin) return bench_pipeline(args, file, workloads.back().scenario);  // the last workload: the trot
   return kExitOk;
 }
 

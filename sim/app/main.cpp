@@ -221,6 +221,10 @@ int main(int argc, char** argv) {
   bench_cmd->add_flag("--vs-mujoco", bench.vs_mujoco,
                       "Side by side with MuJoCo instead: runs hyperdog_bench_vs_mujoco, beside this program, with "
                       "--model, --seconds, --repeat, --params (sim/mujoco/README.md)");
+  bench_cmd
+      ->add_option("--pipeline", bench.pipeline_scenario,
+                   "Scenario of the whole-pipeline figure, run as `hyperdog run` (default: the bundled trot_forward)")
+      ->check(CLI::ExistingFile);
   bench_cmd->footer(
       "--soak exit codes: 0 memory within the bound and every expectation passed, 1 the memory grew past the bound "
       "or an expectation failed, 2 bad input, 3 the simulation diverged.");

@@ -71,6 +71,12 @@ add_dependencies(randomize_cli_test hyperdog)
 hyperdog_sim_test(params_cli_test app/params_cli_test.cpp)
 add_dependencies(params_cli_test hyperdog hyperdog_gen_params)
 target_compile_definitions(params_cli_test PRIVATE HYPERDOG_GEN_PARAMS="$<TARGET_FILE:hyperdog_gen_params>")
+# The suite's launch order; bench's whole-pipeline figure on a short trot.
+hyperdog_sim_test(launch_order_test app/launch_order_test.cpp)
+target_link_libraries(launch_order_test PRIVATE hyperdog_app)
+hyperdog_sim_test(bench_pipeline_test app/bench_pipeline_test.cpp)
+target_link_libraries(bench_pipeline_test PRIVATE hyperdog_app)
+add_dependencies(bench_pipeline_test hyperdog)
 hyperdog_sim_test(suite_test app/suite_test.cpp)
 add_dependencies(suite_test hyperdog)
 find_package(tinyxml2 CONFIG REQUIRED)
@@ -146,6 +152,8 @@ hyperdog_sim_test(fault_injection_test app/fault_injection_test.cpp)
 add_dependencies(fault_injection_test hyperdog hyperdog_fail_io)
 target_compile_definitions(fault_injection_test PRIVATE HYPERDOG_FAIL_IO="$<TARGET_FILE:hyperdog_fail_io>")
 hyperdog_sim_test(output_file_test run/output_file_test.cpp)
+# The telemetry writer's number format.
+hyperdog_sim_test(telemetry_test run/telemetry_test.cpp)
 
 # Soak measurements, and the suite's parent over many short scenarios: 60 here, 200 under the
 # label `long` (tests/README.md, "Soak"), which the default test preset leaves out.
