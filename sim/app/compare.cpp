@@ -40,6 +40,9 @@ constexpr RunMetricDef kRunMetrics[] = {
     {"run.final_yaw_deg", "final yaw", "deg", Direction::kNone},
     {"run.max_abs_roll_deg", "max |roll|", "deg", Direction::kLower},
     {"run.max_abs_pitch_deg", "max |pitch|", "deg", Direction::kLower},
+    {"run.mean_height_m", "mean base height", "m", Direction::kNone},
+    {"run.rms_roll_deg", "RMS roll", "deg", Direction::kLower},
+    {"run.rms_pitch_deg", "RMS pitch", "deg", Direction::kLower},
     {"run.mean_stance_slip_m", "mean stance slip", "m", Direction::kLower},
     {"run.max_stance_slip_m", "max stance slip", "m", Direction::kLower},
     {"run.energy_J", "battery energy", "J", Direction::kLower},
@@ -413,19 +416,19 @@ LoadedSuite load_suite(const std::string& dir, SuiteReport report, const std::ma
         if (completed(row.outcome)) add_sample(m, seed, mv.value);
       }
       if (!completed(row.outcome) || !summary.is_object()) continue;
-      // The run metrics.
+      // The run metrics, in kRunMetrics' order.
       double v[kRunMetricCount];
       std::fill(v, v + kRunMetricCount, kNaN);
       v[1] = number_at(summary, {"final_base_pose", "position_m"}, 0);
       v[2] = number_at(summary, {"final_base_pose", "position_m"}, 1);
       v[3] = number_at(summary, {"final_base_pose", "position_m"}, 2);
       v[4] = number_at(summary, {"final_base_pose", "rpy_rad"}, 2) * 180.0 / 3.14159265358979323846;
-      v[7] = number_at(summary, {"motion", "mean_stance_slip_m"});
-      v[8] = number_at(summary, {"motion", "max_stance_slip_m"});
-      v[9] = number_at(summary, {"energy", "energy_J"});
-      v[10] = number_at(summary, {"energy", "mean_power_W"});
-      if (std::isfinite(v[7])) {
-        slip_sum += v[7];
+      v[10] = number_at(summary, {"motion", "mean_stance_slip_m"});
+      v[11] = number_at(summary, {"motion", "max_stance_slip_m"});
+      v[12] = number_at(summary, {"energy", "energy_J"});
+      v[13] = number_at(summary, {"energy", "mean_power_W"});
+      if (std::isfinite(v[10])) {
+        slip_sum += v[10];
         ++slip_runs;
       }
       const bool plotted = want != plot_seed.end() ? want->second == seed : !s.plot_seed.has_value();
@@ -434,6 +437,9 @@ LoadedSuite load_suite(const std::string& dir, SuiteReport report, const std::ma
         v[0] = tm.mean_forward_speed_mps;
         v[5] = tm.max_abs_roll_deg;
         v[6] = tm.max_abs_pitch_deg;
+        v[7] = tm.mean_height_m;
+        v[8] = tm.rms_roll_deg;
+        v[9] = tm.rms_pitch_deg;
         if (plotted) {
           s.plot_seed = seed;
           s.trace = trace;

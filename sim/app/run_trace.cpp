@@ -169,10 +169,16 @@ TraceMetrics trace_metrics(const RunTrace& t) {
   TraceMetrics m;
   for (double v : t.roll_deg) m.max_abs_roll_deg = std::max(m.max_abs_roll_deg, std::fabs(v));
   for (double v : t.pitch_deg) m.max_abs_pitch_deg = std::max(m.max_abs_pitch_deg, std::fabs(v));
-  double s = 0.0;
-  for (double v : t.forward_speed_mps) s += v;
-  m.mean_forward_speed_mps = t.forward_speed_mps.empty() ? std::numeric_limits<double>::quiet_NaN()
-                                                         : s / static_cast<double>(t.forward_speed_mps.size());
+  const auto mean = [](const std::vector<double>& v, bool squared) {
+    if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+    double s = 0.0;
+    for (double x : v) s += squared ? x * x : x;
+    return s / static_cast<double>(v.size());
+  };
+  m.mean_forward_speed_mps = mean(t.forward_speed_mps, false);
+  m.mean_height_m = mean(t.height_m, false);
+  m.rms_roll_deg = std::sqrt(mean(t.roll_deg, true));
+  m.rms_pitch_deg = std::sqrt(mean(t.pitch_deg, true));
   return m;
 }
 

@@ -44,12 +44,16 @@ constexpr double kContactForce_N = 1.0;
 /// a row that does not parse.
 RunTrace read_run_trace(const std::string& path);
 
-/// Metrics of the run the summary does not hold [deg, m/s]: the largest |roll| and |pitch|,
-/// the mean forward speed over the rows (NaN without rows).
+/// Metrics of the run the summary does not hold, over the telemetry rows: the largest |roll|
+/// and |pitch|; the mean forward speed and base height, the RMS of roll and pitch (NaN without
+/// rows or without the column).
 struct TraceMetrics {
   double max_abs_roll_deg = 0.0;
   double max_abs_pitch_deg = 0.0;
   double mean_forward_speed_mps = 0.0;
+  double mean_height_m = 0.0;
+  double rms_roll_deg = 0.0;  // sqrt(mean(roll^2)): the attitude's offset and its oscillation
+  double rms_pitch_deg = 0.0;
 };
 TraceMetrics trace_metrics(const RunTrace& t);
 
