@@ -137,6 +137,12 @@ int run_command(const RunArgs& args) {
     ScenarioOverrides overrides;
     overrides.seed = args.seed;
     overrides.params_file = args.params_file;
+    if (!args.contact_model.empty()) {
+      PawContact contact = PawContact::kSolver;
+      if (!parse_paw_contact(args.contact_model, contact))
+        throw ScenarioError("--contact-model '" + args.contact_model + "': must be solver or compliant");
+      overrides.contact_model = contact;
+    }
     const Scenario s = load_scenario(args.scenario, overrides);
     RunOptions o;
     o.out_dir = args.out_dir;

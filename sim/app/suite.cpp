@@ -283,6 +283,7 @@ int run_child(const RunArgs& run, const std::string& log) {
   if (run.seed) std::printf(" --seed %llu", static_cast<unsigned long long>(*run.seed));
   if (run.firmware) std::printf(" --firmware");
   if (!run.params_file.empty()) std::printf(" --params %s", run.params_file.c_str());
+  if (!run.contact_model.empty()) std::printf(" --contact-model %s", run.contact_model.c_str());
   if (!run.mcap_path.empty())
     std::printf(" --mcap %s --mcap-compression %s", run.mcap_path.c_str(), run.mcap_compression.c_str());
   if (run.video.wanted())
@@ -321,6 +322,7 @@ bool start_run(ProcessPool& pool, const SuiteArgs& args, const Item& item, const
   if (args.seeds > 0) run.seed = row.seed;
   run.firmware = args.firmware;
   run.params_file = args.params_file;
+  run.contact_model = args.contact_model;
   if (args.video) {
     run.video.video_path = (out / "video.mp4").string();
     run.video.render = args.render;
@@ -390,6 +392,9 @@ int suite_command(const SuiteArgs& args) {
         throw SuiteError(e.what());
       }
     }
+    PawContact contact = PawContact::kSolver;
+    if (!args.contact_model.empty() && !parse_paw_contact(args.contact_model, contact))
+      throw SuiteError("--contact-model '" + args.contact_model + "': must be solver or compliant");
     uint64_t seed_base = 1;
     if (args.seeds < 0) throw SuiteError("--seeds " + std::to_string(args.seeds) + ": must be at least 1");
     if (args.seeds > 0) {
@@ -460,8 +465,10 @@ int suite_command(const SuiteArgs& args) {
     else
       std::fprintf(stderr, "suite: %zu scenario%s", mine.size(), mine.size() == 1 ? "" : "s");
     if (shard_n > 1) std::fprintf(stderr, " (shard %d/%d of %zu)", shard_k, shard_n, units);
-    std::fprintf(stderr, ", %d job%s, %s, outputs in %s/\n", jobs, jobs == 1 ? "" : "s",
-                 args.firmware ? "firmware in the loop" : "in-process controller", args.out_dir.c_str());
+    std::fprintf(stderr, ", %d job%s, %s%s%s, outputs in %s/\n", jobs, jobs == 1 ? "" : "s",
+                 args.firmware ? "firmware in the loop" : "in-process controller",
+                 args.contact_model.empty() ? "" : ", contact model ", args.contact_model.c_str(),
+                 args.out_dir.c_str());
 
     // The run loop: keep `jobs` children busy; bad scenarios are done at once.
     size_t done = 0;

@@ -74,6 +74,7 @@ RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOpt
                                                    : "controller";
   if (!options.external_controller) provenance.firmware_sha256.clear();
   provenance.seed = s.seed;
+  provenance.contact_model = sim.world().params().contact_model == ContactModel::kCompliant ? "compliant" : "solver";
 
   // Sample times are whole numbers of physics steps.
   const double rate = options.telemetry_rate_Hz > 0.0 ? options.telemetry_rate_Hz : s.telemetry_rate_Hz;

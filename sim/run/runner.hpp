@@ -36,9 +36,10 @@ struct RunProvenance {
   std::string git_tree = "unknown";    // the build's tree: "clean", "dirty", "unknown"
   std::string firmware_sha256;         // the firmware build's source hash (firmware in the loop); else empty
   // Set by run_scenario:
-  std::string model_sha256;  // SHA-256 of the model file's bytes
-  std::string drive;         // "controller" (in-process), "firmware", "servo hold", "PD hold"
-  uint64_t seed = 0;         // the seed the run used
+  std::string model_sha256;   // SHA-256 of the model file's bytes
+  std::string drive;          // "controller" (in-process), "firmware", "servo hold", "PD hold"
+  uint64_t seed = 0;          // the seed the run used
+  std::string contact_model;  // the world's paw contact: "solver" or "compliant"
 };
 
 struct RunOptions {

@@ -268,6 +268,8 @@ WorldParams ScenarioSim::build_world() {
   wp.timestep_s = s.timestep_s;
   wp.ground_plane = s.terrain.ground_plane;
   wp.ground_friction = s.terrain.ground_friction;
+  if (s.contact_model)
+    wp.contact_model = *s.contact_model == PawContact::kCompliant ? ContactModel::kCompliant : ContactModel::kSolver;
   world_ = std::make_unique<World>(wp);
   try {
     world_->add_terrain(s.terrain);

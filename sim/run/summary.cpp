@@ -103,7 +103,7 @@ void write_summary(const std::string& path, const RunResult& res, const Scenario
   j["telemetry"] = res.telemetry_path;
   j["telemetry_rows"] = static_cast<int64_t>(res.telemetry_rows);
   j["telemetry_rate_Hz"] = json_number(info.telemetry_rate_Hz);
-  // Where the result comes from: the build, the model file, the drive, the seed.
+  // Where the result comes from: the build, the model file, the drive, the seed, the contact.
   const RunProvenance& pv = res.provenance;
   j["provenance"] = {
       {"git_commit", pv.git_commit},
@@ -111,7 +111,8 @@ void write_summary(const std::string& path, const RunResult& res, const Scenario
       {"model_sha256", pv.model_sha256},
       {"drive", pv.drive},
       {"firmware_sha256", pv.firmware_sha256.empty() ? OrderedJson(nullptr) : OrderedJson(pv.firmware_sha256)},
-      {"seed", pv.seed}};
+      {"seed", pv.seed},
+      {"contact_model", pv.contact_model}};
   // The protections that acted, in time order.
   OrderedJson events = OrderedJson::array();
   for (const ProtectionEvent& e : res.events) {

@@ -190,6 +190,20 @@ bool parse_seed(std::string_view text, uint64_t& seed) {
   return r.ec == std::errc() && r.ptr == text.data() + text.size();
 }
 
+const char* to_string(PawContact c) {
+  return c == PawContact::kCompliant ? "compliant" : "solver";
+}
+
+bool parse_paw_contact(std::string_view text, PawContact& contact) {
+  if (text == "solver")
+    contact = PawContact::kSolver;
+  else if (text == "compliant")
+    contact = PawContact::kCompliant;
+  else
+    return false;
+  return true;
+}
+
 Scenario parse_scenario(const std::string& yaml, const std::string& path, const ScenarioOverrides& overrides) {
   YAML::Node root;
   try {
@@ -204,8 +218,8 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path, const 
   const fs::path dir = fs::path(path).parent_path();
   try {
     YamlMap top(root, path, "");
-    top.allow({"name", "description", "seed", "duration_s", "timestep_s", "model", "drive", "initial", "hold",
-               "gamepad", "controller", "telemetry", "terrain", "disturbances", "expect", "randomize"});
+    top.allow({"name", "description", "seed", "duration_s", "timestep_s", "model", "drive", "contact_model", "initial",
+               "hold", "gamepad", "controller", "telemetry", "terrain", "disturbances", "expect", "randomize"});
     s.name = top.string("name", fs::path(path).stem().string());
     s.description = top.string("description");
     s.seed = top.unsigned_integer("seed", 1);
@@ -326,6 +340,13 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path, const 
       else
         top.fail("drive", "must be 'hold' or 'controller', got '" + d + "'");
     }
+    if (top.has("contact_model")) {
+      const std::string c = top.string("contact_model");
+      PawContact contact = PawContact::kSolver;
+      if (!parse_paw_contact(c, contact)) top.fail("contact_model", "must be 'solver' or 'compliant', got '" + c + "'");
+      s.contact_model = contact;
+    }
+    if (overrides.contact_model) s.contact_model = overrides.contact_model;
 
     s.terrain.ground_friction = s.ground_friction;
     read_terrain(top, s);

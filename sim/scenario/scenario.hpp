@@ -64,6 +64,15 @@ struct FootName {
 /// a <twin> element), or the controller library driven by the scripted gamepad.
 enum class Drive { kHold, kController };
 
+/// How the paws meet the ground: Bullet's constraint rows (`solver`) or compliant contact
+/// forces (`compliant`). The scenario's own name for the physics' ContactModel, which this
+/// folder does not include; run/scenario_sim.cpp maps one to the other.
+enum class PawContact { kSolver, kCompliant };
+const char* to_string(PawContact c);  // "solver", "compliant"
+/// "solver" or "compliant" as a PawContact (a scenario's `contact_model`, `--contact-model`);
+/// false if it is neither.
+bool parse_paw_contact(std::string_view text, PawContact& contact);
+
 struct Scenario {
   std::string path;  // the file (as given)
   std::string name;  // defaults to the file's stem
@@ -77,8 +86,9 @@ struct Scenario {
   std::vector<FootName> feet;    // the links the robot stands on; empty: the default rule (sim/model/feet.hpp)
   uint64_t seed = 1;
   double duration_s = 0.0;
-  double timestep_s = 0.001;   // physics step
-  Drive drive = Drive::kHold;  // default: kController when there is a `gamepad` section
+  double timestep_s = 0.001;                // physics step
+  Drive drive = Drive::kHold;               // default: kController when there is a `gamepad` section
+  std::optional<PawContact> contact_model;  // `contact_model`; none: the physics' default
   // Initial state.
   bool base_height_given = false;  // false: paws placed drop_m above the ground
   double drop_m = 0.0;             // initial paw clearance when the height is not given [m]
@@ -118,6 +128,7 @@ struct Scenario {
 struct ScenarioOverrides {
   std::optional<uint64_t> seed;  // replaces the top-level `seed` (the file's value is still checked)
   std::string params_file;       // a controller parameter file applied after the scenario's own (empty: none)
+  std::optional<PawContact> contact_model;  // replaces the top-level `contact_model` (the file's is still checked)
 };
 
 /// Reads and validates a scenario file. Throws ScenarioError.

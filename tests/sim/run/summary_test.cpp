@@ -162,8 +162,13 @@ TEST(Summary, ProvenanceAndProtectionEvents) {
   const fs::path d = temp_dir("provenance");
   const std::string path = (d / "summary.json").string();
   RunResult r = result_with("s");
-  r.provenance = {
-      "0123456789abcdef0123456789abcdef01234567", "clean", std::string(64, 'f'), std::string(64, 'a'), "firmware", 7};
+  r.provenance = {"0123456789abcdef0123456789abcdef01234567",
+                  "clean",
+                  std::string(64, 'f'),
+                  std::string(64, 'a'),
+                  "firmware",
+                  7,
+                  "compliant"};
   r.events = {{1.25, 1250, "current_latch", "FR_lower_joint", 2, "|I| above 2.5 A for 100 ms"},
               {4.5, 4500, "link_hold", "", -1, "no gamepad message"}};
   r.events_dropped = 3;
@@ -172,7 +177,7 @@ TEST(Summary, ProvenanceAndProtectionEvents) {
   EXPECT_EQ(j.at("provenance"), nlohmann::json::parse(R"({"git_commit": "0123456789abcdef0123456789abcdef01234567",
       "git_tree": "clean", "model_sha256": ")" + std::string(64, 'a') +
                                                       R"(", "drive": "firmware",
-      "firmware_sha256": ")" + std::string(64, 'f') + R"(", "seed": 7})"));
+      "firmware_sha256": ")" + std::string(64, 'f') + R"(", "seed": 7, "contact_model": "compliant"})"));
   ASSERT_EQ(j.at("events").size(), 2u);
   EXPECT_EQ(j.at("events")[0], nlohmann::json::parse(R"({"t_s": 1.25, "step": 1250, "kind": "current_latch",
       "channel": "FR_lower_joint", "servo": 2, "detail": "|I| above 2.5 A for 100 ms",
