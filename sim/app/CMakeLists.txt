@@ -28,7 +28,7 @@ add_dependencies(hyperdog_build_info hyperdog_build_info_source)
 # The commands, as a library the CLI tests link too.
 add_library(hyperdog_app STATIC model_info.cpp run.cpp bench.cpp bench_soak.cpp soak.cpp video.cpp video_compare.cpp suite.cpp
   process_pool.cpp suite_report.cpp sweep_stats.cpp junit.cpp merge.cpp firmware_loop.cpp deploy_check.cpp
-  compare.cpp compare_command.cpp compare_stats.cpp report_html.cpp run_trace.cpp params_command.cpp
+  compare.cpp compare_command.cpp compare_stats.cpp equivalence.cpp report_html.cpp run_trace.cpp params_command.cpp
   render_check_command.cpp)
 target_include_directories(hyperdog_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hyperdog_app PUBLIC hyperdog_run hyperdog_app_render hyperdog_firmware_host hyperdog_sha256 hyperdog_build_info)

@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "sim/app/commands.hpp"
+#include "sim/app/equivalence.hpp"
 #include "sim/app/video_compare.hpp"
 #include "sim/scenario/scenario.hpp"
 
@@ -102,6 +103,11 @@ int main(int argc, char** argv) {
                     "Firmware-in-the-loop: the firmware (host build) drives the twin through emulated chips");
   run_cmd->add_option("--params", run.params_file,
                       "Controller parameter file (YAML, `hyperdog params --dump`) over the scenario's parameters");
+  run_cmd
+      ->add_option("--contact-model", run.contact_model,
+                   "Paw-ground contact: solver (Bullet's contact rows) or compliant (contact forces), over the "
+                   "scenario's `contact_model`")
+      ->check(CLI::IsMember({"solver", "compliant"}));
   run_cmd->add_flag("--quiet,-q", run.quiet, "Print nothing but errors (and no progress)");
   run_cmd->add_flag("--progress", run.progress,
                     "Print progress on stderr (simulated time, x real time, ETA) even when it is not a terminal");
@@ -162,6 +168,8 @@ int main(int argc, char** argv) {
   vcmp_cmd->add_option("--labels", vcmp.labels, "A,B: the left and right labels (default: the file names)");
   vcmp_cmd->add_flag("--quiet,-q", vcmp.quiet, "Print nothing but errors");
   suite_cmd->add_option("--params", suite.params_file, "Controller parameter file passed on to every run");
+  suite_cmd->add_option("--contact-model", suite.contact_model, "Paw-ground contact of every run: solver or compliant")
+      ->check(CLI::IsMember({"solver", "compliant"}));
 
   // merge
   MergeArgs merge;
@@ -190,6 +198,19 @@ int main(int argc, char** argv) {
   compare_cmd->footer(
       "Exit codes: 0 nothing regressed, 1 a scenario newly fails or a metric is worse beyond its tolerance, 2 bad "
       "input (a missing folder, no suite.json, a malformed tolerance file).");
+
+  // equivalence
+  EquivalenceArgs equiv;
+  CLI::App* equiv_cmd = app.add_subcommand(
+      "equivalence",
+      "Two suites of the same scenarios and seeds, same physics? Per scenario forward speed, base height, RMS roll "
+      "and pitch, stance slip within their bounds");
+  equiv_cmd->add_option("BASELINE", equiv.baseline, "The baseline suite's --out folder")->required();
+  equiv_cmd->add_option("CANDIDATE", equiv.candidate, "The candidate suite's --out folder")->required();
+  equiv_cmd->add_option("--labels", equiv.labels, "A,B: the two columns' names (default: baseline,candidate)");
+  equiv_cmd->footer(
+      "Exit codes: 0 every row within its bound, 1 a row outside it or a scenario not comparable (in one suite "
+      "only, other seeds), 2 bad input (a missing folder, no suite.json).");
 
   // bench
   BenchArgs bench;
@@ -274,6 +295,7 @@ int main(int argc, char** argv) {
   if (vcmp_cmd->parsed()) code = video_compare_command(vcmp);
   if (deploy_cmd->parsed()) code = deploy_check_command(deploy);
   if (compare_cmd->parsed()) code = compare_command(compare);
+  if (equiv_cmd->parsed()) code = equivalence_command(equiv);
   if (params_cmd->parsed()) code = params_command(params);
   // Output that never reached stdout (a redirection to a full disk) fails the command.
   if (std::fflush(stdout) != 0 || std::ferror(stdout)) {

@@ -177,6 +177,12 @@ hyperdog_sim_test(compare_test app/compare_test.cpp)
 add_dependencies(compare_test hyperdog)
 target_compile_definitions(compare_test PRIVATE HYPERDOG_COMPARE_SCENARIOS="${CMAKE_CURRENT_SOURCE_DIR}/app/compare_scenarios"
                            HYPERDOG_COMPARE_WORK="${CMAKE_CURRENT_BINARY_DIR}/compare_work")
+# The physics equivalence check on constructed suites; the paw contact choice from the scenario
+# file and --contact-model to the world and summary.json (tests/tools: the check itself).
+hyperdog_sim_test(equivalence_test app/equivalence_test.cpp)
+target_link_libraries(equivalence_test PRIVATE hyperdog_app)
+hyperdog_sim_test(contact_model_test scenario/contact_model_test.cpp)
+add_dependencies(contact_model_test hyperdog)
 
 if(HYPERDOG_SANITIZE)
   # GCC 12 with -fsanitize warns inside libstdc++'s std::regex (std::function's members "may
