@@ -392,6 +392,7 @@ int suite_command(const SuiteArgs& args) {
         throw SuiteError(e.what());
       }
     }
+    // A bad --contact-model would fail every run: refused before any starts.
     PawContact contact = PawContact::kSolver;
     if (!args.contact_model.empty() && !parse_paw_contact(args.contact_model, contact))
       throw SuiteError("--contact-model '" + args.contact_model + "': must be solver or compliant");
