@@ -4,10 +4,12 @@
 # compliant paw contact (`--contact-model compliant`), then `hyperdog equivalence` of the two
 # suites: one table per scenario, each run metric's means, their difference and its bound.
 #   tools/physics-equivalence.sh [BUILD_DIR [OUT_DIR [CANDIDATE_SCENARIO...]]]
-# BUILD_DIR: build (default); OUT_DIR: out/physics-equivalence, holding solver/ and compliant/;
-# CANDIDATE_SCENARIO: files the compliant side runs in place of the bundled ones of the same
+# BUILD_DIR: build (default); OUT_DIR: out/physics-equivalence, holding solver/ and candidate/;
+# CANDIDATE_SCENARIO: files the candidate side runs in place of the bundled ones of the same
 # file names, which the solver side then runs alone (to see the check fail on other physics:
-# tests/tools/physics_equivalence_test.sh). SEEDS (5) and JOBS (2) from the environment.
+# tests/tools/physics_equivalence_test.sh). From the environment: SEEDS (5), JOBS (2) and
+# CANDIDATE_MODEL, the candidate side's --contact-model (compliant; solver checks the check:
+# the same physics on both sides passes).
 # Exit code 0 every row within its bound, 1 a row outside it (or a scenario not comparable),
 # 2 bad input.
 set -euo pipefail
@@ -17,6 +19,7 @@ out=${2:-out/physics-equivalence}
 shift $(($# < 2 ? $# : 2))
 seeds=${SEEDS:-5}
 jobs=${JOBS:-2}
+candidate_model=${CANDIDATE_MODEL:-compliant}
 scenarios=(scenarios/trot_forward.yaml scenarios/trot_backward.yaml scenarios/walk_forward.yaml
   scenarios/stand_hold.yaml)
 candidate=("${scenarios[@]}")
@@ -47,5 +50,5 @@ run_suite() {
 }
 mkdir -p "$out"
 run_suite solver "$out/solver" "${scenarios[@]}"
-run_suite compliant "$out/compliant" "${candidate[@]}"
-"$hyperdog" equivalence "$out/solver" "$out/compliant" --labels solver,compliant
+run_suite "$candidate_model" "$out/candidate" "${candidate[@]}"
+"$hyperdog" equivalence "$out/solver" "$out/candidate" --labels "solver,$candidate_model"

@@ -71,9 +71,19 @@ int bench_command(const BenchArgs& args) {
 
   const bool twin = file.twin.has_value();
   std::vector<BenchWorkload> workloads = bench_workloads(file, args.model, params);
+  PawContact contact{};
+  if (!args.contact_model.empty()) {
+    if (!parse_paw_contact(args.contact_model, contact)) {
+      std::fprintf(stderr, "error: --contact-model '%s': must be 'solver' or 'compliant'\n",
+                   args.contact_model.c_str());
+      return kExitBadInput;
+    }
+    for (BenchWorkload& wl : workloads) wl.scenario.contact_model = contact;
+  }
   std::printf("hyperdog bench: %s, %.0f Hz physics, %.1f s simulated x %d repeats, one core (medians)\n",
               model.name.c_str(), 1000.0, args.seconds, args.repeat);
   if (!args.params_file.empty()) std::printf("  controller parameters: %s\n", args.params_file.c_str());
+  if (!args.contact_model.empty()) std::printf("  paw contact: %s\n", args.contact_model.c_str());
   for (BenchWorkload& wl : workloads) {
     std::vector<double> rates;
     double final_z = 0.0;

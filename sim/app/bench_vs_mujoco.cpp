@@ -32,6 +32,7 @@ struct Options {
   std::string params_file;
   std::string write_mjcf;             // not empty: write the MJCF there and stop
   std::string friction = "explicit";  // explicit: the twin's friction laws as forces; constraint: frictionloss
+  std::string contact_model;          // the twin's paw contact (empty: the world's default)
   MjcfOptions mjcf;
 };
 
@@ -161,6 +162,11 @@ int bench(const Options& opt) {
   std::vector<BenchWorkload> workloads;
   for (BenchWorkload& wl : bench_workloads(file, opt.model, params))
     if (wl.twin) workloads.push_back(std::move(wl));
+  if (!opt.contact_model.empty()) {
+    PawContact contact{};
+    parse_paw_contact(opt.contact_model, contact);  // checked by the option's IsMember
+    for (BenchWorkload& wl : workloads) wl.scenario.contact_model = contact;
+  }
   if (!opt.write_mjcf.empty()) return write_mjcf_file(opt, file, workloads);
 
   std::printf("hyperdog_bench_vs_mujoco: %s, MuJoCo %s against the twin, %.0f Hz physics\n", file.spec.name.c_str(),
@@ -175,6 +181,8 @@ int bench(const Options& opt) {
       opt.mjcf.solver.c_str(), opt.mjcf.cone.c_str(), opt.mjcf.iterations, opt.mjcf.tolerance,
       opt.mjcf.contact_timeconst_s, opt.mjcf.limit_timeconst_s,
       opt.mjcf.friction_loss ? "frictionloss constraints" : "the twin's law, explicit");
+  std::printf("  twin: paw contact %s\n",
+              opt.contact_model.empty() ? "solver (the default)" : opt.contact_model.c_str());
   bool all_up = true;
   try {
     for (const BenchWorkload& wl : workloads) {
@@ -240,6 +248,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1000));
   app.add_option("--params", opt.params_file, "Controller parameter file (the trot's controller, on both engines)");
   app.add_option("--write-mjcf", opt.write_mjcf, "Write the MJCF of the model to this file and stop");
+  app.add_option("--contact-model", opt.contact_model, "The twin's paw contact: solver or compliant (default: solver)")
+      ->check(CLI::IsMember({"solver", "compliant"}));
   app.add_option("--solver", opt.mjcf.solver, "MuJoCo's solver")
       ->capture_default_str()
       ->check(CLI::IsMember({"PGS", "CG", "Newton"}));

@@ -42,6 +42,7 @@ int bench_vs_mujoco_command(const BenchArgs& args) {
                                         "--repeat",
                                         std::to_string(args.repeat)};
   if (!args.params_file.empty()) argv_text.insert(argv_text.end(), {"--params", args.params_file});
+  if (!args.contact_model.empty()) argv_text.insert(argv_text.end(), {"--contact-model", args.contact_model});
   std::vector<char*> argv;
   for (std::string& a : argv_text) argv.push_back(a.data());
   argv.push_back(nullptr);

@@ -117,6 +117,7 @@ struct BenchArgs {
   std::string params_file;            // --params: controller parameters of the controller workloads and the soak
   bool vs_mujoco = false;             // --vs-mujoco: the side-by-side benchmark against MuJoCo instead
   std::string pipeline_scenario;      // --pipeline: the run-loop figure's scenario (empty: the bundled trot_forward)
+  std::string contact_model;          // --contact-model: the workloads' paw contact (empty: the world's default)
 };
 /// `hyperdog bench`: the step benchmarks, or with `soak_scenario` the soak (bench_soak_command).
 int bench_command(const BenchArgs& args);

@@ -239,6 +239,11 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   bench_cmd->add_option("--params", bench.params_file,
                         "Controller parameter file for the controller workloads and --soak");
+  bench_cmd
+      ->add_option("--contact-model", bench.contact_model,
+                   "Paw contact of the step workloads (and the twin's in --vs-mujoco): solver or compliant "
+                   "(sim/README.md, \"Paw contact\"; default: the world's, solver)")
+      ->check(CLI::IsMember({"solver", "compliant"}));
   bench_cmd->add_flag("--vs-mujoco", bench.vs_mujoco,
                       "Side by side with MuJoCo instead: runs hyperdog_bench_vs_mujoco, beside this program, with "
                       "--model, --seconds, --repeat, --params (sim/mujoco/README.md)");

@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # tools/physics-equivalence.sh as a user runs it.
-#   physics_equivalence_test.sh pass REPO BUILD WORK          the bundled check, 5 seeds: exit code 0,
+# The candidate side runs Bullet's contact rows too (CANDIDATE_MODEL=solver): these test the check,
+# not the compliant contact (sim/README.md, "Paw contact", has that table).
+#   physics_equivalence_test.sh pass REPO BUILD WORK          the bundled scenarios, 5 seeds, the same
+#                                                              physics on both sides: exit code 0,
 #                                                              a table of five PASS rows per scenario
-#   physics_equivalence_test.sh fail REPO BUILD WORK FIXTURE  the compliant side on a trot with
+#   physics_equivalence_test.sh fail REPO BUILD WORK FIXTURE  the candidate side on a trot with
 #                                                              ground friction 0.5: exit code 1 and
 #                                                              the failing rows named
 set -uo pipefail
@@ -30,7 +33,7 @@ contact_of_runs() {  # contact_of_runs DIR MODEL RUNS
 
 case $mode in
   pass)
-    run bash "$script" "$build" "$work"
+    run env CANDIDATE_MODEL=solver bash "$script" "$build" "$work"
     echo "$out"
     [ "$rc" -eq 0 ] || fail "the bundled check: exit code $rc, expected 0"
     for s in trot_forward trot_backward walk_forward stand_hold; do
@@ -42,11 +45,11 @@ case $mode in
     done
     has "^equivalence: PASS, 4 scenarios, 0 failing rows$" "the verdict"
     contact_of_runs "$work/solver" solver 20
-    contact_of_runs "$work/compliant" compliant 20
+    contact_of_runs "$work/candidate" solver 20
     ;;
   fail)
     fixture=$5
-    run env SEEDS=2 bash "$script" "$build" "$work" "$fixture"
+    run env SEEDS=2 CANDIDATE_MODEL=solver bash "$script" "$build" "$work" "$fixture"
     echo "$out"
     [ "$rc" -eq 1 ] || fail "other physics: exit code $rc, expected 1"
     has "^trot_forward: FAIL \(2 runs each, seeds 1,2\)" "the scenario's verdict"
@@ -58,12 +61,12 @@ case $mode in
     # Only the fixture's scenario ran, on both sides.
     [ "$(ls -d "$work"/solver/*/ | wc -l)" -eq 1 ] || fail "the solver side ran more than trot_forward"
     contact_of_runs "$work/solver" solver 2
-    contact_of_runs "$work/compliant" compliant 2
+    contact_of_runs "$work/candidate" solver 2
     # The command's bad input: a missing folder, labels that are not two names.
-    run "$build/bin/hyperdog" equivalence "$work/no-such-suite" "$work/compliant"
+    run "$build/bin/hyperdog" equivalence "$work/no-such-suite" "$work/candidate"
     [ "$rc" -eq 2 ] || fail "a missing suite: exit code $rc, expected 2"
     has "no-such-suite" "a missing suite's message"
-    run "$build/bin/hyperdog" equivalence "$work/solver" "$work/compliant" --labels solver
+    run "$build/bin/hyperdog" equivalence "$work/solver" "$work/candidate" --labels solver
     [ "$rc" -eq 2 ] || fail "one label: exit code $rc, expected 2"
     has "--labels 'solver': must be two names" "one label's message"
     # A missing build is bad input.
