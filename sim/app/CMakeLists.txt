@@ -5,9 +5,11 @@ find_package(CLI11 REQUIRED)
 
 # The model's visuals and a scenario's terrain as render/'s scene (the CLI, tools and tests), and
 # the visuals checked against the collisions in rendered silhouettes and shadows (render-check).
+# The pixels come from the renderer module, loaded when first asked for (render/backend.hpp):
+# nothing here links OSMesa or FFmpeg.
 add_library(hyperdog_app_render STATIC robot_scene.cpp terrain_scene.cpp render_check.cpp)
 target_include_directories(hyperdog_app_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hyperdog_app_render PUBLIC hyperdog_urdf hyperdog_terrain hyperdog_render)
+target_link_libraries(hyperdog_app_render PUBLIC hyperdog_urdf hyperdog_terrain hyperdog_render_backend)
 
 # The build's provenance (git commit, tree state, firmware source hash), regenerated on every
 # build and rewritten only when its text changes (cmake/build_info.cmake).
@@ -26,13 +28,15 @@ target_include_directories(hyperdog_build_info PUBLIC ${PROJECT_SOURCE_DIR})
 add_dependencies(hyperdog_build_info hyperdog_build_info_source)
 
 # The commands, as a library the CLI tests link too.
-add_library(hyperdog_app STATIC model_info.cpp run.cpp bench.cpp bench_soak.cpp soak.cpp video.cpp video_compare.cpp suite.cpp
+add_library(hyperdog_app STATIC model_info.cpp run.cpp bench.cpp bench_soak.cpp bench_memory.cpp soak.cpp video.cpp video_compare.cpp suite.cpp
   process_pool.cpp suite_report.cpp sweep_stats.cpp junit.cpp merge.cpp firmware_loop.cpp deploy_check.cpp
   compare.cpp compare_command.cpp compare_stats.cpp report_html.cpp run_trace.cpp params_command.cpp
   render_check_command.cpp)
 target_include_directories(hyperdog_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hyperdog_app PUBLIC hyperdog_run hyperdog_app_render hyperdog_firmware_host hyperdog_sha256 hyperdog_build_info)
 
+# bench --memory: the bundled scenarios it runs by default.
+set_source_files_properties(bench_memory.cpp PROPERTIES COMPILE_DEFINITIONS "HYPERDOG_SCENARIO_DIR=\"${HYPERDOG_SCENARIO_DIR}\"")
 # deploy-check: where this build's images and scenarios are.
 set_source_files_properties(deploy_check.cpp PROPERTIES COMPILE_DEFINITIONS
   "HYPERDOG_BUILD_DIR=\"${PROJECT_BINARY_DIR}\";HYPERDOG_FW_IMAGE_DIR=\"${PROJECT_BINARY_DIR}/firmware-arm\";HYPERDOG_SCENARIO_DIR=\"${HYPERDOG_SCENARIO_DIR}\";HYPERDOG_CMAKE=\"${CMAKE_COMMAND}\"")

@@ -87,6 +87,7 @@ double median(std::vector<double> v) {
 
 int bench_command(const BenchArgs& args) {
   if (!args.soak_scenario.empty()) return bench_soak_command(args);
+  if (args.memory) return bench_memory_command(args);
   LoadedModel file;
   try {
     file = load_model(args.model);

@@ -113,6 +113,10 @@ struct BenchArgs {
   double soak_sample_s = 60.0;        // simulated seconds between memory samples
   double max_rss_growth_KiB = 64.0;   // bound on the growth after the first sample interval
   std::string params_file;            // --params: controller parameters of the controller workloads and the soak
+  // --memory: peak RSS of `hyperdog run` (headless, --video) and of `hyperdog suite --jobs 2`.
+  bool memory = false;
+  std::string memory_scenario;  // the run's scenario; empty: the bundled trot_forward.yaml
+  std::string memory_suite;     // the suite's folder; empty: the bundled scenarios/
 };
 /// `hyperdog bench`: the step benchmarks, or with `soak_scenario` the soak (bench_soak_command).
 int bench_command(const BenchArgs& args);
@@ -120,6 +124,10 @@ int bench_command(const BenchArgs& args);
 /// and VmHWM every `soak_sample_s` of simulated time; exit code 1 if either grew by more than
 /// `max_rss_growth_KiB` after the first interval (or an expectation failed), 3 if it diverged.
 int bench_soak_command(const BenchArgs& args);
+/// `hyperdog bench --memory`: this binary's `run` (headless and with --video) and `suite --jobs 2`
+/// in child processes, their peak resident memory and mapped shared objects (bench_memory.cpp).
+/// Exit code 2 if a command could not run (bad input, a crash), else 0.
+int bench_memory_command(const BenchArgs& args);
 
 /// `hyperdog params`: the controller's parameter set of a model as a parameter file
 /// (--dump), or a parameter file checked (--check); `params_file` over the model's (--params).

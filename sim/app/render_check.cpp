@@ -10,8 +10,7 @@
 #include <limits>
 #include <memory>
 
-#include "render/image_io.hpp"
-#include "render/renderer.hpp"
+#include "render/backend.hpp"
 #include "sim/app/robot_scene.hpp"
 
 namespace hyperdog::sim {
@@ -185,8 +184,9 @@ RenderCheck check_render(const ModelSpec& model, const RenderCheckOptions& optio
   ro.samples = 1;  // hard edges: a pixel is covered or not
   ro.shadows = false;
   if (!options.out_dir.empty()) std::filesystem::create_directories(options.out_dir);
+  const render::Backend& backend = render::backend();  // the renderer module, loaded on first use
   const auto save = [&](const std::string& name, const render::Image& img) {
-    if (!options.out_dir.empty()) render::write_png((std::filesystem::path(options.out_dir) / name).string(), img);
+    if (!options.out_dir.empty()) backend.write_png((std::filesystem::path(options.out_dir) / name).string(), img);
   };
 
   RenderCheck out;
@@ -204,14 +204,15 @@ RenderCheck check_render(const ModelSpec& model, const RenderCheckOptions& optio
   out.pass = true;
   for (const char* camera : {"side", "top"}) {
     ro.camera = camera;
-    render::Renderer rv({visual, {}}, ro), rc({collision, {}}, ro);
-    const render::Image empty_v = rv.render(frame_with(pose, none));
-    const render::Image empty_c = rc.render(frame_with(pose, none));
+    const std::unique_ptr<render::FrameRenderer> rv = backend.renderer({visual, {}}, ro);
+    const std::unique_ptr<render::FrameRenderer> rc = backend.renderer({collision, {}}, ro);
+    const render::Image empty_v = rv->render(frame_with(pose, none));
+    const render::Image empty_c = rc->render(frame_with(pose, none));
     for (size_t i : checked) {
       std::vector<bool> home(n, false);
       home[i] = true;
-      const Mask mv = covered(rv.render(frame_with(pose, home)), empty_v);
-      const Mask mc = covered(rc.render(frame_with(pose, home)), empty_c);
+      const Mask mv = covered(rv->render(frame_with(pose, home)), empty_v);
+      const Mask mc = covered(rc->render(frame_with(pose, home)), empty_c);
       if (mv.count == 0 && mc.count == 0) {
         out.skipped.push_back(model.links[i].name + " (not in the " + camera + " view)");
         continue;
@@ -230,8 +231,8 @@ RenderCheck check_render(const ModelSpec& model, const RenderCheckOptions& optio
       out.views.push_back(v);
     }
     if (std::string(camera) == "top") {
-      robot_visual = covered(rv.render(pose), empty_v);
-      robot_collision = covered(rc.render(pose), empty_c);
+      robot_visual = covered(rv->render(pose), empty_v);
+      robot_collision = covered(rc->render(pose), empty_c);
     }
   }
 
@@ -240,8 +241,9 @@ RenderCheck check_render(const ModelSpec& model, const RenderCheckOptions& optio
   const auto shade_of = [&](const render::RobotScene& scene) {
     render::RenderOptions lit = ro;
     lit.shadows = true;
-    render::Renderer with({scene, {render::make_ground()}}, lit), without({scene, {render::make_ground()}}, ro);
-    return shaded(with.render(pose), without.render(pose), robot_visual, robot_collision);
+    const std::unique_ptr<render::FrameRenderer> with = backend.renderer({scene, {render::make_ground()}}, lit);
+    const std::unique_ptr<render::FrameRenderer> without = backend.renderer({scene, {render::make_ground()}}, ro);
+    return shaded(with->render(pose), without->render(pose), robot_visual, robot_collision);
   };
   const Mask sv = shade_of(visual), sc = shade_of(collision);
   int overlap = 0;

@@ -4,12 +4,10 @@
 
 #include <cmath>
 #include <limits>
-#include <optional>
+#include <memory>
 
+#include "render/backend.hpp"
 #include "render/frame_sampler.hpp"
-#include "render/image_io.hpp"
-#include "render/renderer.hpp"
-#include "render/video_writer.hpp"
 #include "sim/app/robot_scene.hpp"
 #include "sim/app/terrain_scene.hpp"
 #include "sim/expect/kind.hpp"
@@ -68,9 +66,10 @@ struct RunRecorder::Impl {
   std::string scenario_name;
   double duration_s = 0.0;
   render::FrameSampler sampler;
-  std::optional<render::Renderer> renderer;
-  std::optional<render::VideoWriter> video;
-  std::optional<render::PngSequenceWriter> pngs;
+  // From the renderer module, loaded here (the first video of the process).
+  std::unique_ptr<render::FrameRenderer> renderer;
+  std::unique_ptr<render::ImageSink> video;
+  std::unique_ptr<render::ImageSink> pngs;
   int64_t frame_limit = 0;
   int64_t frames = 0;
   bool has_expectations = false;
@@ -88,9 +87,12 @@ struct RunRecorder::Impl {
       : scenario_name(s.name), duration_s(s.duration_s), sampler(s.timestep_s, a.render.fps) {
     // Options, then the scene (mesh files loaded here): every error before any simulation.
     render::validate(a.render);
-    renderer.emplace(render::SceneStatic{robot_scene(m), terrain_items(s.terrain)}, a.render);
-    if (!a.video_path.empty()) video.emplace(a.video_path, a.render.width, a.render.height, a.render.fps);
-    if (!a.frames_dir.empty()) pngs.emplace(a.frames_dir);
+    const render::SceneStatic scene{robot_scene(m), terrain_items(s.terrain)};
+    const render::Backend& backend = render::backend();
+    renderer = backend.renderer(scene, a.render);
+    if (!a.video_path.empty())
+      video = backend.video_writer(a.video_path, a.render.width, a.render.height, a.render.fps);
+    if (!a.frames_dir.empty()) pngs = backend.png_sequence(a.frames_dir);
     frame_limit = sampler.frame_count(duration_s);
     has_expectations = !s.expectations.empty();
   }

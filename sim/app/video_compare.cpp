@@ -6,12 +6,11 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <optional>
+#include <memory>
 
+#include "render/backend.hpp"
 #include "render/font5x7.hpp"
 #include "render/hud.hpp"
-#include "render/video_reader.hpp"
-#include "render/video_writer.hpp"
 #include "sim/app/commands.hpp"
 
 namespace hyperdog::sim {
@@ -25,15 +24,15 @@ constexpr render::Rgb kLabelRgb = {240, 240, 240};
 
 // One input: the frame on screen and the one read ahead.
 struct Track {
-  explicit Track(const std::string& path) : reader(path) {}
-  render::VideoReader reader;
+  explicit Track(const std::string& path) : reader(render::backend().video_reader(path)) {}
+  std::unique_ptr<render::VideoSource> reader;  // from the renderer module
   render::Image current, next;
   double current_t_s = 0.0, next_t_s = 0.0;
   bool has_next = false;
   double end_s = 0.0;  // known once the input is exhausted: last frame's time + one frame
   double fps = 0.0;
 
-  void read_ahead() { has_next = reader.read(next, next_t_s); }
+  void read_ahead() { has_next = reader->read(next, next_t_s); }
   // Shows every frame due by `t_s`; the last frame stays once the input is exhausted.
   void advance(double t_s) {
     while (has_next && next_t_s <= t_s) {
@@ -85,17 +84,17 @@ SideBySideInfo write_side_by_side(const std::string& left_mp4, const std::string
   }
   Track tracks[2] = {Track(left_mp4), Track(right_mp4)};
   SideBySideInfo info;
-  info.fps = std::max(tracks[0].reader.fps(), tracks[1].reader.fps());
+  info.fps = std::max(tracks[0].reader->fps(), tracks[1].reader->fps());
   if (!(info.fps > 0.0)) info.fps = kFallbackFps;
   for (Track& t : tracks) {
-    t.fps = t.reader.fps() > 0.0 ? t.reader.fps() : info.fps;
+    t.fps = t.reader->fps() > 0.0 ? t.reader->fps() : info.fps;
     t.read_ahead();
-    if (!t.has_next) throw render::RenderError("video " + t.reader.path() + ": no frames");
+    if (!t.has_next) throw render::RenderError("video " + t.reader->path() + ": no frames");
   }
 
   // Layout: label bar on top, left and right side by side below it, each centred vertically.
-  const int w0 = tracks[0].reader.width(), w1 = tracks[1].reader.width();
-  const int video_h = std::max(tracks[0].reader.height(), tracks[1].reader.height());
+  const int w0 = tracks[0].reader->width(), w1 = tracks[1].reader->width();
+  const int video_h = std::max(tracks[0].reader->height(), tracks[1].reader->height());
   const int scale = render::hud_scale(video_h);
   info.label_bar_px =
       left_label.empty() && right_label.empty() ? 0 : even_up((render::font::kGlyphHeight_px + 6) * scale);
@@ -110,9 +109,9 @@ SideBySideInfo write_side_by_side(const std::string& left_mp4, const std::string
   draw_label(canvas, right_label, w0, w1, info.label_bar_px, scale);
 
   // Frame k at k / fps until both inputs are exhausted and the longer one's last frame has had its time.
-  std::optional<render::VideoWriter> video;
+  std::unique_ptr<render::ImageSink> video;
   try {
-    video.emplace(out_mp4, info.width, info.height, info.fps);
+    video = render::backend().video_writer(out_mp4, info.width, info.height, info.fps);
     const double half_frame_s = 0.5 / info.fps;
     for (int64_t k = 0;; ++k) {
       const double t_s = static_cast<double>(k) / info.fps;

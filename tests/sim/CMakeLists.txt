@@ -107,7 +107,7 @@ set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY
 # A model's visuals against its collisions, rendered (check_render, `hyperdog render-check`) on
 # fixture meshes in every form (labels sim, render).
 add_executable(render_check_test app/render_check_test.cpp)
-target_link_libraries(render_check_test PRIVATE hyperdog_app_render GTest::gtest_main)
+target_link_libraries(render_check_test PRIVATE hyperdog_app_render hyperdog_render GTest::gtest_main)
 target_compile_definitions(render_check_test PRIVATE ${HYPERDOG_TEST_DEFS})
 add_dependencies(render_check_test hyperdog)
 gtest_discover_tests(render_check_test TEST_PREFIX "sim." DISCOVERY_TIMEOUT 60
@@ -125,13 +125,19 @@ foreach(urdf IN LISTS bundled_urdfs)
                        ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp:print_suppressions=0")
 endforeach()
 
+# The renderer module: a headless run loads none of its libraries, a video run does, a module
+# that cannot be loaded is exit code 2; `bench --memory`.
+hyperdog_sim_test(render_module_test app/render_module_test.cpp)
+add_dependencies(render_module_test hyperdog)
+target_compile_definitions(render_module_test PRIVATE HYPERDOG_SUITE_SCENARIOS="${CMAKE_CURRENT_SOURCE_DIR}/app/suite_scenarios")
+
 # summary.json, suite.json and the suite's process pool.
 hyperdog_sim_test(summary_test run/summary_test.cpp)
 hyperdog_sim_test(divergence_test run/divergence_test.cpp)
 # Two videos side by side and the run's video HUD (FFmpeg libraries and libpng to read them back).
 find_package(PNG REQUIRED)
 hyperdog_sim_test(video_compare_test app/video_compare_test.cpp)
-target_link_libraries(video_compare_test PRIVATE hyperdog_app PNG::PNG)
+target_link_libraries(video_compare_test PRIVATE hyperdog_app hyperdog_render PNG::PNG)
 add_dependencies(video_compare_test hyperdog)
 hyperdog_sim_test(suite_report_test app/suite_report_test.cpp)
 target_link_libraries(suite_report_test PRIVATE hyperdog_app)

@@ -2,7 +2,7 @@
 
 # HyperDog poses from the model's kinematics (standing, trotting), for the tools and tests.
 add_library(hyperdog_render_poses STATIC stand_pose.cpp)
-target_link_libraries(hyperdog_render_poses PUBLIC hyperdog_app_render)
+target_link_libraries(hyperdog_render_poses PUBLIC hyperdog_app_render hyperdog_render)
 
 # Renders the model standing on the ground to a PNG (the README picture).
 add_executable(hyperdog_render_stand render_stand.cpp)
