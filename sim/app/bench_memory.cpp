@@ -50,7 +50,8 @@ double MiB(int64_t KiB) {
   return static_cast<double>(KiB) / 1024.0;
 }
 
-// Distinct shared objects a process maps (paths in /proc/<pid>/maps named *.so or *.so.N...);
+// Distinct shared objects a process maps (paths in /proc/<pid>/maps named *.so or *.so.N...,
+// the program's own file not counted);
 // -1 if the file cannot be read (the process has ended).
 int shared_objects(pid_t pid) {
   std::ifstream maps("/proc/" + std::to_string(pid) + "/maps");
@@ -63,7 +64,10 @@ int shared_objects(pid_t pid) {
     const std::string path = line.substr(slash);
     const size_t base = path.rfind('/');
     const size_t so = path.find(".so", base);
-    if (so != std::string::npos && (so + 3 == path.size() || path[so + 3] == '.')) paths.insert(path);
+    // The loader's cache (/etc/ld.so.cache) is mapped while it loads and is no shared object.
+    if (so != std::string::npos && (so + 3 == path.size() || path[so + 3] == '.') &&
+        path.compare(base + 1, std::string::npos, "ld.so.cache") != 0)
+      paths.insert(path);
   }
   return paths.empty() ? -1 : static_cast<int>(paths.size());
 }
