@@ -23,7 +23,6 @@ using EntryPoint = const Backend* (*)(int);
 
 struct Loaded {
   const Backend* backend = nullptr;
-  std::string path;   // the file loaded
   std::string error;  // every file tried and why it failed, when none loaded
 };
 
@@ -43,27 +42,22 @@ Loaded load() {
   Loaded l;
   std::string tried;
   for (const std::string& path : candidates()) {
-    std::string why;
     // RTLD_LOCAL: the module's libraries (Mesa, FFmpeg) stay out of the global symbol scope.
-    if (void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL)) {
-      const auto entry = reinterpret_cast<EntryPoint>(dlsym(handle, kBackendEntryPoint));
-      if (entry == nullptr) {
-        why = std::string("no entry point ") + kBackendEntryPoint;
-      } else if (const Backend* b = entry(kBackendAbiVersion)) {
-        l.backend = b;
-        l.path = path;
-        return l;  // kept loaded for the life of the process
-      } else {
-        why = "built for another interface version";
-      }
-      dlclose(handle);
-    } else {
-      // dlerror's message starts with the file's name.
-      const char* e = dlerror();
+    void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (handle == nullptr) {
+      const char* e = dlerror();  // starts with the file's name
       tried += "\n  " + (e != nullptr ? std::string(e) : path + ": dlopen failed");
       continue;
     }
-    tried += "\n  " + path + ": " + why;
+    const auto entry = reinterpret_cast<EntryPoint>(dlsym(handle, kBackendEntryPoint));
+    if (const Backend* b = entry != nullptr ? entry(kBackendAbiVersion) : nullptr) {
+      l.backend = b;
+      return l;  // kept loaded for the life of the process
+    }
+    tried += "\n  " + path + ": " +
+             (entry == nullptr ? std::string("no entry point ") + kBackendEntryPoint
+                               : std::string("built for another interface version"));
+    dlclose(handle);
   }
   l.error = std::string("the renderer module ") + HYPERDOG_RENDER_MODULE_FILE +
             " (OSMesa, FFmpeg; needed for videos, frames, render checks and video comparisons) could not be loaded" +
@@ -73,24 +67,15 @@ Loaded load() {
 }
 
 std::mutex g_mutex;
-Loaded* g_loaded = nullptr;  // set once, under g_mutex
+Loaded g_loaded;  // under g_mutex; a failed load is tried again on the next call
 
 }  // namespace
 
 const Backend& backend() {
   const std::lock_guard<std::mutex> lock(g_mutex);
-  if (g_loaded == nullptr || g_loaded->backend == nullptr) {
-    static Loaded loaded;
-    loaded = load();
-    g_loaded = &loaded;
-  }
-  if (g_loaded->backend == nullptr) throw RenderError(g_loaded->error);
-  return *g_loaded->backend;
-}
-
-std::string backend_path() {
-  const std::lock_guard<std::mutex> lock(g_mutex);
-  return g_loaded != nullptr && g_loaded->backend != nullptr ? g_loaded->path : std::string();
+  if (g_loaded.backend == nullptr) g_loaded = load();
+  if (g_loaded.backend == nullptr) throw RenderError(g_loaded.error);
+  return *g_loaded.backend;
 }
 
 }  // namespace hyperdog::render

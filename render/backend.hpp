@@ -76,7 +76,4 @@ inline constexpr const char* kBackendPathVariable = "HYPERDOG_RENDER_MODULE";
 /// RenderError naming every file tried and why each failed to load.
 const Backend& backend();
 
-/// The module file the process loaded; empty while backend() has not succeeded.
-std::string backend_path();
-
 }  // namespace hyperdog::render
