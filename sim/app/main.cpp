@@ -216,13 +216,15 @@ int main(int argc, char** argv) {
                    "--soak: exit code 1 if VmRSS or VmHWM grows by more than this after the first sample [KiB]")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  CLI::Option* memory = bench_cmd->add_flag(
-      "--memory", bench.memory,
-      "Memory instead: peak RSS and mapped shared objects of `run` (headless, --video) and `suite --jobs 2`");
+  CLI::Option* memory =
+      bench_cmd
+          ->add_flag(
+              "--memory", bench.memory,
+              "Memory instead: peak RSS and mapped shared objects of `run` (headless, --video) and `suite --jobs 2`")
+          ->excludes("--soak");
   bench_cmd
       ->add_option("--memory-scenario", bench.memory_scenario,
-                   "--memory: the run's scenario (default: "
-                   "the bundled trot_forward.yaml)")
+                   "--memory: the run's scenario (default: the bundled trot_forward.yaml)")
       ->needs(memory);
   bench_cmd->add_option("--memory-suite", bench.memory_suite, "--memory: the suite's folder (default: scenarios/)")
       ->needs(memory);
