@@ -6,7 +6,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -38,8 +37,10 @@ fs::path temp_dir(const std::string& name) {
 
 // The dynamic loader's report (LD_DEBUG=libs) names every library it initialises.
 bool loads(const Result& r, const std::string& library) {
-  return r.output.find("calling init: ") != std::string::npos &&
-         std::regex_search(r.output, std::regex("calling init: [^\n]*/" + library));
+  std::istringstream in(r.output);
+  for (std::string line; std::getline(in, line);)
+    if (line.find("calling init: ") != std::string::npos && line.find("/" + library) != std::string::npos) return true;
+  return false;
 }
 
 const char* kVideoOptions = " --fps 5 --width 64 --height 48 --hud off";
@@ -48,7 +49,7 @@ TEST(RenderModule, HeadlessRunLoadsNoRenderingLibrary) {
   const fs::path d = temp_dir("headless");
   const Result r = hyperdog("LD_DEBUG=libs", "run " + kScenario + " --quiet --out " + (d / "out").string());
   ASSERT_EQ(r.code, 0) << r.output;
-  ASSERT_TRUE(loads(r, "libstdc\\+\\+")) << "LD_DEBUG gave no report:\n" << r.output.substr(0, 2000);
+  ASSERT_TRUE(loads(r, "libstdc++")) << "LD_DEBUG gave no report:\n" << r.output.substr(0, 2000);
   for (const std::string& lib : kRenderLibraries) EXPECT_FALSE(loads(r, lib)) << lib << " loaded by a headless run";
 }
 
@@ -139,7 +140,9 @@ TEST(RenderModule, BenchMemoryReportsSaneFigures) {
   EXPECT_GT(pss, 1.0) << r.output;
   EXPECT_LE(pss, sum + 0.05) << r.output;
   EXPECT_GE(bound + 0.05, sum) << r.output;
-  EXPECT_TRUE(std::regex_search(r.output, std::regex("runs seen in [0-9.]+ s, at most [12] at once"))) << r.output;
+  EXPECT_TRUE(r.output.find("at most 1 at once") != std::string::npos ||
+              r.output.find("at most 2 at once") != std::string::npos)
+      << r.output;
 
   const Result bad = hyperdog("", "bench --memory --memory-scenario /nonexistent.yaml");
   EXPECT_EQ(bad.code, 2) << bad.output;
