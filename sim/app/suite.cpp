@@ -270,7 +270,7 @@ void read_summary(const fs::path& path, int code, SuiteRow& row) {
 
 // One run in a child process: `hyperdog run FILE --out OUT/<name>` as a fork of this process
 // (no exec: starting the binary again, its 19 shared libraries loaded and relocated, costs
-// about 12 ms of CPU per run, sim/README.md "What a run loads"),
+// about 11 ms of CPU per run, sim/README.md "What a run loads"),
 // stdout and stderr in OUT/<name>/run.log. Returns the exit code.
 int run_child(const RunArgs& run, const std::string& log) {
   const int null = open("/dev/null", O_RDONLY);
