@@ -51,6 +51,7 @@ constexpr int kUpdateRepeats = 10;  // calls per step when a per-step update is 
 int bench_command(const BenchArgs& args) {
   if (args.vs_mujoco) return bench_vs_mujoco_command(args);
   if (!args.soak_scenario.empty()) return bench_soak_command(args);
+  if (args.memory) return bench_memory_command(args);
   LoadedModel file;
   try {
     file = load_model(args.model);

@@ -118,6 +118,10 @@ struct BenchArgs {
   bool vs_mujoco = false;             // --vs-mujoco: the side-by-side benchmark against MuJoCo instead
   std::string pipeline_scenario;      // --pipeline: the run-loop figure's scenario (empty: the bundled trot_forward)
   std::string contact_model;          // --contact-model: the workloads' paw contact (empty: the world's default)
+  // --memory: peak RSS of `hyperdog run` (headless, --video) and of `hyperdog suite --jobs 2`.
+  bool memory = false;
+  std::string memory_scenario;  // the run's scenario; empty: the bundled trot_forward.yaml
+  std::string memory_suite;     // the suite's folder; empty: the bundled scenarios/
 };
 /// `hyperdog bench`: the step benchmarks, or with `soak_scenario` the soak (bench_soak_command).
 int bench_command(const BenchArgs& args);
@@ -129,6 +133,10 @@ int bench_soak_command(const BenchArgs& args);
 /// --model, --seconds, --repeat and --params (it replaces this process); exit code 2 when it
 /// is missing or the options conflict.
 int bench_vs_mujoco_command(const BenchArgs& args);
+/// `hyperdog bench --memory`: this binary's `run` (headless and with --video) and `suite --jobs 2`
+/// in child processes, their peak resident memory and mapped shared objects (bench_memory.cpp).
+/// Exit code 2 if a command could not run (bad input, a crash), else 0.
+int bench_memory_command(const BenchArgs& args);
 
 /// `hyperdog params`: the controller's parameter set of a model as a parameter file
 /// (--dump), or a parameter file checked (--check); `params_file` over the model's (--params).
