@@ -101,5 +101,23 @@ TEST(BenchPipeline, TheBenchPrintsTheFigureAndTheRatio) {
   EXPECT_NE(bad.output.find("/nonexistent.yaml"), std::string::npos) << bad.output;
 }
 
+// --contact-model: every step workload on the chosen paw contact, each robot still standing.
+TEST(BenchPipeline, TheContactModelOptionReachesEveryWorkload) {
+  for (const char* model : {"solver", "compliant"}) {
+    const test::CommandResult r =
+        test::run_command(std::string(HYPERDOG_BIN) + " bench --seconds 0.05 --repeat 1 --contact-model " + model +
+                          " --pipeline " + pipeline_scenario());
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find(std::string("paw contact: ") + model), std::string::npos) << r.output;
+    int standing = 0;
+    for (size_t at = r.output.find("base z 0.2"); at != std::string::npos; at = r.output.find("base z 0.2", at + 1))
+      ++standing;
+    EXPECT_EQ(standing, 5) << "every workload's robot up, at 0.2x m\n" << r.output;
+  }
+  const test::CommandResult bad = test::run_command(std::string(HYPERDOG_BIN) + " bench --contact-model rows");
+  EXPECT_EQ(bad.code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--contact-model"), std::string::npos) << bad.output;
+}
+
 }  // namespace
 }  // namespace hyperdog::sim
