@@ -73,6 +73,8 @@ double bare_scenario_rate(const Scenario& s, const LoadedModel& model) {
 PipelineFigures measure_pipeline(const BenchArgs& args, const LoadedModel& bench_model, const Scenario& trot) {
   ScenarioOverrides overrides;
   overrides.params_file = args.params_file;
+  PawContact contact{};
+  if (parse_paw_contact(args.contact_model, contact)) overrides.contact_model = contact;  // bench --contact-model
   PipelineFigures f;
   f.path = args.pipeline_scenario.empty() ? std::string(HYPERDOG_SCENARIO_DIR) + "/trot_forward.yaml"
                                           : args.pipeline_scenario;
