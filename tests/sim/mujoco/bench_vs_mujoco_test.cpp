@@ -6,8 +6,8 @@
 
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
-#include <regex>
 #include <string>
 
 #include "tests/common/run_command.hpp"
@@ -22,10 +22,19 @@ const std::string kHyperdog = HYPERDOG_BIN;
 
 void expect_every_workload(const std::string& out) {
   for (const char* key : {"stand", "step_in_place", "trot"}) {
-    const std::regex row(
-        std::string("\\n  ") + key +
-        " +MuJoCo +[0-9]+ steps/s +twin +[0-9]+ steps/s +twin/MuJoCo [0-9.]+ \\(min [0-9.]+, max [0-9.]+\\)");
-    EXPECT_TRUE(std::regex_search(out, row)) << key << " row missing in:\n" << out;
+    // "  stand          MuJoCo    64571 steps/s  twin    40534 steps/s  twin/MuJoCo 0.625 (min 0.554, max 0.636)"
+    const size_t at = out.find(std::string("\n  ") + key + " ");
+    ASSERT_NE(at, std::string::npos) << key << " row missing in:\n" << out;
+    char name[32] = {};
+    double mujoco = 0, twin = 0, ratio = 0, lo = 0, hi = 0;
+    const int fields =
+        std::sscanf(out.c_str() + at, " %31s MuJoCo %lf steps/s twin %lf steps/s twin/MuJoCo %lf (min %lf, max %lf)",
+                    name, &mujoco, &twin, &ratio, &lo, &hi);
+    EXPECT_EQ(fields, 6) << key << " row malformed in:\n" << out;
+    EXPECT_GT(mujoco, 0.0) << key;
+    EXPECT_GT(twin, 0.0) << key;
+    EXPECT_LE(lo, ratio) << key;
+    EXPECT_LE(ratio, hi) << key;
   }
   EXPECT_NE(out.find("forward MuJoCo"), std::string::npos) << out;
   EXPECT_NE(out.find("CPU: "), std::string::npos) << out;
