@@ -350,6 +350,32 @@ TEST(World, LinkPointVelocityMatchesFiniteDifferences) {
   EXPECT_LT((d.axis() * d.angle() / p.timestep_s - omega).norm(), 0.01 * omega.norm() + 1e-3);
 }
 
+// Link velocities are computed once per step for every query; a state set between steps is
+// read at once, not the velocities cached before it.
+TEST(World, VelocityQueriesFollowAStateSetBetweenSteps) {
+  const ModelSpec m = parse_urdf(chain_urdf(0.5, 1.0, false), "pendulum.urdf");
+  WorldParams p;
+  p.ground_plane = false;
+  World w(p);
+  Robot& r = w.add_robot(m);
+  const int tip = m.find_link("l1");
+  for (int k = 0; k < 10; ++k) w.step();
+  const Eigen::Vector3d p0 = r.link_pose(tip).translation();
+  const Eigen::Vector3d before = r.link_point_velocity(tip, p0);
+  const Eigen::Vector3d base_before = r.base_linear_velocity();
+  const double energy_before = r.kinetic_energy_J();
+  // The base 1 m/s faster along x, its rotation unchanged: every point 1 m/s faster along x.
+  const Eigen::Vector3d dv(1.0, 0, 0);
+  r.set_base_velocity(base_before + dv, r.base_angular_velocity());
+  EXPECT_LT((r.link_point_velocity(tip, p0) - before - dv).norm(), 1e-9);
+  // Two 1 kg bodies: 1/2 m ((v + dv)^2 - v^2) = m (v . dv + dv^2 / 2) each.
+  EXPECT_GT(r.kinetic_energy_J(), energy_before + 0.5);
+  r.set_joint_position(0, 0.3);  // and a placed joint is at rest
+  r.set_base_velocity(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  EXPECT_LT(r.link_point_velocity(tip, r.link_pose(tip).translation()).norm(), 1e-12);
+  EXPECT_LT(r.kinetic_energy_J(), 1e-12);
+}
+
 // A base sphere (r 0.05 m) with a second sphere (r 0.03 m) on a hinge 0.2 m to its side, and a
 // fixed-joint child of that one: three links, two bodies.
 constexpr char kTwoSpheres[] = R"(<robot name="s">
