@@ -125,16 +125,7 @@ void MujocoDrive::update_sensors() {
   truth.angular_velocity_body_radps = robot_.base_angular_velocity_body();
   truth.linear_acceleration_world_mps2 = (v - last_velocity_) / twin_.dt_s;
   last_velocity_ = v;
-  const ImuReading imu = imu_step(twin_.imu, imu_, truth);
-  controller::Imu& ci = sensors_.imu;
-  ci.roll_rad = static_cast<float>(imu.roll_rad);
-  ci.pitch_rad = static_cast<float>(imu.pitch_rad);
-  ci.yaw_rad = static_cast<float>(imu.yaw_rad);
-  for (int i = 0; i < 3; ++i) {
-    ci.gyro_radps[i] = static_cast<float>(imu.gyro_body_radps[i]);
-    ci.accel_mps2[i] = static_cast<float>(imu.accel_body_mps2[i]);
-  }
-  ci.valid = true;
+  sensors_.imu = controller_imu(imu_step(twin_.imu, imu_, truth));
 
   // Potentiometers in servo space; current: idle plus the actuator torque's motor current.
   ServoVec12d q{};

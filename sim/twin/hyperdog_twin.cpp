@@ -24,6 +24,19 @@ int joint_index(const ModelSpec& m, const std::string& name, const SpecSource& w
 
 }  // namespace
 
+controller::Imu controller_imu(const ImuReading& imu) {
+  controller::Imu ci;
+  ci.roll_rad = static_cast<float>(imu.roll_rad);
+  ci.pitch_rad = static_cast<float>(imu.pitch_rad);
+  ci.yaw_rad = static_cast<float>(imu.yaw_rad);
+  for (int i = 0; i < 3; ++i) {
+    ci.gyro_radps[i] = static_cast<float>(imu.gyro_body_radps[i]);
+    ci.accel_mps2[i] = static_cast<float>(imu.accel_body_mps2[i]);
+  }
+  ci.valid = true;
+  return ci;
+}
+
 TwinParams make_twin_params(const ModelSpec& m, const TwinSpec& twin, const WorldParams& world) {
   TwinParams p;
   p.dt_s = world.timestep_s;
@@ -142,16 +155,7 @@ void HyperdogTwin::update_sensors() {
   truth.angular_velocity_body_radps = pose.linear().transpose() * robot_.base_angular_velocity();
   truth.linear_acceleration_world_mps2 = (v - last_velocity_) / params_.dt_s;
   last_velocity_ = v;
-  const ImuReading imu = imu_step(params_.imu, imu_, truth);
-  controller::Imu& ci = sensors_.imu;
-  ci.roll_rad = static_cast<float>(imu.roll_rad);
-  ci.pitch_rad = static_cast<float>(imu.pitch_rad);
-  ci.yaw_rad = static_cast<float>(imu.yaw_rad);
-  for (int i = 0; i < 3; ++i) {
-    ci.gyro_radps[i] = static_cast<float>(imu.gyro_body_radps[i]);
-    ci.accel_mps2[i] = static_cast<float>(imu.accel_body_mps2[i]);
-  }
-  ci.valid = true;
+  sensors_.imu = controller_imu(imu_step(params_.imu, imu_, truth));
 
   // Potentiometers (servo space) and current sensors.
   ServoVec12d q{};

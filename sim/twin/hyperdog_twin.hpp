@@ -35,6 +35,9 @@ struct TwinParams {
   double dt_s = 0.001;  // physics step [s]
 };
 
+/// The IMU model's reading as the controller's input (attitude, body rates, specific force).
+controller::Imu controller_imu(const ImuReading& reading);
+
 /// Builds the parameters; throws ModelError when the <twin> element names joints or links
 /// the URDF does not have.
 TwinParams make_twin_params(const ModelSpec& model, const TwinSpec& twin, const WorldParams& world);
