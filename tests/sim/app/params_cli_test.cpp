@@ -3,39 +3,24 @@
 // the loop, and the generated header's hash (hyperdog_gen_params --params).
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
 #include <string>
 
+#include "tests/common/run_command.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code = -1;
-  std::string output;  // stdout and stderr
-};
-
-Result shell(const std::string& cmd) {
-  Result r;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using Result = hyperdog::test::CommandResult;
+using hyperdog::test::run_command;
 
 Result run(const std::string& args) {
-  return shell(std::string(HYPERDOG_BIN) + " " + args);
+  return run_command(std::string(HYPERDOG_BIN) + " " + args);
 }
 
 fs::path temp_dir(const std::string& name) {
@@ -227,8 +212,8 @@ TEST(ParamsCli, GeneratedHeaderCarriesTheValuesAndTheHash) {
   std::ofstream(d / "tuned.yaml") << "gait: {trot_cycle_us: 900000}\nservo:\n  FR_knee: {center_us: 1510}\n"
                                      "feedback: {attitude_enabled: false}\n";
   const std::string gen = std::string(HYPERDOG_GEN_PARAMS) + " " + HYPERDOG_MODEL + " ";
-  ASSERT_EQ(shell(gen + (d / "model.hpp").string()).code, 0);
-  const Result tuned = shell(gen + (d / "tuned.hpp").string() + " --params " + (d / "tuned.yaml").string());
+  ASSERT_EQ(run_command(gen + (d / "model.hpp").string()).code, 0);
+  const Result tuned = run_command(gen + (d / "tuned.hpp").string() + " --params " + (d / "tuned.yaml").string());
   ASSERT_EQ(tuned.code, 0) << tuned.output;
   const std::string model = read(d / "model.hpp"), header = read(d / "tuned.hpp");
   EXPECT_EQ(hash_after(model, "#define HYPERDOG_PARAMS_SHA256 \""),
@@ -241,7 +226,7 @@ TEST(ParamsCli, GeneratedHeaderCarriesTheValuesAndTheHash) {
     EXPECT_NE(header.find(line), std::string::npos) << line << header;
   EXPECT_EQ(model.find("// gait."), std::string::npos) << "no parameter file: the model's values only";
   std::ofstream(d / "bad.yaml") << "gait: {trot_swing_us: 500000}\n";
-  const Result bad = shell(gen + (d / "bad.hpp").string() + " --params " + (d / "bad.yaml").string());
+  const Result bad = run_command(gen + (d / "bad.hpp").string() + " --params " + (d / "bad.yaml").string());
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.output.find((d / "bad.yaml").string() + ":1: key 'gait.trot_swing_us'"), std::string::npos)
       << bad.output;

@@ -3,10 +3,8 @@
 
 #include <gtest/gtest.h>
 #include <png.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -18,6 +16,7 @@
 #include "render/video_writer.hpp"
 #include "sim/app/commands.hpp"
 #include "sim/app/video_compare.hpp"
+#include "tests/common/run_command.hpp"
 
 namespace hyperdog::sim {
 namespace {
@@ -194,21 +193,8 @@ TEST(SideBySide, BadInputsAreErrorsNamingTheFile) {
   EXPECT_TRUE(fs::exists(out));
 }
 
-struct Cli {
-  int code = -1;
-  std::string output;
-};
-
-Cli run_cli(const std::string& args) {
-  Cli r;
-  FILE* p = popen((std::string(HYPERDOG_BIN) + " " + args + " 2>&1").c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+hyperdog::test::CommandResult run_cli(const std::string& args) {
+  return hyperdog::test::run_command(std::string(HYPERDOG_BIN) + " " + args);
 }
 
 TEST(SideBySide, CliWritesTheVideoAndExitsTwoOnBadInput) {
@@ -216,7 +202,7 @@ TEST(SideBySide, CliWritesTheVideoAndExitsTwoOnBadInput) {
   const std::string a = (d / "a.mp4").string(), b = (d / "b.mp4").string(), out = (d / "ab.mp4").string();
   make_video(a, 64, 48, 10, 30, 0);
   make_video(b, 64, 48, 20, 30, 1);
-  Cli r = run_cli("video-compare " + a + " " + b + " --out " + out + " --labels base,cand");
+  hyperdog::test::CommandResult r = run_cli("video-compare " + a + " " + b + " --out " + out + " --labels base,cand");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("20 frames, 128x"), std::string::npos) << r.output;
   EXPECT_EQ(decode(out).size(), 20u);
