@@ -599,9 +599,20 @@
         source="paper Table I: preload, stiffness, travel; assumed: damping, stop_stiffness"/>
 
     <!-- Battery: 2S Li-ion, 8.4 V full, 8.8 Ah (paper); 3.2 V/cell empty and 60 mOhm pack
-         resistance typical for the class -->
+         resistance typical for the class; the pack's protection cuts off at 3.2 V a cell under
+         load (typical range 3.0-3.2 V), so the charge left below that at the load's voltage
+         drop is not usable -->
     <battery capacity_Ah="8.8" full_V="8.4" empty_V="6.4" internal_resistance_ohm="0.06"
-        initial_soc="1.0" source="paper: capacity, full; typical for the class: empty, resistance; scenario default: initial_soc"/>
+        initial_soc="1.0" cutoff_V="6.4"
+        source="paper: capacity, full; typical for the class: empty, resistance, cutoff; scenario default: initial_soc"/>
+
+    <!-- Electronics on the same pack (paper section III; typical figures of the parts, not
+         fitted to any runtime): NVIDIA Jetson Nano in its 5 W power mode (the other standard
+         mode is 10 W; idle about 2 W), STM32F4 Discovery board about 0.4 W, PCA9685 + GY-91 +
+         12 current sensors under 0.2 W together, buck regulators to 5 V / 3.3 V 85-90 %
+         efficient -->
+    <electronics computer_W="5.0" mcu_W="0.4" peripherals_W="0.2" regulator_efficiency="0.87"
+        source="typical figures of the parts: Jetson Nano 5 W mode, STM32F4 Discovery, PCA9685 + GY-91 + current sensors, buck regulators"/>
 
     <!-- IMU on the body (paper: 10-DoF IMU); rate and noise typical for a MEMS IMU -->
     <imu link="base_link" rate_Hz="500" accel_noise_mps2="0.02" gyro_noise_radps="0.002"

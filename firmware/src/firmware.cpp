@@ -60,7 +60,7 @@ void Firmware::poll_link(uint64_t now_us) {
 }
 
 void Firmware::read_sensors(uint64_t now_us) {
-  // Servo currents: a failed conversion keeps the last value and is not judged by the limiter.
+  // Servo currents: a failed conversion keeps the last value (the protection heats with it).
   for (int ch = 0; ch < kNumServos; ++ch) {
     uint16_t code = 0;
     current_valid_[ch] = hal_.adc.read(ch, code);
@@ -115,7 +115,7 @@ void Firmware::write_outputs(uint64_t now_us, uint16_t tripped) {
     counts_ = {};
     return;
   }
-  const uint16_t faults = limiter_.latched();
+  const uint16_t faults = protection_.cut_off();
   const bool energise = status_.armed && pca_.ready(now_us) && out_.servos_enabled;
   status_.outputs_on = energise;
   const uint32_t slot = status_.ticks % config_.pwm_refresh_ticks;
@@ -161,9 +161,10 @@ void Firmware::tick() {
   status_.step_cycles_last = dc;
   if (dc > status_.step_cycles_max) status_.step_cycles_max = dc;
   status_.step_cycles_total += dc;
-  // Current limit on this tick's readings, then the outputs.
-  const uint16_t tripped = limiter_.update(config_.current_limit, current_A_, current_valid_, now_us);
-  status_.current_faults = limiter_.latched();
+  // Servo protection on this tick's readings, then the outputs.
+  const uint16_t tripped = protection_.update(config_.protection, current_A_, current_valid_, now_us);
+  status_.current_faults = protection_.cut_off();
+  for (int ch = 0; ch < kNumServos; ++ch) status_.servo_heat_A2[ch] = protection_.heat_A2(ch);
   write_outputs(now_us, tripped);
   status_.rejected_commands = servo_out_.rejected();
   hal_.watchdog.refresh();

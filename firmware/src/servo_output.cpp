@@ -1,6 +1,7 @@
 #include "hyperdog/firmware/servo_output.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "hyperdog/controller/servo_map.hpp"
 #include "hyperdog/firmware/pca9685.hpp"
@@ -55,16 +56,48 @@ uint16_t ServoOutput::counts_for(int ch, float servo_rad) {
   return counts;
 }
 
-uint16_t CurrentLimiter::update(const CurrentLimitParams& p, const std::array<float, kNumServos>& current_A,
-                                const std::array<bool, kNumServos>& valid, uint64_t now_us) {
+float thermal_trip_level_A2(const ServoProtectionParams& p) {
+  const float trip_A = p.service_factor * p.rated_current_A;
+  return trip_A * trip_A;
+}
+
+float thermal_cutoff_time_s(const ServoProtectionParams& p, float current_A, float h0_A2) {
+  const float i2 = current_A * current_A, limit = thermal_trip_level_A2(p);
+  if (!(i2 > limit)) return std::numeric_limits<float>::infinity();
+  if (h0_A2 >= limit) return 0.0f;
+  return p.thermal_time_constant_s * std::log((i2 - h0_A2) / (i2 - limit));
+}
+
+uint16_t ServoProtection::update(const ServoProtectionParams& p, const std::array<float, kNumServos>& current_A,
+                                 const std::array<bool, kNumServos>& valid, uint64_t now_us) {
+  // Time since the previous readings; the first call only starts the clock.
+  const float dt_s = started_ ? static_cast<float>(now_us - last_us_) * 1e-6f : 0.0f;
+  started_ = true;
+  last_us_ = now_us;
+  if (p.mode == ProtectionMode::kOff) return 0;
   uint16_t tripped = 0;
+  const float limit_A2 = thermal_trip_level_A2(p);
+  // Explicit Euler on dh/dt = (I^2 - h) / tau; at 1 ms and tau of tens of seconds the step is
+  // far inside its stability bound (alpha = 1 would be the jump to I^2).
+  float alpha = p.thermal_time_constant_s > 0.0f ? dt_s / p.thermal_time_constant_s : 1.0f;
+  if (alpha > 1.0f) alpha = 1.0f;
   for (int ch = 0; ch < kNumServos; ++ch) {
     const uint16_t bit = static_cast<uint16_t>(1u << ch);
-    if ((latched_ & bit) || !valid[ch]) continue;
-    // A non-finite reading counts as over the limit (a broken sensor must not hide a stall).
-    const float i = current_A[ch];
-    const bool over = !std::isfinite(i) || std::fabs(i) > p.limit_A;
-    if (!over) {
+    // A non-finite reading counts as a large current (a broken sensor must not hide a stall).
+    const float i = std::isfinite(current_A[ch]) ? current_A[ch] : p.unreadable_current_A;
+    if (p.mode == ProtectionMode::kThermal) {
+      heat_A2_[ch] += alpha * (i * i - heat_A2_[ch]);
+      if (!(cut_off_ & bit) && heat_A2_[ch] >= limit_A2) {
+        cut_off_ = static_cast<uint16_t>(cut_off_ | bit);
+        tripped = static_cast<uint16_t>(tripped | bit);
+      } else if ((cut_off_ & bit) && p.rearm_fraction > 0.0f && heat_A2_[ch] < p.rearm_fraction * limit_A2) {
+        cut_off_ = static_cast<uint16_t>(cut_off_ & ~bit);
+      }
+      continue;
+    }
+    // Instantaneous latch: every valid reading over the limit for latch_time_us.
+    if ((cut_off_ & bit) || !valid[ch]) continue;
+    if (!(std::fabs(i) > p.latch_limit_A)) {
       over_[ch] = false;
       continue;
     }
@@ -72,8 +105,8 @@ uint16_t CurrentLimiter::update(const CurrentLimitParams& p, const std::array<fl
       over_[ch] = true;
       over_since_us_[ch] = now_us;
     }
-    if (now_us - over_since_us_[ch] >= p.trip_time_us) {
-      latched_ = static_cast<uint16_t>(latched_ | bit);
+    if (now_us - over_since_us_[ch] >= p.latch_time_us) {
+      cut_off_ = static_cast<uint16_t>(cut_off_ | bit);
       tripped = static_cast<uint16_t>(tripped | bit);
     }
   }

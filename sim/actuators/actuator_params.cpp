@@ -53,6 +53,16 @@ BatteryParams battery_params_from(const BatterySpec& spec) {
   p.empty_V = spec.empty_V;
   p.internal_resistance_ohm = spec.internal_resistance_ohm;
   p.initial_soc = spec.initial_soc;
+  p.cutoff_V = spec.cutoff_V;
+  return p;
+}
+
+ElectronicsParams electronics_params_from(const ElectronicsSpec& spec) {
+  ElectronicsParams p;
+  p.computer_W = spec.computer_W;
+  p.mcu_W = spec.mcu_W;
+  p.peripherals_W = spec.peripherals_W;
+  p.regulator_efficiency = spec.regulator_efficiency;
   return p;
 }
 

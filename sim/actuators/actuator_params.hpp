@@ -25,6 +25,9 @@ std::array<ServoParams, kNumServos> servo_params_from(const TwinSpec& spec);
 /// The battery from <battery>.
 BatteryParams battery_params_from(const BatterySpec& spec);
 
+/// The electronics' loads from <electronics>.
+ElectronicsParams electronics_params_from(const ElectronicsSpec& spec);
+
 // paw_params_from(const PawSpec&, effective_mass_kg, dt_s): see sim/actuators/paw_spring.hpp.
 
 }  // namespace hyperdog::sim

@@ -39,6 +39,37 @@ double battery_terminal_V(const BatteryParams& p, const BatteryState& s, double 
   return std::max(battery_ocv_V(p, s.soc) - current_A * p.internal_resistance_ohm, 0.0);
 }
 
+double electronics_pack_W(const ElectronicsParams& e) {
+  return (e.computer_W + e.mcu_W + e.peripherals_W) / e.regulator_efficiency;
+}
+
+double electronics_current_A(const ElectronicsParams& e, double terminal_V) {
+  return terminal_V > 0.0 ? electronics_pack_W(e) / terminal_V : 0.0;
+}
+
+double battery_cutoff_soc(const BatteryParams& p, double current_A) {
+  // The terminal voltage rises with the SOC (the OCV curve is monotonic): bisect for the SOC
+  // where it equals the cut-off voltage.
+  const double drop_V = std::max(current_A, 0.0) * p.internal_resistance_ohm;
+  if (battery_ocv_V(p, 0.0) - drop_V >= p.cutoff_V) return 0.0;
+  if (battery_ocv_V(p, 1.0) - drop_V <= p.cutoff_V) return 1.0;
+  double lo = 0.0, hi = 1.0;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (battery_ocv_V(p, mid) - drop_V < p.cutoff_V ? lo : hi) = mid;
+  }
+  return hi;
+}
+
+double battery_usable_charge_Ah(const BatteryParams& p, double soc, double current_A) {
+  return std::max(soc - battery_cutoff_soc(p, current_A), 0.0) * p.capacity_Ah;
+}
+
+double battery_runtime_min(const BatteryParams& p, double current_A) {
+  if (!(current_A > 0.0)) return 0.0;
+  return battery_usable_charge_Ah(p, p.initial_soc, current_A) / current_A * 60.0;
+}
+
 double battery_step(const BatteryParams& p, BatteryState& s, double current_A, double dt_s) {
   const double voltage_V = battery_terminal_V(p, s, current_A);
   const double drawn_Ah = current_A * dt_s / kSecondsPerHour;

@@ -2,7 +2,9 @@
 
 #include "sim/app/firmware_loop.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace hyperdog::sim {
 namespace {
@@ -21,6 +23,29 @@ std::array<float, 3> to_float3(const Eigen::Vector3d& v) {
   return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
 }
 
+// The servo protection's rule in words (the detail of its cut-off events).
+std::string describe(const firmware::ServoProtectionParams& p) {
+  char buf[200];
+  switch (p.mode) {
+    case firmware::ProtectionMode::kThermal:
+      std::snprintf(buf, sizeof buf,
+                    "thermal model at its limit (mean I^2 over tau %.0f s reached (%.2f x %.2f A)^2): channel "
+                    "de-energised, %s",
+                    static_cast<double>(p.thermal_time_constant_s), static_cast<double>(p.service_factor),
+                    static_cast<double>(p.rated_current_A),
+                    p.rearm_fraction > 0.0f ? "re-armed once cooled" : "off until reboot");
+      break;
+    case firmware::ProtectionMode::kInstantLatch:
+      std::snprintf(buf, sizeof buf, "|I| above %.3g A for %.0f ms: channel de-energised, latched until reboot",
+                    static_cast<double>(p.latch_limit_A), p.latch_time_us / 1000.0);
+      break;
+    case firmware::ProtectionMode::kOff:
+      std::snprintf(buf, sizeof buf, "protection off");
+      break;
+  }
+  return buf;
+}
+
 // ISA barometric formula (troposphere) [Pa] at height z_m above sea level.
 double pressure_at_Pa(double z_m) {
   return kSeaLevelPressure_Pa * std::pow(1.0 - 2.25577e-5 * z_m, 5.25588);
@@ -29,7 +54,10 @@ double pressure_at_Pa(double z_m) {
 }  // namespace
 
 FirmwareInLoop::FirmwareInLoop(const controller::ControllerParams& params, const TwinParams& twin)
-    : config_(make_config(params, twin)), board_(true, config_.pwm.oscillator_Hz), fw_(board_.hal, config_) {
+    : config_(make_config(params, twin)),
+      board_(true, config_.pwm.oscillator_Hz),
+      fw_(board_.hal, config_),
+      cutoff_rule_(describe(config_.protection)) {
   // Boot before t = 0: the robot at rest, level (the emulated chips' power-on values).
   board_.clock.set_us(0);
   fw_.init();
@@ -90,9 +118,16 @@ ProtectionStatus FirmwareInLoop::protection() const {
   p.latched_channels = fw_.status().current_faults;
   p.rejected_commands = fw_.status().rejected_commands;
   p.watchdog_resets = watchdog_resets_;
-  p.current_limit_A = config_.current_limit.limit_A;
-  p.current_trip_us = config_.current_limit.trip_time_us;
+  const float limit_A2 = firmware::thermal_trip_level_A2(config_.protection);
+  if (config_.protection.mode == firmware::ProtectionMode::kThermal && limit_A2 > 0.0f)
+    for (float h : fw_.status().servo_heat_A2) p.thermal_load_max = std::max(p.thermal_load_max, h / limit_A2);
+  p.cutoff_rule = cutoff_rule_.c_str();
   return p;
+}
+
+void FirmwareInLoop::set_protection(const firmware::ServoProtectionParams& p) {
+  config_.protection = p;
+  cutoff_rule_ = describe(p);
 }
 
 ExternalControllerFactory firmware_in_loop() {

@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
+#include <string>
 
 #include "host/host_hal.hpp"
 #include "hyperdog/controller/controller.hpp"
@@ -54,13 +55,13 @@ class FirmwareInLoop final : public ExternalController {
   /// PWM frame samples the registers after the last leg's write.
   int pwm_phase_ticks() const override { return kNumLegs - 1; }
 
-  /// The firmware's latched channels and rejected commands (its status), the ticks that found
-  /// its watchdog expired, and the current limit in force.
+  /// The firmware's cut-off channels, their largest heat state and rejected commands (its
+  /// status), the ticks that found its watchdog expired, and the cut-off rule in force.
   ProtectionStatus protection() const override;
 
-  /// Replaces the firmware's servo current limit (a per-robot setting of FirmwareConfig;
-  /// tests and studies). Takes effect at the next tick.
-  void set_current_limit(const firmware::CurrentLimitParams& p) { config_.current_limit = p; }
+  /// Replaces the firmware's servo protection (a per-robot setting of FirmwareConfig; tests
+  /// and studies). Takes effect at the next tick.
+  void set_protection(const firmware::ServoProtectionParams& p);
 
   /// The firmware's controller output (telemetry), status counters, and the board.
   const controller::ControllerOutput& output() const override { return fw_.output(); }
@@ -74,6 +75,7 @@ class FirmwareInLoop final : public ExternalController {
   firmware::Firmware fw_;
   uint16_t sequence_ = 0;         // next link frame's number
   uint32_t watchdog_resets_ = 0;  // ticks that found the watchdog expired
+  std::string cutoff_rule_;       // the protection's rule, for its events
   bool have_velocity_ = false;
   uint64_t last_time_us_ = 0;                                // previous tick [us]
   Eigen::Vector3d last_velocity_ = Eigen::Vector3d::Zero();  // base, world, previous tick [m/s]

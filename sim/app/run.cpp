@@ -106,8 +106,11 @@ void print_report(const RunArgs& args, const RunResult& r, const RunRecorder* re
     std::printf("  moved %.3f m; %zu stance phases, slip per stance mean %.1f mm, max %.1f mm\n", r.distance_m,
                 r.stance_phases, r.mean_slip_m * 1000, r.max_slip_m * 1000);
   if (r.has_battery)
-    std::printf("  energy: %.1f J, mean %.2f W at %.3f A; a full battery lasts %.0f min at this rate\n", r.energy_J,
-                r.mean_power_W, r.mean_current_A, r.projected_runtime_min);
+    std::printf(
+        "  energy: %.1f J, mean %.2f W at %.3f A (electronics %.2f W, %.3f A); a full battery lasts %.0f min at "
+        "this rate to its cut-off (%.0f min for the servos alone)\n",
+        r.energy_J, r.mean_power_W, r.mean_current_A, r.electronics_power_W, r.electronics_current_A,
+        r.projected_runtime_min, r.servos_only_runtime_min);
   std::printf("  summary:   %s\n  telemetry: %s (%zu rows)\n", r.summary_path.c_str(), r.telemetry_path.c_str(),
               r.telemetry_rows);
   if (!r.mcap_path.empty())

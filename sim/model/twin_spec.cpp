@@ -272,7 +272,18 @@ BatterySpec read_battery(ElementReader& r) {
   b.empty_V = r.number("empty_V", Bound{0.0, b.full_V, true, true});
   b.internal_resistance_ohm = r.number("internal_resistance_ohm", kNonNegative);
   b.initial_soc = r.number("initial_soc", kUnitInterval);
+  b.cutoff_V = r.number("cutoff_V", Bound{0.0, b.full_V, true, true});
   return b;
+}
+
+ElectronicsSpec read_electronics(ElementReader& r) {
+  ElectronicsSpec e;
+  e.source = r.source();
+  e.computer_W = r.number("computer_W", kNonNegative);
+  e.mcu_W = r.number("mcu_W", kNonNegative);
+  e.peripherals_W = r.number("peripherals_W", kNonNegative);
+  e.regulator_efficiency = r.number("regulator_efficiency", Bound{0.0, 1.0, true, false});
+  return e;
 }
 
 ImuSpec read_imu(ElementReader& r) {
@@ -446,7 +457,8 @@ TwinSpec parse_document(XMLDocument& doc, const std::string& file) {
   twin_reader.finish();
 
   // Children: lists and singletons.
-  bool seen_pwm = false, seen_battery = false, seen_imu = false, seen_current = false, seen_gait = false;
+  bool seen_pwm = false, seen_battery = false, seen_electronics = false, seen_imu = false, seen_current = false,
+       seen_gait = false;
   for (const XMLElement* e = twin->FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
     const std::string_view tag = e->Name();
     ElementReader r(e, file);
@@ -462,6 +474,8 @@ TwinSpec parse_document(XMLDocument& doc, const std::string& file) {
       read_once(spec.pwm, seen_pwm, r, read_pwm);
     } else if (tag == "battery") {
       read_once(spec.battery, seen_battery, r, read_battery);
+    } else if (tag == "electronics") {
+      read_once(spec.electronics, seen_electronics, r, read_electronics);
     } else if (tag == "imu") {
       read_once(spec.imu, seen_imu, r, read_imu);
     } else if (tag == "current_sensor") {
@@ -476,11 +490,9 @@ TwinSpec parse_document(XMLDocument& doc, const std::string& file) {
 
   // Required singletons.
   const std::string twin_where = file + ":" + std::to_string(twin->GetLineNum()) + ": element <twin>: ";
-  const std::pair<bool, const char*> singletons[] = {{seen_pwm, "pwm"},
-                                                     {seen_battery, "battery"},
-                                                     {seen_imu, "imu"},
-                                                     {seen_current, "current_sensor"},
-                                                     {seen_gait, "gait"}};
+  const std::pair<bool, const char*> singletons[] = {
+      {seen_pwm, "pwm"}, {seen_battery, "battery"},        {seen_electronics, "electronics"},
+      {seen_imu, "imu"}, {seen_current, "current_sensor"}, {seen_gait, "gait"}};
   for (const auto& [seen, tag] : singletons) {
     if (!seen) throw ModelError(twin_where + "missing required child <" + tag + ">");
   }

@@ -100,7 +100,7 @@ struct PawSpec {
   double stop_stiffness_N_per_m = 0;
 };
 
-/// <battery>: the pack feeding all servos.
+/// <battery>: the pack feeding the servos and the electronics.
 struct BatterySpec {
   SpecSource source;
   double capacity_Ah = 0;
@@ -108,6 +108,17 @@ struct BatterySpec {
   double empty_V = 0;  // open-circuit voltage at SOC 0
   double internal_resistance_ohm = 0;
   double initial_soc = 0;  // 0..1
+  double cutoff_V = 0;     // terminal voltage at which the pack's protection cuts off
+};
+
+/// <electronics>: the loads besides the servos, at the regulators' outputs, and the
+/// regulators' efficiency.
+struct ElectronicsSpec {
+  SpecSource source;
+  double computer_W = 0;
+  double mcu_W = 0;
+  double peripherals_W = 0;
+  double regulator_efficiency = 0;  // (0, 1]
 };
 
 /// <imu>: the body IMU.
@@ -156,6 +167,7 @@ struct TwinSpec {
   std::vector<ServoSpec> servos;  // 12, index = channel
   std::vector<PawSpec> paws;      // 4, leg order
   BatterySpec battery;
+  ElectronicsSpec electronics;
   ImuSpec imu;
   CurrentSensorSpec current_sensor;
   std::vector<LegSpec> legs;  // 4, leg order

@@ -17,11 +17,11 @@ namespace hyperdog::sim {
 /// The protections of an external controller that have acted since it started (what the
 /// firmware reports in its status; counters never decrease).
 struct ProtectionStatus {
-  uint16_t latched_channels = 0;   // over-current latch: bit = servo channel, off until reboot
+  uint16_t latched_channels = 0;   // servo protection: bit = servo channel cut off (de-energised)
   uint32_t rejected_commands = 0;  // servo commands rejected (non-finite angle; previous pulse held)
   uint32_t watchdog_resets = 0;    // ticks that found the watchdog expired (a real MCU would reset there)
-  float current_limit_A = 0.0f;    // the over-current latch's limit [A]
-  uint32_t current_trip_us = 0;    // how long a channel must stay over it to latch [us]
+  float thermal_load_max = 0.0f;   // largest servo heat state in units of its cut-off level (1 = cut off)
+  const char* cutoff_rule = "";    // what cuts a channel off, one phrase (owned by the controller)
 };
 
 class ExternalController {

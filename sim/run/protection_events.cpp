@@ -50,8 +50,7 @@ const char* failsafe_detail(FailsafeState s) {
 
 std::string ProtectionEvent::message() const {
   const std::string when = at(t_s);
-  if (kind == "current_latch")
-    return "firmware latched " + channel + " (servo " + std::to_string(servo) + ") over-current " + when;
+  if (kind == "current_latch") return "firmware cut off " + channel + " (servo " + std::to_string(servo) + ") " + when;
   if (kind == "watchdog_reset") return "firmware watchdog expired " + when + " (a real MCU would have reset)";
   if (kind == "rejected_command") return "firmware rejected servo commands " + when + ": " + detail;
   if (kind == "link_hold") return "controller entered the link-hold failsafe " + when;
@@ -84,10 +83,7 @@ void ProtectionEvents::update(const ScenarioSim& sim) {
       if (!(latched & (1u << ch))) continue;
       ProtectionEvent e{t_s, step, "current_latch", "servo" + std::to_string(ch), ch, ""};
       if (const HyperdogTwin* twin = sim.twin()) e.channel = sim.model().joints[twin->params().servo_joint[ch]].name;
-      char detail[160];
-      std::snprintf(detail, sizeof detail, "|I| above %.3g A for %.0f ms: channel de-energised, latched until reboot",
-                    static_cast<double>(now.current_limit_A), now.current_trip_us / 1000.0);
-      e.detail = detail;
+      e.detail = now.cutoff_rule;
       add(std::move(e));
     }
     if (now.watchdog_resets > last_.watchdog_resets)

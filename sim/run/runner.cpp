@@ -215,15 +215,22 @@ RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOpt
     res.mcap_messages = mcap->messages();
   }
   if (const HyperdogTwin* twin = sim.twin()) {
-    // Energy, and the runtime a full battery gives at this run's mean current.
+    // Energy, and the runtime a full battery gives at this run's mean current down to the
+    // cut-off voltage (with and without the electronics' share).
     const TwinReadout& r = twin->readout();
     const BatteryParams& b = twin->params().battery;
     res.has_battery = true;
     res.energy_J = r.energy_J;
+    res.electronics_energy_J = r.electronics_energy_J;
     const double t = res.sim_time_s > 0.0 ? res.sim_time_s : std::nan("");  // a run stopped before its first step
     res.mean_power_W = r.energy_J / t;
+    res.electronics_power_W = r.electronics_energy_J / t;
     res.mean_current_A = (b.initial_soc - r.battery_soc) * b.capacity_Ah * 3600.0 / t;
-    res.projected_runtime_min = res.mean_current_A > 0.0 ? b.capacity_Ah / res.mean_current_A * 60.0 : 0.0;
+    // The electronics' charge: their energy at the mean terminal voltage of the run.
+    const double mean_V = res.mean_current_A > 0.0 ? res.mean_power_W / res.mean_current_A : std::nan("");
+    res.electronics_current_A = res.electronics_power_W > 0.0 ? res.electronics_power_W / mean_V : 0.0;
+    res.projected_runtime_min = battery_runtime_min(b, res.mean_current_A);
+    res.servos_only_runtime_min = battery_runtime_min(b, res.mean_current_A - res.electronics_current_A);
   }
 
   // Summary.

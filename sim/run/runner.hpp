@@ -94,13 +94,18 @@ struct RunResult {
   size_t stance_phases = 0;
   double mean_slip_m = 0.0;
   double max_slip_m = 0.0;
-  // Energy (models with a battery): drawn from the battery, and the runtime it projects.
+  // Energy (models with a battery): drawn from the battery (servos and electronics), and the
+  // runtime it projects down to the pack's cut-off voltage.
   bool has_battery = false;
   double energy_J = 0.0;
   double mean_power_W = 0.0;
   double mean_current_A = 0.0;
-  double projected_runtime_min = 0.0;  // full battery at this run's mean current
-  std::string observer_error;          // what the observer threw, empty if nothing
+  double projected_runtime_min = 0.0;    // full battery at this run's mean current, down to the cut-off
+  double electronics_energy_J = 0.0;     // the electronics' share of energy_J
+  double electronics_power_W = 0.0;      // their mean power from the pack (regulator losses included)
+  double electronics_current_A = 0.0;    // their share of mean_current_A
+  double servos_only_runtime_min = 0.0;  // the projection without the electronics' current
+  std::string observer_error;            // what the observer threw, empty if nothing
   // How it ended. A run that did not complete passes nothing: every expectation is failed
   // with stop_reason as its reason and no value.
   RunStatus status = RunStatus::kCompleted;

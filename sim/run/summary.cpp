@@ -97,7 +97,11 @@ void write_summary(const std::string& path, const RunResult& res, const Scenario
     j["energy"] = {{"energy_J", json_number(res.energy_J)},
                    {"mean_power_W", json_number(res.mean_power_W)},
                    {"mean_current_A", json_number(res.mean_current_A)},
-                   {"projected_runtime_min", json_number(res.projected_runtime_min)}};
+                   {"projected_runtime_min", json_number(res.projected_runtime_min)},
+                   {"electronics_energy_J", json_number(res.electronics_energy_J)},
+                   {"electronics_power_W", json_number(res.electronics_power_W)},
+                   {"electronics_current_A", json_number(res.electronics_current_A)},
+                   {"servos_only_runtime_min", json_number(res.servos_only_runtime_min)}};
   if (!res.observer_error.empty()) j["observer_error"] = res.observer_error;
   // The outputs.
   j["telemetry"] = res.telemetry_path;

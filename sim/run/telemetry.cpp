@@ -67,10 +67,12 @@ TelemetryLayout::TelemetryLayout(const ScenarioSim& sim) {
                           "swing_FR", "swing_FL", "swing_BR", "swing_BL", "contact_est_FR", "contact_est_FL",
                           "contact_est_BR", "contact_est_BL", "ik_clamped"})
       columns_.push_back(c);
-  // An external controller's protections (the firmware in the loop): latched channels as a
-  // bit mask (bit = servo channel), rejected commands and watchdog expiries so far.
+  // An external controller's protections (the firmware in the loop): cut-off channels as a
+  // bit mask (bit = servo channel), rejected commands and watchdog expiries so far, and the
+  // hottest servo's thermal load (1 = its cut-off level).
   if (sim.external_controller())
-    for (const char* c : {"fw_current_latched", "fw_rejected_commands", "fw_watchdog_resets"}) columns_.push_back(c);
+    for (const char* c : {"fw_current_latched", "fw_rejected_commands", "fw_watchdog_resets", "fw_thermal_load_max"})
+      columns_.push_back(c);
 }
 
 void TelemetryLayout::write(const ScenarioSim& sim, CsvWriter& csv) const {
@@ -125,6 +127,7 @@ void TelemetryLayout::write(const ScenarioSim& sim, CsvWriter& csv) const {
     csv.add(p.latched_channels);
     csv.add(p.rejected_commands);
     csv.add(p.watchdog_resets);
+    csv.add(static_cast<double>(p.thermal_load_max));
   }
   csv.end_row();
 }

@@ -73,7 +73,7 @@ class ScenarioSim;
 /// each moving joint's q, qd and tau, each foot's (ScenarioSim::feet()) position and contact force, and
 /// with the twin its servos, paws and battery, with the controller its output, with an
 /// external controller its protections (fw_current_latched, fw_rejected_commands,
-/// fw_watchdog_resets).
+/// fw_watchdog_resets, fw_thermal_load_max).
 class TelemetryLayout {
  public:
   explicit TelemetryLayout(const ScenarioSim& sim);

@@ -58,6 +58,7 @@ TwinParams make_twin_params(const ModelSpec& m, const TwinSpec& twin, const Worl
     p.paw[l] = paw_params_from(paw, m_paw * m_leg / (m_paw + m_leg), p.dt_s);
   }
   p.battery = battery_params_from(twin.battery);
+  p.electronics = electronics_params_from(twin.electronics);
   p.imu = imu_params_from(twin.imu, p.dt_s, world.gravity_mps2);
   p.current_sensor = current_sensor_params_from(twin.current_sensor);
   return p;
@@ -138,11 +139,17 @@ void HyperdogTwin::apply_actuators() {
     readout_.paw_joint_force_N[l] = f.joint_force_N;
   }
 
-  // The battery delivers this step's current; its voltage feeds the next step (1 ms lag).
-  readout_.battery_current_A = total_current_A;
+  // The battery delivers this step's current, the servos' and the electronics' (constant
+  // power through the regulators at this step's voltage); its voltage feeds the next step
+  // (1 ms lag).
+  const double electronics_A = electronics_current_A(params_.electronics, supply_V_);
+  const double pack_A = total_current_A + electronics_A;
+  readout_.battery_current_A = pack_A;
+  readout_.electronics_current_A = electronics_A;
   readout_.battery_V = supply_V_;
-  readout_.energy_J += supply_V_ * total_current_A * params_.dt_s;
-  supply_V_ = battery_step(params_.battery, battery_, total_current_A, params_.dt_s);
+  readout_.energy_J += supply_V_ * pack_A * params_.dt_s;
+  readout_.electronics_energy_J += supply_V_ * electronics_A * params_.dt_s;
+  supply_V_ = battery_step(params_.battery, battery_, pack_A, params_.dt_s);
   readout_.battery_soc = battery_.soc;
 }
 

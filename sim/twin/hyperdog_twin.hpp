@@ -29,6 +29,7 @@ struct TwinParams {
   std::array<int, kNumLegs> paw_joint{};  // ModelSpec joint index
   std::array<int, kNumLegs> paw_link{};   // ModelSpec link index
   BatteryParams battery;
+  ElectronicsParams electronics;  // the pack's load besides the servos
   ImuParams imu;
   std::array<PotParams, kNumServos> pot;
   CurrentSensorParams current_sensor;
@@ -56,8 +57,10 @@ struct TwinReadout {
   std::array<double, kNumLegs> contact_force_N{};    // ground truth: normal contact force [N]
   double battery_V = 0;                              // terminal voltage [V]
   double battery_soc = 1;
-  double battery_current_A = 0;  // total servo current [A]
-  double energy_J = 0;           // drawn from the battery since the start [J]
+  double battery_current_A = 0;      // pack current: servos + electronics [A]
+  double electronics_current_A = 0;  // the electronics' share of it [A]
+  double energy_J = 0;               // drawn from the battery since the start [J]
+  double electronics_energy_J = 0;   // the electronics' share of it [J]
 };
 
 class HyperdogTwin {

@@ -165,19 +165,22 @@ TEST(Firmware, CorruptAndReplayedFramesCountAsSilenceForTheFailsafes) {
   EXPECT_EQ(r.fw.output().failsafe, FailsafeState::kNormal);
 }
 
-TEST(Firmware, OverCurrentDeenergisesThatChannelAtOnceAndLatches) {
+TEST(Firmware, AStallDeenergisesThatChannelAtOnceAfterTheThermalModelsTime) {
   Rig r;
   r.run(100);
   ASSERT_TRUE(r.fw.status().outputs_on);
   ASSERT_GT(r.board.pca.width_counts(4), 0);
-  // Channel 4 (FL upper) stalls at 3 A.
-  r.board.adc.set_current(r.config.current_sense, 4, 3.0f);
+  // Channel 4 (FL upper) stalls at 5.8 A (through the ADC's 4.9 mA steps): cut off after the
+  // thermal model's 8.46 s from cold (servo_output.hpp).
+  const float stall_A = current_from_code(r.config.current_sense, code_from_current(r.config.current_sense, 5.8f));
+  r.board.adc.set_current(r.config.current_sense, 4, 5.8f);
   int trip_ms = -1;
-  for (int k = 0; k < 200 && trip_ms < 0; ++k) {
+  for (int k = 0; k < 12000 && trip_ms < 0; ++k) {
     r.run(1);
     if (r.fw.status().current_faults) trip_ms = k;
   }
-  EXPECT_NEAR(trip_ms, 100, 1);
+  EXPECT_NEAR(trip_ms, 1000.0 * thermal_cutoff_time_s(r.config.protection, stall_A), 3.0);
+  EXPECT_GE(r.fw.status().servo_heat_A2[4], thermal_trip_level_A2(r.config.protection));
   EXPECT_EQ(r.fw.status().current_faults, 1u << 4);
   EXPECT_EQ(r.board.pca.width_counts(4), 0);  // the same tick, not at the next refresh
   // The current falls (servo limp); the channel stays off, the others keep running.
@@ -191,16 +194,30 @@ TEST(Firmware, OverCurrentDeenergisesThatChannelAtOnceAndLatches) {
     }
 }
 
-TEST(Firmware, ShortCurrentSpikesDoNotTrip) {
+TEST(Firmware, GaitLikeCurrentPeaksDoNotTrip) {
+  // A minute of 0.8 s cycles with 300 ms at 3.5 A and 500 ms at 1 A (RMS 2.28 A): every
+  // stance would have tripped a 2.5 A / 100 ms latch; the thermal model stays below its level.
   Rig r;
   r.run(100);
-  for (int k = 0; k < 20; ++k) {
-    r.board.adc.set_current(r.config.current_sense, 7, 6.0f);  // 50 ms stall, 50 ms relief
-    r.run(50);
-    r.board.adc.set_current(r.config.current_sense, 7, 0.5f);
-    r.run(50);
+  for (int k = 0; k < 75; ++k) {
+    r.board.adc.set_current(r.config.current_sense, 7, 3.5f);
+    r.run(300);
+    r.board.adc.set_current(r.config.current_sense, 7, 1.0f);
+    r.run(500);
   }
   EXPECT_EQ(r.fw.status().current_faults, 0);
+  EXPECT_GT(r.fw.status().servo_heat_A2[7], 4.0f);
+  EXPECT_LT(r.fw.status().servo_heat_A2[7], thermal_trip_level_A2(r.config.protection));
+}
+
+TEST(Firmware, TheInstantLatchModeTripsOnTheSamePeaks) {
+  FirmwareConfig c = default_firmware_config(model::controller_params());
+  c.protection.mode = ProtectionMode::kInstantLatch;
+  Rig r(true, c);
+  r.run(100);
+  r.board.adc.set_current(r.config.current_sense, 7, 3.5f);
+  r.run(300);
+  EXPECT_EQ(r.fw.status().current_faults, 1u << 7);
 }
 
 TEST(Firmware, RandomDrivingKeepsEveryPwmWriteInsideANarrowedCalibration) {

@@ -1,5 +1,5 @@
 // The firmware's device constants against the model file's <twin> element: the PCA9685
-// timing, the current sensors' transfer function, the current limit and the IMU rate are
+// timing, the current sensors' transfer function, the servos' rated current and the IMU rate are
 // named in the firmware (it cannot parse XML); this test fails if they drift apart.
 #include <gtest/gtest.h>
 
@@ -20,7 +20,7 @@ TEST(FirmwareModel, DeviceConstantsMatchTheTwinElement) {
   EXPECT_FLOAT_EQ(c.current_sense.range_A, static_cast<float>(twin.current_sensor.range_A));
   EXPECT_EQ(c.current_sense.adc_bits, twin.current_sensor.adc_bits);
   for (const sim::ServoSpec& s : twin.servos)
-    EXPECT_FLOAT_EQ(c.current_limit.limit_A, static_cast<float>(twin.type_of(s).current_limit_A)) << s.joint;
+    EXPECT_FLOAT_EQ(c.protection.rated_current_A, static_cast<float>(twin.type_of(s).current_limit_A)) << s.joint;
   EXPECT_NEAR(1.0e6 / (c.controller.control_period_us * c.imu_period_ticks), twin.imu.rate_Hz, 1e-9);
 }
 

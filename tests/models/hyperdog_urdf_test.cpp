@@ -419,7 +419,7 @@ TEST(HyperdogUrdf, TwinElementIsComplete) {
   // One of each singleton element, four paws and legs, twelve servos.
   std::map<std::string, int> count;
   for (auto* e = t->FirstChildElement(); e; e = e->NextSiblingElement()) ++count[e->Name()];
-  for (const char* one : {"servo_type", "pwm", "battery", "imu", "current_sensor", "gait"}) {
+  for (const char* one : {"servo_type", "pwm", "battery", "electronics", "imu", "current_sensor", "gait"}) {
     EXPECT_EQ(count[one], 1) << one;
   }
   EXPECT_EQ(count["servo"], 12);

@@ -69,7 +69,19 @@ inline BatteryParams paper_battery() {
   b.empty_V = 6.4;
   b.internal_resistance_ohm = 0.06;
   b.initial_soc = 1.0;
+  b.cutoff_V = 6.4;
   return battery_params_from(b);
+}
+
+// The model file's <electronics>: Jetson Nano 5 W mode, MCU board 0.4 W, peripherals 0.2 W,
+// regulators 87 % efficient.
+inline ElectronicsParams typical_electronics() {
+  ElectronicsSpec e;
+  e.computer_W = 5.0;
+  e.mcu_W = 0.4;
+  e.peripherals_W = 0.2;
+  e.regulator_efficiency = 0.87;
+  return electronics_params_from(e);
 }
 
 }  // namespace hyperdog::sim::test

@@ -138,7 +138,7 @@ TEST(Cli, ARunThatDivergesExitsThreeWithItsSummaryAndTelemetryUpToThatStep) {
                                     "expect:\n  - no_fall: {}\n";
   const Result r = run("run " + (d / "boom.yaml").string() + " --out " + (d / "out").string());
   EXPECT_EQ(r.code, 3) << r.output;
-  const std::string reason = "run diverged at t = 0.524 s (step 524): energy_jump_J = 1.227 J > 1 J";
+  const std::string reason = "run diverged at t = 0.524 s (step 524): energy_jump_J = 1.225 J > 1 J";
   EXPECT_NE(r.output.find("diverged: " + reason + " (summary.json and the telemetry up to that step are written)"),
             std::string::npos)
       << r.output;

@@ -50,12 +50,11 @@ BaseSample sample(const ScenarioSim& sim) {
   return {pose.translation(), std::atan2(r(1, 0), r(0, 0)), std::acos(std::clamp(r(2, 2), -1.0, 1.0))};
 }
 
-// The base trajectory every 10 ms over the whole scenario; with the firmware, its servo
-// current limit set to `current_limit_A`.
-std::vector<BaseSample> trajectory(const Scenario& s, bool firmware_in_loop, float current_limit_A = 2.5f) {
+// The base trajectory every 10 ms over the whole scenario; with the firmware, its own servo
+// protection on (the thermal model) and checked never to cut a servo off.
+std::vector<BaseSample> trajectory(const Scenario& s, bool firmware_in_loop) {
   const LoadedModel model = load_model(s.model_path);
   ScenarioSim sim(s, model, firmware_in_loop ? sim::firmware_in_loop() : ExternalControllerFactory{});
-  if (firmware_in_loop) firmware_of(sim)->set_current_limit({.limit_A = current_limit_A});
   std::vector<BaseSample> out{sample(sim)};
   const int64_t every = steps_of(s, 0.010), total = steps_of(s, s.duration_s);
   for (int64_t k = 1; k <= total; ++k) {
@@ -71,6 +70,8 @@ std::vector<BaseSample> trajectory(const Scenario& s, bool firmware_in_loop, flo
     EXPECT_EQ(st.i2c_errors, 0u);
     EXPECT_TRUE(st.imu.mpu && st.imu.mag && st.imu.baro);
     EXPECT_EQ(st.pwm_writes, static_cast<uint32_t>(total / 20 * kNumLegs));
+    EXPECT_EQ(firmware_of(sim)->firmware().config().protection.mode, firmware::ProtectionMode::kThermal);
+    EXPECT_EQ(st.current_faults, 0u);
   }
   return out;
 }
@@ -87,9 +88,9 @@ double path_m(const std::vector<BaseSample>& t) {
 }
 
 TEST(FirmwareInLoop, TrotMatchesTheInProcessController) {
-  // The in-process path has no current limit: lift the firmware's (see the next test).
+  // The firmware with its protection on: the thermal model never cuts a trotting servo off.
   const Scenario s = trot();
-  const std::vector<BaseSample> a = trajectory(s, false), b = trajectory(s, true, 1e3f);
+  const std::vector<BaseSample> a = trajectory(s, false), b = trajectory(s, true);
   ASSERT_EQ(a.size(), b.size());
 
   // Drop, stand-up and gait selection (t < 1.5 s, before the gait starts), sample by sample:
@@ -138,16 +139,44 @@ TEST(FirmwareInLoop, TrotMatchesTheInProcessController) {
       early_m * 1e3, early_rad * 1e3, max_xy, max_z * 1e3, max_yaw, max_tilt, path_a, path_b, z_a, z_b, fwd_a, fwd_b);
 }
 
-TEST(FirmwareInLoop, TrueServoCurrentsReachTheFirmwaresCurrentLatch) {
-  // The twin's true currents travel through the ADC codes into the firmware's limiter. The
-  // oracle: a channel trips when the current fed at each tick stays over 2.5 A for 100 ms.
-  // (Open point: trotting, the front knee servos draw > 2.5 A for longer than that, so with
-  // the firmware's real limit they latch off; the in-process controller has no limit.)
+TEST(FirmwareInLoop, TrueServoCurrentsReachTheFirmwaresThermalModel) {
+  // The twin's true currents travel through the ADC codes into the firmware's thermal model.
+  // The oracle: the same first-order model in double precision on the currents fed at each
+  // tick (the ADC's 4.9 mA steps are the difference).
+  Scenario s = trot();
+  s.duration_s = 6.0;
+  const LoadedModel model = load_model(s.model_path);
+  ScenarioSim sim(s, model, firmware_in_loop());
+  const firmware::ServoProtectionParams& p = firmware_of(sim)->firmware().config().protection;
+  std::array<double, kNumServos> heat{};
+  double hottest = 0.0;
+  for (int64_t k = 0; k < steps_of(s, s.duration_s); ++k) {
+    const TwinReadout& r = sim.twin()->readout();  // what this step's tick reads
+    for (int c = 0; c < kNumServos; ++c)
+      if (k > 0) heat[c] += 1e-3 / p.thermal_time_constant_s * (r.current_A[c] * r.current_A[c] - heat[c]);
+    sim.step();
+  }
+  const firmware::FirmwareStatus& st = firmware_of(sim)->status();
+  for (int c = 0; c < kNumServos; ++c) {
+    EXPECT_NEAR(st.servo_heat_A2[c], heat[c], 0.01 + 0.01 * heat[c]) << c;
+    hottest = std::max(hottest, heat[c]);
+  }
+  EXPECT_GT(hottest, 0.3);  // the front knees work
+  EXPECT_EQ(st.current_faults, 0u);
+  EXPECT_NEAR(firmware_of(sim)->protection().thermal_load_max, hottest / firmware::thermal_trip_level_A2(p), 0.01);
+}
+
+TEST(FirmwareInLoop, TrueServoCurrentsTripTheInstantLatch) {
+  // The instantaneous rule (2.5 A for 100 ms) on the same currents. The oracle: a channel
+  // trips when the current fed at each tick stays over 2.5 A for 100 ms; the front knees do
+  // at every stance, so the rule cannot let the robot trot.
   Scenario s = trot();
   s.duration_s = 4.0;
   const LoadedModel model = load_model(s.model_path);
   ScenarioSim sim(s, model, firmware_in_loop());
-  const firmware::CurrentLimitParams lim{};
+  firmware::ServoProtectionParams lim;
+  lim.mode = firmware::ProtectionMode::kInstantLatch;
+  firmware_of(sim)->set_protection(lim);
   std::array<int64_t, kNumServos> over_since{}, expected_trip{};
   over_since.fill(-1);
   expected_trip.fill(-1);
@@ -156,12 +185,12 @@ TEST(FirmwareInLoop, TrueServoCurrentsReachTheFirmwaresCurrentLatch) {
   for (int64_t k = 0; k < steps_of(s, s.duration_s); ++k) {
     const TwinReadout& r = sim.twin()->readout();  // what this step's tick reads
     for (int c = 0; c < kNumServos; ++c) {
-      const bool over = std::abs(r.current_A[c]) > lim.limit_A;
+      const bool over = std::abs(r.current_A[c]) > lim.latch_limit_A;
       if (!over)
         over_since[c] = -1;
       else if (over_since[c] < 0)
         over_since[c] = k;
-      if (expected_trip[c] < 0 && over_since[c] >= 0 && k - over_since[c] >= lim.trip_time_us / 1000)
+      if (expected_trip[c] < 0 && over_since[c] >= 0 && k - over_since[c] >= lim.latch_time_us / 1000)
         expected_trip[c] = k;
     }
     sim.step();
@@ -247,13 +276,27 @@ TEST(FirmwareInLoop, LinkLossEngagesTheFirmwaresFailsafe) {
   EXPECT_EQ(fil.status().link.replayed, 1u);  // the first frame after the silence
 }
 
-// The firmware in the loop with its current limit set to `limit_A`.
-ExternalControllerFactory firmware_with_limit(float limit_A) {
-  return [limit_A](const controller::ControllerParams& params, const TwinParams& twin) {
+// The firmware in the loop with servo protection `p`.
+ExternalControllerFactory firmware_with(const firmware::ServoProtectionParams& p) {
+  return [p](const controller::ControllerParams& params, const TwinParams& twin) {
     auto fw = std::make_unique<FirmwareInLoop>(params, twin);
-    fw->set_current_limit({.limit_A = limit_A});
+    fw->set_protection(p);
     return std::unique_ptr<ExternalController>(std::move(fw));
   };
+}
+
+// The instantaneous latch at `limit_A` for 100 ms.
+firmware::ServoProtectionParams instant_latch(float limit_A = 2.5f) {
+  firmware::ServoProtectionParams p;
+  p.mode = firmware::ProtectionMode::kInstantLatch;
+  p.latch_limit_A = limit_A;
+  return p;
+}
+
+firmware::ServoProtectionParams protection_off() {
+  firmware::ServoProtectionParams p;
+  p.mode = firmware::ProtectionMode::kOff;
+  return p;
 }
 
 namespace fs = std::filesystem;
@@ -286,29 +329,44 @@ nlohmann::json read_json(const fs::path& p) {
   return nlohmann::json::parse(in);
 }
 
-// A 3 s trot run through the run loop with the firmware's current limit at `limit_A`, into
-// a fresh folder.
-RunResult trot_run(const std::string& tag, float limit_A) {
-  Scenario s = trot();
-  s.duration_s = 3.0;
+// A run of `s` through the run loop with the firmware's servo protection `p`, into a fresh
+// folder.
+RunResult firmware_run(const Scenario& s, const std::string& tag, const firmware::ServoProtectionParams& p) {
   const LoadedModel model = load_model(s.model_path);
   RunOptions o;
   o.out_dir = (fs::temp_directory_path() / ("hyperdog_firmware_loop_test_" + tag)).string();
   fs::remove_all(o.out_dir);
   o.telemetry_rate_Hz = 100.0;
-  o.external_controller = firmware_with_limit(limit_A);
+  o.external_controller = firmware_with(p);
   return run_scenario(s, model, o);
 }
 
+// A 3 s trot run with the firmware's protection `p`.
+RunResult trot_run(const std::string& tag, const firmware::ServoProtectionParams& p) {
+  Scenario s = trot();
+  s.duration_s = 3.0;
+  return firmware_run(s, tag, p);
+}
+
+// The named expectation's result in a run.
+const ExpectationResult& expectation(const RunResult& r, const std::string& name) {
+  for (const ExpectationResult& e : r.expectations)
+    if (e.name == name) return e;
+  ADD_FAILURE() << "no expectation " << name;
+  static const ExpectationResult none{};
+  return none;
+}
+
 TEST(FirmwareInLoop, ACurrentLatchIsAnEventInTelemetrySummaryAndResult) {
-  // A 1 A limit: the loaded servos exceed it within the first second of standing.
-  const RunResult r = trot_run("latch", 1.0f);
+  // The instantaneous latch at 1 A: the loaded servos exceed it within the first second.
+  const RunResult r = trot_run("latch", instant_latch(1.0f));
   ASSERT_FALSE(r.events.empty());
   const ProtectionEvent& first = r.events.front();
   EXPECT_EQ(first.kind, "current_latch");
   ASSERT_GE(first.servo, 0);
   EXPECT_TRUE(first.channel.find("_joint") != std::string::npos) << first.channel;  // the servo's joint
-  EXPECT_NE(first.message().find("firmware latched " + first.channel), std::string::npos) << first.message();
+  EXPECT_NE(first.message().find("firmware cut off " + first.channel), std::string::npos) << first.message();
+  EXPECT_NE(first.detail.find("above 1 A for 100 ms"), std::string::npos) << first.detail;
 
   // summary.json: the same events, in time order.
   const nlohmann::json summary = read_json(r.summary_path);
@@ -352,15 +410,57 @@ TEST(FirmwareInLoop, ACurrentLatchIsAnEventInTelemetrySummaryAndResult) {
   EXPECT_EQ(static_cast<uint16_t>(csv.rows.back()[mask]), latched);
 }
 
-TEST(FirmwareInLoop, NoLatchEventWhenTheLatchCannotTrip) {
-  // The same run with the limit out of reach: no latch event, the mask stays 0.
-  const RunResult r = trot_run("no_latch", 1e3f);
+TEST(FirmwareInLoop, NoCutOffWhileTrottingWithTheThermalModel) {
+  // The same run with the firmware's own protection: no cut-off event, the mask stays 0.
+  const RunResult r = trot_run("no_latch", firmware::ServoProtectionParams{});
   for (const ProtectionEvent& e : r.events) EXPECT_NE(e.kind, "current_latch") << e.message();
   const Csv csv = read_csv(r.telemetry_path);
   const int mask = csv.column("fw_current_latched");
   ASSERT_GE(mask, 0);
   for (const std::vector<double>& row : csv.rows) ASSERT_EQ(row[mask], 0.0) << "t = " << row[0];
   EXPECT_TRUE(read_json(r.summary_path).at("events").empty() || r.events.front().kind != "current_latch");
+}
+
+TEST(FirmwareInLoop, TheBundledTrotPassesWithTheThermalModelAndFailsWithTheInstantLatch) {
+  // trot_forward.yaml whole, firmware in the loop: with its thermal protection every
+  // expectation passes and no servo is cut off; with the instantaneous 2.5 A / 100 ms latch
+  // the front knees are cut off while trotting and the run fails.
+  const Scenario s = trot();
+  const RunResult on = firmware_run(s, "trot_thermal", firmware::ServoProtectionParams{});
+  EXPECT_TRUE(on.passed);
+  for (const ExpectationResult& e : on.expectations) EXPECT_TRUE(e.passed) << e.name << ": " << e.reason;
+  for (const ProtectionEvent& e : on.events) EXPECT_NE(e.kind, "current_latch") << e.message();
+  const RunResult old = firmware_run(s, "trot_latch", instant_latch());
+  EXPECT_FALSE(old.passed);
+  int cut = 0;
+  for (const ProtectionEvent& e : old.events) cut += e.kind == "current_latch";
+  EXPECT_GE(cut, 2);
+}
+
+TEST(FirmwareInLoop, AJammedServoIsCutOffByTheThermalModelAndNotWithoutIt) {
+  // scenarios/firmware/servo_jam_cutoff.yaml: the FR knee jams at 2 s, the body is raised at
+  // 2.5 s, the stalled motor draws its stall current. With protection on the firmware cuts
+  // that channel off (one event, channel 2) within the documented time and the expectation on
+  // the servo currents after it passes; with protection off the stall goes on and it fails.
+  const Scenario s = load_scenario(HYPERDOG_SCENARIO_DIR "/firmware/servo_jam_cutoff.yaml");
+  const RunResult on = firmware_run(s, "jam_thermal", firmware::ServoProtectionParams{});
+  for (const ExpectationResult& e : on.expectations) EXPECT_TRUE(e.passed) << e.name << ": " << e.reason;
+  std::vector<const ProtectionEvent*> cuts;
+  for (const ProtectionEvent& e : on.events)
+    if (e.kind == "current_latch") cuts.push_back(&e);
+  ASSERT_EQ(cuts.size(), 1u);
+  EXPECT_EQ(cuts[0]->servo, 2);
+  EXPECT_EQ(cuts[0]->channel, "FR_lower_joint");
+  // The position loop drives the jammed motor at its stall current from the raise on (5.6 A
+  // at the sagging supply): cut off between the model's times for 5.8 A and 5.4 A from cold.
+  const firmware::ServoProtectionParams p;
+  EXPECT_GT(cuts[0]->t_s, 2.5 + firmware::thermal_cutoff_time_s(p, 5.8f));
+  EXPECT_LT(cuts[0]->t_s, 2.8 + firmware::thermal_cutoff_time_s(p, 5.4f));
+  std::printf("jammed FR knee cut off at t = %.3f s\n", cuts[0]->t_s);
+
+  const RunResult off = firmware_run(s, "jam_off", protection_off());
+  EXPECT_FALSE(expectation(off, "stall_cut_off").passed);
+  for (const ProtectionEvent& e : off.events) EXPECT_NE(e.kind, "current_latch") << e.message();
 }
 
 TEST(FirmwareInLoop, AMissedWatchdogRefreshIsCounted) {
@@ -396,7 +496,7 @@ TEST(FirmwareInLoop, FailsafesAreEventsWithTheFirmwareAndInProcess) {
     o.out_dir =
         (fs::temp_directory_path() / ("hyperdog_firmware_loop_test_failsafe" + std::to_string(firmware))).string();
     fs::remove_all(o.out_dir);
-    if (firmware) o.external_controller = firmware_with_limit(1e3f);
+    if (firmware) o.external_controller = firmware_in_loop();
     const RunResult r = run_scenario(s, model, o);
     std::vector<std::string> kinds;
     for (const ProtectionEvent& e : r.events) kinds.push_back(e.kind);

@@ -38,7 +38,8 @@ constexpr char kUrdf[] = R"(<?xml version="1.0"?>
     <paw joint="FR_paw_joint" preload_N="148" stiffness_N_per_m="10000" travel_m="0.010" damping_Ns_per_m="30" stop_stiffness_N_per_m="2000000"/>
     <paw joint="FL_paw_joint" preload_N="148" stiffness_N_per_m="10000" travel_m="0.010" damping_Ns_per_m="30" stop_stiffness_N_per_m="2000000"/>
     <paw joint="BR_paw_joint" preload_N="148" stiffness_N_per_m="10000" travel_m="0.010" damping_Ns_per_m="30" stop_stiffness_N_per_m="2000000"/>
-    <battery capacity_Ah="8.8" full_V="8.4" empty_V="6.4" internal_resistance_ohm="0.06" initial_soc="1.0"/>
+    <battery capacity_Ah="8.8" full_V="8.4" empty_V="6.4" internal_resistance_ohm="0.06" initial_soc="1.0" cutoff_V="6.4"/>
+    <electronics computer_W="5.0" mcu_W="0.4" peripherals_W="0.2" regulator_efficiency="0.87"/>
     <imu link="base_link" rate_Hz="500" accel_noise_mps2="0.02" gyro_noise_radps="0.002" orientation_noise_rad="0.002"/>
     <current_sensor range_A="10" adc_bits="12" noise_A="0.02"/>
     <leg name="FR" hip_joint="FR_hip_joint" upper_joint="FR_upper_joint" lower_joint="FR_lower_joint" paw_joint="FR_paw_joint" paw_link="FR_paw_link"/>
@@ -119,6 +120,11 @@ TEST(TwinSpec, ValidFixtureParses) {
 
   EXPECT_DOUBLE_EQ(spec.battery.capacity_Ah, 8.8);
   EXPECT_DOUBLE_EQ(spec.battery.internal_resistance_ohm, 0.06);
+  EXPECT_DOUBLE_EQ(spec.battery.cutoff_V, 6.4);
+  EXPECT_DOUBLE_EQ(spec.electronics.computer_W, 5.0);
+  EXPECT_DOUBLE_EQ(spec.electronics.mcu_W, 0.4);
+  EXPECT_DOUBLE_EQ(spec.electronics.peripherals_W, 0.2);
+  EXPECT_DOUBLE_EQ(spec.electronics.regulator_efficiency, 0.87);
   EXPECT_EQ(spec.imu.link, "base_link");
   EXPECT_DOUBLE_EQ(spec.imu.rate_Hz, 500.0);
   EXPECT_EQ(spec.current_sensor.adc_bits, 12);
@@ -208,6 +214,40 @@ TEST(TwinSpec, OutOfRangeAndInconsistentValuesAreRejected) {
             std::string::npos);
   EXPECT_NE(error_of(with("frequency_Hz=\"50\"", "frequency_Hz=\"5000\"")).find("outside the PCA9685's [3, 255]"),
             std::string::npos);
+}
+
+TEST(TwinSpec, BadElectronicsAndCutoffValuesNameTheAttribute) {
+  const std::string file_line = std::string(kFile) + ":" + std::to_string(line_of(kUrdf, "<electronics")) + ": ";
+  const auto electronics_error = [&](const std::string& from, const std::string& to) {
+    const std::string xml = with(from, to);
+    const std::string e = error_of(xml);
+    EXPECT_EQ(e.find(file_line + "element <electronics>: "), 0u) << e;
+    return e;
+  };
+  EXPECT_NE(
+      electronics_error("computer_W=\"5.0\"", "computer_W=\"-5\"").find("attribute 'computer_W' = \"-5\" must be >= 0"),
+      std::string::npos);
+  EXPECT_NE(electronics_error("mcu_W=\"0.4\"", "mcu_W=\"0.4W\"").find("attribute 'mcu_W' = \"0.4W\" is not a number"),
+            std::string::npos);
+  EXPECT_NE(electronics_error("peripherals_W=\"0.2\"", "peripherals_W=\"inf\"")
+                .find("attribute 'peripherals_W' = \"inf\" is not a finite number"),
+            std::string::npos);
+  EXPECT_NE(electronics_error("regulator_efficiency=\"0.87\"", "regulator_efficiency=\"1.2\"")
+                .find("attribute 'regulator_efficiency' = \"1.2\" must be in (0, 1]"),
+            std::string::npos);
+  EXPECT_NE(electronics_error("regulator_efficiency=\"0.87\"", "regulator_efficiency=\"0\"")
+                .find("attribute 'regulator_efficiency' = \"0\" must be in (0, 1]"),
+            std::string::npos);
+  EXPECT_NE(electronics_error(" mcu_W=\"0.4\"", "").find("attribute 'mcu_W' is missing"), std::string::npos);
+  // The cut-off lies between 0 and the full voltage.
+  EXPECT_NE(
+      error_of(with("cutoff_V=\"6.4\"", "cutoff_V=\"9\"")).find("attribute 'cutoff_V' = \"9\" must be in (0, 8.4)"),
+      std::string::npos);
+  // The element is required.
+  std::string xml = kUrdf;
+  const size_t begin = xml.find("<electronics ");
+  xml.replace(begin, xml.find("/>", begin) + 2 - begin, "<!-- none -->");
+  EXPECT_EQ(error_of(xml), prefix(line_of(xml, "<twin"), "<twin>") + "missing required child <electronics>");
 }
 
 TEST(TwinSpec, LegLayoutIsChecked) {

@@ -181,7 +181,7 @@ TEST(Summary, ProvenanceAndProtectionEvents) {
   ASSERT_EQ(j.at("events").size(), 2u);
   EXPECT_EQ(j.at("events")[0], nlohmann::json::parse(R"({"t_s": 1.25, "step": 1250, "kind": "current_latch",
       "channel": "FR_lower_joint", "servo": 2, "detail": "|I| above 2.5 A for 100 ms",
-      "message": "firmware latched FR_lower_joint (servo 2) over-current at t = 1.250 s"})"));
+      "message": "firmware cut off FR_lower_joint (servo 2) at t = 1.250 s"})"));
   EXPECT_TRUE(j.at("events")[1].at("channel").is_null());
   EXPECT_FALSE(j.at("events")[1].contains("servo"));
   EXPECT_EQ(j.at("events")[1].at("message"), "controller entered the link-hold failsafe at t = 4.500 s");

@@ -182,8 +182,21 @@ TEST(Energy, RunReportsEnergyAndProjectedRuntime) {
   EXPECT_NEAR(r.mean_power_W, energy_J / duration_s, 0.01 * energy_J / duration_s);
   const double mean_current_A = charge_As / duration_s;
   EXPECT_NEAR(r.mean_current_A, mean_current_A, 0.01 * mean_current_A);
-  // Runtime: the model's 8.8 Ah battery at that current.
-  EXPECT_NEAR(r.projected_runtime_min, 8.8 / mean_current_A * 60.0, 0.01 * 8.8 / mean_current_A * 60.0);
+  // Runtime: the model's 8.8 Ah battery at that current, down to its 6.4 V cut-off (a few
+  // per cent of the charge stay below it at this current's voltage drop).
+  const BatteryParams b = battery_params_from(load_model(s.model_path).twin->battery);
+  const double runtime_min = battery_runtime_min(b, mean_current_A);
+  EXPECT_NEAR(r.projected_runtime_min, runtime_min, 0.01 * runtime_min);
+  EXPECT_LT(r.projected_runtime_min, 8.8 / mean_current_A * 60.0);
+  EXPECT_GT(r.projected_runtime_min, 0.95 * 8.8 / mean_current_A * 60.0);
+  // The electronics' share: (5 + 0.4 + 0.2) W / 0.87 from the pack the whole time, and their
+  // current at the run's mean voltage; without it the projection is longer.
+  EXPECT_NEAR(r.electronics_power_W, 5.6 / 0.87, 1e-6);
+  EXPECT_NEAR(r.electronics_energy_J, 5.6 / 0.87 * duration_s, 1e-3);
+  EXPECT_NEAR(r.electronics_current_A, r.electronics_power_W / (r.mean_power_W / r.mean_current_A), 1e-9);
+  EXPECT_NEAR(r.servos_only_runtime_min, battery_runtime_min(b, mean_current_A - r.electronics_current_A),
+              0.01 * r.servos_only_runtime_min);
+  EXPECT_GT(r.servos_only_runtime_min, r.projected_runtime_min);
   // Bounds the physics implies: more than the twelve servos' idle draw (0.15 A each) from at
   // least the empty voltage (6.4 V), less than all twelve stalled (5.8 A) at full (8.4 V).
   EXPECT_GT(r.mean_power_W, 12 * 0.15 * 6.4);

@@ -1,12 +1,12 @@
 // The firmware's main loop as a class the board (STM32 main) or a host test / the twin drives
-// tick by tick: link frames in, controller step (linked unchanged), current limit, PCA9685
+// tick by tick: link frames in, controller step (linked unchanged), servo protection, PCA9685
 // pulses out, watchdog refresh. One instance, statically allocated by its owner; no heap.
 //
 // One tick (every control_period_us, 1 ms):
 //   1. drain the link UART into the frame decoder (corrupt, truncated, replayed frames: silence)
 //   2. read the 12 servo currents (ADC); IMU every imu_period_ticks (attitude filter)
 //   3. controller::step (timed with Clock::cycles)
-//   4. current limit: a tripped channel is latched and written full-off at once
+//   4. servo protection (thermal model): a channel that trips is written full-off at once
 //   5. PWM: outputs stay full-off until the first accepted frame after boot; then every
 //      pwm_refresh_ticks the 12 channels are written, one leg (3 channels) per tick
 //   6. watchdog refresh
@@ -30,7 +30,7 @@ struct FirmwareConfig {
   CalibrationTable calibration{};             // per-channel table; default = controller.servo
   Pca9685Config pwm{};
   CurrentSenseParams current_sense{};
-  CurrentLimitParams current_limit{};
+  ServoProtectionParams protection{};
   uint32_t watchdog_timeout_ms = 50;       // independent watchdog
   uint32_t pwm_refresh_ticks = 20;         // full PWM refresh every 20 ms (the 50 Hz servo frame)
   uint32_t imu_period_ticks = 2;           // accel/gyro at 500 Hz (the model's <imu rate_Hz>)
@@ -47,9 +47,10 @@ struct FirmwareStatus {
   uint32_t ticks = 0;
   bool pca_ok = false;  // PCA9685 initialised
   ImuPresence imu{};
-  bool armed = false;           // an accepted frame has arrived since boot
-  bool outputs_on = false;      // pulses are being written this tick
-  uint16_t current_faults = 0;  // latched over-current channels (bit = channel)
+  bool armed = false;                             // an accepted frame has arrived since boot
+  bool outputs_on = false;                        // pulses are being written this tick
+  uint16_t current_faults = 0;                    // channels the servo protection has cut off (bit = channel)
+  std::array<float, kNumServos> servo_heat_A2{};  // each channel's thermal-model heat state [A^2]
   uint32_t i2c_errors = 0;
   uint32_t adc_errors = 0;
   uint32_t link_rx_errors = 0;  // UART-level losses
@@ -93,7 +94,7 @@ class Firmware {
   Pca9685 pca_;
   Imu imu_;
   ServoOutput servo_out_;
-  CurrentLimiter limiter_;
+  ServoProtection protection_;
   FrameDecoder decoder_;
   AttitudeFilter attitude_;
   ImuSample imu_sample_{};
