@@ -25,7 +25,19 @@ const fs::path kScenarios = HYPERDOG_SCENARIO_DIR;
 // Bundled scenarios that pass with the unmodified firmware in the loop, and one that fails
 // there (the over-current latch turns front knee servos off while trotting).
 const char* const kPassInLoop[] = {"push_standing.yaml", "give_hand.yaml"};
-const char* const kFailInLoop = "trot_forward.yaml";
+// A scenario that fails in the loop: trot_forward.yaml asking for ten times its distance.
+fs::path fail_in_loop(const fs::path& dir) {
+  std::ifstream in(kScenarios / "trot_forward.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::string model = "model: ../models/hyperdog.urdf", far = "distance: {min_m: 0.85, max_m: 1.2";
+  yaml.replace(yaml.find(model), model.size(), "model: " + (kScenarios / "../models/hyperdog.urdf").string());
+  yaml.replace(yaml.find(far), far.size(), "distance: {min_m: 8.5, max_m: 12");
+  const fs::path p = dir / "trot_forward.yaml";
+  std::ofstream(p) << yaml;
+  return p;
+}
 
 struct Result {
   int code = -1;
@@ -163,7 +175,7 @@ TEST(DeployCheck, PassingScenariosGiveAManifestWithTheImagesHashes) {
 TEST(DeployCheck, AScenarioFailingInTheLoopFailsTheGateAndIsNamed) {
   const fs::path d = temp_dir("fail");
   const Result r = deploy_check("--out " + (d / "out").string() + " " + (kScenarios / kPassInLoop[0]).string() + " " +
-                                (kScenarios / kFailInLoop).string());
+                                fail_in_loop(d).string());
   EXPECT_EQ(r.code, 1) << r.out;
   EXPECT_TRUE(has(r.out, "deploy-check: FAIL: 1 of 2 runs did not pass with the firmware in the loop")) << r.out;
   EXPECT_TRUE(has(r.out, "\n  trot_forward FAIL: ")) << r.out;

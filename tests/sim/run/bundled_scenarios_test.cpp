@@ -74,7 +74,9 @@ TEST(BundledScenarios, WithoutTheAttitudeFeedbackTheSlopesFail) {
   EXPECT_TRUE(failed(up, "body_kept_level"));
   const RunResult down = run_without("slope_20_down", "attitude_feedback");
   EXPECT_FALSE(down.passed);
-  EXPECT_TRUE(failed(down, "no_fall")) << "without levelling the robot pitches over on the way down";
+  // Without levelling the robot pitches over on the way down or stalls short of the bottom
+  // (which of the two depends on small differences: the electronics' load on the pack).
+  EXPECT_TRUE(failed(down, "no_fall") || failed(down, "distance")) << "without levelling the descent fails";
 }
 
 TEST(BundledScenarios, WithoutTheBodyLeanTheWalkFails) {
