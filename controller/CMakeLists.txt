@@ -19,6 +19,8 @@ add_library(hyperdog_controller STATIC
   src/feedback.cpp
   src/gait.cpp
   src/ik.cpp
+  src/imu_check.cpp
+  src/level_reach.cpp
   src/param_table.cpp
   src/teleop.cpp)
 target_include_directories(hyperdog_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

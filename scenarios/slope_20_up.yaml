@@ -1,4 +1,6 @@
-# Short-swing trot from flat ground up a 20 deg ramp onto its plateau.
+# Short-swing trot from flat ground up a 20 deg ramp onto its plateau, levelling on: the body
+# is levelled only as far as every leg still reaches its stance path (reach-aware levelling),
+# and follows the slope for the rest.
 name: slope_20_up
 description: Short-swing trot from flat ground up a 20 deg ramp onto its plateau.
 model: ../models/hyperdog.urdf
@@ -9,11 +11,6 @@ initial:
 terrain:
   pieces:
     - slope: {angle_deg: 20, start_x_m: 0.35, length_m: 1.2, width_m: 1.5, plateau_m: 1.5, name: ramp}
-controller:
-  # Levelling the body against gravity on 20 deg would ask the legs for more than they reach
-  # (the IK clamps two or three legs and the robot stalls at the ramp's foot); the body
-  # follows the slope instead.
-  attitude_feedback: false
 gamepad:
   events:
     - {t: 0.5, tap: start}

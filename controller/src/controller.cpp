@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "hyperdog/controller/level_reach.hpp"
+
 namespace hyperdog::controller {
 namespace {
 
@@ -31,6 +33,20 @@ void solve_legs(const ControllerParams& p, const BodyPose& pose, const GaitOutpu
   for (int c = 0; c < kNumJoints; ++c) {
     out.pulse_us[c] = pulse_us_from_servo_angle(p.servo[c], out.servo_angle_rad[c]);
   }
+}
+
+// IMU plausibility from the reading and what the legs measure (stance: in contact, not swinging).
+bool imu_plausible_step(const ControllerParams& p, ControllerState& s, const Imu& imu,
+                        const std::array<float, kNumJoints>& servo_rad, uint32_t dt_us) {
+  ImuCheckLegs legs;
+  paw_positions_from_servos(p, servo_rad, legs.paw_body_m);
+  bool all = true;
+  for (int i = 0; i < kNumLegs; ++i) {
+    legs.stance[i] = s.contact.contact[i] && !s.last.in_swing[i];
+    all = all && legs.stance[i];
+  }
+  legs.standing = all && !s.last.walking;
+  return imu_check_step(p.imu_check, s.imu_check, imu, legs, dt_us);
 }
 
 // Pose with the IMU levelling correction added.
@@ -72,7 +88,8 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
     rejected = true;
     t_us = s.last_time_us;
   }
-  const float dt_s = static_cast<float>(t_us - s.last_time_us) * 1e-6f;
+  const uint64_t dt_us = t_us - s.last_time_us;
+  const float dt_s = static_cast<float>(dt_us) * 1e-6f;
   s.last_time_us = t_us;
 
   // Gamepad: a message with a non-finite axis is dropped as if it never came.
@@ -88,8 +105,13 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   const bool imu_ok = imu.valid && imu_finite(imu);
   if (imu.valid && !imu_ok) rejected = true;
 
+  // IMU plausibility: a frozen, saturated or inconsistent IMU is used for nothing.
+  const uint32_t check_dt_us = dt_us > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<uint32_t>(dt_us);
+  const bool imu_plausible = !imu_ok || imu_plausible_step(p, s, imu, in.sensors.servo_angle_rad, check_dt_us);
+  const bool imu_usable = imu_ok && imu_plausible;
+
   // Fall: tilt above the threshold for the fall time; latched until righted + Start.
-  if (imu_ok) {
+  if (imu_usable) {
     const float cos_tilt = std::cos(imu.roll_rad) * std::cos(imu.pitch_rad);
     const bool over = cos_tilt < std::cos(p.failsafe.fall_tilt_rad);
     if (over && !s.tilted) s.tilted_since_us = t_us;
@@ -159,6 +181,13 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
     target = s.pose;
   } else if (s.failsafe == FailsafeState::kLinkLost) {
     target = BodyPose{cmd.height_m, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
+    // Reach-aware levelling: on a slope, the lowest height at which the legs reach with
+    // the body level to gravity (the correction that zeroes the IMU's tilt).
+    if (p.feedback.level_reach_enabled && p.feedback.attitude_enabled && imu_usable) {
+      const float roll_c = s.pose.roll_rad + s.attitude.roll_correction_rad - imu.roll_rad;
+      const float pitch_c = s.pose.pitch_rad + s.attitude.pitch_correction_rad - imu.pitch_rad;
+      target.height_m = level_reach_height_m(p, target, cmd.height_m, p.teleop.height_max_m, roll_c, pitch_c, gait);
+    }
   }
   pose_follow(p.planner, s.pose, target, dt_s);
 
@@ -166,8 +195,25 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   if (!contact_step(p, s.contact, in.sensors.servo_angle_rad, in.sensors.servo_current_A, s.last.servo_angle_rad)) {
     rejected = true;
   }
-  attitude_step(p.feedback, s.attitude, imu_ok && normal, imu.roll_rad, imu.pitch_rad, s.pose.roll_rad,
-                s.pose.pitch_rad, dt_s);
+  const bool link_lost_levels = s.failsafe == FailsafeState::kLinkLost && p.feedback.level_reach_enabled;
+  attitude_step(p.feedback, s.attitude, imu_usable && (normal || link_lost_levels), imu.roll_rad, imu.pitch_rad,
+                s.pose.roll_rad, s.pose.pitch_rad, dt_s);
+  if (imu_ok && !imu_plausible) attitude_leak(s.attitude, p.imu_check.fault_leak_per_s, dt_s);
+
+  // Reach-aware levelling: keep only the part of the correction every leg can reach, over
+  // the commanded stride too (the integrator holds at that limit).
+  float level_scale = 1.0f;
+  if (p.feedback.level_reach_enabled) {
+    ReachEnvelope env;
+    env.walking = gait.walking;
+    env.half_stride_x_m = 0.5f * std::fabs(gc.step_x_m);
+    env.half_stride_y_m = 0.5f * std::fabs(gc.step_y_m);
+    env.lift_m = p.feedback.level_reach_swing_fraction * gc.swing_height_m;
+    level_scale =
+        level_reach_scale(p, s.pose, s.attitude.roll_correction_rad, s.attitude.pitch_correction_rad, gait, env);
+    s.attitude.roll_correction_rad *= level_scale;
+    s.attitude.pitch_correction_rad *= level_scale;
+  }
 
   // Planner + IK + servo map.
   out.body_pose = levelled(s.pose, s.attitude);
@@ -199,6 +245,9 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   out.roll_correction_rad = s.attitude.roll_correction_rad;
   out.pitch_correction_rad = s.attitude.pitch_correction_rad;
   out.command = cmd;
+  out.imu_plausible = imu_plausible;
+  out.imu_faults = s.imu_check.faults;
+  out.level_scale = level_scale;
   s.last = out;
 }
 

@@ -58,10 +58,17 @@ void attitude_step(const FeedbackParams& p, AttitudeState& s, bool run, float im
   if (!run) return;
   const float lim = p.attitude_max_correction_rad;
   const float k = p.attitude_gain_per_s * dt_s;
-  s.roll_correction_rad -= k * (imu_roll_rad - target_roll_rad);
-  s.pitch_correction_rad -= k * (imu_pitch_rad - target_pitch_rad);
+  const float leak = p.attitude_leak_per_s * dt_s;
+  s.roll_correction_rad -= k * (imu_roll_rad - target_roll_rad) + leak * s.roll_correction_rad;
+  s.pitch_correction_rad -= k * (imu_pitch_rad - target_pitch_rad) + leak * s.pitch_correction_rad;
   s.roll_correction_rad = std::min(std::max(s.roll_correction_rad, -lim), lim);
   s.pitch_correction_rad = std::min(std::max(s.pitch_correction_rad, -lim), lim);
+}
+
+void attitude_leak(AttitudeState& s, float rate_per_s, float dt_s) {
+  const float keep = std::max(1.0f - rate_per_s * dt_s, 0.0f);
+  s.roll_correction_rad *= keep;
+  s.pitch_correction_rad *= keep;
 }
 
 }  // namespace hyperdog::controller

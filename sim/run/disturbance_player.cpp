@@ -171,10 +171,27 @@ void DisturbancePlayer::play_events(int64_t step) {
       case EventType::kImuFault: {
         const ImuFault& f = d_.imu_faults[e.index];
         ImuFaultParams p;
-        p.mode = f.kind == ImuFault::Kind::kStuck ? ImuFaultMode::kStuck : ImuFaultMode::kNoisy;
+        switch (f.kind) {
+          case ImuFault::Kind::kStuck:
+            p.mode = ImuFaultMode::kStuck;
+            break;
+          case ImuFault::Kind::kNoisy:
+            p.mode = ImuFaultMode::kNoisy;
+            break;
+          case ImuFault::Kind::kSaturated:
+            p.mode = ImuFaultMode::kSaturated;
+            break;
+          case ImuFault::Kind::kDrift:
+            p.mode = ImuFaultMode::kDrift;
+            break;
+        }
         p.accel_noise_mps2 = f.accel_noise_mps2;
         p.gyro_noise_radps = f.gyro_noise_radps;
         p.orientation_noise_rad = f.attitude_noise_rad;
+        p.gyro_full_scale_radps = f.gyro_full_scale_radps;
+        p.accel_full_scale_mps2 = f.accel_full_scale_mps2;
+        p.roll_drift_radps = f.roll_drift_radps;
+        p.pitch_drift_radps = f.pitch_drift_radps;
         twin_->set_imu_fault(p);
         break;
       }

@@ -46,6 +46,22 @@ const char* failsafe_detail(FailsafeState s) {
   return "";
 }
 
+// The failed IMU checks (controller::ImuFaultBits) in words.
+std::string imu_fault_detail(uint8_t bits) {
+  std::string s;
+  const auto put = [&](uint8_t bit, const char* what) {
+    if (!(bits & bit)) return;
+    if (!s.empty()) s += ", ";
+    s += what;
+  };
+  put(controller::kImuFrozen, "frozen");
+  put(controller::kImuSaturated, "saturated");
+  put(controller::kImuGyroMismatch, "attitude disagrees with the gyro");
+  put(controller::kImuAccelMismatch, "attitude disagrees with the accelerometer");
+  put(controller::kImuKinematicMismatch, "attitude disagrees with the stance paws");
+  return s + ": levelling and fall detection stop using it";
+}
+
 }  // namespace
 
 std::string ProtectionEvent::message() const {
@@ -58,12 +74,17 @@ std::string ProtectionEvent::message() const {
   if (kind == "link_lost") return "controller entered the link-lost failsafe " + when;
   if (kind == "fallen") return "controller detected a fall (servos off) " + when;
   if (kind == "failsafe_cleared") return "controller failsafe cleared " + when;
+  if (kind == "imu_fault") return "controller found its IMU implausible " + when + " (" + detail + ")";
+  if (kind == "imu_recovered") return "controller trusts its IMU again " + when;
   return kind + " " + when + ": " + detail;
 }
 
 ProtectionEvents::ProtectionEvents(const ScenarioSim& sim) {
   if (const ExternalController* ext = sim.external_controller()) last_ = ext->protection();
-  if (const controller::ControllerOutput* o = sim.controller_output()) last_failsafe_ = o->failsafe;
+  if (const controller::ControllerOutput* o = sim.controller_output()) {
+    last_failsafe_ = o->failsafe;
+    last_imu_plausible_ = o->imu_plausible;
+  }
 }
 
 void ProtectionEvents::add(ProtectionEvent e) {
@@ -104,6 +125,15 @@ void ProtectionEvents::update(const ScenarioSim& sim) {
     if (o->failsafe != last_failsafe_)
       add({t_s, step, failsafe_kind(o->failsafe), "", -1, failsafe_detail(o->failsafe)});
     last_failsafe_ = o->failsafe;
+    // IMU plausibility: the checks that failed, levelling and fall detection stop using it.
+    if (o->imu_plausible != last_imu_plausible_) {
+      if (o->imu_plausible) {
+        add({t_s, step, "imu_recovered", "", -1, "every IMU check passed for the recovery time: levelling resumes"});
+      } else {
+        add({t_s, step, "imu_fault", "", -1, imu_fault_detail(o->imu_faults)});
+      }
+    }
+    last_imu_plausible_ = o->imu_plausible;
   }
 }
 

@@ -52,6 +52,7 @@ class ProtectionEvents {
   size_t dropped_ = 0;
   ProtectionStatus last_{};
   controller::FailsafeState last_failsafe_ = controller::FailsafeState::kNormal;
+  bool last_imu_plausible_ = true;
 };
 
 }  // namespace hyperdog::sim

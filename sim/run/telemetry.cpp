@@ -67,6 +67,9 @@ TelemetryLayout::TelemetryLayout(const ScenarioSim& sim) {
                           "swing_FR", "swing_FL", "swing_BR", "swing_BL", "contact_est_FR", "contact_est_FL",
                           "contact_est_BR", "contact_est_BL", "ik_clamped"})
       columns_.push_back(c);
+  // The controller's IMU plausibility (fault bits, controller/README.md) and reach limit.
+  if (sim.controller_output())
+    for (const char* c : {"imu_faults", "level_scale"}) columns_.push_back(c);
   // An external controller's protections (the firmware in the loop): latched channels as a
   // bit mask (bit = servo channel), rejected commands and watchdog expiries so far.
   if (sim.external_controller())
@@ -119,6 +122,10 @@ void TelemetryLayout::write(const ScenarioSim& sim, CsvWriter& csv) const {
     for (bool b : o->in_swing) csv.add(b);
     for (bool b : o->contact) csv.add(b);
     csv.add(std::count(o->ik_clamped.begin(), o->ik_clamped.end(), true));
+  }
+  if (const controller::ControllerOutput* o = sim.controller_output()) {
+    csv.add(static_cast<int>(o->imu_faults));
+    csv.add(o->level_scale);
   }
   if (const ExternalController* ext = sim.external_controller()) {
     const ProtectionStatus p = ext->protection();

@@ -52,12 +52,16 @@ struct ServoFault {
 
 /// The IMU fails at t_s (a later fault replaces an earlier one).
 struct ImuFault {
-  enum class Kind { kStuck, kNoisy };
+  enum class Kind { kStuck, kNoisy, kSaturated, kDrift };
   double t_s = 0.0;  // [s]
   Kind kind = Kind::kStuck;
-  double gyro_noise_radps = 0.0;    // kNoisy: extra white noise, 1 sigma per axis [rad/s]
-  double accel_noise_mps2 = 0.0;    // kNoisy: [m/s^2]
-  double attitude_noise_rad = 0.0;  // kNoisy: per Euler angle [rad]
+  double gyro_noise_radps = 0.0;       // kNoisy: extra white noise, 1 sigma per axis [rad/s]
+  double accel_noise_mps2 = 0.0;       // kNoisy: [m/s^2]
+  double attitude_noise_rad = 0.0;     // kNoisy: per Euler angle [rad]
+  double gyro_full_scale_radps = 0.0;  // kSaturated: railed gyro reading [rad/s]
+  double accel_full_scale_mps2 = 0.0;  // kSaturated: railed accelerometer reading [m/s^2]
+  double roll_drift_radps = 0.0;       // kDrift: [rad/s]
+  double pitch_drift_radps = 0.0;      // kDrift: [rad/s]
   DisturbanceSource source;
 };
 

@@ -122,9 +122,12 @@ ServoFault read_servo_fault(YamlMap& m, const Scenario& s) {
   return f;
 }
 
-// imu_fault: {t, mode: stuck|noisy, gyro_noise_dps, accel_noise_mps2, attitude_noise_deg}
+// imu_fault: {t, mode: stuck|noisy|saturated|drift, gyro_noise_dps, accel_noise_mps2,
+// attitude_noise_deg (noisy), gyro_full_scale_dps, accel_full_scale_g (saturated),
+// roll_rate_dps, pitch_rate_dps (drift)}
 ImuFault read_imu_fault(YamlMap& m, const Scenario& s) {
-  m.allow({"t", "mode", "gyro_noise_dps", "accel_noise_mps2", "attitude_noise_deg"});
+  m.allow({"t", "mode", "gyro_noise_dps", "accel_noise_mps2", "attitude_noise_deg", "gyro_full_scale_dps",
+           "accel_full_scale_g", "roll_rate_dps", "pitch_rate_dps"});
   ImuFault f;
   f.t_s = read_time(m, s.duration_s);
   const std::string mode = m.string("mode");
@@ -132,8 +135,36 @@ ImuFault read_imu_fault(YamlMap& m, const Scenario& s) {
     f.kind = ImuFault::Kind::kStuck;
   else if (mode == "noisy")
     f.kind = ImuFault::Kind::kNoisy;
+  else if (mode == "saturated")
+    f.kind = ImuFault::Kind::kSaturated;
+  else if (mode == "drift")
+    f.kind = ImuFault::Kind::kDrift;
   else
-    m.fail("mode", "must be stuck or noisy, got '" + mode + "'");
+    m.fail("mode", "must be stuck, noisy, saturated or drift, got '" + mode + "'");
+  // Keys of one mode only.
+  const auto only = [&](ImuFault::Kind kind, const char* name, std::initializer_list<const char*> keys) {
+    if (f.kind == kind) return;
+    for (const char* key : keys)
+      if (m.has(key)) m.fail(key, std::string("only with mode ") + name);
+  };
+  only(ImuFault::Kind::kSaturated, "saturated", {"gyro_full_scale_dps", "accel_full_scale_g"});
+  only(ImuFault::Kind::kDrift, "drift", {"roll_rate_dps", "pitch_rate_dps"});
+  if (f.kind == ImuFault::Kind::kSaturated) {
+    // Defaults: the MPU-9250's ranges as the firmware sets them up (1000 deg/s, 8 g).
+    f.gyro_full_scale_radps = m.number("gyro_full_scale_dps", 1000.0) * kDegToRad;
+    m.check("gyro_full_scale_dps", f.gyro_full_scale_radps / kDegToRad, {1.0, kMaxImuGyroFullScale_dps, "deg/s"});
+    f.accel_full_scale_mps2 = m.number("accel_full_scale_g", 8.0) * kStandardGravity_mps2;
+    m.check("accel_full_scale_g", f.accel_full_scale_mps2 / kStandardGravity_mps2, {0.5, kMaxImuAccelFullScale_g, "g"});
+  }
+  if (f.kind == ImuFault::Kind::kDrift) {
+    const Range rate{-kMaxImuDriftRate_dps, kMaxImuDriftRate_dps, "deg/s"};
+    const double roll = m.number("roll_rate_dps", 0.0), pitch = m.number("pitch_rate_dps", 0.0);
+    m.check("roll_rate_dps", roll, rate);
+    m.check("pitch_rate_dps", pitch, rate);
+    if (roll == 0.0 && pitch == 0.0) m.fail("mode", "mode drift needs roll_rate_dps or pitch_rate_dps other than 0");
+    f.roll_drift_radps = roll * kDegToRad;
+    f.pitch_drift_radps = pitch * kDegToRad;
+  }
   if (f.kind == ImuFault::Kind::kNoisy) {
     f.gyro_noise_radps = non_negative(m, "gyro_noise_dps", 0.0, kMaxImuGyroNoise_dps, "deg/s") * kDegToRad;
     f.accel_noise_mps2 = non_negative(m, "accel_noise_mps2", 0.0, kMaxImuAccelNoise_mps2, "m/s^2");
@@ -141,8 +172,7 @@ ImuFault read_imu_fault(YamlMap& m, const Scenario& s) {
     if (f.gyro_noise_radps == 0.0 && f.accel_noise_mps2 == 0.0 && f.attitude_noise_rad == 0.0)
       m.fail("mode", "mode noisy needs one of gyro_noise_dps, accel_noise_mps2, attitude_noise_deg > 0");
   } else {
-    for (const char* key : {"gyro_noise_dps", "accel_noise_mps2", "attitude_noise_deg"})
-      if (m.has(key)) m.fail(key, "only with mode noisy");
+    only(ImuFault::Kind::kNoisy, "noisy", {"gyro_noise_dps", "accel_noise_mps2", "attitude_noise_deg"});
   }
   m.finish();
   return f;

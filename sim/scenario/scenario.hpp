@@ -42,8 +42,12 @@ inline constexpr double kMaxPrismaticKd = 1e5;          // N·s/m
 inline constexpr double kMaxImuGyroNoise_dps = 1000.0;  // 1 sigma
 inline constexpr double kMaxImuAccelNoise_mps2 = 100.0;
 inline constexpr double kMaxImuAttitudeNoise_deg = 180.0;
-inline constexpr double kMaxTelemetryBytes = 2e9;        // telemetry.csv beyond this needs telemetry.allow_large
-inline constexpr double kTelemetryBytesPerValue = 18.0;  // measured: 17.5 on trot_forward, comma included
+inline constexpr double kMaxImuDriftRate_dps = 360.0;       // |roll_rate_dps|, |pitch_rate_dps| of a drift fault
+inline constexpr double kStandardGravity_mps2 = 9.80665;    // 1 g of accel_full_scale_g
+inline constexpr double kMaxImuGyroFullScale_dps = 5000.0;  // a saturated fault's gyro rail
+inline constexpr double kMaxImuAccelFullScale_g = 64.0;     // a saturated fault's accelerometer rail
+inline constexpr double kMaxTelemetryBytes = 2e9;           // telemetry.csv beyond this needs telemetry.allow_large
+inline constexpr double kTelemetryBytesPerValue = 18.0;     // measured: 17.5 on trot_forward, comma included
 
 /// A joint-target rule: every joint whose name matches `pattern` (`*` matches any run of
 /// characters) gets `value` (rad for revolute joints, m for prismatic ones).

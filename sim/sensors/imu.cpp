@@ -53,6 +53,19 @@ ImuReading imu_step(const ImuParams& p, ImuState& s, const ImuTruth& truth) {
     return r;
   }
 
+  // A saturated IMU: railed readings; the attitude estimate integrates the railed gyro
+  if (s.fault.mode == ImuFaultMode::kSaturated) {
+    const double fs = s.fault.gyro_full_scale_radps;
+    r.accel_body_mps2.setConstant(s.fault.accel_full_scale_mps2);
+    r.gyro_body_radps.setConstant(fs);
+    r.roll_rad = wrap_angle(r.roll_rad + fs * p.sample_period_s);
+    r.pitch_rad = std::clamp(r.pitch_rad + fs * p.sample_period_s, -std::numbers::pi / 2, std::numbers::pi / 2);
+    r.yaw_rad = wrap_angle(r.yaw_rad + fs * p.sample_period_s);
+    ++r.sample_index;
+    r.fresh = true;
+    return r;
+  }
+
   // Accelerometer: specific force in the body frame; gyroscope: body rates
   const Eigen::Matrix3d world_from_body = truth.orientation_world_body.normalized().toRotationMatrix();
   r.accel_body_mps2 = world_from_body.transpose() * (truth.linear_acceleration_world_mps2 - p.gravity_world_mps2);
@@ -74,6 +87,12 @@ ImuReading imu_step(const ImuParams& p, ImuState& s, const ImuTruth& truth) {
     roll += f.orientation_noise_rad * rng_normal(s.fault_rng);
     pitch += f.orientation_noise_rad * rng_normal(s.fault_rng);
     yaw += f.orientation_noise_rad * rng_normal(s.fault_rng);
+  }
+  // A drifting attitude estimate
+  if (s.fault.mode == ImuFaultMode::kDrift) {
+    s.drift_rad += Eigen::Vector2d(s.fault.roll_drift_radps, s.fault.pitch_drift_radps) * p.sample_period_s;
+    roll += s.drift_rad[0];
+    pitch += s.drift_rad[1];
   }
   r.roll_rad = wrap_angle(roll);
   r.pitch_rad = std::clamp(pitch, -std::numbers::pi / 2, std::numbers::pi / 2);
@@ -99,6 +118,7 @@ ImuParams imu_params_from(const ImuSpec& spec, double physics_dt_s, const Eigen:
   p.gyro_noise_radps = spec.gyro_noise_radps;
   p.orientation_noise_rad = spec.orientation_noise_rad;
   p.gravity_world_mps2 = gravity_world_mps2;
+  p.sample_period_s = steps * physics_dt_s;
   return p;
 }
 

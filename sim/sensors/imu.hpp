@@ -19,6 +19,7 @@ struct ImuParams {
   double gyro_noise_radps = 0;                      // 1 sigma per axis [rad/s]
   double orientation_noise_rad = 0;                 // 1 sigma per Euler angle [rad]
   Eigen::Vector3d gravity_world_mps2{0, 0, -9.81};  // the physics world's gravity [m/s^2]
+  double sample_period_s = 0.002;                   // steps_per_sample x physics dt [s]
 };
 
 /// The true state the IMU sees (the physics fills it every step).
@@ -43,8 +44,11 @@ struct ImuReading {
 /// never had a fault.
 enum class ImuFaultMode {
   kNone,
-  kStuck,  // every output keeps its last value (samples still arrive, unchanged)
-  kNoisy,  // extra white noise on top of the IMU's own, from the fault's own stream
+  kStuck,      // every output keeps its last value (samples still arrive, unchanged)
+  kNoisy,      // extra white noise on top of the IMU's own, from the fault's own stream
+  kSaturated,  // gyro and accelerometer railed at +full scale on every axis; the board's
+               // attitude estimate integrates the railed gyro
+  kDrift,      // the board's roll and pitch drift at constant rates; gyro and accel stay true
 };
 
 struct ImuFaultParams {
@@ -52,15 +56,20 @@ struct ImuFaultParams {
   double accel_noise_mps2 = 0;       // kNoisy: extra 1 sigma per axis [m/s^2]
   double gyro_noise_radps = 0;       // kNoisy: [rad/s]
   double orientation_noise_rad = 0;  // kNoisy: per Euler angle [rad]
+  double gyro_full_scale_radps = 0;  // kSaturated: the railed gyro reading [rad/s]
+  double accel_full_scale_mps2 = 0;  // kSaturated: the railed accelerometer reading [m/s^2]
+  double roll_drift_radps = 0;       // kDrift: roll estimate drift [rad/s]
+  double pitch_drift_radps = 0;      // kDrift: pitch estimate drift [rad/s]
 };
 
 /// Mutable IMU state.
 struct ImuState {
-  RngStream rng;            // the IMU's stream
-  int steps_to_sample = 0;  // physics steps until the next sample (0: sample now)
-  ImuReading held;          // the last sample
-  ImuFaultParams fault;     // a fault in effect (set by the scenario)
-  RngStream fault_rng;      // the fault noise's stream, apart from the IMU's own
+  RngStream rng;                                        // the IMU's stream
+  int steps_to_sample = 0;                              // physics steps until the next sample (0: sample now)
+  ImuReading held;                                      // the last sample
+  ImuFaultParams fault;                                 // a fault in effect (set by the scenario)
+  RngStream fault_rng;                                  // the fault noise's stream, apart from the IMU's own
+  Eigen::Vector2d drift_rad = Eigen::Vector2d::Zero();  // kDrift: roll, pitch offset so far [rad]
 };
 
 /// The state at the start of a run: stream component_id("imu") of `seed`, first sample on

@@ -11,6 +11,8 @@ set(controller_tests
   walk_com_test
   body_planner_test
   feedback_test
+  imu_check_test
+  level_reach_test
   failsafe_test
   alloc_test
   long_run_test

@@ -90,6 +90,8 @@ class Monitor final : public ExpectationMonitor {
         return c->walking;
       case ExpectEvent::kNotWalking:
         return !c->walking;
+      case ExpectEvent::kImuFault:
+        return !c->imu_plausible;
       case ExpectEvent::kFallen:
         return o.base_contact || o.tilt_deg > kFallTilt_deg;
       case ExpectEvent::kStopped:

@@ -17,20 +17,21 @@ enum class ExpectEvent : uint8_t {
   kActive,        // teleop active (Start toggled on)
   kWalking,       // a cyclic gait is running
   kNotWalking,    // no cyclic gait is running
+  kImuFault,      // the controller reports its IMU implausible (imu_plausible false)
   kFallen,        // physical fall: the no_fall condition is violated
   kStopped,       // base at rest (speed, yaw rate, no swinging leg), held kStoppedHold_s
   kStanding,      // stopped, upright and every paw on the ground, held kStoppedHold_s
 };
-inline constexpr std::array<const char*, 11> kExpectEventNames = {
+inline constexpr std::array<const char*, 12> kExpectEventNames = {
     "failsafe", "link_hold",   "link_lost", "fall_detected", "servos_off", "active",
-    "walking",  "not_walking", "fallen",    "stopped",       "standing"};
+    "walking",  "not_walking", "imu_fault", "fallen",        "stopped",    "standing"};
 static_assert(kExpectEventNames.size() == static_cast<size_t>(ExpectEvent::kStanding) + 1);
 inline const char* to_string(ExpectEvent e) {
   return kExpectEventNames[static_cast<size_t>(e)];
 }
 /// Whether an event reads the controller's output (needs the controller drive).
 constexpr bool event_needs_controller(ExpectEvent e) {
-  return e <= ExpectEvent::kNotWalking;
+  return e <= ExpectEvent::kImuFault;
 }
 
 /// `stopped`: horizontal base speed and |yaw rate| below these, no leg in swing, held this long.

@@ -10,6 +10,7 @@
 #include "hyperdog/controller/feedback.hpp"
 #include "hyperdog/controller/gait.hpp"
 #include "hyperdog/controller/ik.hpp"
+#include "hyperdog/controller/imu_check.hpp"
 #include "hyperdog/controller/params.hpp"
 #include "hyperdog/controller/servo_map.hpp"
 #include "hyperdog/controller/teleop.hpp"
@@ -70,6 +71,10 @@ struct ControllerOutput {
   float shift_x_m = 0, shift_y_m = 0;                       // gait body shift (walk lean, give hand) [m]
   float roll_correction_rad = 0, pitch_correction_rad = 0;  // IMU levelling part
   TeleopCommands command{};                                 // teleop commands in use
+  // IMU plausibility and reach-aware levelling.
+  bool imu_plausible = true;  // false: the IMU is not used for levelling or fall detection
+  uint8_t imu_faults = 0;     // checks that failed (ImuFaultBits), held until the IMU recovers
+  float level_scale = 1.0f;   // fraction of the levelling correction the legs' reach allows
 };
 
 /// All mutable state, fixed size (the caller owns the single instance).
@@ -82,6 +87,7 @@ struct ControllerState {
   BodyPose pose{};  // rate-limited commanded pose
   ContactState contact{};
   AttitudeState attitude{};
+  ImuCheckState imu_check{};
   FailsafeState failsafe = FailsafeState::kNormal;
   bool tilted = false;  // tilt above the fall threshold
   uint64_t tilted_since_us = 0;

@@ -28,9 +28,12 @@ struct AttitudeState {
   float pitch_correction_rad = 0;
 };
 
-/// Integrate the levelling correction: c -= gain * (imu - target) * dt, clamped. With
-/// `run` false the correction holds; with the feature disabled it is zero.
+/// Integrate the levelling correction: c -= (gain * (imu - target) + leak * c) * dt, clamped.
+/// With `run` false the correction holds; with the feature disabled it is zero.
 void attitude_step(const FeedbackParams& p, AttitudeState& s, bool run, float imu_roll_rad, float imu_pitch_rad,
                    float target_roll_rad, float target_pitch_rad, float dt_s);
+
+/// Let the correction decay toward 0 at `rate_per_s` (an IMU not to be trusted).
+void attitude_leak(AttitudeState& s, float rate_per_s, float dt_s);
 
 }  // namespace hyperdog::controller

@@ -68,6 +68,29 @@ inline constexpr float kContactCompressionRef_m = 0.003f;  // leg compression wo
 inline constexpr float kContactOnScore = 1.0f;
 inline constexpr float kContactOffScore = 0.6f;
 
+// Levelling limits: a leak of the correction toward 0 and the legs' reach (level_reach.hpp).
+inline constexpr float kAttitudeLeak_per_s = 0.0f;        // correction decay while levelling
+inline constexpr float kLevelReachMargin_m = 0.020f;      // leg reach kept free of the correction
+inline constexpr float kLevelReachHeightStep_m = 0.005f;  // link-lost height search step
+inline constexpr float kLevelReachSlack_m = 0.002f;       // margin a short leg may still lose
+inline constexpr float kLevelReachSwingFraction = 1.0f;   // of the swing height kept reachable
+
+// IMU plausibility (imu_check.hpp). Full scales: the MPU-9250 as the firmware sets it up
+// (GYRO_CONFIG FS_SEL 2: +-1000 deg/s; ACCEL_CONFIG AFS_SEL 2: +-8 g).
+inline constexpr float kGravity_mps2 = 9.81f;
+inline constexpr uint32_t kImuFrozenTime_us = 100000;  // bit-identical readings this long: frozen
+inline constexpr float kImuGyroFullScale_radps = 1000.0f * kDegToRad;
+inline constexpr float kImuAccelFullScale_mps2 = 8.0f * kGravity_mps2;
+inline constexpr float kImuSaturationFraction = 0.98f;            // |axis| from this fraction of full scale
+inline constexpr uint32_t kImuSaturationTime_us = 50000;          // at full scale this long: saturated
+inline constexpr uint32_t kImuConsistencyTime_us = 1000000;       // gyro-sum leak, accel low-pass
+inline constexpr float kImuGyroTol_rad = 10.0f * kDegToRad;       // attitude change vs gyro integral
+inline constexpr float kImuAccelTol_rad = 6.0f * kDegToRad;       // attitude vs gravity direction
+inline constexpr float kImuAccelNormTol = 0.3f;                   // |accel| within this fraction of g
+inline constexpr float kImuKinematicTol_rad = 30.0f * kDegToRad;  // attitude vs stance paws' plane
+inline constexpr uint32_t kImuRecoverTime_us = 1000000;           // every check passing this long: plausible
+inline constexpr float kImuFaultLeak_per_s = 1.0f;                // correction decay while implausible
+
 // Failsafes.
 inline constexpr uint32_t kLinkHold_us = 500000;    // no gamepad message: hold pose
 inline constexpr uint32_t kLinkLost_us = 2000000;   // no gamepad message: lower, stop
@@ -167,6 +190,29 @@ struct FeedbackParams {
   float contact_compression_ref_m = kContactCompressionRef_m;
   float contact_on_score = kContactOnScore;
   float contact_off_score = kContactOffScore;
+  float attitude_leak_per_s = kAttitudeLeak_per_s;              // levelling: correction decay toward 0 [1/s]
+  bool level_reach_enabled = true;                              // limit the correction to the legs' reach
+  float level_reach_margin_m = kLevelReachMargin_m;             // reach left free at every paw target [m]
+  float level_reach_height_step_m = kLevelReachHeightStep_m;    // link-lost height search step [m]
+  float level_reach_slack_m = kLevelReachSlack_m;               // reach a short leg may still lose [m]
+  float level_reach_swing_fraction = kLevelReachSwingFraction;  // of the swing lift kept reachable
+};
+
+/// IMU plausibility constants (imu_check.hpp).
+struct ImuCheckParams {
+  bool enabled = true;                                    // check on/off (off: the IMU is trusted)
+  uint32_t frozen_time_us = kImuFrozenTime_us;            // [us]
+  float gyro_full_scale_radps = kImuGyroFullScale_radps;  // [rad/s]
+  float accel_full_scale_mps2 = kImuAccelFullScale_mps2;  // [m/s^2]
+  float saturation_fraction = kImuSaturationFraction;     // of full scale
+  uint32_t saturation_time_us = kImuSaturationTime_us;    // [us]
+  uint32_t consistency_time_us = kImuConsistencyTime_us;  // [us]
+  float gyro_tol_rad = kImuGyroTol_rad;                   // [rad]
+  float accel_tol_rad = kImuAccelTol_rad;                 // [rad]
+  float accel_norm_tol = kImuAccelNormTol;                // fraction of g
+  float kinematic_tol_rad = kImuKinematicTol_rad;         // [rad]
+  uint32_t recover_time_us = kImuRecoverTime_us;          // [us]
+  float fault_leak_per_s = kImuFaultLeak_per_s;           // [1/s]
 };
 
 /// Failsafe constants.
@@ -191,6 +237,7 @@ struct ControllerParams {
   GaitParams gait{};
   PlannerParams planner{};
   FeedbackParams feedback{};
+  ImuCheckParams imu_check{};
   FailsafeParams failsafe{};
 };
 

@@ -1,0 +1,109 @@
+// Reach-aware levelling.
+#include "hyperdog/controller/level_reach.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace hyperdog::controller {
+namespace {
+
+constexpr float kPi = 3.14159265f;
+constexpr int kScaleIterations = 10;  // bisection steps of the correction scale (1/1024)
+
+// Hip-axis-to-paw distance in the leg plane for knee angle q2 (cosine rule) [m].
+float leg_length_m(const LegGeometry& g, float q2_rad) {
+  return std::sqrt(g.upper_m * g.upper_m + g.lower_m * g.lower_m + 2.0f * g.upper_m * g.lower_m * std::cos(q2_rad));
+}
+
+// Reach margin of one body-frame paw target of leg `g` [m]: to the stretched leg's reach,
+// and to the folded leg's plus `fold_allowance_m` (a folded leg still carries the body, a
+// stretched one loses its paw).
+float point_margin_m(const LegGeometry& g, float d_min, float d_max, float fold_allowance_m, const Vec3f& b) {
+  const float x = b[0] - g.hip_pos_body_m[0], y = b[1] - g.hip_pos_body_m[1], z = b[2] - g.hip_pos_body_m[2];
+  const float d = std::sqrt(std::fmax(x * x + y * y + z * z - g.hip_link_m * g.hip_link_m, 0.0f));
+  return std::fmin(d_max - d, d - d_min + fold_allowance_m);
+}
+
+// The margin a corrected pose must keep, given the margin `uncorrected_m` without it: the
+// configured one, or for a leg already short of it a little less than it has.
+float required_margin_m(const FeedbackParams& f, float uncorrected_m) {
+  if (uncorrected_m >= f.level_reach_margin_m) return f.level_reach_margin_m;
+  return uncorrected_m - f.level_reach_slack_m;
+}
+
+BodyPose with_correction(const BodyPose& pose, float s, float roll_c_rad, float pitch_c_rad) {
+  BodyPose b = pose;
+  b.roll_rad += s * roll_c_rad;
+  b.pitch_rad += s * pitch_c_rad;
+  return b;
+}
+
+}  // namespace
+
+float reach_margin_m(const ControllerParams& p, const BodyPose& pose, const GaitOutput& gait,
+                     const ReachEnvelope& env) {
+  // R = Rz(yaw) Ry(pitch) Rx(roll) once; each point p_body = R^T (g - t) as body_paw_targets.
+  const float cr = std::cos(pose.roll_rad), sr = std::sin(pose.roll_rad);
+  const float cp = std::cos(pose.pitch_rad), sp = std::sin(pose.pitch_rad);
+  const float cy = std::cos(pose.yaw_rad), sy = std::sin(pose.yaw_rad);
+  const float rot[3][3] = {{cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr},
+                           {sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr},
+                           {-sp, cp * sr, cp * cr}};
+  const float tx = pose.slant_x_m + gait.shift_x_m, ty = pose.slant_y_m + gait.shift_y_m;
+
+  // The envelope's offsets: the current one, then the stride's corners and the swing top.
+  constexpr int kPoints = 6;
+  const float hx = env.half_stride_x_m, hy = env.half_stride_y_m;
+  const int n_points = env.walking ? kPoints : 1;
+  float margin = 1e9f;
+  for (int i = 0; i < kNumLegs; ++i) {
+    const LegGeometry& g = p.leg[i];
+    const float d_max = leg_length_m(g, std::fmax(p.joint_limit[3 * i + 2].min_rad, 0.0f));
+    const float d_min = leg_length_m(g, std::fmin(p.joint_limit[3 * i + 2].max_rad, kPi));
+    const Vec3f n = neutral_paw_m(p, i, pose.height_m);
+    const std::array<Vec3f, kPoints> offsets = {gait.paw_offset_m[i],  Vec3f{hx, hy, 0.0f},
+                                                Vec3f{hx, -hy, 0.0f},  Vec3f{-hx, hy, 0.0f},
+                                                Vec3f{-hx, -hy, 0.0f}, Vec3f{0.0f, 0.0f, env.lift_m}};
+    for (int k = 0; k < n_points; ++k) {
+      const float gx = n[0] + offsets[k][0] - tx, gy = n[1] + offsets[k][1] - ty, gz = n[2] + offsets[k][2];
+      const Vec3f b = {rot[0][0] * gx + rot[1][0] * gy + rot[2][0] * gz,
+                       rot[0][1] * gx + rot[1][1] * gy + rot[2][1] * gz,
+                       rot[0][2] * gx + rot[1][2] * gy + rot[2][2] * gz};
+      margin = std::fmin(margin, point_margin_m(g, d_min, d_max, p.feedback.level_reach_margin_m, b));
+    }
+  }
+  return margin;
+}
+
+float level_reach_scale(const ControllerParams& p, const BodyPose& pose, float roll_c_rad, float pitch_c_rad,
+                        const GaitOutput& gait, const ReachEnvelope& env) {
+  const float need = required_margin_m(p.feedback, reach_margin_m(p, pose, gait, env));
+  if (reach_margin_m(p, with_correction(pose, 1.0f, roll_c_rad, pitch_c_rad), gait, env) >= need) return 1.0f;
+  // Bisection: lo keeps the margin, hi does not.
+  float lo = 0.0f, hi = 1.0f;
+  for (int k = 0; k < kScaleIterations; ++k) {
+    const float mid = 0.5f * (lo + hi);
+    if (reach_margin_m(p, with_correction(pose, mid, roll_c_rad, pitch_c_rad), gait, env) >= need) {
+      lo = mid;
+    } else {
+      hi = mid;
+    }
+  }
+  return lo;
+}
+
+float level_reach_height_m(const ControllerParams& p, const BodyPose& pose, float height_m, float height_max_m,
+                           float roll_c_rad, float pitch_c_rad, const GaitOutput& gait) {
+  const ReachEnvelope still{};
+  const float step = p.feedback.level_reach_height_step_m;
+  for (float h = height_m; h <= height_max_m + 0.5f * step; h += step) {
+    BodyPose at = pose;
+    at.height_m = std::fmin(h, height_max_m);
+    const float need = required_margin_m(p.feedback, reach_margin_m(p, at, gait, still));
+    if (reach_margin_m(p, with_correction(at, 1.0f, roll_c_rad, pitch_c_rad), gait, still) >= need) return at.height_m;
+  }
+  return height_m;
+}
+
+}  // namespace hyperdog::controller

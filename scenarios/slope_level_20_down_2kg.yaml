@@ -1,0 +1,28 @@
+# Short-swing trot down a 20 deg ramp with the IMU levelling on, a 2 kg payload on the body: the reach-aware levelling
+# keeps every leg within reach, so the robot keeps at least 80 % of the commanded
+# 0.167 m/s (stick 0.4: 0.1 m stride over the 0.6 s stance) on the ramp.
+name: slope_level_20_down_2kg
+description: Short-swing trot down a 20 deg ramp with the IMU levelling on, a 2 kg payload on the body; at least 80 % of the commanded speed on the ramp.
+model: ../models/hyperdog.urdf
+seed: 11
+duration_s: 12.0
+initial:
+  drop_m: 0.002
+terrain:
+  pieces:
+    - slope: {angle_deg: 20, start_x_m: 0.3, length_m: 2.0, width_m: 1.5, plateau_m: 1.0, down: true, name: ramp}
+gamepad:
+  events:
+    - {t: 0.5, tap: start}
+    - {t: 1.0, tap: y}
+    - {t: 1.5, tap: back}
+    - {t: 2.0, axis: right_y, ramp_to: 0.4, over: 0.5}
+    - {t: 11.0, axis: right_y, ramp_to: 0.0, over: 0.5}
+disturbances:
+  - payload: {mass_kg: 2.0, offset_m: [-0.03, 0.0, 0.06]}
+expect:
+  - no_fall: {}
+  - distance: {min_m: 0.933, direction_deg: 0, from_s: 4.0, to_s: 11.0, name: speed_80_percent}  # 0.8 x 0.1667 m/s x 7 s
+  - signal: {signal: pitch_deg, stat: max, max: 12, from_s: 4.0, name: levelled_max}
+  - signal: {signal: pitch_deg, stat: min, min: -12, from_s: 4.0, name: levelled_min}
+  - heading_change: {min_deg: -10, max_deg: 10}
