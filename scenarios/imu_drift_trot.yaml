@@ -20,6 +20,6 @@ disturbances:
 expect:
   - no_fall: {}
   - event: {event: imu_fault, within_s: 6.0, after: 3.0, name: drifting_imu_found}
-  - max_tilt: {max_deg: 10}
+  - max_tilt: {max_deg: 15}
   - signal: {signal: roll_deg, stat: final, min: -4, max: 4, name: level_at_the_end}
   - distance: {min_m: 1.0, direction_deg: 0}

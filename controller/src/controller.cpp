@@ -200,18 +200,20 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
                 s.pose.roll_rad, s.pose.pitch_rad, dt_s);
   if (imu_ok && !imu_plausible) attitude_leak(s.attitude, p.imu_check.fault_leak_per_s, dt_s);
 
-  // Reach-aware levelling: keep only the part of the correction every leg can reach, over
-  // the commanded stride too (the integrator holds at that limit).
+  // Reach-aware levelling: a correction that tilts the body nose-down over its paws (on a
+  // climb) keeps only the part every leg can reach over the commanded stride (the integrator
+  // holds at that limit); one that lifts the nose (on a descent) or rolls is not cut, as a
+  // cut would move the centre of mass toward the downhill paws.
   float level_scale = 1.0f;
-  if (p.feedback.level_reach_enabled) {
+  if (p.feedback.level_reach_enabled && s.attitude.pitch_correction_rad > 0.0f) {
     ReachEnvelope env;
     env.walking = gait.walking;
     env.half_stride_x_m = 0.5f * std::fabs(gc.step_x_m);
     env.half_stride_y_m = 0.5f * std::fabs(gc.step_y_m);
     env.lift_m = p.feedback.level_reach_swing_fraction * gc.swing_height_m;
-    level_scale =
-        level_reach_scale(p, s.pose, s.attitude.roll_correction_rad, s.attitude.pitch_correction_rad, gait, env);
-    s.attitude.roll_correction_rad *= level_scale;
+    BodyPose rolled = s.pose;
+    rolled.roll_rad += s.attitude.roll_correction_rad;
+    level_scale = level_reach_scale(p, rolled, 0.0f, s.attitude.pitch_correction_rad, gait, env);
     s.attitude.pitch_correction_rad *= level_scale;
   }
 

@@ -49,6 +49,7 @@ struct Item {
   std::optional<uint64_t> seed;  // the scenario's own `seed`; none if it does not parse
   std::string drive;             // "controller", "servo hold", "PD hold"; empty if it does not parse
   double steps = 0.0;            // physics steps of one run (duration / timestep); 0 if it does not parse
+  bool imu_faults = false;       // injects IMU faults (the twin's IMU model: not with the firmware)
 };
 
 // "K/N" with 1 <= K <= N.
@@ -102,6 +103,7 @@ std::vector<Item> collect(const std::vector<std::string>& inputs) {
       it.name = s.name;
       it.seed = s.seed;
       it.steps = s.duration_s / s.timestep_s;
+      it.imu_faults = !s.disturbances.imu_faults.empty();
       // A hold is the servo models' with a <twin> element and actuator models, else a PD.
       it.drive = s.drive == Drive::kController                        ? "controller"
                  : s.actuator_models && load_model(s.model_path).twin ? "servo hold"
@@ -506,6 +508,17 @@ int suite_command(const SuiteArgs& args) {
           row.drive = item.drive;
           row.error = "skipped: the firmware runs only the controller drive (a gamepad section); this scenario's is " +
                       item.drive;
+          remove_stale_outputs(run_dir(row));
+          print_progress(++done, report.rows.size(), name_width, report, row);
+          continue;
+        }
+        // IMU faults act on the twin's IMU model; the firmware reads its emulated MPU-9250.
+        if (args.firmware && item.imu_faults) {
+          row.outcome = Outcome::kSkipped;
+          row.drive = item.drive;
+          row.error =
+              "skipped: IMU faults act on the twin's IMU model; the firmware in the loop reads its emulated "
+              "MPU-9250";
           remove_stale_outputs(run_dir(row));
           print_progress(++done, report.rows.size(), name_width, report, row);
           continue;

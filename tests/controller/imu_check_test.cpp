@@ -73,7 +73,7 @@ TEST(ImuCheck, HeldSamplesAreNotFrozenButAStuckImuIs) {
   const ImuCheckLegs legs = standing_legs();
   // A 500 Hz IMU read at 1 kHz: each sample seen twice.
   Imu imu = healthy(n);
-  for (int i = 0; i < 2000; ++i) {
+  for (int i = 0; i < 2001; ++i) {  // ends on a fresh sample
     if (i % 2 == 0) imu = healthy(n);
     ASSERT_TRUE(imu_check_step(p, s, imu, legs, kDt_us));
   }
@@ -95,7 +95,8 @@ TEST(ImuCheck, SaturatedAxisIsFlagged) {
   const ImuCheckLegs legs = standing_legs();
   for (int i = 0; i < 100; ++i) imu_check_step(p, s, healthy(n), legs, kDt_us);
   bool flagged = false;
-  for (int i = 0; i < 20 && !flagged; ++i) {
+  const int saturation_steps = static_cast<int>(p.saturation_time_us / kDt_us);
+  for (int i = 0; i < saturation_steps + 1 && !flagged; ++i) {
     Imu imu = healthy(n);
     imu.gyro_radps[1] = p.gyro_full_scale_radps;
     flagged = !imu_check_step(p, s, imu, legs, kDt_us);

@@ -37,7 +37,7 @@ TEST(LevelReach, LargeCorrectionIsCutToTheReach) {
   env.walking = true;
   env.half_stride_x_m = 0.05f;
   env.lift_m = 0.05f;
-  const float pitch_c = -20 * kDeg;
+  const float pitch_c = 30 * kDeg;
   // Uncut, the front legs cannot reach: the IK clamps.
   BodyPose full = pose;
   full.pitch_rad += pitch_c;
@@ -56,19 +56,27 @@ TEST(LevelReach, LargeCorrectionIsCutToTheReach) {
   }
 }
 
-TEST(LevelReach, LinkLostHeightRisesOnlyWhereTheSlopeAsksForIt) {
+TEST(LevelReach, LinkLostHeightKeepsTheReachWithTheBodyLevel) {
   const ControllerParams p = test::model_params();
   const GaitOutput gait{};
   const float low = p.failsafe.link_lost_height_m;
   const BodyPose pose{low, 0, 0, 0, 0, 0};
   // Level ground: the documented height.
   EXPECT_EQ(level_reach_height_m(p, pose, low, p.teleop.height_max_m, 0.0f, 0.0f, gait), low);
-  // 10 deg of pitch to level out: higher, and there the legs reach with the margin.
-  const float h = level_reach_height_m(p, pose, low, p.teleop.height_max_m, 0.0f, -10 * kDeg, gait);
-  EXPECT_GT(h, low + 0.02f);
-  EXPECT_LE(h, p.teleop.height_max_m);
-  BodyPose levelled{h, 0.0f, -10 * kDeg, 0, 0, 0};
-  EXPECT_TRUE(ik_reaches(p, levelled, gait));
+  // A slope to level out: a height within the range at which the levelled pose keeps the margin
+  // (or loses at most the slack where the level pose is already short of it).
+  for (float pitch_deg : {-10.0f, 10.0f, -20.0f}) {
+    const float h = level_reach_height_m(p, pose, low, p.teleop.height_max_m, 0.0f, pitch_deg * kDeg, gait);
+    ASSERT_GE(h, low);
+    ASSERT_LE(h, p.teleop.height_max_m);
+    const BodyPose flat{h, 0, 0, 0, 0, 0}, levelled{h, 0, pitch_deg * kDeg, 0, 0, 0};
+    const float m0 = reach_margin_m(p, flat, gait, ReachEnvelope{});
+    const float need =
+        m0 >= p.feedback.level_reach_margin_m ? p.feedback.level_reach_margin_m : m0 - p.feedback.level_reach_slack_m;
+    EXPECT_GE(reach_margin_m(p, levelled, gait, ReachEnvelope{}), need - 1e-6f) << pitch_deg;
+  }
+  // Steeper than the legs can level at the lowest height: the body is raised.
+  EXPECT_GT(level_reach_height_m(p, pose, low, p.teleop.height_max_m, 0.0f, -20 * kDeg, gait), low);
 }
 
 }  // namespace

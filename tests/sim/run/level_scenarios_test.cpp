@@ -63,7 +63,7 @@ TEST(LevelScenarios, WithoutThePlausibilityCheckADriftingImuTiltsTheBody) {
 TEST(LevelScenarios, WithoutTheReachLimitTheLevelledClimbIsSlow) {
   const RunResult r = run_with_param_off("slope_level_15_up", "feedback.level_reach_enabled");
   EXPECT_FALSE(r.passed);
-  EXPECT_TRUE(failed(r, "speed_80_percent"));
+  EXPECT_TRUE(failed(r, "speed"));
 }
 
 TEST(LevelScenarios, WithoutTheReachLimitLinkLossLeavesTheBodyPitched) {

@@ -170,7 +170,35 @@ TEST(DisturbanceYaml, PushPayloadFrictionImuValuesAreChecked) {
                "key 'disturbances[0].imu_fault.gyro_noise_dps'", "must be >= 0");
   expect_error("  - imu_fault: {t: 1, mode: stuck, accel_noise_mps2: 1}\n", 4,
                "key 'disturbances[0].imu_fault.accel_noise_mps2'", "only with mode noisy");
-  expect_error("  - imu_fault: {t: 1, mode: frozen}\n", 4, "key 'disturbances[0].imu_fault.mode'", "stuck or noisy");
+  expect_error("  - imu_fault: {t: 1, mode: frozen}\n", 4, "key 'disturbances[0].imu_fault.mode'",
+               "stuck, noisy, saturated or drift");
+  expect_error("  - imu_fault: {t: 1, mode: drift}\n", 4, "key 'disturbances[0].imu_fault.mode'",
+               "needs roll_rate_dps or pitch_rate_dps");
+  expect_error("  - imu_fault: {t: 1, mode: drift, pitch_rate_dps: 400}\n", 4,
+               "key 'disturbances[0].imu_fault.pitch_rate_dps'", "outside");
+  expect_error("  - imu_fault: {t: 1, mode: stuck, roll_rate_dps: 1}\n", 4,
+               "key 'disturbances[0].imu_fault.roll_rate_dps'", "only with mode drift");
+  expect_error("  - imu_fault: {t: 1, mode: noisy, gyro_noise_dps: 1, gyro_full_scale_dps: 500}\n", 4,
+               "key 'disturbances[0].imu_fault.gyro_full_scale_dps'", "only with mode saturated");
+  expect_error("  - imu_fault: {t: 1, mode: saturated, accel_full_scale_g: 100}\n", 4,
+               "key 'disturbances[0].imu_fault.accel_full_scale_g'", "outside");
+}
+
+TEST(DisturbanceYaml, SaturatedAndDriftImuFaults) {
+  const std::string list =
+      "  - imu_fault: {t: 1, mode: saturated}\n"
+      "  - imu_fault: {t: 2, mode: saturated, gyro_full_scale_dps: 500, accel_full_scale_g: 4}\n"
+      "  - imu_fault: {t: 3, mode: drift, roll_rate_dps: -2, pitch_rate_dps: 1.5}\n";
+  const Disturbances d = parse_scenario(with_disturbances(list), kPath).disturbances;
+  ASSERT_EQ(d.imu_faults.size(), 3u);
+  EXPECT_EQ(d.imu_faults[0].kind, ImuFault::Kind::kSaturated);
+  EXPECT_NEAR(d.imu_faults[0].gyro_full_scale_radps, 1000 * kDeg, 1e-12);  // the firmware's range
+  EXPECT_NEAR(d.imu_faults[0].accel_full_scale_mps2, 8 * 9.80665, 1e-12);
+  EXPECT_NEAR(d.imu_faults[1].gyro_full_scale_radps, 500 * kDeg, 1e-12);
+  EXPECT_NEAR(d.imu_faults[1].accel_full_scale_mps2, 4 * 9.80665, 1e-12);
+  EXPECT_EQ(d.imu_faults[2].kind, ImuFault::Kind::kDrift);
+  EXPECT_NEAR(d.imu_faults[2].roll_drift_radps, -2 * kDeg, 1e-12);
+  EXPECT_NEAR(d.imu_faults[2].pitch_drift_radps, 1.5 * kDeg, 1e-12);
 }
 
 }  // namespace

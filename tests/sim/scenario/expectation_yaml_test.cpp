@@ -246,8 +246,8 @@ TEST(ExpectationYaml, Events) {
 }
 
 TEST(ExpectationYaml, ControllerEventsNeedTheControllerDrive) {
-  for (const char* ev :
-       {"failsafe", "link_hold", "link_lost", "fall_detected", "servos_off", "active", "walking", "not_walking"})
+  for (const char* ev : {"failsafe", "link_hold", "link_lost", "fall_detected", "servos_off", "active", "walking",
+                         "not_walking", "imu_fault"})
     EXPECT_ERROR("  - event: {event: " + std::string(ev) + ", within_s: 1}\n",
                  "exp.yaml:4: key 'expect[0].event.event'",
                  "reads the controller's state: the scenario needs the controller drive");

@@ -157,6 +157,49 @@ TEST(ImuFault, StuckFreezesEveryOutput) {
   }
 }
 
+// Saturated: gyro and accelerometer read their full scale on every axis; the attitude estimate
+// turns at the railed gyro rate from its last value, one sample period per sample.
+TEST(ImuFault, SaturatedRailsTheReadingsAndRunsTheAttitudeAway) {
+  ImuParams p = noiseless(1);
+  p.sample_period_s = 0.001;
+  ImuState s = imu_initial_state(5);
+  ImuTruth truth;
+  truth.orientation_world_body = from_rpy(0.1, 0.2, 0.3);
+  const ImuReading before = imu_step(p, s, truth);
+  s.fault.mode = ImuFaultMode::kSaturated;
+  s.fault.gyro_full_scale_radps = 10.0;
+  s.fault.accel_full_scale_mps2 = 80.0;
+  ImuReading r;
+  for (int i = 0; i < 5; ++i) r = imu_step(p, s, truth);
+  EXPECT_EQ(r.gyro_body_radps, Eigen::Vector3d::Constant(10.0));
+  EXPECT_EQ(r.accel_body_mps2, Eigen::Vector3d::Constant(80.0));
+  EXPECT_NEAR(r.roll_rad, before.roll_rad + 5 * 10.0 * 0.001, 1e-12);
+  EXPECT_NEAR(r.pitch_rad, before.pitch_rad + 5 * 10.0 * 0.001, 1e-12);
+}
+
+// Drift: roll and pitch move away from the truth at the given rates; gyro and accelerometer
+// stay true.
+TEST(ImuFault, DriftMovesTheAttitudeOnly) {
+  ImuParams p = noiseless(2);
+  p.sample_period_s = 0.002;
+  ImuState s = imu_initial_state(5), healthy = imu_initial_state(5);
+  s.fault.mode = ImuFaultMode::kDrift;
+  s.fault.roll_drift_radps = 0.5;
+  s.fault.pitch_drift_radps = -0.25;
+  ImuTruth truth;
+  truth.orientation_world_body = from_rpy(0.05, -0.1, 0.0);
+  truth.angular_velocity_body_radps = Eigen::Vector3d(0.1, 0.2, 0.3);
+  ImuReading r, h;
+  for (int i = 0; i < 200; ++i) {  // 100 samples, 0.2 s
+    r = imu_step(p, s, truth);
+    h = imu_step(p, healthy, truth);
+  }
+  EXPECT_NEAR(r.roll_rad - h.roll_rad, 0.5 * 0.2, 1e-9);
+  EXPECT_NEAR(r.pitch_rad - h.pitch_rad, -0.25 * 0.2, 1e-9);
+  EXPECT_EQ(r.gyro_body_radps, h.gyro_body_radps);
+  EXPECT_EQ(r.accel_body_mps2, h.accel_body_mps2);
+}
+
 // Noisy: the extra noise has the requested sigma on a noiseless IMU, comes from its own
 // stream (the IMU's own noise is unchanged by it) and is the same for the same seed.
 TEST(ImuFault, NoisyAddsTheRequestedSigmaReproducibly) {
