@@ -94,14 +94,13 @@ TEST(ImuCheck, SaturatedAxisIsFlagged) {
   Noise n;
   const ImuCheckLegs legs = standing_legs();
   for (int i = 0; i < 100; ++i) imu_check_step(p, s, healthy(n), legs, kDt_us);
-  bool flagged = false;
   const int saturation_steps = static_cast<int>(p.saturation_time_us / kDt_us);
-  for (int i = 0; i < saturation_steps + 1 && !flagged; ++i) {
+  for (int i = 0; i < saturation_steps + 1; ++i) {
     Imu imu = healthy(n);
-    imu.gyro_radps[1] = p.gyro_full_scale_radps;
-    flagged = !imu_check_step(p, s, imu, legs, kDt_us);
+    imu.gyro_radps[1] = p.gyro_full_scale_radps;  // the attitude does not follow: the gyro check trips too
+    EXPECT_FALSE((s.faults & kImuSaturated) && i < saturation_steps - 1) << i;
+    imu_check_step(p, s, imu, legs, kDt_us);
   }
-  EXPECT_TRUE(flagged);
   EXPECT_TRUE(s.faults & kImuSaturated);
 }
 

@@ -233,7 +233,7 @@ TEST(ExpectationYaml, Events) {
   EXPECT_ERROR("  - event: {event: stopped}\n", "key 'expect[0].event.within_s'", "missing (event needs within_s)");
   EXPECT_ERROR("  - event: {event: stoped, within_s: 1}\n", "exp.yaml:4: key 'expect[0].event.event'",
                "unknown event 'stoped' (known: failsafe, link_hold, link_lost, fall_detected, servos_off, active, "
-               "walking, not_walking, fallen, stopped, standing)");
+               "walking, not_walking, imu_fault, fallen, stopped, standing)");
   EXPECT_ERROR("  - event: {event: stopped, within_s: 0}\n", "key 'expect[0].event.within_s'", "must be positive");
   EXPECT_ERROR("  - event: {event: stopped, within_s: 1, after: later}\n", "key 'expect[0].event.after'",
                "must be start, link_loss, push or a time in s, got 'later'");

@@ -70,7 +70,7 @@ inline constexpr float kContactOffScore = 0.6f;
 
 // Levelling limits: a leak of the correction toward 0 and the legs' reach (level_reach.hpp).
 inline constexpr float kAttitudeLeak_per_s = 0.0f;        // correction decay while levelling
-inline constexpr float kLevelReachMargin_m = 0.020f;      // leg reach kept free of the correction
+inline constexpr float kLevelReachMargin_m = 0.015f;      // leg reach kept free of the correction
 inline constexpr float kLevelReachHeightStep_m = 0.005f;  // link-lost height search step
 inline constexpr float kLevelReachSlack_m = 0.002f;       // margin a short leg may still lose
 inline constexpr float kLevelReachSwingFraction = 1.0f;   // of the swing height kept reachable
