@@ -47,6 +47,7 @@ void init(const ControllerParams& p, ControllerState& s) {
   s = ControllerState{};
   teleop_init(p.teleop, s.teleop);
   gait_init(s.gait);
+  velocity_init(s.velocity);
   s.pose.height_m = s.teleop.cmd.height_m;
 
   // Start-up output: standing at the default height.
@@ -150,8 +151,32 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
     const Vec3f n = neutral_paw_m(p, i, cmd.height_m);
     neutral_xy_m[i] = {n[0], n[1]};
   }
+  // Velocity loop: leg odometry and the IMU heading trim the strides toward the command.
+  const bool gait_running = s.gait.mode == GaitMode::kWalking && gc.walk && gc.gait_type == s.gait.gait_type;
+  const GaitCommand stick = gc;
+  VelocityInput vin;
+  vin.servo_measured_rad = in.sensors.servo_angle_rad;
+  vin.contact = s.contact.contact;
+  vin.in_swing = s.last.in_swing;
+  vin.imu_ok = imu_ok;
+  vin.imu_yaw_rad = imu.yaw_rad;
+  vin.gyro_radps = imu.gyro_radps;
+  vin.walking = gait_running;
+  vin.normal = normal;
+  vin.gait_type = s.gait.gait_type;
+  vin.dt_s = dt_s;
+  vin.time_us = t_us;
+  velocity_step(p, s.velocity, vin, commanded_velocity(p.gait, s.gait.gait_type, gait_running, stick, neutral_xy_m),
+                gc);
+
   GaitOutput gait;
   gait_step(p.gait, s.gait, gc, neutral_xy_m, t_us, gait);
+  if (p.velocity.enabled) {
+    const VelocityCommand c = commanded_velocity(p.gait, s.gait.gait_type, gait.walking, stick, neutral_xy_m);
+    gait.vx_mps = c.vx_mps;
+    gait.vy_mps = c.vy_mps;
+    gait.yaw_rate_radps = c.yaw_rate_radps;
+  }
 
   // Body pose target: teleop commands; held on link hold; level and low on link loss.
   BodyPose target{cmd.height_m, cmd.roll_rad, cmd.pitch_rad, cmd.yaw_rad, cmd.slant_x_m, cmd.slant_y_m};
@@ -199,6 +224,12 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   out.roll_correction_rad = s.attitude.roll_correction_rad;
   out.pitch_correction_rad = s.attitude.pitch_correction_rad;
   out.command = cmd;
+  out.odom_vx_mps = s.velocity.odom.vx_mps;
+  out.odom_vy_mps = s.velocity.odom.vy_mps;
+  out.odom_yaw_rate_radps = s.velocity.odom.yaw_rate_radps;
+  out.gait_step_x_m = gc.step_x_m;
+  out.gait_step_y_m = gc.step_y_m;
+  out.gait_turn_rad = gc.turn_rad;
   s.last = out;
 }
 

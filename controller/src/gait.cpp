@@ -41,9 +41,15 @@ float walk_lean_m(const GaitParams& p, uint32_t phase_us) {
 }
 
 // Stride vector of a leg: straight, sideways, or tangential (turning on the spot).
+// `turn_rad` adds a turn about the body origin to either.
 std::array<float, 2> stride_m(const GaitCommand& cmd, const std::array<float, 2>& n, float yaw_per_stride_rad) {
-  if (!cmd.side_rotation) return {cmd.step_x_m, cmd.step_y_m};
-  return {cmd.step_x_m - yaw_per_stride_rad * n[1], yaw_per_stride_rad * n[0]};
+  if (cmd.turn_rad == 0.0f) {
+    if (!cmd.side_rotation) return {cmd.step_x_m, cmd.step_y_m};
+    return {cmd.step_x_m - yaw_per_stride_rad * n[1], yaw_per_stride_rad * n[0]};
+  }
+  const float yaw_rad = cmd.turn_rad + (cmd.side_rotation ? yaw_per_stride_rad : 0.0f);
+  const float y_m = cmd.side_rotation ? 0.0f : cmd.step_y_m;
+  return {cmd.step_x_m - yaw_rad * n[1], y_m + yaw_rad * n[0]};
 }
 
 // Position of a leg's segment at `time_us` (z from the swing's sine lift).

@@ -8,6 +8,7 @@ add_library(hyperdog_expect STATIC
   kinds/no_fall.cpp
   kinds/distance.cpp
   kinds/heading_change.cpp
+  kinds/heading_drift.cpp
   kinds/height.cpp
   kinds/max_tilt.cpp
   kinds/max_stance_slip.cpp
@@ -16,6 +17,7 @@ add_library(hyperdog_expect STATIC
   kinds/max_servo_current.cpp
   kinds/event.cpp
   kinds/signal.cpp
+  kinds/speed_ratio.cpp
 )
 target_include_directories(hyperdog_expect PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hyperdog_expect PUBLIC hyperdog_yaml hyperdog_controller Eigen3::Eigen)

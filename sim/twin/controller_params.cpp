@@ -126,6 +126,14 @@ controller::ControllerParams controller_params_from(const ModelSpec& m, const Tw
   if (!twin.servo_types.empty())
     p.feedback.servo_idle_current_A = static_cast<float>(twin.servo_types[0].idle_current_A);
   p.gait.balance_shift_x_m = static_cast<float>(balance_shift_x(m, twin, p));
+  // Leg odometry's rolling paw: the first paw link's collision sphere.
+  const int paw_link = twin.legs.empty() ? -1 : m.find_link(twin.legs[0].paw_link);
+  if (paw_link >= 0)
+    for (const ShapeSpec& s : m.links[paw_link].collisions)
+      if (s.type == ShapeType::kSphere) {
+        p.velocity.paw_radius_m = static_cast<float>(s.radius_m);
+        break;
+      }
   return p;
 }
 
@@ -181,6 +189,7 @@ std::string controller_params_header(const ParamsHeaderInput& in, const LegMassM
   }
   o << "  p.feedback.servo_idle_current_A = " << f(p.feedback.servo_idle_current_A) << ";\n";
   o << "  p.gait.balance_shift_x_m = " << f(p.gait.balance_shift_x_m) << ";\n";
+  o << "  p.velocity.paw_radius_m = " << f(p.velocity.paw_radius_m) << ";\n";
   // The parameter file's values, where they differ from the model's.
   for (const controller::ParamDesc& e : controller::kParamTable) {
     const double v = controller::param_value(e, in.params);

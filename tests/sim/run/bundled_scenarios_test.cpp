@@ -84,5 +84,32 @@ TEST(BundledScenarios, WithoutTheBodyLeanTheWalkFails) {
   EXPECT_TRUE(failed(r, "max_stance_slip"));
 }
 
+// The scenario with controller parameters appended as a `controller: params:` section.
+RunResult run_with_params(const std::string& name, const std::string& params) {
+  const std::string path = std::string(HYPERDOG_SCENARIO_DIR) + "/" + name + ".yaml";
+  std::string text = text_of(path);
+  EXPECT_EQ(text.find("\ncontroller:"), std::string::npos) << name << " already has a controller section";
+  text += "\ncontroller:\n  params: {" + params + "}\n";
+  const Scenario s = parse_scenario(text, path);
+  RunOptions o;
+  o.out_dir = (fs::temp_directory_path() / ("hyperdog_bundled_" + name + "_params")).string();
+  return run_scenario(s, load_model(s.model_path), o);
+}
+
+TEST(BundledScenarios, WithoutTheVelocityLoopSpeedAndHeadingAreLost) {
+  // Full stick, sideways and backward: too slow without the loop; sideways also yaws away.
+  for (const char* name :
+       {"speed_trot_full_stick", "speed_trot_sideways", "speed_trot_backward", "speed_trot_classic"}) {
+    SCOPED_TRACE(name);
+    const RunResult r = run_with_params(name, "velocity.enabled: false");
+    EXPECT_FALSE(r.passed);
+    EXPECT_TRUE(failed(r, "speed_ratio"));
+  }
+  const RunResult side = run_with_params("speed_trot_sideways", "velocity.enabled: false");
+  EXPECT_TRUE(failed(side, "heading_drift"));
+  const RunResult full = run_with_params("speed_trot_full_stick", "velocity.enabled: false");
+  EXPECT_TRUE(failed(full, "heading_drift"));
+}
+
 }  // namespace
 }  // namespace hyperdog::sim

@@ -13,6 +13,7 @@
 #include "hyperdog/controller/params.hpp"
 #include "hyperdog/controller/servo_map.hpp"
 #include "hyperdog/controller/teleop.hpp"
+#include "hyperdog/controller/velocity_loop.hpp"
 
 namespace hyperdog::controller {
 
@@ -70,6 +71,9 @@ struct ControllerOutput {
   float shift_x_m = 0, shift_y_m = 0;                       // gait body shift (walk lean, give hand) [m]
   float roll_correction_rad = 0, pitch_correction_rad = 0;  // IMU levelling part
   TeleopCommands command{};                                 // teleop commands in use
+  // Velocity loop: leg odometry (body frame) and the strides the gait received.
+  float odom_vx_mps = 0, odom_vy_mps = 0, odom_yaw_rate_radps = 0;  // estimate [m/s], [rad/s]
+  float gait_step_x_m = 0, gait_step_y_m = 0, gait_turn_rad = 0;    // trimmed stride command [m], [rad]
 };
 
 /// All mutable state, fixed size (the caller owns the single instance).
@@ -82,6 +86,7 @@ struct ControllerState {
   BodyPose pose{};  // rate-limited commanded pose
   ContactState contact{};
   AttitudeState attitude{};
+  VelocityState velocity{};
   FailsafeState failsafe = FailsafeState::kNormal;
   bool tilted = false;  // tilt above the fall threshold
   uint64_t tilted_since_us = 0;

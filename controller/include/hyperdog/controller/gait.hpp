@@ -26,6 +26,7 @@ struct GaitCommand {
   float step_x_m = 0, step_y_m = 0;  // stride (x forward; y sideways or turning) [m]
   float swing_height_m = 0;          // paw lift [m]
   bool side_rotation = false;        // step_y turns the body instead of moving it sideways
+  float turn_rad = 0;                // extra turn per stride about the body origin (velocity loop) [rad]
 };
 
 /// One leg's current motion segment (a swing or a stance), linear in time.

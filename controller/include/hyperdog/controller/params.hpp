@@ -76,6 +76,21 @@ inline constexpr float kFallTilt_rad = 60.0f * kDegToRad;
 inline constexpr uint32_t kFallTime_us = 300000;
 inline constexpr uint32_t kControlPeriod_us = 1000;
 
+// Velocity loop (leg odometry + IMU heading -> stride trim; controller/README.md).
+inline constexpr float kOdomFilterTau_s = 0.4f;         // odometry low-pass time constant
+inline constexpr float kPawRadius_m = 0.020f;           // model: the paw link's collision sphere
+inline constexpr float kSpeedKp = 0.3f;                 // stride trim per speed error [(m/s)/(m/s)]
+inline constexpr float kSpeedKi_per_s = 1.0f;           // integral gain on the speed error
+inline constexpr float kMaxTrimRatio = 0.6f;            // trim at most this part of the command ...
+inline constexpr float kMaxTrim_mps = 0.03f;            // ... plus this much
+inline constexpr float kVelocityMaxStepX_m = 0.32f;     // trimmed fore-aft stride limit (leg reach)
+inline constexpr float kVelocityMaxStepY_m = 0.20f;     // trimmed sideways stride limit (leg reach)
+inline constexpr float kHeadingKp_per_s = 2.0f;         // turn rate per heading error
+inline constexpr float kHeadingKi_per_s2 = 1.0f;        // integral gain on the heading error
+inline constexpr float kMaxTurn_radps = 0.8f;           // largest heading correction rate
+inline constexpr float kMaxHeadingError_rad = 0.35f;    // heading error bound (turn reference follows)
+inline constexpr uint32_t kVelocitySettle_us = 800000;  // walking this long before the integrals run
+
 // ---- Parameter structs ----
 
 /// Geometry of one leg, from the model's joint origins (no defaults: the loader fills it).
@@ -178,6 +193,24 @@ struct FailsafeParams {
   uint32_t fall_time_us = kFallTime_us;
 };
 
+/// Velocity loop constants: leg odometry and the stride / heading trim.
+struct VelocityParams {
+  bool enabled = true;                                 // loop on/off (off: the gait gets the stick's strides)
+  float odom_filter_tau_s = kOdomFilterTau_s;          // odometry low-pass time constant [s]
+  float paw_radius_m = kPawRadius_m;                   // the paw rolls on it (model-derived) [m]
+  float speed_kp = kSpeedKp;                           // proportional gain [(m/s)/(m/s)]
+  float speed_ki_per_s = kSpeedKi_per_s;               // integral gain [1/s]
+  float max_trim_ratio = kMaxTrimRatio;                // |trim| <= ratio x |command| + max_trim_mps
+  float max_trim_mps = kMaxTrim_mps;                   // [m/s]
+  float max_step_x_m = kVelocityMaxStepX_m;            // trimmed stride limits (trot gaits) [m]
+  float max_step_y_m = kVelocityMaxStepY_m;            // [m]
+  float heading_kp_per_s = kHeadingKp_per_s;           // turn rate per heading error [1/s]
+  float heading_ki_per_s2 = kHeadingKi_per_s2;         // [1/s^2]
+  float max_turn_radps = kMaxTurn_radps;               // largest heading correction [rad/s]
+  float max_heading_error_rad = kMaxHeadingError_rad;  // [rad]
+  uint32_t settle_us = kVelocitySettle_us;             // integrals start this long after the gait [us]
+};
+
 /// Everything constant. Geometry, limits, neutral points and calibration come from the
 /// model file (a loader fills them); the rest are the named defaults above.
 struct ControllerParams {
@@ -192,6 +225,7 @@ struct ControllerParams {
   PlannerParams planner{};
   FeedbackParams feedback{};
   FailsafeParams failsafe{};
+  VelocityParams velocity{};
 };
 
 }  // namespace hyperdog::controller

@@ -1,0 +1,218 @@
+// Leg odometry and the velocity / heading loop.
+#include "hyperdog/controller/velocity_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "hyperdog/controller/servo_map.hpp"
+
+namespace hyperdog::controller {
+namespace {
+
+constexpr float kPi = 3.14159265f;
+// Spread of the stance paws below which the yaw rate cannot be told from the legs [m^2].
+constexpr float kMinPawSpread_m2 = 1e-4f;
+
+float clampf(float v, float lo, float hi) {
+  return std::min(std::max(v, lo), hi);
+}
+
+float wrap_pi(float a) {
+  while (a > kPi) a -= 2.0f * kPi;
+  while (a <= -kPi) a += 2.0f * kPi;
+  return a;
+}
+
+// Stance time of a cyclic gait [s].
+float stance_s(const GaitParams& p, GaitType type) {
+  const GaitSchedule sch = gait_schedule(p, type);
+  return static_cast<float>(sch.cycle_us - sch.swing_us) * 1e-6f;
+}
+
+// Mean distance of the neutral points from the body origin (the gait's turning radius) [m].
+float mean_paw_radius_m(const std::array<std::array<float, 2>, kNumLegs>& n) {
+  float r_m = 0.0f;
+  for (const auto& q : n) r_m += std::sqrt(q[0] * q[0] + q[1] * q[1]);
+  return r_m / kNumLegs;
+}
+
+// Leg odometry: velocity of the body origin and yaw rate from the stance paws' motion in
+// the body frame. A paw rolling on the ground without slipping has its centre moving at
+// w_lower x (r z) in the world: the body moves at v = -dp/dt - w x p + w_lower x (r z), with
+// w_lower = w + sigma * d(upper + knee)/dt y (the lower leg's angle in servo space).
+void odometry_step(const ControllerParams& p, OdometryState& o, const VelocityInput& in, float tau_s) {
+  const std::array<float, kNumJoints> q = joint_from_servo(in.servo_measured_rad);
+  std::array<Vec3f, kNumLegs> paw{};
+  std::array<bool, kNumLegs> stance{};
+  bool finite = true;
+  for (int i = 0; i < kNumLegs; ++i) {
+    paw[i] = leg_fk(p.leg[i], {q[3 * i], q[3 * i + 1], q[3 * i + 2]});
+    finite = finite && std::isfinite(paw[i][0]) && std::isfinite(paw[i][1]) && std::isfinite(paw[i][2]);
+    stance[i] = in.contact[i] && !in.in_swing[i];
+  }
+  if (!finite) return;
+
+  // Paw velocities of the legs in stance now and at the previous step.
+  float ux[kNumLegs], uy[kNumLegs], px[kNumLegs], py[kNumLegs];
+  int n = 0;
+  const float r_m = p.velocity.paw_radius_m;
+  const float wx = in.imu_ok ? in.gyro_radps[0] : 0.0f, wy = in.imu_ok ? in.gyro_radps[1] : 0.0f;
+  if (o.have_prev && in.dt_s > 0.0f) {
+    for (int i = 0; i < kNumLegs; ++i) {
+      if (!(stance[i] && o.stance_prev[i])) continue;
+      const float lower_radps = (in.servo_measured_rad[3 * i + 2] - o.lower_prev_rad[i]) / in.dt_s;
+      const float roll_radps = wy + p.leg[i].pitch_axis_sign * lower_radps;
+      ux[n] = -(paw[i][0] - o.paw_prev_m[i][0]) / in.dt_s + roll_radps * r_m - wy * paw[i][2];
+      uy[n] = -(paw[i][1] - o.paw_prev_m[i][1]) / in.dt_s - wx * r_m + wx * paw[i][2];
+      px[n] = paw[i][0];
+      py[n] = paw[i][1];
+      ++n;
+    }
+  }
+  o.paw_prev_m = paw;
+  for (int i = 0; i < kNumLegs; ++i) o.lower_prev_rad[i] = in.servo_measured_rad[3 * i + 2];
+  o.stance_prev = stance;
+  o.have_prev = true;
+
+  // Yaw rate: the gyro's when the IMU is valid, else the rigid motion fitted to the paws.
+  float wz_radps = o.yaw_rate_radps;
+  float mx = 0, my = 0, mux = 0, muy = 0;
+  for (int k = 0; k < n; ++k) {
+    mx += px[k] / n, my += py[k] / n, mux += ux[k] / n, muy += uy[k] / n;
+  }
+  if (in.imu_ok) {
+    wz_radps = in.gyro_radps[2];
+  } else if (n >= 2) {
+    float num = 0, den = 0;
+    for (int k = 0; k < n; ++k) {
+      const float dx = px[k] - mx, dy = py[k] - my;
+      num += dx * (uy[k] - muy) - dy * (ux[k] - mux);
+      den += dx * dx + dy * dy;
+    }
+    if (den > kMinPawSpread_m2) wz_radps = num / den;
+  }
+
+  // Filter (first order, time constant tau_s) the samples; hold without stance legs.
+  const float a = tau_s > 0.0f ? std::min(in.dt_s / tau_s, 1.0f) : 1.0f;
+  if (n >= 1) {
+    const float vx = mux + wz_radps * my;  // v = u - w x p at the mean paw
+    const float vy = muy - wz_radps * mx;
+    o.vx_mps += a * (vx - o.vx_mps);
+    o.vy_mps += a * (vy - o.vy_mps);
+  }
+  if (in.imu_ok || n >= 2) o.yaw_rate_radps += a * (wz_radps - o.yaw_rate_radps);
+
+  // Heading: the IMU's, else integrated from the yaw rate.
+  if (in.imu_ok) {
+    o.yaw_rad = in.imu_yaw_rad;
+    o.yaw_valid = true;
+  } else {
+    o.yaw_rad = wrap_pi(o.yaw_rad + o.yaw_rate_radps * in.dt_s);
+  }
+}
+
+// Trimmed stride on one axis: the commanded speed plus the PI correction, bounded by the
+// legs' reach and the trim limits; the integral is held back while the stride saturates.
+float trim_axis(const VelocityParams& v, float ref_mps, float meas_mps, float stance_time_s, float max_step_m,
+                float dt_s, float& integral_mps) {
+  const float e = ref_mps - meas_mps;
+  const float max_trim_mps = v.max_trim_ratio * std::fabs(ref_mps) + v.max_trim_mps;
+  integral_mps = clampf(integral_mps + v.speed_ki_per_s * e * dt_s, -max_trim_mps, max_trim_mps);
+  const float trim_mps = clampf(v.speed_kp * e + integral_mps, -max_trim_mps, max_trim_mps);
+  const float step_m = (ref_mps + trim_mps) * stance_time_s;
+  const float bounded_m = clampf(step_m, -max_step_m, max_step_m);
+  // Anti-windup: the integral never asks for more than the bounded stride gives.
+  if (bounded_m != step_m)
+    integral_mps = clampf(bounded_m / stance_time_s - ref_mps - v.speed_kp * e, -max_trim_mps, max_trim_mps);
+  return bounded_m;
+}
+
+}  // namespace
+
+Vec3f leg_fk(const LegGeometry& g, const Vec3f& q) {
+  // Sagittal chain in the hip link frame, then the hip rotation about x (ik.cpp's model).
+  const float s = g.pitch_axis_sign;
+  const float x = g.upper_m * std::sin(q[1]) + g.lower_m * std::sin(q[1] + q[2]);
+  const float z = -g.upper_m * std::cos(q[1]) - g.lower_m * std::cos(q[1] + q[2]);
+  const float lx = -s * x, ly = g.hip_link_m, lz = z;
+  const float c0 = std::cos(q[0]), s0 = std::sin(q[0]);
+  return {g.hip_pos_body_m[0] + lx, g.hip_pos_body_m[1] + c0 * ly - s0 * lz, g.hip_pos_body_m[2] + s0 * ly + c0 * lz};
+}
+
+VelocityCommand commanded_velocity(const GaitParams& p, GaitType type, bool walking, const GaitCommand& gc,
+                                   const std::array<std::array<float, 2>, kNumLegs>& neutral_xy_m) {
+  VelocityCommand c;
+  if (!walking || type == GaitType::kGiveHand) return c;
+  float sx = gc.step_x_m, sy = gc.step_y_m;
+  if (type == GaitType::kWalk) {
+    sx = clampf(sx, -p.walk_max_step_back_m, p.walk_max_step_fwd_m);
+    sy = clampf(sy, -p.walk_max_step_y_m, p.walk_max_step_y_m);
+  }
+  const float t_s = stance_s(p, type);
+  const float r_m = mean_paw_radius_m(neutral_xy_m);
+  c.vx_mps = sx / t_s;
+  c.vy_mps = gc.side_rotation ? 0.0f : sy / t_s;
+  c.yaw_rate_radps = gc.side_rotation && r_m > 0.0f ? sy / r_m / t_s : 0.0f;
+  return c;
+}
+
+void velocity_init(VelocityState& s) {
+  s = VelocityState{};
+}
+
+void velocity_step(const ControllerParams& p, VelocityState& s, const VelocityInput& in, const VelocityCommand& ref,
+                   GaitCommand& gc) {
+  const VelocityParams& v = p.velocity;
+  odometry_step(p, s.odom, in, v.odom_filter_tau_s);
+
+  // Acts only while a cyclic gait runs on a normal link; otherwise everything resets, so a
+  // stop, a link hold or loss leaves nothing wound up.
+  const bool run = v.enabled && in.walking && in.normal && in.gait_type != GaitType::kGiveHand;
+  if (!run) {
+    s.running = false;
+    s.trim_x_mps = s.trim_y_mps = s.turn_i_radps = 0.0f;
+    s.heading_ref_rad = s.odom.yaw_rad;
+    s.turning = false;
+    return;
+  }
+  if (!s.running) {
+    s.running = true;
+    s.running_since_us = in.time_us;
+    s.heading_ref_rad = s.odom.yaw_rad;
+  }
+  // The integrals start once the gait has settled into its stride.
+  const bool settled = in.time_us - s.running_since_us >= v.settle_us;
+  const float dt_s = settled ? in.dt_s : 0.0f;
+  const float t_s = stance_s(p.gait, in.gait_type);
+  const bool walk = in.gait_type == GaitType::kWalk;
+
+  // Speed: fore-aft always, sideways unless the sideways stride turns the body.
+  const float max_x_m =
+      walk ? (ref.vx_mps >= 0.0f ? p.gait.walk_max_step_fwd_m : p.gait.walk_max_step_back_m) : v.max_step_x_m;
+  gc.step_x_m = trim_axis(v, ref.vx_mps, settled ? s.odom.vx_mps : ref.vx_mps, t_s, max_x_m, dt_s, s.trim_x_mps);
+  if (!gc.side_rotation) {
+    const float max_y_m = walk ? p.gait.walk_max_step_y_m : v.max_step_y_m;
+    gc.step_y_m = trim_axis(v, ref.vy_mps, settled ? s.odom.vy_mps : ref.vy_mps, t_s, max_y_m, dt_s, s.trim_y_mps);
+  }
+
+  // Heading: a commanded turn moves the reference at the commanded rate; when the turn
+  // command returns to zero the heading of that moment is held. PI on the heading error,
+  // the error bounded so a turn the legs cannot follow winds nothing up.
+  const bool turning = ref.yaw_rate_radps != 0.0f;
+  if (turning) {
+    s.heading_ref_rad = wrap_pi(s.heading_ref_rad + ref.yaw_rate_radps * in.dt_s);
+  } else if (s.turning) {
+    s.heading_ref_rad = s.odom.yaw_rad;
+  }
+  s.turning = turning;
+  float e_rad = wrap_pi(s.heading_ref_rad - s.odom.yaw_rad);
+  if (std::fabs(e_rad) > v.max_heading_error_rad) {
+    e_rad = std::copysign(v.max_heading_error_rad, e_rad);
+    s.heading_ref_rad = wrap_pi(s.odom.yaw_rad + e_rad);
+  }
+  s.turn_i_radps = clampf(s.turn_i_radps + v.heading_ki_per_s2 * e_rad * dt_s, -v.max_turn_radps, v.max_turn_radps);
+  const float turn_radps = clampf(v.heading_kp_per_s * e_rad + s.turn_i_radps, -v.max_turn_radps, v.max_turn_radps);
+  gc.turn_rad = turn_radps * t_s;
+}
+
+}  // namespace hyperdog::controller

@@ -1,0 +1,22 @@
+# Trot (gait 1) forward at full stick: the commanded 0.625 m/s (250 mm stride over 0.4 s stance).
+name: speed_trot_full_stick
+description: Trot gait type 1 forward at full stick (0.625 m/s commanded) for 7 s; speed and heading held by the velocity loop.
+model: ../models/hyperdog.urdf
+seed: 11
+duration_s: 11.0
+initial:
+  drop_m: 0.002
+gamepad:
+  events:
+    - {t: 0.5, tap: start}
+    - {t: 1.0, tap: b}
+    - {t: 1.5, tap: back}
+    - {t: 2.0, axis: right_y, ramp_to: 1.0, over: 0.5}
+    - {t: 9.0, axis: right_y, ramp_to: 0.0, over: 0.5}
+    - {t: 10.0, tap: back}
+expect:
+  - no_fall: {}
+  - speed_ratio: {min: 0.85, max: 1.2, from_s: 4.5, to_s: 9.0}
+  - heading_drift: {max_deg: 13, from_s: 2.0, to_s: 9.5}
+  - max_tilt: {max_deg: 15}
+  - event: {event: stopped, within_s: 1.5, after: 10.0}

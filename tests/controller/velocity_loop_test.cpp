@@ -1,0 +1,183 @@
+// Velocity loop: forward kinematics against the independent Eigen chain, leg odometry
+// against a known rigid body motion over fixed paws, and the stride / heading trim
+// (direction, bounds, anti-windup, reset, switch).
+
+#include "hyperdog/controller/velocity_loop.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "hyperdog/controller/body_planner.hpp"
+#include "hyperdog/controller/ik.hpp"
+#include "hyperdog/controller/servo_map.hpp"
+#include "test_kinematics.hpp"
+#include "test_params.hpp"
+
+namespace hyperdog::controller {
+namespace {
+
+TEST(VelocityLoop, ForwardKinematicsMatchesTheEigenChain) {
+  const ControllerParams p = test::model_params();
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    for (float q0 : {-0.3f, 0.0f, 0.25f})
+      for (float q1 : {-0.6f, 0.1f, 0.7f})
+        for (float q2 : {0.6f, 1.2f, 2.0f}) {
+          const Vec3f q = {q0, q1, q2};
+          const Vec3f f = leg_fk(p.leg[leg], q);
+          const Eigen::Vector3d e = test::paw_fk(p.leg[leg], q);
+          for (int k = 0; k < 3; ++k) EXPECT_NEAR(f[k], e[k], 1e-5) << "leg " << leg;
+        }
+  }
+}
+
+// Measured servo angles with every paw at `paw_m[i]` (body frame).
+std::array<float, kNumJoints> servo_for(const ControllerParams& p, const std::array<Vec3f, kNumLegs>& paw_m) {
+  std::array<float, kNumJoints> joint{};
+  for (int i = 0; i < kNumLegs; ++i) {
+    const LegIkResult ik = leg_ik(p.leg[i], &p.joint_limit[3 * i], paw_m[i]);
+    for (int k = 0; k < 3; ++k) joint[3 * i + k] = ik.joint_rad[k];
+  }
+  return servo_from_joint(joint);
+}
+
+// Paws fixed on the ground while the body moves at (vx, vy) and turns at wz: the paws'
+// body-frame positions over time; the odometry (IMU invalid, no rolling paw, unfiltered)
+// recovers it.
+TEST(VelocityLoop, OdometryRecoversARigidBodyMotionOverFixedPaws) {
+  ControllerParams p = test::model_params();
+  p.velocity.paw_radius_m = 0.0f;
+  p.velocity.odom_filter_tau_s = 0.0f;
+  const float vx = 0.2f, vy = -0.05f, wz = 0.3f;
+  std::array<Vec3f, kNumLegs> ground{};
+  for (int i = 0; i < kNumLegs; ++i) ground[i] = neutral_paw_m(p, i, 0.2f);
+  VelocityState s;
+  velocity_init(s);
+  VelocityInput in;
+  in.contact = {true, true, true, true};
+  in.dt_s = 0.001f;
+  GaitCommand gc;
+  for (int k = 0; k <= 100; ++k) {
+    const float t = 0.001f * static_cast<float>(k);
+    // Body pose in the ground frame: yaw wz t, origin (vx, vy) t (small angles: exact rigid map).
+    const float yaw = wz * t, c = std::cos(yaw), sn = std::sin(yaw);
+    std::array<Vec3f, kNumLegs> paw{};
+    for (int i = 0; i < kNumLegs; ++i) {
+      const float dx = ground[i][0] - vx * t, dy = ground[i][1] - vy * t;
+      paw[i] = {c * dx + sn * dy, -sn * dx + c * dy, ground[i][2]};
+    }
+    in.servo_measured_rad = servo_for(p, paw);
+    in.time_us = static_cast<uint64_t>(k) * 1000u;
+    velocity_step(p, s, in, VelocityCommand{}, gc);
+  }
+  // The body-frame velocity at the end (the ground-frame velocity rotated by -yaw).
+  const float yaw = wz * 0.1f;
+  const float bx = std::cos(yaw) * vx + std::sin(yaw) * vy, by = -std::sin(yaw) * vx + std::cos(yaw) * vy;
+  EXPECT_NEAR(s.odom.yaw_rate_radps, wz, 0.02f);
+  EXPECT_NEAR(s.odom.vx_mps, bx, 0.02f);
+  EXPECT_NEAR(s.odom.vy_mps, by, 0.02f);
+  EXPECT_NEAR(s.odom.yaw_rad, wz * 0.1f, 0.002f) << "integrated without the IMU";
+}
+
+// A loop running on a trot with a fixed measured velocity.
+struct Rig {
+  ControllerParams p = test::model_params();
+  VelocityState s;
+  VelocityInput in;
+  uint64_t t_us = 0;
+  Rig() {
+    velocity_init(s);
+    in.walking = true;
+    in.normal = true;
+    in.gait_type = GaitType::kTrot;
+    in.imu_ok = true;
+    in.dt_s = 0.001f;
+    in.servo_measured_rad = servo_for(p, neutral());
+  }
+  std::array<Vec3f, kNumLegs> neutral() const {
+    std::array<Vec3f, kNumLegs> n{};
+    for (int i = 0; i < kNumLegs; ++i) n[i] = neutral_paw_m(p, i, 0.2f);
+    return n;
+  }
+  // Runs for `steps` with the odometry forced to `meas_vx`; returns the last command.
+  GaitCommand run(int steps, const GaitCommand& stick, float meas_vx) {
+    GaitCommand gc;
+    for (int k = 0; k < steps; ++k) {
+      t_us += 1000;
+      in.time_us = t_us;
+      gc = stick;
+      VelocityCommand ref;
+      ref.vx_mps = stick.step_x_m / 0.4f;
+      velocity_step(p, s, in, ref, gc);
+      s.odom.vx_mps = meas_vx;
+    }
+    return gc;
+  }
+};
+
+TEST(VelocityLoop, TooSlowLengthensTheStrideWithinItsBoundsAndWithoutWindup) {
+  Rig r;
+  GaitCommand stick;
+  stick.step_x_m = 0.1f;  // 0.25 m/s over the trot's 0.4 s stance
+  const GaitCommand first = r.run(10, stick, 0.15f);
+  EXPECT_FLOAT_EQ(first.step_x_m, 0.1f) << "no trim before the gait has settled";
+  const GaitCommand later = r.run(3000, stick, 0.15f);
+  EXPECT_GT(later.step_x_m, 0.11f);
+  const float max_m = (0.25f * (1.0f + r.p.velocity.max_trim_ratio) + r.p.velocity.max_trim_mps) * 0.4f;
+  EXPECT_LE(later.step_x_m, max_m + 1e-5f);
+  // Far too slow for a long time: the stride stays at the reach limit, the integral bounded,
+  // and it comes back as soon as the speed is right.
+  stick.step_x_m = 0.25f;
+  const GaitCommand sat = r.run(20000, stick, 0.0f);
+  EXPECT_FLOAT_EQ(sat.step_x_m, r.p.velocity.max_step_x_m);
+  const GaitCommand back = r.run(1500, stick, 1.2f);
+  EXPECT_LT(back.step_x_m, 0.25f) << "the integral did not wind up while saturated";
+}
+
+TEST(VelocityLoop, TooFastShortensAndZeroCommandStopsCreep) {
+  Rig r;
+  GaitCommand stick;
+  stick.step_x_m = 0.1f;
+  EXPECT_LT(r.run(4000, stick, 0.35f).step_x_m, 0.1f);
+  Rig z;
+  GaitCommand still;
+  const GaitCommand c = z.run(4000, still, 0.02f);  // creeping forward at 2 cm/s
+  EXPECT_LT(c.step_x_m, 0.0f);
+  EXPECT_GE(c.step_x_m, -z.p.velocity.max_trim_mps * 0.4f - 1e-6f);
+}
+
+TEST(VelocityLoop, HoldsTheHeadingWhenNoTurnIsCommanded) {
+  Rig r;
+  r.in.imu_yaw_rad = 0.5f;
+  GaitCommand stick;
+  r.run(10, stick, 0.0f);   // heading 0.5 rad latched
+  r.in.imu_yaw_rad = 0.4f;  // turned right by 0.1 rad: turn left to hold
+  EXPECT_GT(r.run(10, stick, 0.0f).turn_rad, 0.0f);
+  r.in.imu_yaw_rad = 0.6f;
+  EXPECT_LT(r.run(10, stick, 0.0f).turn_rad, 0.0f);
+}
+
+TEST(VelocityLoop, ResetsWhenStoppedOnLinkHoldAndWhenSwitchedOff) {
+  Rig r;
+  GaitCommand stick;
+  stick.step_x_m = 0.1f;
+  r.run(3000, stick, 0.1f);
+  EXPECT_NE(r.s.trim_x_mps, 0.0f);
+  r.in.normal = false;  // link hold
+  const GaitCommand held = r.run(1, stick, 0.1f);
+  EXPECT_EQ(r.s.trim_x_mps, 0.0f);
+  EXPECT_FLOAT_EQ(held.step_x_m, 0.1f);
+  EXPECT_EQ(held.turn_rad, 0.0f);
+  r.in.normal = true;
+  r.in.walking = false;
+  r.run(1, stick, 0.1f);
+  EXPECT_FALSE(r.s.running);
+  Rig off;
+  off.p.velocity.enabled = false;
+  const GaitCommand c = off.run(3000, stick, 0.0f);
+  EXPECT_EQ(c.step_x_m, 0.1f);
+  EXPECT_EQ(c.turn_rad, 0.0f);
+}
+
+}  // namespace
+}  // namespace hyperdog::controller
