@@ -14,6 +14,8 @@ gamepad:
     - {t: 2.0, axis: right_y, ramp_to: 0.4, over: 0.5}
     - {t: 8.5, axis: right_y, ramp_to: 0.0, over: 0.5}
     - {t: 9.5, tap: back}
+controller:
+  params: {velocity.enabled: true}
 expect:
   - no_fall: {}
   - speed_ratio: {min: 0.85, max: 1.2, from_s: 4.5, to_s: 8.5}

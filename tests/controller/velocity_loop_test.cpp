@@ -86,6 +86,7 @@ struct Rig {
   VelocityInput in;
   uint64_t t_us = 0;
   Rig() {
+    p.velocity.enabled = true;
     velocity_init(s);
     in.walking = true;
     in.normal = true;

@@ -84,6 +84,8 @@ const std::map<std::string, std::string> kEveryKey = {
     {"max_servo_current", "{max_A: 2}"},
     {"event", "{event: stopped, within_s: 1.5, after: link_loss}"},
     {"signal", "{signal: link_z_m, link: FR_paw_link, stat: max, min: 0.01, max: 0.1}"},
+    {"speed_ratio", "{min: 0.9, max: 1.1}"},
+    {"heading_drift", "{min_deg: 0, max_deg: 5}"},
 };
 
 std::string error_of(const std::string& list) {
@@ -100,7 +102,7 @@ TEST(ExpectationKinds, TheTableIsTheDocumentedKindsInOrder) {
   for (const ExpectationKind* k : expectation_kinds()) table.emplace_back(k->name);
   for (const auto& [kind, params] : documented_kinds()) readme.push_back(kind);
   EXPECT_EQ(table, readme);
-  EXPECT_EQ(table.size(), 11u);
+  EXPECT_EQ(table.size(), 13u);
   for (const std::string& name : table) EXPECT_EQ(find_expectation_kind(name)->name, name);
   EXPECT_EQ(find_expectation_kind("max_speed"), nullptr);
 }

@@ -84,12 +84,15 @@ TEST(BundledScenarios, WithoutTheBodyLeanTheWalkFails) {
   EXPECT_TRUE(failed(r, "max_stance_slip"));
 }
 
-// The scenario with controller parameters appended as a `controller: params:` section.
-RunResult run_with_params(const std::string& name, const std::string& params) {
+// A `speed_*` scenario (its controller section switches the velocity loop on) with the loop
+// switched off instead, run to the end.
+RunResult run_without_velocity_loop(const std::string& name) {
   const std::string path = std::string(HYPERDOG_SCENARIO_DIR) + "/" + name + ".yaml";
   std::string text = text_of(path);
-  EXPECT_EQ(text.find("\ncontroller:"), std::string::npos) << name << " already has a controller section";
-  text += "\ncontroller:\n  params: {" + params + "}\n";
+  const std::string on = "velocity.enabled: true";
+  const size_t at = text.find(on);
+  EXPECT_NE(at, std::string::npos) << name << " does not switch the velocity loop on";
+  if (at != std::string::npos) text.replace(at, on.size(), "velocity.enabled: false");
   const Scenario s = parse_scenario(text, path);
   RunOptions o;
   o.out_dir = (fs::temp_directory_path() / ("hyperdog_bundled_" + name + "_params")).string();
@@ -97,18 +100,19 @@ RunResult run_with_params(const std::string& name, const std::string& params) {
 }
 
 TEST(BundledScenarios, WithoutTheVelocityLoopSpeedAndHeadingAreLost) {
-  // Full stick, sideways and backward: too slow without the loop; sideways also yaws away.
+  // Full stick, the classic trot, sideways and backward: too slow without the loop; full
+  // stick and sideways also yaw away.
   for (const char* name :
        {"speed_trot_full_stick", "speed_trot_sideways", "speed_trot_backward", "speed_trot_classic"}) {
     SCOPED_TRACE(name);
-    const RunResult r = run_with_params(name, "velocity.enabled: false");
+    const RunResult r = run_without_velocity_loop(name);
     EXPECT_FALSE(r.passed);
     EXPECT_TRUE(failed(r, "speed_ratio"));
+    const std::string n = name;
+    if (n == "speed_trot_full_stick" || n == "speed_trot_sideways") {
+      EXPECT_TRUE(failed(r, "heading_drift"));
+    }
   }
-  const RunResult side = run_with_params("speed_trot_sideways", "velocity.enabled: false");
-  EXPECT_TRUE(failed(side, "heading_drift"));
-  const RunResult full = run_with_params("speed_trot_full_stick", "velocity.enabled: false");
-  EXPECT_TRUE(failed(full, "heading_drift"));
 }
 
 }  // namespace

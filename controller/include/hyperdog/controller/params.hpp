@@ -195,7 +195,7 @@ struct FailsafeParams {
 
 /// Velocity loop constants: leg odometry and the stride / heading trim.
 struct VelocityParams {
-  bool enabled = true;                                 // loop on/off (off: the gait gets the stick's strides)
+  bool enabled = false;                                // loop on/off (off: the gait gets the stick's strides)
   float odom_filter_tau_s = kOdomFilterTau_s;          // odometry low-pass time constant [s]
   float paw_radius_m = kPawRadius_m;                   // the paw rolls on it (model-derived) [m]
   float speed_kp = kSpeedKp;                           // proportional gain [(m/s)/(m/s)]
