@@ -86,5 +86,36 @@ TEST(BundledScenarios, WithoutTheBodyLeanTheWalkFails) {
   EXPECT_TRUE(failed(r, "max_stance_slip"));
 }
 
+// A `speed_*` scenario (its controller section switches the velocity loop on) with the loop
+// switched off instead, run to the end.
+RunResult run_without_velocity_loop(const std::string& name) {
+  const std::string path = std::string(HYPERDOG_SCENARIO_DIR) + "/" + name + ".yaml";
+  std::string text = text_of(path);
+  const std::string on = "velocity.enabled: true";
+  const size_t at = text.find(on);
+  EXPECT_NE(at, std::string::npos) << name << " does not switch the velocity loop on";
+  if (at != std::string::npos) text.replace(at, on.size(), "velocity.enabled: false");
+  const Scenario s = parse_scenario(text, path);
+  RunOptions o;
+  o.out_dir = (fs::temp_directory_path() / ("hyperdog_bundled_" + name + "_params")).string();
+  return run_scenario(s, load_model(s.model_path), o);
+}
+
+TEST(BundledScenarios, WithoutTheVelocityLoopSpeedAndHeadingAreLost) {
+  // Full stick, the classic trot, sideways and backward: too slow without the loop; full
+  // stick and sideways also yaw away.
+  for (const char* name :
+       {"speed_trot_full_stick", "speed_trot_sideways", "speed_trot_backward", "speed_trot_classic"}) {
+    SCOPED_TRACE(name);
+    const RunResult r = run_without_velocity_loop(name);
+    EXPECT_FALSE(r.passed);
+    EXPECT_TRUE(failed(r, "speed_ratio"));
+    const std::string n = name;
+    if (n == "speed_trot_full_stick" || n == "speed_trot_sideways") {
+      EXPECT_TRUE(failed(r, "heading_drift"));
+    }
+  }
+}
+
 }  // namespace
 }  // namespace hyperdog::sim

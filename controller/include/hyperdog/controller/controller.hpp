@@ -14,6 +14,7 @@
 #include "hyperdog/controller/params.hpp"
 #include "hyperdog/controller/servo_map.hpp"
 #include "hyperdog/controller/teleop.hpp"
+#include "hyperdog/controller/velocity_loop.hpp"
 
 namespace hyperdog::controller {
 
@@ -75,6 +76,9 @@ struct ControllerOutput {
   bool imu_plausible = true;  // false: the IMU is not used for levelling or fall detection
   uint8_t imu_faults = 0;     // checks that failed (ImuFaultBits), held until the IMU recovers
   float level_scale = 1.0f;   // fraction of the levelling correction the legs' reach allows
+  // Velocity loop: leg odometry (body frame) and the strides the gait received.
+  float odom_vx_mps = 0, odom_vy_mps = 0, odom_yaw_rate_radps = 0;  // estimate [m/s], [rad/s]
+  float gait_step_x_m = 0, gait_step_y_m = 0, gait_turn_rad = 0;    // trimmed stride command [m], [rad]
 };
 
 /// All mutable state, fixed size (the caller owns the single instance).
@@ -88,6 +92,7 @@ struct ControllerState {
   ContactState contact{};
   AttitudeState attitude{};
   ImuCheckState imu_check{};
+  VelocityState velocity{};
   FailsafeState failsafe = FailsafeState::kNormal;
   bool tilted = false;  // tilt above the fall threshold
   uint64_t tilted_since_us = 0;
