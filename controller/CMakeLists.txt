@@ -20,6 +20,7 @@ add_library(hyperdog_controller STATIC
   src/gait.cpp
   src/ik.cpp
   src/param_table.cpp
+  src/servo_faults.cpp
   src/teleop.cpp)
 target_include_directories(hyperdog_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(hyperdog_controller PUBLIC cxx_std_20)

@@ -121,8 +121,29 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
     message = false;
   }
 
+  // Servo faults: the monitor on the previous command; a fault latches the servo-fault
+  // failsafe until Start is pressed with every faulted channel tracking again.
+  servo_faults_step(p.faults, s.faults, s.last.servos_enabled, s.last.servo_angle_rad, in.sensors.servo_angle_rad,
+                    in.sensors.servo_current_A, t_us, dt_s);
+  if (message) {
+    const bool start = in.gamepad.buttons[kButtonStart] != 0;
+    const bool start_edge = start && !s.fault_start_prev;
+    s.fault_start_prev = start;
+    if (start_edge && servo_faults_any(s.faults) && servo_faults_clear_possible(p.faults, s.faults)) {
+      // Cleared: restart inactive, standing, gait stopped (as after a fall).
+      servo_faults_clear(s.faults);
+      teleop_init(p.teleop, s.teleop);
+      s.teleop.prev_pressed[0] = 1;  // this Start press is used up by the reset
+      gait_init(s.gait);
+      s.gait.last_us = t_us;
+      message = false;
+    }
+  }
+  const bool servo_fault = servo_faults_any(s.faults);
+
   // Teleop: one update per received message.
   if (message) teleop_message(p.teleop, s.teleop, in.gamepad, t_us);
+  if (servo_fault) teleop_force_stop(p.teleop, s.teleop, p.failsafe.link_lost_height_m);
 
   // Link failsafe: hold after link_hold_us, lower and stop after link_lost_us.
   const uint64_t silent_us = t_us - s.last_message_us;
@@ -134,6 +155,7 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   } else {
     s.failsafe = FailsafeState::kNormal;
   }
+  if (servo_fault) s.failsafe = FailsafeState::kServoFault;
   const TeleopCommands& cmd = s.teleop.cmd;
   const bool normal = s.failsafe == FailsafeState::kNormal;
 
@@ -157,7 +179,7 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   BodyPose target{cmd.height_m, cmd.roll_rad, cmd.pitch_rad, cmd.yaw_rad, cmd.slant_x_m, cmd.slant_y_m};
   if (s.failsafe == FailsafeState::kLinkHold) {
     target = s.pose;
-  } else if (s.failsafe == FailsafeState::kLinkLost) {
+  } else if (s.failsafe == FailsafeState::kLinkLost || s.failsafe == FailsafeState::kServoFault) {
     target = BodyPose{cmd.height_m, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
   }
   pose_follow(p.planner, s.pose, target, dt_s);
@@ -191,6 +213,7 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   out.failsafe = s.failsafe;
   out.fall_detected = false;
   out.input_rejected = rejected;
+  for (int c = 0; c < kNumJoints; ++c) out.servo_fault[c] = s.faults.channel[c].kind;
   out.vx_mps = gait.vx_mps;
   out.vy_mps = gait.vy_mps;
   out.yaw_rate_radps = gait.yaw_rate_radps;

@@ -11,6 +11,7 @@
 #include "sim/app/robot_scene.hpp"
 #include "sim/app/terrain_scene.hpp"
 #include "sim/expect/kind.hpp"
+#include "sim/run/protection_events.hpp"
 #include "sim/sensors/imu.hpp"
 
 namespace hyperdog::sim {
@@ -40,6 +41,8 @@ const char* failsafe_name(controller::FailsafeState f) {
       return "link lost";
     case controller::FailsafeState::kFallen:
       return "fallen";
+    case controller::FailsafeState::kServoFault:
+      return "servo fault";
   }
   return "?";
 }
@@ -138,8 +141,15 @@ void RunRecorder::operator()(const ScenarioSim& sim, int64_t steps_done, const E
     h.cmd_vy = o->vy_mps;
     h.cmd_wz = o->yaw_rate_radps;
     h.gait = static_cast<int>(o->gait_type);
-    h.gait_name = o->walking ? gait_name(o->gait_type) : "standing";
+    const bool failsafe = o->failsafe != controller::FailsafeState::kNormal;
+    h.gait_name = o->walking ? gait_name(o->gait_type) : failsafe ? "stopped" : "standing";
     h.failsafe = failsafe_name(o->failsafe);
+    // Each latched servo fault: channel name and kind ("FR_knee dead").
+    static constexpr const char* kJoint[controller::kJointsPerLeg] = {"hip", "upper", "knee"};
+    for (int ch = 0; ch < controller::kNumJoints; ++ch)
+      if (o->servo_fault[ch] != controller::ServoFaultKind::kNone)
+        h.failsafe += std::string(" ") + controller::kLegNames[ch / controller::kJointsPerLeg] + "_" +
+                      kJoint[ch % controller::kJointsPerLeg] + " " + servo_fault_name(o->servo_fault[ch]);
   }
   if (const HyperdogTwin* twin = sim.twin())
     for (int l = 0; l < kNumLegs; ++l) h.contact[l] = twin->readout().contact_force_N[l] > 1.0;

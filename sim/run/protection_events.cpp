@@ -28,6 +28,8 @@ const char* failsafe_kind(FailsafeState s) {
       return "link_lost";
     case FailsafeState::kFallen:
       return "fallen";
+    case FailsafeState::kServoFault:
+      return "servo_fault_failsafe";
   }
   return "failsafe_cleared";
 }
@@ -42,11 +44,27 @@ const char* failsafe_detail(FailsafeState s) {
       return "no gamepad message for longer than the link-lost time: body lowered, teleop inactive";
     case FailsafeState::kFallen:
       return "tilt above the fall threshold for the fall time: outputs frozen, servos off";
+    case FailsafeState::kServoFault:
+      return "a servo fault latched: gait stopped, body lowered level to the link-lost height, pose held";
   }
   return "";
 }
 
 }  // namespace
+
+const char* servo_fault_name(controller::ServoFaultKind k) {
+  switch (k) {
+    case controller::ServoFaultKind::kNone:
+      return "none";
+    case controller::ServoFaultKind::kDead:
+      return "dead";
+    case controller::ServoFaultKind::kStuck:
+      return "stuck";
+    case controller::ServoFaultKind::kWeak:
+      return "weak";
+  }
+  return "none";
+}
 
 std::string ProtectionEvent::message() const {
   const std::string when = at(t_s);
@@ -58,12 +76,18 @@ std::string ProtectionEvent::message() const {
   if (kind == "link_lost") return "controller entered the link-lost failsafe " + when;
   if (kind == "fallen") return "controller detected a fall (servos off) " + when;
   if (kind == "failsafe_cleared") return "controller failsafe cleared " + when;
+  if (kind == "servo_fault")
+    return "controller detected servo " + std::to_string(servo) + " (" + channel + ") " + detail + " " + when;
+  if (kind == "servo_fault_failsafe") return "controller entered the servo-fault failsafe " + when;
   return kind + " " + when + ": " + detail;
 }
 
 ProtectionEvents::ProtectionEvents(const ScenarioSim& sim) {
   if (const ExternalController* ext = sim.external_controller()) last_ = ext->protection();
-  if (const controller::ControllerOutput* o = sim.controller_output()) last_failsafe_ = o->failsafe;
+  if (const controller::ControllerOutput* o = sim.controller_output()) {
+    last_failsafe_ = o->failsafe;
+    last_servo_fault_ = o->servo_fault;
+  }
 }
 
 void ProtectionEvents::add(ProtectionEvent e) {
@@ -101,6 +125,16 @@ void ProtectionEvents::update(const ScenarioSim& sim) {
     last_ = now;
   }
   if (const controller::ControllerOutput* o = sim.controller_output()) {
+    // Servo faults the controller's monitor latched since the last step, in channel order.
+    for (int ch = 0; ch < kNumServos; ++ch) {
+      const controller::ServoFaultKind k = o->servo_fault[ch];
+      if (k != controller::ServoFaultKind::kNone && k != last_servo_fault_[ch]) {
+        ProtectionEvent e{t_s, step, "servo_fault", "servo" + std::to_string(ch), ch, servo_fault_name(k)};
+        if (const HyperdogTwin* twin = sim.twin()) e.channel = sim.model().joints[twin->params().servo_joint[ch]].name;
+        add(std::move(e));
+      }
+      last_servo_fault_[ch] = k;
+    }
     if (o->failsafe != last_failsafe_)
       add({t_s, step, failsafe_kind(o->failsafe), "", -1, failsafe_detail(o->failsafe)});
     last_failsafe_ = o->failsafe;

@@ -5,6 +5,7 @@
 // any controller drive: the controller's failsafe entering link hold, link lost or fallen, and
 // returning to normal.
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -16,15 +17,18 @@ namespace hyperdog::sim {
 
 class ScenarioSim;
 
+/// "dead", "stuck", "weak" ("none" for kNone): a servo fault's name in events and telemetry docs.
+const char* servo_fault_name(controller::ServoFaultKind k);
+
 /// One protection that acted.
 struct ProtectionEvent {
   double t_s = 0.0;     // simulated time of the step it was seen after [s]
   int64_t step = 0;     // that step
-  std::string kind;     // "current_latch", "watchdog_reset", "rejected_command", "link_hold",
-                        // "link_lost", "fallen", "failsafe_cleared"
-  std::string channel;  // current_latch: the servo channel's joint name; else empty
-  int servo = -1;       // current_latch: the servo channel (0..11); else -1
-  std::string detail;   // what the protection did, one line
+  std::string kind;     // "current_latch", "watchdog_reset", "rejected_command", "servo_fault", "link_hold",
+                        // "link_lost", "fallen", "servo_fault_failsafe", "failsafe_cleared"
+  std::string channel;  // current_latch, servo_fault: the servo channel's joint name; else empty
+  int servo = -1;       // current_latch, servo_fault: the servo channel (0..11); else -1
+  std::string detail;   // what the protection did, one line (servo_fault: "dead", "stuck" or "weak")
   /// One line naming who acted, what and when, e.g. "firmware latched FR_lower_joint (servo 2)
   /// over-current at t = 1.230 s".
   std::string message() const;
@@ -52,6 +56,7 @@ class ProtectionEvents {
   size_t dropped_ = 0;
   ProtectionStatus last_{};
   controller::FailsafeState last_failsafe_ = controller::FailsafeState::kNormal;
+  std::array<controller::ServoFaultKind, controller::kNumJoints> last_servo_fault_{};
 };
 
 }  // namespace hyperdog::sim

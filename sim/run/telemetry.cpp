@@ -63,9 +63,11 @@ TelemetryLayout::TelemetryLayout(const ScenarioSim& sim) {
     for (const char* c : {"battery_V", "battery_soc", "battery_current_A", "energy_J"}) columns_.push_back(c);
   }
   if (sim.controller_output())
-    for (const char* c : {"cmd_vx_mps", "cmd_vy_mps", "cmd_wz_radps", "gait", "active", "walking", "failsafe", "fallen",
-                          "swing_FR", "swing_FL", "swing_BR", "swing_BL", "contact_est_FR", "contact_est_FL",
-                          "contact_est_BR", "contact_est_BL", "ik_clamped"})
+    for (const char* c :
+         {"cmd_vx_mps",       "cmd_vy_mps",     "cmd_wz_radps",   "gait",           "active",     "walking",
+          "failsafe",         "fallen",         "swing_FR",       "swing_FL",       "swing_BR",   "swing_BL",
+          "contact_est_FR",   "contact_est_FL", "contact_est_BR", "contact_est_BL", "ik_clamped", "servo_dead_mask",
+          "servo_stuck_mask", "servo_weak_mask"})
       columns_.push_back(c);
   // An external controller's protections (the firmware in the loop): latched channels as a
   // bit mask (bit = servo channel), rejected commands and watchdog expiries so far.
@@ -119,6 +121,14 @@ void TelemetryLayout::write(const ScenarioSim& sim, CsvWriter& csv) const {
     for (bool b : o->in_swing) csv.add(b);
     for (bool b : o->contact) csv.add(b);
     csv.add(std::count(o->ik_clamped.begin(), o->ik_clamped.end(), true));
+    // The servo fault monitor's latched faults: one bit mask per kind, bit = servo channel.
+    for (controller::ServoFaultKind k :
+         {controller::ServoFaultKind::kDead, controller::ServoFaultKind::kStuck, controller::ServoFaultKind::kWeak}) {
+      int mask = 0;
+      for (int ch = 0; ch < controller::kNumJoints; ++ch)
+        if (o->servo_fault[ch] == k) mask |= 1 << ch;
+      csv.add(mask);
+    }
   }
   if (const ExternalController* ext = sim.external_controller()) {
     const ProtectionStatus p = ext->protection();

@@ -30,6 +30,7 @@ std::vector<TunableBytes> tunable_parts(const ControllerParams& p) {
           {&p.planner, sizeof p.planner, "planner"},
           {&p.feedback, sizeof p.feedback, "feedback"},
           {&p.failsafe, sizeof p.failsafe, "failsafe"},
+          {&p.faults, sizeof p.faults, "faults"},
           {&p.servo, sizeof p.servo, "servo"}};
 }
 

@@ -5,6 +5,8 @@
 #include "sim/expect/kinds/event.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <string>
 
 #include "sim/expect/kind.hpp"
 #include "sim/expect/kinds/no_fall.hpp"
@@ -90,12 +92,24 @@ class Monitor final : public ExpectationMonitor {
         return c->walking;
       case ExpectEvent::kNotWalking:
         return !c->walking;
+      case ExpectEvent::kServoFault:
+        return servo_fault(*c);
       case ExpectEvent::kFallen:
         return o.base_contact || o.tilt_deg > kFallTilt_deg;
       case ExpectEvent::kStopped:
         return stopped(o);
       case ExpectEvent::kStanding:
         return stopped(o) && paws_loaded(o) && !o.base_contact && o.tilt_deg < kStandingTilt_deg;
+    }
+    return false;
+  }
+  // A latched servo fault on the wanted channel (any when -1) of the wanted kind (any when kNone).
+  bool servo_fault(const controller::ControllerOutput& c) const {
+    for (int ch = 0; ch < controller::kNumJoints; ++ch) {
+      const controller::ServoFaultKind k = c.servo_fault[ch];
+      if (k == controller::ServoFaultKind::kNone) continue;
+      if ((p_.servo < 0 || p_.servo == ch) && (p_.fault == controller::ServoFaultKind::kNone || p_.fault == k))
+        return true;
     }
     return false;
   }
@@ -178,6 +192,30 @@ std::shared_ptr<const ExpectationParams> parse(KindReader& r) {
   if (event_needs_controller(e->event) && !r.scenario.controller_drive)
     p.fail("event", "event '" + ev +
                         "' reads the controller's state: the scenario needs the controller drive (a gamepad section)");
+  // servo_fault: which servo (a channel 0..11) and which kind (dead, stuck, weak), both optional.
+  if (e->event == ExpectEvent::kServoFault) {
+    if (p.has("servo")) {
+      const double ch = p.required_number("servo");
+      if (!(ch >= 0 && ch < controller::kNumJoints && ch == std::floor(ch)))
+        p.fail("servo",
+               "must be a servo channel 0.." + std::to_string(controller::kNumJoints - 1) + ", got " + num(ch));
+      e->servo = static_cast<int>(ch);
+    }
+    if (p.has("fault")) {
+      const std::string f = p.string("fault");
+      if (f == "dead")
+        e->fault = controller::ServoFaultKind::kDead;
+      else if (f == "stuck")
+        e->fault = controller::ServoFaultKind::kStuck;
+      else if (f == "weak")
+        e->fault = controller::ServoFaultKind::kWeak;
+      else
+        p.fail("fault", "must be dead, stuck or weak, got '" + f + "'");
+    }
+  } else {
+    if (p.has("servo")) p.fail("servo", "only with event servo_fault");
+    if (p.has("fault")) p.fail("fault", "only with event servo_fault");
+  }
   e->within_s = r.required("within_s", "event needs within_s");
   if (!(e->within_s > 0.0)) p.fail("within_s", "must be positive, got " + num(e->within_s));
   read_trigger(r, *e);
@@ -193,7 +231,7 @@ std::unique_ptr<ExpectationMonitor> start(const Expectation& e, const RunSetup& 
   return std::make_unique<Monitor>(e, run);
 }
 
-constexpr const char* kKeys[] = {"event", "within_s", "after"};
+constexpr const char* kKeys[] = {"event", "within_s", "after", "servo", "fault"};
 
 }  // namespace
 

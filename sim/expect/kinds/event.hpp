@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 
+#include "hyperdog/controller/servo_faults.hpp"
 #include "sim/expect/expectation.hpp"
 
 namespace hyperdog::sim {
@@ -17,20 +18,21 @@ enum class ExpectEvent : uint8_t {
   kActive,        // teleop active (Start toggled on)
   kWalking,       // a cyclic gait is running
   kNotWalking,    // no cyclic gait is running
+  kServoFault,    // the controller's servo fault monitor latched a fault (optionally: that servo, that kind)
   kFallen,        // physical fall: the no_fall condition is violated
   kStopped,       // base at rest (speed, yaw rate, no swinging leg), held kStoppedHold_s
   kStanding,      // stopped, upright and every paw on the ground, held kStoppedHold_s
 };
-inline constexpr std::array<const char*, 11> kExpectEventNames = {
-    "failsafe", "link_hold",   "link_lost", "fall_detected", "servos_off", "active",
-    "walking",  "not_walking", "fallen",    "stopped",       "standing"};
+inline constexpr std::array<const char*, 12> kExpectEventNames = {
+    "failsafe", "link_hold",   "link_lost",   "fall_detected", "servos_off", "active",
+    "walking",  "not_walking", "servo_fault", "fallen",        "stopped",    "standing"};
 static_assert(kExpectEventNames.size() == static_cast<size_t>(ExpectEvent::kStanding) + 1);
 inline const char* to_string(ExpectEvent e) {
   return kExpectEventNames[static_cast<size_t>(e)];
 }
 /// Whether an event reads the controller's output (needs the controller drive).
 constexpr bool event_needs_controller(ExpectEvent e) {
-  return e <= ExpectEvent::kNotWalking;
+  return e <= ExpectEvent::kServoFault;
 }
 
 /// `stopped`: horizontal base speed and |yaw rate| below these, no leg in swing, held this long.
@@ -54,6 +56,9 @@ struct EventParams final : ExpectationParams {
   double within_s = 0.0;  // the deadline after the trigger [s]
   ExpectTrigger after = ExpectTrigger::kStart;
   double trigger_s = 0.0;  // resolved trigger time [s]
+  // servo_fault only: the channel (0..11, -1 any) and the kind (kNone: any) it must name.
+  int servo = -1;
+  controller::ServoFaultKind fault = controller::ServoFaultKind::kNone;
 };
 
 }  // namespace hyperdog::sim

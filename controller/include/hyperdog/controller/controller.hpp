@@ -11,17 +11,19 @@
 #include "hyperdog/controller/gait.hpp"
 #include "hyperdog/controller/ik.hpp"
 #include "hyperdog/controller/params.hpp"
+#include "hyperdog/controller/servo_faults.hpp"
 #include "hyperdog/controller/servo_map.hpp"
 #include "hyperdog/controller/teleop.hpp"
 
 namespace hyperdog::controller {
 
-/// Failsafe states (most severe wins).
+/// Failsafe states (most severe wins: fallen, servo fault, link lost, link hold).
 enum class FailsafeState : uint8_t {
   kNormal = 0,
-  kLinkHold = 1,  // no gamepad message for > link_hold_us: gait stops, pose held
-  kLinkLost = 2,  // no gamepad message for > link_lost_us: body lowered, teleop inactive
-  kFallen = 3,    // tilt > fall_tilt_rad for fall_time_us: outputs frozen, servos off
+  kLinkHold = 1,    // no gamepad message for > link_hold_us: gait stops, pose held
+  kLinkLost = 2,    // no gamepad message for > link_lost_us: body lowered, teleop inactive
+  kFallen = 3,      // tilt > fall_tilt_rad for fall_time_us: outputs frozen, servos off
+  kServoFault = 4,  // a servo fault latched: gait stops, body lowered level, pose held
 };
 
 /// IMU reading (body attitude relative to gravity).
@@ -63,7 +65,8 @@ struct ControllerOutput {
   GaitType gait_type = GaitType::kTrot;  // selected gait
   FailsafeState failsafe = FailsafeState::kNormal;
   bool fall_detected = false;
-  bool input_rejected = false;  // a non-finite / backward input was dropped
+  bool input_rejected = false;                           // a non-finite / backward input was dropped
+  std::array<ServoFaultKind, kNumJoints> servo_fault{};  // latched servo fault per channel
   // Commanded body motion.
   float vx_mps = 0, vy_mps = 0, yaw_rate_radps = 0;         // body velocity command
   BodyPose body_pose{};                                     // pose over the paws, incl. levelling
@@ -88,6 +91,9 @@ struct ControllerState {
   bool fallen = false;
   bool fall_start_prev = false;  // Start button at the previous message (fall reset)
   ControllerOutput last{};       // previous output (held when fallen)
+  // Servo fault monitor and its latch.
+  ServoFaultState faults{};
+  bool fault_start_prev = false;  // Start button at the previous message (servo-fault reset)
 };
 
 /// Reset `s` to start-up: inactive, standing at the default height.

@@ -76,6 +76,24 @@ inline constexpr float kFallTilt_rad = 60.0f * kDegToRad;
 inline constexpr uint32_t kFallTime_us = 300000;
 inline constexpr uint32_t kControlPeriod_us = 1000;
 
+// Servo fault monitor (controller/README.md, "Servo fault monitor"). The servo's full-drive
+// current from the RDS5160 rating (models/hyperdog.urdf): stall 7 N·m at 8.4 V, 0.15 s/60 deg.
+inline constexpr uint32_t kFaultWindow_us = 40000;       // command history: PWM frame + servo lag
+inline constexpr uint32_t kFaultFilter_us = 20000;       // speed and current filter time constant
+inline constexpr float kFaultStallCurrent_A = 5.82f;     // full drive at rest (8.4 V / 1.444 ohm)
+inline constexpr float kFaultNoLoadSpeed_radps = 6.98f;  // full drive draws nothing at this speed
+inline constexpr float kFaultDeadCurrentMax_A = 0.05f;   // below the 0.15 A idle: unpowered
+inline constexpr float kFaultDeadErrorMin_rad = 5.0f * kDegToRad;
+inline constexpr uint32_t kFaultDeadTime_us = 100000;
+inline constexpr float kFaultStuckErrorMin_rad = 10.0f * kDegToRad;
+inline constexpr float kFaultStuckSpeedMax_radps = 0.5f;   // toward the command: "not following"
+inline constexpr float kFaultStuckCurrentRatioMin = 0.6f;  // of the full-drive current
+inline constexpr uint32_t kFaultStuckTime_us = 150000;
+inline constexpr float kFaultWeakErrorMin_rad = 6.0f * kDegToRad;  // beyond the 4 deg full-drive error
+inline constexpr float kFaultWeakFullDriveMin_A = 2.0f;            // judged only where full drive draws this
+inline constexpr float kFaultWeakCurrentRatioMax = 0.55f;          // of the full-drive current
+inline constexpr uint32_t kFaultWeakTime_us = 100000;
+
 // ---- Parameter structs ----
 
 /// Geometry of one leg, from the model's joint origins (no defaults: the loader fills it).
@@ -178,6 +196,27 @@ struct FailsafeParams {
   uint32_t fall_time_us = kFallTime_us;
 };
 
+/// Servo fault monitor constants (servo_faults.hpp).
+struct ServoFaultParams {
+  bool enabled = true;                                  // monitor and its failsafe on/off
+  uint32_t window_us = kFaultWindow_us;                 // commands this old still count as tracked [us]
+  uint32_t filter_us = kFaultFilter_us;                 // speed and current filter time constant [us]
+  float stall_current_A = kFaultStallCurrent_A;         // full-drive current at rest [A]
+  float no_load_speed_radps = kFaultNoLoadSpeed_radps;  // full-drive current falls to 0 at this speed [rad/s]
+  float dead_current_max_A = kFaultDeadCurrentMax_A;    // dead: current below this [A] ...
+  float dead_error_min_rad = kFaultDeadErrorMin_rad;    // ... with a tracking error above this [rad]
+  uint32_t dead_time_us = kFaultDeadTime_us;            // ... held this long [us]
+  float stuck_error_min_rad = kFaultStuckErrorMin_rad;  // stuck: error above this [rad] ...
+  float stuck_speed_max_radps =
+      kFaultStuckSpeedMax_radps;  // ... moving toward the command slower than this [rad/s] ...
+  float stuck_current_ratio_min = kFaultStuckCurrentRatioMin;  // ... current at least this x full drive ...
+  uint32_t stuck_time_us = kFaultStuckTime_us;                 // ... held this long [us]
+  float weak_error_min_rad = kFaultWeakErrorMin_rad;           // weak: error above this [rad] ...
+  float weak_full_drive_min_A = kFaultWeakFullDriveMin_A;      // ... where full drive draws at least this [A] ...
+  float weak_current_ratio_max = kFaultWeakCurrentRatioMax;    // ... current below this x full drive ...
+  uint32_t weak_time_us = kFaultWeakTime_us;                   // ... held this long [us]
+};
+
 /// Everything constant. Geometry, limits, neutral points and calibration come from the
 /// model file (a loader fills them); the rest are the named defaults above.
 struct ControllerParams {
@@ -192,6 +231,7 @@ struct ControllerParams {
   PlannerParams planner{};
   FeedbackParams feedback{};
   FailsafeParams failsafe{};
+  ServoFaultParams faults{};
 };
 
 }  // namespace hyperdog::controller
