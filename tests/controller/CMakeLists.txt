@@ -14,7 +14,8 @@ set(controller_tests
   failsafe_test
   alloc_test
   long_run_test
-  param_table_test)
+  param_table_test
+  servo_faults_test)
 # The allocation guard is not built under the sanitizers (tests/common): nor is alloc_test.
 if(NOT TARGET hyperdog_test_alloc)
   list(REMOVE_ITEM controller_tests alloc_test)

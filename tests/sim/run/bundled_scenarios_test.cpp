@@ -84,5 +84,29 @@ TEST(BundledScenarios, WithoutTheBodyLeanTheWalkFails) {
   EXPECT_TRUE(failed(r, "max_stance_slip"));
 }
 
+// The scenario with a controller parameter file appended (`controller: params:` inline).
+RunResult run_with_param(const std::string& name, const std::string& group, const std::string& key,
+                         const std::string& value) {
+  const std::string path = std::string(HYPERDOG_SCENARIO_DIR) + "/" + name + ".yaml";
+  std::string text = text_of(path);
+  EXPECT_EQ(text.find("\ncontroller:"), std::string::npos) << name << " already has a controller section";
+  text += "\ncontroller:\n  params:\n    " + group + ":\n      " + key + ": " + value + "\n";
+  const Scenario s = parse_scenario(text, path);
+  RunOptions o;
+  o.out_dir = (fs::temp_directory_path() / ("hyperdog_bundled_" + name + "_" + group + "_" + key)).string();
+  return run_scenario(s, load_model(s.model_path), o);
+}
+
+TEST(BundledScenarios, WithoutTheServoFaultMonitorTheFaultsGoUnnoticed) {
+  for (const char* name : {"servo_dead_knee_trot", "servo_dead_hip_trot", "servo_stuck_knee_trot",
+                           "servo_weak_knee_trot", "servo_dead_knee_stand"}) {
+    SCOPED_TRACE(name);
+    const RunResult r = run_with_param(name, "faults", "enabled", "false");
+    EXPECT_FALSE(r.passed);
+    EXPECT_TRUE(failed(r, "fault_detected"));
+    EXPECT_TRUE(failed(r, "lowered"));
+  }
+}
+
 }  // namespace
 }  // namespace hyperdog::sim

@@ -78,15 +78,15 @@ inline constexpr uint32_t kControlPeriod_us = 1000;
 
 // Servo fault monitor (controller/README.md, "Servo fault monitor"). The servo's full-drive
 // current from the RDS5160 rating (models/hyperdog.urdf): stall 7 N·m at 8.4 V, 0.15 s/60 deg.
-inline constexpr uint32_t kFaultWindow_us = 40000;       // command history: PWM frame + servo lag
-inline constexpr uint32_t kFaultFilter_us = 20000;       // speed and current filter time constant
-inline constexpr float kFaultStallCurrent_A = 5.82f;     // full drive at rest (8.4 V / 1.444 ohm)
-inline constexpr float kFaultNoLoadSpeed_radps = 6.98f;  // full drive draws nothing at this speed
-inline constexpr float kFaultDeadCurrentMax_A = 0.05f;   // below the 0.15 A idle: unpowered
-inline constexpr float kFaultDeadErrorMin_rad = 5.0f * kDegToRad;
+inline constexpr uint32_t kFaultWindow_us = 40000;                 // command history: PWM frame + servo lag
+inline constexpr uint32_t kFaultFilter_us = 20000;                 // speed and current filter time constant
+inline constexpr float kFaultStallCurrent_A = 5.82f;               // full drive at rest (8.4 V / 1.444 ohm)
+inline constexpr float kFaultNoLoadSpeed_radps = 6.98f;            // full drive draws nothing at this speed
+inline constexpr float kFaultDeadCurrentMax_A = 0.05f;             // below the 0.15 A idle: unpowered
+inline constexpr float kFaultDeadErrorMin_rad = 1.5f * kDegToRad;  // deadband 0.3 + pulse step 0.66 deg, with margin
 inline constexpr uint32_t kFaultDeadTime_us = 100000;
-inline constexpr float kFaultStuckErrorMin_rad = 10.0f * kDegToRad;
-inline constexpr float kFaultStuckSpeedMax_radps = 0.5f;   // toward the command: "not following"
+inline constexpr float kFaultStuckErrorMin_rad = 12.0f * kDegToRad;
+inline constexpr float kFaultStuckSpeedMax_radps = 1.5f;   // toward the command: "not following"
 inline constexpr float kFaultStuckCurrentRatioMin = 0.6f;  // of the full-drive current
 inline constexpr uint32_t kFaultStuckTime_us = 150000;
 inline constexpr float kFaultWeakErrorMin_rad = 6.0f * kDegToRad;  // beyond the 4 deg full-drive error
