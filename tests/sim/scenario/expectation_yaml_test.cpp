@@ -233,7 +233,7 @@ TEST(ExpectationYaml, Events) {
   EXPECT_ERROR("  - event: {event: stopped}\n", "key 'expect[0].event.within_s'", "missing (event needs within_s)");
   EXPECT_ERROR("  - event: {event: stoped, within_s: 1}\n", "exp.yaml:4: key 'expect[0].event.event'",
                "unknown event 'stoped' (known: failsafe, link_hold, link_lost, fall_detected, servos_off, active, "
-               "walking, not_walking, fallen, stopped, standing)");
+               "walking, not_walking, servo_fault, fallen, stopped, standing)");
   EXPECT_ERROR("  - event: {event: stopped, within_s: 0}\n", "key 'expect[0].event.within_s'", "must be positive");
   EXPECT_ERROR("  - event: {event: stopped, within_s: 1, after: later}\n", "key 'expect[0].event.after'",
                "must be start, link_loss, push or a time in s, got 'later'");
@@ -245,9 +245,24 @@ TEST(ExpectationYaml, Events) {
                "'push' needs");
 }
 
+TEST(ExpectationYaml, ServoFaultEventNamesAChannelAndAKind) {
+  EXPECT_EQ(error_of("  - event: {event: servo_fault, servo: 2, fault: dead, within_s: 0.3}\n", kPadHead), "no error");
+  EXPECT_EQ(error_of("  - event: {event: servo_fault, within_s: 0.3}\n", kPadHead), "no error");
+  EXPECT_PAD_ERROR("  - event: {event: servo_fault, servo: 12, within_s: 0.3}\n", "key 'expect[0].event.servo'",
+                   "must be a servo channel 0..11, got 12");
+  EXPECT_PAD_ERROR("  - event: {event: servo_fault, servo: 1.5, within_s: 0.3}\n", "key 'expect[0].event.servo'",
+                   "must be a servo channel 0..11");
+  EXPECT_PAD_ERROR("  - event: {event: servo_fault, fault: broken, within_s: 0.3}\n", "key 'expect[0].event.fault'",
+                   "must be dead, stuck or weak, got 'broken'");
+  EXPECT_ERROR("  - event: {event: stopped, servo: 2, within_s: 0.3}\n", "key 'expect[0].event.servo'",
+               "only with event servo_fault");
+  EXPECT_ERROR("  - event: {event: stopped, fault: dead, within_s: 0.3}\n", "key 'expect[0].event.fault'",
+               "only with event servo_fault");
+}
+
 TEST(ExpectationYaml, ControllerEventsNeedTheControllerDrive) {
-  for (const char* ev :
-       {"failsafe", "link_hold", "link_lost", "fall_detected", "servos_off", "active", "walking", "not_walking"})
+  for (const char* ev : {"failsafe", "link_hold", "link_lost", "fall_detected", "servos_off", "active", "walking",
+                         "not_walking", "servo_fault"})
     EXPECT_ERROR("  - event: {event: " + std::string(ev) + ", within_s: 1}\n",
                  "exp.yaml:4: key 'expect[0].event.event'",
                  "reads the controller's state: the scenario needs the controller drive");

@@ -86,8 +86,8 @@ inline constexpr float kFaultDeadCurrentMax_A = 0.05f;             // below the 
 inline constexpr float kFaultDeadErrorMin_rad = 1.5f * kDegToRad;  // deadband 0.3 + pulse step 0.66 deg, with margin
 inline constexpr uint32_t kFaultDeadTime_us = 100000;
 inline constexpr float kFaultStuckErrorMin_rad = 12.0f * kDegToRad;
-inline constexpr float kFaultStuckSpeedMax_radps = 1.5f;   // toward the command: "not following"
-inline constexpr float kFaultStuckCurrentRatioMin = 0.6f;  // of the full-drive current
+inline constexpr float kFaultStuckMotionMax_rad = 4.0f * kDegToRad;  // a jam rocks ~2.5 deg at touchdowns
+inline constexpr float kFaultStuckCurrentRatioMin = 0.6f;            // of the full-drive current
 inline constexpr uint32_t kFaultStuckTime_us = 150000;
 inline constexpr float kFaultWeakErrorMin_rad = 6.0f * kDegToRad;  // beyond the 4 deg full-drive error
 inline constexpr float kFaultWeakFullDriveMin_A = 2.0f;            // judged only where full drive draws this
@@ -198,17 +198,16 @@ struct FailsafeParams {
 
 /// Servo fault monitor constants (servo_faults.hpp).
 struct ServoFaultParams {
-  bool enabled = true;                                  // monitor and its failsafe on/off
-  uint32_t window_us = kFaultWindow_us;                 // commands this old still count as tracked [us]
-  uint32_t filter_us = kFaultFilter_us;                 // speed and current filter time constant [us]
-  float stall_current_A = kFaultStallCurrent_A;         // full-drive current at rest [A]
-  float no_load_speed_radps = kFaultNoLoadSpeed_radps;  // full-drive current falls to 0 at this speed [rad/s]
-  float dead_current_max_A = kFaultDeadCurrentMax_A;    // dead: current below this [A] ...
-  float dead_error_min_rad = kFaultDeadErrorMin_rad;    // ... with a tracking error above this [rad]
-  uint32_t dead_time_us = kFaultDeadTime_us;            // ... held this long [us]
-  float stuck_error_min_rad = kFaultStuckErrorMin_rad;  // stuck: error above this [rad] ...
-  float stuck_speed_max_radps =
-      kFaultStuckSpeedMax_radps;  // ... moving toward the command slower than this [rad/s] ...
+  bool enabled = true;                                         // monitor and its failsafe on/off
+  uint32_t window_us = kFaultWindow_us;                        // commands this old still count as tracked [us]
+  uint32_t filter_us = kFaultFilter_us;                        // speed and current filter time constant [us]
+  float stall_current_A = kFaultStallCurrent_A;                // full-drive current at rest [A]
+  float no_load_speed_radps = kFaultNoLoadSpeed_radps;         // full-drive current falls to 0 at this speed [rad/s]
+  float dead_current_max_A = kFaultDeadCurrentMax_A;           // dead: current below this [A] ...
+  float dead_error_min_rad = kFaultDeadErrorMin_rad;           // ... with a tracking error above this [rad]
+  uint32_t dead_time_us = kFaultDeadTime_us;                   // ... held this long [us]
+  float stuck_error_min_rad = kFaultStuckErrorMin_rad;         // stuck: error above this [rad] ...
+  float stuck_motion_max_rad = kFaultStuckMotionMax_rad;       // ... the angle within this of its onset value [rad] ...
   float stuck_current_ratio_min = kFaultStuckCurrentRatioMin;  // ... current at least this x full drive ...
   uint32_t stuck_time_us = kFaultStuckTime_us;                 // ... held this long [us]
   float weak_error_min_rad = kFaultWeakErrorMin_rad;           // weak: error above this [rad] ...

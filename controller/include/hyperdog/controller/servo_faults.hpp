@@ -30,7 +30,8 @@ struct ServoChannelMonitor {
   float error_rad = 0;    // tracking error: distance of the measured angle outside the window's commands [rad]
   uint64_t dead_since_us = 0, stuck_since_us = 0, weak_since_us = 0;  // each condition holds since [us]
   bool dead_on = false, stuck_on = false, weak_on = false;            // each condition holds now
-  ServoFaultKind kind = ServoFaultKind::kNone;                        // latched classification
+  float stuck_anchor_rad = 0;                   // measured angle when the stuck condition began [rad]
+  ServoFaultKind kind = ServoFaultKind::kNone;  // latched classification
 };
 
 /// Monitor memory of all channels.
