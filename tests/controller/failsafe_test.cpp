@@ -123,7 +123,11 @@ TEST(Failsafe, FallAfterTiltAboveSixtyDegreesForThreeTenthsOfASecond) {
 }
 
 TEST(Failsafe, NonFiniteInputsRejected) {
-  Driver d;
+  // No servo feedback is simulated (angles and currents read 0): the servo fault monitor,
+  // which would rightly take every servo for dead, is off.
+  ControllerParams p = test::model_params();
+  p.faults.enabled = false;
+  Driver d(p);
   d.echo_sensors = false;
   d.tap(kButtonStart);
   d.run_ms(100);

@@ -93,6 +93,7 @@ TEST(Contact, ReportedByTheStep) {
 void run_on_slope(bool enabled, float* roll_rad, float* pitch_rad) {
   ControllerParams p = test::model_params();
   p.feedback.attitude_enabled = enabled;
+  p.faults.enabled = false;  // no servo feedback simulated: the monitor would see every servo dead
   test::Driver d(p);
   d.echo_sensors = false;
   d.tap(kButtonStart);
