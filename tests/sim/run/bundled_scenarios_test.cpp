@@ -74,7 +74,9 @@ TEST(BundledScenarios, WithoutTheAttitudeFeedbackTheSlopesFail) {
   EXPECT_TRUE(failed(up, "body_kept_level"));
   const RunResult down = run_without("slope_20_down", "attitude_feedback");
   EXPECT_FALSE(down.passed);
-  EXPECT_TRUE(failed(down, "no_fall")) << "without levelling the robot pitches over on the way down";
+  // Without levelling the robot pitches over on the way down: the FR knee stalls under the
+  // load, the servo fault monitor takes it for stuck and the robot sits down short of the bottom.
+  EXPECT_TRUE(failed(down, "reached_the_bottom"));
 }
 
 TEST(BundledScenarios, WithoutTheBodyLeanTheWalkFails) {
