@@ -22,6 +22,7 @@ add_library(hyperdog_controller STATIC
   src/imu_check.cpp
   src/level_reach.cpp
   src/param_table.cpp
+  src/servo_faults.cpp
   src/teleop.cpp
   src/velocity_loop.cpp)
 target_include_directories(hyperdog_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

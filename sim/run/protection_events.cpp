@@ -28,6 +28,8 @@ const char* failsafe_kind(FailsafeState s) {
       return "link_lost";
     case FailsafeState::kFallen:
       return "fallen";
+    case FailsafeState::kServoFault:
+      return "servo_fault_failsafe";
   }
   return "failsafe_cleared";
 }
@@ -42,6 +44,8 @@ const char* failsafe_detail(FailsafeState s) {
       return "no gamepad message for longer than the link-lost time: body lowered, teleop inactive";
     case FailsafeState::kFallen:
       return "tilt above the fall threshold for the fall time: outputs frozen, servos off";
+    case FailsafeState::kServoFault:
+      return "a servo fault latched: gait stopped, body lowered level to the link-lost height, pose held";
   }
   return "";
 }
@@ -64,6 +68,20 @@ std::string imu_fault_detail(uint8_t bits) {
 
 }  // namespace
 
+const char* servo_fault_name(controller::ServoFaultKind k) {
+  switch (k) {
+    case controller::ServoFaultKind::kNone:
+      return "none";
+    case controller::ServoFaultKind::kDead:
+      return "dead";
+    case controller::ServoFaultKind::kStuck:
+      return "stuck";
+    case controller::ServoFaultKind::kWeak:
+      return "weak";
+  }
+  return "none";
+}
+
 std::string ProtectionEvent::message() const {
   const std::string when = at(t_s);
   if (kind == "current_latch") return "firmware cut off " + channel + " (servo " + std::to_string(servo) + ") " + when;
@@ -75,6 +93,9 @@ std::string ProtectionEvent::message() const {
   if (kind == "failsafe_cleared") return "controller failsafe cleared " + when;
   if (kind == "imu_fault") return "controller found its IMU implausible " + when + " (" + detail + ")";
   if (kind == "imu_recovered") return "controller trusts its IMU again " + when;
+  if (kind == "servo_fault")
+    return "controller detected servo " + std::to_string(servo) + " (" + channel + ") " + detail + " " + when;
+  if (kind == "servo_fault_failsafe") return "controller entered the servo-fault failsafe " + when;
   return kind + " " + when + ": " + detail;
 }
 
@@ -83,6 +104,7 @@ ProtectionEvents::ProtectionEvents(const ScenarioSim& sim) {
   if (const controller::ControllerOutput* o = sim.controller_output()) {
     last_failsafe_ = o->failsafe;
     last_imu_plausible_ = o->imu_plausible;
+    last_servo_fault_ = o->servo_fault;
   }
 }
 
@@ -118,6 +140,16 @@ void ProtectionEvents::update(const ScenarioSim& sim) {
     last_ = now;
   }
   if (const controller::ControllerOutput* o = sim.controller_output()) {
+    // Servo faults the controller's monitor latched since the last step, in channel order.
+    for (int ch = 0; ch < kNumServos; ++ch) {
+      const controller::ServoFaultKind k = o->servo_fault[ch];
+      if (k != controller::ServoFaultKind::kNone && k != last_servo_fault_[ch]) {
+        ProtectionEvent e{t_s, step, "servo_fault", "servo" + std::to_string(ch), ch, servo_fault_name(k)};
+        if (const HyperdogTwin* twin = sim.twin()) e.channel = sim.model().joints[twin->params().servo_joint[ch]].name;
+        add(std::move(e));
+      }
+      last_servo_fault_[ch] = k;
+    }
     if (o->failsafe != last_failsafe_)
       add({t_s, step, failsafe_kind(o->failsafe), "", -1, failsafe_detail(o->failsafe)});
     last_failsafe_ = o->failsafe;

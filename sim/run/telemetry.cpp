@@ -64,10 +64,11 @@ TelemetryLayout::TelemetryLayout(const ScenarioSim& sim) {
   }
   if (sim.controller_output())
     for (const char* c :
-         {"cmd_vx_mps",     "cmd_vy_mps",     "cmd_wz_radps",   "gait",           "active",       "walking",
-          "failsafe",       "fallen",         "swing_FR",       "swing_FL",       "swing_BR",     "swing_BL",
-          "contact_est_FR", "contact_est_FL", "contact_est_BR", "contact_est_BL", "ik_clamped",   "odom_vx_mps",
-          "odom_vy_mps",    "odom_wz_radps",  "gait_step_x_m",  "gait_step_y_m",  "gait_turn_rad"})
+         {"cmd_vx_mps",       "cmd_vy_mps",     "cmd_wz_radps",   "gait",           "active",        "walking",
+          "failsafe",         "fallen",         "swing_FR",       "swing_FL",       "swing_BR",      "swing_BL",
+          "contact_est_FR",   "contact_est_FL", "contact_est_BR", "contact_est_BL", "ik_clamped",    "odom_vx_mps",
+          "odom_vy_mps",      "odom_wz_radps",  "gait_step_x_m",  "gait_step_y_m",  "gait_turn_rad", "servo_dead_mask",
+          "servo_stuck_mask", "servo_weak_mask"})
       columns_.push_back(c);
   // The controller's IMU plausibility (fault bits, controller/README.md) and reach limit.
   if (sim.controller_output())
@@ -132,6 +133,14 @@ void TelemetryLayout::write(const ScenarioSim& sim, CsvWriter& csv) const {
     csv.add(o->gait_step_x_m);
     csv.add(o->gait_step_y_m);
     csv.add(o->gait_turn_rad);
+    // The servo fault monitor's latched faults: one bit mask per kind, bit = servo channel.
+    for (controller::ServoFaultKind k :
+         {controller::ServoFaultKind::kDead, controller::ServoFaultKind::kStuck, controller::ServoFaultKind::kWeak}) {
+      int mask = 0;
+      for (int ch = 0; ch < controller::kNumJoints; ++ch)
+        if (o->servo_fault[ch] == k) mask |= 1 << ch;
+      csv.add(mask);
+    }
   }
   if (const controller::ControllerOutput* o = sim.controller_output()) {
     csv.add(static_cast<int>(o->imu_faults));

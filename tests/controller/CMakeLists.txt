@@ -17,6 +17,7 @@ set(controller_tests
   alloc_test
   long_run_test
   param_table_test
+  servo_faults_test
   velocity_loop_test)
 # The allocation guard is not built under the sanitizers (tests/common): nor is alloc_test.
 if(NOT TARGET hyperdog_test_alloc)

@@ -31,6 +31,7 @@ std::vector<TunableBytes> tunable_parts(const ControllerParams& p) {
           {&p.feedback, sizeof p.feedback, "feedback"},
           {&p.failsafe, sizeof p.failsafe, "failsafe"},
           {&p.velocity, sizeof p.velocity, "velocity"},
+          {&p.faults, sizeof p.faults, "faults"},
           {&p.servo, sizeof p.servo, "servo"}};
 }
 

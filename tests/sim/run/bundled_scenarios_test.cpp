@@ -74,9 +74,11 @@ TEST(BundledScenarios, WithoutTheAttitudeFeedbackTheSlopesFail) {
   EXPECT_TRUE(failed(up, "body_kept_level"));
   const RunResult down = run_without("slope_20_down", "attitude_feedback");
   EXPECT_FALSE(down.passed);
-  // Without levelling the robot pitches over on the way down or stalls short of the bottom
-  // (which of the two depends on small differences: the electronics' load on the pack).
-  EXPECT_TRUE(failed(down, "no_fall") || failed(down, "distance")) << "without levelling the descent fails";
+  // Without levelling the descent fails: the robot pitches over, stalls short of the bottom,
+  // or the FR knee stalls under the load, the servo fault monitor takes it for stuck and the
+  // robot sits down short of the bottom (which one depends on small differences).
+  EXPECT_TRUE(failed(down, "no_fall") || failed(down, "distance") || failed(down, "reached_the_bottom"))
+      << "without levelling the descent fails";
 }
 
 TEST(BundledScenarios, WithoutTheBodyLeanTheWalkFails) {
@@ -114,6 +116,30 @@ TEST(BundledScenarios, WithoutTheVelocityLoopSpeedAndHeadingAreLost) {
     if (n == "speed_trot_full_stick" || n == "speed_trot_sideways") {
       EXPECT_TRUE(failed(r, "heading_drift"));
     }
+  }
+}
+
+// The scenario with a controller parameter file appended (`controller: params:` inline).
+RunResult run_with_param(const std::string& name, const std::string& group, const std::string& key,
+                         const std::string& value) {
+  const std::string path = std::string(HYPERDOG_SCENARIO_DIR) + "/" + name + ".yaml";
+  std::string text = text_of(path);
+  EXPECT_EQ(text.find("\ncontroller:"), std::string::npos) << name << " already has a controller section";
+  text += "\ncontroller:\n  params:\n    " + group + ":\n      " + key + ": " + value + "\n";
+  const Scenario s = parse_scenario(text, path);
+  RunOptions o;
+  o.out_dir = (fs::temp_directory_path() / ("hyperdog_bundled_" + name + "_" + group + "_" + key)).string();
+  return run_scenario(s, load_model(s.model_path), o);
+}
+
+TEST(BundledScenarios, WithoutTheServoFaultMonitorTheFaultsGoUnnoticed) {
+  for (const char* name : {"servo_dead_knee_trot", "servo_dead_hip_trot", "servo_stuck_knee_trot",
+                           "servo_weak_knee_trot", "servo_dead_knee_stand"}) {
+    SCOPED_TRACE(name);
+    const RunResult r = run_with_param(name, "faults", "enabled", "false");
+    EXPECT_FALSE(r.passed);
+    EXPECT_TRUE(failed(r, "fault_detected"));
+    EXPECT_TRUE(failed(r, "lowered"));
   }
 }
 
