@@ -91,7 +91,13 @@ void tilt_for(Driver& d, float roll_rad, int ms) {
 }
 
 TEST(Failsafe, FallAfterTiltAboveSixtyDegreesForThreeTenthsOfASecond) {
-  Driver d;
+  // Synthetic inputs: no servo feedback (the servo fault monitor would take every servo for
+  // dead) and a noise-free, constant IMU tilt (the plausibility check would take it for frozen
+  // and keep the fall detector off it; imu_check_test covers that case). Both are off here.
+  ControllerParams p = test::model_params();
+  p.faults.enabled = false;
+  p.imu_check.enabled = false;
+  Driver d(p);
   d.echo_sensors = false;
   d.start_walking(kButtonB);
   tilt_for(d, 65 * kDeg, 300);  // tilted at samples 0..299 ms: 299 ms elapsed

@@ -82,7 +82,7 @@ const std::map<std::string, std::string> kEveryKey = {
     {"max_tracking_error", "{max_deg: 5}"},
     {"max_paw_compression", "{max_m: 0.009}"},
     {"max_servo_current", "{max_A: 2}"},
-    {"event", "{event: stopped, within_s: 1.5, after: link_loss}"},
+    {"event", "{event: servo_fault, servo: 2, fault: dead, within_s: 1.5, after: link_loss}"},
     {"signal", "{signal: link_z_m, link: FR_paw_link, stat: max, min: 0.01, max: 0.1}"},
     {"speed_ratio", "{min: 0.9, max: 1.1}"},
     {"heading_drift", "{min_deg: 0, max_deg: 5}"},
