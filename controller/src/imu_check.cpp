@@ -117,16 +117,36 @@ bool imu_check_step(const ImuCheckParams& p, ImuCheckState& s, const Imu& imu, c
   if (std::fabs(s.gyro_err_roll_rad) > p.gyro_tol_rad || std::fabs(s.gyro_err_pitch_rad) > p.gyro_tol_rad)
     failing |= kImuGyroMismatch;
 
-  // Accelerometer: gravity's direction against the attitude, low-passed over the gait's
-  // accelerations; only readings near 1 g say where gravity is.
+  // Accelerometer: gravity's direction against the attitude. The accelerometer measures specific
+  // force, the body's acceleration on top of gravity; a gait's accelerations and pitching repeat
+  // every cycle, so the vector (not its angle: the mean of ax / az is biased where a stance's
+  // forward push comes with a high |accel|) and the attitude go through the same low-pass of
+  // two stages of half the time each (the same 1 s lag as one stage, half its ripple at
+  // a 0.8 s trot cycle, a quarter at twice that rate). Standing, only readings near 1 g feed it (an impact says little
+  // about gravity); in a gait every reading does (dropping its high-|accel| stance peaks biases it).
   const float ax = imu.accel_mps2[0], ay = imu.accel_mps2[1], az = imu.accel_mps2[2];
   const float norm = std::sqrt(ax * ax + ay * ay + az * az);
   s.accel_norm_mps2 = s.accel_norm_mps2 > 0.0f ? low_pass(s.accel_norm_mps2, norm, dt_s, tau_s) : norm;
-  if (std::fabs(norm - kGravity_mps2) < p.accel_norm_tol * kGravity_mps2) {
-    const float acc_roll = std::atan2(ay, az);
-    const float acc_pitch = std::atan2(-ax, std::sqrt(ay * ay + az * az));
-    s.accel_err_roll_rad = low_pass(s.accel_err_roll_rad, wrap_pi(acc_roll - imu.roll_rad), dt_s, tau_s);
-    s.accel_err_pitch_rad = low_pass(s.accel_err_pitch_rad, acc_pitch - imu.pitch_rad, dt_s, tau_s);
+  if (!legs.standing || std::fabs(norm - kGravity_mps2) < p.accel_norm_tol * kGravity_mps2) {
+    const std::array<float, 5> x = {ax, ay, az, imu.roll_rad, imu.pitch_rad};
+    if (!s.gravity_started) {
+      s.gravity_lp1 = x;
+      s.gravity_lp2 = x;
+      s.gravity_started = true;
+    }
+    const float a = dt_s >= 0.5f * tau_s ? 1.0f : dt_s / (0.5f * tau_s);
+    for (int k = 0; k < 5; ++k) {
+      s.gravity_lp1[k] += a * (k == 3 ? wrap_pi(x[k] - s.gravity_lp1[k]) : x[k] - s.gravity_lp1[k]);
+      s.gravity_lp2[k] +=
+          a * (k == 3 ? wrap_pi(s.gravity_lp1[k] - s.gravity_lp2[k]) : s.gravity_lp1[k] - s.gravity_lp2[k]);
+    }
+    s.gravity_lp1[3] = wrap_pi(s.gravity_lp1[3]);
+    s.gravity_lp2[3] = wrap_pi(s.gravity_lp2[3]);
+    const std::array<float, 5>& f = s.gravity_lp2;
+    const float acc_roll = std::atan2(f[1], f[2]);
+    const float acc_pitch = std::atan2(-f[0], std::sqrt(f[1] * f[1] + f[2] * f[2]));
+    s.accel_err_roll_rad = wrap_pi(acc_roll - f[3]);
+    s.accel_err_pitch_rad = acc_pitch - f[4];
   }
   if (std::fabs(s.accel_err_roll_rad) > p.accel_tol_rad || std::fabs(s.accel_err_pitch_rad) > p.accel_tol_rad)
     failing |= kImuAccelMismatch;

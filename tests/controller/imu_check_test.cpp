@@ -136,6 +136,26 @@ TEST(ImuCheck, DriftingAttitudeDisagreesWithTheAccelerometer) {
   EXPECT_LT(drift, p.accel_tol_rad + 2.5f * kDeg);  // found within the low-pass's lag
 }
 
+TEST(ImuCheck, TrotAccelerationsDoNotTripTheAccelerometer) {
+  const ImuCheckParams p;
+  ImuCheckState s;
+  Noise n;
+  // A level trot on a 0.8 s cycle: each stance's forward push (0.4 g) comes with the body's
+  // lift (|accel| up to 1.27 g, inside the 30 % gate). Averaging the angle -ax / az would
+  // give a 2 deg bias plus a 3 deg ripple; the averaged vector points at gravity.
+  ImuCheckLegs legs = standing_legs();
+  legs.standing = false;  // a gait runs
+  const float w = 2.0f * 3.14159265f / 0.8f;
+  for (int i = 0; i < 10000; ++i) {
+    const float c = std::sin(w * static_cast<float>(i) * 1e-3f);
+    Imu imu = healthy(n);
+    imu.accel_mps2[0] += 0.4f * kGravity_mps2 * c;
+    imu.accel_mps2[2] += 0.2f * kGravity_mps2 * c;
+    imu_check_step(p, s, imu, legs, kDt_us);
+    ASSERT_FALSE(s.faults & kImuAccelMismatch) << i;
+  }
+}
+
 TEST(ImuCheck, AccelerometerMagnitudeWhileStanding) {
   const ImuCheckParams p;
   ImuCheckState s;

@@ -43,9 +43,12 @@ struct ImuCheckState {
   uint32_t saturated_us = 0;    // time an axis has been at full scale [us]
   float gyro_err_roll_rad = 0;  // leaky sum: attitude change minus gyro integral [rad]
   float gyro_err_pitch_rad = 0;
-  float accel_err_roll_rad = 0;  // low-passed accelerometer minus IMU attitude [rad]
+  float accel_err_roll_rad = 0;  // low-passed accelerometer direction minus low-passed attitude [rad]
   float accel_err_pitch_rad = 0;
   float accel_norm_mps2 = 0;                // low-passed |accel| [m/s^2] (0: not started)
+  bool gravity_started = false;             // gravity_lp1/2 hold readings
+  std::array<float, 5> gravity_lp1{};       // accel xyz, roll, pitch: first low-pass stage
+  std::array<float, 5> gravity_lp2{};       // second stage (the compared values)
   uint8_t failing = 0;                      // checks failing at this step (ImuFaultBits)
   uint8_t faults = 0;                       // reported: every check failed since the last recovery
   uint32_t good_us = 0;                     // time every check has passed since a fault [us]
