@@ -121,9 +121,10 @@ bool imu_check_step(const ImuCheckParams& p, ImuCheckState& s, const Imu& imu, c
   // force, the body's acceleration on top of gravity; a gait's accelerations and pitching repeat
   // every cycle, so the vector (not its angle: the mean of ax / az is biased where a stance's
   // forward push comes with a high |accel|) and the attitude go through the same low-pass of
-  // two stages of half the time each (the same 1 s lag as one stage, half its ripple at
-  // a 0.8 s trot cycle, a quarter at twice that rate). Standing, only readings near 1 g feed it (an impact says little
-  // about gravity); in a gait every reading does (dropping its high-|accel| stance peaks biases it).
+  // two stages of half the time each (the same 1 s lag as one stage, half its ripple at a 0.8 s
+  // trot cycle, a quarter at twice that rate). Standing, only readings near 1 g feed it (an
+  // impact says little about gravity); in a gait every reading does (dropping its high-|accel|
+  // stance peaks biases it).
   const float ax = imu.accel_mps2[0], ay = imu.accel_mps2[1], az = imu.accel_mps2[2];
   const float norm = std::sqrt(ax * ax + ay * ay + az * az);
   s.accel_norm_mps2 = s.accel_norm_mps2 > 0.0f ? low_pass(s.accel_norm_mps2, norm, dt_s, tau_s) : norm;
@@ -143,10 +144,13 @@ bool imu_check_step(const ImuCheckParams& p, ImuCheckState& s, const Imu& imu, c
     s.gravity_lp1[3] = wrap_pi(s.gravity_lp1[3]);
     s.gravity_lp2[3] = wrap_pi(s.gravity_lp2[3]);
     const std::array<float, 5>& f = s.gravity_lp2;
-    const float acc_roll = std::atan2(f[1], f[2]);
-    const float acc_pitch = std::atan2(-f[0], std::sqrt(f[1] * f[1] + f[2] * f[2]));
-    s.accel_err_roll_rad = wrap_pi(acc_roll - f[3]);
-    s.accel_err_pitch_rad = acc_pitch - f[4];
+    const float f_norm = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
+    if (f_norm > (1.0f - p.accel_norm_tol) * kGravity_mps2) {  // an average short of g has no direction
+      const float acc_roll = std::atan2(f[1], f[2]);
+      const float acc_pitch = std::atan2(-f[0], std::sqrt(f[1] * f[1] + f[2] * f[2]));
+      s.accel_err_roll_rad = wrap_pi(acc_roll - f[3]);
+      s.accel_err_pitch_rad = acc_pitch - f[4];
+    }
   }
   if (std::fabs(s.accel_err_roll_rad) > p.accel_tol_rad || std::fabs(s.accel_err_pitch_rad) > p.accel_tol_rad)
     failing |= kImuAccelMismatch;
