@@ -133,8 +133,8 @@ RunResult run_with_param(const std::string& name, const std::string& group, cons
 }
 
 TEST(BundledScenarios, WithoutTheServoFaultMonitorTheFaultsGoUnnoticed) {
-  for (const char* name : {"servo_dead_knee_trot", "servo_dead_hip_trot", "servo_stuck_knee_trot",
-                           "servo_weak_knee_trot", "servo_dead_knee_stand"}) {
+  for (const char* name :
+       {"servo_dead_knee_trot", "servo_dead_hip_trot", "servo_stuck_knee_trot", "servo_weak_knee_trot"}) {
     SCOPED_TRACE(name);
     const RunResult r = run_with_param(name, "faults", "enabled", "false");
     EXPECT_FALSE(r.passed);

@@ -2,7 +2,7 @@
 # folds under the load. The monitor finds it and the robot sits down level on three legs.
 name: servo_dead_knee_stand
 description: Stand; the FR knee servo (channel 2) goes dead at 3 s; the monitor reports it within 0.3 s and the robot sits down without falling.
-model: ../models/hyperdog.urdf
+model: ../../models/hyperdog.urdf
 seed: 1
 duration_s: 9.0
 initial:
