@@ -3,7 +3,7 @@ name: push_trotting
 description: Short-swing trot forward, pushed sideways with a 3 N s impulse at 5 s; it keeps trotting.
 model: ../models/hyperdog.urdf
 seed: 15
-duration_s: 10.0
+duration_s: 11
 initial:
   drop_m: 0.002
 gamepad:

@@ -3,7 +3,7 @@ name: speed_trot_backward
 description: Short-swing trot backward at 60 % stick (0.25 m/s commanded) for 6 s; speed and heading held by the velocity loop.
 model: ../models/hyperdog.urdf
 seed: 12
-duration_s: 10.5
+duration_s: 11.5
 initial:
   drop_m: 0.002
 gamepad:

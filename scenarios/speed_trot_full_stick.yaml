@@ -3,7 +3,7 @@ name: speed_trot_full_stick
 description: Trot gait type 1 forward at full stick (0.625 m/s commanded) for 7 s; speed and heading held by the velocity loop.
 model: ../models/hyperdog.urdf
 seed: 11
-duration_s: 11.0
+duration_s: 12
 initial:
   drop_m: 0.002
 gamepad:

@@ -3,7 +3,7 @@ name: trot_classic_forward
 description: Trot gait type 1 (0.8 s cycle, 0.4 s swings) forward at 40 % stick for 6 s, then stop.
 model: ../models/hyperdog.urdf
 seed: 6
-duration_s: 10.0
+duration_s: 11
 initial:
   drop_m: 0.002
 gamepad:

@@ -3,7 +3,7 @@ name: trot_forward
 description: Short-swing trot (0.8 s cycle, 0.2 s swings, four-leg stance between) forward at 40 % stick (100 mm steps) for 6 s, then stop.
 model: ../models/hyperdog.urdf
 seed: 1
-duration_s: 10.0
+duration_s: 11
 initial:
   drop_m: 0.002
 gamepad:

@@ -7,7 +7,7 @@ name: trot_randomized
 description: Short-swing trot forward at 40 % stick for 6 s, then stop, with friction, payload, link masses, servo strength and deadband, sensor noise and start yaw drawn per seed.
 model: ../models/hyperdog.urdf
 seed: 1
-duration_s: 10.0
+duration_s: 11
 initial:
   drop_m: 0.002
 randomize:

@@ -3,7 +3,7 @@ name: trot_sideways
 description: Short-swing trot sideways to the left (side-walk linear mode) at 60 % stick for 5 s, then stop.
 model: ../models/hyperdog.urdf
 seed: 4
-duration_s: 10.0
+duration_s: 10.5
 initial:
   drop_m: 0.002
 gamepad:

@@ -40,7 +40,7 @@ std::string expectations_yaml(const std::string& model_path) {
          "  - max_stance_slip: {max_m: 0.02}\n"
          "  - max_tracking_error: {max_deg: 20}\n"
          "  - max_servo_current: {max_A: 5}\n"
-         "  - event: {event: stopped, within_s: 1.5, after: link_loss}\n"
+         "  - event: {event: stopped, within_s: 1.2, after: link_loss}\n"
          "  - signal: {signal: roll_deg, stat: max, max: 10}\n";
 }
 

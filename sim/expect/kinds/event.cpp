@@ -221,6 +221,19 @@ std::shared_ptr<const ExpectationParams> parse(KindReader& r) {
   e->within_s = r.required("within_s", "event needs within_s");
   if (!(e->within_s > 0.0)) p.fail("within_s", "must be positive, got " + num(e->within_s));
   read_trigger(r, *e);
+  // The run must cover the deadline and, for stopped and standing, a hold begun at it: a
+  // window cut off by the run's end fails a robot that is only a little later than usual.
+  const double hold_s = e->event == ExpectEvent::kStopped || e->event == ExpectEvent::kStanding ? kStoppedHold_s : 0.0;
+  // A window given an end before the run's end ends the deadline there.
+  double deadline_s = e->trigger_s + e->within_s;
+  if (r.to_s < r.scenario.duration_s) deadline_s = std::min(deadline_s, r.to_s);
+  if (deadline_s + hold_s > r.scenario.duration_s + 1e-9)
+    p.fail("within_s", "the deadline (" + num(deadline_s) + " s)" +
+                           (hold_s > 0.0 ? " plus the " + num(hold_s) + " s hold of '" + ev + "' (until " +
+                                               num(deadline_s + hold_s) + " s)"
+                                         : "") +
+                           " runs past the run's end (duration_s " + num(r.scenario.duration_s) +
+                           " s): lengthen the run or shorten within_s");
   return e;
 }
 

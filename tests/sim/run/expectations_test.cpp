@@ -216,7 +216,7 @@ TEST(Expectations, TrotAndLinkLoss) {
                             "  - max_tracking_error: {max_deg: 0.01, name: tracks_exactly}\n"
                             "  - event: {event: walking, within_s: 1, after: 1.5, name: walks}\n"
                             "  - event: {event: walking, within_s: 1, after: 0.2, to_s: 0.6, name: walks_early}\n"
-                            "  - event: {event: stopped, within_s: 1.5, after: link_loss, name: stops}\n"
+                            "  - event: {event: stopped, within_s: 1.2, after: link_loss, name: stops}\n"
                             "  - event: {event: stopped, within_s: 0.01, after: link_loss, name: stops_at_once}\n"
                             "  - event: {event: link_hold, within_s: 0.6, after: link_loss, name: holds}\n"
                             "  - event: {event: failsafe, within_s: 0.01, after: link_loss, name: failsafe_at_once}\n"

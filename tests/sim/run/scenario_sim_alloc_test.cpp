@@ -82,7 +82,7 @@ TEST(ScenarioSimAlloc, RunnerLoopWithSlipAndExpectationsAllocatesNothing) {
                                         "  - max_stance_slip: {max_m: 0.02}\n"
                                         "  - max_tracking_error: {max_deg: 20}\n"
                                         "  - max_servo_current: {max_A: 5}\n"
-                                        "  - event: {event: stopped, within_s: 1.5, after: link_loss}\n"
+                                        "  - event: {event: stopped, within_s: 1.2, after: link_loss}\n"
                                         "  - signal: {signal: roll_deg, stat: max, max: 10}\n",
                                     "loop.yaml");
   const LoadedModel m = load_model(s.model_path);

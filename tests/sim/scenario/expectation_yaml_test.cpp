@@ -246,6 +246,22 @@ TEST(ExpectationYaml, Events) {
                "'push' needs");
 }
 
+// A deadline the run cannot cover would fail a robot that is only a little late: the whole
+// window, and for stopped and standing the hold begun at its deadline, must lie inside the run.
+TEST(ExpectationYaml, EventWindowMustFitInTheRun) {
+  EXPECT_ERROR("  - event: {event: stopped, within_s: 1.5, after: 9}\n", "exp.yaml:4: key 'expect[0].event.within_s'",
+               "the deadline (10.5 s) plus the 0.3 s hold of 'stopped' (until 10.8 s) runs past the run's end "
+               "(duration_s 10 s)");
+  EXPECT_ERROR("  - event: {event: standing, within_s: 0.8, after: 9}\n", "key 'expect[0].event.within_s'",
+               "(until 10.1 s) runs past the run's end");
+  EXPECT_EQ(error_of("  - event: {event: stopped, within_s: 0.7, after: 9}\n"), "no error");
+  EXPECT_EQ(error_of("  - event: {event: fallen, within_s: 1, after: 9}\n"), "no error");
+  EXPECT_ERROR("  - event: {event: fallen, within_s: 1.5, after: 9}\n", "key 'expect[0].event.within_s'",
+               "the deadline (10.5 s) runs past the run's end (duration_s 10 s)");
+  // An explicit window end before the run's end is the deadline: its hold must fit.
+  EXPECT_EQ(error_of("  - event: {event: stopped, within_s: 3, after: 5, to_s: 7}\n"), "no error");
+}
+
 TEST(ExpectationYaml, ServoFaultEventNamesAChannelAndAKind) {
   EXPECT_EQ(error_of("  - event: {event: servo_fault, servo: 2, fault: dead, within_s: 0.3}\n", kPadHead), "no error");
   EXPECT_EQ(error_of("  - event: {event: servo_fault, within_s: 0.3}\n", kPadHead), "no error");

@@ -6,7 +6,7 @@ model:
   file: ../../../models/hyperdog.urdf
   ground_friction: 0.5
 seed: 1
-duration_s: 10.0
+duration_s: 11.0
 initial:
   drop_m: 0.002
 gamepad:
