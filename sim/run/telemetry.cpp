@@ -70,9 +70,10 @@ TelemetryLayout::TelemetryLayout(const ScenarioSim& sim) {
           "odom_vy_mps",      "odom_wz_radps",  "gait_step_x_m",  "gait_step_y_m",  "gait_turn_rad", "servo_dead_mask",
           "servo_stuck_mask", "servo_weak_mask"})
       columns_.push_back(c);
-  // The controller's IMU plausibility (fault bits, controller/README.md) and reach limit.
+  // The controller's IMU plausibility (fault bits, controller/README.md), reach limit and
+  // levelling correction (roll, pitch added to the commanded body attitude).
   if (sim.controller_output())
-    for (const char* c : {"imu_faults", "level_scale"}) columns_.push_back(c);
+    for (const char* c : {"imu_faults", "level_scale", "level_roll_rad", "level_pitch_rad"}) columns_.push_back(c);
   // An external controller's protections (the firmware in the loop): cut-off channels as a
   // bit mask (bit = servo channel), rejected commands and watchdog expiries so far, and the
   // hottest servo's thermal load (1 = its cut-off level).
@@ -145,6 +146,8 @@ void TelemetryLayout::write(const ScenarioSim& sim, CsvWriter& csv) const {
   if (const controller::ControllerOutput* o = sim.controller_output()) {
     csv.add(static_cast<int>(o->imu_faults));
     csv.add(o->level_scale);
+    csv.add(o->roll_correction_rad);
+    csv.add(o->pitch_correction_rad);
   }
   if (const ExternalController* ext = sim.external_controller()) {
     const ProtectionStatus p = ext->protection();
