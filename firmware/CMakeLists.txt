@@ -29,6 +29,7 @@ set(HYPERDOG_FW_FLAGS -fno-exceptions -fno-rtti -fno-threadsafe-statics -Wshadow
 
 # The portable core: drivers over the HAL, frame protocol, servo output stage, main loop.
 add_library(hyperdog_firmware_core STATIC
+  src/angle_sense.cpp
   src/firmware.cpp
   src/imu.cpp
   src/link_protocol.cpp
@@ -39,8 +40,9 @@ target_include_directories(hyperdog_firmware_core PUBLIC ${CMAKE_CURRENT_SOURCE_
 target_link_libraries(hyperdog_firmware_core PUBLIC hyperdog_controller)
 target_compile_options(hyperdog_firmware_core PRIVATE ${HYPERDOG_FW_FLAGS})
 
-# Emulated I2C devices (PCA9685, MPU-9250, AK8963, BMP280): host HAL and the QEMU build.
+# Emulated I2C devices (PCA9685, MPU-9250, AK8963, BMP280, ADS7828): host HAL and the QEMU build.
 add_library(hyperdog_firmware_emulated STATIC
+  hal/emulated/emulated_ads7828.cpp
   hal/emulated/emulated_imu.cpp
   hal/emulated/emulated_pca9685.cpp
   hal/emulated/i2c_device.cpp)

@@ -20,7 +20,7 @@ FirmwareConfig default_firmware_config(const controller::ControllerParams& param
 }
 
 Firmware::Firmware(Hal& hal, const FirmwareConfig& config)
-    : hal_(hal), config_(config), pca_(hal.i2c, config.pwm), imu_(hal.i2c) {}
+    : hal_(hal), config_(config), pca_(hal.i2c, config.pwm), imu_(hal.i2c), angles_(hal.i2c) {}
 
 void Firmware::init() {
   status_ = {};
@@ -33,6 +33,8 @@ void Firmware::init() {
   counts_ = {};
   // IMU board (optional: without it the controller runs without levelling and fall detection).
   if (config_.imu_enabled) status_.imu = imu_.init();
+  // Potentiometer ADCs (optional: without them the last command is the angle feedback).
+  if (config_.angle_sense_enabled) status_.angle_sense = angles_.init();
   // Controller at start-up; the watchdog last, once the slow set-up is done.
   controller::init(config_.controller, state_);
   out_ = state_.last;
@@ -73,9 +75,20 @@ void Firmware::read_sensors(uint64_t now_us) {
   // IMU: accel/gyro into the attitude filter; magnetometer and barometer at the slow rate.
   const uint32_t t = status_.ticks;
   if (status_.imu.mpu && t % config_.imu_period_ticks == 0) {
+    const ImuSample before = imu_sample_;
     if (imu_.read_inertial(imu_sample_)) {
-      const float dt_s = attitude_.initialised ? static_cast<float>(now_us - last_imu_us_) * 1e-6f : 0.0f;
-      attitude_.update(imu_sample_, dt_s);
+      // A sample bit-identical to the previous one carries nothing new (a live MPU-9250's
+      // noise changes its codes every sample): the filter holds, and the controller's
+      // plausibility check sees the unchanged readings (a run of them is a frozen IMU).
+      const bool repeated = attitude_.initialised && imu_sample_.accel_mps2 == before.accel_mps2 &&
+                            imu_sample_.gyro_radps == before.gyro_radps;
+      if (repeated) {
+        ++status_.imu_repeated_samples;
+      } else {
+        const float dt_s = attitude_.initialised ? static_cast<float>(now_us - last_filter_us_) * 1e-6f : 0.0f;
+        attitude_.update(imu_sample_, dt_s);
+        last_filter_us_ = now_us;
+      }
       last_imu_us_ = now_us;
       imu_fresh_ = true;
     } else {
@@ -89,11 +102,21 @@ void Firmware::read_sensors(uint64_t now_us) {
     if (status_.imu.baro && !imu_.read_baro(imu_sample_)) ++status_.i2c_errors;
   }
   if (imu_fresh_ && now_us - last_imu_us_ > kImuStale_us) imu_fresh_ = false;
-  // Controller sensors: currents, IMU, and the last command as the angle feedback (the RC
-  // servos' potentiometers are not wired to the MCU).
+  // Servo angles: one leg per tick in the slots the PWM refresh leaves free (its bus time and
+  // the IMU burst's stay inside the tick), so each channel every pwm_refresh_ticks / 4 ticks.
+  const uint32_t slot = t % config_.pwm_refresh_ticks;
+  if (status_.angle_sense && slot >= static_cast<uint32_t>(kLegs))
+    status_.i2c_errors += static_cast<uint32_t>(angles_.read_leg(static_cast<int>(slot % kLegs)));
+  // Controller sensors: currents, IMU, and the angles the potentiometers give (the last
+  // command without their ADCs).
   controller::Sensors& s = in_.sensors;
   s.servo_current_A = current_A_;
-  s.servo_angle_rad = out_.servo_angle_rad;
+  if (status_.angle_sense) {
+    for (int ch = 0; ch < kNumServos; ++ch)
+      s.servo_angle_rad[ch] = angle_from_code(config_.pot_sense, config_.calibration[ch], angles_.code(ch));
+  } else {
+    s.servo_angle_rad = out_.servo_angle_rad;
+  }
   s.imu.valid = imu_fresh_;
   s.imu.roll_rad = attitude_.roll_rad;
   s.imu.pitch_rad = attitude_.pitch_rad;

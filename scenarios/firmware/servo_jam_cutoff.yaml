@@ -1,6 +1,9 @@
 # A knee servo jams while the robot stands, then the body is raised: the jammed servo's motor
 # stalls at its stall current until the firmware's thermal protection cuts the channel off.
 # Firmware in the loop only (scenarios/README.md, "Firmware in the loop (firmware/)").
+# The controller's servo fault monitor is off: the jam is one the controller does not catch,
+# so the firmware's protection is the last line (with the monitor on it finds the stuck knee
+# at 3.4 s and lowers the body; the stalled motor is cut off all the same).
 name: servo_jam_cutoff
 description: Stand, the front-right knee servo jams at 2 s, the d-pad raises the body at 2.5 s; the stalled servo is cut off by the firmware's thermal model within its stall time and draws nothing after.
 model: ../../models/hyperdog.urdf
@@ -13,6 +16,8 @@ gamepad:
     - {t: 0.5, tap: start}
     - {t: 2.5, axis: dpad_y, value: 1}      # +5 mm per message
     - {t: 2.8, axis: dpad_y, value: 0}
+controller:
+  params: {faults.enabled: false}
 disturbances:
   - servo_fault: {t: 2.0, servo: FR_lower_joint, mode: stuck}
 expect:

@@ -11,8 +11,10 @@ namespace {
 
 // The firmware's configuration: the controller's parameters, and the device constants the
 // twin's model file gives (PCA9685 oscillator, current-sensor scale), so both sides agree.
-firmware::FirmwareConfig make_config(const controller::ControllerParams& params, const TwinParams& twin) {
+firmware::FirmwareConfig make_config(const controller::ControllerParams& params, const TwinParams& twin,
+                                     const FirmwareLoopOptions& options) {
   firmware::FirmwareConfig c = firmware::default_firmware_config(params);
+  c.angle_sense_enabled = options.angle_feedback;
   c.pwm.oscillator_Hz = static_cast<float>(twin.servo[0].pwm.oscillator_Hz);
   c.current_sense.range_A = static_cast<float>(twin.current_sensor.range_A);
   c.current_sense.adc_bits = twin.current_sensor.adc_bits;
@@ -53,12 +55,18 @@ double pressure_at_Pa(double z_m) {
 
 }  // namespace
 
-FirmwareInLoop::FirmwareInLoop(const controller::ControllerParams& params, const TwinParams& twin)
-    : config_(make_config(params, twin)),
-      board_(true, config_.pwm.oscillator_Hz),
+FirmwareInLoop::FirmwareInLoop(const controller::ControllerParams& params, const TwinParams& twin,
+                               const FirmwareLoopOptions& options)
+    : config_(make_config(params, twin, options)),
+      board_(true, config_.pwm.oscillator_Hz, options.angle_feedback),
       fw_(board_.hal, config_),
       cutoff_rule_(describe(config_.protection)) {
-  // Boot before t = 0: the robot at rest, level (the emulated chips' power-on values).
+  // Boot before t = 0: the robot at rest, level (the emulated chips' power-on values), the
+  // potentiometers at the controller's start-up pose.
+  controller::ControllerState start{};
+  controller::init(params, start);
+  for (int ch = 0; ch < kNumServos; ++ch)
+    board_.set_servo_angle(config_.pot_sense, config_.calibration[ch], ch, start.last.servo_angle_rad[ch]);
   board_.clock.set_us(0);
   fw_.init();
 }
@@ -81,25 +89,20 @@ void FirmwareInLoop::tick(uint64_t time_us, bool gamepad_message, const controll
   }
 
   // Current sensors: the servos' true supply currents through the sensor's transfer function.
+  // Potentiometers: the twin's readings (its pot model: resolution, noise) on the ADCs.
   const TwinReadout& r = twin.readout();
-  for (int ch = 0; ch < kNumServos; ++ch)
+  for (int ch = 0; ch < kNumServos; ++ch) {
     board_.adc.set_current(config_.current_sense, ch, static_cast<float>(r.current_A[ch]));
+    board_.set_servo_angle(config_.pot_sense, config_.calibration[ch], ch, twin.sensors().servo_angle_rad[ch]);
+  }
 
-  // IMU physics from the true base motion (as HyperdogTwin::update_sensors builds ImuTruth):
-  // specific force R^T (a - g) and body rates; acceleration from the velocity change since
-  // the previous tick.
+  // MPU-9250: the twin's IMU model's accelerometer and gyro readings (specific force
+  // R^T (a - g) and body rates of the base, its noise, sample rate and injected faults:
+  // stuck, noisy, saturated), encoded into the chip's registers at its configured ranges.
   const Eigen::Isometry3d pose = robot.base_pose();
   const Eigen::Matrix3d world_from_body = pose.linear();
-  const Eigen::Vector3d v = robot.base_linear_velocity();
-  Eigen::Vector3d a_world = Eigen::Vector3d::Zero();
-  if (have_velocity_ && time_us > last_time_us_)
-    a_world = (v - last_velocity_) / (static_cast<double>(time_us - last_time_us_) * 1e-6);
-  last_velocity_ = v;
-  last_time_us_ = time_us;
-  have_velocity_ = true;
-  const Eigen::Vector3d accel_body = world_from_body.transpose() * (a_world - twin.params().imu.gravity_world_mps2);
-  const Eigen::Vector3d gyro_body = world_from_body.transpose() * robot.base_angular_velocity();
-  board_.mpu.set_motion(to_float3(accel_body), to_float3(gyro_body));
+  const controller::Imu& imu = twin.sensors().imu;
+  board_.mpu.set_motion(imu.accel_mps2, imu.gyro_radps);
   board_.mag.set_field(to_float3(world_from_body.transpose() * kEarthField_world_uT));
   board_.baro.set_physical(static_cast<float>(kAirTemperature_C),
                            static_cast<float>(pressure_at_Pa(pose.translation().z())));
@@ -130,9 +133,10 @@ void FirmwareInLoop::set_protection(const firmware::ServoProtectionParams& p) {
   cutoff_rule_ = describe(p);
 }
 
-ExternalControllerFactory firmware_in_loop() {
-  return [](const controller::ControllerParams& params, const TwinParams& twin) -> std::unique_ptr<ExternalController> {
-    return std::make_unique<FirmwareInLoop>(params, twin);
+ExternalControllerFactory firmware_in_loop(const FirmwareLoopOptions& options) {
+  return [options](const controller::ControllerParams& params,
+                   const TwinParams& twin) -> std::unique_ptr<ExternalController> {
+    return std::make_unique<FirmwareInLoop>(params, twin, options);
   };
 }
 

@@ -5,7 +5,8 @@
 //
 // Per controller tick (tick()):
 //   clock <- t + boot lead; gamepad frame (link protocol) -> link UART when a message is due;
-//   true servo currents -> ADC codes; true base motion -> MPU-9250 / AK8963 / BMP280 registers;
+//   true servo currents -> ADC codes; the twin's potentiometer readings -> ADS7828 codes; the
+//   twin's IMU readings -> MPU-9250 registers; true base pose -> AK8963 / BMP280 registers;
 //   Firmware::tick(); the servos' pulses are decoded from the PCA9685 registers (pulses()).
 
 #include <Eigen/Geometry>
@@ -32,12 +33,18 @@ inline const Eigen::Vector3d kEarthField_world_uT{20.0, 0.0, -44.0};
 inline constexpr double kSeaLevelPressure_Pa = 101325.0;
 inline constexpr double kAirTemperature_C = 20.0;
 
+/// What the emulated board carries (tests and studies switch parts off).
+struct FirmwareLoopOptions {
+  bool angle_feedback = true;  // potentiometer ADCs on the board (false: the last command is the feedback)
+};
+
 class FirmwareInLoop final : public ExternalController {
  public:
   /// `params`: the controller parameters the in-process controller would use (model file +
   /// scenario); PWM oscillator and current-sensor scale come from the twin's parameters.
   /// Boots the firmware (Firmware::init at -kFirmwareBootLead_us relative to t = 0).
-  FirmwareInLoop(const controller::ControllerParams& params, const TwinParams& twin);
+  FirmwareInLoop(const controller::ControllerParams& params, const TwinParams& twin,
+                 const FirmwareLoopOptions& options = {});
   FirmwareInLoop(const FirmwareInLoop&) = delete;
   FirmwareInLoop& operator=(const FirmwareInLoop&) = delete;
 
@@ -76,13 +83,10 @@ class FirmwareInLoop final : public ExternalController {
   uint16_t sequence_ = 0;         // next link frame's number
   uint32_t watchdog_resets_ = 0;  // ticks that found the watchdog expired
   std::string cutoff_rule_;       // the protection's rule, for its events
-  bool have_velocity_ = false;
-  uint64_t last_time_us_ = 0;                                // previous tick [us]
-  Eigen::Vector3d last_velocity_ = Eigen::Vector3d::Zero();  // base, world, previous tick [m/s]
 };
 
 /// The factory ScenarioSim and RunOptions take to run the firmware in the loop.
-ExternalControllerFactory firmware_in_loop();
+ExternalControllerFactory firmware_in_loop(const FirmwareLoopOptions& options = {});
 
 /// The firmware in the loop of a simulation; null when it runs without one.
 FirmwareInLoop* firmware_of(ScenarioSim& sim);

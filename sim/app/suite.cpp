@@ -49,7 +49,7 @@ struct Item {
   std::optional<uint64_t> seed;  // the scenario's own `seed`; none if it does not parse
   std::string drive;             // "controller", "servo hold", "PD hold"; empty if it does not parse
   double steps = 0.0;            // physics steps of one run (duration / timestep); 0 if it does not parse
-  bool imu_faults = false;       // injects IMU faults (the twin's IMU model: not with the firmware)
+  bool imu_drift = false;        // a drifting IMU: the twin's board estimate drifts (not with the firmware)
 };
 
 // "K/N" with 1 <= K <= N.
@@ -103,7 +103,8 @@ std::vector<Item> collect(const std::vector<std::string>& inputs) {
       it.name = s.name;
       it.seed = s.seed;
       it.steps = s.duration_s / s.timestep_s;
-      it.imu_faults = !s.disturbances.imu_faults.empty();
+      for (const ImuFault& f : s.disturbances.imu_faults)
+        it.imu_drift = it.imu_drift || f.kind == ImuFault::Kind::kDrift;
       // A hold is the servo models' with a <twin> element and actuator models, else a PD.
       it.drive = s.drive == Drive::kController                        ? "controller"
                  : s.actuator_models && load_model(s.model_path).twin ? "servo hold"
@@ -512,13 +513,14 @@ int suite_command(const SuiteArgs& args) {
           print_progress(++done, report.rows.size(), name_width, report, row);
           continue;
         }
-        // IMU faults act on the twin's IMU model; the firmware reads its emulated MPU-9250.
-        if (args.firmware && item.imu_faults) {
+        // A drifting IMU drifts the twin's board attitude estimate, its gyro and accelerometer
+        // stay true; the firmware runs its own filter on the emulated MPU-9250's readings.
+        if (args.firmware && item.imu_drift) {
           row.outcome = Outcome::kSkipped;
           row.drive = item.drive;
           row.error =
-              "skipped: IMU faults act on the twin's IMU model; the firmware in the loop reads its emulated "
-              "MPU-9250";
+              "skipped: an IMU drift fault drifts the twin's board attitude estimate (gyro and accelerometer stay "
+              "true); the firmware in the loop runs its own attitude filter on the emulated MPU-9250";
           remove_stale_outputs(run_dir(row));
           print_progress(++done, report.rows.size(), name_width, report, row);
           continue;

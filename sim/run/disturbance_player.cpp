@@ -131,16 +131,19 @@ DisturbancePlayer::DisturbancePlayer(const Scenario& s, World& world, Robot& rob
     events_.push_back({step_of(f.t_s), EventType::kServoFault, static_cast<int>(i)});
   }
 
-  // IMU faults: the twin's IMU (the firmware in the loop reads its own emulated MPU-9250).
+  // IMU faults: the twin's IMU (with the firmware in the loop its readings feed the emulated
+  // MPU-9250; a drift acts only on the board's attitude estimate, which the firmware does not
+  // read).
   for (size_t i = 0; i < d_.imu_faults.size(); ++i) {
     const ImuFault& f = d_.imu_faults[i];
     if (!twin)
       fail(s.path, f.source, "",
            "IMU faults need the sensor models of a <twin> element (model " + s.model_path +
                (s.actuator_models ? " has none)" : ": model.actuator_models is false)"));
-    if (firmware_in_loop)
+    if (firmware_in_loop && f.kind == ImuFault::Kind::kDrift)
       fail(s.path, f.source, "",
-           "IMU faults act on the twin's IMU model; the firmware in the loop reads its emulated MPU-9250");
+           "an IMU drift fault drifts the twin's board attitude estimate (gyro and accelerometer stay true); the "
+           "firmware in the loop runs its own attitude filter on the emulated MPU-9250");
     events_.push_back({step_of(f.t_s), EventType::kImuFault, static_cast<int>(i)});
   }
 

@@ -7,6 +7,8 @@ set(firmware_tests
   servo_output_test
   imu_test
   firmware_test
+  angle_sense_test
+  repeated_imu_test
   stm32_drivers_test)
 foreach(name ${firmware_tests})
   add_executable(firmware_${name} ${name}.cpp)

@@ -102,10 +102,11 @@ TEST(AttitudeFilter, ConvergesToAStaticTiltAndIntegratesYaw) {
   f.update(s, 0.0f);
   EXPECT_NEAR(f.roll_rad, roll, 1e-5f);
   EXPECT_NEAR(f.pitch_rad, pitch, 1e-5f);
-  // Start away from it: converges with tau = 0.5 s.
+  // Start away from it: converges with its time constant (10 tau: within e^-10).
   f.roll_rad = 0.0f;
   f.pitch_rad = 0.0f;
-  for (int k = 0; k < 2500; ++k) f.update(s, 0.002f);  // 5 s = 10 tau
+  const int samples = static_cast<int>(10.0f * f.tau_s / 0.002f);
+  for (int k = 0; k < samples; ++k) f.update(s, 0.002f);
   EXPECT_NEAR(f.roll_rad, roll, 1e-3f);
   EXPECT_NEAR(f.pitch_rad, pitch, 1e-3f);
   // Level, turning at 0.5 rad/s for 2 s.

@@ -45,6 +45,9 @@ target_include_directories(generated_params_test PRIVATE ${tuned_dir})
 target_compile_definitions(generated_params_test PRIVATE HYPERDOG_TUNED_PARAMS="${tuned_params}")
 hyperdog_sim_test(firmware_loop_test app/firmware_loop_test.cpp)
 target_link_libraries(firmware_loop_test PRIVATE hyperdog_app)
+# The servo fault scenarios with the firmware in the loop, its potentiometer ADCs on and off.
+hyperdog_sim_test(firmware_angle_feedback_test app/firmware_angle_feedback_test.cpp)
+target_link_libraries(firmware_angle_feedback_test PRIVATE hyperdog_app)
 hyperdog_sim_test(trot_test run/trot_test.cpp)
 hyperdog_sim_test(stance_slip_test run/stance_slip_test.cpp)
 hyperdog_sim_test(external_controller_test run/external_controller_test.cpp)
@@ -54,6 +57,17 @@ hyperdog_sim_test(level_scenarios_test run/level_scenarios_test.cpp)
 add_test(NAME sim.BundledSuite COMMAND hyperdog suite ${HYPERDOG_SCENARIO_DIR} --jobs 2 --force
          --junit ${CMAKE_CURRENT_BINARY_DIR}/bundled_suite/report.xml --out ${CMAKE_CURRENT_BINARY_DIR}/bundled_suite)
 set_tests_properties(sim.BundledSuite PROPERTIES LABELS "sim;suite" PROCESSORS 2)
+# Bundled scenarios with the firmware in the loop and its thermal servo protection on, through
+# the CLI: those that need the servos' measured angles (servo fault monitor, leg odometry of
+# the velocity loop) and the IMU faults the emulated MPU-9250 carries (stuck, saturated).
+set(firmware_angle_scenarios servo_dead_hip_trot servo_dead_knee_trot servo_stuck_knee_trot speed_trot_backward
+    speed_trot_sideways speed_trot_classic imu_stuck_stand_30s imu_saturated_stand)
+list(TRANSFORM firmware_angle_scenarios PREPEND ${HYPERDOG_SCENARIO_DIR}/)
+list(TRANSFORM firmware_angle_scenarios APPEND .yaml)
+add_test(NAME sim.FirmwareInLoopScenarios COMMAND hyperdog suite ${firmware_angle_scenarios} --firmware --jobs 2
+         --force --junit ${CMAKE_CURRENT_BINARY_DIR}/firmware_scenarios_suite/report.xml
+         --out ${CMAKE_CURRENT_BINARY_DIR}/firmware_scenarios_suite)
+set_tests_properties(sim.FirmwareInLoopScenarios PROPERTIES LABELS "sim;suite;firmware" PROCESSORS 2)
 hyperdog_sim_test(disturbance_yaml_test scenario/disturbance_yaml_test.cpp)
 hyperdog_sim_test(disturbance_test run/disturbance_test.cpp)
 target_link_libraries(disturbance_test PRIVATE hyperdog_app)

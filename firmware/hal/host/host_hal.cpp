@@ -48,12 +48,16 @@ void HostWatchdog::refresh() {
   last_refresh_us_ = clock_.now_us();
 }
 
-HostBoard::HostBoard(bool with_imu, float pca_oscillator_Hz) : pca(pca_oscillator_Hz) {
+HostBoard::HostBoard(bool with_imu, float pca_oscillator_Hz, bool with_angle_adcs) : pca(pca_oscillator_Hz) {
   i2c.attach(kPca9685DefaultAddr, pca);
   if (with_imu) {
     i2c.attach(kMpuAddr, mpu);
     i2c.attach(kAkAddr, mag);
     i2c.attach(kBmpAddr, baro);
+  }
+  if (with_angle_adcs) {
+    i2c.attach(kAngleAdcAddr0, angle_adc[0]);
+    i2c.attach(kAngleAdcAddr1, angle_adc[1]);
   }
 }
 

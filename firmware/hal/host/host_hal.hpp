@@ -7,8 +7,10 @@
 #include <array>
 #include <cstdint>
 
+#include "../emulated/emulated_ads7828.hpp"
 #include "../emulated/emulated_imu.hpp"
 #include "../emulated/emulated_pca9685.hpp"
+#include "hyperdog/firmware/angle_sense.hpp"
 #include "hyperdog/firmware/hal.hpp"
 #include "hyperdog/firmware/servo_output.hpp"
 
@@ -94,12 +96,13 @@ class HostWatchdog final : public Watchdog {
   uint64_t last_refresh_us_ = 0;
 };
 
-/// The whole host board: an I2C bus carrying a PCA9685 at 0x40 and (optionally) the GY-91's
-/// MPU-9250 at 0x68, AK8963 at 0x0C, BMP280 at 0x76; ADC, link UART, watchdog, clock.
+/// The whole host board: an I2C bus carrying a PCA9685 at 0x40, (optionally) the GY-91's
+/// MPU-9250 at 0x68, AK8963 at 0x0C, BMP280 at 0x76 and (optionally) the two potentiometer
+/// ADCs (ADS7828) at 0x48 and 0x49; current ADC, link UART, watchdog, clock.
 class HostBoard {
  public:
-  /// `with_imu`: attach the IMU board's three chips.
-  explicit HostBoard(bool with_imu = true, float pca_oscillator_Hz = 25.0e6f);
+  /// `with_imu`: attach the IMU board's three chips; `with_angle_adcs`: the potentiometer ADCs.
+  explicit HostBoard(bool with_imu = true, float pca_oscillator_Hz = 25.0e6f, bool with_angle_adcs = false);
   HostBoard(const HostBoard&) = delete;
   HostBoard& operator=(const HostBoard&) = delete;
 
@@ -109,10 +112,17 @@ class HostBoard {
   emulated::EmulatedMpu9250 mpu;
   emulated::EmulatedAk8963 mag;
   emulated::EmulatedBmp280 baro;
+  std::array<emulated::EmulatedAds7828, 2> angle_adc;  // servo channels 0..7 at 0x48, 8..11 at 0x49
   HostAdc adc;
   HostSerial link;
   HostWatchdog watchdog{clock};
   Hal hal{i2c, adc, link, watchdog, clock};
+
+  /// Sets servo channel `ch`'s potentiometer to servo-space angle `servo_rad` (through the
+  /// wiper's transfer function and the channel's calibration).
+  void set_servo_angle(const PotSenseParams& p, const controller::ServoCalibration& cal, int ch, float servo_rad) {
+    angle_adc[ch / kAngleAdcInputs].set_code(ch % kAngleAdcInputs, code_from_angle(p, cal, servo_rad));
+  }
 };
 
 }  // namespace hyperdog::firmware::host

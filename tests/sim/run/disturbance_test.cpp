@@ -480,7 +480,7 @@ TEST(ImuFaultRun, NoisyHasTheRequestedSpreadAndIsReproducible) {
   EXPECT_NEAR(std::sqrt(roll_sq / n), 3 * kDeg, 0.1 * 3 * kDeg);
 }
 
-TEST(ImuFaultRun, NeedsATwinAndNoFirmwareInTheLoop) {
+TEST(ImuFaultRun, NeedsATwinAndNoDriftWithTheFirmwareInTheLoop) {
   Scenario s = standing(1.0, "disturbances:\n  - imu_fault: {t: 0.5, mode: stuck}\n");
   s.actuator_models = false;
   EXPECT_EQ(construction_error(s).rfind(std::string(kPath) + ":8: key 'disturbances[0].imu_fault': IMU faults need", 0),
@@ -488,11 +488,17 @@ TEST(ImuFaultRun, NeedsATwinAndNoFirmwareInTheLoop) {
       << construction_error(s);
   Scenario with_pad =
       standing(1.0, "gamepad: {events: [{t: 0.1, tap: start}]}\ndisturbances:\n  - imu_fault: {t: 0.5, mode: stuck}\n");
-  const std::string msg = construction_error(with_pad, /*firmware_in_loop=*/true);
-  EXPECT_EQ(msg.rfind(std::string(kPath) + ":9: key 'disturbances[0].imu_fault': IMU faults act on the twin's IMU", 0),
-            0u)
-      << msg;
+  // Stuck, noisy, saturated: the twin's readings feed the firmware's emulated MPU-9250.
+  EXPECT_EQ(construction_error(with_pad, /*firmware_in_loop=*/true), "");
   EXPECT_EQ(construction_error(with_pad), "");
+  // A drift drifts only the twin's board estimate, which the firmware does not read.
+  Scenario drift = standing(1.0,
+                            "gamepad: {events: [{t: 0.1, tap: start}]}\ndisturbances:\n  - imu_fault: {t: 0.5, mode: "
+                            "drift, roll_rate_dps: 1}\n");
+  const std::string msg = construction_error(drift, /*firmware_in_loop=*/true);
+  EXPECT_EQ(msg.rfind(std::string(kPath) + ":9: key 'disturbances[0].imu_fault': an IMU drift fault drifts", 0), 0u)
+      << msg;
+  EXPECT_EQ(construction_error(drift), "");
 }
 
 }  // namespace

@@ -4,7 +4,9 @@
 //
 // One tick (every control_period_us, 1 ms):
 //   1. drain the link UART into the frame decoder (corrupt, truncated, replayed frames: silence)
-//   2. read the 12 servo currents (ADC); IMU every imu_period_ticks (attitude filter)
+//   2. read the 12 servo currents (ADC); IMU every imu_period_ticks (attitude filter); the
+//      servo angles (potentiometer ADCs), one leg per tick in the slots the PWM refresh leaves
+//      free (angle feedback; the last command when the ADCs are absent)
 //   3. controller::step (timed with Clock::cycles)
 //   4. servo protection (thermal model): a channel that trips is written full-off at once
 //   5. PWM: outputs stay full-off until the first accepted frame after boot; then every
@@ -16,6 +18,7 @@
 #include <cstdint>
 
 #include "hyperdog/controller/controller.hpp"
+#include "hyperdog/firmware/angle_sense.hpp"
 #include "hyperdog/firmware/hal.hpp"
 #include "hyperdog/firmware/imu.hpp"
 #include "hyperdog/firmware/link_protocol.hpp"
@@ -30,6 +33,7 @@ struct FirmwareConfig {
   CalibrationTable calibration{};             // per-channel table; default = controller.servo
   Pca9685Config pwm{};
   CurrentSenseParams current_sense{};
+  PotSenseParams pot_sense{};
   ServoProtectionParams protection{};
   uint32_t watchdog_timeout_ms = 50;       // independent watchdog
   uint32_t pwm_refresh_ticks = 20;         // full PWM refresh every 20 ms (the 50 Hz servo frame)
@@ -37,6 +41,7 @@ struct FirmwareConfig {
   uint32_t slow_sensor_period_ticks = 50;  // magnetometer, barometer at 20 Hz
   uint32_t pca_retry_ticks = 100;          // re-initialise a failed PCA9685 this often
   bool imu_enabled = true;
+  bool angle_sense_enabled = true;  // read the potentiometer ADCs (false: the last command is the feedback)
 };
 
 /// The configuration for a given set of controller parameters (model file -> generated header).
@@ -47,13 +52,15 @@ struct FirmwareStatus {
   uint32_t ticks = 0;
   bool pca_ok = false;  // PCA9685 initialised
   ImuPresence imu{};
+  bool angle_sense = false;                       // the potentiometer ADCs answered at init: measured angle feedback
   bool armed = false;                             // an accepted frame has arrived since boot
   bool outputs_on = false;                        // pulses are being written this tick
   uint16_t current_faults = 0;                    // channels the servo protection has cut off (bit = channel)
   std::array<float, kNumServos> servo_heat_A2{};  // each channel's thermal-model heat state [A^2]
   uint32_t i2c_errors = 0;
   uint32_t adc_errors = 0;
-  uint32_t link_rx_errors = 0;  // UART-level losses
+  uint32_t imu_repeated_samples = 0;  // inertial samples bit-identical to the previous (filter held)
+  uint32_t link_rx_errors = 0;        // UART-level losses
   LinkStats link{};
   uint32_t rejected_commands = 0;  // non-finite servo angles held at the previous pulse
   uint32_t pwm_writes = 0;         // PCA9685 LEDn bursts written
@@ -78,6 +85,7 @@ class Firmware {
   /// Counts last sent to each channel (0 = full-off).
   const std::array<uint16_t, kNumServos>& pwm_counts() const { return counts_; }
   const Pca9685& pca() const { return pca_; }
+  const AngleSense& angle_sense() const { return angles_; }
   const ServoOutput& servo_output() const { return servo_out_; }
   const FirmwareConfig& config() const { return config_; }
 
@@ -93,12 +101,14 @@ class Firmware {
   const FirmwareConfig& config_;
   Pca9685 pca_;
   Imu imu_;
+  AngleSense angles_;
   ServoOutput servo_out_;
   ServoProtection protection_;
   FrameDecoder decoder_;
   AttitudeFilter attitude_;
   ImuSample imu_sample_{};
-  uint64_t last_imu_us_ = 0;
+  uint64_t last_imu_us_ = 0;     // last inertial reading [us]
+  uint64_t last_filter_us_ = 0;  // last sample the attitude filter took [us]
   bool imu_fresh_ = false;
   controller::ControllerState state_{};
   controller::ControllerInput in_{};

@@ -105,8 +105,10 @@ class Imu {
 
 /// Complementary attitude filter: roll/pitch from the gyro, pulled toward the accelerometer's
 /// gravity direction with time constant tau_s; yaw integrates the gyro (no magnetic heading).
+/// tau_s spans more than two trot cycles, so the body's own accelerations (1-2 m/s^2 at the
+/// stride rate) average out of the gravity direction (firmware/README.md, "Devices").
 struct AttitudeFilter {
-  float tau_s = 0.5f;
+  float tau_s = 2.0f;
   float roll_rad = 0, pitch_rad = 0, yaw_rad = 0;
   bool initialised = false;
 
