@@ -82,10 +82,20 @@ bool servo_faults_step(const ServoFaultParams& p, ServoFaultState& s, bool drive
     // The three conditions, each held for its time.
     const bool dead = current < p.dead_current_max_A && m.error_rad > p.dead_error_min_rad;
     // Stuck: the angle stays within a band around where it was when the condition began (a
-    // jam rocks within its compliance; a leg blocked by the ground keeps closing in).
+    // jam rocks within its compliance; a leg blocked by the ground keeps closing in), and the
+    // current stays flat: beyond the full-drive error the drive is saturated, so a jammed
+    // motor (no back-EMF) draws supply / winding resistance, while a loaded healthy servo
+    // turns with its load and its current swings with its speed.
     bool stuck = m.error_rad > p.stuck_error_min_rad && current >= p.stuck_current_ratio_min * full_drive_A;
-    if (stuck && !m.stuck_on) m.stuck_anchor_rad = q;
+    if (stuck && !m.stuck_on) {
+      m.stuck_anchor_rad = q;
+      m.stuck_current_lo_A = m.stuck_current_hi_A = current;
+    }
+    m.stuck_current_lo_A = std::min(m.stuck_current_lo_A, current);
+    m.stuck_current_hi_A = std::max(m.stuck_current_hi_A, current);
     stuck = stuck && std::abs(q - m.stuck_anchor_rad) <= p.stuck_motion_max_rad;
+    if (p.stuck_flat_current)
+      stuck = stuck && m.stuck_current_hi_A - m.stuck_current_lo_A <= p.stuck_current_spread_max_A;
     const bool weak = m.error_rad > p.weak_error_min_rad && full_drive_A >= p.weak_full_drive_min_A &&
                       current >= p.dead_current_max_A && current < p.weak_current_ratio_max * full_drive_A;
     const bool dead_held = held(dead, m.dead_on, m.dead_since_us, t_us, p.dead_time_us);

@@ -218,5 +218,92 @@ TEST(ServoFaults, ControllerWithTheMonitorOffKeepsWalking) {
   EXPECT_TRUE(d.out.walking);
 }
 
+// ---- The stuck rule: a jam against a loaded or blocked healthy servo ----
+// With the error beyond the full-drive error the drive is saturated, so a jammed motor (no
+// back-EMF) draws supply voltage / winding resistance: its filtered current moves only with
+// the battery. A healthy servo under a varying load turns a little, and its current swings
+// with its speed.
+
+// One synthetic stuck episode: from `onset_us` the command runs 20 deg ahead at 1 rad/s; the
+// angle and current come from `angle_deg(t_s)` (offset from the start) and `current(t_s)`.
+template <typename Angle, typename Current>
+Bench run_stuck_episode(ServoFaultParams p, Angle angle_deg, Current current, int steps = 600) {
+  Bench b;
+  b.p = p;
+  for (int k = 0; k < 100; ++k) b.step();
+  const float start = b.q[kCh];
+  for (int k = 0; k < steps; ++k) {
+    const float t_s = 0.001f * static_cast<float>(k);
+    b.cmd[kCh] = start - 20.0f * kDeg - std::min(1.0f * t_s, 0.2f);
+    b.q[kCh] = start + angle_deg(t_s) * kDeg;
+    b.i[kCh] = current(t_s);
+    b.step();
+  }
+  return b;
+}
+
+TEST(ServoFaultsStuck, JamRockingInItsComplianceWithAFlatCurrentIsFound) {
+  // Rocking by +-2 deg at touchdowns (8 Hz), the current 5.5 A with a 0.1 A battery ripple.
+  const Bench b = run_stuck_episode(
+      ServoFaultParams{}, [](float t) { return 2.0f * std::sin(50.0f * t); },
+      [](float t) { return 5.5f + 0.05f * std::sin(20.0f * t); });
+  EXPECT_EQ(b.kind(), ServoFaultKind::kStuck);
+  EXPECT_GE(b.found_us, 100000u + b.p.stuck_time_us);
+  EXPECT_LT(b.found_us, 100000u + 300000u);
+}
+
+TEST(ServoFaultsStuck, LoadedKneeWithASwingingCurrentIsNotStuck) {
+  // A healthy knee near stall under a 2 kg load: the error stays above 12 deg, the angle
+  // within 3 deg, the current swings between 3.6 and 6.5 A as the load moves (2.5 Hz).
+  auto angle = [](float t) { return 1.5f * std::sin(15.7f * t); };
+  auto current = [](float t) { return 5.05f + 1.45f * std::sin(15.7f * t + 1.0f); };
+  const Bench on = run_stuck_episode(ServoFaultParams{}, angle, current, 2000);
+  EXPECT_EQ(on.found_us, 0u);
+  EXPECT_FALSE(servo_faults_any(on.s));
+  // The angle band alone takes it for jammed.
+  ServoFaultParams band_only{};
+  band_only.stuck_flat_current = false;
+  const Bench off = run_stuck_episode(band_only, angle, current, 2000);
+  EXPECT_EQ(off.kind(), ServoFaultKind::kStuck);
+}
+
+TEST(ServoFaultsStuck, LoadedKneeClosingOnTheCommandIsNotStuck) {
+  // The knee closes on the command by 3.5 deg (inside the band) while its current falls
+  // from 6.2 to 4.4 A as the load shifts.
+  auto angle = [](float t) { return -3.5f * std::min(t / 0.35f, 1.0f); };
+  auto current = [](float t) { return 6.2f - 1.8f * std::min(t / 0.35f, 1.0f); };
+  const Bench b = run_stuck_episode(ServoFaultParams{}, angle, current, 350);
+  EXPECT_EQ(b.found_us, 0u);
+  ServoFaultParams band_only{};
+  band_only.stuck_flat_current = false;
+  EXPECT_EQ(run_stuck_episode(band_only, angle, current, 350).kind(), ServoFaultKind::kStuck);
+}
+
+TEST(ServoFaultsStuck, PawPushedAgainstARiserForASwingIsNotStuck) {
+  // An upper leg whose paw meets a step riser mid-swing: stalled 20 deg short while the body
+  // moves on; the load rises and falls (4.9 -> 5.5 -> 4.3 A over 200 ms) and the leg gives
+  // by 1 deg, then the paw rides up and the leg tracks again.
+  auto angle = [](float t) { return t < 0.1f ? 10.0f * t : 1.0f; };
+  auto current = [](float t) { return t < 0.1f ? 4.9f + 6.0f * t : 5.5f - 12.0f * std::min(t - 0.1f, 0.1f); };
+  for (bool flat_current : {true, false}) {
+    ServoFaultParams p{};
+    p.stuck_flat_current = flat_current;
+    Bench b = run_stuck_episode(p, angle, current, 200);
+    b.q[kCh] = b.cmd[kCh];
+    b.i[kCh] = 0.3f;
+    for (int k = 0; k < 200; ++k) b.step();
+    // The angle band alone takes the pushing leg for jammed.
+    EXPECT_EQ(b.kind(), flat_current ? ServoFaultKind::kNone : ServoFaultKind::kStuck) << flat_current;
+  }
+}
+
+TEST(ServoFaultsStuck, KnownLimitABlockThatHoldsStillAtStallIsTakenForAJam) {
+  // A block that holds a healthy servo motionless at a flat stall current for longer than
+  // the hold shows the jam's signature exactly: angle and current cannot tell them apart.
+  const Bench b = run_stuck_episode(
+      ServoFaultParams{}, [](float) { return 0.0f; }, [](float) { return 5.4f; });
+  EXPECT_EQ(b.kind(), ServoFaultKind::kStuck);
+}
+
 }  // namespace
 }  // namespace hyperdog::controller

@@ -143,5 +143,16 @@ TEST(BundledScenarios, WithoutTheServoFaultMonitorTheFaultsGoUnnoticed) {
   }
 }
 
+TEST(BundledScenarios, WithTheStuckRulesAngleBandAloneTheLoadedDescentsSitDown) {
+  // Without the flat-current test the healthy front knee, loaded near stall on the levelled
+  // 2 kg descents, is taken for jammed: the robot sits down short of the commanded speed.
+  for (const char* name : {"slope_level_10_down_2kg", "slope_level_15_down_2kg"}) {
+    SCOPED_TRACE(name);
+    const RunResult r = run_with_param(name, "faults", "stuck_flat_current", "false");
+    EXPECT_FALSE(r.passed);
+    EXPECT_TRUE(failed(r, "speed"));
+  }
+}
+
 }  // namespace
 }  // namespace hyperdog::sim

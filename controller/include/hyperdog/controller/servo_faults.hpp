@@ -14,7 +14,7 @@ namespace hyperdog::controller {
 enum class ServoFaultKind : uint8_t {
   kNone = 0,
   kDead = 1,   // no current while the angle is far from the command: no drive at all
-  kStuck = 2,  // the angle does not move while the current is near stall: jammed
+  kStuck = 2,  // the angle does not move while a flat current is near stall: jammed
   kWeak = 3,   // full drive, a persistent error, but the current well below what full drive draws
 };
 
@@ -30,8 +30,9 @@ struct ServoChannelMonitor {
   float error_rad = 0;    // tracking error: distance of the measured angle outside the window's commands [rad]
   uint64_t dead_since_us = 0, stuck_since_us = 0, weak_since_us = 0;  // each condition holds since [us]
   bool dead_on = false, stuck_on = false, weak_on = false;            // each condition holds now
-  float stuck_anchor_rad = 0;                   // measured angle when the stuck condition began [rad]
-  ServoFaultKind kind = ServoFaultKind::kNone;  // latched classification
+  float stuck_anchor_rad = 0;                            // measured angle when the stuck condition began [rad]
+  float stuck_current_lo_A = 0, stuck_current_hi_A = 0;  // filtered current's extremes since then [A]
+  ServoFaultKind kind = ServoFaultKind::kNone;           // latched classification
 };
 
 /// Monitor memory of all channels.

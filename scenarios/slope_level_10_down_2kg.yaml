@@ -1,16 +1,16 @@
-# Short-swing trot down a 15 deg ramp with the IMU levelling on, a 2 kg payload on the body. The reach-aware levelling keeps
+# Short-swing trot down a 10 deg ramp with the IMU levelling on, a 2 kg payload on the body. The reach-aware levelling keeps
 # the legs' stride within reach; the speed bound is a fraction of the commanded 0.167 m/s
 # (stick 0.4: 0.1 m stride over the 0.6 s stance) over [4, 11] s on the ramp.
-name: slope_level_15_down_2kg
-description: Short-swing trot down a 15 deg ramp with the IMU levelling on, a 2 kg payload on the body; at least 80 % of the commanded speed on the ramp.
-model: ../../models/hyperdog.urdf
+name: slope_level_10_down_2kg
+description: Short-swing trot down a 10 deg ramp with the IMU levelling on, a 2 kg payload on the body; at least 80 % of the commanded speed on the ramp.
+model: ../models/hyperdog.urdf
 seed: 11
 duration_s: 12.0
 initial:
   drop_m: 0.002
 terrain:
   pieces:
-    - slope: {angle_deg: 15, start_x_m: 0.3, length_m: 2.0, width_m: 1.5, plateau_m: 1.0, down: true, name: ramp}
+    - slope: {angle_deg: 10, start_x_m: 0.3, length_m: 2.0, width_m: 1.5, plateau_m: 1.0, down: true, name: ramp}
 gamepad:
   events:
     - {t: 0.5, tap: start}
@@ -23,6 +23,6 @@ disturbances:
 expect:
   - no_fall: {}
   - distance: {min_m: 0.933, direction_deg: 0, from_s: 4.0, to_s: 11.0, name: speed}  # 0.8 x 0.1667 m/s x 7 s
-  - signal: {signal: pitch_deg, stat: max, max: 13, from_s: 4.0, to_s: 11.0, name: levelled_max}
-  - signal: {signal: pitch_deg, stat: min, min: -13, from_s: 4.0, to_s: 11.0, name: levelled_min}
+  - signal: {signal: pitch_deg, stat: max, max: 7, from_s: 4.0, to_s: 11.0, name: levelled_max}
+  - signal: {signal: pitch_deg, stat: min, min: -7, from_s: 4.0, to_s: 11.0, name: levelled_min}
   - heading_change: {min_deg: -15, max_deg: 15}
