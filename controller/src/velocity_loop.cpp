@@ -210,8 +210,14 @@ void velocity_step(const ControllerParams& p, VelocityState& s, const VelocityIn
     e_rad = std::copysign(v.max_heading_error_rad, e_rad);
     s.heading_ref_rad = wrap_pi(s.odom.yaw_rad + e_rad);
   }
-  s.turn_i_radps = clampf(s.turn_i_radps + v.heading_ki_per_s2 * e_rad * dt_s, -v.max_turn_radps, v.max_turn_radps);
-  const float turn_radps = clampf(v.heading_kp_per_s * e_rad + s.turn_i_radps, -v.max_turn_radps, v.max_turn_radps);
+  // The gains are per stride: the gait takes a turn at each segment start and a stance pair
+  // turns the body by it over its stance, so the part of the error corrected per stride is
+  // the same for every gait's timing (a rate gain corrects 50 % more per stride at 0.6 s of
+  // stance than at 0.4 s and overshoots the short trot while under-correcting the classic one).
+  const float kp_per_s = v.heading_kp_per_stride / t_s;
+  const float ki_per_s2 = v.heading_ki_per_stride2 / (t_s * t_s);
+  s.turn_i_radps = clampf(s.turn_i_radps + ki_per_s2 * e_rad * dt_s, -v.max_turn_radps, v.max_turn_radps);
+  const float turn_radps = clampf(kp_per_s * e_rad + s.turn_i_radps, -v.max_turn_radps, v.max_turn_radps);
   gc.turn_rad = turn_radps * t_s;
 }
 

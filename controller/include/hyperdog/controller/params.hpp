@@ -108,8 +108,8 @@ inline constexpr float kMaxTrimRatio = 0.6f;            // trim at most this par
 inline constexpr float kMaxTrim_mps = 0.03f;            // ... plus this much
 inline constexpr float kVelocityMaxStepX_m = 0.32f;     // trimmed fore-aft stride limit (leg reach)
 inline constexpr float kVelocityMaxStepY_m = 0.20f;     // trimmed sideways stride limit (leg reach)
-inline constexpr float kHeadingKp_per_s = 2.0f;         // turn rate per heading error
-inline constexpr float kHeadingKi_per_s2 = 1.0f;        // integral gain on the heading error
+inline constexpr float kHeadingKp_per_stride = 1.2f;    // turn per stride per heading error [rad/rad]
+inline constexpr float kHeadingKi_per_stride2 = 0.40f;  // integral gain, per stride of walking [rad/rad]
 inline constexpr float kMaxTurn_radps = 0.8f;           // largest heading correction rate
 inline constexpr float kMaxHeadingError_rad = 0.35f;    // heading error bound (turn reference follows)
 inline constexpr uint32_t kVelocitySettle_us = 800000;  // walking this long before the integrals run
@@ -259,20 +259,20 @@ struct FailsafeParams {
 
 /// Velocity loop constants: leg odometry and the stride / heading trim.
 struct VelocityParams {
-  bool enabled = false;                                // loop on/off (off: the gait gets the stick's strides)
-  float odom_filter_tau_s = kOdomFilterTau_s;          // odometry low-pass time constant [s]
-  float paw_radius_m = kPawRadius_m;                   // the paw rolls on it (model-derived) [m]
-  float speed_kp = kSpeedKp;                           // proportional gain [(m/s)/(m/s)]
-  float speed_ki_per_s = kSpeedKi_per_s;               // integral gain [1/s]
-  float max_trim_ratio = kMaxTrimRatio;                // |trim| <= ratio x |command| + max_trim_mps
-  float max_trim_mps = kMaxTrim_mps;                   // [m/s]
-  float max_step_x_m = kVelocityMaxStepX_m;            // trimmed stride limits (trot gaits) [m]
-  float max_step_y_m = kVelocityMaxStepY_m;            // [m]
-  float heading_kp_per_s = kHeadingKp_per_s;           // turn rate per heading error [1/s]
-  float heading_ki_per_s2 = kHeadingKi_per_s2;         // [1/s^2]
-  float max_turn_radps = kMaxTurn_radps;               // largest heading correction [rad/s]
-  float max_heading_error_rad = kMaxHeadingError_rad;  // [rad]
-  uint32_t settle_us = kVelocitySettle_us;             // integrals start this long after the gait [us]
+  bool enabled = false;                                   // loop on/off (off: the gait gets the stick's strides)
+  float odom_filter_tau_s = kOdomFilterTau_s;             // odometry low-pass time constant [s]
+  float paw_radius_m = kPawRadius_m;                      // the paw rolls on it (model-derived) [m]
+  float speed_kp = kSpeedKp;                              // proportional gain [(m/s)/(m/s)]
+  float speed_ki_per_s = kSpeedKi_per_s;                  // integral gain [1/s]
+  float max_trim_ratio = kMaxTrimRatio;                   // |trim| <= ratio x |command| + max_trim_mps
+  float max_trim_mps = kMaxTrim_mps;                      // [m/s]
+  float max_step_x_m = kVelocityMaxStepX_m;               // trimmed stride limits (trot gaits) [m]
+  float max_step_y_m = kVelocityMaxStepY_m;               // [m]
+  float heading_kp_per_stride = kHeadingKp_per_stride;    // turn per stride per heading error [rad/rad]
+  float heading_ki_per_stride2 = kHeadingKi_per_stride2;  // integral gain per stride of walking [rad/rad]
+  float max_turn_radps = kMaxTurn_radps;                  // largest heading correction [rad/s]
+  float max_heading_error_rad = kMaxHeadingError_rad;     // [rad]
+  uint32_t settle_us = kVelocitySettle_us;                // integrals start this long after the gait [us]
 };
 
 /// Servo fault monitor constants (servo_faults.hpp).

@@ -1,0 +1,25 @@
+# Short-swing trot sideways to the left at 60 % stick on friction 0.5: speed within 10 % of the command, heading held.
+name: speed_trot_sideways_mu05
+description: Short-swing trot sideways to the left (side-walk linear mode) at 60 % stick (0.15 m/s commanded) on friction 0.5 for 6 s; speed and heading held by the velocity loop.
+model:
+  file: ../../models/hyperdog.urdf
+  ground_friction: 0.5
+seed: 21
+duration_s: 10.5
+initial:
+  drop_m: 0.002
+gamepad:
+  events:
+    - {t: 0.5, tap: start}
+    - {t: 1.0, tap: y}
+    - {t: 1.5, tap: back}
+    - {t: 2.0, axis: right_x, ramp_to: -0.6, over: 0.5}
+    - {t: 8.5, axis: right_x, ramp_to: 0.0, over: 0.5}
+    - {t: 9.5, tap: back}
+controller:
+  params: {velocity.enabled: true}
+expect:
+  - no_fall: {}
+  - speed_ratio: {min: 0.9, max: 1.1, from_s: 4.5, to_s: 8.5}
+  - heading_drift: {max_deg: 15, from_s: 2.0, to_s: 9.0}
+  - max_tilt: {max_deg: 12}
