@@ -1,6 +1,6 @@
-// The bundled speed scenarios on friction 0.5 (scenarios/speed_trot_*_mu05.yaml): with the
-// velocity loop switched off (`velocity.enabled: false`) the speed is not held, and with the
-// heading loop's gains at zero the classic trot's heading is not held.
+// The bundled speed scenarios: on friction 0.5 (scenarios/speed_trot_*_mu05.yaml) the
+// velocity loop switched off (`velocity.enabled: false`) does not hold the speed, and on
+// friction 1.0 the heading loop's gains at zero do not hold the heading.
 
 #include <gtest/gtest.h>
 
@@ -54,17 +54,26 @@ TEST(SpeedScenarios, WithoutTheVelocityLoopTheSpeedIsLost) {
     const RunResult r = run_with_params(name, "velocity.enabled: false", "off");
     EXPECT_FALSE(r.passed);
     const ExpectationResult* e = find(r, "speed_ratio");
-    if (e) EXPECT_FALSE(e->passed) << e->reason;
+    if (e) {
+      EXPECT_FALSE(e->passed) << e->reason;
+    }
   }
 }
 
-TEST(SpeedScenarios, WithoutTheHeadingGainsTheClassicTrotYawsAway) {
-  const RunResult r = run_with_params(
-      "speed_trot_classic_mu05",
-      "velocity.enabled: true, velocity.heading_kp_per_stride: 0, velocity.heading_ki_per_stride2: 0", "no_heading");
-  EXPECT_FALSE(r.passed);
-  const ExpectationResult* e = find(r, "heading_drift");
-  if (e) EXPECT_FALSE(e->passed) << e->reason;
+// On friction 1.0 the diagonal pairs yaw the body: with the heading gains at 0 the classic,
+// the backward and the sideways trot lose their heading (31, 29 and 64 deg at their seeds).
+TEST(SpeedScenarios, WithoutTheHeadingGainsTheTrotsYawAway) {
+  for (const char* name : {"speed_trot_classic", "speed_trot_backward", "speed_trot_sideways"}) {
+    SCOPED_TRACE(name);
+    const RunResult r = run_with_params(
+        name, "velocity.enabled: true, velocity.heading_kp_per_stride: 0, velocity.heading_ki_per_stride2: 0",
+        "no_heading");
+    EXPECT_FALSE(r.passed);
+    const ExpectationResult* e = find(r, "heading_drift");
+    if (e) {
+      EXPECT_FALSE(e->passed) << e->reason;
+    }
+  }
 }
 
 }  // namespace
