@@ -145,6 +145,7 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   gc.step_y_m = normal ? cmd.step_y_m : 0.0f;
   gc.swing_height_m = cmd.swing_height_m;
   gc.side_rotation = cmd.side_rotation;
+  gc.contact = s.contact.contact;  // the previous step's estimate: a touchdown ends a swing early
   std::array<std::array<float, 2>, kNumLegs> neutral_xy_m{};
   for (int i = 0; i < kNumLegs; ++i) {
     const Vec3f n = neutral_paw_m(p, i, cmd.height_m);

@@ -1,6 +1,8 @@
-// Gait generator. Each leg runs linear segments (swing: lift-off point -> +stride/2 with a
-// sine lift; stance: touch-down point -> -stride/2); a new segment always starts where the
-// paw is, so starting, stopping and gait changes never jump. Phase = integer microseconds.
+// Gait generator. Each leg runs segments from where the paw is (swing: lift-off point ->
+// +stride/2 with a lift; stance: the paw moves back with the body command), so starting,
+// stopping and gait changes never jump. Phase = integer microseconds. With touchdown matching
+// a swing leaves and lands with the stance velocity and a contact can end it early; without
+// it both are linear segments (stance: touch-down point -> -stride/2).
 #include "hyperdog/controller/gait.hpp"
 
 #include <algorithm>
@@ -46,12 +48,49 @@ std::array<float, 2> stride_m(const GaitCommand& cmd, const std::array<float, 2>
   return {cmd.step_x_m - yaw_per_stride_rad * n[1], yaw_per_stride_rad * n[0]};
 }
 
-// Position of a leg's segment at `time_us` (z from the swing's sine lift).
+// Cubic Hermite from p0 (slope m0) to p1 (slope m1), slopes per unit of u in [0, 1].
+float hermite(float p0, float m0, float p1, float m1, float u) {
+  const float u2 = u * u, u3 = u2 * u;
+  return (2.0f * u3 - 3.0f * u2 + 1.0f) * p0 + (u3 - 2.0f * u2 + u) * m0 + (-2.0f * u3 + 3.0f * u2) * p1 +
+         (u3 - u2) * m1;
+}
+
+// Matched swing lift over the flight, u in [0, 1]: up as a sine, down as a half cosine to
+// `end_m` (the height the settle comes down from), so it arrives there without vertical speed.
+float matched_lift(float lift_m, float end_m, float u) {
+  if (u < 0.5f) return lift_m * std::sin(kPi * u);
+  return end_m + (lift_m - end_m) * 0.5f * (1.0f + std::cos(2.0f * kPi * (u - 0.5f)));
+}
+
+// Position of a leg's segment at `time_us` (z from the swing's lift). A matched swing is a
+// cubic in x and y that leaves and lands with the stance velocity `v_mps`; a matched stance
+// is integrated step by step (step_cyclic_legs), so its position is the leg's offset.
 Vec3f eval_segment(const GaitLegState& l, uint64_t time_us) {
-  if (!l.moving) return {l.start_m[0], l.start_m[1], 0.0f};
+  if (!l.moving) return {l.start_m[0], l.start_m[1], l.z_start_m};
+  if (l.matched && !l.in_swing) return l.offset_m;
   float u = 1.0f;
   if (l.end_us > l.begin_us && time_us < l.end_us) {
     u = static_cast<float>(time_us - l.begin_us) / static_cast<float>(l.end_us - l.begin_us);
+  }
+  if (l.matched) {
+    // The flight: a cubic to the point the settle starts from; then the settle: with the
+    // stance velocity, straight down from a fraction of the lift to the ground.
+    const uint64_t flight_end_us = l.end_us - l.settle_us;
+    const float settle_s = static_cast<float>(l.settle_us) * 1e-6f;
+    const float settle_z_m = l.settle_us > 0 ? l.settle_lift * l.lift_m : 0.0f;
+    const float ex = l.target_m[0] - l.v_mps[0] * settle_s, ey = l.target_m[1] - l.v_mps[1] * settle_s;
+    if (time_us >= flight_end_us || flight_end_us <= l.begin_us) {
+      const uint64_t t_us = std::min(time_us, l.end_us);
+      const float since_s = t_us > flight_end_us ? static_cast<float>(t_us - flight_end_us) * 1e-6f : 0.0f;
+      const float w = settle_s > 0.0f ? since_s / settle_s : 1.0f;
+      return {ex + l.v_mps[0] * since_s, ey + l.v_mps[1] * since_s, settle_z_m * (1.0f - w)};
+    }
+    const float flight_s = static_cast<float>(flight_end_us - l.begin_us) * 1e-6f;
+    const float uf = static_cast<float>(time_us - l.begin_us) / static_cast<float>(flight_end_us - l.begin_us);
+    const float mx = l.v_mps[0] * flight_s, my = l.v_mps[1] * flight_s;
+    const float x = hermite(l.start_m[0], mx, ex, mx, uf);
+    const float y = hermite(l.start_m[1], my, ey, my, uf);
+    return {x, y, l.z_start_m * (1.0f - uf) + matched_lift(l.lift_m, settle_z_m, uf)};
   }
   const float x = l.start_m[0] + (l.target_m[0] - l.start_m[0]) * u;
   const float y = l.start_m[1] + (l.target_m[1] - l.start_m[1]) * u;
@@ -59,16 +98,19 @@ Vec3f eval_segment(const GaitLegState& l, uint64_t time_us) {
   return {x, y, z};
 }
 
-// Freeze a leg where it is (no further motion until a new segment starts).
+// Freeze a leg where it is (no further motion until a new segment starts); a matched leg
+// keeps its height (a paw that landed early on something higher stays on it).
 void hold_leg(GaitLegState& l) {
   l.start_m = {l.offset_m[0], l.offset_m[1]};
-  l.offset_m[2] = 0.0f;
+  l.z_start_m = l.matched ? l.offset_m[2] : 0.0f;
+  l.offset_m[2] = l.z_start_m;
   l.moving = false;
   l.in_swing = false;
+  l.landed_early = false;
 }
 
-// Cyclic gaits: start segments on schedule changes.
-void step_cyclic_legs(const GaitParams& p, GaitState& s, const GaitCommand& cmd,
+// Cyclic gaits, linear segments: start segments on schedule changes.
+void step_linear_legs(const GaitParams& p, GaitState& s, const GaitCommand& cmd,
                       const std::array<std::array<float, 2>, kNumLegs>& neutral_xy_m, float yaw_per_stride_rad,
                       uint64_t time_us) {
   const GaitSchedule sch = gait_schedule(p, s.gait_type);
@@ -84,6 +126,7 @@ void step_cyclic_legs(const GaitParams& p, GaitState& s, const GaitCommand& cmd,
       const uint32_t left_us = want_swing ? sch.swing_us - rel_us : sch.cycle_us - rel_us;
       l.in_swing = want_swing;
       l.moving = true;
+      l.matched = false;
       l.begin_us = time_us;
       l.end_us = time_us + left_us;
       l.start_m = {now_m[0], now_m[1]};
@@ -91,6 +134,72 @@ void step_cyclic_legs(const GaitParams& p, GaitState& s, const GaitCommand& cmd,
       l.lift_m = cmd.swing_height_m;
     }
     l.offset_m = eval_segment(l, time_us);
+  }
+}
+
+// Cyclic gaits, matched touchdown: every stance paw moves with the commanded body velocity
+// (all of them alike, so they agree with one rigid body motion); a swing leaves and lands with
+// that velocity; a contact in the swing's descent is an early touchdown.
+void step_matched_legs(const GaitParams& p, GaitState& s, const GaitCommand& cmd,
+                       const std::array<std::array<float, 2>, kNumLegs>& neutral_xy_m, float yaw_per_stride_rad,
+                       uint64_t time_us, float dt_s) {
+  const GaitSchedule sch = gait_schedule(p, s.gait_type);
+  const uint32_t phase_us = cycle_phase_us(sch, s.t0_us, time_us);
+  const float stance_s = static_cast<float>(sch.cycle_us - sch.swing_us) * 1e-6f;
+  for (int i = 0; i < kNumLegs; ++i) {
+    GaitLegState& l = s.leg[i];
+    const uint32_t rel_us = (phase_us + sch.cycle_us - sch.swing_start_us[i]) % sch.cycle_us;
+    const bool want_swing = rel_us < sch.swing_us;
+    const std::array<float, 2> stride = stride_m(cmd, neutral_xy_m[i], yaw_per_stride_rad);
+    const std::array<float, 2> v_mps = {-stride[0] / stance_s, -stride[1] / stance_s};
+    const bool stance_running = l.moving && l.matched && !l.in_swing;
+
+    // Where the paw is now: a running stance advances by this step's motion.
+    Vec3f now_m = eval_segment(l, time_us);
+    if (stance_running) {
+      now_m[0] += v_mps[0] * dt_s;
+      now_m[1] += v_mps[1] * dt_s;
+    }
+
+    const bool in_swing_window = l.in_swing || l.landed_early;
+    if (!l.moving || !l.matched || want_swing != in_swing_window) {
+      // A new segment from where the paw is.
+      const uint32_t left_us = want_swing ? sch.swing_us - rel_us : sch.cycle_us - rel_us;
+      l.in_swing = want_swing;
+      l.landed_early = false;
+      l.moving = true;
+      l.matched = true;
+      l.begin_us = time_us;
+      l.end_us = time_us + left_us;
+      l.start_m = {now_m[0], now_m[1]};
+      l.z_start_m = now_m[2];
+      l.target_m = {0.5f * stride[0], 0.5f * stride[1]};
+      l.v_mps = v_mps;
+      l.lift_m = cmd.swing_height_m;
+      l.settle_us = want_swing ? std::min(p.touchdown_settle_us, left_us / 2) : 0;
+      l.settle_lift = p.touchdown_settle_lift;
+    } else if (l.in_swing && p.touchdown_from_contact && cmd.contact[i] && l.end_us > l.begin_us &&
+               static_cast<float>(time_us - l.begin_us) >=
+                   p.touchdown_min_swing * static_cast<float>(l.end_us - l.begin_us)) {
+      // Early touchdown: a stance from here until the scheduled lift-off.
+      l.in_swing = false;
+      l.landed_early = true;
+      l.begin_us = time_us;
+      l.end_us = time_us + (sch.swing_us - rel_us) + (sch.cycle_us - sch.swing_us);
+      l.start_m = {now_m[0], now_m[1]};
+      l.z_start_m = now_m[2];
+    }
+
+    if (l.in_swing) {
+      l.offset_m = eval_segment(l, time_us);
+    } else {
+      // Stance: the paw's height blends from its touchdown height to 0 by the lift-off.
+      float left = 0.0f;
+      if (l.end_us > l.begin_us && time_us < l.end_us) {
+        left = static_cast<float>(l.end_us - time_us) / static_cast<float>(l.end_us - l.begin_us);
+      }
+      l.offset_m = {now_m[0], now_m[1], l.z_start_m * left};
+    }
   }
 }
 
@@ -223,8 +332,10 @@ void gait_step(const GaitParams& p, GaitState& s, const GaitCommand& cmd_in,
 
   // Legs.
   bool any_swing = false;
-  if (s.mode == GaitMode::kWalking) {
-    step_cyclic_legs(p, s, cmd, neutral_xy_m, yaw_per_stride_rad, time_us);
+  if (s.mode == GaitMode::kWalking && p.touchdown_matching) {
+    step_matched_legs(p, s, cmd, neutral_xy_m, yaw_per_stride_rad, time_us, dt_s);
+  } else if (s.mode == GaitMode::kWalking) {
+    step_linear_legs(p, s, cmd, neutral_xy_m, yaw_per_stride_rad, time_us);
   } else if (s.mode == GaitMode::kStopping) {
     step_stopping_legs(s, time_us);
   } else if (s.mode == GaitMode::kGiveHand || s.mode == GaitMode::kGiveHandEnd) {

@@ -85,6 +85,14 @@ const ParamDesc kParamTable[] = {
     HD_F32(gait.give_hand_lift_m, "m", 0, 0.20, "give hand: FR paw height"),
     HD_F32(gait.give_hand_reach, "", 0, 1, "give hand: paw offset per unit stride command"),
     HD_F32(gait.give_hand_paw_rate_mps, "m/s", 0.01, 2, "give hand: FR paw speed"),
+    // Touchdown.
+    HD_BOOL(gait.touchdown_matching, "swings land with the stance velocity; stances move with the body command"),
+    HD_BOOL(gait.touchdown_from_contact, "a contact in the swing's descent ends the swing there (early touchdown)"),
+    HD_F32(gait.touchdown_min_swing, "", 0, 1, "fraction of the swing after which a contact is a touchdown"),
+    HD_U32(gait.touchdown_settle_us, "us", 0, 1000000,
+           "matched swing: its last part (at most half) comes down at the stance velocity"),
+    HD_F32(gait.touchdown_settle_lift, "", 0, 1,
+           "matched swing: height the settle comes down from, a fraction of the lift"),
     // Body planner.
     HD_F32(planner.angle_rate_radps, "rad/s", 0.01, 20, "rate limit of the body roll, pitch and yaw"),
     HD_F32(planner.height_rate_mps, "m/s", 0.01, 2, "rate limit of the body height"),

@@ -47,6 +47,7 @@ constexpr RunMetricDef kRunMetrics[] = {
     {"run.max_stance_slip_m", "max stance slip", "m", Direction::kLower},
     {"run.energy_J", "battery energy", "J", Direction::kLower},
     {"run.mean_power_W", "mean battery power", "W", Direction::kLower},
+    {"run.min_swing_clearance_m", "min swing clearance", "m", Direction::kHigher},
 };
 constexpr size_t kRunMetricCount = sizeof kRunMetrics / sizeof kRunMetrics[0];
 
@@ -427,6 +428,7 @@ LoadedSuite load_suite(const std::string& dir, SuiteReport report, const std::ma
       v[11] = number_at(summary, {"motion", "max_stance_slip_m"});
       v[12] = number_at(summary, {"energy", "energy_J"});
       v[13] = number_at(summary, {"energy", "mean_power_W"});
+      v[14] = number_at(summary, {"motion", "min_swing_clearance_m"});
       if (std::isfinite(v[10])) {
         slip_sum += v[10];
         ++slip_runs;

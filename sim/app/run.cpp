@@ -105,6 +105,10 @@ void print_report(const RunArgs& args, const RunResult& r, const RunRecorder* re
   if (r.stance_phases > 0)
     std::printf("  moved %.3f m; %zu stance phases, slip per stance mean %.1f mm, max %.1f mm\n", r.distance_m,
                 r.stance_phases, r.mean_slip_m * 1000, r.max_slip_m * 1000);
+  for (const RunResult::GaitSlip& g : r.gait_slips)
+    std::printf("  %s: %zu stance phases, slip per stance mean %.1f mm, max %.1f mm\n", g.gait.c_str(), g.stance_phases,
+                g.mean_slip_m * 1000, g.max_slip_m * 1000);
+  if (r.swing_samples > 0) std::printf("  min swing clearance %.1f mm\n", r.min_swing_clearance_m * 1000);
   if (r.has_battery)
     std::printf("  energy: %.1f J, mean %.2f W at %.3f A; a full battery lasts %.0f min at this rate\n", r.energy_J,
                 r.mean_power_W, r.mean_current_A, r.projected_runtime_min);

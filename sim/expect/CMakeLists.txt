@@ -11,6 +11,9 @@ add_library(hyperdog_expect STATIC
   kinds/height.cpp
   kinds/max_tilt.cpp
   kinds/max_stance_slip.cpp
+  kinds/mean_stance_slip.cpp
+  kinds/min_swing_clearance.cpp
+  stance.cpp
   kinds/max_tracking_error.cpp
   kinds/max_paw_compression.cpp
   kinds/max_servo_current.cpp

@@ -65,8 +65,9 @@ struct RunSetup {
   std::string scenario_path;  // for errors
   double dt_s = 0.001;        // physics step [s]
   double duration_s = 0.0;
-  bool twin = false;        // the twin's actuator models run
-  bool controller = false;  // the controller drive runs
+  bool twin = false;               // the twin's actuator models run
+  bool controller = false;         // the controller drive runs
+  bool controller_phases = false;  // stance and swing are the controller's (StanceSlip), not contact's
   std::string model_name;
   std::vector<std::string> links;  // ModelSpec link names, by index
   std::vector<std::string> feet;   // contact links, in StanceSlip's order

@@ -6,13 +6,14 @@
 namespace hyperdog::sim {
 
 extern const ExpectationKind kNoFallKind, kDistanceKind, kHeadingChangeKind, kHeightKind, kMaxTiltKind,
-    kMaxStanceSlipKind, kMaxTrackingErrorKind, kMaxPawCompressionKind, kMaxServoCurrentKind, kEventKind, kSignalKind;
+    kMaxStanceSlipKind, kMaxTrackingErrorKind, kMaxPawCompressionKind, kMaxServoCurrentKind, kEventKind, kSignalKind,
+    kMeanStanceSlipKind, kMinSwingClearanceKind;
 
 ExpectationKinds expectation_kinds() {
   static constexpr const ExpectationKind* kKinds[] = {
-      &kNoFallKind,          &kDistanceKind,      &kHeadingChangeKind,    &kHeightKind,
-      &kMaxTiltKind,         &kMaxStanceSlipKind, &kMaxTrackingErrorKind, &kMaxPawCompressionKind,
-      &kMaxServoCurrentKind, &kEventKind,         &kSignalKind,
+      &kNoFallKind,        &kDistanceKind,         &kHeadingChangeKind,     &kHeightKind,          &kMaxTiltKind,
+      &kMaxStanceSlipKind, &kMaxTrackingErrorKind, &kMaxPawCompressionKind, &kMaxServoCurrentKind, &kEventKind,
+      &kSignalKind,        &kMeanStanceSlipKind,   &kMinSwingClearanceKind,
   };
   return kKinds;
 }

@@ -23,7 +23,7 @@ struct ObservationNeeds {
   bool contact = false;         // base_contact
   bool foot_forces = false;     // foot_force_z_N
   bool tracking_error = false;  // tracking_error_deg
-  bool stance = false;          // in_stance, slip_speed_mps
+  bool stance = false;          // in_stance, slip_speed_mps, slip_travel_m, in_swing, paw_height_m
   std::vector<int> links;       // link_height_m of these ModelSpec links
 };
 
@@ -48,8 +48,12 @@ struct Observation {
   std::span<const double> foot_force_z_N;      // foot_forces: per contact link, world z contact force [N]
   std::span<const double> tracking_error_deg;  // per servo channel |target - angle| (PD models: per held
                                                // joint |hold target - joint|) [deg]; NaN: no target (no pulse)
-  std::span<const uint8_t> in_stance;          // stance: per contact link (StanceSlip's order); empty
-  std::span<const double> slip_speed_mps;      //   in the initial state; contact point slip speed [m/s]
+  std::span<const uint8_t> in_stance;          // stance: per contact link (StanceSlip's order, its phases:
+                                               //   the controller's or the contact force's); empty in
+  std::span<const double> slip_speed_mps;      //   the initial state; contact point slip speed [m/s],
+  std::span<const double> slip_travel_m;       //   travel over the ground this step [m] (StanceSlip),
+  std::span<const uint8_t> in_swing;           //   the controller's swing (0 without its phases),
+  std::span<const double> paw_height_m;        //   contact point above the terrain [m]
   std::span<const double> link_height_m;       // links: per ModelSpec link, origin above the terrain
                                                //   under it [m]; set for the needed links only
 

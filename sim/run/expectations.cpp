@@ -9,6 +9,7 @@
 
 #include "sim/expect/kind.hpp"
 #include "sim/run/scenario_sim.hpp"
+#include "sim/run/stance_slip.hpp"
 #include "sim/sensors/imu.hpp"
 
 namespace hyperdog::sim {
@@ -20,8 +21,8 @@ struct ExpectationTracker::Impl {
   std::vector<int> feet;                                      // ScenarioSim::feet() (StanceSlip's order)
   std::vector<int> pd_joints;  // PD models: the revolute joints the PD drives (against ScenarioSim::hold())
   // The Observation's buffers, sized at construction.
-  std::vector<double> foot_force_z_N, tracking_error_deg, slip_speed_mps, link_height_m;
-  std::vector<uint8_t> in_stance;
+  std::vector<double> foot_force_z_N, tracking_error_deg, slip_speed_mps, slip_travel_m, paw_height_m, link_height_m;
+  std::vector<uint8_t> in_stance, in_swing;
   double last_yaw_rad = 0.0;
   double yaw_unwrapped_rad = 0.0;
   int64_t last_step = 0;       // the last step observed
@@ -40,6 +41,7 @@ ExpectationTracker::ExpectationTracker(const Scenario& s, const ScenarioSim& sim
   run.duration_s = s.duration_s;
   run.twin = twin != nullptr;
   run.controller = sim.controller_output() != nullptr;
+  run.controller_phases = StanceSlip::controller_phases(sim);
   run.model_name = model.name;
   for (const auto& link : model.links) run.links.push_back(link.name);
   m.feet = sim.feet().links;
@@ -67,6 +69,9 @@ ExpectationTracker::ExpectationTracker(const Scenario& s, const ScenarioSim& sim
   m.foot_force_z_N.assign(m.feet.size(), 0.0);
   m.in_stance.assign(m.feet.size(), 0);
   m.slip_speed_mps.assign(m.feet.size(), 0.0);
+  m.slip_travel_m.assign(m.feet.size(), 0.0);
+  m.paw_height_m.assign(m.feet.size(), 0.0);
+  m.in_swing.assign(m.feet.size(), 0);
   m.tracking_error_deg.assign(run.channels.size(), 0.0);
   m.link_height_m.assign(model.links.size(), 0.0);
   std::sort(m.needs.links.begin(), m.needs.links.end());
@@ -137,9 +142,15 @@ void ExpectationTracker::Impl::observe(const ScenarioSim& sim, const StanceSlip*
     for (size_t i = 0; i < feet.size(); ++i) {
       in_stance[i] = slip->in_stance(i);
       slip_speed_mps[i] = slip->speed(i);
+      slip_travel_m[i] = slip->travel(i);
+      in_swing[i] = slip->in_swing(i);
+      paw_height_m[i] = slip->height(i);
     }
     o.in_stance = in_stance;
     o.slip_speed_mps = slip_speed_mps;
+    o.slip_travel_m = slip_travel_m;
+    o.in_swing = in_swing;
+    o.paw_height_m = paw_height_m;
   }
   if (!needs.links.empty()) {
     for (int l : needs.links) link_height_m[l] = above_terrain(robot.link_pose(l).translation());

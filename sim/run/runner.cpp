@@ -107,7 +107,7 @@ RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOpt
   }
 
   // The loop: simulated time only; the wall clock is only measured.
-  StanceSlip slip(sim.model(), sim.feet().links);
+  StanceSlip slip(sim);
   ExpectationTracker expectations(s, sim);
   ProtectionEvents protections(sim);
   DivergenceChecker divergence(sim.model(), model.twin ? &*model.twin : nullptr, sim.feet().links, options.divergence);
@@ -150,7 +150,7 @@ RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOpt
         res.status = RunStatus::kInterrupted;
         res.stop_signal = *options.stop_signal;
       }
-      slip.update(sim.robot(), s.timestep_s);
+      slip.update(sim);
       protections.update(sim);
       expectations.update(sim, slip);
       const bool row = k % steps_per_sample == 0 || res.status != RunStatus::kCompleted;
@@ -183,6 +183,14 @@ RunResult run_scenario(const Scenario& s, const LoadedModel& model, const RunOpt
   res.stance_phases = slip.stats().phases;
   res.mean_slip_m = slip.stats().mean_m();
   res.max_slip_m = slip.stats().max_m;
+  res.stance_phases_from = slip.phases() == StanceSlip::Phases::kController ? "controller" : "contact force";
+  static constexpr const char* kGaitNames[StanceSlip::kGaitTypes] = {"give_hand", "trot", "walk", "short_trot"};
+  for (int g = 0; g < StanceSlip::kGaitTypes; ++g) {
+    const SlipStats& st = slip.gait_stats(g);
+    if (st.phases > 0) res.gait_slips.push_back({kGaitNames[g], st.phases, st.mean_m(), st.max_m});
+  }
+  if (slip.clearance().any()) res.min_swing_clearance_m = slip.clearance().min_m();
+  res.swing_samples = slip.clearance().samples();
   res.expectations = expectations.results();
   res.passed = std::all_of(res.expectations.begin(), res.expectations.end(), [](const auto& e) { return e.passed; });
   res.divergence_peaks = divergence.peaks();

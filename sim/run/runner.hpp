@@ -7,6 +7,7 @@
 #include <csignal>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -94,6 +95,15 @@ struct RunResult {
   size_t stance_phases = 0;
   double mean_slip_m = 0.0;
   double max_slip_m = 0.0;
+  std::string stance_phases_from;  // "controller" (touchdown to lift-off) or "contact force"
+  struct GaitSlip {
+    std::string gait;  // "trot", "walk", "short_trot", "give_hand"
+    size_t stance_phases = 0;
+    double mean_slip_m = 0.0, max_slip_m = 0.0;
+  };
+  std::vector<GaitSlip> gait_slips;  // controller phases: per gait type with phases
+  double min_swing_clearance_m = std::numeric_limits<double>::quiet_NaN();  // NaN: no swing sample
+  size_t swing_samples = 0;
   // Energy (models with a battery): drawn from the battery, and the runtime it projects.
   bool has_battery = false;
   double energy_J = 0.0;

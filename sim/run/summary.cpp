@@ -92,7 +92,16 @@ void write_summary(const std::string& path, const RunResult& res, const Scenario
                  {"displacement_m", numbers({d.x(), d.y(), d.z()})},
                  {"stance_phases", static_cast<int64_t>(res.stance_phases)},
                  {"mean_stance_slip_m", json_number(res.mean_slip_m)},
-                 {"max_stance_slip_m", json_number(res.max_slip_m)}};
+                 {"max_stance_slip_m", json_number(res.max_slip_m)},
+                 {"stance_phases_from", res.stance_phases_from},
+                 {"min_swing_clearance_m", json_number(res.min_swing_clearance_m)},
+                 {"swing_samples", static_cast<int64_t>(res.swing_samples)}};
+  nlohmann::json by_gait = nlohmann::json::object();
+  for (const RunResult::GaitSlip& g : res.gait_slips)
+    by_gait[g.gait] = {{"stance_phases", static_cast<int64_t>(g.stance_phases)},
+                       {"mean_stance_slip_m", json_number(g.mean_slip_m)},
+                       {"max_stance_slip_m", json_number(g.max_slip_m)}};
+  j["motion"]["stance_slip_by_gait"] = by_gait;
   if (res.has_battery)
     j["energy"] = {{"energy_J", json_number(res.energy_J)},
                    {"mean_power_W", json_number(res.mean_power_W)},

@@ -1,4 +1,8 @@
-// `max_stance_slip`: the largest slip of one paw's contact point within one stance phase [m].
+// `max_stance_slip`: the largest slip of one paw within one stance phase [m]. The phases and
+// the per-step travel are StanceSlip's (sim/run/stance_slip.hpp): with the controller drive
+// from its touchdown to its lift-off, so a stance split by touchdown bounces is one phase;
+// with the hold drives an unbroken run of contact force. A phase under way when the window
+// opens counts from the window's start.
 
 #include "sim/expect/kinds/peak.hpp"
 
@@ -9,7 +13,6 @@ class Monitor final : public PeakMonitor {
  public:
   Monitor(const Expectation& e, const RunSetup& run) : PeakMonitor(e, run), slip_m_(run.feet.size(), 0.0) {}
 
-  // Slip of each paw's contact point since its stance phase began (or the window did).
   void observe(const Observation& o) override {
     if (!in_window(o)) return;
     hi_.offer(0.0, o.t_s, -1);
@@ -19,7 +22,7 @@ class Monitor final : public PeakMonitor {
         slip_m_[i] = 0.0;
         continue;
       }
-      slip_m_[i] += o.slip_speed_mps[i] * run_.dt_s;
+      slip_m_[i] += o.slip_travel_m[i];
       hi_.offer(slip_m_[i], o.t_s, static_cast<int>(i));
     }
   }

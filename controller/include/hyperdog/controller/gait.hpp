@@ -23,9 +23,10 @@ enum class GaitMode : uint8_t {
 struct GaitCommand {
   bool walk = false;  // run the selected gait
   GaitType gait_type = GaitType::kTrot;
-  float step_x_m = 0, step_y_m = 0;  // stride (x forward; y sideways or turning) [m]
-  float swing_height_m = 0;          // paw lift [m]
-  bool side_rotation = false;        // step_y turns the body instead of moving it sideways
+  float step_x_m = 0, step_y_m = 0;      // stride (x forward; y sideways or turning) [m]
+  float swing_height_m = 0;              // paw lift [m]
+  bool side_rotation = false;            // step_y turns the body instead of moving it sideways
+  std::array<bool, kNumLegs> contact{};  // paw contact estimate (feedback), for early touchdown
 };
 
 /// One leg's current motion segment (a swing or a stance), linear in time.
@@ -37,6 +38,13 @@ struct GaitLegState {
   std::array<float, 2> target_m{};    // x, y offset at the segment end [m]
   float lift_m = 0;                   // swing height latched at lift-off [m]
   Vec3f offset_m{};                   // current offset (x, y, z up) from the neutral point [m]
+  // Touchdown matching (GaitParams::touchdown_matching).
+  bool matched = false;          // this segment runs matched (latched at its start)
+  std::array<float, 2> v_mps{};  // swing: stance velocity at lift-off and touchdown [m/s]
+  float z_start_m = 0;           // swing: height at lift-off; stance: at touchdown [m]
+  bool landed_early = false;     // the scheduled swing ended at a contact (now a stance)
+  uint32_t settle_us = 0;        // swing: its last part, down at the stance velocity [us]
+  float settle_lift = 0;         // swing: the settle starts at this fraction of lift_m
 };
 
 /// All gait memory.

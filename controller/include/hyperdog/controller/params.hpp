@@ -53,6 +53,14 @@ inline constexpr float kGiveHandShiftY_m = 0.060f;
 inline constexpr float kGiveHandLift_m = 0.100f;  // FR paw height while giving hand
 inline constexpr float kGiveHandReach = 0.5f;     // paw offset = reach x step command
 inline constexpr float kGiveHandPawRate_mps = 0.30f;
+// Touchdown: a contact counts as an early touchdown only in the swing's descent, after this
+// fraction of the swing time (earlier, the lift-off's own load is still on the leg).
+inline constexpr float kTouchdownMinSwing = 0.6f;
+// Touchdown: the swing's forward motion ends this long before its touchdown; the paw then
+// comes down with the stance velocity, so the servos' lag (about 20 ms, plus the 20 ms PWM
+// period) does not land it still moving forward. At most half the swing.
+inline constexpr uint32_t kTouchdownSettle_us = 80000;
+inline constexpr float kTouchdownSettleLift = 0.25f;  // the settle comes down from this x lift
 
 // Body planner rate limits (sticks and per-message steps become smooth motions).
 inline constexpr float kPoseAngleRate_radps = 2.0f;
@@ -148,6 +156,16 @@ struct GaitParams {
   float give_hand_lift_m = kGiveHandLift_m;
   float give_hand_reach = kGiveHandReach;
   float give_hand_paw_rate_mps = kGiveHandPawRate_mps;
+  // Touchdown: swings that leave and land with the stance velocity (the paw's body-frame
+  // velocity equal to the stance paws', so its velocity over the ground is ~0) and stances
+  // that move every stance paw with the commanded body velocity; off: linear segments.
+  bool touchdown_matching = true;
+  // A paw whose contact estimate comes on in the swing's descent touches down there: the
+  // swing ends early and the paw stays where it landed (needs touchdown_matching).
+  bool touchdown_from_contact = false;
+  float touchdown_min_swing = kTouchdownMinSwing;      // fraction of the swing time
+  uint32_t touchdown_settle_us = kTouchdownSettle_us;  // matched swing: final part at stance velocity
+  float touchdown_settle_lift = kTouchdownSettleLift;  // its start height, a fraction of the lift
 };
 
 /// Body planner constants.
