@@ -28,4 +28,4 @@ expect:
   - signal: {signal: yaw_deg, stat: max, min: 22, max: 30, name: yaws_left}
   - signal: {signal: yaw_deg, stat: min, min: -30, max: -22, name: yaws_right}
   - distance: {max_m: 0.05, name: paws_stay}
-  - max_stance_slip: {max_m: 0.035}
+  - max_stance_slip: {max_m: 0.25}   # no swing: the whole run is one stance, every sweep's travel of the contact points

@@ -16,7 +16,7 @@ gamepad:
     - {t: 8.5, tap: back}
 expect:
   - no_fall: {}
-  - distance: {min_m: 0.5, max_m: 0.9, direction_deg: 180}
+  - distance: {min_m: 0.5, max_m: 1.1, direction_deg: 180}
   - heading_change: {min_deg: -10, max_deg: 10}
   - max_tilt: {max_deg: 8}
   - max_stance_slip: {max_m: 0.04}

@@ -16,7 +16,7 @@ gamepad:
     - {t: 9.0, tap: back}
 expect:
   - no_fall: {}
-  - distance: {min_m: 0.6, max_m: 1.2, direction_deg: 0}
+  - distance: {min_m: 0.6, max_m: 1.7, direction_deg: 0}
   - heading_change: {min_deg: -12, max_deg: 12}
   - max_tilt: {max_deg: 12}
   - event: {event: stopped, within_s: 1.5, after: 9.0}

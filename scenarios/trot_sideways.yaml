@@ -19,5 +19,5 @@ expect:
   - distance: {min_m: 0.45, direction_deg: 90}
   - distance: {max_m: 0.4, direction_deg: 0, name: little_forward}
   - max_tilt: {max_deg: 8}
-  - max_stance_slip: {max_m: 0.04}
+  - max_stance_slip: {max_m: 0.065}   # per controller stance, touchdown to lift-off
   - event: {event: stopped, within_s: 1.5, after: 8.5}

@@ -21,4 +21,4 @@ expect:
   - max_tilt: {max_deg: 4}
   - signal: {signal: y_m, stat: max, min: 0.035, name: leans_left}
   - signal: {signal: y_m, stat: min, max: -0.035, name: leans_right}
-  - max_stance_slip: {max_m: 0.015}
+  - max_stance_slip: {max_m: 0.035}   # per controller stance; without the lean 0.040

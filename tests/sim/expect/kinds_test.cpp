@@ -84,6 +84,8 @@ const std::map<std::string, std::string> kEveryKey = {
     {"max_servo_current", "{max_A: 2}"},
     {"event", "{event: stopped, within_s: 1.5, after: link_loss}"},
     {"signal", "{signal: link_z_m, link: FR_paw_link, stat: max, min: 0.01, max: 0.1}"},
+    {"mean_stance_slip", "{max_m: 0.003}"},
+    {"min_swing_clearance", "{min_m: 0.01, edge_s: 0.05}"},
 };
 
 std::string error_of(const std::string& list) {
@@ -100,7 +102,7 @@ TEST(ExpectationKinds, TheTableIsTheDocumentedKindsInOrder) {
   for (const ExpectationKind* k : expectation_kinds()) table.emplace_back(k->name);
   for (const auto& [kind, params] : documented_kinds()) readme.push_back(kind);
   EXPECT_EQ(table, readme);
-  EXPECT_EQ(table.size(), 11u);
+  EXPECT_EQ(table.size(), 13u);
   for (const std::string& name : table) EXPECT_EQ(find_expectation_kind(name)->name, name);
   EXPECT_EQ(find_expectation_kind("max_speed"), nullptr);
 }

@@ -144,7 +144,7 @@ TEST(StanceSlipKinds, AStanceWithBouncesIsOnePhaseForTheMeanAndTheMax) {
   // A stance cut by the end of the run (window): 6 mm so far, not a step for the mean.
   for (int k = 0; k < 60; ++k) r.observe(true, 0.0001);
   const ExpectationResult mean = r.result(0), max = r.result(1);
-  EXPECT_NEAR(mean.value, 0.0005 * 5 / 5.0 * 0.8 * 10, 1e-9);  // 5 bursts x 10 steps x 0.1 mm = 5 mm
+  EXPECT_NEAR(mean.value, 0.005, 1e-9);  // 5 bursts x 10 steps x 0.1 mm = 5 mm per stance
   EXPECT_FALSE(mean.passed) << mean.reason;
   EXPECT_NE(mean.reason.find("over 3 stance phases"), std::string::npos) << mean.reason;
   EXPECT_NEAR(max.value, 0.006, 1e-9);  // the cut one is the largest so far

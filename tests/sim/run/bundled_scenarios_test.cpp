@@ -61,6 +61,18 @@ RunResult run_without(const std::string& name, const std::string& controller_key
   return run_scenario(s, load_model(s.model_path), o);
 }
 
+// The scenario with controller parameters appended (`controller: params:`), run to the end.
+RunResult run_with_params(const std::string& name, const std::string& tag, const std::string& params) {
+  const std::string path = std::string(HYPERDOG_SCENARIO_DIR) + "/" + name + ".yaml";
+  std::string text = text_of(path);
+  EXPECT_EQ(text.find("\ncontroller:"), std::string::npos) << name << " already has a controller section";
+  text += "\ncontroller:\n  params: " + params + "\n";
+  const Scenario s = parse_scenario(text, path);
+  RunOptions o;
+  o.out_dir = (fs::temp_directory_path() / ("hyperdog_bundled_" + name + "_" + tag)).string();
+  return run_scenario(s, load_model(s.model_path), o);
+}
+
 bool failed(const RunResult& r, const std::string& expectation) {
   for (const ExpectationResult& e : r.expectations)
     if (e.name == expectation) return !e.passed;
@@ -82,6 +94,17 @@ TEST(BundledScenarios, WithoutTheBodyLeanTheWalkFails) {
   EXPECT_FALSE(r.passed);
   EXPECT_TRUE(failed(r, "max_tilt"));
   EXPECT_TRUE(failed(r, "max_stance_slip"));
+}
+
+// Touchdown matching: the slip scenarios pass with it and their slip bounds fail without it
+// (linear swings that land moving forward, stances not tied to the body command).
+TEST(BundledScenarios, WithoutTouchdownMatchingThePawsSlip) {
+  for (const char* name : {"slip_short_trot_forward", "slip_trot_backward", "slip_walk_forward"}) {
+    SCOPED_TRACE(name);
+    const RunResult r = run_with_params(name, "no_matching", "{gait: {touchdown_matching: false}}");
+    EXPECT_FALSE(r.passed);
+    EXPECT_TRUE(failed(r, "mean_stance_slip"));
+  }
 }
 
 }  // namespace

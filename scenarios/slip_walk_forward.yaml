@@ -1,0 +1,22 @@
+# Paws that stay put: the walk (X) forward, slip per stance and swing clearance.
+name: slip_walk_forward
+description: Walk gait (X) forward at 40 % stick on friction 1.0 for 10 s; slip per controller stance (touchdown to lift-off) and the swing paws' clearance.
+model: ../models/hyperdog.urdf
+seed: 14
+duration_s: 15.0
+initial:
+  drop_m: 0.002
+gamepad:
+  events:
+    - {t: 0.5, tap: start}
+    - {t: 1.0, tap: x}
+    - {t: 1.5, tap: back}
+    - {t: 2.0, axis: right_y, ramp_to: 0.4, over: 0.5}
+    - {t: 12.0, axis: right_y, ramp_to: 0.0, over: 0.5}
+    - {t: 13.0, tap: back}
+expect:
+  - no_fall: {}
+  - distance: {min_m: 0.3, direction_deg: 0}
+  - mean_stance_slip: {max_m: 0.021, to_s: 12.5}
+  - max_stance_slip: {max_m: 0.035, to_s: 12.5}
+  - min_swing_clearance: {min_m: 0.001, edge_s: 0.09}
