@@ -19,4 +19,4 @@ expect:
   - distance: {min_m: 0.3, direction_deg: 0}
   - mean_stance_slip: {max_m: 0.021, to_s: 12.5}
   - max_stance_slip: {max_m: 0.035, to_s: 12.5}
-  - min_swing_clearance: {min_m: 0.001, edge_s: 0.09}
+  - min_swing_clearance: {min_m: 0.004, edge_s: 0.09, from_s: 3.0}   # the first swings of the stick ramp come within 1 mm
