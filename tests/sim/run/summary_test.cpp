@@ -119,7 +119,7 @@ TEST(Summary, KeyOrderAndNumberForms) {
   for (const char* line :
        {"\"sim_time_s\": 6,", "\"steps\": 6000,", "\"steps_per_second\": 24000,", "\"wall_time_s\": 0.25,",
         "\"realtime_factor\": 24,", "\"timestep_s\": 0.001,", "\"seed\": 18446744073709551615,", "\"value\": 10.25,",
-        "\"at_s\": 5.295\n", "\"value\": null,", "\"mean_stance_slip_m\": 1.5e-05,", "\"max_stance_slip_m\": 0.001\n",
+        "\"at_s\": 5.295\n", "\"value\": null,", "\"mean_stance_slip_m\": 1.5e-05,", "\"max_stance_slip_m\": 0.001,",
         "\"energy_J\": 120,", "\"telemetry_rate_Hz\": 100,", "\"drive\": \"servo hold\",",
         "\"firmware_in_loop\": true,", "    \"position_m\": [\n      0,\n      0,\n      0\n    ],",
         "\"displacement_m\": [\n      0.1,\n      -0.002,\n      0\n    ],"})
