@@ -270,7 +270,9 @@ TEST(Gait, StartStopAndGaitChangeWithoutJumps) {
     d.run_ms(4000, watch);
     EXPECT_TRUE(d.out.walking);
     EXPECT_EQ(d.out.gait_type, gait_button == kButtonX ? GaitType::kTrot : GaitType::kWalk);
-    EXPECT_LT(max_jump_m, 0.0015f) << "gait button " << gait_button;
+    // Per 1 ms step: the matched swing's flight peaks at about 2 m/s (a longer first stride
+    // after a stop, in 0.22 s of the walk's 0.3 s swing); a jump would be far more.
+    EXPECT_LT(max_jump_m, 0.0025f) << "gait button " << gait_button;
     EXPECT_LT(max_joint_jump_rad, 0.03f) << "gait button " << gait_button;
   }
 }

@@ -86,7 +86,9 @@ TEST(BundledScenarios, WithoutTheAttitudeFeedbackTheSlopesFail) {
   EXPECT_TRUE(failed(up, "body_kept_level"));
   const RunResult down = run_without("slope_20_down", "attitude_feedback");
   EXPECT_FALSE(down.passed);
-  EXPECT_TRUE(failed(down, "no_fall")) << "without levelling the robot pitches over on the way down";
+  // Without levelling the body pitches with the ramp (24 deg); with the linear swings of
+  // gait.touchdown_matching: false it also pitches over.
+  EXPECT_TRUE(failed(down, "body_kept_level"));
 }
 
 TEST(BundledScenarios, WithoutTheBodyLeanTheWalkFails) {
