@@ -166,9 +166,11 @@ TEST(ExpectationYaml, ListAndItemShape) {
 }
 
 TEST(ExpectationYaml, UnknownKindListsTheKnownOnes) {
-  EXPECT_ERROR("  - no_fall: {}\n  - max_speed: {max_mps: 1}\n", "exp.yaml:5: key 'expect[1].max_speed'",
-               "unknown expectation kind 'max_speed' (known: no_fall, distance, heading_change, height, max_tilt, "
-               "max_stance_slip, max_tracking_error, max_paw_compression, max_servo_current, event, signal)");
+  EXPECT_ERROR(
+      "  - no_fall: {}\n  - max_speed: {max_mps: 1}\n", "exp.yaml:5: key 'expect[1].max_speed'",
+      "unknown expectation kind 'max_speed' (known: no_fall, distance, heading_change, height, max_tilt, "
+      "max_stance_slip, max_tracking_error, max_paw_compression, max_servo_current, event, signal, mean_stance_slip, "
+      "min_swing_clearance)");
 }
 
 TEST(ExpectationYaml, UnknownKeyAtItsLine) {
