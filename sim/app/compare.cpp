@@ -47,7 +47,7 @@ constexpr RunMetricDef kRunMetrics[] = {
     {"run.max_stance_slip_m", "max stance slip", "m", Direction::kLower},
     {"run.energy_J", "battery energy", "J", Direction::kLower},
     {"run.mean_power_W", "mean battery power", "W", Direction::kLower},
-    {"run.min_swing_clearance_m", "min swing clearance", "m", Direction::kHigher},
+    {"run.min_swing_clearance_m", "min swing clearance", "m", Direction::kNone},
 };
 constexpr size_t kRunMetricCount = sizeof kRunMetrics / sizeof kRunMetrics[0];
 
@@ -450,6 +450,7 @@ LoadedSuite load_suite(const std::string& dir, SuiteReport report, const std::ma
         s.trace_note = run_files[r].trace_error;
       }
       for (size_t k = 0; k < kRunMetricCount; ++k) {
+        if (k == 14 && !std::isfinite(v[k])) continue;  // no swing (no controller, or standing): no clearance
         MetricSeries& m = series(s, kRunMetrics[k].key, kRunMetrics[k].metric, kRunMetrics[k].unit, "run");
         m.direction = kRunMetrics[k].direction;
         add_sample(m, seed, v[k]);

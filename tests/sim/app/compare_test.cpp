@@ -184,12 +184,13 @@ TEST(Compare, SuitesWithoutACommonSeedAreComparedUnpairedAndSaySo) {
 }
 
 TEST(Compare, TheReversedComparisonIsBetter) {
-  // The candidate as the baseline: trot_c passes more often and moves further.
+  // The candidate as the baseline: trot_c moves further; the faster trot (touchdown matching
+  // in the gait) also tilts more, a regression the comparison names.
   const Result r = compare("cand", "base", "cmp_cb");
-  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_EQ(r.code, 1) << r.out << r.err;
   const nlohmann::json j = nlohmann::json::parse(read(kWork / "cmp_cb" / "compare.json"));
-  EXPECT_EQ(scenario(j, "trot_c")["status"], "better");
   EXPECT_EQ(metric(scenario(j, "trot_c"), "distance")["verdict"], "better");
+  EXPECT_EQ(metric(scenario(j, "trot_c"), "max_tilt")["verdict"], "worse");
 }
 
 TEST(Compare, ToleranceFileTurnsAChangeIntoARegression) {
