@@ -154,11 +154,24 @@ void step_matched_legs(const GaitParams& p, GaitState& s, const GaitCommand& cmd
     const std::array<float, 2> v_mps = {-stride[0] / stance_s, -stride[1] / stance_s};
     const bool stance_running = l.moving && l.matched && !l.in_swing;
 
-    // Where the paw is now: a running stance advances by this step's motion.
+    // Where the paw is now: a running stance advances by this step's motion. A stance heading
+    // to an end more than touchdown_max_stance_gap_m off its lift-off point -stride/2 (it
+    // touched down elsewhere: the stick reversed during the swing, or the gait started mid
+    // stance) closes the excess over the time left, so stance paws stay within the stride of
+    // their neutral points; nearer ends (the stick ramping) keep the body velocity.
     Vec3f now_m = eval_segment(l, time_us);
     if (stance_running) {
       now_m[0] += v_mps[0] * dt_s;
       now_m[1] += v_mps[1] * dt_s;
+      if (time_us < l.end_us) {
+        const float left_s = static_cast<float>(l.end_us - time_us) * 1e-6f;
+        const float k = dt_s / (left_s + dt_s);
+        const float max_gap_m = p.touchdown_max_stance_gap_m;
+        for (int a = 0; a < 2; ++a) {
+          const float gap_m = -0.5f * stride[a] - (now_m[a] + v_mps[a] * left_s);
+          now_m[a] += k * (gap_m - clampf(gap_m, -max_gap_m, max_gap_m));
+        }
+      }
     }
 
     const bool in_swing_window = l.in_swing || l.landed_early;

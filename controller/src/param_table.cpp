@@ -93,6 +93,8 @@ const ParamDesc kParamTable[] = {
            "matched swing: its last part (at most half) comes down at the stance velocity"),
     HD_F32(gait.touchdown_settle_lift, "", 0, 1,
            "matched swing: height the settle comes down from, a fraction of the lift"),
+    HD_F32(gait.touchdown_max_stance_gap_m, "m", 0, 0.5,
+           "matched stance: an end further off its lift-off point is steered back to this"),
     // Body planner.
     HD_F32(planner.angle_rate_radps, "rad/s", 0.01, 20, "rate limit of the body roll, pitch and yaw"),
     HD_F32(planner.height_rate_mps, "m/s", 0.01, 2, "rate limit of the body height"),

@@ -277,6 +277,32 @@ TEST(Gait, StartStopAndGaitChangeWithoutJumps) {
   }
 }
 
+// A matched stance ends at its lift-off point however the stick moves: reversing the stick
+// every 650 ms (mid swing and mid stance) keeps every stance paw within half the largest
+// stride of its neutral point (a stance integrating on from a swing that landed on the
+// other side ends 1.5 strides away).
+TEST(Gait, MatchedStanceStaysWithinTheStrideWhenTheStickReverses) {
+  Driver d;
+  ASSERT_TRUE(d.params.gait.touchdown_matching);
+  d.start_walking(kButtonB);
+  float max_step_m = 0.0f, max_stance_m = 0.0f;
+  for (int k = 0; k < 30; ++k) {
+    d.pad.axes[kAxisRightY] = k % 2 == 0 ? 1.0f : -1.0f;
+    for (int i = 0; i < 650; ++i) {
+      d.step_once();
+      ASSERT_TRUE(d.out.walking);
+      max_step_m = std::max(max_step_m, std::fabs(d.out.command.step_x_m));
+      for (int leg = 0; leg < kNumLegs; ++leg) {
+        if (!d.out.in_swing[leg]) {
+          max_stance_m = std::max(max_stance_m, std::fabs(d.state.gait.leg[leg].offset_m[0]));
+        }
+      }
+    }
+  }
+  EXPECT_GT(max_step_m, 0.1f);
+  EXPECT_LE(max_stance_m, 0.5f * max_step_m + d.params.gait.touchdown_max_stance_gap_m + 1e-3f);
+}
+
 TEST(Gait, GiveHand) {
   Driver d;
   d.start_walking(kButtonA);  // active, give hand, walk on

@@ -61,6 +61,9 @@ inline constexpr float kTouchdownMinSwing = 0.6f;
 // period) does not land it still moving forward. At most half the swing.
 inline constexpr uint32_t kTouchdownSettle_us = 80000;
 inline constexpr float kTouchdownSettleLift = 0.25f;  // the settle comes down from this x lift
+// Touchdown matching: a stance heading to an end further than this off its lift-off point
+// (-stride/2; it touched down elsewhere) is steered back to within it by the lift-off.
+inline constexpr float kTouchdownMaxStanceGap_m = 0.02f;
 
 // Body planner rate limits (sticks and per-message steps become smooth motions).
 inline constexpr float kPoseAngleRate_radps = 2.0f;
@@ -163,9 +166,10 @@ struct GaitParams {
   // A paw whose contact estimate comes on in the swing's descent touches down there: the
   // swing ends early and the paw stays where it landed (needs touchdown_matching).
   bool touchdown_from_contact = false;
-  float touchdown_min_swing = kTouchdownMinSwing;      // fraction of the swing time
-  uint32_t touchdown_settle_us = kTouchdownSettle_us;  // matched swing: final part at stance velocity
-  float touchdown_settle_lift = kTouchdownSettleLift;  // its start height, a fraction of the lift
+  float touchdown_min_swing = kTouchdownMinSwing;               // fraction of the swing time
+  uint32_t touchdown_settle_us = kTouchdownSettle_us;           // matched swing: final part at stance velocity
+  float touchdown_settle_lift = kTouchdownSettleLift;           // its start height, a fraction of the lift
+  float touchdown_max_stance_gap_m = kTouchdownMaxStanceGap_m;  // matched stance: end within this of -stride/2
 };
 
 /// Body planner constants.
