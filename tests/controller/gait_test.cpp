@@ -300,7 +300,7 @@ TEST(Gait, MatchedStanceStaysWithinTheStrideWhenTheStickReverses) {
     }
   }
   EXPECT_GT(max_step_m, 0.1f);
-  EXPECT_LE(max_stance_m, 0.5f * max_step_m + d.params.gait.touchdown_max_stance_gap_m + 1e-3f);
+  EXPECT_LE(max_stance_m, 0.5f * max_step_m + kTouchdownMaxStanceGap_m + 1e-3f);
 }
 
 TEST(Gait, GiveHand) {
