@@ -19,8 +19,12 @@ add_library(hyperdog_controller STATIC
   src/feedback.cpp
   src/gait.cpp
   src/ik.cpp
+  src/imu_check.cpp
+  src/level_reach.cpp
   src/param_table.cpp
-  src/teleop.cpp)
+  src/servo_faults.cpp
+  src/teleop.cpp
+  src/velocity_loop.cpp)
 target_include_directories(hyperdog_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(hyperdog_controller PUBLIC cxx_std_20)
 target_link_libraries(hyperdog_controller PRIVATE Eigen3::Eigen)

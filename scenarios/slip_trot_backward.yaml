@@ -14,6 +14,8 @@ gamepad:
     - {t: 2.0, axis: right_y, ramp_to: -0.4, over: 0.5}
     - {t: 8.0, axis: right_y, ramp_to: 0.0, over: 0.5}
     - {t: 9.0, tap: back}
+controller:
+  params: {gait: {touchdown_matching: true}}
 expect:
   - no_fall: {}
   - distance: {min_m: 0.6, direction_deg: 180}

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "hyperdog/controller/level_reach.hpp"
+
 namespace hyperdog::controller {
 namespace {
 
@@ -33,6 +35,20 @@ void solve_legs(const ControllerParams& p, const BodyPose& pose, const GaitOutpu
   }
 }
 
+// IMU plausibility from the reading and what the legs measure (stance: in contact, not swinging).
+bool imu_plausible_step(const ControllerParams& p, ControllerState& s, const Imu& imu,
+                        const std::array<float, kNumJoints>& servo_rad, uint32_t dt_us) {
+  ImuCheckLegs legs;
+  paw_positions_from_servos(p, servo_rad, legs.paw_body_m);
+  bool all = true;
+  for (int i = 0; i < kNumLegs; ++i) {
+    legs.stance[i] = s.contact.contact[i] && !s.last.in_swing[i];
+    all = all && legs.stance[i];
+  }
+  legs.standing = all && !s.last.walking;
+  return imu_check_step(p.imu_check, s.imu_check, imu, legs, dt_us);
+}
+
 // Pose with the IMU levelling correction added.
 BodyPose levelled(const BodyPose& pose, const AttitudeState& a) {
   BodyPose b = pose;
@@ -47,6 +63,7 @@ void init(const ControllerParams& p, ControllerState& s) {
   s = ControllerState{};
   teleop_init(p.teleop, s.teleop);
   gait_init(s.gait);
+  velocity_init(s.velocity);
   s.pose.height_m = s.teleop.cmd.height_m;
 
   // Start-up output: standing at the default height.
@@ -72,7 +89,8 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
     rejected = true;
     t_us = s.last_time_us;
   }
-  const float dt_s = static_cast<float>(t_us - s.last_time_us) * 1e-6f;
+  const uint64_t dt_us = t_us - s.last_time_us;
+  const float dt_s = static_cast<float>(dt_us) * 1e-6f;
   s.last_time_us = t_us;
 
   // Gamepad: a message with a non-finite axis is dropped as if it never came.
@@ -88,8 +106,13 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   const bool imu_ok = imu.valid && imu_finite(imu);
   if (imu.valid && !imu_ok) rejected = true;
 
+  // IMU plausibility: a frozen, saturated or inconsistent IMU is used for nothing.
+  const uint32_t check_dt_us = dt_us > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<uint32_t>(dt_us);
+  const bool imu_plausible = !imu_ok || imu_plausible_step(p, s, imu, in.sensors.servo_angle_rad, check_dt_us);
+  const bool imu_usable = imu_ok && imu_plausible;
+
   // Fall: tilt above the threshold for the fall time; latched until righted + Start.
-  if (imu_ok) {
+  if (imu_usable) {
     const float cos_tilt = std::cos(imu.roll_rad) * std::cos(imu.pitch_rad);
     const bool over = cos_tilt < std::cos(p.failsafe.fall_tilt_rad);
     if (over && !s.tilted) s.tilted_since_us = t_us;
@@ -121,8 +144,29 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
     message = false;
   }
 
+  // Servo faults: the monitor on the previous command; a fault latches the servo-fault
+  // failsafe until Start is pressed with every faulted channel tracking again.
+  servo_faults_step(p.faults, s.faults, s.last.servos_enabled, s.last.servo_angle_rad, in.sensors.servo_angle_rad,
+                    in.sensors.servo_current_A, t_us, dt_s);
+  if (message) {
+    const bool start = in.gamepad.buttons[kButtonStart] != 0;
+    const bool start_edge = start && !s.fault_start_prev;
+    s.fault_start_prev = start;
+    if (start_edge && servo_faults_any(s.faults) && servo_faults_clear_possible(p.faults, s.faults)) {
+      // Cleared: restart inactive, standing, gait stopped (as after a fall).
+      servo_faults_clear(s.faults);
+      teleop_init(p.teleop, s.teleop);
+      s.teleop.prev_pressed[0] = 1;  // this Start press is used up by the reset
+      gait_init(s.gait);
+      s.gait.last_us = t_us;
+      message = false;
+    }
+  }
+  const bool servo_fault = servo_faults_any(s.faults);
+
   // Teleop: one update per received message.
   if (message) teleop_message(p.teleop, s.teleop, in.gamepad, t_us);
+  if (servo_fault) teleop_force_stop(p.teleop, s.teleop, p.failsafe.link_lost_height_m);
 
   // Link failsafe: hold after link_hold_us, lower and stop after link_lost_us.
   const uint64_t silent_us = t_us - s.last_message_us;
@@ -134,6 +178,7 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   } else {
     s.failsafe = FailsafeState::kNormal;
   }
+  if (servo_fault) s.failsafe = FailsafeState::kServoFault;
   const TeleopCommands& cmd = s.teleop.cmd;
   const bool normal = s.failsafe == FailsafeState::kNormal;
 
@@ -151,15 +196,46 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
     const Vec3f n = neutral_paw_m(p, i, cmd.height_m);
     neutral_xy_m[i] = {n[0], n[1]};
   }
+  // Velocity loop: leg odometry and the IMU heading trim the strides toward the command.
+  const bool gait_running = s.gait.mode == GaitMode::kWalking && gc.walk && gc.gait_type == s.gait.gait_type;
+  const GaitCommand stick = gc;
+  VelocityInput vin;
+  vin.servo_measured_rad = in.sensors.servo_angle_rad;
+  vin.contact = s.contact.contact;
+  vin.in_swing = s.last.in_swing;
+  vin.imu_ok = imu_ok;
+  vin.imu_yaw_rad = imu.yaw_rad;
+  vin.gyro_radps = imu.gyro_radps;
+  vin.walking = gait_running;
+  vin.normal = normal;
+  vin.gait_type = s.gait.gait_type;
+  vin.dt_s = dt_s;
+  vin.time_us = t_us;
+  velocity_step(p, s.velocity, vin, commanded_velocity(p.gait, s.gait.gait_type, gait_running, stick, neutral_xy_m),
+                gc);
+
   GaitOutput gait;
   gait_step(p.gait, s.gait, gc, neutral_xy_m, t_us, gait);
+  if (p.velocity.enabled) {
+    const VelocityCommand c = commanded_velocity(p.gait, s.gait.gait_type, gait.walking, stick, neutral_xy_m);
+    gait.vx_mps = c.vx_mps;
+    gait.vy_mps = c.vy_mps;
+    gait.yaw_rate_radps = c.yaw_rate_radps;
+  }
 
   // Body pose target: teleop commands; held on link hold; level and low on link loss.
   BodyPose target{cmd.height_m, cmd.roll_rad, cmd.pitch_rad, cmd.yaw_rad, cmd.slant_x_m, cmd.slant_y_m};
   if (s.failsafe == FailsafeState::kLinkHold) {
     target = s.pose;
-  } else if (s.failsafe == FailsafeState::kLinkLost) {
+  } else if (s.failsafe == FailsafeState::kLinkLost || s.failsafe == FailsafeState::kServoFault) {
     target = BodyPose{cmd.height_m, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
+    // Reach-aware levelling: on a slope, the lowest height at which the legs reach with
+    // the body level to gravity (the correction that zeroes the IMU's tilt).
+    if (p.feedback.level_reach_enabled && p.feedback.attitude_enabled && imu_usable) {
+      const float roll_c = s.pose.roll_rad + s.attitude.roll_correction_rad - imu.roll_rad;
+      const float pitch_c = s.pose.pitch_rad + s.attitude.pitch_correction_rad - imu.pitch_rad;
+      target.height_m = level_reach_height_m(p, target, cmd.height_m, p.teleop.height_max_m, roll_c, pitch_c, gait);
+    }
   }
   pose_follow(p.planner, s.pose, target, dt_s);
 
@@ -167,8 +243,27 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   if (!contact_step(p, s.contact, in.sensors.servo_angle_rad, in.sensors.servo_current_A, s.last.servo_angle_rad)) {
     rejected = true;
   }
-  attitude_step(p.feedback, s.attitude, imu_ok && normal, imu.roll_rad, imu.pitch_rad, s.pose.roll_rad,
-                s.pose.pitch_rad, dt_s);
+  const bool link_lost_levels = s.failsafe == FailsafeState::kLinkLost && p.feedback.level_reach_enabled;
+  attitude_step(p.feedback, s.attitude, imu_usable && (normal || link_lost_levels), imu.roll_rad, imu.pitch_rad,
+                s.pose.roll_rad, s.pose.pitch_rad, dt_s);
+  if (imu_ok && !imu_plausible) attitude_leak(s.attitude, p.imu_check.fault_leak_per_s, dt_s);
+
+  // Reach-aware levelling: a correction that tilts the body nose-down over its paws (on a
+  // climb) keeps only the part every leg can reach over the commanded stride (the integrator
+  // holds at that limit); one that lifts the nose (on a descent) or rolls is not cut, as a
+  // cut would move the centre of mass toward the downhill paws.
+  float level_scale = 1.0f;
+  if (p.feedback.level_reach_enabled && s.attitude.pitch_correction_rad > 0.0f) {
+    ReachEnvelope env;
+    env.walking = gait.walking;
+    env.half_stride_x_m = 0.5f * std::fabs(gc.step_x_m);
+    env.half_stride_y_m = 0.5f * std::fabs(gc.step_y_m);
+    env.lift_m = p.feedback.level_reach_swing_fraction * gc.swing_height_m;
+    BodyPose rolled = s.pose;
+    rolled.roll_rad += s.attitude.roll_correction_rad;
+    level_scale = level_reach_scale(p, rolled, 0.0f, s.attitude.pitch_correction_rad, gait, env);
+    s.attitude.pitch_correction_rad *= level_scale;
+  }
 
   // Planner + IK + servo map.
   out.body_pose = levelled(s.pose, s.attitude);
@@ -192,6 +287,7 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   out.failsafe = s.failsafe;
   out.fall_detected = false;
   out.input_rejected = rejected;
+  for (int c = 0; c < kNumJoints; ++c) out.servo_fault[c] = s.faults.channel[c].kind;
   out.vx_mps = gait.vx_mps;
   out.vy_mps = gait.vy_mps;
   out.yaw_rate_radps = gait.yaw_rate_radps;
@@ -200,6 +296,15 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   out.roll_correction_rad = s.attitude.roll_correction_rad;
   out.pitch_correction_rad = s.attitude.pitch_correction_rad;
   out.command = cmd;
+  out.imu_plausible = imu_plausible;
+  out.imu_faults = s.imu_check.faults;
+  out.level_scale = level_scale;
+  out.odom_vx_mps = s.velocity.odom.vx_mps;
+  out.odom_vy_mps = s.velocity.odom.vy_mps;
+  out.odom_yaw_rate_radps = s.velocity.odom.yaw_rate_radps;
+  out.gait_step_x_m = gc.step_x_m;
+  out.gait_step_y_m = gc.step_y_m;
+  out.gait_turn_rad = gc.turn_rad;
   s.last = out;
 }
 

@@ -28,6 +28,8 @@ const char* failsafe_kind(FailsafeState s) {
       return "link_lost";
     case FailsafeState::kFallen:
       return "fallen";
+    case FailsafeState::kServoFault:
+      return "servo_fault_failsafe";
   }
   return "failsafe_cleared";
 }
@@ -42,28 +44,68 @@ const char* failsafe_detail(FailsafeState s) {
       return "no gamepad message for longer than the link-lost time: body lowered, teleop inactive";
     case FailsafeState::kFallen:
       return "tilt above the fall threshold for the fall time: outputs frozen, servos off";
+    case FailsafeState::kServoFault:
+      return "a servo fault latched: gait stopped, body lowered level to the link-lost height, pose held";
   }
   return "";
 }
 
+// The failed IMU checks (controller::ImuFaultBits) in words.
+std::string imu_fault_detail(uint8_t bits) {
+  std::string s;
+  const auto put = [&](uint8_t bit, const char* what) {
+    if (!(bits & bit)) return;
+    if (!s.empty()) s += ", ";
+    s += what;
+  };
+  put(controller::kImuFrozen, "frozen");
+  put(controller::kImuSaturated, "saturated");
+  put(controller::kImuGyroMismatch, "attitude disagrees with the gyro");
+  put(controller::kImuAccelMismatch, "attitude disagrees with the accelerometer");
+  put(controller::kImuKinematicMismatch, "attitude disagrees with the stance paws");
+  return s + ": levelling and fall detection stop using it";
+}
+
 }  // namespace
+
+const char* servo_fault_name(controller::ServoFaultKind k) {
+  switch (k) {
+    case controller::ServoFaultKind::kNone:
+      return "none";
+    case controller::ServoFaultKind::kDead:
+      return "dead";
+    case controller::ServoFaultKind::kStuck:
+      return "stuck";
+    case controller::ServoFaultKind::kWeak:
+      return "weak";
+  }
+  return "none";
+}
 
 std::string ProtectionEvent::message() const {
   const std::string when = at(t_s);
-  if (kind == "current_latch")
-    return "firmware latched " + channel + " (servo " + std::to_string(servo) + ") over-current " + when;
+  if (kind == "current_latch") return "firmware cut off " + channel + " (servo " + std::to_string(servo) + ") " + when;
   if (kind == "watchdog_reset") return "firmware watchdog expired " + when + " (a real MCU would have reset)";
   if (kind == "rejected_command") return "firmware rejected servo commands " + when + ": " + detail;
   if (kind == "link_hold") return "controller entered the link-hold failsafe " + when;
   if (kind == "link_lost") return "controller entered the link-lost failsafe " + when;
   if (kind == "fallen") return "controller detected a fall (servos off) " + when;
   if (kind == "failsafe_cleared") return "controller failsafe cleared " + when;
+  if (kind == "imu_fault") return "controller found its IMU implausible " + when + " (" + detail + ")";
+  if (kind == "imu_recovered") return "controller trusts its IMU again " + when;
+  if (kind == "servo_fault")
+    return "controller detected servo " + std::to_string(servo) + " (" + channel + ") " + detail + " " + when;
+  if (kind == "servo_fault_failsafe") return "controller entered the servo-fault failsafe " + when;
   return kind + " " + when + ": " + detail;
 }
 
 ProtectionEvents::ProtectionEvents(const ScenarioSim& sim) {
   if (const ExternalController* ext = sim.external_controller()) last_ = ext->protection();
-  if (const controller::ControllerOutput* o = sim.controller_output()) last_failsafe_ = o->failsafe;
+  if (const controller::ControllerOutput* o = sim.controller_output()) {
+    last_failsafe_ = o->failsafe;
+    last_imu_plausible_ = o->imu_plausible;
+    last_servo_fault_ = o->servo_fault;
+  }
 }
 
 void ProtectionEvents::add(ProtectionEvent e) {
@@ -84,10 +126,7 @@ void ProtectionEvents::update(const ScenarioSim& sim) {
       if (!(latched & (1u << ch))) continue;
       ProtectionEvent e{t_s, step, "current_latch", "servo" + std::to_string(ch), ch, ""};
       if (const HyperdogTwin* twin = sim.twin()) e.channel = sim.model().joints[twin->params().servo_joint[ch]].name;
-      char detail[160];
-      std::snprintf(detail, sizeof detail, "|I| above %.3g A for %.0f ms: channel de-energised, latched until reboot",
-                    static_cast<double>(now.current_limit_A), now.current_trip_us / 1000.0);
-      e.detail = detail;
+      e.detail = now.cutoff_rule;
       add(std::move(e));
     }
     if (now.watchdog_resets > last_.watchdog_resets)
@@ -101,9 +140,28 @@ void ProtectionEvents::update(const ScenarioSim& sim) {
     last_ = now;
   }
   if (const controller::ControllerOutput* o = sim.controller_output()) {
+    // Servo faults the controller's monitor latched since the last step, in channel order.
+    for (int ch = 0; ch < kNumServos; ++ch) {
+      const controller::ServoFaultKind k = o->servo_fault[ch];
+      if (k != controller::ServoFaultKind::kNone && k != last_servo_fault_[ch]) {
+        ProtectionEvent e{t_s, step, "servo_fault", "servo" + std::to_string(ch), ch, servo_fault_name(k)};
+        if (const HyperdogTwin* twin = sim.twin()) e.channel = sim.model().joints[twin->params().servo_joint[ch]].name;
+        add(std::move(e));
+      }
+      last_servo_fault_[ch] = k;
+    }
     if (o->failsafe != last_failsafe_)
       add({t_s, step, failsafe_kind(o->failsafe), "", -1, failsafe_detail(o->failsafe)});
     last_failsafe_ = o->failsafe;
+    // IMU plausibility: the checks that failed, levelling and fall detection stop using it.
+    if (o->imu_plausible != last_imu_plausible_) {
+      if (o->imu_plausible) {
+        add({t_s, step, "imu_recovered", "", -1, "every IMU check passed for the recovery time: levelling resumes"});
+      } else {
+        add({t_s, step, "imu_fault", "", -1, imu_fault_detail(o->imu_faults)});
+      }
+    }
+    last_imu_plausible_ = o->imu_plausible;
   }
 }
 

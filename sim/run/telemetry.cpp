@@ -63,14 +63,22 @@ TelemetryLayout::TelemetryLayout(const ScenarioSim& sim) {
     for (const char* c : {"battery_V", "battery_soc", "battery_current_A", "energy_J"}) columns_.push_back(c);
   }
   if (sim.controller_output())
-    for (const char* c : {"cmd_vx_mps", "cmd_vy_mps", "cmd_wz_radps", "gait", "active", "walking", "failsafe", "fallen",
-                          "swing_FR", "swing_FL", "swing_BR", "swing_BL", "contact_est_FR", "contact_est_FL",
-                          "contact_est_BR", "contact_est_BL", "ik_clamped"})
+    for (const char* c :
+         {"cmd_vx_mps",       "cmd_vy_mps",     "cmd_wz_radps",   "gait",           "active",        "walking",
+          "failsafe",         "fallen",         "swing_FR",       "swing_FL",       "swing_BR",      "swing_BL",
+          "contact_est_FR",   "contact_est_FL", "contact_est_BR", "contact_est_BL", "ik_clamped",    "odom_vx_mps",
+          "odom_vy_mps",      "odom_wz_radps",  "gait_step_x_m",  "gait_step_y_m",  "gait_turn_rad", "servo_dead_mask",
+          "servo_stuck_mask", "servo_weak_mask"})
       columns_.push_back(c);
-  // An external controller's protections (the firmware in the loop): latched channels as a
-  // bit mask (bit = servo channel), rejected commands and watchdog expiries so far.
+  // The controller's IMU plausibility (fault bits, controller/README.md) and reach limit.
+  if (sim.controller_output())
+    for (const char* c : {"imu_faults", "level_scale"}) columns_.push_back(c);
+  // An external controller's protections (the firmware in the loop): cut-off channels as a
+  // bit mask (bit = servo channel), rejected commands and watchdog expiries so far, and the
+  // hottest servo's thermal load (1 = its cut-off level).
   if (sim.external_controller())
-    for (const char* c : {"fw_current_latched", "fw_rejected_commands", "fw_watchdog_resets"}) columns_.push_back(c);
+    for (const char* c : {"fw_current_latched", "fw_rejected_commands", "fw_watchdog_resets", "fw_thermal_load_max"})
+      columns_.push_back(c);
 }
 
 void TelemetryLayout::write(const ScenarioSim& sim, CsvWriter& csv) const {
@@ -119,12 +127,31 @@ void TelemetryLayout::write(const ScenarioSim& sim, CsvWriter& csv) const {
     for (bool b : o->in_swing) csv.add(b);
     for (bool b : o->contact) csv.add(b);
     csv.add(std::count(o->ik_clamped.begin(), o->ik_clamped.end(), true));
+    csv.add(o->odom_vx_mps);
+    csv.add(o->odom_vy_mps);
+    csv.add(o->odom_yaw_rate_radps);
+    csv.add(o->gait_step_x_m);
+    csv.add(o->gait_step_y_m);
+    csv.add(o->gait_turn_rad);
+    // The servo fault monitor's latched faults: one bit mask per kind, bit = servo channel.
+    for (controller::ServoFaultKind k :
+         {controller::ServoFaultKind::kDead, controller::ServoFaultKind::kStuck, controller::ServoFaultKind::kWeak}) {
+      int mask = 0;
+      for (int ch = 0; ch < controller::kNumJoints; ++ch)
+        if (o->servo_fault[ch] == k) mask |= 1 << ch;
+      csv.add(mask);
+    }
+  }
+  if (const controller::ControllerOutput* o = sim.controller_output()) {
+    csv.add(static_cast<int>(o->imu_faults));
+    csv.add(o->level_scale);
   }
   if (const ExternalController* ext = sim.external_controller()) {
     const ProtectionStatus p = ext->protection();
     csv.add(p.latched_channels);
     csv.add(p.rejected_commands);
     csv.add(p.watchdog_resets);
+    csv.add(static_cast<double>(p.thermal_load_max));
   }
   csv.end_row();
 }

@@ -11,10 +11,14 @@ set(controller_tests
   walk_com_test
   body_planner_test
   feedback_test
+  imu_check_test
+  level_reach_test
   failsafe_test
   alloc_test
   long_run_test
-  param_table_test)
+  param_table_test
+  servo_faults_test
+  velocity_loop_test)
 # The allocation guard is not built under the sanitizers (tests/common): nor is alloc_test.
 if(NOT TARGET hyperdog_test_alloc)
   list(REMOVE_ITEM controller_tests alloc_test)

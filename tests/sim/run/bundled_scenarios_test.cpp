@@ -61,12 +61,14 @@ RunResult run_without(const std::string& name, const std::string& controller_key
   return run_scenario(s, load_model(s.model_path), o);
 }
 
-// The scenario with controller parameters appended (`controller: params:`), run to the end.
-RunResult run_with_params(const std::string& name, const std::string& tag, const std::string& params) {
+// The scenario with `on` in its text replaced by `off` (a switch of its own controller
+// section), run to the end.
+RunResult run_switched(const std::string& name, const std::string& on, const std::string& off, const std::string& tag) {
   const std::string path = std::string(HYPERDOG_SCENARIO_DIR) + "/" + name + ".yaml";
   std::string text = text_of(path);
-  EXPECT_EQ(text.find("\ncontroller:"), std::string::npos) << name << " already has a controller section";
-  text += "\ncontroller:\n  params: " + params + "\n";
+  const size_t at = text.find(on);
+  EXPECT_NE(at, std::string::npos) << name << " has no '" << on << "'";
+  if (at != std::string::npos) text.replace(at, on.size(), off);
   const Scenario s = parse_scenario(text, path);
   RunOptions o;
   o.out_dir = (fs::temp_directory_path() / ("hyperdog_bundled_" + name + "_" + tag)).string();
@@ -86,9 +88,11 @@ TEST(BundledScenarios, WithoutTheAttitudeFeedbackTheSlopesFail) {
   EXPECT_TRUE(failed(up, "body_kept_level"));
   const RunResult down = run_without("slope_20_down", "attitude_feedback");
   EXPECT_FALSE(down.passed);
-  // Without levelling the body pitches with the ramp (24 deg); with the linear swings of
-  // gait.touchdown_matching: false it also pitches over.
-  EXPECT_TRUE(failed(down, "body_kept_level"));
+  // Without levelling the descent fails: the robot pitches over, stalls short of the bottom,
+  // or the FR knee stalls under the load, the servo fault monitor takes it for stuck and the
+  // robot sits down short of the bottom (which one depends on small differences).
+  EXPECT_TRUE(failed(down, "no_fall") || failed(down, "distance") || failed(down, "reached_the_bottom"))
+      << "without levelling the descent fails";
 }
 
 TEST(BundledScenarios, WithoutTheBodyLeanTheWalkFails) {
@@ -98,14 +102,70 @@ TEST(BundledScenarios, WithoutTheBodyLeanTheWalkFails) {
   EXPECT_TRUE(failed(r, "max_stance_slip"));
 }
 
-// Touchdown matching: the slip scenarios pass with it and their slip bounds fail without it
-// (linear swings that land moving forward, stances not tied to the body command).
+// Touchdown matching: the slip scenarios (their controller section switches it on) pass with
+// it and their slip bounds fail without it (linear swings that land moving forward, stances
+// not tied to the body command).
 TEST(BundledScenarios, WithoutTouchdownMatchingThePawsSlip) {
   for (const char* name : {"slip_short_trot_forward", "slip_trot_backward", "slip_walk_forward"}) {
     SCOPED_TRACE(name);
-    const RunResult r = run_with_params(name, "no_matching", "{gait: {touchdown_matching: false}}");
+    const RunResult r = run_switched(name, "touchdown_matching: true", "touchdown_matching: false", "no_matching");
     EXPECT_FALSE(r.passed);
     EXPECT_TRUE(failed(r, "mean_stance_slip"));
+  }
+}
+
+// A `speed_*` scenario (its controller section switches the velocity loop on) with the loop
+// switched off instead, run to the end.
+RunResult run_without_velocity_loop(const std::string& name) {
+  const std::string path = std::string(HYPERDOG_SCENARIO_DIR) + "/" + name + ".yaml";
+  std::string text = text_of(path);
+  const std::string on = "velocity.enabled: true";
+  const size_t at = text.find(on);
+  EXPECT_NE(at, std::string::npos) << name << " does not switch the velocity loop on";
+  if (at != std::string::npos) text.replace(at, on.size(), "velocity.enabled: false");
+  const Scenario s = parse_scenario(text, path);
+  RunOptions o;
+  o.out_dir = (fs::temp_directory_path() / ("hyperdog_bundled_" + name + "_params")).string();
+  return run_scenario(s, load_model(s.model_path), o);
+}
+
+TEST(BundledScenarios, WithoutTheVelocityLoopSpeedAndHeadingAreLost) {
+  // Full stick, the classic trot, sideways and backward: too slow without the loop; full
+  // stick and sideways also yaw away.
+  for (const char* name :
+       {"speed_trot_full_stick", "speed_trot_sideways", "speed_trot_backward", "speed_trot_classic"}) {
+    SCOPED_TRACE(name);
+    const RunResult r = run_without_velocity_loop(name);
+    EXPECT_FALSE(r.passed);
+    EXPECT_TRUE(failed(r, "speed_ratio"));
+    const std::string n = name;
+    if (n == "speed_trot_full_stick" || n == "speed_trot_sideways") {
+      EXPECT_TRUE(failed(r, "heading_drift"));
+    }
+  }
+}
+
+// The scenario with a controller parameter file appended (`controller: params:` inline).
+RunResult run_with_param(const std::string& name, const std::string& group, const std::string& key,
+                         const std::string& value) {
+  const std::string path = std::string(HYPERDOG_SCENARIO_DIR) + "/" + name + ".yaml";
+  std::string text = text_of(path);
+  EXPECT_EQ(text.find("\ncontroller:"), std::string::npos) << name << " already has a controller section";
+  text += "\ncontroller:\n  params:\n    " + group + ":\n      " + key + ": " + value + "\n";
+  const Scenario s = parse_scenario(text, path);
+  RunOptions o;
+  o.out_dir = (fs::temp_directory_path() / ("hyperdog_bundled_" + name + "_" + group + "_" + key)).string();
+  return run_scenario(s, load_model(s.model_path), o);
+}
+
+TEST(BundledScenarios, WithoutTheServoFaultMonitorTheFaultsGoUnnoticed) {
+  for (const char* name :
+       {"servo_dead_knee_trot", "servo_dead_hip_trot", "servo_stuck_knee_trot", "servo_weak_knee_trot"}) {
+    SCOPED_TRACE(name);
+    const RunResult r = run_with_param(name, "faults", "enabled", "false");
+    EXPECT_FALSE(r.passed);
+    EXPECT_TRUE(failed(r, "fault_detected"));
+    EXPECT_TRUE(failed(r, "lowered"));
   }
 }
 

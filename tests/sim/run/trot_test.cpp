@@ -28,12 +28,14 @@ TEST(Trot, ForwardAtThePredictedSpeedWithoutSlip) {
 }
 
 TEST(Trot, StancePawsDoNotSlip) {
-  const Scenario s = load_scenario(HYPERDOG_SCENARIO_DIR "/trot_forward.yaml");
+  Scenario s = load_scenario(HYPERDOG_SCENARIO_DIR "/trot_forward.yaml");
+  s.controller_params.append(parse_params_text("gait: {touchdown_matching: true}\n", "matching"));
   RunOptions o;
   o.out_dir = (std::filesystem::temp_directory_path() / "hyperdog_trot_test").string();
   const RunResult r = run_scenario(s, load_model(s.model_path), o);
   EXPECT_GT(r.stance_phases, 20u);
-  // Per controller stance (touchdown to lift-off): 6.7 mm; 24 mm without touchdown matching.
+  // Per controller stance (touchdown to lift-off), touchdown matching on: 6.7 mm; 24 mm with
+  // the default linear swings.
   EXPECT_LT(r.mean_slip_m, 0.010);
   EXPECT_GT(r.displacement_m.x(), 0.5);
 }

@@ -10,18 +10,22 @@
 #include "hyperdog/controller/feedback.hpp"
 #include "hyperdog/controller/gait.hpp"
 #include "hyperdog/controller/ik.hpp"
+#include "hyperdog/controller/imu_check.hpp"
 #include "hyperdog/controller/params.hpp"
+#include "hyperdog/controller/servo_faults.hpp"
 #include "hyperdog/controller/servo_map.hpp"
 #include "hyperdog/controller/teleop.hpp"
+#include "hyperdog/controller/velocity_loop.hpp"
 
 namespace hyperdog::controller {
 
-/// Failsafe states (most severe wins).
+/// Failsafe states (most severe wins: fallen, servo fault, link lost, link hold).
 enum class FailsafeState : uint8_t {
   kNormal = 0,
-  kLinkHold = 1,  // no gamepad message for > link_hold_us: gait stops, pose held
-  kLinkLost = 2,  // no gamepad message for > link_lost_us: body lowered, teleop inactive
-  kFallen = 3,    // tilt > fall_tilt_rad for fall_time_us: outputs frozen, servos off
+  kLinkHold = 1,    // no gamepad message for > link_hold_us: gait stops, pose held
+  kLinkLost = 2,    // no gamepad message for > link_lost_us: body lowered, teleop inactive
+  kFallen = 3,      // tilt > fall_tilt_rad for fall_time_us: outputs frozen, servos off
+  kServoFault = 4,  // a servo fault latched: gait stops, body lowered level, pose held
 };
 
 /// IMU reading (body attitude relative to gravity).
@@ -63,13 +67,21 @@ struct ControllerOutput {
   GaitType gait_type = GaitType::kTrot;  // selected gait
   FailsafeState failsafe = FailsafeState::kNormal;
   bool fall_detected = false;
-  bool input_rejected = false;  // a non-finite / backward input was dropped
+  bool input_rejected = false;                           // a non-finite / backward input was dropped
+  std::array<ServoFaultKind, kNumJoints> servo_fault{};  // latched servo fault per channel
   // Commanded body motion.
   float vx_mps = 0, vy_mps = 0, yaw_rate_radps = 0;         // body velocity command
   BodyPose body_pose{};                                     // pose over the paws, incl. levelling
   float shift_x_m = 0, shift_y_m = 0;                       // gait body shift (walk lean, give hand) [m]
   float roll_correction_rad = 0, pitch_correction_rad = 0;  // IMU levelling part
   TeleopCommands command{};                                 // teleop commands in use
+  // IMU plausibility and reach-aware levelling.
+  bool imu_plausible = true;  // false: the IMU is not used for levelling or fall detection
+  uint8_t imu_faults = 0;     // checks that failed (ImuFaultBits), held until the IMU recovers
+  float level_scale = 1.0f;   // fraction of the levelling correction the legs' reach allows
+  // Velocity loop: leg odometry (body frame) and the strides the gait received.
+  float odom_vx_mps = 0, odom_vy_mps = 0, odom_yaw_rate_radps = 0;  // estimate [m/s], [rad/s]
+  float gait_step_x_m = 0, gait_step_y_m = 0, gait_turn_rad = 0;    // trimmed stride command [m], [rad]
 };
 
 /// All mutable state, fixed size (the caller owns the single instance).
@@ -82,12 +94,17 @@ struct ControllerState {
   BodyPose pose{};  // rate-limited commanded pose
   ContactState contact{};
   AttitudeState attitude{};
+  ImuCheckState imu_check{};
+  VelocityState velocity{};
   FailsafeState failsafe = FailsafeState::kNormal;
   bool tilted = false;  // tilt above the fall threshold
   uint64_t tilted_since_us = 0;
   bool fallen = false;
   bool fall_start_prev = false;  // Start button at the previous message (fall reset)
   ControllerOutput last{};       // previous output (held when fallen)
+  // Servo fault monitor and its latch.
+  ServoFaultState faults{};
+  bool fault_start_prev = false;  // Start button at the previous message (servo-fault reset)
 };
 
 /// Reset `s` to start-up: inactive, standing at the default height.

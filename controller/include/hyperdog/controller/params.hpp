@@ -79,6 +79,29 @@ inline constexpr float kContactCompressionRef_m = 0.003f;  // leg compression wo
 inline constexpr float kContactOnScore = 1.0f;
 inline constexpr float kContactOffScore = 0.6f;
 
+// Levelling limits: a leak of the correction toward 0 and the legs' reach (level_reach.hpp).
+inline constexpr float kAttitudeLeak_per_s = 0.0f;        // correction decay while levelling
+inline constexpr float kLevelReachMargin_m = 0.015f;      // leg reach kept free of the correction
+inline constexpr float kLevelReachHeightStep_m = 0.005f;  // link-lost height search step
+inline constexpr float kLevelReachSlack_m = 0.002f;       // margin a short leg may still lose
+inline constexpr float kLevelReachSwingFraction = 1.0f;   // of the swing height kept reachable
+
+// IMU plausibility (imu_check.hpp). Full scales: the MPU-9250 as the firmware sets it up
+// (GYRO_CONFIG FS_SEL 2: +-1000 deg/s; ACCEL_CONFIG AFS_SEL 2: +-8 g).
+inline constexpr float kGravity_mps2 = 9.81f;
+inline constexpr uint32_t kImuFrozenTime_us = 100000;  // bit-identical readings this long: frozen
+inline constexpr float kImuGyroFullScale_radps = 1000.0f * kDegToRad;
+inline constexpr float kImuAccelFullScale_mps2 = 8.0f * kGravity_mps2;
+inline constexpr float kImuSaturationFraction = 0.98f;            // |axis| from this fraction of full scale
+inline constexpr uint32_t kImuSaturationTime_us = 50000;          // at full scale this long: saturated
+inline constexpr uint32_t kImuConsistencyTime_us = 1000000;       // gyro-sum leak, accel low-pass
+inline constexpr float kImuGyroTol_rad = 10.0f * kDegToRad;       // attitude change vs gyro integral
+inline constexpr float kImuAccelTol_rad = 6.0f * kDegToRad;       // attitude vs gravity direction
+inline constexpr float kImuAccelNormTol = 0.3f;                   // |accel| within this fraction of g
+inline constexpr float kImuKinematicTol_rad = 30.0f * kDegToRad;  // attitude vs stance paws' plane
+inline constexpr uint32_t kImuRecoverTime_us = 1000000;           // every check passing this long: plausible
+inline constexpr float kImuFaultLeak_per_s = 1.0f;                // correction decay while implausible
+
 // Failsafes.
 inline constexpr uint32_t kLinkHold_us = 500000;    // no gamepad message: hold pose
 inline constexpr uint32_t kLinkLost_us = 2000000;   // no gamepad message: lower, stop
@@ -86,6 +109,39 @@ inline constexpr float kLinkLostHeight_m = 0.100f;  // body height after link lo
 inline constexpr float kFallTilt_rad = 60.0f * kDegToRad;
 inline constexpr uint32_t kFallTime_us = 300000;
 inline constexpr uint32_t kControlPeriod_us = 1000;
+
+// Velocity loop (leg odometry + IMU heading -> stride trim; controller/README.md).
+inline constexpr float kOdomFilterTau_s = 0.4f;         // odometry low-pass time constant
+inline constexpr float kPawRadius_m = 0.020f;           // model: the paw link's collision sphere
+inline constexpr float kSpeedKp = 0.3f;                 // stride trim per speed error [(m/s)/(m/s)]
+inline constexpr float kSpeedKi_per_s = 1.0f;           // integral gain on the speed error
+inline constexpr float kMaxTrimRatio = 0.6f;            // trim at most this part of the command ...
+inline constexpr float kMaxTrim_mps = 0.03f;            // ... plus this much
+inline constexpr float kVelocityMaxStepX_m = 0.32f;     // trimmed fore-aft stride limit (leg reach)
+inline constexpr float kVelocityMaxStepY_m = 0.20f;     // trimmed sideways stride limit (leg reach)
+inline constexpr float kHeadingKp_per_s = 2.0f;         // turn rate per heading error
+inline constexpr float kHeadingKi_per_s2 = 1.0f;        // integral gain on the heading error
+inline constexpr float kMaxTurn_radps = 0.8f;           // largest heading correction rate
+inline constexpr float kMaxHeadingError_rad = 0.35f;    // heading error bound (turn reference follows)
+inline constexpr uint32_t kVelocitySettle_us = 800000;  // walking this long before the integrals run
+
+// Servo fault monitor (controller/README.md, "Servo fault monitor"). The servo's full-drive
+// current from the RDS5160 rating (models/hyperdog.urdf): stall 7 N·m at 8.4 V, 0.15 s/60 deg.
+inline constexpr uint32_t kFaultWindow_us = 40000;                 // command history: PWM frame + servo lag
+inline constexpr uint32_t kFaultFilter_us = 20000;                 // speed and current filter time constant
+inline constexpr float kFaultStallCurrent_A = 5.82f;               // full drive at rest (8.4 V / 1.444 ohm)
+inline constexpr float kFaultNoLoadSpeed_radps = 6.98f;            // full drive draws nothing at this speed
+inline constexpr float kFaultDeadCurrentMax_A = 0.05f;             // below the 0.15 A idle: unpowered
+inline constexpr float kFaultDeadErrorMin_rad = 1.5f * kDegToRad;  // deadband 0.3 + pulse step 0.66 deg, with margin
+inline constexpr uint32_t kFaultDeadTime_us = 100000;
+inline constexpr float kFaultStuckErrorMin_rad = 12.0f * kDegToRad;
+inline constexpr float kFaultStuckMotionMax_rad = 4.0f * kDegToRad;  // a jam rocks ~2.5 deg at touchdowns
+inline constexpr float kFaultStuckCurrentRatioMin = 0.6f;            // of the full-drive current
+inline constexpr uint32_t kFaultStuckTime_us = 150000;
+inline constexpr float kFaultWeakErrorMin_rad = 6.0f * kDegToRad;  // beyond the 4 deg full-drive error
+inline constexpr float kFaultWeakFullDriveMin_A = 2.0f;            // judged only where full drive draws this
+inline constexpr float kFaultWeakCurrentRatioMax = 0.55f;          // of the full-drive current
+inline constexpr uint32_t kFaultWeakTime_us = 100000;
 
 // ---- Parameter structs ----
 
@@ -161,8 +217,9 @@ struct GaitParams {
   float give_hand_paw_rate_mps = kGiveHandPawRate_mps;
   // Touchdown: swings that leave and land with the stance velocity (the paw's body-frame
   // velocity equal to the stance paws', so its velocity over the ground is ~0) and stances
-  // that move every stance paw with the commanded body velocity; off: linear segments.
-  bool touchdown_matching = true;
+  // that move every stance paw with the commanded body velocity; off: linear segments
+  // (the default: controller/README.md, "Touchdown matching", says why).
+  bool touchdown_matching = false;
   // A paw whose contact estimate comes on in the swing's descent touches down there: the
   // swing ends early and the paw stays where it landed (needs touchdown_matching).
   bool touchdown_from_contact = false;
@@ -189,6 +246,29 @@ struct FeedbackParams {
   float contact_compression_ref_m = kContactCompressionRef_m;
   float contact_on_score = kContactOnScore;
   float contact_off_score = kContactOffScore;
+  float attitude_leak_per_s = kAttitudeLeak_per_s;              // levelling: correction decay toward 0 [1/s]
+  bool level_reach_enabled = true;                              // limit the correction to the legs' reach
+  float level_reach_margin_m = kLevelReachMargin_m;             // reach left free at every paw target [m]
+  float level_reach_height_step_m = kLevelReachHeightStep_m;    // link-lost height search step [m]
+  float level_reach_slack_m = kLevelReachSlack_m;               // reach a short leg may still lose [m]
+  float level_reach_swing_fraction = kLevelReachSwingFraction;  // of the swing lift kept reachable
+};
+
+/// IMU plausibility constants (imu_check.hpp).
+struct ImuCheckParams {
+  bool enabled = true;                                    // check on/off (off: the IMU is trusted)
+  uint32_t frozen_time_us = kImuFrozenTime_us;            // [us]
+  float gyro_full_scale_radps = kImuGyroFullScale_radps;  // [rad/s]
+  float accel_full_scale_mps2 = kImuAccelFullScale_mps2;  // [m/s^2]
+  float saturation_fraction = kImuSaturationFraction;     // of full scale
+  uint32_t saturation_time_us = kImuSaturationTime_us;    // [us]
+  uint32_t consistency_time_us = kImuConsistencyTime_us;  // [us]
+  float gyro_tol_rad = kImuGyroTol_rad;                   // [rad]
+  float accel_tol_rad = kImuAccelTol_rad;                 // [rad]
+  float accel_norm_tol = kImuAccelNormTol;                // fraction of g
+  float kinematic_tol_rad = kImuKinematicTol_rad;         // [rad]
+  uint32_t recover_time_us = kImuRecoverTime_us;          // [us]
+  float fault_leak_per_s = kImuFaultLeak_per_s;           // [1/s]
 };
 
 /// Failsafe constants.
@@ -198,6 +278,44 @@ struct FailsafeParams {
   float link_lost_height_m = kLinkLostHeight_m;
   float fall_tilt_rad = kFallTilt_rad;
   uint32_t fall_time_us = kFallTime_us;
+};
+
+/// Velocity loop constants: leg odometry and the stride / heading trim.
+struct VelocityParams {
+  bool enabled = false;                                // loop on/off (off: the gait gets the stick's strides)
+  float odom_filter_tau_s = kOdomFilterTau_s;          // odometry low-pass time constant [s]
+  float paw_radius_m = kPawRadius_m;                   // the paw rolls on it (model-derived) [m]
+  float speed_kp = kSpeedKp;                           // proportional gain [(m/s)/(m/s)]
+  float speed_ki_per_s = kSpeedKi_per_s;               // integral gain [1/s]
+  float max_trim_ratio = kMaxTrimRatio;                // |trim| <= ratio x |command| + max_trim_mps
+  float max_trim_mps = kMaxTrim_mps;                   // [m/s]
+  float max_step_x_m = kVelocityMaxStepX_m;            // trimmed stride limits (trot gaits) [m]
+  float max_step_y_m = kVelocityMaxStepY_m;            // [m]
+  float heading_kp_per_s = kHeadingKp_per_s;           // turn rate per heading error [1/s]
+  float heading_ki_per_s2 = kHeadingKi_per_s2;         // [1/s^2]
+  float max_turn_radps = kMaxTurn_radps;               // largest heading correction [rad/s]
+  float max_heading_error_rad = kMaxHeadingError_rad;  // [rad]
+  uint32_t settle_us = kVelocitySettle_us;             // integrals start this long after the gait [us]
+};
+
+/// Servo fault monitor constants (servo_faults.hpp).
+struct ServoFaultParams {
+  bool enabled = true;                                         // monitor and its failsafe on/off
+  uint32_t window_us = kFaultWindow_us;                        // commands this old still count as tracked [us]
+  uint32_t filter_us = kFaultFilter_us;                        // speed and current filter time constant [us]
+  float stall_current_A = kFaultStallCurrent_A;                // full-drive current at rest [A]
+  float no_load_speed_radps = kFaultNoLoadSpeed_radps;         // full-drive current falls to 0 at this speed [rad/s]
+  float dead_current_max_A = kFaultDeadCurrentMax_A;           // dead: current below this [A] ...
+  float dead_error_min_rad = kFaultDeadErrorMin_rad;           // ... with a tracking error above this [rad]
+  uint32_t dead_time_us = kFaultDeadTime_us;                   // ... held this long [us]
+  float stuck_error_min_rad = kFaultStuckErrorMin_rad;         // stuck: error above this [rad] ...
+  float stuck_motion_max_rad = kFaultStuckMotionMax_rad;       // ... the angle within this of its onset value [rad] ...
+  float stuck_current_ratio_min = kFaultStuckCurrentRatioMin;  // ... current at least this x full drive ...
+  uint32_t stuck_time_us = kFaultStuckTime_us;                 // ... held this long [us]
+  float weak_error_min_rad = kFaultWeakErrorMin_rad;           // weak: error above this [rad] ...
+  float weak_full_drive_min_A = kFaultWeakFullDriveMin_A;      // ... where full drive draws at least this [A] ...
+  float weak_current_ratio_max = kFaultWeakCurrentRatioMax;    // ... current below this x full drive ...
+  uint32_t weak_time_us = kFaultWeakTime_us;                   // ... held this long [us]
 };
 
 /// Everything constant. Geometry, limits, neutral points and calibration come from the
@@ -213,7 +331,10 @@ struct ControllerParams {
   GaitParams gait{};
   PlannerParams planner{};
   FeedbackParams feedback{};
+  ImuCheckParams imu_check{};
   FailsafeParams failsafe{};
+  VelocityParams velocity{};
+  ServoFaultParams faults{};
 };
 
 }  // namespace hyperdog::controller
