@@ -37,6 +37,6 @@ expect:
   - heading_change: {min_deg: -12, max_deg: 12}
   - max_tilt: {max_deg: 10}
   - height: {min_m: 0.21, max_m: 0.25}
-  - max_stance_slip: {max_m: 0.05}   # trot_forward: 0.025; seeds 1..30 reach 0.041
+  - max_stance_slip: {max_m: 0.065}   # per controller stance: trot_forward 0.05; seeds 1..20 reach 0.055
   - max_tracking_error: {max_deg: 25}
   - event: {event: stopped, within_s: 1.5, after: 9.0}

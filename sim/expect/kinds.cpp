@@ -7,13 +7,25 @@ namespace hyperdog::sim {
 
 extern const ExpectationKind kNoFallKind, kDistanceKind, kHeadingChangeKind, kHeightKind, kMaxTiltKind,
     kMaxStanceSlipKind, kMaxTrackingErrorKind, kMaxPawCompressionKind, kMaxServoCurrentKind, kEventKind, kSignalKind,
-    kSpeedRatioKind, kHeadingDriftKind;
+    kSpeedRatioKind, kHeadingDriftKind, kMeanStanceSlipKind, kMinSwingClearanceKind;
 
 ExpectationKinds expectation_kinds() {
   static constexpr const ExpectationKind* kKinds[] = {
-      &kNoFallKind,        &kDistanceKind,         &kHeadingChangeKind,     &kHeightKind,          &kMaxTiltKind,
-      &kMaxStanceSlipKind, &kMaxTrackingErrorKind, &kMaxPawCompressionKind, &kMaxServoCurrentKind, &kEventKind,
-      &kSignalKind,        &kSpeedRatioKind,       &kHeadingDriftKind,
+      &kNoFallKind,
+      &kDistanceKind,
+      &kHeadingChangeKind,
+      &kHeightKind,
+      &kMaxTiltKind,
+      &kMaxStanceSlipKind,
+      &kMaxTrackingErrorKind,
+      &kMaxPawCompressionKind,
+      &kMaxServoCurrentKind,
+      &kEventKind,
+      &kSignalKind,
+      &kSpeedRatioKind,
+      &kHeadingDriftKind,
+      &kMeanStanceSlipKind,
+      &kMinSwingClearanceKind,
   };
   return kKinds;
 }

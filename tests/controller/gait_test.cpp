@@ -207,72 +207,106 @@ TEST(Gait, SideWalkModes) {
 // (a swinging leg finishes its swing); all paws end down; a gait change goes through a stop.
 TEST(Gait, StartStopAndGaitChangeWithoutJumps) {
   const std::array<uint64_t, 4> swing_us = {0, 400000, 300000, 200000};  // by gait type
-  for (int gait_button : {kButtonA, kButtonB, kButtonX, kButtonY}) {
-    Driver d;
-    d.pad.axes[kAxisRightY] = 0.4f;   // step x 100 mm
-    d.pad.axes[kAxisRightX] = -0.2f;  // step y 30 mm
-    d.tap(kButtonStart);
-    d.tap(gait_button);
-    ControllerOutput prev = d.out;
-    float max_jump_m = 0, max_joint_jump_rad = 0;
-    SwingLog log;
-    bool logging = true;
-    const auto watch = [&](const ControllerOutput& o) {
-      for (int i = 0; i < kNumLegs; ++i) {
-        for (int k = 0; k < 3; ++k) {
-          max_jump_m = std::max(max_jump_m, std::fabs(o.paw_target_body_m[i][k] - prev.paw_target_body_m[i][k]));
+  for (const bool matching : {false, true}) {
+    for (int gait_button : {kButtonA, kButtonB, kButtonX, kButtonY}) {
+      ControllerParams p = test::model_params();
+      p.gait.touchdown_matching = matching;
+      Driver d(p);
+      d.pad.axes[kAxisRightY] = 0.4f;   // step x 100 mm
+      d.pad.axes[kAxisRightX] = -0.2f;  // step y 30 mm
+      d.tap(kButtonStart);
+      d.tap(gait_button);
+      ControllerOutput prev = d.out;
+      float max_jump_m = 0, max_joint_jump_rad = 0;
+      SwingLog log;
+      bool logging = true;
+      const auto watch = [&](const ControllerOutput& o) {
+        for (int i = 0; i < kNumLegs; ++i) {
+          for (int k = 0; k < 3; ++k) {
+            max_jump_m = std::max(max_jump_m, std::fabs(o.paw_target_body_m[i][k] - prev.paw_target_body_m[i][k]));
+          }
         }
-      }
-      for (int c = 0; c < kNumJoints; ++c) {
-        max_joint_jump_rad = std::max(max_joint_jump_rad, std::fabs(o.joint_angle_rad[c] - prev.joint_angle_rad[c]));
-      }
-      if (logging) log.add(d.in.time_us, o.in_swing, d.period_us);
-      prev = o;
-    };
-    // Holds a button over one gamepad message, watching every step.
-    const auto press = [&](int button) {
-      d.pad.buttons[button] = 1;
-      do {
-        d.step_once();
-        watch(d.out);
-      } while (!d.in.gamepad_message);
-      d.pad.buttons[button] = 0;
-    };
-    std::mt19937 rng(gait_button);
-    std::uniform_int_distribution<int> walk_ms(310, 3000);  // > toggle debounce
-    for (int round = 0; round < 8; ++round) {
-      press(kButtonBack);  // walk on
-      d.run_ms(walk_ms(rng), watch);
-      press(kButtonBack);  // walk off
-      d.run_ms(1500, watch);
-      for (int i = 0; i < kNumLegs; ++i) {
-        EXPECT_FALSE(d.out.in_swing[i]);
-        EXPECT_NEAR(d.out.paw_target_body_m[i][2], -d.out.body_pose.height_m, 1e-5f) << "paw not down";
-      }
-      EXPECT_FALSE(d.out.walking);
-    }
-    if (gait_button != kButtonA) {
-      int swings = 0;
-      for (const auto& leg_swings : log.swings) {
-        for (const Interval& iv : leg_swings) {
-          EXPECT_EQ(iv.end_us - iv.begin_us, swing_us[gait_button]) << "swing cut short";
-          ++swings;
+        for (int c = 0; c < kNumJoints; ++c) {
+          max_joint_jump_rad = std::max(max_joint_jump_rad, std::fabs(o.joint_angle_rad[c] - prev.joint_angle_rad[c]));
         }
+        if (logging) log.add(d.in.time_us, o.in_swing, d.period_us);
+        prev = o;
+      };
+      // Holds a button over one gamepad message, watching every step.
+      const auto press = [&](int button) {
+        d.pad.buttons[button] = 1;
+        do {
+          d.step_once();
+          watch(d.out);
+        } while (!d.in.gamepad_message);
+        d.pad.buttons[button] = 0;
+      };
+      std::mt19937 rng(gait_button);
+      std::uniform_int_distribution<int> walk_ms(310, 3000);  // > toggle debounce
+      for (int round = 0; round < 8; ++round) {
+        press(kButtonBack);  // walk on
+        d.run_ms(walk_ms(rng), watch);
+        press(kButtonBack);  // walk off
+        d.run_ms(1500, watch);
+        for (int i = 0; i < kNumLegs; ++i) {
+          EXPECT_FALSE(d.out.in_swing[i]);
+          EXPECT_NEAR(d.out.paw_target_body_m[i][2], -d.out.body_pose.height_m, 1e-5f) << "paw not down";
+        }
+        EXPECT_FALSE(d.out.walking);
       }
-      EXPECT_GT(swings, 16);
+      if (gait_button != kButtonA) {
+        int swings = 0;
+        for (const auto& leg_swings : log.swings) {
+          for (const Interval& iv : leg_swings) {
+            EXPECT_EQ(iv.end_us - iv.begin_us, swing_us[gait_button]) << "swing cut short";
+            ++swings;
+          }
+        }
+        EXPECT_GT(swings, 16);
+      }
+      // Gait change while walking goes through a stop.
+      logging = false;
+      d.run_ms(400, watch);
+      press(kButtonBack);
+      d.run_ms(1000, watch);
+      press(gait_button == kButtonX ? kButtonB : kButtonX);
+      d.run_ms(4000, watch);
+      EXPECT_TRUE(d.out.walking);
+      EXPECT_EQ(d.out.gait_type, gait_button == kButtonX ? GaitType::kTrot : GaitType::kWalk);
+      // Per 1 ms step: the linear swings move at most 1.5 mm; the matched swing's flight peaks
+      // at about 2 m/s (a longer first stride after a stop, in 0.22 s of the walk's 0.3 s
+      // swing); a jump would be far more.
+      EXPECT_LT(max_jump_m, matching ? 0.0025f : 0.0015f) << "gait button " << gait_button << " matching " << matching;
+      EXPECT_LT(max_joint_jump_rad, 0.03f) << "gait button " << gait_button << " matching " << matching;
     }
-    // Gait change while walking goes through a stop.
-    logging = false;
-    d.run_ms(400, watch);
-    press(kButtonBack);
-    d.run_ms(1000, watch);
-    press(gait_button == kButtonX ? kButtonB : kButtonX);
-    d.run_ms(4000, watch);
-    EXPECT_TRUE(d.out.walking);
-    EXPECT_EQ(d.out.gait_type, gait_button == kButtonX ? GaitType::kTrot : GaitType::kWalk);
-    EXPECT_LT(max_jump_m, 0.0015f) << "gait button " << gait_button;
-    EXPECT_LT(max_joint_jump_rad, 0.03f) << "gait button " << gait_button;
   }
+}
+
+// A matched stance ends at its lift-off point however the stick moves: reversing the stick
+// every 650 ms (mid swing and mid stance) keeps every stance paw within half the largest
+// stride of its neutral point (a stance integrating on from a swing that landed on the
+// other side ends 1.5 strides away).
+TEST(Gait, MatchedStanceStaysWithinTheStrideWhenTheStickReverses) {
+  ControllerParams p = test::model_params();
+  p.gait.touchdown_matching = true;
+  Driver d(p);
+  d.start_walking(kButtonB);
+  float max_step_m = 0.0f, max_stance_m = 0.0f;
+  for (int k = 0; k < 30; ++k) {
+    d.pad.axes[kAxisRightY] = k % 2 == 0 ? 1.0f : -1.0f;
+    for (int i = 0; i < 650; ++i) {
+      d.step_once();
+      ASSERT_TRUE(d.out.walking);
+      max_step_m = std::max(max_step_m, std::fabs(d.out.command.step_x_m));
+      for (int leg = 0; leg < kNumLegs; ++leg) {
+        if (!d.out.in_swing[leg]) {
+          max_stance_m = std::max(max_stance_m, std::fabs(d.state.gait.leg[leg].offset_m[0]));
+        }
+      }
+    }
+  }
+  EXPECT_GT(max_step_m, 0.1f);
+  EXPECT_LE(max_stance_m, 0.5f * max_step_m + kTouchdownMaxStanceGap_m + 1e-3f);
 }
 
 TEST(Gait, GiveHand) {

@@ -61,6 +61,20 @@ RunResult run_without(const std::string& name, const std::string& controller_key
   return run_scenario(s, load_model(s.model_path), o);
 }
 
+// The scenario with `on` in its text replaced by `off` (a switch of its own controller
+// section), run to the end.
+RunResult run_switched(const std::string& name, const std::string& on, const std::string& off, const std::string& tag) {
+  const std::string path = std::string(HYPERDOG_SCENARIO_DIR) + "/" + name + ".yaml";
+  std::string text = text_of(path);
+  const size_t at = text.find(on);
+  EXPECT_NE(at, std::string::npos) << name << " has no '" << on << "'";
+  if (at != std::string::npos) text.replace(at, on.size(), off);
+  const Scenario s = parse_scenario(text, path);
+  RunOptions o;
+  o.out_dir = (fs::temp_directory_path() / ("hyperdog_bundled_" + name + "_" + tag)).string();
+  return run_scenario(s, load_model(s.model_path), o);
+}
+
 bool failed(const RunResult& r, const std::string& expectation) {
   for (const ExpectationResult& e : r.expectations)
     if (e.name == expectation) return !e.passed;
@@ -86,6 +100,18 @@ TEST(BundledScenarios, WithoutTheBodyLeanTheWalkFails) {
   EXPECT_FALSE(r.passed);
   EXPECT_TRUE(failed(r, "max_tilt"));
   EXPECT_TRUE(failed(r, "max_stance_slip"));
+}
+
+// Touchdown matching: the slip scenarios (their controller section switches it on) pass with
+// it and their slip bounds fail without it (linear swings that land moving forward, stances
+// not tied to the body command).
+TEST(BundledScenarios, WithoutTouchdownMatchingThePawsSlip) {
+  for (const char* name : {"slip_short_trot_forward", "slip_trot_backward", "slip_walk_forward"}) {
+    SCOPED_TRACE(name);
+    const RunResult r = run_switched(name, "touchdown_matching: true", "touchdown_matching: false", "no_matching");
+    EXPECT_FALSE(r.passed);
+    EXPECT_TRUE(failed(r, "mean_stance_slip"));
+  }
 }
 
 // A `speed_*` scenario (its controller section switches the velocity loop on) with the loop
