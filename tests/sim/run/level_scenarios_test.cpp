@@ -4,41 +4,17 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-
 #include "sim/run/runner.hpp"
+#include "tests/common/scenario_variant.hpp"
 
 namespace hyperdog::sim {
 namespace {
 
-namespace fs = std::filesystem;
-
-std::string text_of(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::failed;
 
 // The bundled scenario with one boolean controller parameter set to false, run to the end.
 RunResult run_with_param_off(const std::string& name, const std::string& param) {
-  const std::string path = std::string(HYPERDOG_SCENARIO_DIR) + "/" + name + ".yaml";
-  std::string text = text_of(path);
-  EXPECT_EQ(text.find("\ncontroller:"), std::string::npos) << name << " already has a controller section";
-  text += "\ncontroller:\n  params:\n    " + param + ": false\n";
-  const Scenario s = parse_scenario(text, path);
-  RunOptions o;
-  o.out_dir = (fs::temp_directory_path() / ("hyperdog_level_" + name + "_" + param)).string();
-  return run_scenario(s, load_model(s.model_path), o);
-}
-
-bool failed(const RunResult& r, const std::string& expectation) {
-  for (const ExpectationResult& e : r.expectations)
-    if (e.name == expectation) return !e.passed;
-  ADD_FAILURE() << "no expectation " << expectation << " in " << r.scenario;
-  return false;
+  return test::run_bundled_with(name, {{"params." + param, "false"}}, "off");
 }
 
 TEST(LevelScenarios, WithoutThePlausibilityCheckAStuckImuTiltsTheBody) {

@@ -4,34 +4,13 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-
 #include "sim/run/runner.hpp"
+#include "tests/common/scenario_variant.hpp"
 
 namespace hyperdog::sim {
 namespace {
 
-namespace fs = std::filesystem;
-
-// The bundled scenario `name` with its `controller: params:` map `{velocity.enabled: true}`
-// replaced by `{<params>}`, run to the end.
-RunResult run_with_params(const std::string& name, const std::string& params, const std::string& tag) {
-  const std::string path = std::string(HYPERDOG_SCENARIO_DIR) + "/" + name + ".yaml";
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string text = ss.str();
-  const std::string on = "params: {velocity.enabled: true}";
-  const size_t at = text.find(on);
-  EXPECT_NE(at, std::string::npos) << name << " does not switch the velocity loop on";
-  if (at != std::string::npos) text.replace(at, on.size(), "params: {" + params + "}");
-  const Scenario s = parse_scenario(text, path);
-  RunOptions o;
-  o.out_dir = (fs::temp_directory_path() / ("hyperdog_speed_" + name + "_" + tag)).string();
-  return run_scenario(s, load_model(s.model_path), o);
-}
+using test::run_bundled_with;
 
 const ExpectationResult* find(const RunResult& r, const std::string& name) {
   for (const ExpectationResult& e : r.expectations)
@@ -43,7 +22,7 @@ const ExpectationResult* find(const RunResult& r, const std::string& name) {
 TEST(SpeedScenarios, WithTheLoopOnTheyPass) {
   for (const char* name : {"speed_trot_backward_mu05", "speed_trot_classic_mu05"}) {
     SCOPED_TRACE(name);
-    const RunResult r = run_with_params(name, "velocity.enabled: true", "on");
+    const RunResult r = run_bundled_with(name, {{"params.velocity.enabled", "true"}}, "on");
     EXPECT_TRUE(r.passed);
   }
 }
@@ -51,7 +30,7 @@ TEST(SpeedScenarios, WithTheLoopOnTheyPass) {
 TEST(SpeedScenarios, WithoutTheVelocityLoopTheSpeedIsLost) {
   for (const char* name : {"speed_trot_backward_mu05", "speed_trot_classic_mu05"}) {
     SCOPED_TRACE(name);
-    const RunResult r = run_with_params(name, "velocity.enabled: false", "off");
+    const RunResult r = run_bundled_with(name, {{"params.velocity.enabled", "false"}}, "off");
     EXPECT_FALSE(r.passed);
     const ExpectationResult* e = find(r, "speed_ratio");
     if (e) {
@@ -65,9 +44,11 @@ TEST(SpeedScenarios, WithoutTheVelocityLoopTheSpeedIsLost) {
 TEST(SpeedScenarios, WithoutTheHeadingGainsTheTrotsYawAway) {
   for (const char* name : {"speed_trot_classic", "speed_trot_backward", "speed_trot_sideways"}) {
     SCOPED_TRACE(name);
-    const RunResult r = run_with_params(
-        name, "velocity.enabled: true, velocity.heading_kp_per_stride: 0, velocity.heading_ki_per_stride2: 0",
-        "no_heading");
+    const RunResult r = run_bundled_with(name,
+                                         {{"params.velocity.enabled", "true"},
+                                          {"params.velocity.heading_kp_per_stride", "0"},
+                                          {"params.velocity.heading_ki_per_stride2", "0"}},
+                                         "no_heading");
     EXPECT_FALSE(r.passed);
     const ExpectationResult* e = find(r, "heading_drift");
     if (e) {

@@ -1,0 +1,66 @@
+// Feature-off tests: a bundled scenario (scenarios/NAME.yaml) run with settings of its
+// `controller:` section changed, and which of its expectations failed.
+#pragma once
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sim/run/runner.hpp"
+
+namespace hyperdog::test {
+
+/// One controller setting: KEY = VALUE (YAML). KEY is a switch of the section itself
+/// (`attitude_feedback`, `body_lean`) or, after `params.`, a controller parameter by its
+/// dotted name (`params.faults.enabled`).
+using ControllerSetting = std::pair<std::string, std::string>;
+
+/// The bundled scenario `name` with `settings` applied, run to the end (outputs in a temporary
+/// folder named after `tag`). A parameter the file already sets (as a dotted key or in its
+/// group's map) is replaced in place; one it does not set is added to the group's map when the
+/// file has one, else as a dotted key.
+inline sim::RunResult run_bundled_with(const std::string& name, const std::vector<ControllerSetting>& settings,
+                                       const std::string& tag) {
+  const std::string path = std::string(HYPERDOG_SCENARIO_DIR) + "/" + name + ".yaml";
+  YAML::Node root = YAML::LoadFile(path);
+  if (!root["controller"]) root["controller"] = YAML::Node(YAML::NodeType::Map);
+  YAML::Node controller = root["controller"];
+  for (const auto& [key, value] : settings) {
+    const YAML::Node v = YAML::Load(value);
+    const std::string prefix = "params.";
+    if (key.rfind(prefix, 0) != 0) {
+      controller[key] = v;
+      continue;
+    }
+    if (!controller["params"]) controller["params"] = YAML::Node(YAML::NodeType::Map);
+    YAML::Node params = controller["params"];
+    const std::string param = key.substr(prefix.size());
+    const size_t dot = param.find('.');
+    const std::string group = param.substr(0, dot), field = dot == std::string::npos ? "" : param.substr(dot + 1);
+    if (!params[param] && !field.empty() && params[group] && params[group].IsMap())
+      params[group][field] = v;
+    else
+      params[param] = v;
+  }
+  YAML::Emitter out;
+  out << root;
+  const sim::Scenario s = sim::parse_scenario(out.c_str(), path);
+  sim::RunOptions o;
+  o.out_dir = (std::filesystem::temp_directory_path() / ("hyperdog_variant_" + name + "_" + tag)).string();
+  return sim::run_scenario(s, sim::load_model(s.model_path), o);
+}
+
+/// Whether the run's expectation named `expectation` failed (a test failure when the run has
+/// no such expectation).
+inline bool failed(const sim::RunResult& r, const std::string& expectation) {
+  for (const sim::ExpectationResult& e : r.expectations)
+    if (e.name == expectation) return !e.passed;
+  ADD_FAILURE() << "no expectation " << expectation << " in " << r.scenario;
+  return false;
+}
+
+}  // namespace hyperdog::test
