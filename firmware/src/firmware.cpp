@@ -33,6 +33,8 @@ void Firmware::init() {
   counts_ = {};
   // IMU board (optional: without it the controller runs without levelling and fall detection).
   if (config_.imu_enabled) status_.imu = imu_.init();
+  attitude_ = AttitudeFilter{};
+  attitude_.params = config_.attitude;
   // Potentiometer ADCs (optional: without them the last command is the angle feedback).
   if (config_.angle_sense_enabled) status_.angle_sense = angles_.init();
   // Controller at start-up; the watchdog last, once the slow set-up is done.
@@ -121,7 +123,7 @@ void Firmware::read_sensors(uint64_t now_us) {
   s.imu.roll_rad = attitude_.roll_rad;
   s.imu.pitch_rad = attitude_.pitch_rad;
   s.imu.yaw_rad = attitude_.yaw_rad;
-  s.imu.gyro_radps = imu_sample_.gyro_radps;
+  s.imu.gyro_radps = attitude_.rate_radps;  // the gyro less the filter's bias estimate
   s.imu.accel_mps2 = imu_sample_.accel_mps2;
 }
 

@@ -128,35 +128,128 @@ bool Imu::read_baro(ImuSample& s) {
   return true;
 }
 
-void AttitudeFilter::update(const ImuSample& s, float dt_s) {
-  const float ax = s.accel_mps2[0], ay = s.accel_mps2[1], az = s.accel_mps2[2];
-  // Gravity direction from the accelerometer (R = Rz Ry Rx: roll about x, then pitch about y).
-  const float acc_roll = std::atan2(ay, az);
-  const float acc_pitch = std::atan2(-ax, std::sqrt(ay * ay + az * az));
-  if (!initialised) {
-    roll_rad = acc_roll;
-    pitch_rad = acc_pitch;
-    yaw_rad = 0.0f;
-    initialised = true;
-    return;
-  }
+namespace {
+
+constexpr float kPi = 3.14159265f;
+
+// 1 at or below `full`, 0 at or above `zero`, linear between.
+float ramp_down(float x, float full, float zero) {
+  if (x <= full) return 1.0f;
+  if (x >= zero) return 0.0f;
+  return (zero - x) / (zero - full);
+}
+
+float clamp_abs(float x, float limit) {
+  return std::fmax(std::fmin(x, limit), -limit);
+}
+
+// Roll and pitch of gravity's direction in a specific-force reading.
+void accel_roll_pitch(const std::array<float, 3>& a, float& roll, float& pitch) {
+  roll = std::atan2(a[1], a[2]);
+  pitch = std::atan2(-a[0], std::sqrt(a[1] * a[1] + a[2] * a[2]));
+}
+
+// The per-sample angle blend (AttitudeMode::kComplementary).
+void complementary_update(AttitudeFilter& f, const ImuSample& s, float dt_s) {
+  float acc_roll = 0, acc_pitch = 0;
+  accel_roll_pitch(s.accel_mps2, acc_roll, acc_pitch);
   // Body rates -> Euler rates (ZYX), then blend toward the accelerometer.
-  const float sr = std::sin(roll_rad), cr = std::cos(roll_rad);
-  const float cp = std::cos(pitch_rad), tp = std::tan(pitch_rad);
+  const float sr = std::sin(f.roll_rad), cr = std::cos(f.roll_rad);
+  const float cp = std::cos(f.pitch_rad), tp = std::tan(f.pitch_rad);
   const float gx = s.gyro_radps[0], gy = s.gyro_radps[1], gz = s.gyro_radps[2];
   const float roll_rate = gx + (sr * gy + cr * gz) * tp;
   const float pitch_rate = cr * gy - sr * gz;
   const float yaw_rate = std::fabs(cp) > 1e-3f ? (sr * gy + cr * gz) / cp : 0.0f;
-  const float k = dt_s / (tau_s + dt_s);
-  const float roll_pred = roll_rad + roll_rate * dt_s;
-  const float pitch_pred = pitch_rad + pitch_rate * dt_s;
+  const float k = dt_s / (f.params.tau_s + dt_s);
+  const float roll_pred = f.roll_rad + roll_rate * dt_s;
+  const float pitch_pred = f.pitch_rad + pitch_rate * dt_s;
   // Blend on the wrapped difference so +-pi does not jump.
   float d_roll = acc_roll - roll_pred;
-  if (d_roll > 3.14159265f) d_roll -= 6.2831853f;
-  if (d_roll < -3.14159265f) d_roll += 6.2831853f;
-  roll_rad = roll_pred + k * d_roll;
-  pitch_rad = pitch_pred + k * (acc_pitch - pitch_pred);
-  yaw_rad += yaw_rate * dt_s;
+  if (d_roll > kPi) d_roll -= 2.0f * kPi;
+  if (d_roll < -kPi) d_roll += 2.0f * kPi;
+  f.roll_rad = roll_pred + k * d_roll;
+  f.pitch_rad = pitch_pred + k * (acc_pitch - pitch_pred);
+  f.yaw_rad += yaw_rate * dt_s;
+  f.rate_radps = s.gyro_radps;
+  f.correction_weight = 1.0f;
+}
+
+// Euler angles (ZYX) of the quaternion.
+void euler_from_quaternion(AttitudeFilter& f) {
+  const float w = f.q[0], x = f.q[1], y = f.q[2], z = f.q[3];
+  f.roll_rad = std::atan2(2.0f * (w * x + y * z), 1.0f - 2.0f * (x * x + y * y));
+  f.pitch_rad = std::asin(std::fmax(std::fmin(2.0f * (w * y - z * x), 1.0f), -1.0f));
+  f.yaw_rad = std::atan2(2.0f * (w * z + x * y), 1.0f - 2.0f * (y * y + z * z));
+}
+
+// The weighted quaternion filter (AttitudeMode::kGravityWeighted).
+void gravity_weighted_update(AttitudeFilter& f, const ImuSample& s, float dt_s) {
+  const AttitudeParams& p = f.params;
+  const float w = f.q[0], x = f.q[1], y = f.q[2], z = f.q[3];
+  // Estimated up direction in the body frame: the third row of R (world <- body).
+  const float up[3] = {2.0f * (x * z - w * y), 2.0f * (y * z + w * x), 1.0f - 2.0f * (x * x + y * y)};
+  // Correction: (a / g) x up, linear in the accelerometer vector; weighted down away from 1 g
+  // and at high body rates (centripetal and tangential accelerations).
+  const float ax = s.accel_mps2[0] / kStandardGravity_mps2, ay = s.accel_mps2[1] / kStandardGravity_mps2,
+              az = s.accel_mps2[2] / kStandardGravity_mps2;
+  const float a_norm = std::sqrt(ax * ax + ay * ay + az * az);
+  float rate[3];
+  for (int k = 0; k < 3; ++k) rate[k] = s.gyro_radps[k] - f.gyro_bias_radps[k];
+  const float rate_norm = std::sqrt(rate[0] * rate[0] + rate[1] * rate[1] + rate[2] * rate[2]);
+  const float weight = ramp_down(std::fabs(a_norm - 1.0f), p.accel_full_weight, p.accel_zero_weight) *
+                       ramp_down(rate_norm, p.rate_full_weight_radps, p.rate_zero_weight_radps);
+  const float e[3] = {weight * (ay * up[2] - az * up[1]), weight * (az * up[0] - ax * up[2]),
+                      weight * (ax * up[1] - ay * up[0])};
+  // Bias integral (bounded), then the corrected rate that turns the estimate.
+  const float kp = p.tau_s > 0.0f ? 1.0f / p.tau_s : 0.0f;
+  const bool learn_bias = e[0] * e[0] + e[1] * e[1] + e[2] * e[2] < p.bias_max_error * p.bias_max_error;
+  float omega[3];
+  for (int k = 0; k < 3; ++k) {
+    if (learn_bias)
+      f.gyro_bias_radps[k] = clamp_abs(f.gyro_bias_radps[k] - p.bias_gain_per_s2 * e[k] * dt_s, p.max_bias_radps);
+    f.rate_radps[k] = s.gyro_radps[k] - f.gyro_bias_radps[k];
+    omega[k] = f.rate_radps[k] + kp * e[k];
+  }
+  // q <- q (x) (1, omega dt / 2), renormalised.
+  const float hx = 0.5f * omega[0] * dt_s, hy = 0.5f * omega[1] * dt_s, hz = 0.5f * omega[2] * dt_s;
+  float nq[4] = {w - x * hx - y * hy - z * hz, x + w * hx + y * hz - z * hy, y + w * hy + z * hx - x * hz,
+                 z + w * hz + x * hy - y * hx};
+  const float n = std::sqrt(nq[0] * nq[0] + nq[1] * nq[1] + nq[2] * nq[2] + nq[3] * nq[3]);
+  if (n > 0.0f && std::isfinite(n)) {
+    for (int k = 0; k < 4; ++k) f.q[k] = nq[k] / n;
+  }
+  f.correction_weight = weight;
+  euler_from_quaternion(f);
+}
+
+}  // namespace
+
+void AttitudeFilter::set_attitude(float roll, float pitch, float yaw) {
+  // q = qz(yaw) qy(pitch) qx(roll).
+  const float cr = std::cos(0.5f * roll), sr = std::sin(0.5f * roll);
+  const float cp = std::cos(0.5f * pitch), sp = std::sin(0.5f * pitch);
+  const float cy = std::cos(0.5f * yaw), sy = std::sin(0.5f * yaw);
+  q = {cy * cp * cr + sy * sp * sr, cy * cp * sr - sy * sp * cr, cy * sp * cr + sy * cp * sr,
+       sy * cp * cr - cy * sp * sr};
+  roll_rad = roll;
+  pitch_rad = pitch;
+  yaw_rad = yaw;
+}
+
+void AttitudeFilter::update(const ImuSample& s, float dt_s) {
+  if (!initialised) {
+    float roll = 0, pitch = 0;
+    accel_roll_pitch(s.accel_mps2, roll, pitch);
+    set_attitude(roll, pitch, 0.0f);
+    rate_radps = s.gyro_radps;
+    initialised = true;
+    return;
+  }
+  if (params.mode == AttitudeMode::kComplementary) {
+    complementary_update(*this, s, dt_s);
+  } else {
+    gravity_weighted_update(*this, s, dt_s);
+  }
 }
 
 }  // namespace hyperdog::firmware

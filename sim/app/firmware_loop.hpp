@@ -35,7 +35,8 @@ inline constexpr double kAirTemperature_C = 20.0;
 
 /// What the emulated board carries (tests and studies switch parts off).
 struct FirmwareLoopOptions {
-  bool angle_feedback = true;  // potentiometer ADCs on the board (false: the last command is the feedback)
+  bool angle_feedback = true;           // potentiometer ADCs on the board (false: the last command is the feedback)
+  firmware::AttitudeParams attitude{};  // the firmware's attitude estimator (default: FirmwareConfig's)
 };
 
 class FirmwareInLoop final : public ExternalController {

@@ -9,6 +9,8 @@ set(firmware_tests
   firmware_test
   angle_sense_test
   repeated_imu_test
+  attitude_filter_test
+  gyro_fault_test
   stm32_drivers_test)
 foreach(name ${firmware_tests})
   add_executable(firmware_${name} ${name}.cpp)

@@ -103,9 +103,8 @@ TEST(AttitudeFilter, ConvergesToAStaticTiltAndIntegratesYaw) {
   EXPECT_NEAR(f.roll_rad, roll, 1e-5f);
   EXPECT_NEAR(f.pitch_rad, pitch, 1e-5f);
   // Start away from it: converges with its time constant (10 tau: within e^-10).
-  f.roll_rad = 0.0f;
-  f.pitch_rad = 0.0f;
-  const int samples = static_cast<int>(10.0f * f.tau_s / 0.002f);
+  f.set_attitude(0.0f, 0.0f, 0.0f);
+  const int samples = static_cast<int>(10.0f * f.params.tau_s / 0.002f);
   for (int k = 0; k < samples; ++k) f.update(s, 0.002f);
   EXPECT_NEAR(f.roll_rad, roll, 1e-3f);
   EXPECT_NEAR(f.pitch_rad, pitch, 1e-3f);

@@ -48,6 +48,10 @@ target_link_libraries(firmware_loop_test PRIVATE hyperdog_app)
 # The servo fault scenarios with the firmware in the loop, its potentiometer ADCs on and off.
 hyperdog_sim_test(firmware_angle_feedback_test app/firmware_angle_feedback_test.cpp)
 target_link_libraries(firmware_angle_feedback_test PRIVATE hyperdog_app)
+# The firmware's attitude estimate in the loop: against the true attitude, and the bundled
+# scenarios that fail with the angle blend it replaced.
+hyperdog_sim_test(firmware_attitude_test app/firmware_attitude_test.cpp)
+target_link_libraries(firmware_attitude_test PRIVATE hyperdog_app)
 hyperdog_sim_test(trot_test run/trot_test.cpp)
 hyperdog_sim_test(stance_slip_test run/stance_slip_test.cpp)
 hyperdog_sim_test(external_controller_test run/external_controller_test.cpp)

@@ -35,6 +35,7 @@ struct FirmwareConfig {
   CurrentSenseParams current_sense{};
   PotSenseParams pot_sense{};
   ServoProtectionParams protection{};
+  AttitudeParams attitude{};               // attitude estimate from the MPU-9250 (imu.hpp)
   uint32_t watchdog_timeout_ms = 50;       // independent watchdog
   uint32_t pwm_refresh_ticks = 20;         // full PWM refresh every 20 ms (the 50 Hz servo frame)
   uint32_t imu_period_ticks = 2;           // accel/gyro at 500 Hz (the model's <imu rate_Hz>)

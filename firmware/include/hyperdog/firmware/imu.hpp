@@ -103,17 +103,55 @@ class Imu {
   std::array<float, 3> mag_adjust_{1.0f, 1.0f, 1.0f};  // AK8963 fuse-ROM sensitivity
 };
 
-/// Complementary attitude filter: roll/pitch from the gyro, pulled toward the accelerometer's
-/// gravity direction with time constant tau_s; yaw integrates the gyro (no magnetic heading).
-/// tau_s spans more than two trot cycles, so the body's own accelerations (1-2 m/s^2 at the
-/// stride rate) average out of the gravity direction (firmware/README.md, "Devices").
+/// Which attitude estimator the firmware runs.
+enum class AttitudeMode : uint8_t {
+  kGravityWeighted,  // quaternion filter, accelerometer correction linear in the specific force,
+                     // weighted by |a| against g and by the body rate, gyro bias estimated
+  kComplementary,    // per-sample blend of roll and pitch toward the accelerometer's angles: the
+                     // filter the weighted one replaced (kept for comparison tests)
+};
+
+/// The attitude estimator's constants (firmware/README.md, "Attitude estimate").
+struct AttitudeParams {
+  AttitudeMode mode = AttitudeMode::kGravityWeighted;
+  float tau_s = 2.0f;  // accelerometer correction time constant [s] (gain 1 / tau)
+  float bias_gain_per_s2 =
+      0.0625f;  // gyro bias integral gain [1/s^2] (kGravityWeighted; 1 / (4 tau^2): critically damped)
+  float max_bias_radps = 0.0873f;  // bias estimate bound per axis [rad/s] (5 deg/s: the MPU-9250's zero-rate offset)
+  float bias_max_error = 0.1f;     // the bias learns only while the correction is below this (sin of ~6 deg):
+                                   // a larger one is a transient (start-up, a fall), not a bias
+  float accel_full_weight = 2.0f;  // | |a| / g - 1 | up to this: full correction weight (a gait's
+                                   // accelerations and touchdowns stay inside: weighting them down
+                                   // would bias the mean)
+  float accel_zero_weight = 3.0f;  // | |a| / g - 1 | from this: no correction (beyond 4 g: a crash, a
+                                   // railed axis)
+  float rate_full_weight_radps = 5.0f;   // body rate up to this: full correction weight [rad/s]
+  float rate_zero_weight_radps = 10.0f;  // body rate from this: no correction (tumbling) [rad/s]
+};
+
+/// The firmware's attitude estimate from the MPU-9250's accelerometer and gyro. Roll and pitch
+/// come from the gyro, pulled toward gravity's direction in the accelerometer; yaw integrates
+/// the gyro (no magnetic heading). The accelerometer measures gravity plus the body's own
+/// acceleration (a trot's is 1-2 m/s^2 at the stride rate): kGravityWeighted corrects with the
+/// cross product of the specific force (over g, not normalised) and the estimated up direction,
+/// which is linear in the accelerometer vector, so accelerations that average to zero over a
+/// stride average out of the estimate instead of biasing it the way a mean of angles is biased;
+/// readings far from 1 g and fast rotations correct less, and an integral term learns the
+/// gyro's bias (firmware/README.md, "Attitude estimate").
 struct AttitudeFilter {
-  float tau_s = 2.0f;
-  float roll_rad = 0, pitch_rad = 0, yaw_rad = 0;
+  AttitudeParams params{};
+  float roll_rad = 0, pitch_rad = 0, yaw_rad = 0;  // R = Rz(yaw) Ry(pitch) Rx(roll), world <- body
+  std::array<float, 4> q{1.0f, 0.0f, 0.0f, 0.0f};  // kGravityWeighted: (w, x, y, z), world <- body
+  std::array<float, 3> gyro_bias_radps{};          // kGravityWeighted: bias estimate [rad/s]
+  std::array<float, 3> rate_radps{};               // the last sample's gyro minus the bias [rad/s]
+  float correction_weight = 0;                     // the last sample's accelerometer weight in [0, 1]
   bool initialised = false;
 
-  /// One update with a sample taken dt_s after the previous one.
+  /// One update with a sample taken dt_s after the previous one. The first sample sets roll
+  /// and pitch from the accelerometer and yaw to 0.
   void update(const ImuSample& s, float dt_s);
+  /// Puts the estimate at the given attitude (bias kept).
+  void set_attitude(float roll, float pitch, float yaw);
 };
 
 }  // namespace hyperdog::firmware

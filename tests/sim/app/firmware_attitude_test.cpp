@@ -1,0 +1,124 @@
+// Firmware-in-the-loop with the firmware's own attitude estimate (AttitudeFilter on the
+// emulated MPU-9250): against the base's true attitude while trotting and on a ramp, and in
+// the bundled scenarios that need a good estimate (the 2 kg levelled climb, the failsafe stop
+// after a weak knee). With the per-sample angle blend it replaced
+// (AttitudeMode::kComplementary), the body's accelerations leak into the gravity direction:
+// the estimate is further off and those scenarios fail.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "sim/app/firmware_loop.hpp"
+#include "sim/run/runner.hpp"
+#include "sim/run/scenario_sim.hpp"
+#include "sim/sensors/imu.hpp"
+
+#ifndef HYPERDOG_SCENARIO_DIR
+#error "HYPERDOG_SCENARIO_DIR must name scenarios/"
+#endif
+
+namespace hyperdog::sim {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kDeg = 180.0 / 3.14159265358979;
+
+FirmwareLoopOptions with_attitude(firmware::AttitudeMode mode) {
+  FirmwareLoopOptions f;
+  f.attitude.mode = mode;
+  return f;
+}
+
+// The firmware's roll and pitch against the base's true ones over [from_s, end]: mean of the
+// pitch error and the root mean square of both [deg].
+struct EstimateError {
+  double mean_pitch_deg = 0, rms_deg = 0;
+};
+EstimateError estimate_error(const std::string& name, firmware::AttitudeMode mode, double from_s) {
+  const Scenario s = load_scenario(std::string(HYPERDOG_SCENARIO_DIR) + "/" + name + ".yaml");
+  const LoadedModel model = load_model(s.model_path);
+  ScenarioSim sim(s, model, firmware_in_loop(with_attitude(mode)));
+  const FirmwareInLoop* fw = firmware_of(sim);
+  EXPECT_NE(fw, nullptr);
+  if (fw == nullptr) return {};
+  EstimateError e;
+  double sum_sq = 0;
+  int n = 0;
+  const int64_t steps = std::llround(s.duration_s / s.timestep_s);
+  const int64_t from = std::llround(from_s / s.timestep_s);
+  for (int64_t k = 0; k < steps; ++k) {
+    sim.step();
+    if (k < from) continue;
+    const Eigen::Vector3d truth = roll_pitch_yaw_from(Eigen::Quaterniond(sim.robot().base_pose().linear()));
+    const controller::Imu& est = fw->firmware().input().sensors.imu;
+    const double er = (est.roll_rad - truth.x()) * kDeg, ep = (est.pitch_rad - truth.y()) * kDeg;
+    e.mean_pitch_deg += ep;
+    sum_sq += er * er + ep * ep;
+    ++n;
+  }
+  e.mean_pitch_deg /= n;
+  e.rms_deg = std::sqrt(sum_sq / (2.0 * n));
+  std::printf("%s, %s: pitch error mean %.3f deg, roll and pitch rms %.3f deg\n", name.c_str(),
+              mode == firmware::AttitudeMode::kComplementary ? "angle blend" : "weighted filter", e.mean_pitch_deg,
+              e.rms_deg);
+  return e;
+}
+
+TEST(FirmwareAttitude, FollowsTheTrueAttitudeWhileTrottingAndOnARamp) {
+  for (const char* name : {"trot_forward", "slope_level_20_up_2kg", "slope_20_down"}) {
+    const EstimateError weighted = estimate_error(name, firmware::AttitudeMode::kGravityWeighted, 2.0);
+    const EstimateError blend = estimate_error(name, firmware::AttitudeMode::kComplementary, 2.0);
+    EXPECT_LT(std::fabs(weighted.mean_pitch_deg), 0.5) << name;
+    EXPECT_LT(weighted.rms_deg, 1.0) << name;
+    EXPECT_LT(weighted.rms_deg, blend.rms_deg) << name;
+  }
+}
+
+// A bundled scenario through the run loop with the firmware in the loop, into a fresh folder.
+RunResult firmware_run(const std::string& name, firmware::AttitudeMode mode) {
+  const Scenario s = load_scenario(std::string(HYPERDOG_SCENARIO_DIR) + "/" + name + ".yaml");
+  const LoadedModel model = load_model(s.model_path);
+  RunOptions o;
+  o.out_dir = (fs::temp_directory_path() / ("hyperdog_firmware_attitude_" + name +
+                                            (mode == firmware::AttitudeMode::kComplementary ? "_blend" : "_weighted")))
+                  .string();
+  fs::remove_all(o.out_dir);
+  o.telemetry_rate_Hz = 50.0;
+  o.external_controller = firmware_in_loop(with_attitude(mode));
+  return run_scenario(s, model, o);
+}
+
+const ExpectationResult* find(const RunResult& r, const std::string& name) {
+  for (const ExpectationResult& e : r.expectations)
+    if (e.name == name) return &e;
+  return nullptr;
+}
+
+struct Case {
+  const char* scenario;
+  const char* expectation;  // the one the angle blend fails
+};
+
+class AttitudeScenario : public ::testing::TestWithParam<Case> {};
+
+TEST_P(AttitudeScenario, PassesWithTheWeightedFilterAndNotWithTheAngleBlend) {
+  const Case c = GetParam();
+  const RunResult weighted = firmware_run(c.scenario, firmware::AttitudeMode::kGravityWeighted);
+  EXPECT_TRUE(weighted.passed) << c.scenario;
+  for (const ExpectationResult& e : weighted.expectations) EXPECT_TRUE(e.passed) << c.scenario << ": " << e.reason;
+  const RunResult blend = firmware_run(c.scenario, firmware::AttitudeMode::kComplementary);
+  const ExpectationResult* e = find(blend, c.expectation);
+  ASSERT_NE(e, nullptr) << c.scenario << ": no expectation " << c.expectation;
+  EXPECT_FALSE(e->passed) << c.scenario << ": " << c.expectation << " passed with the angle blend";
+}
+
+INSTANTIATE_TEST_SUITE_P(FirmwareAttitude, AttitudeScenario,
+                         ::testing::Values(Case{"slope_level_20_up_2kg", "speed"},
+                                           Case{"servo_weak_knee_trot", "event_2"}));
+
+}  // namespace
+}  // namespace hyperdog::sim
