@@ -102,9 +102,10 @@ TEST(AttitudeFilter, ConvergesToAStaticTiltAndIntegratesYaw) {
   f.update(s, 0.0f);
   EXPECT_NEAR(f.roll_rad, roll, 1e-5f);
   EXPECT_NEAR(f.pitch_rad, pitch, 1e-5f);
-  // Start away from it: converges with its time constant (10 tau: within e^-10).
+  // Start away from it: converges (20 tau: the last of it at the bias loop's pace, about
+  // 2 tau per e-fold).
   f.set_attitude(0.0f, 0.0f, 0.0f);
-  const int samples = static_cast<int>(10.0f * f.params.tau_s / 0.002f);
+  const int samples = static_cast<int>(20.0f * f.params.tau_s / 0.002f);
   for (int k = 0; k < samples; ++k) f.update(s, 0.002f);
   EXPECT_NEAR(f.roll_rad, roll, 1e-3f);
   EXPECT_NEAR(f.pitch_rad, pitch, 1e-3f);

@@ -118,7 +118,8 @@ TEST_P(AttitudeScenario, PassesWithTheWeightedFilterAndNotWithTheAngleBlend) {
 
 INSTANTIATE_TEST_SUITE_P(FirmwareAttitude, AttitudeScenario,
                          ::testing::Values(Case{"slope_level_20_up_2kg", "speed"},
-                                           Case{"servo_weak_knee_trot", "event_2"}));
+                                           Case{"servo_weak_knee_trot", "event_2"}),
+                         [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.scenario); });
 
 }  // namespace
 }  // namespace hyperdog::sim
