@@ -31,22 +31,6 @@ const char* gait_name(controller::GaitType g) {
   return "?";
 }
 
-const char* failsafe_name(controller::FailsafeState f) {
-  switch (f) {
-    case controller::FailsafeState::kNormal:
-      return "normal";
-    case controller::FailsafeState::kLinkHold:
-      return "link hold";
-    case controller::FailsafeState::kLinkLost:
-      return "link lost";
-    case controller::FailsafeState::kFallen:
-      return "fallen";
-    case controller::FailsafeState::kServoFault:
-      return "servo fault";
-  }
-  return "?";
-}
-
 // Each expectation's live state: failed for good, pending before its window or while its
 // verdict would be a failure that can still turn (a distance still short), else passing.
 void hud_expectations(const ExpectationTracker& tracker, std::vector<render::HudExpectation>& out) {
@@ -143,13 +127,7 @@ void RunRecorder::operator()(const ScenarioSim& sim, int64_t steps_done, const E
     h.gait = static_cast<int>(o->gait_type);
     const bool failsafe = o->failsafe != controller::FailsafeState::kNormal;
     h.gait_name = o->walking ? gait_name(o->gait_type) : failsafe ? "stopped" : "standing";
-    h.failsafe = failsafe_name(o->failsafe);
-    // Each latched servo fault: channel name and kind ("FR_knee dead").
-    static constexpr const char* kJoint[controller::kJointsPerLeg] = {"hip", "upper", "knee"};
-    for (int ch = 0; ch < controller::kNumJoints; ++ch)
-      if (o->servo_fault[ch] != controller::ServoFaultKind::kNone)
-        h.failsafe += std::string(" ") + controller::kLegNames[ch / controller::kJointsPerLeg] + "_" +
-                      kJoint[ch % controller::kJointsPerLeg] + " " + servo_fault_name(o->servo_fault[ch]);
+    h.failsafe = safety_state_text(*o);
   }
   if (const HyperdogTwin* twin = sim.twin())
     for (int l = 0; l < kNumLegs; ++l) h.contact[l] = twin->readout().contact_force_N[l] > 1.0;

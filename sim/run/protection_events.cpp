@@ -68,6 +68,44 @@ std::string imu_fault_detail(uint8_t bits) {
 
 }  // namespace
 
+const char* failsafe_name(controller::FailsafeState f) {
+  switch (f) {
+    case controller::FailsafeState::kNormal:
+      return "normal";
+    case controller::FailsafeState::kLinkHold:
+      return "link hold";
+    case controller::FailsafeState::kLinkLost:
+      return "link lost";
+    case controller::FailsafeState::kFallen:
+      return "fallen";
+    case controller::FailsafeState::kServoFault:
+      return "servo fault";
+  }
+  return "?";
+}
+
+std::string safety_state_text(const controller::ControllerOutput& o) {
+  std::string s = failsafe_name(o.failsafe);
+  static constexpr const char* kJoint[controller::kJointsPerLeg] = {"hip", "upper", "knee"};
+  for (int ch = 0; ch < controller::kNumJoints; ++ch)
+    if (o.servo_fault[ch] != controller::ServoFaultKind::kNone)
+      s += std::string(" ") + controller::kLegNames[ch / controller::kJointsPerLeg] + "_" +
+           kJoint[ch % controller::kJointsPerLeg] + " " + servo_fault_name(o.servo_fault[ch]);
+  if (!o.imu_plausible) {
+    s += " IMU";
+    const auto put = [&](uint8_t bit, const char* what) {
+      if (o.imu_faults & bit) s += std::string(" ") + what;
+    };
+    put(controller::kImuFrozen, "frozen");
+    put(controller::kImuSaturated, "saturated");
+    put(controller::kImuGyroMismatch, "gyro-mismatch");
+    put(controller::kImuAccelMismatch, "accel-mismatch");
+    put(controller::kImuKinematicMismatch, "paws-mismatch");
+    if (o.imu_faults == 0) s += " implausible";
+  }
+  return s;
+}
+
 const char* servo_fault_name(controller::ServoFaultKind k) {
   switch (k) {
     case controller::ServoFaultKind::kNone:

@@ -20,6 +20,14 @@ class ScenarioSim;
 /// "dead", "stuck", "weak" ("none" for kNone): a servo fault's name in events and telemetry docs.
 const char* servo_fault_name(controller::ServoFaultKind k);
 
+/// "normal", "link hold", "link lost", "fallen", "servo fault": a failsafe state's name.
+const char* failsafe_name(controller::FailsafeState f);
+
+/// The controller's safety state in a few words, as the video HUD shows it: the failsafe
+/// state, then each latched servo fault ("FR_knee dead") and an implausible IMU with its
+/// failed checks ("IMU frozen"), e.g. "servo fault FR_knee dead" or "normal IMU frozen".
+std::string safety_state_text(const controller::ControllerOutput& o);
+
 /// One protection that acted.
 struct ProtectionEvent {
   double t_s = 0.0;     // simulated time of the step it was seen after [s]

@@ -156,6 +156,8 @@ target_compile_definitions(render_module_test PRIVATE HYPERDOG_SUITE_SCENARIOS="
 
 # summary.json, suite.json and the suite's process pool.
 hyperdog_sim_test(summary_test run/summary_test.cpp)
+# The video HUD's failsafe line: failsafe state, servo faults, IMU checks.
+hyperdog_sim_test(safety_state_text_test run/safety_state_text_test.cpp)
 hyperdog_sim_test(divergence_test run/divergence_test.cpp)
 # Two videos side by side and the run's video HUD (FFmpeg libraries and libpng to read them back).
 find_package(PNG REQUIRED)
