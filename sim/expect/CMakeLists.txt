@@ -7,8 +7,7 @@ add_library(hyperdog_expect STATIC
   kinds/peak.cpp
   kinds/no_fall.cpp
   kinds/distance.cpp
-  kinds/heading_change.cpp
-  kinds/heading_drift.cpp
+  kinds/heading.cpp
   kinds/height.cpp
   kinds/max_tilt.cpp
   kinds/max_stance_slip.cpp

@@ -19,10 +19,8 @@ class Monitor final : public ExpectationMonitor {
   Monitor(const Expectation& e, const RunSetup& run)
       : ExpectationMonitor(e, run),
         p_(e_.params_as<EventParams>()),
-        deadline_step_(std::min<int64_t>(std::llround((p_.trigger_s + p_.within_s) / run.dt_s), to_step_)),
-        hold_steps_(p_.event == ExpectEvent::kStopped || p_.event == ExpectEvent::kStanding
-                        ? std::llround(kStoppedHold_s / run.dt_s)
-                        : 0) {
+        deadline_step_(std::min<int64_t>(std::llround(event_deadline_s(p_, e_.to_s) / run.dt_s), to_step_)),
+        hold_steps_(std::llround(event_hold_s(p_.event) / run.dt_s)) {
     from_step_ = std::llround(p_.trigger_s / run.dt_s);
   }
 
@@ -46,7 +44,7 @@ class Monitor final : public ExpectationMonitor {
     const std::string ev = to_string(p_.event);
     const std::string trig = p_.after == ExpectTrigger::kTime ? "t = " + fmt_t(p_.trigger_s) + " s"
                                                               : trigger_text() + " at " + fmt_t(p_.trigger_s) + " s";
-    const std::string held = hold_steps_ > 0 ? " (held " + fmt_t(kStoppedHold_s) + " s)" : "";
+    const std::string held = hold_steps_ > 0 ? " (held " + fmt_t(event_hold_s(p_.event)) + " s)" : "";
     res.metric = ev + " delay after " +
                  (p_.after == ExpectTrigger::kTime ? "t = " + fmt_t(p_.trigger_s) + " s" : trigger_text());
     const double deadline_s = static_cast<double>(deadline_step_) * dt_s;
@@ -223,10 +221,9 @@ std::shared_ptr<const ExpectationParams> parse(KindReader& r) {
   read_trigger(r, *e);
   // The run must cover the deadline and, for stopped and standing, a hold begun at it: a
   // window cut off by the run's end fails a robot that is only a little later than usual.
-  const double hold_s = e->event == ExpectEvent::kStopped || e->event == ExpectEvent::kStanding ? kStoppedHold_s : 0.0;
   // A window given an end before the run's end ends the deadline there.
-  double deadline_s = e->trigger_s + e->within_s;
-  if (r.to_s < r.scenario.duration_s) deadline_s = std::min(deadline_s, r.to_s);
+  const double hold_s = event_hold_s(e->event);
+  const double deadline_s = r.to_s < r.scenario.duration_s ? event_deadline_s(*e, r.to_s) : e->trigger_s + e->within_s;
   if (deadline_s + hold_s > r.scenario.duration_s + 1e-9)
     p.fail("within_s", "the deadline (" + num(deadline_s) + " s)" +
                            (hold_s > 0.0 ? " plus the " + num(hold_s) + " s hold of '" + ev + "' (until " +

@@ -1,6 +1,7 @@
 #pragma once
 // `event`: an event happens within within_s of a trigger (scenarios/README.md, "expect").
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 
@@ -52,6 +53,12 @@ enum class ExpectTrigger : uint8_t {
   kTime,      // a time in seconds
 };
 
+/// How long the event's condition must hold to count [s]: kStoppedHold_s for stopped and
+/// standing, 0 for the others.
+constexpr double event_hold_s(ExpectEvent e) {
+  return e == ExpectEvent::kStopped || e == ExpectEvent::kStanding ? kStoppedHold_s : 0.0;
+}
+
 struct EventParams final : ExpectationParams {
   ExpectEvent event = ExpectEvent::kStopped;
   double within_s = 0.0;  // the deadline after the trigger [s]
@@ -61,5 +68,11 @@ struct EventParams final : ExpectationParams {
   int servo = -1;
   controller::ServoFaultKind fault = controller::ServoFaultKind::kNone;
 };
+
+/// The event's deadline [s]: the trigger plus within_s, or the window's end `window_to_s`
+/// when that comes first.
+inline double event_deadline_s(const EventParams& p, double window_to_s) {
+  return std::min(p.trigger_s + p.within_s, window_to_s);
+}
 
 }  // namespace hyperdog::sim
