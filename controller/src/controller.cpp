@@ -1,9 +1,11 @@
 // The controller step: input checks, failsafes, teleop, gait, feedback, planner, IK, servos.
 #include "hyperdog/controller/controller.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "hyperdog/controller/level_reach.hpp"
+#include "hyperdog/controller/velocity_loop.hpp"
 
 namespace hyperdog::controller {
 namespace {
@@ -21,8 +23,48 @@ bool imu_finite(const Imu& imu) {
          all_finite(imu.gyro_radps) && all_finite(imu.accel_mps2);
 }
 
-// Pose over the paws -> IK -> joint, servo and pulse outputs.
-void solve_legs(const ControllerParams& p, const BodyPose& pose, const GaitOutput& gait, ControllerOutput& out) {
+// Servo compliance compensation: the servo angles that leave each leg at its IK solution
+// once its servos hold the leg's share of the weight. The ground pushes the paw up with
+// load_N along the body's z (the body near level): joint torques tau = J^T f, J from the
+// forward kinematics (finite differences); in servo space (knee servo = upper + knee) the
+// upper servo carries tau_upper - tau_knee, the knee servo tau_knee. Each servo settles
+// tau / stiffness past its command, so the command is moved back by that much.
+void compensate_compliance(const ControllerParams& p, const std::array<float, kNumLegs>& load_N,
+                           ControllerOutput& out) {
+  constexpr float kDiff_rad = 1e-3f;
+  const float k_Nm_per_rad = p.planner.compliance_stiffness_Nm_per_rad;
+  for (int i = 0; i < kNumLegs; ++i) {
+    const Vec3f q = {out.joint_angle_rad[3 * i], out.joint_angle_rad[3 * i + 1], out.joint_angle_rad[3 * i + 2]};
+    const float z0_m = leg_fk(p.leg[i], q)[2];
+    std::array<float, 3> tau_Nm{};
+    for (int k = 0; k < 3; ++k) {
+      Vec3f qk = q;
+      qk[k] += kDiff_rad;
+      tau_Nm[k] = load_N[i] * (leg_fk(p.leg[i], qk)[2] - z0_m) / kDiff_rad;
+    }
+    const float servo_tau_Nm[3] = {tau_Nm[0], tau_Nm[1] - tau_Nm[2], tau_Nm[2]};
+    for (int k = 0; k < 3; ++k) out.servo_angle_rad[3 * i + k] -= servo_tau_Nm[k] / k_Nm_per_rad;
+  }
+}
+
+// Each leg's share of the weight: the stance legs share it equally, filtered over
+// compliance_load_filter_us (the load moves between legs over a touchdown, not at once).
+void leg_load_step(const ControllerParams& p, const std::array<bool, kNumLegs>& in_swing, float dt_s,
+                   std::array<float, kNumLegs>& load_N) {
+  int stance = 0;
+  for (bool sw : in_swing) stance += sw ? 0 : 1;
+  const float tau_s = static_cast<float>(p.planner.compliance_load_filter_us) * 1e-6f;
+  const float a = tau_s > 0.0f ? std::min(dt_s / tau_s, 1.0f) : 1.0f;
+  for (int i = 0; i < kNumLegs; ++i) {
+    const float target_N = (in_swing[i] || stance == 0) ? 0.0f : p.planner.compliance_weight_N / stance;
+    load_N[i] += a * (target_N - load_N[i]);
+  }
+}
+
+// Pose over the paws -> IK -> joint, servo and pulse outputs (`load_N`: the legs' weight
+// shares for the compliance compensation, null without it).
+void solve_legs(const ControllerParams& p, const BodyPose& pose, const GaitOutput& gait, ControllerOutput& out,
+                const std::array<float, kNumLegs>* load_N = nullptr) {
   body_paw_targets(p, pose, gait, out.paw_target_body_m);
   for (int i = 0; i < kNumLegs; ++i) {
     const LegIkResult ik = leg_ik(p.leg[i], &p.joint_limit[3 * i], out.paw_target_body_m[i]);
@@ -30,6 +72,7 @@ void solve_legs(const ControllerParams& p, const BodyPose& pose, const GaitOutpu
     for (int k = 0; k < 3; ++k) out.joint_angle_rad[3 * i + k] = ik.joint_rad[k];
   }
   out.servo_angle_rad = servo_from_joint(out.joint_angle_rad);
+  if (load_N && p.planner.compliance_compensation) compensate_compliance(p, *load_N, out);
   for (int c = 0; c < kNumJoints; ++c) {
     out.pulse_us[c] = pulse_us_from_servo_angle(p.servo[c], out.servo_angle_rad[c]);
   }
@@ -265,9 +308,10 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
     s.attitude.pitch_correction_rad *= level_scale;
   }
 
-  // Planner + IK + servo map.
+  // Planner + IK + servo map (+ the servos' deflection under the legs' weight shares).
   out.body_pose = levelled(s.pose, s.attitude);
-  solve_legs(p, out.body_pose, gait, out);
+  leg_load_step(p, gait.in_swing, dt_s, s.leg_load_N);
+  solve_legs(p, out.body_pose, gait, out, &s.leg_load_N);
 
   // Last line of defence: never a non-finite servo command (hold the previous one).
   if (!all_finite(out.servo_angle_rad) || !all_finite(out.pulse_us)) {

@@ -371,10 +371,16 @@ void gait_step(const GaitParams& p, GaitState& s, const GaitCommand& cmd_in,
     // support fore-aft and leans it sideways before each pair of single-leg swings.
     const bool walk = s.mode == GaitMode::kWalking && s.gait_type == GaitType::kWalk;
     if (walk) s.shift_x_m = approach(s.shift_x_m, p.balance_shift_x_m, max_return_m);
+    // The trots can hold (a fraction of) the same fore-aft shift: the centre of mass then lies
+    // on the diagonal of the two stance paws.
+    const bool trot = s.mode == GaitMode::kWalking && !walk;
     if (walk) {
       const GaitSchedule sch = gait_schedule(p, s.gait_type);
       const float lean_m = walk_lean_m(p, cycle_phase_us(sch, s.t0_us, time_us));
       s.shift_y_m = approach(s.shift_y_m, lean_m, p.walk_lean_rate_mps * dt_s);
+    } else if (trot && p.trot_balance_shift > 0.0f) {
+      s.shift_x_m = approach(s.shift_x_m, p.trot_balance_shift * p.balance_shift_x_m, max_return_m);
+      s.shift_y_m = approach(s.shift_y_m, 0.0f, max_return_m);
     } else if (!(s.mode == GaitMode::kStopping && any_swing)) {
       s.shift_x_m = approach(s.shift_x_m, 0.0f, max_return_m);
       s.shift_y_m = approach(s.shift_y_m, 0.0f, max_return_m);

@@ -95,10 +95,16 @@ const ParamDesc kParamTable[] = {
            "matched swing: height the settle comes down from, a fraction of the lift"),
     HD_F32(gait.touchdown_max_stance_gap_m, "m", 0, 0.5,
            "matched stance: an end further off its lift-off point is steered back to this"),
+    HD_F32(gait.trot_balance_shift, "", 0, 1,
+           "trots: fraction of balance_shift_x_m they hold (centre of mass over the diagonal)"),
     // Body planner.
     HD_F32(planner.angle_rate_radps, "rad/s", 0.01, 20, "rate limit of the body roll, pitch and yaw"),
     HD_F32(planner.height_rate_mps, "m/s", 0.01, 2, "rate limit of the body height"),
     HD_F32(planner.slant_rate_mps, "m/s", 0.01, 2, "rate limit of the body slant"),
+    HD_BOOL(planner.compliance_compensation, "servo commands add each stance leg's deflection under its weight share"),
+    HD_F32(planner.compliance_stiffness_Nm_per_rad, "N*m/rad", 1, 10000, "compliance: servo torque per position error"),
+    HD_F32(planner.compliance_weight_N, "N", 0, 500, "compliance: robot weight shared by the stance legs"),
+    HD_U32(planner.compliance_load_filter_us, "us", 0, 1000000, "compliance: low-pass time of each leg's load share"),
     // Feedback.
     HD_BOOL(feedback.attitude_enabled, "IMU levelling on or off"),
     HD_F32(feedback.attitude_gain_per_s, "1/s", 0, 20, "levelling: integral gain on the IMU roll and pitch"),

@@ -105,6 +105,8 @@ struct ControllerState {
   // Servo fault monitor and its latch.
   ServoFaultState faults{};
   bool fault_start_prev = false;  // Start button at the previous message (servo-fault reset)
+  // Servo compliance compensation: each leg's filtered share of the weight [N].
+  std::array<float, kNumLegs> leg_load_N{};
 };
 
 /// Reset `s` to start-up: inactive, standing at the default height.

@@ -64,11 +64,24 @@ inline constexpr float kTouchdownSettleLift = 0.25f;  // the settle comes down f
 // Touchdown matching: a stance heading to an end further than this off its lift-off point
 // (-stride/2; it touched down elsewhere) is steered back to within it by the lift-off.
 inline constexpr float kTouchdownMaxStanceGap_m = 0.02f;
+// Trots: fraction of the walk's fore-aft balance shift they hold as well.
+inline constexpr float kTrotBalanceShift = 0.0f;
 
 // Body planner rate limits (sticks and per-message steps become smooth motions).
 inline constexpr float kPoseAngleRate_radps = 2.0f;
 inline constexpr float kPoseHeightRate_mps = 0.25f;
 inline constexpr float kPoseSlantRate_mps = 0.25f;
+
+// Servo compliance compensation: a position servo holds a load torque only with a position
+// error, torque / stiffness (RDS5160: 7 N·m over the 4 deg full-drive error less its 0.3 deg
+// deadband, 108 N·m/rad). Under the body's weight the legs so deflect by 1-2 mm at the paw,
+// splaying the stance paws outward, so the ground holds them with a standing squeeze (3-4 N
+// sideways and fore-aft at 10-15 N of load) that slides whichever paw is unloaded. The
+// command adds each stance leg's expected deflection under its share of the weight.
+inline constexpr bool kComplianceCompensation = false;
+inline constexpr float kComplianceStiffness_Nm_per_rad = 108.0f;
+inline constexpr float kComplianceWeight_N = 49.0f;          // robot weight the stance legs share (5 kg)
+inline constexpr uint32_t kComplianceLoadFilter_us = 30000;  // load share low-pass time
 
 // Feedback.
 inline constexpr float kAttitudeGain_per_s = 2.0f;  // integral gain on IMU roll/pitch
@@ -228,6 +241,11 @@ struct GaitParams {
   uint32_t touchdown_settle_us = kTouchdownSettle_us;           // matched swing: final part at stance velocity
   float touchdown_settle_lift = kTouchdownSettleLift;           // its start height, a fraction of the lift
   float touchdown_max_stance_gap_m = kTouchdownMaxStanceGap_m;  // matched stance: end within this of -stride/2
+  // Trot balance shift: the trots hold this fraction of balance_shift_x_m too, so the centre
+  // of mass lies on the diagonal the two stance paws span (0: the body centred over the
+  // neutral points, the centre of mass ahead of that line: the body tips toward the swinging
+  // front paw, which lands early and is dragged).
+  float trot_balance_shift = kTrotBalanceShift;
 };
 
 /// Body planner constants.
@@ -235,6 +253,11 @@ struct PlannerParams {
   float angle_rate_radps = kPoseAngleRate_radps;
   float height_rate_mps = kPoseHeightRate_mps;
   float slant_rate_mps = kPoseSlantRate_mps;
+  // Servo compliance compensation (kComplianceCompensation above).
+  bool compliance_compensation = kComplianceCompensation;
+  float compliance_stiffness_Nm_per_rad = kComplianceStiffness_Nm_per_rad;  // servo torque per error [N·m/rad]
+  float compliance_weight_N = kComplianceWeight_N;                          // weight on the stance legs [N]
+  uint32_t compliance_load_filter_us = kComplianceLoadFilter_us;            // load share filter time [us]
 };
 
 /// Feedback constants: IMU levelling and paw contact detection.
