@@ -15,10 +15,10 @@ gamepad:
     - {t: 8.0, axis: right_y, ramp_to: 0.0, over: 0.5}
     - {t: 9.0, tap: back}
 controller:
-  params: {gait: {touchdown_matching: true}}
+  params: {gait: {touchdown_matching: true, trot_balance_shift: 1.0}}
 expect:
   - no_fall: {}
   - distance: {min_m: 0.6, direction_deg: 180}
-  - mean_stance_slip: {max_m: 0.016, to_s: 8.5}
-  - max_stance_slip: {max_m: 0.035, to_s: 8.5}
-  - min_swing_clearance: {min_m: 0.008, edge_s: 0.09}
+  - mean_stance_slip: {max_m: 0.003, to_s: 8.5}
+  - max_stance_slip: {max_m: 0.008, to_s: 8.5}
+  - min_swing_clearance: {min_m: 0.010, edge_s: 0.09}

@@ -74,6 +74,28 @@ TEST(BundledScenarios, WithoutTouchdownMatchingThePawsSlip) {
   }
 }
 
+// Trot balance shift: the two short-swing trot slip scenarios pass with it and their slip
+// bounds fail without it (the centre of mass ahead of the stance diagonal tips the body
+// toward the swinging front paw, which lands early and is dragged).
+TEST(BundledScenarios, WithoutTheTrotBalanceShiftTheTrotsSlip) {
+  for (const char* name : {"slip_short_trot_forward", "slip_trot_backward"}) {
+    SCOPED_TRACE(name);
+    const RunResult r = run_bundled_with(name, {{"params.gait.trot_balance_shift", "0.0"}}, "no_trot_shift");
+    EXPECT_FALSE(r.passed);
+    EXPECT_TRUE(failed(r, "mean_stance_slip"));
+    EXPECT_TRUE(failed(r, "max_stance_slip"));
+  }
+}
+
+// Servo compliance compensation: the walk's slip scenario passes with it and its mean slip
+// bound fails without it (the legs' deflection under load squeezes the stance paws).
+TEST(BundledScenarios, WithoutComplianceCompensationTheWalkSlips) {
+  const RunResult r =
+      run_bundled_with("slip_walk_forward", {{"params.planner.compliance_compensation", "false"}}, "no_compliance");
+  EXPECT_FALSE(r.passed);
+  EXPECT_TRUE(failed(r, "mean_stance_slip"));
+}
+
 TEST(BundledScenarios, WithoutTheVelocityLoopSpeedAndHeadingAreLost) {
   // Full stick, the classic trot, sideways and backward: too slow without the loop; full
   // stick and sideways also yaw away.
