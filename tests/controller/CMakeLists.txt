@@ -19,7 +19,8 @@ set(controller_tests
   param_table_test
   servo_faults_test
   velocity_loop_test
-  velocity_heading_test)
+  velocity_heading_test
+  compliance_test)
 # The allocation guard is not built under the sanitizers (tests/common): nor is alloc_test.
 if(NOT TARGET hyperdog_test_alloc)
   list(REMOVE_ITEM controller_tests alloc_test)

@@ -309,6 +309,23 @@ TEST(Gait, MatchedStanceStaysWithinTheStrideWhenTheStickReverses) {
   EXPECT_LE(max_stance_m, 0.5f * max_step_m + kTouchdownMaxStanceGap_m + 1e-3f);
 }
 
+// Trot balance shift: a trot holds gait.trot_balance_shift x balance_shift_x_m once the shift
+// has ramped in, and none without it.
+TEST(Gait, TrotHoldsTheBalanceShiftOnlyWhenSwitchedOn) {
+  for (float fraction : {0.0f, 0.5f, 1.0f}) {
+    SCOPED_TRACE(fraction);
+    ControllerParams p = test::model_params();
+    p.gait.trot_balance_shift = fraction;
+    Driver d(p);
+    d.start_walking(kButtonB);
+    d.run_ms(2000);
+    ASSERT_TRUE(d.out.walking);
+    ASSERT_NE(p.gait.balance_shift_x_m, 0.0f);
+    EXPECT_NEAR(d.out.shift_x_m, fraction * p.gait.balance_shift_x_m, 1e-5f);
+    EXPECT_EQ(d.out.shift_y_m, 0.0f);
+  }
+}
+
 TEST(Gait, GiveHand) {
   Driver d;
   d.start_walking(kButtonA);  // active, give hand, walk on
