@@ -140,6 +140,8 @@ const ParamDesc kParamTable[] = {
     HD_F32(velocity.odom_filter_tau_s, "s", 0, 5, "leg odometry: low-pass time constant"),
     HD_F32(velocity.paw_radius_m, "m", 0, 0.05, "leg odometry: paw radius, the paw rolls on it (model: paw sphere)"),
     HD_F32(velocity.speed_kp, "", 0, 5, "speed loop: proportional gain (m/s of trim per m/s of error)"),
+    HD_BOOL(velocity.speed_ref_filtered,
+            "speed loop: the error takes the command through the odometry's low-pass (off: the command itself)"),
     HD_F32(velocity.speed_ki_per_s, "1/s", 0, 20, "speed loop: integral gain"),
     HD_F32(velocity.max_trim_ratio, "", 0, 2, "speed loop: largest trim as a part of the commanded speed"),
     HD_F32(velocity.max_trim_mps, "m/s", 0, 0.5, "speed loop: largest trim on top of the ratio (zero command)"),

@@ -111,11 +111,13 @@ void odometry_step(const ControllerParams& p, OdometryState& o, const VelocityIn
   }
 }
 
-// Trimmed stride on one axis: the commanded speed plus the PI correction, bounded by the
-// legs' reach and the trim limits; the integral is held back while the stride saturates.
-float trim_axis(const VelocityParams& v, float ref_mps, float meas_mps, float stance_time_s, float max_step_m,
-                float dt_s, float& integral_mps) {
-  const float e = ref_mps - meas_mps;
+// Trimmed stride on one axis: the commanded speed plus the PI correction on the error of the
+// measured speed against `err_ref_mps` (the command, or the command low-passed like the
+// odometry), bounded by the legs' reach and the trim limits; the integral is held back while
+// the stride saturates.
+float trim_axis(const VelocityParams& v, float ref_mps, float err_ref_mps, float meas_mps, float stance_time_s,
+                float max_step_m, float dt_s, float& integral_mps) {
+  const float e = err_ref_mps - meas_mps;
   const float max_trim_mps = v.max_trim_ratio * std::fabs(ref_mps) + v.max_trim_mps;
   integral_mps = clampf(integral_mps + v.speed_ki_per_s * e * dt_s, -max_trim_mps, max_trim_mps);
   const float trim_mps = clampf(v.speed_kp * e + integral_mps, -max_trim_mps, max_trim_mps);
@@ -171,6 +173,7 @@ void velocity_step(const ControllerParams& p, VelocityState& s, const VelocityIn
   if (!run) {
     s.running = false;
     s.trim_x_mps = s.trim_y_mps = s.turn_i_radps = 0.0f;
+    s.ref_x_mps = s.ref_y_mps = 0.0f;
     s.heading_ref_rad = s.odom.yaw_rad;
     s.turning = false;
     return;
@@ -186,13 +189,24 @@ void velocity_step(const ControllerParams& p, VelocityState& s, const VelocityIn
   const float t_s = stance_s(p.gait, in.gait_type);
   const bool walk = in.gait_type == GaitType::kWalk;
 
+  // The command through the odometry's low-pass: while the stick ramps the odometry lags
+  // the command by the filter (0.4 s) and the body's own speed-up, and an error against the
+  // command itself winds the trim up to its bound (the full-stick trot then overreaches).
+  const float a = v.odom_filter_tau_s > 0.0f ? std::min(in.dt_s / v.odom_filter_tau_s, 1.0f) : 1.0f;
+  s.ref_x_mps += a * (ref.vx_mps - s.ref_x_mps);
+  s.ref_y_mps += a * (ref.vy_mps - s.ref_y_mps);
+  const float err_ref_x = v.speed_ref_filtered ? s.ref_x_mps : ref.vx_mps;
+  const float err_ref_y = v.speed_ref_filtered ? s.ref_y_mps : ref.vy_mps;
+
   // Speed: fore-aft always, sideways unless the sideways stride turns the body.
   const float max_x_m =
       walk ? (ref.vx_mps >= 0.0f ? p.gait.walk_max_step_fwd_m : p.gait.walk_max_step_back_m) : v.max_step_x_m;
-  gc.step_x_m = trim_axis(v, ref.vx_mps, settled ? s.odom.vx_mps : ref.vx_mps, t_s, max_x_m, dt_s, s.trim_x_mps);
+  gc.step_x_m =
+      trim_axis(v, ref.vx_mps, err_ref_x, settled ? s.odom.vx_mps : err_ref_x, t_s, max_x_m, dt_s, s.trim_x_mps);
   if (!gc.side_rotation) {
     const float max_y_m = walk ? p.gait.walk_max_step_y_m : v.max_step_y_m;
-    gc.step_y_m = trim_axis(v, ref.vy_mps, settled ? s.odom.vy_mps : ref.vy_mps, t_s, max_y_m, dt_s, s.trim_y_mps);
+    gc.step_y_m =
+        trim_axis(v, ref.vy_mps, err_ref_y, settled ? s.odom.vy_mps : err_ref_y, t_s, max_y_m, dt_s, s.trim_y_mps);
   }
 
   // Heading: a commanded turn moves the reference at the commanded rate; when the turn

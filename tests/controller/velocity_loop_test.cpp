@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "hyperdog/controller/body_planner.hpp"
@@ -145,6 +146,38 @@ TEST(VelocityLoop, TooFastShortensAndZeroCommandStopsCreep) {
   const GaitCommand c = z.run(4000, still, 0.02f);  // creeping forward at 2 cm/s
   EXPECT_LT(c.step_x_m, 0.0f);
   EXPECT_GE(c.step_x_m, -z.p.velocity.max_trim_mps * 0.4f - 1e-6f);
+}
+
+// The stick ramps to full speed after the loop has settled; the body follows the command
+// exactly and the odometry reads it through its low-pass. Against the command low-passed
+// the same way the error stays near 0 and the stride is the stick's; against the command
+// itself the odometry's lag reads as too slow and the stride overshoots toward its bound.
+float largest_ramp_overshoot_m(bool ref_filtered) {
+  Rig r;
+  r.p.velocity.speed_ref_filtered = ref_filtered;
+  const float tau_s = r.p.velocity.odom_filter_tau_s, stance_s = 0.4f;
+  float body_mps = 0.0f, odom_mps = 0.0f, worst_m = 0.0f;
+  for (int k = 0; k < 4000; ++k) {
+    const float t_s = 0.001f * static_cast<float>(k);
+    GaitCommand gc;
+    gc.step_x_m = 0.25f * std::min(std::max((t_s - 1.0f) / 0.5f, 0.0f), 1.0f);  // ramp over [1, 1.5] s
+    const float stick_m = gc.step_x_m;
+    VelocityCommand ref;
+    ref.vx_mps = stick_m / stance_s;
+    r.t_us += 1000;
+    r.in.time_us = r.t_us;
+    velocity_step(r.p, r.s, r.in, ref, gc);
+    body_mps = ref.vx_mps;
+    odom_mps += r.in.dt_s / tau_s * (body_mps - odom_mps);
+    r.s.odom.vx_mps = odom_mps;
+    worst_m = std::max(worst_m, gc.step_x_m - stick_m);
+  }
+  return worst_m;
+}
+
+TEST(VelocityLoop, ARampDoesNotWindTheTrimUp) {
+  EXPECT_LT(largest_ramp_overshoot_m(true), 0.005f);
+  EXPECT_GT(largest_ramp_overshoot_m(false), 0.02f) << "without the filtered reference the ramp winds the trim up";
 }
 
 TEST(VelocityLoop, HoldsTheHeadingWhenNoTurnIsCommanded) {

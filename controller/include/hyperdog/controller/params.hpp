@@ -114,6 +114,8 @@ inline constexpr uint32_t kControlPeriod_us = 1000;
 inline constexpr float kOdomFilterTau_s = 0.4f;         // odometry low-pass time constant
 inline constexpr float kPawRadius_m = 0.020f;           // model: the paw link's collision sphere
 inline constexpr float kSpeedKp = 0.3f;                 // stride trim per speed error [(m/s)/(m/s)]
+inline constexpr bool kSpeedRefFiltered = true;         // the error compares the odometry with the command
+                                                        // through the same low-pass
 inline constexpr float kSpeedKi_per_s = 1.0f;           // integral gain on the speed error
 inline constexpr float kMaxTrimRatio = 0.6f;            // trim at most this part of the command ...
 inline constexpr float kMaxTrim_mps = 0.03f;            // ... plus this much
@@ -287,6 +289,7 @@ struct VelocityParams {
   float odom_filter_tau_s = kOdomFilterTau_s;             // odometry low-pass time constant [s]
   float paw_radius_m = kPawRadius_m;                      // the paw rolls on it (model-derived) [m]
   float speed_kp = kSpeedKp;                              // proportional gain [(m/s)/(m/s)]
+  bool speed_ref_filtered = kSpeedRefFiltered;            // error against the low-passed command (off: the command)
   float speed_ki_per_s = kSpeedKi_per_s;                  // integral gain [1/s]
   float max_trim_ratio = kMaxTrimRatio;                   // |trim| <= ratio x |command| + max_trim_mps
   float max_trim_mps = kMaxTrim_mps;                      // [m/s]

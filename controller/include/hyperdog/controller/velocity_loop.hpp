@@ -33,6 +33,7 @@ struct VelocityState {
   bool running = false;                  // the loop acts (walking, link normal, enabled)
   uint64_t running_since_us = 0;         // when it started acting [us]
   float trim_x_mps = 0, trim_y_mps = 0;  // integral parts of the velocity correction [m/s]
+  float ref_x_mps = 0, ref_y_mps = 0;    // commanded velocity through the odometry's low-pass [m/s]
   float turn_i_radps = 0;                // integral part of the heading correction [rad/s]
   float heading_ref_rad = 0;             // heading held or tracked [rad]
   bool turning = false;                  // a yaw rate was commanded at the previous step
