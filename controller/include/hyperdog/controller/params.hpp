@@ -114,7 +114,7 @@ inline constexpr uint32_t kControlPeriod_us = 1000;
 inline constexpr float kOdomFilterTau_s = 0.4f;         // odometry low-pass time constant
 inline constexpr float kPawRadius_m = 0.020f;           // model: the paw link's collision sphere
 inline constexpr float kSpeedKp = 0.3f;                 // stride trim per speed error [(m/s)/(m/s)]
-inline constexpr bool kSpeedRefFiltered = true;         // the error compares the odometry with the command
+inline constexpr bool kSpeedRefFiltered = false;        // on: the error compares the odometry with the command
                                                         // through the same low-pass
 inline constexpr float kSpeedKi_per_s = 1.0f;           // integral gain on the speed error
 inline constexpr float kMaxTrimRatio = 0.6f;            // trim at most this part of the command ...
