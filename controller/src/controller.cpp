@@ -248,6 +248,20 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
                 s.pose.roll_rad, s.pose.pitch_rad, dt_s);
   if (imu_ok && !imu_plausible) attitude_leak(s.attitude, p.imu_check.fault_leak_per_s, dt_s);
 
+  // Ground-following levelling: the slope under the stance paws (measured paw positions and
+  // the IMU's attitude); while levelling, the correction stays near the one that slope asks for.
+  if (imu_usable) {
+    std::array<Vec3f, kNumLegs> paw_body_m{};
+    std::array<bool, kNumLegs> stance{};
+    paw_positions_from_servos(p, in.sensors.servo_angle_rad, paw_body_m);
+    for (int i = 0; i < kNumLegs; ++i) stance[i] = s.contact.contact[i] && !s.last.in_swing[i];
+    ground_step(p.feedback, s.ground, paw_body_m, stance, imu.roll_rad, imu.pitch_rad, dt_s);
+  }
+  if (p.feedback.level_ground_enabled && p.feedback.attitude_enabled && s.ground.valid && imu_usable &&
+      (normal || link_lost_levels)) {
+    ground_window(p.feedback, s.ground, s.attitude);
+  }
+
   // Reach-aware levelling: a correction that tilts the body nose-down over its paws (on a
   // climb) keeps only the part every leg can reach over the commanded stride (the integrator
   // holds at that limit); one that lifts the nose (on a descent) or rolls is not cut, as a
@@ -267,6 +281,9 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
 
   // Planner + IK + servo map.
   out.body_pose = levelled(s.pose, s.attitude);
+  if (p.feedback.level_ground_enabled && p.feedback.attitude_enabled && s.ground.valid) {
+    ground_shift(p.feedback, s.ground, out.body_pose);
+  }
   solve_legs(p, out.body_pose, gait, out);
 
   // Last line of defence: never a non-finite servo command (hold the previous one).
@@ -299,6 +316,8 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   out.imu_plausible = imu_plausible;
   out.imu_faults = s.imu_check.faults;
   out.level_scale = level_scale;
+  out.ground_roll_rad = ground_roll_rad(s.ground);
+  out.ground_pitch_rad = ground_pitch_rad(s.ground);
   out.odom_vx_mps = s.velocity.odom.vx_mps;
   out.odom_vy_mps = s.velocity.odom.vy_mps;
   out.odom_yaw_rate_radps = s.velocity.odom.yaw_rate_radps;

@@ -9,7 +9,8 @@ namespace hyperdog::controller {
 namespace {
 
 constexpr float kPi = 3.14159265f;
-constexpr int kScaleIterations = 10;  // bisection steps of the correction scale (1/1024)
+constexpr int kScaleIterations = 10;               // bisection steps of the correction scale (1/1024)
+constexpr float kGroundMinPairDistance_m = 0.05f;  // stance paws closer than this give no slope
 
 // Hip-axis-to-paw distance in the leg plane for knee angle q2 (cosine rule) [m].
 float leg_length_m(const LegGeometry& g, float q2_rad) {
@@ -104,6 +105,57 @@ float level_reach_height_m(const ControllerParams& p, const BodyPose& pose, floa
     if (reach_margin_m(p, with_correction(at, 1.0f, roll_c_rad, pitch_c_rad), gait, still) >= need) return at.height_m;
   }
   return height_m;
+}
+
+void ground_step(const FeedbackParams& f, GroundState& g, const std::array<Vec3f, kNumLegs>& paw_body_m,
+                 const std::array<bool, kNumLegs>& stance, float imu_roll_rad, float imu_pitch_rad, float dt_s) {
+  // Paws in the gravity frame: p = Ry(pitch) Rx(roll) p_body.
+  const float cr = std::cos(imu_roll_rad), sr = std::sin(imu_roll_rad);
+  const float cp = std::cos(imu_pitch_rad), sp = std::sin(imu_pitch_rad);
+  std::array<Vec3f, kNumLegs> w{};
+  for (int i = 0; i < kNumLegs; ++i) {
+    const Vec3f& b = paw_body_m[i];
+    const float y = cr * b[1] - sr * b[2], z = sr * b[1] + cr * b[2];
+    w[i] = {cp * b[0] + sp * z, y, -sp * b[0] + cp * z};
+  }
+  const float rate = f.level_ground_tau_s > 0.0f ? std::fmin(dt_s / f.level_ground_tau_s, 1.0f) : 1.0f;
+  for (int i = 0; i < kNumLegs; ++i) {
+    for (int j = i + 1; j < kNumLegs; ++j) {
+      if (!stance[i] || !stance[j]) continue;
+      const float dx = w[j][0] - w[i][0], dy = w[j][1] - w[i][1], dz = w[j][2] - w[i][2];
+      const float n2 = dx * dx + dy * dy;
+      if (n2 < kGroundMinPairDistance_m * kGroundMinPairDistance_m) continue;
+      // Rise the plane predicts between the two paws, and the step toward the measured one.
+      const float e = dz - (-g.tan_pitch * dx + g.tan_roll * dy);
+      g.tan_pitch -= rate * e * dx / n2;
+      g.tan_roll += rate * e * dy / n2;
+      g.valid = true;
+    }
+  }
+}
+
+float ground_pitch_rad(const GroundState& g) {
+  return std::atan(g.tan_pitch);
+}
+float ground_roll_rad(const GroundState& g) {
+  return std::atan(g.tan_roll);
+}
+
+void ground_window(const FeedbackParams& f, const GroundState& g, AttitudeState& a) {
+  const float lim = f.attitude_max_correction_rad, m = f.level_ground_margin_rad;
+  const auto window = [&](float c, float ground_rad) {
+    c = std::fmin(std::fmax(c, -ground_rad - m), -ground_rad + m);
+    return std::fmin(std::fmax(c, -lim), lim);
+  };
+  a.roll_correction_rad = window(a.roll_correction_rad, ground_roll_rad(g));
+  a.pitch_correction_rad = window(a.pitch_correction_rad, ground_pitch_rad(g));
+}
+
+void ground_shift(const FeedbackParams& f, const GroundState& g, BodyPose& pose) {
+  // Fore-aft only on a descent: moved forward on a climb, the body asks the front legs for
+  // more of the reach the levelling already uses up there.
+  if (g.tan_pitch > 0.0f) pose.slant_x_m -= f.level_ground_shift * pose.height_m * g.tan_pitch;
+  pose.slant_y_m += f.level_ground_shift * pose.height_m * g.tan_roll;
 }
 
 }  // namespace hyperdog::controller

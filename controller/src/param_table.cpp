@@ -115,6 +115,13 @@ const ParamDesc kParamTable[] = {
     HD_F32(feedback.level_reach_slack_m, "m", 0, 0.02,
            "levelling: reach a leg already short of the margin may still lose"),
     HD_F32(feedback.level_reach_swing_fraction, "", 0, 1, "levelling: fraction of the swing lift kept within reach"),
+    HD_BOOL(feedback.level_ground_enabled,
+            "levelling: keep the correction near what the ground under the paws asks for"),
+    HD_F32(feedback.level_ground_margin_rad, "rad", 0, kQuarterPi,
+           "levelling: largest difference of the correction from minus the ground's slope"),
+    HD_F32(feedback.level_ground_tau_s, "s", 0, 5, "levelling: time constant of the ground slope estimate"),
+    HD_F32(feedback.level_ground_shift, "", 0, 1.5,
+           "levelling: fraction of height x ground slope the body is shifted uphill over its paws"),
     // IMU plausibility.
     HD_BOOL(imu_check.enabled, "IMU plausibility check on or off (off: every finite reading is used)"),
     HD_U32(imu_check.frozen_time_us, "us", 1000, 10000000, "IMU: bit-identical readings this long count as frozen"),

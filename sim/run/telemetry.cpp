@@ -73,7 +73,9 @@ TelemetryLayout::TelemetryLayout(const ScenarioSim& sim) {
   // The controller's IMU plausibility (fault bits, controller/README.md), reach limit and
   // levelling correction (roll, pitch added to the commanded body attitude).
   if (sim.controller_output())
-    for (const char* c : {"imu_faults", "level_scale", "level_roll_rad", "level_pitch_rad"}) columns_.push_back(c);
+    for (const char* c :
+         {"imu_faults", "level_scale", "level_roll_rad", "level_pitch_rad", "ground_roll_rad", "ground_pitch_rad"})
+      columns_.push_back(c);
   // An external controller's protections (the firmware in the loop): cut-off channels as a
   // bit mask (bit = servo channel), rejected commands and watchdog expiries so far, and the
   // hottest servo's thermal load (1 = its cut-off level).
@@ -148,6 +150,8 @@ void TelemetryLayout::write(const ScenarioSim& sim, CsvWriter& csv) const {
     csv.add(o->level_scale);
     csv.add(o->roll_correction_rad);
     csv.add(o->pitch_correction_rad);
+    csv.add(o->ground_roll_rad);
+    csv.add(o->ground_pitch_rad);
   }
   if (const ExternalController* ext = sim.external_controller()) {
     const ProtectionStatus p = ext->protection();

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "hyperdog/controller/ik.hpp"
 #include "test_params.hpp"
 
@@ -77,6 +79,87 @@ TEST(LevelReach, LinkLostHeightKeepsTheReachWithTheBodyLevel) {
   }
   // Steeper than the legs can level at the lowest height: the body is raised.
   EXPECT_GT(level_reach_height_m(p, pose, low, p.teleop.height_max_m, 0.0f, -20 * kDeg, gait), low);
+}
+
+// Paws on the ground plane z = -h - tan(pitch) x + tan(roll) y (gravity frame), seen from a
+// body with IMU attitude (roll_b, pitch_b): p_body = (Ry(pitch_b) Rx(roll_b))^T p.
+std::array<Vec3f, kNumLegs> paws_on_plane(float pitch, float roll, float roll_b, float pitch_b) {
+  const std::array<std::array<float, 2>, kNumLegs> xy = {{{0.2f, -0.1f}, {0.2f, 0.1f}, {-0.2f, -0.1f}, {-0.2f, 0.1f}}};
+  std::array<Vec3f, kNumLegs> out{};
+  const float cr = std::cos(roll_b), sr = std::sin(roll_b), cp = std::cos(pitch_b), sp = std::sin(pitch_b);
+  for (int i = 0; i < kNumLegs; ++i) {
+    const float x = xy[i][0], y = xy[i][1], z = -0.2f - std::tan(pitch) * x + std::tan(roll) * y;
+    // Ry^T, then Rx^T.
+    const float x1 = cp * x - sp * z, z1 = sp * x + cp * z;
+    out[i] = {x1, cr * y + sr * z1, -sr * y + cr * z1};
+  }
+  return out;
+}
+
+TEST(LevelGround, TheTrotsDiagonalsInTurnGiveTheGroundsPitchAndRoll) {
+  const ControllerParams p = test::model_params();
+  GroundState g;
+  const auto paws = paws_on_plane(20 * kDeg, -6 * kDeg, 3 * kDeg, -4 * kDeg);
+  const std::array<bool, kNumLegs> diag_a = {true, false, false, true}, diag_b = {false, true, true, false};
+  for (int k = 0; k < 3000; ++k) {
+    ground_step(p.feedback, g, paws, (k / 300) % 2 == 0 ? diag_a : diag_b, 3 * kDeg, -4 * kDeg, 0.001f);
+  }
+  ASSERT_TRUE(g.valid);
+  EXPECT_NEAR(ground_pitch_rad(g), 20 * kDeg, 0.2f * kDeg);
+  EXPECT_NEAR(ground_roll_rad(g), -6 * kDeg, 0.2f * kDeg);
+}
+
+TEST(LevelGround, FewerThanTwoStancePawsHoldTheEstimate) {
+  const ControllerParams p = test::model_params();
+  GroundState g;
+  const auto paws = paws_on_plane(15 * kDeg, 0, 0, 0);
+  ground_step(p.feedback, g, paws, {true, false, false, false}, 0, 0, 0.001f);
+  EXPECT_FALSE(g.valid);
+  EXPECT_EQ(g.tan_pitch, 0.0f);
+  for (int k = 0; k < 1000; ++k) ground_step(p.feedback, g, paws, {true, true, true, true}, 0, 0, 0.001f);
+  const float held = g.tan_pitch;
+  EXPECT_NEAR(ground_pitch_rad(g), 15 * kDeg, 0.1f * kDeg);
+  ground_step(p.feedback, g, paws_on_plane(0, 0, 0, 0), {false, false, true, false}, 0, 0, 0.001f);
+  EXPECT_EQ(g.tan_pitch, held);
+}
+
+TEST(LevelGround, TheCorrectionStaysWithinTheMarginOfTheGrounds) {
+  ControllerParams p = test::model_params();
+  GroundState g;
+  g.tan_pitch = std::tan(12 * kDeg);
+  g.tan_roll = std::tan(-3 * kDeg);
+  g.valid = true;
+  AttitudeState a{0.0f, -20 * kDeg};  // wound up for a steeper descent
+  p.feedback.level_ground_margin_rad = 0.0f;
+  ground_window(p.feedback, g, a);
+  EXPECT_NEAR(a.pitch_correction_rad, -12 * kDeg, 1e-5f);
+  EXPECT_NEAR(a.roll_correction_rad, 3 * kDeg, 1e-5f);
+  p.feedback.level_ground_margin_rad = 2 * kDeg;
+  a = AttitudeState{0.0f, -20 * kDeg};
+  ground_window(p.feedback, g, a);
+  EXPECT_NEAR(a.pitch_correction_rad, -14 * kDeg, 1e-5f);
+  EXPECT_NEAR(a.roll_correction_rad, 1 * kDeg, 1e-5f);
+  // Never beyond the largest correction.
+  g.tan_pitch = std::tan(35 * kDeg);
+  ground_window(p.feedback, g, a);
+  EXPECT_NEAR(a.pitch_correction_rad, -p.feedback.attitude_max_correction_rad, 1e-6f);
+}
+
+TEST(LevelGround, OnADescentTheBodyMovesBackUphillOverItsPaws) {
+  ControllerParams p = test::model_params();
+  GroundState g;
+  g.tan_pitch = std::tan(20 * kDeg);  // falls away ahead
+  g.tan_roll = std::tan(10 * kDeg);   // left side up
+  BodyPose pose{0.22f, 0, 0, 0, 0.01f, 0};
+  ground_shift(p.feedback, g, pose);
+  EXPECT_NEAR(pose.slant_x_m, 0.01f - p.feedback.level_ground_shift * 0.22f * std::tan(20 * kDeg), 1e-6f);
+  EXPECT_NEAR(pose.slant_y_m, p.feedback.level_ground_shift * 0.22f * std::tan(10 * kDeg), 1e-6f);
+  EXPECT_LT(pose.slant_x_m, 0.0f);
+  // On a climb the body is not moved forward.
+  g.tan_pitch = -std::tan(20 * kDeg);
+  BodyPose climb{0.22f, 0, 0, 0, 0.01f, 0};
+  ground_shift(p.feedback, g, climb);
+  EXPECT_EQ(climb.slant_x_m, 0.01f);
 }
 
 }  // namespace

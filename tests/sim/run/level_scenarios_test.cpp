@@ -1,4 +1,4 @@
-// The IMU plausibility check and the reach-aware levelling, through their bundled scenarios:
+// The IMU plausibility check, the reach-aware and the ground-following levelling, through their bundled scenarios:
 // with the feature switched off (a controller parameter set to false), the expectation that
 // watches it fails.
 
@@ -46,6 +46,12 @@ TEST(LevelScenarios, WithoutTheReachLimitLinkLossLeavesTheBodyPitched) {
   const RunResult r = run_with_param_off("link_loss_slope_10", "feedback.level_reach_enabled");
   EXPECT_FALSE(r.passed);
   EXPECT_TRUE(failed(r, "level_to_gravity"));
+}
+
+TEST(LevelScenarios, WithoutGroundFollowingTheLoadedDescentPitchesOver) {
+  const RunResult r = run_with_param_off("slope_level_20_down_2kg", "feedback.level_ground_enabled");
+  EXPECT_FALSE(r.passed);
+  EXPECT_TRUE(failed(r, "no_fall")) << "the overloaded front knees give way on the ramp";
 }
 
 }  // namespace

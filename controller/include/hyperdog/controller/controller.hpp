@@ -11,6 +11,7 @@
 #include "hyperdog/controller/gait.hpp"
 #include "hyperdog/controller/ik.hpp"
 #include "hyperdog/controller/imu_check.hpp"
+#include "hyperdog/controller/level_reach.hpp"
 #include "hyperdog/controller/params.hpp"
 #include "hyperdog/controller/servo_faults.hpp"
 #include "hyperdog/controller/servo_map.hpp"
@@ -79,6 +80,8 @@ struct ControllerOutput {
   bool imu_plausible = true;  // false: the IMU is not used for levelling or fall detection
   uint8_t imu_faults = 0;     // checks that failed (ImuFaultBits), held until the IMU recovers
   float level_scale = 1.0f;   // fraction of the levelling correction the legs' reach allows
+  // Ground-following levelling: the slope under the stance paws (gravity frame).
+  float ground_roll_rad = 0, ground_pitch_rad = 0;
   // Velocity loop: leg odometry (body frame) and the strides the gait received.
   float odom_vx_mps = 0, odom_vy_mps = 0, odom_yaw_rate_radps = 0;  // estimate [m/s], [rad/s]
   float gait_step_x_m = 0, gait_step_y_m = 0, gait_turn_rad = 0;    // trimmed stride command [m], [rad]
@@ -94,6 +97,7 @@ struct ControllerState {
   BodyPose pose{};  // rate-limited commanded pose
   ContactState contact{};
   AttitudeState attitude{};
+  GroundState ground{};  // slope under the stance paws
   ImuCheckState imu_check{};
   VelocityState velocity{};
   FailsafeState failsafe = FailsafeState::kNormal;

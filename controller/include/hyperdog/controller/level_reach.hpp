@@ -4,7 +4,10 @@
 // asks for it, to the lowest height at which the legs reach with the body level.
 #pragma once
 
+#include <array>
+
 #include "hyperdog/controller/body_planner.hpp"
+#include "hyperdog/controller/feedback.hpp"
 #include "hyperdog/controller/gait.hpp"
 #include "hyperdog/controller/params.hpp"
 
@@ -37,5 +40,39 @@ float level_reach_scale(const ControllerParams& p, const BodyPose& pose, float r
 /// when none does.
 float level_reach_height_m(const ControllerParams& p, const BodyPose& pose, float height_m, float height_max_m,
                            float roll_c_rad, float pitch_c_rad, const GaitOutput& gait);
+
+/// The ground under the stance paws as a plane in the gravity frame (the IMU's roll and
+/// pitch, no yaw): z = -tan(pitch) x + tan(roll) y, pitch and roll in the body's sense (the
+/// attitude a body standing parallel to the ground has; + pitch: the ground falls away ahead).
+struct GroundState {
+  float tan_pitch = 0;  // tan of the ground's pitch
+  float tan_roll = 0;   // tan of the ground's roll
+  bool valid = false;   // a pair of stance paws has been seen
+};
+
+/// Update the ground estimate from the stance paws (`paw_body_m` from the measured servo
+/// angles, `stance[i]`: in contact and not swinging) and the IMU's roll and pitch: every pair
+/// of stance paws at least 5 cm apart gives the ground's rise between them, and the estimate
+/// moves toward agreeing with it by dt / level_ground_tau_s (a relaxed projection; a trot's
+/// two diagonals in turn give both slopes). Fewer than two stance paws: the estimate holds.
+void ground_step(const FeedbackParams& f, GroundState& g, const std::array<Vec3f, kNumLegs>& paw_body_m,
+                 const std::array<bool, kNumLegs>& stance, float imu_roll_rad, float imu_pitch_rad, float dt_s);
+
+/// Ground pitch and roll [rad] of the estimate.
+float ground_pitch_rad(const GroundState& g);
+float ground_roll_rad(const GroundState& g);
+
+/// Keep the levelling correction within level_ground_margin_rad of the one that levels a body
+/// standing on the estimated ground (minus the ground's pitch and roll), and within the
+/// largest correction: the correction follows a change of slope under the paws within a
+/// stride and cannot wind up beyond what the ground asks for.
+void ground_window(const FeedbackParams& f, const GroundState& g, AttitudeState& a);
+
+/// Shift `pose` over its paws uphill by level_ground_shift x height x the ground's slope (slant
+/// x by -h tan(pitch) on a descent, pitch > 0; y by h tan(roll)): the paws' plane follows the
+/// slope, so a body at height h over it sits h sin(slope) downhill of its paws' centre;
+/// shifted back, its centre of mass stays over the middle of its support and the downhill
+/// legs are not overloaded.
+void ground_shift(const FeedbackParams& f, const GroundState& g, BodyPose& pose);
 
 }  // namespace hyperdog::controller

@@ -1,9 +1,11 @@
-# Short-swing trot down a 20 deg ramp with the IMU levelling on, a 2 kg payload on the body. The reach-aware levelling keeps
-# the legs' stride within reach; the speed bound is a fraction of the commanded 0.167 m/s
-# (stick 0.4: 0.1 m stride over the 0.6 s stance) over [4, 11] s on the ramp.
+# Short-swing trot down a 20 deg ramp with the IMU levelling on, a 2 kg payload on the body. The
+# ground-following levelling shifts the levelled body back uphill over its paws (without it the
+# centre of mass sits over the front paws, their knees give way and the robot pitches over); the
+# speed bound is a fraction of the commanded 0.167 m/s (stick 0.4: 0.1 m stride over the 0.6 s
+# stance) over [4, 11] s on the ramp.
 name: slope_level_20_down_2kg
 description: Short-swing trot down a 20 deg ramp with the IMU levelling on, a 2 kg payload on the body; at least 80 % of the commanded speed on the ramp.
-model: ../../models/hyperdog.urdf
+model: ../models/hyperdog.urdf
 seed: 11
 duration_s: 12.0
 initial:
