@@ -22,6 +22,8 @@ gamepad:
     - {t: 11.0, axis: right_y, ramp_to: 0.0, over: 0.5}
 disturbances:
   - payload: {mass_kg: 2.0, offset_m: [-0.03, 0.0, 0.06]}
+controller:
+  params: {feedback.level_ground_enabled: true}
 expect:
   - no_fall: {}
   - distance: {min_m: 0.933, direction_deg: 0, from_s: 4.0, to_s: 11.0, name: speed}  # 0.8 x 0.1667 m/s x 7 s

@@ -281,7 +281,7 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
 
   // Planner + IK + servo map.
   out.body_pose = levelled(s.pose, s.attitude);
-  if (p.feedback.level_ground_enabled && p.feedback.attitude_enabled && s.ground.valid) {
+  if (p.feedback.level_ground_enabled && p.feedback.attitude_enabled && s.ground.valid && imu_usable) {
     ground_shift(p.feedback, s.ground, out.body_pose);
   }
   solve_legs(p, out.body_pose, gait, out);

@@ -144,6 +144,7 @@ float ground_roll_rad(const GroundState& g) {
 void ground_window(const FeedbackParams& f, const GroundState& g, AttitudeState& a) {
   const float lim = f.attitude_max_correction_rad, m = f.level_ground_margin_rad;
   const auto window = [&](float c, float ground_rad) {
+    if (std::fabs(ground_rad) <= f.level_ground_min_slope_rad) return c;
     c = std::fmin(std::fmax(c, -ground_rad - m), -ground_rad + m);
     return std::fmin(std::fmax(c, -lim), lim);
   };
@@ -154,8 +155,9 @@ void ground_window(const FeedbackParams& f, const GroundState& g, AttitudeState&
 void ground_shift(const FeedbackParams& f, const GroundState& g, BodyPose& pose) {
   // Fore-aft only on a descent: moved forward on a climb, the body asks the front legs for
   // more of the reach the levelling already uses up there.
-  if (g.tan_pitch > 0.0f) pose.slant_x_m -= f.level_ground_shift * pose.height_m * g.tan_pitch;
-  pose.slant_y_m += f.level_ground_shift * pose.height_m * g.tan_roll;
+  const float min_tan = std::tan(f.level_ground_min_slope_rad);
+  if (g.tan_pitch > min_tan) pose.slant_x_m -= f.level_ground_shift * pose.height_m * g.tan_pitch;
+  if (std::fabs(g.tan_roll) > min_tan) pose.slant_y_m += f.level_ground_shift * pose.height_m * g.tan_roll;
 }
 
 }  // namespace hyperdog::controller

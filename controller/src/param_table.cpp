@@ -122,6 +122,8 @@ const ParamDesc kParamTable[] = {
     HD_F32(feedback.level_ground_tau_s, "s", 0, 5, "levelling: time constant of the ground slope estimate"),
     HD_F32(feedback.level_ground_shift, "", 0, 1.5,
            "levelling: fraction of height x ground slope the body is shifted uphill over its paws"),
+    HD_F32(feedback.level_ground_min_slope_rad, "rad", 0, kQuarterPi,
+           "levelling: ground slope (roll or pitch) above which the window and the shift act on it"),
     // IMU plausibility.
     HD_BOOL(imu_check.enabled, "IMU plausibility check on or off (off: every finite reading is used)"),
     HD_U32(imu_check.frozen_time_us, "us", 1000, 10000000, "IMU: bit-identical readings this long count as frozen"),

@@ -127,18 +127,23 @@ TEST(LevelGround, TheCorrectionStaysWithinTheMarginOfTheGrounds) {
   ControllerParams p = test::model_params();
   GroundState g;
   g.tan_pitch = std::tan(12 * kDeg);
-  g.tan_roll = std::tan(-3 * kDeg);
+  g.tan_roll = std::tan(-9 * kDeg);
   g.valid = true;
   AttitudeState a{0.0f, -20 * kDeg};  // wound up for a steeper descent
   p.feedback.level_ground_margin_rad = 0.0f;
   ground_window(p.feedback, g, a);
   EXPECT_NEAR(a.pitch_correction_rad, -12 * kDeg, 1e-5f);
-  EXPECT_NEAR(a.roll_correction_rad, 3 * kDeg, 1e-5f);
+  EXPECT_NEAR(a.roll_correction_rad, 9 * kDeg, 1e-5f);
   p.feedback.level_ground_margin_rad = 2 * kDeg;
   a = AttitudeState{0.0f, -20 * kDeg};
   ground_window(p.feedback, g, a);
   EXPECT_NEAR(a.pitch_correction_rad, -14 * kDeg, 1e-5f);
-  EXPECT_NEAR(a.roll_correction_rad, 1 * kDeg, 1e-5f);
+  EXPECT_NEAR(a.roll_correction_rad, 7 * kDeg, 1e-5f);
+  // A slope below level_ground_min_slope_rad leaves the correction to the integrator.
+  g.tan_roll = std::tan(2 * kDeg);
+  a.roll_correction_rad = -1 * kDeg;
+  ground_window(p.feedback, g, a);
+  EXPECT_EQ(a.roll_correction_rad, -1 * kDeg);
   // Never beyond the largest correction.
   g.tan_pitch = std::tan(35 * kDeg);
   ground_window(p.feedback, g, a);

@@ -90,6 +90,7 @@ inline constexpr float kLevelReachSwingFraction = 1.0f;   // of the swing height
 inline constexpr float kLevelGroundMargin_rad = 0.0f;  // correction's freedom around it
 inline constexpr float kLevelGroundTau_s = 0.06f;      // ground estimate's time constant
 inline constexpr float kLevelGroundShift = 0.5f;       // of the body's downhill offset shifted back uphill
+inline constexpr float kLevelGroundMinSlope_rad = 7.0f * kDegToRad;  // acts on an axis sloped more than this
 
 // IMU plausibility (imu_check.hpp). Full scales: the MPU-9250 as the firmware sets it up
 // (GYRO_CONFIG FS_SEL 2: +-1000 deg/s; ACCEL_CONFIG AFS_SEL 2: +-8 g).
@@ -258,10 +259,11 @@ struct FeedbackParams {
   float level_reach_height_step_m = kLevelReachHeightStep_m;    // link-lost height search step [m]
   float level_reach_slack_m = kLevelReachSlack_m;               // reach a short leg may still lose [m]
   float level_reach_swing_fraction = kLevelReachSwingFraction;  // of the swing lift kept reachable
-  bool level_ground_enabled = true;                             // keep the correction near the ground's
+  bool level_ground_enabled = false;                            // keep the correction near the ground's
   float level_ground_margin_rad = kLevelGroundMargin_rad;       // freedom around the ground's [rad]
   float level_ground_tau_s = kLevelGroundTau_s;                 // ground estimate time constant [s]
   float level_ground_shift = kLevelGroundShift;                 // of height x slope shifted uphill
+  float level_ground_min_slope_rad = kLevelGroundMinSlope_rad;  // acts on an axis sloped more [rad]
 };
 
 /// IMU plausibility constants (imu_check.hpp).
