@@ -1,6 +1,4 @@
-# Short-swing trot from a plateau down a 20 deg ramp onto flat ground, with the ground-following
-# levelling on (controller/README.md): the correction follows the slope under the paws, so it does
-# not hold the ramp's 20 deg at the foot while the front paws already stand on the flat.
+# Short-swing trot from a plateau down a 20 deg ramp onto flat ground.
 name: slope_20_down
 description: Short-swing trot from a plateau down a 20 deg ramp onto flat ground.
 model: ../models/hyperdog.urdf
@@ -19,8 +17,6 @@ gamepad:
     - {t: 2.0, axis: right_y, ramp_to: 0.4, over: 0.5}
     - {t: 10.0, axis: right_y, ramp_to: 0.0, over: 0.5}
     - {t: 11.0, tap: back}
-controller:
-  params: {feedback.level_ground_enabled: true}
 expect:
   - no_fall: {}
   - distance: {min_m: 1.4, direction_deg: 0}
