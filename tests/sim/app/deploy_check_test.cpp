@@ -260,9 +260,11 @@ TEST(DeployCheck, AnInterruptIsPassedOnAndTheManifestStillWritten) {
     execl(HYPERDOG_BIN, HYPERDOG_BIN, "deploy-check", "--out", out.c_str(), scenario.c_str(), nullptr);
     _exit(127);
   }
-  // Once the run has started (its log names it), the signal.
-  const fs::path run_log = out / "suite" / "rough_terrain" / "run.log";
-  for (int i = 0; i < 3000 && !fs::exists(run_log); ++i) usleep(10000);
+  // Once the run is under way, the signal: the run opens its telemetry (telemetry.csv.partial
+  // until the end) only after it has set up its stop handlers, whereas a signal before them
+  // ends the child before its run began, however slowly it starts (as under the sanitizers).
+  const fs::path telemetry = out / "suite" / "rough_terrain" / "telemetry.csv.partial";
+  for (int i = 0; i < 6000 && !fs::exists(telemetry); ++i) usleep(10000);
   usleep(200000);
   kill(pid, SIGINT);
   int status = 0;
