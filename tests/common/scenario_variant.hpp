@@ -1,5 +1,6 @@
 // Feature-off tests: a bundled scenario (scenarios/NAME.yaml) run with settings of its
-// `controller:` section changed, and which of its expectations failed.
+// `controller:` section changed (which of its expectations failed: `failed()`,
+// expectation_lookup.hpp).
 #pragma once
 
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "sim/run/runner.hpp"
+#include "tests/common/expectation_lookup.hpp"
 
 namespace hyperdog::test {
 
@@ -52,15 +54,6 @@ inline sim::RunResult run_bundled_with(const std::string& name, const std::vecto
   sim::RunOptions o;
   o.out_dir = (std::filesystem::temp_directory_path() / ("hyperdog_variant_" + name + "_" + tag)).string();
   return sim::run_scenario(s, sim::load_model(s.model_path), o);
-}
-
-/// Whether the run's expectation named `expectation` failed (a test failure when the run has
-/// no such expectation).
-inline bool failed(const sim::RunResult& r, const std::string& expectation) {
-  for (const sim::ExpectationResult& e : r.expectations)
-    if (e.name == expectation) return !e.passed;
-  ADD_FAILURE() << "no expectation " << expectation << " in " << r.scenario;
-  return false;
 }
 
 }  // namespace hyperdog::test

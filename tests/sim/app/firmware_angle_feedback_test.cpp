@@ -7,12 +7,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
 #include <string>
 
 #include "sim/app/firmware_loop.hpp"
 #include "sim/run/runner.hpp"
 #include "sim/run/scenario_sim.hpp"
+#include "tests/common/firmware_run.hpp"
 
 #ifndef HYPERDOG_SCENARIO_DIR
 #error "HYPERDOG_SCENARIO_DIR must name scenarios/"
@@ -20,30 +20,6 @@
 
 namespace hyperdog::sim {
 namespace {
-
-namespace fs = std::filesystem;
-
-// A bundled scenario through the run loop with the firmware in the loop, into a fresh folder.
-RunResult firmware_run(const std::string& name, bool angle_feedback) {
-  const Scenario s = load_scenario(std::string(HYPERDOG_SCENARIO_DIR) + "/" + name + ".yaml");
-  const LoadedModel model = load_model(s.model_path);
-  RunOptions o;
-  o.out_dir = (fs::temp_directory_path() /
-               ("hyperdog_firmware_angle_feedback_" + name + (angle_feedback ? "_pots" : "_no_pots")))
-                  .string();
-  fs::remove_all(o.out_dir);
-  o.telemetry_rate_Hz = 50.0;
-  FirmwareLoopOptions f;
-  f.angle_feedback = angle_feedback;
-  o.external_controller = firmware_in_loop(f);
-  return run_scenario(s, model, o);
-}
-
-const ExpectationResult* find(const RunResult& r, const std::string& name) {
-  for (const ExpectationResult& e : r.expectations)
-    if (e.name == name) return &e;
-  return nullptr;
-}
 
 // Angles in the loop: the firmware's controller input is the twin's potentiometer reading
 // through the ADC (within a code and the 4-tick refresh), not its own command.
@@ -79,10 +55,9 @@ class ServoFaultScenario : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ServoFaultScenario, FoundWithThePotentiometersAndNotWithout) {
   const std::string name = GetParam();
-  const RunResult on = firmware_run(name, true);
-  const ExpectationResult* found_on = find(on, "fault_detected");
-  ASSERT_NE(found_on, nullptr) << name << ": no fault_detected expectation";
-  EXPECT_TRUE(found_on->passed) << name << ": " << found_on->reason;
+  FirmwareLoopOptions pots;
+  const RunResult on = test::run_bundled_in_firmware(name, pots, "angle_feedback_pots");
+  EXPECT_FALSE(test::failed(on, "fault_detected")) << name << ": the fault was not found with the potentiometers";
   bool found = false;
   for (const ProtectionEvent& e : on.events) {
     EXPECT_NE(e.kind, "current_latch") << e.message();
@@ -90,11 +65,11 @@ TEST_P(ServoFaultScenario, FoundWithThePotentiometersAndNotWithout) {
   }
   EXPECT_TRUE(found) << name << ": no servo_fault event with the firmware in the loop";
 
-  const RunResult off = firmware_run(name, false);
+  FirmwareLoopOptions no_pots;
+  no_pots.angle_feedback = false;
+  const RunResult off = test::run_bundled_in_firmware(name, no_pots, "angle_feedback_no_pots");
   EXPECT_FALSE(off.passed) << name << " passed with the last command as the angle feedback";
-  const ExpectationResult* fault = find(off, "fault_detected");
-  ASSERT_NE(fault, nullptr) << name << ": no fault_detected expectation";
-  EXPECT_FALSE(fault->passed) << name << ": the fault was found without the potentiometers";
+  EXPECT_TRUE(test::failed(off, "fault_detected")) << name << ": the fault was found without the potentiometers";
 }
 
 INSTANTIATE_TEST_SUITE_P(FirmwareInLoop, ServoFaultScenario,

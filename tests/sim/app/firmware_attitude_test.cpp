@@ -9,13 +9,13 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <string>
 
 #include "sim/app/firmware_loop.hpp"
 #include "sim/run/runner.hpp"
 #include "sim/run/scenario_sim.hpp"
 #include "sim/sensors/imu.hpp"
+#include "tests/common/firmware_run.hpp"
 
 #ifndef HYPERDOG_SCENARIO_DIR
 #error "HYPERDOG_SCENARIO_DIR must name scenarios/"
@@ -24,7 +24,6 @@
 namespace hyperdog::sim {
 namespace {
 
-namespace fs = std::filesystem;
 constexpr double kDeg = 180.0 / 3.14159265358979;
 
 FirmwareLoopOptions with_attitude(firmware::AttitudeMode mode) {
@@ -78,26 +77,6 @@ TEST(FirmwareAttitude, FollowsTheTrueAttitudeWhileTrottingAndOnARamp) {
   }
 }
 
-// A bundled scenario through the run loop with the firmware in the loop, into a fresh folder.
-RunResult firmware_run(const std::string& name, firmware::AttitudeMode mode) {
-  const Scenario s = load_scenario(std::string(HYPERDOG_SCENARIO_DIR) + "/" + name + ".yaml");
-  const LoadedModel model = load_model(s.model_path);
-  RunOptions o;
-  o.out_dir = (fs::temp_directory_path() / ("hyperdog_firmware_attitude_" + name +
-                                            (mode == firmware::AttitudeMode::kComplementary ? "_blend" : "_weighted")))
-                  .string();
-  fs::remove_all(o.out_dir);
-  o.telemetry_rate_Hz = 50.0;
-  o.external_controller = firmware_in_loop(with_attitude(mode));
-  return run_scenario(s, model, o);
-}
-
-const ExpectationResult* find(const RunResult& r, const std::string& name) {
-  for (const ExpectationResult& e : r.expectations)
-    if (e.name == name) return &e;
-  return nullptr;
-}
-
 struct Case {
   const char* scenario;
   const char* expectation;  // the one the angle blend fails
@@ -107,13 +86,14 @@ class AttitudeScenario : public ::testing::TestWithParam<Case> {};
 
 TEST_P(AttitudeScenario, PassesWithTheWeightedFilterAndNotWithTheAngleBlend) {
   const Case c = GetParam();
-  const RunResult weighted = firmware_run(c.scenario, firmware::AttitudeMode::kGravityWeighted);
+  const RunResult weighted =
+      test::run_bundled_in_firmware(c.scenario, with_attitude(firmware::AttitudeMode::kGravityWeighted), "weighted");
   EXPECT_TRUE(weighted.passed) << c.scenario;
   for (const ExpectationResult& e : weighted.expectations) EXPECT_TRUE(e.passed) << c.scenario << ": " << e.reason;
-  const RunResult blend = firmware_run(c.scenario, firmware::AttitudeMode::kComplementary);
-  const ExpectationResult* e = find(blend, c.expectation);
-  ASSERT_NE(e, nullptr) << c.scenario << ": no expectation " << c.expectation;
-  EXPECT_FALSE(e->passed) << c.scenario << ": " << c.expectation << " passed with the angle blend";
+  const RunResult blend =
+      test::run_bundled_in_firmware(c.scenario, with_attitude(firmware::AttitudeMode::kComplementary), "blend");
+  EXPECT_TRUE(test::failed(blend, c.expectation))
+      << c.scenario << ": " << c.expectation << " passed with the angle blend";
 }
 
 INSTANTIATE_TEST_SUITE_P(FirmwareAttitude, AttitudeScenario,
