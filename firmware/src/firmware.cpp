@@ -40,6 +40,7 @@ void Firmware::init() {
   // Controller at start-up; the watchdog last, once the slow set-up is done.
   controller::init(config_.controller, state_);
   out_ = state_.last;
+  frame_angles_rad_ = out_.servo_angle_rad;
   in_ = {};
   hal_.watchdog.start(config_.watchdog_timeout_ms);
 }
@@ -159,13 +160,14 @@ void Firmware::write_outputs(uint64_t now_us, uint16_t tripped) {
     counts_[ch] = 0;
     count_i2c(pca_.write_counts(ch, 1, &off));
   }
-  // Refresh one leg per tick in the first four slots of the 20 ms frame.
+  // Refresh one leg per tick in the first four slots of the 20 ms frame, all four from the
+  // frame's one snapshot of the commands (tick()).
   if (slot >= static_cast<uint32_t>(kLegs)) return;
   const int first = 3 * static_cast<int>(slot);
   uint16_t leg_counts[3];
   for (int k = 0; k < 3; ++k) {
     const int ch = first + k;
-    const uint16_t c = servo_out_.counts_for(ch, out_.servo_angle_rad[ch]);
+    const uint16_t c = servo_out_.counts_for(ch, frame_angles_rad_[ch]);
     leg_counts[k] = (faults & (1u << ch)) ? 0 : c;
     counts_[ch] = leg_counts[k];
   }
@@ -190,6 +192,11 @@ void Firmware::tick() {
   const uint16_t tripped = protection_.update(config_.protection, current_A_, current_valid_, now_us);
   status_.current_faults = protection_.cut_off();
   for (int ch = 0; ch < kNumServos; ++ch) status_.servo_heat_A2[ch] = protection_.heat_A2(ch);
+  // The PWM frame's commands: this tick's output at the frame's first tick (or every tick
+  // without the snapshot), taken whether or not the outputs are on, so a frame that starts
+  // them part-way carries the same instant.
+  if (!config_.pwm_frame_snapshot || status_.ticks % config_.pwm_refresh_ticks == 0)
+    frame_angles_rad_ = out_.servo_angle_rad;
   write_outputs(now_us, tripped);
   status_.rejected_commands = servo_out_.rejected();
   hal_.watchdog.refresh();

@@ -16,6 +16,7 @@ firmware::FirmwareConfig make_config(const controller::ControllerParams& params,
   firmware::FirmwareConfig c = firmware::default_firmware_config(params);
   c.angle_sense_enabled = options.angle_feedback;
   c.attitude = options.attitude;
+  c.pwm_frame_snapshot = options.pwm_frame_snapshot;
   c.pwm.oscillator_Hz = static_cast<float>(twin.servo[0].pwm.oscillator_Hz);
   c.current_sense.range_A = static_cast<float>(twin.current_sensor.range_A);
   c.current_sense.adc_bits = twin.current_sensor.adc_bits;

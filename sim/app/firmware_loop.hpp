@@ -37,6 +37,7 @@ inline constexpr double kAirTemperature_C = 20.0;
 struct FirmwareLoopOptions {
   bool angle_feedback = true;           // potentiometer ADCs on the board (false: the last command is the feedback)
   firmware::AttitudeParams attitude{};  // the firmware's attitude estimator (default: FirmwareConfig's)
+  bool pwm_frame_snapshot = true;       // one PWM frame from one controller output (FirmwareConfig's)
 };
 
 class FirmwareInLoop final : public ExternalController {

@@ -52,6 +52,10 @@ target_link_libraries(firmware_angle_feedback_test PRIVATE hyperdog_app)
 # scenarios that fail with the angle blend it replaced.
 hyperdog_sim_test(firmware_attitude_test app/firmware_attitude_test.cpp)
 target_link_libraries(firmware_attitude_test PRIVATE hyperdog_app)
+# The firmware's PWM frame from one controller step: every frame while trotting, and the
+# levelled climbs that fall short when one frame mixes four steps.
+hyperdog_sim_test(firmware_pwm_frame_test app/firmware_pwm_frame_test.cpp)
+target_link_libraries(firmware_pwm_frame_test PRIVATE hyperdog_app)
 hyperdog_sim_test(trot_test run/trot_test.cpp)
 hyperdog_sim_test(stance_slip_test run/stance_slip_test.cpp)
 hyperdog_sim_test(external_controller_test run/external_controller_test.cpp)

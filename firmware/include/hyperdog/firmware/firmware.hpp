@@ -10,7 +10,8 @@
 //   3. controller::step (timed with Clock::cycles)
 //   4. servo protection (thermal model): a channel that trips is written full-off at once
 //   5. PWM: outputs stay full-off until the first accepted frame after boot; then every
-//      pwm_refresh_ticks the 12 channels are written, one leg (3 channels) per tick
+//      pwm_refresh_ticks the 12 channels are written, one leg (3 channels) per tick, all of
+//      one frame from the controller output of the frame's first tick (pwm_frame_snapshot)
 //   6. watchdog refresh
 #pragma once
 
@@ -43,6 +44,10 @@ struct FirmwareConfig {
   uint32_t pca_retry_ticks = 100;          // re-initialise a failed PCA9685 this often
   bool imu_enabled = true;
   bool angle_sense_enabled = true;  // read the potentiometer ADCs (false: the last command is the feedback)
+  // One PWM frame's 12 pulses from one controller output, the one of the frame's first tick,
+  // though its four leg bursts go out in ticks 0..3 (false: each burst carries the output of
+  // its own tick, so one frame mixes four controller steps; kept for the comparison tests).
+  bool pwm_frame_snapshot = true;
 };
 
 /// The configuration for a given set of controller parameters (model file -> generated header).
@@ -117,6 +122,7 @@ class Firmware {
   std::array<float, kNumServos> current_A_{};
   std::array<bool, kNumServos> current_valid_{};
   std::array<uint16_t, kNumServos> counts_{};
+  std::array<float, kNumServos> frame_angles_rad_{};  // the PWM frame's commands (servo space)
   bool outputs_were_on_ = false;
   FirmwareStatus status_{};
 };
