@@ -1,9 +1,10 @@
 // Firmware-in-the-loop with the firmware's own attitude estimate (AttitudeFilter on the
 // emulated MPU-9250): against the base's true attitude while trotting and on a ramp, and in
-// the bundled scenarios that need a good estimate (the 2 kg levelled climb, the failsafe stop
-// after a weak knee). With the per-sample angle blend it replaced
-// (AttitudeMode::kComplementary), the body's accelerations leak into the gravity direction:
-// the estimate is further off and those scenarios fail.
+// the bundled scenario that needs a good estimate (the failsafe stop after a weak knee). With
+// the per-sample angle blend it replaced (AttitudeMode::kComplementary), the body's
+// accelerations leak into the gravity direction: the estimate is further off and that
+// scenario fails. (With one controller step per PWM frame the levelled climbs pass with
+// either estimate: slope_level_20_up_2kg makes 0.767 m with the blend, 0.760 m without.)
 
 #include <gtest/gtest.h>
 
@@ -96,9 +97,7 @@ TEST_P(AttitudeScenario, PassesWithTheWeightedFilterAndNotWithTheAngleBlend) {
       << c.scenario << ": " << c.expectation << " passed with the angle blend";
 }
 
-INSTANTIATE_TEST_SUITE_P(FirmwareAttitude, AttitudeScenario,
-                         ::testing::Values(Case{"slope_level_20_up_2kg", "speed"},
-                                           Case{"servo_weak_knee_trot", "event_2"}),
+INSTANTIATE_TEST_SUITE_P(FirmwareAttitude, AttitudeScenario, ::testing::Values(Case{"servo_weak_knee_trot", "event_2"}),
                          [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.scenario); });
 
 }  // namespace
