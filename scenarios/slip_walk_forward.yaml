@@ -15,10 +15,10 @@ gamepad:
     - {t: 12.0, axis: right_y, ramp_to: 0.0, over: 0.5}
     - {t: 13.0, tap: back}
 controller:
-  params: {gait: {touchdown_matching: true}, planner: {compliance_compensation: true}}
+  params: {gait: {touchdown_matching: true, walk_lean_rate_mps: 0.15}, planner: {compliance_compensation: true}}
 expect:
   - no_fall: {}
   - distance: {min_m: 0.3, direction_deg: 0}
-  - mean_stance_slip: {max_m: 0.0155, to_s: 12.5}
-  - max_stance_slip: {max_m: 0.030, to_s: 12.5}
-  - min_swing_clearance: {min_m: 0.006, edge_s: 0.09, from_s: 3.0}   # the first swings of the stick ramp come within 1 mm
+  - mean_stance_slip: {max_m: 0.0095, to_s: 12.5}
+  - max_stance_slip: {max_m: 0.017, to_s: 12.5}
+  - min_swing_clearance: {min_m: 0.010, edge_s: 0.09, from_s: 3.0}   # the first swings of the stick ramp come within 1 mm

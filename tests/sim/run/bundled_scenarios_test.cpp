@@ -66,7 +66,8 @@ TEST(BundledScenarios, WithoutTheBodyLeanTheWalkFails) {
 // it and their slip bounds fail without it (linear swings that land moving forward, stances
 // not tied to the body command).
 TEST(BundledScenarios, WithoutTouchdownMatchingThePawsSlip) {
-  for (const char* name : {"slip_short_trot_forward", "slip_trot_backward", "slip_walk_forward"}) {
+  for (const char* name :
+       {"slip_short_trot_forward", "slip_trot_backward", "slip_walk_forward", "slip_trot_classic_forward"}) {
     SCOPED_TRACE(name);
     const RunResult r = run_bundled_with(name, {{"params.gait.touchdown_matching", "false"}}, "no_matching");
     EXPECT_FALSE(r.passed);
@@ -78,7 +79,7 @@ TEST(BundledScenarios, WithoutTouchdownMatchingThePawsSlip) {
 // bounds fail without it (the centre of mass ahead of the stance diagonal tips the body
 // toward the swinging front paw, which lands early and is dragged).
 TEST(BundledScenarios, WithoutTheTrotBalanceShiftTheTrotsSlip) {
-  for (const char* name : {"slip_short_trot_forward", "slip_trot_backward"}) {
+  for (const char* name : {"slip_short_trot_forward", "slip_trot_backward", "slip_trot_classic_forward"}) {
     SCOPED_TRACE(name);
     const RunResult r = run_bundled_with(name, {{"params.gait.trot_balance_shift", "0.0"}}, "no_trot_shift");
     EXPECT_FALSE(r.passed);
@@ -94,6 +95,16 @@ TEST(BundledScenarios, WithoutComplianceCompensationTheWalkSlips) {
       run_bundled_with("slip_walk_forward", {{"params.planner.compliance_compensation", "false"}}, "no_compliance");
   EXPECT_FALSE(r.passed);
   EXPECT_TRUE(failed(r, "mean_stance_slip"));
+}
+
+// Walk lean rate: the walk's slip scenario limits its sideways lean to 0.15 m/s; at the
+// default 0.4 m/s (the lean's cosine profile then runs unlimited, up to 0.31 m/s) the paws
+// being unloaded slide under the lean's sideways acceleration and its slip bounds fail.
+TEST(BundledScenarios, WithTheFastLeanTheWalkSlips) {
+  const RunResult r = run_bundled_with("slip_walk_forward", {{"params.gait.walk_lean_rate_mps", "0.4"}}, "fast_lean");
+  EXPECT_FALSE(r.passed);
+  EXPECT_TRUE(failed(r, "mean_stance_slip"));
+  EXPECT_TRUE(failed(r, "max_stance_slip"));
 }
 
 TEST(BundledScenarios, WithoutTheVelocityLoopSpeedAndHeadingAreLost) {
