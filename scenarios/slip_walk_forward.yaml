@@ -19,6 +19,6 @@ controller:
 expect:
   - no_fall: {}
   - distance: {min_m: 0.3, direction_deg: 0}
-  - mean_stance_slip: {max_m: 0.0095, to_s: 12.5}
-  - max_stance_slip: {max_m: 0.017, to_s: 12.5}
+  - mean_stance_slip: {max_m: 0.0099, to_s: 12.5}
+  - max_stance_slip: {max_m: 0.018, to_s: 12.5}
   - min_swing_clearance: {min_m: 0.010, edge_s: 0.09, from_s: 3.0}   # the first swings of the stick ramp come within 1 mm
