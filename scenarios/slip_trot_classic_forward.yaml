@@ -14,7 +14,7 @@ gamepad:
     - {t: 2.0, axis: right_y, ramp_to: 0.4, over: 0.5}
     - {t: 8.0, axis: right_y, ramp_to: 0.0, over: 0.5}
     - {t: 9.0, tap: back}
-# The swing clearance is not judged: the rear swing paws touch down 130-150 ms before their
+# The swing clearance is not judged: the rear swing paws touch down 120-170 ms before their
 # swings end (controller/README.md, "Classic trot").
 controller:
   params: {gait: {touchdown_matching: true, trot_balance_shift: 0.75}, teleop: {default_swing_height_m: 0.03}}
