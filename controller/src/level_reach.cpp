@@ -141,10 +141,20 @@ float ground_roll_rad(const GroundState& g) {
   return std::atan(g.tan_roll);
 }
 
+float ground_weight(const FeedbackParams& f, float ground_rad) {
+  const float above_rad = std::fabs(ground_rad) - f.level_ground_min_slope_rad;
+  const float span_rad = f.level_ground_full_slope_rad - f.level_ground_min_slope_rad;
+  if (above_rad <= 0.0f) return 0.0f;
+  if (span_rad <= 0.0f || above_rad >= span_rad) return 1.0f;
+  return above_rad / span_rad;
+}
+
 void ground_window(const FeedbackParams& f, const GroundState& g, AttitudeState& a) {
-  const float lim = f.attitude_max_correction_rad, m = f.level_ground_margin_rad;
+  const float lim = f.attitude_max_correction_rad;
   const auto window = [&](float c, float ground_rad) {
-    if (std::fabs(ground_rad) <= f.level_ground_min_slope_rad) return c;
+    // Half-width: the gentle-ground margin, narrowing to level_ground_margin_rad with the slope.
+    const float w = ground_weight(f, ground_rad);
+    const float m = w * f.level_ground_margin_rad + (1.0f - w) * f.level_ground_gentle_margin_rad;
     c = std::fmin(std::fmax(c, -ground_rad - m), -ground_rad + m);
     return std::fmin(std::fmax(c, -lim), lim);
   };
@@ -155,9 +165,11 @@ void ground_window(const FeedbackParams& f, const GroundState& g, AttitudeState&
 void ground_shift(const FeedbackParams& f, const GroundState& g, BodyPose& pose) {
   // Fore-aft only on a descent: moved forward on a climb, the body asks the front legs for
   // more of the reach the levelling already uses up there.
-  const float min_tan = std::tan(f.level_ground_min_slope_rad);
-  if (g.tan_pitch > min_tan) pose.slant_x_m -= f.level_ground_shift * pose.height_m * g.tan_pitch;
-  if (std::fabs(g.tan_roll) > min_tan) pose.slant_y_m += f.level_ground_shift * pose.height_m * g.tan_roll;
+  // Weighted like the window, so it grows in with the slope instead of jumping on.
+  const float wx = g.tan_pitch > 0.0f ? ground_weight(f, ground_pitch_rad(g)) : 0.0f;
+  const float wy = ground_weight(f, ground_roll_rad(g));
+  pose.slant_x_m -= wx * f.level_ground_shift * pose.height_m * g.tan_pitch;
+  pose.slant_y_m += wy * f.level_ground_shift * pose.height_m * g.tan_roll;
 }
 
 }  // namespace hyperdog::controller

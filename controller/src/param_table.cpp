@@ -97,6 +97,8 @@ const ParamDesc kParamTable[] = {
            "matched stance: an end further off its lift-off point is steered back to this"),
     HD_F32(gait.trot_balance_shift, "", 0, 1,
            "trots: fraction of balance_shift_x_m they hold (centre of mass over the diagonal)"),
+    HD_F32(gait.swing_ease, "", 0, 1,
+           "linear swings: progress along the stride from linear (0) to smoothstep (1): lift first"),
     // Body planner.
     HD_F32(planner.angle_rate_radps, "rad/s", 0.01, 20, "rate limit of the body roll, pitch and yaw"),
     HD_F32(planner.height_rate_mps, "m/s", 0.01, 2, "rate limit of the body height"),
@@ -130,6 +132,10 @@ const ParamDesc kParamTable[] = {
            "levelling: fraction of height x ground slope the body is shifted uphill over its paws"),
     HD_F32(feedback.level_ground_min_slope_rad, "rad", 0, kQuarterPi,
            "levelling: ground slope (roll or pitch) above which the window and the shift act on it"),
+    HD_F32(feedback.level_ground_full_slope_rad, "rad", 0, kQuarterPi,
+           "levelling: ground slope from which the window has its margin and the shift acts in full"),
+    HD_F32(feedback.level_ground_gentle_margin_rad, "rad", 0, kQuarterPi,
+           "levelling: largest difference of the correction from minus the slope of gentler ground"),
     // IMU plausibility.
     HD_BOOL(imu_check.enabled, "IMU plausibility check on or off (off: every finite reading is used)"),
     HD_U32(imu_check.frozen_time_us, "us", 1000, 10000000, "IMU: bit-identical readings this long count as frozen"),

@@ -126,24 +126,27 @@ TEST(LevelGround, FewerThanTwoStancePawsHoldTheEstimate) {
 TEST(LevelGround, TheCorrectionStaysWithinTheMarginOfTheGrounds) {
   ControllerParams p = test::model_params();
   GroundState g;
-  g.tan_pitch = std::tan(12 * kDeg);
-  g.tan_roll = std::tan(-9 * kDeg);
+  g.tan_pitch = std::tan(15 * kDeg);  // both above level_ground_full_slope_rad (12 deg)
+  g.tan_roll = std::tan(-13 * kDeg);
   g.valid = true;
   AttitudeState a{0.0f, -20 * kDeg};  // wound up for a steeper descent
   p.feedback.level_ground_margin_rad = 0.0f;
   ground_window(p.feedback, g, a);
-  EXPECT_NEAR(a.pitch_correction_rad, -12 * kDeg, 1e-5f);
-  EXPECT_NEAR(a.roll_correction_rad, 9 * kDeg, 1e-5f);
+  EXPECT_NEAR(a.pitch_correction_rad, -15 * kDeg, 1e-5f);
+  EXPECT_NEAR(a.roll_correction_rad, 13 * kDeg, 1e-5f);
   p.feedback.level_ground_margin_rad = 2 * kDeg;
   a = AttitudeState{0.0f, -20 * kDeg};
   ground_window(p.feedback, g, a);
-  EXPECT_NEAR(a.pitch_correction_rad, -14 * kDeg, 1e-5f);
-  EXPECT_NEAR(a.roll_correction_rad, 7 * kDeg, 1e-5f);
-  // A slope below level_ground_min_slope_rad leaves the correction to the integrator.
+  EXPECT_NEAR(a.pitch_correction_rad, -17 * kDeg, 1e-5f);
+  EXPECT_NEAR(a.roll_correction_rad, 11 * kDeg, 1e-5f);
+  // A slope below level_ground_min_slope_rad leaves the integrator the gentle-ground margin.
   g.tan_roll = std::tan(2 * kDeg);
   a.roll_correction_rad = -1 * kDeg;
   ground_window(p.feedback, g, a);
   EXPECT_EQ(a.roll_correction_rad, -1 * kDeg);
+  a.roll_correction_rad = 6 * kDeg;
+  ground_window(p.feedback, g, a);
+  EXPECT_NEAR(a.roll_correction_rad, -2 * kDeg + p.feedback.level_ground_gentle_margin_rad, 1e-5f);
   // Never beyond the largest correction.
   g.tan_pitch = std::tan(35 * kDeg);
   ground_window(p.feedback, g, a);
@@ -154,17 +157,70 @@ TEST(LevelGround, OnADescentTheBodyMovesBackUphillOverItsPaws) {
   ControllerParams p = test::model_params();
   GroundState g;
   g.tan_pitch = std::tan(20 * kDeg);  // falls away ahead
-  g.tan_roll = std::tan(10 * kDeg);   // left side up
+  g.tan_roll = std::tan(15 * kDeg);   // left side up
   BodyPose pose{0.22f, 0, 0, 0, 0.01f, 0};
   ground_shift(p.feedback, g, pose);
   EXPECT_NEAR(pose.slant_x_m, 0.01f - p.feedback.level_ground_shift * 0.22f * std::tan(20 * kDeg), 1e-6f);
-  EXPECT_NEAR(pose.slant_y_m, p.feedback.level_ground_shift * 0.22f * std::tan(10 * kDeg), 1e-6f);
+  EXPECT_NEAR(pose.slant_y_m, p.feedback.level_ground_shift * 0.22f * std::tan(15 * kDeg), 1e-6f);
+  // Between the min and the full slope the shift grows in with the slope's weight.
+  g.tan_roll = std::tan(9.5f * kDeg);
+  BodyPose gentle{0.22f, 0, 0, 0, 0, 0};
+  ground_shift(p.feedback, g, gentle);
+  EXPECT_NEAR(gentle.slant_y_m, 0.5f * p.feedback.level_ground_shift * 0.22f * std::tan(9.5f * kDeg), 1e-5f);
   EXPECT_LT(pose.slant_x_m, 0.0f);
   // On a climb the body is not moved forward.
   g.tan_pitch = -std::tan(20 * kDeg);
   BodyPose climb{0.22f, 0, 0, 0, 0.01f, 0};
   ground_shift(p.feedback, g, climb);
   EXPECT_EQ(climb.slant_x_m, 0.01f);
+}
+
+TEST(LevelGround, TheWeightGrowsFromTheMinToTheFullSlope) {
+  const ControllerParams p = test::model_params();
+  const FeedbackParams& f = p.feedback;
+  ASSERT_NEAR(f.level_ground_min_slope_rad, 7 * kDeg, 1e-6f);
+  ASSERT_NEAR(f.level_ground_full_slope_rad, 12 * kDeg, 1e-6f);
+  EXPECT_EQ(ground_weight(f, 0.0f), 0.0f);
+  EXPECT_EQ(ground_weight(f, -6 * kDeg), 0.0f);
+  EXPECT_NEAR(ground_weight(f, 9.5f * kDeg), 0.5f, 1e-4f);
+  EXPECT_NEAR(ground_weight(f, -9.5f * kDeg), 0.5f, 1e-4f);
+  EXPECT_EQ(ground_weight(f, 13 * kDeg), 1.0f);
+  // A full slope not above the min slope: a step at the min slope.
+  FeedbackParams step = f;
+  step.level_ground_full_slope_rad = step.level_ground_min_slope_rad;
+  EXPECT_EQ(ground_weight(step, 6.9f * kDeg), 0.0f);
+  EXPECT_EQ(ground_weight(step, 7.1f * kDeg), 1.0f);
+}
+
+// Where a 20 deg descent ends (the estimate falling to 0 over half a second) the window hands
+// the correction back gradually: it follows the slope down, never jumps, and ends within the
+// gentle-ground margin of level. A hard hand-over (the full slope at the min slope, no margin
+// on gentle ground) lets go of it at the min slope and leaves it there.
+TEST(LevelGround, WhereTheSlopeEndsTheCorrectionIsHandedBackGradually) {
+  const auto ramp_foot = [](const FeedbackParams& f, float* largest_jump_rad) {
+    GroundState g;
+    g.valid = true;
+    AttitudeState a{0.0f, -20 * kDeg};
+    *largest_jump_rad = 0.0f;
+    for (int k = 0; k <= 500; ++k) {
+      g.tan_pitch = std::tan(20 * kDeg * (1.0f - k / 500.0f));
+      const float before = a.pitch_correction_rad;
+      a.pitch_correction_rad -= 0.2f * kDeg;  // the integrator, pushing for more nose-up
+      ground_window(f, g, a);
+      *largest_jump_rad = std::fmax(*largest_jump_rad, std::fabs(a.pitch_correction_rad - before));
+    }
+    return a.pitch_correction_rad;
+  };
+  const ControllerParams p = test::model_params();
+  float jump = 0.0f;
+  const float gradual = ramp_foot(p.feedback, &jump);
+  EXPECT_NEAR(gradual, -p.feedback.level_ground_gentle_margin_rad, 1e-5f);
+  EXPECT_LT(jump, 0.25f * kDeg);  // the integrator's push; the slope falls 0.04 deg a step
+  FeedbackParams hard = p.feedback;
+  hard.level_ground_full_slope_rad = hard.level_ground_min_slope_rad;
+  hard.level_ground_gentle_margin_rad = 0.7854f;  // never binds: the integrator alone
+  const float released = ramp_foot(hard, &jump);
+  EXPECT_LT(released, -15 * kDeg) << "released at 7 deg, the integrator winds it up";
 }
 
 }  // namespace

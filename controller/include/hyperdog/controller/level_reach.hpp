@@ -62,13 +62,20 @@ void ground_step(const FeedbackParams& f, GroundState& g, const std::array<Vec3f
 float ground_pitch_rad(const GroundState& g);
 float ground_roll_rad(const GroundState& g);
 
-/// Keep the levelling correction within level_ground_margin_rad of the one that levels a body
-/// standing on the estimated ground (minus the ground's pitch and roll), and within the
-/// largest correction: the correction follows a change of slope under the paws within a
-/// stride and cannot wind up beyond what the ground asks for.
+/// Weight in [0, 1] of the ground-following on an axis sloped `ground_rad`: 0 up to
+/// level_ground_min_slope_rad, 1 from level_ground_full_slope_rad, linear between (a step at
+/// the min slope when the full slope is not above it).
+float ground_weight(const FeedbackParams& f, float ground_rad);
+
+/// Keep the levelling correction within a margin of the one that levels a body standing on the
+/// estimated ground (minus the ground's pitch and roll), and within the largest correction: the
+/// margin is level_ground_gentle_margin_rad on gentle ground and narrows to
+/// level_ground_margin_rad as ground_weight grows, so the correction follows a change of slope
+/// under the paws within a stride, is handed back to the IMU integrator gradually where the
+/// slope ends, and cannot wind up beyond what the ground asks for.
 void ground_window(const FeedbackParams& f, const GroundState& g, AttitudeState& a);
 
-/// Shift `pose` over its paws uphill by level_ground_shift x height x the ground's slope (slant
+/// Shift `pose` over its paws uphill by ground_weight x level_ground_shift x height x the ground's slope (slant
 /// x by -h tan(pitch) on a descent, pitch > 0; y by h tan(roll)): the paws' plane follows the
 /// slope, so a body at height h over it sits h sin(slope) downhill of its paws' centre;
 /// shifted back, its centre of mass stays over the middle of its support and the downhill

@@ -66,6 +66,9 @@ inline constexpr float kTouchdownSettleLift = 0.25f;  // the settle comes down f
 inline constexpr float kTouchdownMaxStanceGap_m = 0.02f;
 // Trots: fraction of the walk's fore-aft balance shift they hold as well.
 inline constexpr float kTrotBalanceShift = 0.0f;
+// Linear swings: blend of the fore-aft and sideways progress from linear in time (0) to a
+// smoothstep (1), so the paw rises before it moves forward and comes down nearly vertically.
+inline constexpr float kSwingEase = 0.0f;
 
 // Body planner rate limits (sticks and per-message steps become smooth motions).
 inline constexpr float kPoseAngleRate_radps = 2.0f;
@@ -103,7 +106,9 @@ inline constexpr float kLevelReachSwingFraction = 1.0f;   // of the swing height
 inline constexpr float kLevelGroundMargin_rad = 0.0f;  // correction's freedom around it
 inline constexpr float kLevelGroundTau_s = 0.06f;      // ground estimate's time constant
 inline constexpr float kLevelGroundShift = 0.5f;       // of the body's downhill offset shifted back uphill
-inline constexpr float kLevelGroundMinSlope_rad = 7.0f * kDegToRad;  // acts on an axis sloped more than this
+inline constexpr float kLevelGroundMinSlope_rad = 7.0f * kDegToRad;      // acts on an axis sloped more than this
+inline constexpr float kLevelGroundFullSlope_rad = 12.0f * kDegToRad;    // fully from this slope on
+inline constexpr float kLevelGroundGentleMargin_rad = 5.0f * kDegToRad;  // freedom on gentler ground
 
 // IMU plausibility (imu_check.hpp). Full scales: the MPU-9250 as the firmware sets it up
 // (GYRO_CONFIG FS_SEL 2: +-1000 deg/s; ACCEL_CONFIG AFS_SEL 2: +-8 g).
@@ -254,6 +259,10 @@ struct GaitParams {
   // neutral points, the centre of mass ahead of that line: the body tips toward the swinging
   // front paw, which lands early and is dragged).
   float trot_balance_shift = kTrotBalanceShift;
+  // Linear swings: the paw's progress along the stride eased from linear (0) to a smoothstep
+  // (1): it lifts before moving forward and lands nearly vertically (a riser in front of a
+  // lift-off point or just past a landing point is not struck).
+  float swing_ease = kSwingEase;
 };
 
 /// Body planner constants.
@@ -289,6 +298,10 @@ struct FeedbackParams {
   float level_ground_tau_s = kLevelGroundTau_s;                 // ground estimate time constant [s]
   float level_ground_shift = kLevelGroundShift;                 // of height x slope shifted uphill
   float level_ground_min_slope_rad = kLevelGroundMinSlope_rad;  // acts on an axis sloped more [rad]
+
+  // Ground-following hand-over: the window's margin and the shift blend in with the slope.
+  float level_ground_full_slope_rad = kLevelGroundFullSlope_rad;        // fully from this slope [rad]
+  float level_ground_gentle_margin_rad = kLevelGroundGentleMargin_rad;  // window below min slope [rad]
 };
 
 /// IMU plausibility constants (imu_check.hpp).
