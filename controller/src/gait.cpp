@@ -98,8 +98,10 @@ Vec3f eval_segment(const GaitLegState& l, uint64_t time_us) {
     const float y = hermite(l.start_m[1], my, ey, my, uf);
     return {x, y, l.z_start_m * (1.0f - uf) + matched_lift(l.lift_m, settle_z_m, uf)};
   }
-  const float x = l.start_m[0] + (l.target_m[0] - l.start_m[0]) * u;
-  const float y = l.start_m[1] + (l.target_m[1] - l.start_m[1]) * u;
+  // A swing's progress along the stride eased toward a smoothstep (lift first, land vertically).
+  const float ux = l.in_swing ? u + l.ease * (u * u * (3.0f - 2.0f * u) - u) : u;
+  const float x = l.start_m[0] + (l.target_m[0] - l.start_m[0]) * ux;
+  const float y = l.start_m[1] + (l.target_m[1] - l.start_m[1]) * ux;
   const float z = (l.in_swing && u < 1.0f) ? l.lift_m * std::sin(kPi * u) : 0.0f;
   return {x, y, z};
 }
@@ -138,6 +140,7 @@ void step_linear_legs(const GaitParams& p, GaitState& s, const GaitCommand& cmd,
       l.start_m = {now_m[0], now_m[1]};
       l.target_m = {sign * stride[0], sign * stride[1]};
       l.lift_m = cmd.swing_height_m;
+      l.ease = want_swing ? p.swing_ease : 0.0f;
     }
     l.offset_m = eval_segment(l, time_us);
   }

@@ -326,6 +326,43 @@ TEST(Gait, TrotHoldsTheBalanceShiftOnlyWhenSwitchedOn) {
   }
 }
 
+// Swing ease: a linear swing's progress along the stride against its lift (the sine of the
+// swing time) is linear in time with gait.swing_ease 0 and a smoothstep with 1: the paw has
+// moved less than 8 % of the stride when it has reached half its lift (16.7 % linear), and
+// as little before it lands.
+TEST(Gait, EasedSwingLiftsBeforeItMovesForward) {
+  for (float ease : {0.0f, 1.0f}) {
+    SCOPED_TRACE(ease);
+    ControllerParams p = test::model_params();
+    p.gait.swing_ease = ease;
+    Driver d(p);
+    d.start_walking(kButtonB);
+    d.pad.axes[kAxisRightY] = 0.6f;
+    int checked = 0;
+    float worst_at_half_lift = 0.0f;
+    for (int i = 0; i < 4000; ++i) {
+      d.step_once();
+      for (int leg = 0; leg < kNumLegs; ++leg) {
+        const GaitLegState& l = d.state.gait.leg[leg];
+        const float run_m = l.target_m[0] - l.start_m[0];
+        if (!l.in_swing || l.matched || std::fabs(run_m) < 0.02f || l.lift_m <= 0.0f) continue;
+        const float progress = (l.offset_m[0] - l.start_m[0]) / run_m;
+        const float lift = l.offset_m[2] / l.lift_m;
+        if (lift > 0.9f) continue;  // the lift's top says little about the time
+        const float half = std::asin(std::fmin(std::fmax(lift, 0.0f), 1.0f)) / 3.14159265f;
+        const float u = progress < 0.5f ? half : 1.0f - half;
+        const float expected = u + ease * (u * u * (3.0f - 2.0f * u) - u);
+        EXPECT_NEAR(progress, expected, 0.02f) << "leg " << leg << " lift " << lift;
+        if (lift <= 0.5f) worst_at_half_lift = std::fmax(worst_at_half_lift, std::fmin(progress, 1.0f - progress));
+        ++checked;
+      }
+    }
+    EXPECT_GT(checked, 100);
+    if (ease == 1.0f) EXPECT_LT(worst_at_half_lift, 0.08f);
+    if (ease == 0.0f) EXPECT_GT(worst_at_half_lift, 0.15f);
+  }
+}
+
 TEST(Gait, GiveHand) {
   Driver d;
   d.start_walking(kButtonA);  // active, give hand, walk on

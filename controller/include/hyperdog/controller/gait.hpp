@@ -46,6 +46,7 @@ struct GaitLegState {
   bool landed_early = false;     // the scheduled swing ended at a contact (now a stance)
   uint32_t settle_us = 0;        // swing: its last part, down at the stance velocity [us]
   float settle_lift = 0;         // swing: the settle starts at this fraction of lift_m
+  float ease = 0;                // linear swing: GaitParams::swing_ease latched at lift-off
 };
 
 /// All gait memory.
