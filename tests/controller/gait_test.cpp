@@ -358,8 +358,11 @@ TEST(Gait, EasedSwingLiftsBeforeItMovesForward) {
       }
     }
     EXPECT_GT(checked, 100);
-    if (ease == 1.0f) EXPECT_LT(worst_at_half_lift, 0.08f);
-    if (ease == 0.0f) EXPECT_GT(worst_at_half_lift, 0.15f);
+    if (ease == 1.0f) {
+      EXPECT_LT(worst_at_half_lift, 0.08f);
+    } else {
+      EXPECT_GT(worst_at_half_lift, 0.15f);
+    }
   }
 }
 

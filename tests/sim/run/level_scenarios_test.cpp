@@ -1,4 +1,5 @@
-// The IMU plausibility check, the reach-aware and the ground-following levelling, through their bundled scenarios:
+// The IMU plausibility check, the reach-aware and the ground-following levelling and the eased swing, through their
+// bundled scenarios:
 // with the feature switched off (a controller parameter set to false), the expectation that
 // watches it fails.
 
@@ -52,6 +53,29 @@ TEST(LevelScenarios, WithoutGroundFollowingTheLoadedDescentPitchesOver) {
   const RunResult r = run_with_param_off("slope_level_20_down_2kg", "feedback.level_ground_enabled");
   EXPECT_FALSE(r.passed);
   EXPECT_TRUE(failed(r, "no_fall")) << "the overloaded front knees give way on the ramp";
+}
+
+TEST(LevelScenarios, WithoutGroundFollowingTheDescentTiltsAtTheRampsFoot) {
+  const RunResult r = run_with_param_off("slope_20_down", "feedback.level_ground_enabled");
+  EXPECT_FALSE(r.passed);
+  EXPECT_TRUE(failed(r, "max_tilt")) << "the ramp's pose held on the flat: front knees stall, the body rolls";
+}
+
+TEST(LevelScenarios, WithAHardGroundHandOverTheDescentTiltsAtTheRampsFoot) {
+  // The window let go at the min slope (full slope = min slope, no margin on gentle ground):
+  // the released correction winds up again on the flat.
+  const RunResult r = test::run_bundled_with("slope_20_down",
+                                             {{"params.feedback.level_ground_full_slope_rad", "0.12217305"},
+                                              {"params.feedback.level_ground_gentle_margin_rad", "0.7854"}},
+                                             "hard_hand_over");
+  EXPECT_FALSE(r.passed);
+  EXPECT_TRUE(failed(r, "max_tilt"));
+}
+
+TEST(LevelScenarios, WithoutTheEasedSwingTheStepsAreClimbedLateOrNotAtAll) {
+  const RunResult r = test::run_bundled_with("steps_4cm", {{"params.gait.swing_ease", "0"}}, "linear_swing");
+  EXPECT_FALSE(r.passed);
+  EXPECT_TRUE(failed(r, "climbed_without_stalling")) << "the front paws stub the first riser";
 }
 
 }  // namespace
