@@ -24,7 +24,8 @@ add_library(hyperdog_controller STATIC
   src/param_table.cpp
   src/servo_faults.cpp
   src/teleop.cpp
-  src/velocity_loop.cpp)
+  src/velocity_loop.cpp
+  src/yaw_hold.cpp)
 target_include_directories(hyperdog_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(hyperdog_controller PUBLIC cxx_std_20)
 target_link_libraries(hyperdog_controller PRIVATE Eigen3::Eigen)

@@ -254,8 +254,22 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   vin.gait_type = s.gait.gait_type;
   vin.dt_s = dt_s;
   vin.time_us = t_us;
-  velocity_step(p, s.velocity, vin, commanded_velocity(p.gait, s.gait.gait_type, gait_running, stick, neutral_xy_m),
-                gc);
+  const VelocityCommand stick_velocity =
+      commanded_velocity(p.gait, s.gait.gait_type, gait_running, stick, neutral_xy_m);
+  velocity_step(p, s.velocity, vin, stick_velocity, gc);
+
+  // Yaw hold: while a cyclic gait runs with no turn commanded, the body is yawed over its
+  // paws against the IMU's heading error (a touchdown's yaw kick turned back in the stance).
+  YawHoldInput yin;
+  yin.hold = gait_running && normal && s.gait.gait_type != GaitType::kGiveHand && stick_velocity.yaw_rate_radps == 0.0f;
+  yin.imu_usable = imu_usable;
+  yin.imu_yaw_rad = imu.yaw_rad;
+  yin.gyro_z_radps = imu.gyro_radps[2];
+  yin.dt_s = dt_s;
+  const float yaw_hold_rad = yaw_hold_step(p.yaw_hold, s.yaw_hold, yin);
+  // The strides turn the paws after the body: the correction is handed over to the paws'
+  // heading, so it unwinds before it reaches its bound.
+  if (s.yaw_hold.active) gc.turn_rad += p.yaw_hold.turn_per_stride * yaw_hold_rad;
 
   GaitOutput gait;
   gait_step(p.gait, s.gait, gc, neutral_xy_m, t_us, gait);
@@ -324,6 +338,7 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
 
   // Planner + IK + servo map (+ the servos' deflection under the legs' weight shares).
   out.body_pose = levelled(s.pose, s.attitude);
+  out.body_pose.yaw_rad += yaw_hold_rad;
   if (p.feedback.level_ground_enabled && p.feedback.attitude_enabled && s.ground.valid && imu_usable) {
     ground_shift(p.feedback, s.ground, out.body_pose);
   }
@@ -368,6 +383,7 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   out.gait_step_x_m = gc.step_x_m;
   out.gait_step_y_m = gc.step_y_m;
   out.gait_turn_rad = gc.turn_rad;
+  out.yaw_hold_rad = yaw_hold_rad;
   s.last = out;
 }
 

@@ -168,6 +168,15 @@ const ParamDesc kParamTable[] = {
     HD_F32(velocity.max_turn_radps, "rad/s", 0, 2, "heading loop: largest correcting turn rate"),
     HD_F32(velocity.max_heading_error_rad, "rad", 0.01, kPi, "heading loop: heading error bound"),
     HD_U32(velocity.settle_us, "us", 0, 10000000, "walking this long before the loop's integrals run"),
+    // Yaw hold.
+    HD_BOOL(yaw_hold.enabled, "yaw hold on or off: the body yawed over its paws against the IMU's heading error"),
+    HD_F32(yaw_hold.kp, "rad/rad", 0, 0.95, "yaw hold: body yaw per heading error"),
+    HD_F32(yaw_hold.ki_per_s, "1/s", 0, 50, "yaw hold: integral gain on the heading error"),
+    HD_F32(yaw_hold.kd_s, "s", 0, 0.5, "yaw hold: body yaw per IMU yaw rate"),
+    HD_F32(yaw_hold.max_correction_rad, "rad", 0, 0.35, "yaw hold: largest body yaw over the paws"),
+    HD_F32(yaw_hold.max_rate_radps, "rad/s", 0, 10, "yaw hold: fastest change of the body yaw over the paws"),
+    HD_F32(yaw_hold.turn_per_stride, "rad/rad", 0, 2,
+           "yaw hold: stride turn per body yaw over the paws (hands it over)"),
     // Servo fault monitor.
     HD_BOOL(faults.enabled, "servo fault monitor and its failsafe on or off"),
     HD_U32(faults.window_us, "us", 8, 500000, "servo faults: commands this old still count as tracked"),

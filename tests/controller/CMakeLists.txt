@@ -20,6 +20,7 @@ set(controller_tests
   servo_faults_test
   velocity_loop_test
   velocity_heading_test
+  yaw_hold_test
   compliance_test)
 # The allocation guard is not built under the sanitizers (tests/common): nor is alloc_test.
 if(NOT TARGET hyperdog_test_alloc)

@@ -17,6 +17,7 @@
 #include "hyperdog/controller/servo_map.hpp"
 #include "hyperdog/controller/teleop.hpp"
 #include "hyperdog/controller/velocity_loop.hpp"
+#include "hyperdog/controller/yaw_hold.hpp"
 
 namespace hyperdog::controller {
 
@@ -85,6 +86,8 @@ struct ControllerOutput {
   // Velocity loop: leg odometry (body frame) and the strides the gait received.
   float odom_vx_mps = 0, odom_vy_mps = 0, odom_yaw_rate_radps = 0;  // estimate [m/s], [rad/s]
   float gait_step_x_m = 0, gait_step_y_m = 0, gait_turn_rad = 0;    // trimmed stride command [m], [rad]
+  // Yaw hold: the body's yaw over its paws (part of body_pose.yaw_rad) [rad].
+  float yaw_hold_rad = 0;
 };
 
 /// All mutable state, fixed size (the caller owns the single instance).
@@ -100,6 +103,7 @@ struct ControllerState {
   GroundState ground{};  // slope under the stance paws
   ImuCheckState imu_check{};
   VelocityState velocity{};
+  YawHoldState yaw_hold{};
   FailsafeState failsafe = FailsafeState::kNormal;
   bool tilted = false;  // tilt above the fall threshold
   uint64_t tilted_since_us = 0;

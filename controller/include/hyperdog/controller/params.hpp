@@ -146,6 +146,16 @@ inline constexpr float kMaxTurn_radps = 0.8f;           // largest heading corre
 inline constexpr float kMaxHeadingError_rad = 0.35f;    // heading error bound (turn reference follows)
 inline constexpr uint32_t kVelocitySettle_us = 800000;  // walking this long before the integrals run
 
+// Yaw hold (yaw_hold.hpp): the body yawed over its paws against the IMU's heading error and
+// yaw rate, so a touchdown's yaw kick is turned back inside the stance.
+inline constexpr bool kYawHoldEnabled = false;
+inline constexpr float kYawHoldKp = 0.5f;                             // body yaw per heading error [rad/rad]
+inline constexpr float kYawHoldKi_per_s = 10.0f;                      // integral gain [1/s]
+inline constexpr float kYawHoldKd_s = 0.0f;                           // body yaw per yaw rate [rad/(rad/s)]
+inline constexpr float kYawHoldMaxCorrection_rad = 8.0f * kDegToRad;  // largest body yaw over the paws
+inline constexpr float kYawHoldMaxRate_radps = 2.0f;                  // fastest change of that yaw
+inline constexpr float kYawHoldTurnPerStride = 1.0f;                  // stride turn per body yaw [rad/rad]
+
 // Servo fault monitor (controller/README.md, "Servo fault monitor"). The servo's full-drive
 // current from the RDS5160 rating (models/hyperdog.urdf): stall 7 N·m at 8.4 V, 0.15 s/60 deg.
 inline constexpr uint32_t kFaultWindow_us = 40000;                 // command history: PWM frame + servo lag
@@ -336,6 +346,17 @@ struct VelocityParams {
   uint32_t settle_us = kVelocitySettle_us;                // integrals start this long after the gait [us]
 };
 
+/// Yaw hold constants (yaw_hold.hpp).
+struct YawHoldParams {
+  bool enabled = kYawHoldEnabled;                        // hold on/off (off: no body yaw added)
+  float kp = kYawHoldKp;                                 // body yaw per heading error [rad/rad]
+  float ki_per_s = kYawHoldKi_per_s;                     // integral gain [1/s]
+  float kd_s = kYawHoldKd_s;                             // body yaw per yaw rate [rad/(rad/s)]
+  float max_correction_rad = kYawHoldMaxCorrection_rad;  // largest body yaw over the paws [rad]
+  float max_rate_radps = kYawHoldMaxRate_radps;          // fastest change of it [rad/s]
+  float turn_per_stride = kYawHoldTurnPerStride;         // stride turn per body yaw over the paws [rad/rad]
+};
+
 /// Servo fault monitor constants (servo_faults.hpp).
 struct ServoFaultParams {
   bool enabled = true;                                         // monitor and its failsafe on/off
@@ -374,6 +395,7 @@ struct ControllerParams {
   ImuCheckParams imu_check{};
   FailsafeParams failsafe{};
   VelocityParams velocity{};
+  YawHoldParams yaw_hold{};
   ServoFaultParams faults{};
 };
 
