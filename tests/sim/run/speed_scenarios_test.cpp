@@ -57,5 +57,17 @@ TEST(SpeedScenarios, WithoutTheHeadingGainsTheTrotsYawAway) {
   }
 }
 
+// Trotting in place (scenarios/trot_in_place_no_creep.yaml): with touchdown matching the
+// body stays within 3 cm over 6 s; with the linear touchdowns the paws slide forward while
+// lightly loaded after each touchdown and the body creeps (0.17 m over the same 6 s).
+TEST(SpeedScenarios, InPlaceWithoutTouchdownMatchingTheBodyCreeps) {
+  const RunResult on = run_bundled_with("trot_in_place_no_creep", {{"params.gait.touchdown_matching", "true"}}, "on");
+  EXPECT_TRUE(on.passed);
+  const RunResult off =
+      run_bundled_with("trot_in_place_no_creep", {{"params.gait.touchdown_matching", "false"}}, "off");
+  EXPECT_FALSE(off.passed);
+  EXPECT_TRUE(test::failed(off, "creep"));
+}
+
 }  // namespace
 }  // namespace hyperdog::sim
