@@ -24,4 +24,17 @@ inline sim::RunResult run_bundled_in_firmware(const std::string& name, const sim
   return sim::run_scenario(s, sim::load_model(s.model_path), o);
 }
 
+/// A firmware feature's scenario check: the bundled scenario `name` passes every expectation
+/// with the feature (`on`) and fails `expectation` without it (`off`); `what_off` names the
+/// feature-off case in the failure message ("the angle blend"), `tag` the runs' out folders.
+inline void expect_firmware_feature_needed(const std::string& name, const std::string& expectation,
+                                           const sim::FirmwareLoopOptions& on, const sim::FirmwareLoopOptions& off,
+                                           const std::string& what_off, const std::string& tag) {
+  const sim::RunResult with = run_bundled_in_firmware(name, on, tag + "_on");
+  EXPECT_TRUE(with.passed) << name;
+  for (const sim::ExpectationResult& e : with.expectations) EXPECT_TRUE(e.passed) << name << ": " << e.reason;
+  const sim::RunResult without = run_bundled_in_firmware(name, off, tag + "_off");
+  EXPECT_TRUE(failed(without, expectation)) << name << ": " << expectation << " passed with " << what_off;
+}
+
 }  // namespace hyperdog::test

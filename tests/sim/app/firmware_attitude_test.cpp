@@ -87,14 +87,9 @@ class AttitudeScenario : public ::testing::TestWithParam<Case> {};
 
 TEST_P(AttitudeScenario, PassesWithTheWeightedFilterAndNotWithTheAngleBlend) {
   const Case c = GetParam();
-  const RunResult weighted =
-      test::run_bundled_in_firmware(c.scenario, with_attitude(firmware::AttitudeMode::kGravityWeighted), "weighted");
-  EXPECT_TRUE(weighted.passed) << c.scenario;
-  for (const ExpectationResult& e : weighted.expectations) EXPECT_TRUE(e.passed) << c.scenario << ": " << e.reason;
-  const RunResult blend =
-      test::run_bundled_in_firmware(c.scenario, with_attitude(firmware::AttitudeMode::kComplementary), "blend");
-  EXPECT_TRUE(test::failed(blend, c.expectation))
-      << c.scenario << ": " << c.expectation << " passed with the angle blend";
+  test::expect_firmware_feature_needed(
+      c.scenario, c.expectation, with_attitude(firmware::AttitudeMode::kGravityWeighted),
+      with_attitude(firmware::AttitudeMode::kComplementary), "the angle blend", "attitude");
 }
 
 INSTANTIATE_TEST_SUITE_P(FirmwareAttitude, AttitudeScenario, ::testing::Values(Case{"servo_weak_knee_trot", "event_2"}),

@@ -84,11 +84,8 @@ class PwmFrameScenario : public ::testing::TestWithParam<Case> {};
 
 TEST_P(PwmFrameScenario, PassesWithOneStepPerFrameAndNotWithMixedFrames) {
   const Case c = GetParam();
-  const RunResult on = test::run_bundled_in_firmware(c.scenario, with_snapshot(true), "pwm_snapshot");
-  EXPECT_TRUE(on.passed) << c.scenario;
-  for (const ExpectationResult& e : on.expectations) EXPECT_TRUE(e.passed) << c.scenario << ": " << e.reason;
-  const RunResult off = test::run_bundled_in_firmware(c.scenario, with_snapshot(false), "pwm_mixed");
-  EXPECT_TRUE(test::failed(off, c.expectation)) << c.scenario << ": " << c.expectation << " passed with mixed frames";
+  test::expect_firmware_feature_needed(c.scenario, c.expectation, with_snapshot(true), with_snapshot(false),
+                                       "mixed frames", "pwm_frame");
 }
 
 INSTANTIATE_TEST_SUITE_P(FirmwarePwmFrame, PwmFrameScenario,
