@@ -1,4 +1,6 @@
 # Trot (gait 1) forward at full stick: the commanded 0.625 m/s (250 mm stride over 0.4 s stance).
+# The speed error is taken against the command low-passed like the odometry, so the 0.5 s stick
+# ramp does not wind the stride up to its reach bound (controller/README.md, "Velocity loop").
 name: speed_trot_full_stick
 description: Trot gait type 1 forward at full stick (0.625 m/s commanded) for 7 s; speed and heading held by the velocity loop.
 model: ../models/hyperdog.urdf
@@ -15,7 +17,7 @@ gamepad:
     - {t: 9.0, axis: right_y, ramp_to: 0.0, over: 0.5}
     - {t: 10.0, tap: back}
 controller:
-  params: {velocity.enabled: true}
+  params: {velocity.enabled: true, velocity.speed_ref_filtered: true}
 expect:
   - no_fall: {}
   - speed_ratio: {min: 0.85, max: 1.2, from_s: 4.5, to_s: 9.0}

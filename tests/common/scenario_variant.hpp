@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -24,11 +26,12 @@ using ControllerSetting = std::pair<std::string, std::string>;
 /// The bundled scenario `name` with `settings` applied, run to the end (outputs in a temporary
 /// folder named after `tag`). A parameter the file already sets (as a dotted key or in its
 /// group's map) is replaced in place; one it does not set is added to the group's map when the
-/// file has one, else as a dotted key.
+/// file has one, else as a dotted key. `seed`, when given, replaces the file's seed.
 inline sim::RunResult run_bundled_with(const std::string& name, const std::vector<ControllerSetting>& settings,
-                                       const std::string& tag) {
+                                       const std::string& tag, std::optional<uint64_t> seed = std::nullopt) {
   const std::string path = std::string(HYPERDOG_SCENARIO_DIR) + "/" + name + ".yaml";
   YAML::Node root = YAML::LoadFile(path);
+  if (seed) root["seed"] = *seed;
   if (!root["controller"]) root["controller"] = YAML::Node(YAML::NodeType::Map);
   YAML::Node controller = root["controller"];
   for (const auto& [key, value] : settings) {

@@ -1,6 +1,7 @@
 // The bundled speed scenarios: on friction 0.5 (scenarios/speed_trot_*_mu05.yaml) the
-// velocity loop switched off (`velocity.enabled: false`) does not hold the speed, and on
-// friction 1.0 the heading loop's gains at zero do not hold the heading.
+// velocity loop switched off (`velocity.enabled: false`) does not hold the speed, on friction
+// 1.0 the heading loop's gains at zero do not hold the heading, and at full stick the raw
+// command as the speed reference winds the stride up.
 
 #include <gtest/gtest.h>
 
@@ -11,13 +12,6 @@ namespace hyperdog::sim {
 namespace {
 
 using test::run_bundled_with;
-
-const ExpectationResult* find(const RunResult& r, const std::string& name) {
-  for (const ExpectationResult& e : r.expectations)
-    if (e.name == name) return &e;
-  ADD_FAILURE() << "no expectation " << name << " in " << r.scenario;
-  return nullptr;
-}
 
 TEST(SpeedScenarios, WithTheLoopOnTheyPass) {
   for (const char* name : {"speed_trot_backward_mu05", "speed_trot_classic_mu05"}) {
@@ -32,10 +26,7 @@ TEST(SpeedScenarios, WithoutTheVelocityLoopTheSpeedIsLost) {
     SCOPED_TRACE(name);
     const RunResult r = run_bundled_with(name, {{"params.velocity.enabled", "false"}}, "off");
     EXPECT_FALSE(r.passed);
-    const ExpectationResult* e = find(r, "speed_ratio");
-    if (e) {
-      EXPECT_FALSE(e->passed) << e->reason;
-    }
+    EXPECT_TRUE(test::failed(r, "speed_ratio"));
   }
 }
 
@@ -50,11 +41,21 @@ TEST(SpeedScenarios, WithoutTheHeadingGainsTheTrotsYawAway) {
                                           {"params.velocity.heading_ki_per_stride2", "0"}},
                                          "no_heading");
     EXPECT_FALSE(r.passed);
-    const ExpectationResult* e = find(r, "heading_drift");
-    if (e) {
-      EXPECT_FALSE(e->passed) << e->reason;
-    }
+    EXPECT_TRUE(test::failed(r, "heading_drift"));
   }
+}
+
+// At full stick the stick ramps from 0 to 0.625 m/s in 0.5 s. Against the raw command the
+// odometry's lag reads as "too slow", the trim winds the stride up to its reach bound and on
+// some seeds the trot never recovers (seed 18: speed ratio 0.64); the filtered reference
+// (`velocity.speed_ref_filtered`, on in scenarios/speed_trot_full_stick.yaml) does not wind up.
+TEST(SpeedScenarios, AtFullStickWithoutTheFilteredReferenceTheRampWindsTheStrideUp) {
+  const RunResult on =
+      run_bundled_with("speed_trot_full_stick", {{"params.velocity.speed_ref_filtered", "true"}}, "ref_filtered", 18);
+  EXPECT_TRUE(on.passed);
+  const RunResult off =
+      run_bundled_with("speed_trot_full_stick", {{"params.velocity.speed_ref_filtered", "false"}}, "ref_raw", 18);
+  EXPECT_TRUE(test::failed(off, "speed_ratio"));
 }
 
 // Trotting in place (scenarios/trot_in_place_no_creep.yaml): with touchdown matching the
