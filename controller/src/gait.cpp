@@ -8,15 +8,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hyperdog/controller/scalar.hpp"
+
 namespace hyperdog::controller {
 namespace {
 
 constexpr float kPi = 3.14159265f;
 constexpr float kReachedTolerance_m = 1e-5f;
-
-float clampf(float v, float lo, float hi) {
-  return std::min(std::max(v, lo), hi);
-}
 
 // Move `v` toward `target` by at most `max_step`.
 float approach(float v, float target, float max_step) {

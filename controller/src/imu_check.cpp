@@ -4,18 +4,11 @@
 #include <cmath>
 
 #include "hyperdog/controller/controller.hpp"
+#include "hyperdog/controller/scalar.hpp"
 #include "hyperdog/controller/servo_map.hpp"
 
 namespace hyperdog::controller {
 namespace {
-
-constexpr float kPi = 3.14159265f;
-
-float wrap_pi(float a) {
-  if (a > kPi) return a - 2.0f * kPi;
-  if (a <= -kPi) return a + 2.0f * kPi;
-  return a;
-}
 
 Vec3f sub(const Vec3f& a, const Vec3f& b) {
   return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};

@@ -3,14 +3,12 @@
 
 #include <algorithm>
 
+#include "hyperdog/controller/scalar.hpp"
+
 namespace hyperdog::controller {
 namespace {
 
 enum Toggle { kToggleStart = 0, kToggleBack = 1, kToggleSide = 2 };
-
-float clampf(float v, float lo, float hi) {
-  return std::min(std::max(v, lo), hi);
-}
 
 // +1 / -1 / 0 for an axis pushed past the threshold.
 float axis_sign(float v, float threshold) {

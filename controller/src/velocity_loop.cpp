@@ -4,24 +4,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hyperdog/controller/scalar.hpp"
 #include "hyperdog/controller/servo_map.hpp"
 
 namespace hyperdog::controller {
 namespace {
 
-constexpr float kPi = 3.14159265f;
 // Spread of the stance paws below which the yaw rate cannot be told from the legs [m^2].
 constexpr float kMinPawSpread_m2 = 1e-4f;
-
-float clampf(float v, float lo, float hi) {
-  return std::min(std::max(v, lo), hi);
-}
-
-float wrap_pi(float a) {
-  while (a > kPi) a -= 2.0f * kPi;
-  while (a <= -kPi) a += 2.0f * kPi;
-  return a;
-}
 
 // Stance time of a cyclic gait [s].
 float stance_s(const GaitParams& p, GaitType type) {

@@ -1,25 +1,9 @@
 // Yaw hold: the body's yaw over its paws against the IMU's heading error and yaw rate.
 #include "hyperdog/controller/yaw_hold.hpp"
 
-#include <algorithm>
-#include <cmath>
+#include "hyperdog/controller/scalar.hpp"
 
 namespace hyperdog::controller {
-namespace {
-
-constexpr float kPi = 3.14159265f;
-
-float wrap_pi(float a) {
-  while (a > kPi) a -= 2.0f * kPi;
-  while (a < -kPi) a += 2.0f * kPi;
-  return a;
-}
-
-float clampf(float v, float lo, float hi) {
-  return std::min(std::max(v, lo), hi);
-}
-
-}  // namespace
 
 void yaw_hold_init(YawHoldState& s) {
   s = YawHoldState{};
