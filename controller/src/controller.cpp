@@ -78,11 +78,12 @@ void solve_legs(const ControllerParams& p, const BodyPose& pose, const GaitOutpu
   }
 }
 
-// IMU plausibility from the reading and what the legs measure (stance: in contact, not swinging).
+// IMU plausibility from the reading and what the legs measure (the paws from the measured
+// servo angles; stance: in contact, not swinging).
 bool imu_plausible_step(const ControllerParams& p, ControllerState& s, const Imu& imu,
-                        const std::array<float, kNumJoints>& servo_rad, uint32_t dt_us) {
+                        const std::array<Vec3f, kNumLegs>& paw_body_m, uint32_t dt_us) {
   ImuCheckLegs legs;
-  paw_positions_from_servos(p, servo_rad, legs.paw_body_m);
+  legs.paw_body_m = paw_body_m;
   bool all = true;
   for (int i = 0; i < kNumLegs; ++i) {
     legs.stance[i] = s.contact.contact[i] && !s.last.in_swing[i];
@@ -151,7 +152,10 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
 
   // IMU plausibility: a frozen, saturated or inconsistent IMU is used for nothing.
   const uint32_t check_dt_us = dt_us > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<uint32_t>(dt_us);
-  const bool imu_plausible = !imu_ok || imu_plausible_step(p, s, imu, in.sensors.servo_angle_rad, check_dt_us);
+  // The paws from the measured servo angles, for the IMU check and the ground estimate.
+  std::array<Vec3f, kNumLegs> paw_body_m{};
+  if (imu_ok) paw_positions_from_servos(p, in.sensors.servo_angle_rad, paw_body_m);
+  const bool imu_plausible = !imu_ok || imu_plausible_step(p, s, imu, paw_body_m, check_dt_us);
   const bool imu_usable = imu_ok && imu_plausible;
 
   // Fall: tilt above the threshold for the fall time; latched until righted + Start.
@@ -308,9 +312,7 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   // Ground-following levelling: the slope under the stance paws (measured paw positions and
   // the IMU's attitude); while levelling, the correction stays near the one that slope asks for.
   if (imu_usable) {
-    std::array<Vec3f, kNumLegs> paw_body_m{};
     std::array<bool, kNumLegs> stance{};
-    paw_positions_from_servos(p, in.sensors.servo_angle_rad, paw_body_m);
     for (int i = 0; i < kNumLegs; ++i) stance[i] = s.contact.contact[i] && !s.last.in_swing[i];
     ground_step(p.feedback, s.ground, paw_body_m, stance, imu.roll_rad, imu.pitch_rad, dt_s);
   }
