@@ -109,7 +109,7 @@ TEST(BundledScenarios, WithTheFastLeanTheWalkSlips) {
 
 TEST(BundledScenarios, WithoutTheVelocityLoopSpeedAndHeadingAreLost) {
   // Full stick, the classic trot, sideways and backward: too slow without the loop; full
-  // stick and sideways also yaw away.
+  // stick also yaws away (sideways too with the yaw hold off, YawHoldScenarios).
   for (const char* name :
        {"speed_trot_full_stick", "speed_trot_sideways", "speed_trot_backward", "speed_trot_classic"}) {
     SCOPED_TRACE(name);
@@ -117,7 +117,7 @@ TEST(BundledScenarios, WithoutTheVelocityLoopSpeedAndHeadingAreLost) {
     EXPECT_FALSE(r.passed);
     EXPECT_TRUE(failed(r, "speed_ratio"));
     const std::string n = name;
-    if (n == "speed_trot_full_stick" || n == "speed_trot_sideways") {
+    if (n == "speed_trot_full_stick") {
       EXPECT_TRUE(failed(r, "heading_drift"));
     }
   }

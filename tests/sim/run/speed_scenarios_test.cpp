@@ -30,13 +30,15 @@ TEST(SpeedScenarios, WithoutTheVelocityLoopTheSpeedIsLost) {
   }
 }
 
-// On friction 1.0 the diagonal pairs yaw the body: with the heading gains at 0 the classic,
-// the backward and the sideways trot lose their heading (31, 29 and 64 deg at their seeds).
+// On friction 1.0 the diagonal pairs yaw the body: with the heading gains at 0 (and the yaw
+// hold, on in these files, off) the classic, the backward and the sideways trot lose their
+// heading (31, 29 and 64 deg at their seeds).
 TEST(SpeedScenarios, WithoutTheHeadingGainsTheTrotsYawAway) {
   for (const char* name : {"speed_trot_classic", "speed_trot_backward", "speed_trot_sideways"}) {
     SCOPED_TRACE(name);
     const RunResult r = run_bundled_with(name,
                                          {{"params.velocity.enabled", "true"},
+                                          {"params.yaw_hold.enabled", "false"},
                                           {"params.velocity.heading_kp_per_stride", "0"},
                                           {"params.velocity.heading_ki_per_stride2", "0"}},
                                          "no_heading");
