@@ -42,6 +42,7 @@ struct RunArgs {
   std::string mcap_path;                  // --mcap: the run as an MCAP file of ROS 2 messages (empty: none)
   std::string mcap_compression = "zstd";  // --mcap-compression: none or zstd
   std::string contact_model;              // --contact-model: solver or compliant over the scenario's (empty: none)
+  bool draw_pwm_phase = false;            // --draw-pwm-phase: the PWM phase drawn from the seed (ScenarioOverrides)
 };
 int run_command(const RunArgs& args);
 
@@ -63,7 +64,8 @@ struct SuiteArgs {
   std::string params_file;       // --params: passed on to every run
   bool mcap = false;             // --mcap: OUT/<scenario>/run.mcap per run
   std::string mcap_compression = "zstd";
-  std::string contact_model;  // --contact-model: passed on to every run (empty: each scenario's)
+  std::string contact_model;    // --contact-model: passed on to every run (empty: each scenario's)
+  bool draw_pwm_phase = false;  // --draw-pwm-phase: passed on to every run
 };
 int suite_command(const SuiteArgs& args);
 

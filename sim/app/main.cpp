@@ -101,6 +101,9 @@ int main(int argc, char** argv) {
       ->type_name("S");
   run_cmd->add_flag("--firmware", run.firmware,
                     "Firmware-in-the-loop: the firmware (host build) drives the twin through emulated chips");
+  run_cmd->add_flag("--draw-pwm-phase", run.draw_pwm_phase,
+                    "Draw the 50 Hz PWM frame's phase from the seed, uniform over the frame (a controller-drive "
+                    "scenario without its own randomize.pwm_phase_ms; not with --firmware)");
   run_cmd->add_option("--params", run.params_file,
                       "Controller parameter file (YAML, `hyperdog params --dump`) over the scenario's parameters");
   run_cmd
@@ -145,6 +148,9 @@ int main(int argc, char** argv) {
   suite_cmd->add_flag("--firmware", suite.firmware,
                       "Every run with the firmware in the loop (`run --firmware`); servo-hold and PD-hold "
                       "scenarios are reported skipped");
+  suite_cmd->add_flag("--draw-pwm-phase", suite.draw_pwm_phase,
+                      "Every run draws its PWM frame's phase from its seed (`run --draw-pwm-phase`; not with "
+                      "--firmware)");
   suite_cmd->add_flag("--force", suite.force,
                       "Write into an --out folder that already holds another run's results (a suite.json or "
                       "<scenario>/summary.json), replacing them");

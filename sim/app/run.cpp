@@ -144,6 +144,9 @@ int run_command(const RunArgs& args) {
     ScenarioOverrides overrides;
     overrides.seed = args.seed;
     overrides.params_file = args.params_file;
+    if (args.draw_pwm_phase && args.firmware)
+      throw ScenarioError("--draw-pwm-phase: the firmware in the loop sets its own PWM phase: drop one of the two");
+    overrides.draw_pwm_phase = args.draw_pwm_phase;
     if (!args.contact_model.empty()) {
       PawContact contact = PawContact::kSolver;
       if (!parse_paw_contact(args.contact_model, contact))

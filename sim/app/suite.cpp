@@ -291,6 +291,7 @@ int run_child(const RunArgs& run, const std::string& log) {
   if (run.firmware) std::printf(" --firmware");
   if (!run.params_file.empty()) std::printf(" --params %s", run.params_file.c_str());
   if (!run.contact_model.empty()) std::printf(" --contact-model %s", run.contact_model.c_str());
+  if (run.draw_pwm_phase) std::printf(" --draw-pwm-phase");
   if (!run.mcap_path.empty())
     std::printf(" --mcap %s --mcap-compression %s", run.mcap_path.c_str(), run.mcap_compression.c_str());
   if (run.video.wanted())
@@ -330,6 +331,7 @@ bool start_run(ProcessPool& pool, const SuiteArgs& args, const Item& item, const
   run.firmware = args.firmware;
   run.params_file = args.params_file;
   run.contact_model = args.contact_model;
+  run.draw_pwm_phase = args.draw_pwm_phase;
   if (args.video) {
     run.video.video_path = (out / "video.mp4").string();
     run.video.render = args.render;
@@ -403,6 +405,8 @@ int suite_command(const SuiteArgs& args) {
     PawContact contact = PawContact::kSolver;
     if (!args.contact_model.empty() && !parse_paw_contact(args.contact_model, contact))
       throw SuiteError("--contact-model '" + args.contact_model + "': must be solver or compliant");
+    if (args.draw_pwm_phase && args.firmware)
+      throw SuiteError("--draw-pwm-phase: the firmware in the loop sets its own PWM phase: drop one of the two");
     uint64_t seed_base = 1;
     if (args.seeds < 0) throw SuiteError("--seeds " + std::to_string(args.seeds) + ": must be at least 1");
     if (args.seeds > 0) {

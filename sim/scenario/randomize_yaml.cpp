@@ -78,4 +78,12 @@ void read_randomize(YamlMap& top, Scenario& s) {
   m.finish();
 }
 
+void add_pwm_phase_range(Scenario& s) {
+  Randomization& r = s.randomize;
+  for (const RandomRange& range : r.ranges)
+    if (range.name == "pwm_phase_ms") return;
+  r.ranges.push_back({"pwm_phase_ms", 0.0, kPwmFrame_ms - s.timestep_s * 1e3, 0});
+  r.given = true;
+}
+
 }  // namespace hyperdog::sim

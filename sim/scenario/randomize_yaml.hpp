@@ -19,4 +19,9 @@ inline constexpr double kMaxDrop_m = 5.0;
 /// them). Throws ScenarioError naming file, line and key.
 void read_randomize(YamlMap& top, Scenario& s);
 
+/// Adds a `pwm_phase_ms` range over the whole 20 ms frame ([0, 20 ms - timestep], each whole
+/// physics step alike) unless the section has one; call after read_randomize. The range has
+/// line 0 (it comes from the command line, `--draw-pwm-phase`).
+void add_pwm_phase_range(Scenario& s);
+
 }  // namespace hyperdog::sim

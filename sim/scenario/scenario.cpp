@@ -353,6 +353,7 @@ Scenario parse_scenario(const std::string& yaml, const std::string& path, const 
     read_disturbances(top, s);
     read_expectations(top, s);
     read_randomize(top, s);
+    if (overrides.draw_pwm_phase && s.drive == Drive::kController) add_pwm_phase_range(s);
 
     // Outputs.
     if (top.has("telemetry")) {

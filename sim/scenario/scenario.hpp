@@ -133,6 +133,9 @@ struct ScenarioOverrides {
   std::optional<uint64_t> seed;  // replaces the top-level `seed` (the file's value is still checked)
   std::string params_file;       // a controller parameter file applied after the scenario's own (empty: none)
   std::optional<PawContact> contact_model;  // replaces the top-level `contact_model` (the file's is still checked)
+  // --draw-pwm-phase: a controller-drive scenario without a `randomize.pwm_phase_ms` range gets
+  // one over the whole 20 ms frame (its whole physics steps), drawn from the run's seed.
+  bool draw_pwm_phase = false;
 };
 
 /// Reads and validates a scenario file. Throws ScenarioError.
