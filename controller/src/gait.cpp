@@ -301,7 +301,18 @@ void gait_init(GaitState& s) {
 }
 
 void gait_step(const GaitParams& p, GaitState& s, const GaitCommand& cmd_in,
-               const std::array<std::array<float, 2>, kNumLegs>& neutral_xy_m, uint64_t time_us, GaitOutput& out) {
+               const std::array<std::array<float, 2>, kNumLegs>& neutral_xy_m, uint64_t now_us, GaitOutput& out) {
+  // Frame hold: a running or stopping cyclic gait moves on only at t0 + k x frame_hold_us, so
+  // a PWM frame of that period carries each output once whatever its phase to the gait.
+  uint64_t time_us = now_us;
+  const bool cyclic = s.mode == GaitMode::kWalking || s.mode == GaitMode::kStopping;
+  if (p.frame_hold_us > 0 && cyclic && now_us >= s.t0_us) {
+    time_us = s.t0_us + (now_us - s.t0_us) / p.frame_hold_us * p.frame_hold_us;
+    if (time_us == s.held_us) {
+      out = s.held_out;
+      return;
+    }
+  }
   // The walk gait's strides stay where its lean keeps the centre of mass supported.
   GaitCommand cmd = cmd_in;
   if (s.gait_type == GaitType::kWalk || (s.mode == GaitMode::kStopped && cmd.gait_type == GaitType::kWalk)) {
@@ -404,6 +415,8 @@ void gait_step(const GaitParams& p, GaitState& s, const GaitCommand& cmd_in,
     out.vy_mps = cmd.side_rotation ? 0.0f : cmd.step_y_m / stance_s;
     out.yaw_rate_radps = cmd.side_rotation ? yaw_per_stride_rad / stance_s : 0.0f;
   }
+  s.held_us = time_us;
+  s.held_out = out;
 }
 
 }  // namespace hyperdog::controller

@@ -99,6 +99,8 @@ const ParamDesc kParamTable[] = {
            "trots: fraction of balance_shift_x_m they hold (centre of mass over the diagonal)"),
     HD_F32(gait.swing_ease, "", 0, 1,
            "linear swings: progress along the stride from linear (0) to smoothstep (1): lift first"),
+    HD_U32(gait.frame_hold_us, "us", 0, 100000,
+           "cyclic gaits: output held this long from the gait's start (the PWM frame; 0: every step)"),
     // Body planner.
     HD_F32(planner.angle_rate_radps, "rad/s", 0.01, 20, "rate limit of the body roll, pitch and yaw"),
     HD_F32(planner.height_rate_mps, "m/s", 0.01, 2, "rate limit of the body height"),

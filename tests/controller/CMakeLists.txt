@@ -8,6 +8,7 @@ set(controller_tests
   servo_map_test
   teleop_test
   gait_test
+  gait_frame_hold_test
   walk_com_test
   body_planner_test
   feedback_test

@@ -49,6 +49,15 @@ struct GaitLegState {
   float ease = 0;                // linear swing: GaitParams::swing_ease latched at lift-off
 };
 
+/// Gait output: per-leg offsets in the level "ground" frame of the body, plus the shift.
+struct GaitOutput {
+  std::array<Vec3f, kNumLegs> paw_offset_m{};  // from the neutral point, z up [m]
+  std::array<bool, kNumLegs> in_swing{};
+  float shift_x_m = 0, shift_y_m = 0;                // body shift over the paws [m]
+  bool walking = false;                              // mode is kWalking
+  float vx_mps = 0, vy_mps = 0, yaw_rate_radps = 0;  // commanded body velocity
+};
+
 /// All gait memory.
 struct GaitState {
   GaitMode mode = GaitMode::kStopped;
@@ -57,15 +66,9 @@ struct GaitState {
   uint64_t last_us = 0;                  // time of the previous step [us]
   std::array<GaitLegState, kNumLegs> leg{};
   float shift_x_m = 0, shift_y_m = 0;  // body shift over the paws (walk lean, give hand) [m]
-};
-
-/// Gait output: per-leg offsets in the level "ground" frame of the body, plus the shift.
-struct GaitOutput {
-  std::array<Vec3f, kNumLegs> paw_offset_m{};  // from the neutral point, z up [m]
-  std::array<bool, kNumLegs> in_swing{};
-  float shift_x_m = 0, shift_y_m = 0;                // body shift over the paws [m]
-  bool walking = false;                              // mode is kWalking
-  float vx_mps = 0, vy_mps = 0, yaw_rate_radps = 0;  // commanded body velocity
+  // Frame hold (GaitParams::frame_hold_us): the time the held output was evaluated at, and it.
+  uint64_t held_us = 0;
+  GaitOutput held_out{};
 };
 
 /// Cycle and swing window of the cyclic gaits, for the generator and for tests.

@@ -69,6 +69,10 @@ inline constexpr float kTrotBalanceShift = 0.0f;
 // Linear swings: blend of the fore-aft and sideways progress from linear in time (0) to a
 // smoothstep (1), so the paw rises before it moves forward and comes down nearly vertically.
 inline constexpr float kSwingEase = 0.0f;
+// Cyclic gaits: the gait's output held for this long, counted from the gait's start (0: a new
+// output every step). At the servos' 20 ms PWM frame every frame carries one held output, the
+// same sequence whatever the frame's phase to the gait (only delayed by it).
+inline constexpr uint32_t kGaitFrameHold_us = 0;
 
 // Body planner rate limits (sticks and per-message steps become smooth motions).
 inline constexpr float kPoseAngleRate_radps = 2.0f;
@@ -273,6 +277,9 @@ struct GaitParams {
   // (1): it lifts before moving forward and lands nearly vertically (a riser in front of a
   // lift-off point or just past a landing point is not struck).
   float swing_ease = kSwingEase;
+  // Frame hold: while a cyclic gait runs or stops, the gait is evaluated at t0 + k x this only
+  // and its output held in between (controller/README.md, "Gait frame hold").
+  uint32_t frame_hold_us = kGaitFrameHold_us;
 };
 
 /// Body planner constants.
