@@ -50,6 +50,7 @@ struct Item {
   std::string drive;             // "controller", "servo hold", "PD hold"; empty if it does not parse
   double steps = 0.0;            // physics steps of one run (duration / timestep); 0 if it does not parse
   bool imu_drift = false;        // a drifting IMU: the twin's board estimate drifts (not with the firmware)
+  bool pwm_phase = false;        // a randomize.pwm_phase_ms range: the firmware sets its own phase
 };
 
 // "K/N" with 1 <= K <= N.
@@ -105,6 +106,7 @@ std::vector<Item> collect(const std::vector<std::string>& inputs) {
       it.steps = s.duration_s / s.timestep_s;
       for (const ImuFault& f : s.disturbances.imu_faults)
         it.imu_drift = it.imu_drift || f.kind == ImuFault::Kind::kDrift;
+      for (const RandomRange& r : s.randomize.ranges) it.pwm_phase = it.pwm_phase || r.name == "pwm_phase_ms";
       // A hold is the servo models' with a <twin> element and actuator models, else a PD.
       it.drive = s.drive == Drive::kController                        ? "controller"
                  : s.actuator_models && load_model(s.model_path).twin ? "servo hold"
@@ -525,6 +527,17 @@ int suite_command(const SuiteArgs& args) {
           row.error =
               "skipped: an IMU drift fault drifts the twin's board attitude estimate (gyro and accelerometer stay "
               "true); the firmware in the loop runs its own attitude filter on the emulated MPU-9250";
+          remove_stale_outputs(run_dir(row));
+          print_progress(++done, report.rows.size(), name_width, report, row);
+          continue;
+        }
+        // A scenario that draws its PWM phase: the firmware in the loop has its own frame.
+        if (args.firmware && item.pwm_phase) {
+          row.outcome = Outcome::kSkipped;
+          row.drive = item.drive;
+          row.error =
+              "skipped: the scenario draws its PWM frame's phase (randomize.pwm_phase_ms); the firmware in the loop "
+              "sets its own";
           remove_stale_outputs(run_dir(row));
           print_progress(++done, report.rows.size(), name_width, report, row);
           continue;
