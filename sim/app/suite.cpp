@@ -50,6 +50,7 @@ struct Item {
   std::string drive;             // "controller", "servo hold", "PD hold"; empty if it does not parse
   double steps = 0.0;            // physics steps of one run (duration / timestep); 0 if it does not parse
   bool imu_drift = false;        // a drifting IMU: the twin's board estimate drifts (not with the firmware)
+  bool pwm_phase = false;        // a randomize.pwm_phase_ms range: the firmware sets its own phase
 };
 
 // "K/N" with 1 <= K <= N.
@@ -105,6 +106,7 @@ std::vector<Item> collect(const std::vector<std::string>& inputs) {
       it.steps = s.duration_s / s.timestep_s;
       for (const ImuFault& f : s.disturbances.imu_faults)
         it.imu_drift = it.imu_drift || f.kind == ImuFault::Kind::kDrift;
+      for (const RandomRange& r : s.randomize.ranges) it.pwm_phase = it.pwm_phase || r.name == "pwm_phase_ms";
       // A hold is the servo models' with a <twin> element and actuator models, else a PD.
       it.drive = s.drive == Drive::kController                        ? "controller"
                  : s.actuator_models && load_model(s.model_path).twin ? "servo hold"
@@ -291,6 +293,7 @@ int run_child(const RunArgs& run, const std::string& log) {
   if (run.firmware) std::printf(" --firmware");
   if (!run.params_file.empty()) std::printf(" --params %s", run.params_file.c_str());
   if (!run.contact_model.empty()) std::printf(" --contact-model %s", run.contact_model.c_str());
+  if (run.draw_pwm_phase) std::printf(" --draw-pwm-phase");
   if (!run.mcap_path.empty())
     std::printf(" --mcap %s --mcap-compression %s", run.mcap_path.c_str(), run.mcap_compression.c_str());
   if (run.video.wanted())
@@ -330,6 +333,7 @@ bool start_run(ProcessPool& pool, const SuiteArgs& args, const Item& item, const
   run.firmware = args.firmware;
   run.params_file = args.params_file;
   run.contact_model = args.contact_model;
+  run.draw_pwm_phase = args.draw_pwm_phase;
   if (args.video) {
     run.video.video_path = (out / "video.mp4").string();
     run.video.render = args.render;
@@ -403,6 +407,8 @@ int suite_command(const SuiteArgs& args) {
     PawContact contact = PawContact::kSolver;
     if (!args.contact_model.empty() && !parse_paw_contact(args.contact_model, contact))
       throw SuiteError("--contact-model '" + args.contact_model + "': must be solver or compliant");
+    if (args.draw_pwm_phase && args.firmware)
+      throw SuiteError("--draw-pwm-phase: the firmware in the loop sets its own PWM phase: drop one of the two");
     uint64_t seed_base = 1;
     if (args.seeds < 0) throw SuiteError("--seeds " + std::to_string(args.seeds) + ": must be at least 1");
     if (args.seeds > 0) {
@@ -521,6 +527,17 @@ int suite_command(const SuiteArgs& args) {
           row.error =
               "skipped: an IMU drift fault drifts the twin's board attitude estimate (gyro and accelerometer stay "
               "true); the firmware in the loop runs its own attitude filter on the emulated MPU-9250";
+          remove_stale_outputs(run_dir(row));
+          print_progress(++done, report.rows.size(), name_width, report, row);
+          continue;
+        }
+        // A scenario that draws its PWM phase: the firmware in the loop has its own frame.
+        if (args.firmware && item.pwm_phase) {
+          row.outcome = Outcome::kSkipped;
+          row.drive = item.drive;
+          row.error =
+              "skipped: the scenario draws its PWM frame's phase (randomize.pwm_phase_ms); the firmware in the loop "
+              "sets its own";
           remove_stale_outputs(run_dir(row));
           print_progress(++done, report.rows.size(), name_width, report, row);
           continue;

@@ -63,6 +63,7 @@ hyperdog_sim_test(bundled_scenarios_test run/bundled_scenarios_test.cpp)
 hyperdog_sim_test(level_scenarios_test run/level_scenarios_test.cpp)
 hyperdog_sim_test(speed_scenarios_test run/speed_scenarios_test.cpp)
 hyperdog_sim_test(yaw_hold_scenarios_test run/yaw_hold_scenarios_test.cpp)
+hyperdog_sim_test(frame_hold_scenarios_test run/frame_hold_scenarios_test.cpp)
 # The whole bundled suite passes through the CLI, two runs at a time, with a JUnit report.
 add_test(NAME sim.BundledSuite COMMAND hyperdog suite ${HYPERDOG_SCENARIO_DIR} --jobs 2 --force
          --junit ${CMAKE_CURRENT_BINARY_DIR}/bundled_suite/report.xml --out ${CMAKE_CURRENT_BINARY_DIR}/bundled_suite)
@@ -95,6 +96,10 @@ target_link_libraries(randomize_test PRIVATE hyperdog_app)
 hyperdog_sim_test(randomize_yaml_test scenario/randomize_yaml_test.cpp)
 hyperdog_sim_test(randomize_cli_test app/randomize_cli_test.cpp)
 add_dependencies(randomize_cli_test hyperdog)
+# run/suite --draw-pwm-phase: the PWM frame's phase drawn from the seed.
+hyperdog_sim_test(draw_pwm_phase_test app/draw_pwm_phase_test.cpp)
+target_link_libraries(draw_pwm_phase_test PRIVATE hyperdog_app)
+add_dependencies(draw_pwm_phase_test hyperdog)
 hyperdog_sim_test(params_cli_test app/params_cli_test.cpp)
 add_dependencies(params_cli_test hyperdog hyperdog_gen_params)
 target_compile_definitions(params_cli_test PRIVATE HYPERDOG_GEN_PARAMS="$<TARGET_FILE:hyperdog_gen_params>")
