@@ -1,4 +1,4 @@
-// The gait frame hold through its bundled scenario: `slope_20_down_any_pwm_phase` draws its
+// The gait frame hold through `open/slope_20_down_any_pwm_phase` (an open problem: 14 of 20 seeds), which draws its
 // PWM frame's phase from its seed (14 ms at seed 2); with the hold each frame carries the same
 // gait output as at phase 0 and the descent passes, without it (gait.frame_hold_us 0) the frame
 // samples the swings elsewhere and the body rolls past the tilt bound at the ramp's foot.
@@ -14,10 +14,10 @@ namespace {
 using test::failed;
 
 TEST(FrameHoldScenarios, AtADrawnPwmPhaseTheDescentHoldsItsTiltOnlyWithTheHold) {
-  const RunResult on = test::run_bundled_with("slope_20_down_any_pwm_phase", {}, "on");
+  const RunResult on = test::run_bundled_with("open/slope_20_down_any_pwm_phase", {}, "on");
   EXPECT_TRUE(on.passed);
   const RunResult off =
-      test::run_bundled_with("slope_20_down_any_pwm_phase", {{"params.gait.frame_hold_us", "0"}}, "off");
+      test::run_bundled_with("open/slope_20_down_any_pwm_phase", {{"params.gait.frame_hold_us", "0"}}, "off");
   EXPECT_FALSE(off.passed);
   EXPECT_TRUE(failed(off, "max_tilt"));
 }

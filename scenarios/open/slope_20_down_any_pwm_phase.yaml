@@ -5,7 +5,7 @@
 # tilt bound at the ramp's foot (11.8 deg).
 name: slope_20_down_any_pwm_phase
 description: Short-swing trot down a 20 deg ramp at a drawn PWM frame phase, with the gait frame hold.
-model: ../models/hyperdog.urdf
+model: ../../models/hyperdog.urdf
 seed: 2
 duration_s: 12.0
 initial:
