@@ -275,8 +275,14 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   // heading, so it unwinds before it reaches its bound.
   if (s.yaw_hold.active) gc.turn_rad += p.yaw_hold.turn_per_stride * yaw_hold_rad;
 
+  // Climbing touchdowns: on a steep climb (the previous steps' ground estimate) the trots land
+  // matched, so a landing swing does not kick the body down the ramp.
+  s.climbing = imu_usable ? climb_matching_step(p.gait, s.ground, s.climbing) : (s.climbing && p.gait.climb_matching);
+  GaitParams gait_params = p.gait;
+  if (s.climbing && s.gait.gait_type != GaitType::kWalk) gait_params.touchdown_matching = true;
+
   GaitOutput gait;
-  gait_step(p.gait, s.gait, gc, neutral_xy_m, t_us, gait);
+  gait_step(gait_params, s.gait, gc, neutral_xy_m, t_us, gait);
   if (p.velocity.enabled) {
     const VelocityCommand c = commanded_velocity(p.gait, s.gait.gait_type, gait.walking, stick, neutral_xy_m);
     gait.vx_mps = c.vx_mps;

@@ -126,7 +126,10 @@ void step_linear_legs(const GaitParams& p, GaitState& s, const GaitCommand& cmd,
     const uint32_t rel_us = (phase_us + sch.cycle_us - sch.swing_start_us[i]) % sch.cycle_us;
     const bool want_swing = rel_us < sch.swing_us;
     const Vec3f now_m = eval_segment(l, time_us);
-    if (!l.moving || want_swing != l.in_swing) {
+    // A matched stance (the touchdowns were matched until now) goes on as a linear one from
+    // where its paw is; a matched swing ends as it began.
+    const bool matched_stance = l.matched && !l.in_swing;
+    if (!l.moving || want_swing != l.in_swing || matched_stance) {
       const std::array<float, 2> stride = stride_m(cmd, neutral_xy_m[i], yaw_per_stride_rad);
       const float sign = want_swing ? 0.5f : -0.5f;
       const uint32_t left_us = want_swing ? sch.swing_us - rel_us : sch.cycle_us - rel_us;

@@ -172,4 +172,12 @@ void ground_shift(const FeedbackParams& f, const GroundState& g, BodyPose& pose)
   pose.slant_y_m += wy * f.level_ground_shift * pose.height_m * g.tan_roll;
 }
 
+bool climb_matching_step(const GaitParams& p, const GroundState& g, bool climbing) {
+  if (!p.climb_matching || !g.valid) return false;
+  const float climb_rad = -ground_pitch_rad(g);
+  if (climb_rad > p.climb_on_slope_rad) return true;
+  if (climb_rad < p.climb_off_slope_rad) return false;
+  return climbing;
+}
+
 }  // namespace hyperdog::controller

@@ -99,6 +99,11 @@ const ParamDesc kParamTable[] = {
            "trots: fraction of balance_shift_x_m they hold (centre of mass over the diagonal)"),
     HD_F32(gait.swing_ease, "", 0, 1,
            "linear swings: progress along the stride from linear (0) to smoothstep (1): lift first"),
+    // Climbing touchdowns.
+    HD_BOOL(gait.climb_matching, "trots land matched on a climb steeper than climb_on_slope_rad"),
+    HD_F32(gait.climb_on_slope_rad, "rad", 0, 0.7854, "climbing touchdowns: ground climb above which they act"),
+    HD_F32(gait.climb_off_slope_rad, "rad", 0, 0.7854,
+           "climbing touchdowns: ground climb below which the configured touchdowns return"),
     // Body planner.
     HD_F32(planner.angle_rate_radps, "rad/s", 0.01, 20, "rate limit of the body roll, pitch and yaw"),
     HD_F32(planner.height_rate_mps, "m/s", 0.01, 2, "rate limit of the body height"),
@@ -313,6 +318,8 @@ int check_param_relations(const ControllerParams& p, ParamConflict* out, int max
     c.add(param("failsafe.link_hold_us"), "must be less than", param("failsafe.link_lost_us"));
   if (!(p.feedback.contact_off_score < p.feedback.contact_on_score))
     c.add(param("feedback.contact_off_score"), "must be less than", param("feedback.contact_on_score"));
+  if (!(p.gait.climb_off_slope_rad <= p.gait.climb_on_slope_rad))
+    c.add(param("gait.climb_off_slope_rad"), "must be at most", param("gait.climb_on_slope_rad"));
   // Servo channels: a sign, and the centre inside the clamp.
   for (int ch = 0; ch < kNumJoints; ++ch) {
     const ServoCalibration& s = p.servo[ch];

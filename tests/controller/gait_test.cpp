@@ -309,6 +309,46 @@ TEST(Gait, MatchedStanceStaysWithinTheStrideWhenTheStickReverses) {
   EXPECT_LE(max_stance_m, 0.5f * max_step_m + kTouchdownMaxStanceGap_m + 1e-3f);
 }
 
+// Climbing touchdowns switch the trot between matched and linear touchdowns while it runs:
+// the paws go on from where they are (no jump), and once a cycle has passed no leg is left on
+// a matched segment.
+TEST(Gait, TouchdownsSwitchedWhileTrottingContinueWithoutJumps) {
+  ControllerParams p = test::model_params();
+  p.gait.touchdown_matching = true;
+  Driver d(p);
+  d.start_walking(kButtonB);
+  d.pad.axes[kAxisRightY] = 0.4f;
+  d.run_ms(2000);
+  for (const bool matching : {false, true, false}) {
+    d.params.gait.touchdown_matching = matching;
+    std::array<Vec3f, kNumLegs> prev{};
+    for (int leg = 0; leg < kNumLegs; ++leg) prev[leg] = d.state.gait.leg[leg].offset_m;
+    const std::array<Vec3f, kNumLegs> at_switch = prev;
+    std::array<bool, kNumLegs> stance_since_switch{};
+    for (int leg = 0; leg < kNumLegs; ++leg) stance_since_switch[leg] = !d.state.gait.leg[leg].in_swing;
+    float max_jump_m = 0.0f;
+    for (int i = 0; i < 1000; ++i) {
+      d.step_once();
+      ASSERT_TRUE(d.out.walking);
+      // Stance paws keep moving with the body from the switch on (none is frozen).
+      for (int leg = 0; leg < kNumLegs; ++leg) {
+        stance_since_switch[leg] = stance_since_switch[leg] && !d.state.gait.leg[leg].in_swing;
+        if (i == 50 && stance_since_switch[leg]) {
+          EXPECT_LT(d.state.gait.leg[leg].offset_m[0], at_switch[leg][0] - 5e-3f) << "leg " << leg << " frozen";
+        }
+      }
+      for (int leg = 0; leg < kNumLegs; ++leg) {
+        const Vec3f& o = d.state.gait.leg[leg].offset_m;
+        for (int a = 0; a < 3; ++a) max_jump_m = std::max(max_jump_m, std::fabs(o[a] - prev[leg][a]));
+        prev[leg] = o;
+      }
+    }
+    // At most a swing's speed over one 1 ms step (0.1 m stride in a 0.2 s swing, and the lift).
+    EXPECT_LT(max_jump_m, 2e-3f) << "switched to matching " << matching;
+    for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_EQ(d.state.gait.leg[leg].matched, matching) << "leg " << leg;
+  }
+}
+
 // Trot balance shift: a trot holds gait.trot_balance_shift x balance_shift_x_m once the shift
 // has ramped in, and none without it.
 TEST(Gait, TrotHoldsTheBalanceShiftOnlyWhenSwitchedOn) {

@@ -168,6 +168,7 @@ TEST(ParamTable, EveryRuleBetweenFieldsTrips) {
       {"failsafe.link_lost_height_m", 0.08, "failsafe.link_lost_height_m", "teleop.height_min_m"},
       {"failsafe.link_hold_us", 2000000, "failsafe.link_hold_us", "failsafe.link_lost_us"},
       {"feedback.contact_off_score", 1.0, "feedback.contact_off_score", "feedback.contact_on_score"},
+      {"gait.climb_off_slope_rad", 0.3, "gait.climb_off_slope_rad", "gait.climb_on_slope_rad"},
       {"servo.BL_knee.direction", 0.5, "servo.BL_knee.direction", nullptr},
       {"servo.FR_hip.min_us", 2500, "servo.FR_hip.min_us", "servo.FR_hip.max_us"},
       {"servo.FL_upper.center_us", 2600, "servo.FL_upper.center_us", "servo.FL_upper.max_us"},

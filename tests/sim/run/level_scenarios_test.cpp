@@ -1,5 +1,5 @@
-// The IMU plausibility check, the reach-aware and the ground-following levelling and the eased swing, through their
-// bundled scenarios:
+// The IMU plausibility check, the reach-aware and the ground-following levelling, the eased swing and the climbing
+// touchdowns, through their bundled scenarios:
 // with the feature switched off (a controller parameter set to false), the expectation that
 // watches it fails.
 
@@ -70,6 +70,14 @@ TEST(LevelScenarios, WithAHardGroundHandOverTheDescentTiltsAtTheRampsFoot) {
                                              "hard_hand_over");
   EXPECT_FALSE(r.passed);
   EXPECT_TRUE(failed(r, "max_tilt"));
+}
+
+TEST(LevelScenarios, WithoutClimbingTouchdownsTheSteepClimbIsSlow) {
+  // Linear swings land moving forward: each landing kicks the body down the 20 deg ramp and
+  // the stance paws, pushing near the friction limit, slide back.
+  const RunResult r = run_with_param_off("slope_level_20_up", "gait.climb_matching");
+  EXPECT_FALSE(r.passed);
+  EXPECT_TRUE(failed(r, "speed"));
 }
 
 TEST(LevelScenarios, WithoutTheEasedSwingTheStepsAreClimbedLateOrNotAtAll) {

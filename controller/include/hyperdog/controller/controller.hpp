@@ -100,7 +100,8 @@ struct ControllerState {
   BodyPose pose{};  // rate-limited commanded pose
   ContactState contact{};
   AttitudeState attitude{};
-  GroundState ground{};  // slope under the stance paws
+  GroundState ground{};   // slope under the stance paws
+  bool climbing = false;  // climbing touchdowns on (climb_matching_step)
   ImuCheckState imu_check{};
   VelocityState velocity{};
   YawHoldState yaw_hold{};

@@ -82,4 +82,10 @@ void ground_window(const FeedbackParams& f, const GroundState& g, AttitudeState&
 /// legs are not overloaded.
 void ground_shift(const FeedbackParams& f, const GroundState& g, BodyPose& pose);
 
+/// Climbing touchdowns: whether the trots land matched on this step, from the previous
+/// step's `climbing` and the ground estimate: on once the ground climbs (pitch < 0) more than
+/// gait.climb_on_slope_rad, off again once it climbs less than gait.climb_off_slope_rad;
+/// always false with gait.climb_matching off or no valid estimate.
+bool climb_matching_step(const GaitParams& p, const GroundState& g, bool climbing);
+
 }  // namespace hyperdog::controller

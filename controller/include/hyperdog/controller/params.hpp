@@ -69,6 +69,12 @@ inline constexpr float kTrotBalanceShift = 0.0f;
 // Linear swings: blend of the fore-aft and sideways progress from linear in time (0) to a
 // smoothstep (1), so the paw rises before it moves forward and comes down nearly vertically.
 inline constexpr float kSwingEase = 0.0f;
+// Climbing touchdowns: on a climb steeper than the on slope (the ground estimate under the
+// stance paws) the trots land matched whatever touchdown_matching says; back to the
+// configured touchdowns below the off slope (hysteresis, so a trot's sway does not toggle it).
+inline constexpr bool kClimbMatching = true;
+inline constexpr float kClimbOnSlope_rad = 0.20943951f;   // 12 deg
+inline constexpr float kClimbOffSlope_rad = 0.15707963f;  // 9 deg
 
 // Body planner rate limits (sticks and per-message steps become smooth motions).
 inline constexpr float kPoseAngleRate_radps = 2.0f;
@@ -273,6 +279,12 @@ struct GaitParams {
   // (1): it lifts before moving forward and lands nearly vertically (a riser in front of a
   // lift-off point or just past a landing point is not struck).
   float swing_ease = kSwingEase;
+  // Climbing touchdowns (kClimbMatching above): a linear swing still moves forward at its
+  // full speed when it lands, and on a steep climb that kick drives the body down the ramp
+  // while the stance paws already push near the friction limit, so they slide.
+  bool climb_matching = kClimbMatching;
+  float climb_on_slope_rad = kClimbOnSlope_rad;    // climb steeper than this: matched touchdowns
+  float climb_off_slope_rad = kClimbOffSlope_rad;  // climb below this: the configured touchdowns
 };
 
 /// Body planner constants.
