@@ -1,10 +1,11 @@
 # Short-swing trot up a 20 deg ramp with the IMU levelling on. The reach-aware levelling keeps
 # the legs' stride within reach; the speed bound is a fraction of the commanded 0.167 m/s
 # (stick 0.4: 0.1 m stride over the 0.6 s stance) over [4, 11] s on the ramp.
-# Below the 80 % goal: the open-loop gait itself slips on a 20 deg climb (levelling off it
-# makes 53-61 % of the command); the bound is what the levelled climb keeps.
+# The climbing touchdowns (gait.climb_matching, on by default) land the swings matched on the ramp;
+# seeds 1..20: 0.63-0.80, 0.83-0.90 over [8, 11] s with all paws on the ramp; the ramp's foot, where the
+# ground estimate is still below the 12 deg switch, makes 47 %.
 name: slope_level_20_up
-description: Short-swing trot up a 20 deg ramp with the IMU levelling on; at least 45 % of the commanded speed on the ramp.
+description: Short-swing trot up a 20 deg ramp with the IMU levelling on; at least 60 % of the commanded speed on the ramp.
 model: ../models/hyperdog.urdf
 seed: 11
 duration_s: 12.0
@@ -22,7 +23,7 @@ gamepad:
     - {t: 11.0, axis: right_y, ramp_to: 0.0, over: 0.5}
 expect:
   - no_fall: {}
-  - distance: {min_m: 0.525, direction_deg: 0, from_s: 4.0, to_s: 11.0, name: speed}  # 0.45 x 0.1667 m/s x 7 s
+  - distance: {min_m: 0.700, direction_deg: 0, from_s: 4.0, to_s: 11.0, name: speed}  # 0.6 x 0.1667 m/s x 7 s
   - signal: {signal: pitch_deg, stat: max, max: 20, from_s: 4.0, to_s: 11.0, name: levelled_max}
   - signal: {signal: pitch_deg, stat: min, min: -20, from_s: 4.0, to_s: 11.0, name: levelled_min}
   - heading_change: {min_deg: -15, max_deg: 15}
