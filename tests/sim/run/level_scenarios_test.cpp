@@ -80,6 +80,12 @@ TEST(LevelScenarios, WithoutClimbingTouchdownsTheSteepClimbIsSlow) {
   EXPECT_TRUE(failed(r, "speed"));
 }
 
+TEST(LevelScenarios, WithoutClimbingTouchdownsTheSlowerClimbFallsShortToo) {
+  const RunResult r = run_with_param_off("slope_level_18_up_slow", "gait.climb_matching");
+  EXPECT_FALSE(r.passed);
+  EXPECT_TRUE(failed(r, "speed"));
+}
+
 TEST(LevelScenarios, WithoutTheEasedSwingTheStepsAreClimbedLateOrNotAtAll) {
   const RunResult r = test::run_bundled_with("steps_4cm", {{"params.gait.swing_ease", "0"}}, "linear_swing");
   EXPECT_FALSE(r.passed);
