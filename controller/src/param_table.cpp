@@ -101,6 +101,11 @@ const ParamDesc kParamTable[] = {
            "linear swings: progress along the stride from linear (0) to smoothstep (1): lift first"),
     HD_U32(gait.frame_hold_us, "us", 0, 100000,
            "cyclic gaits: output held this long from the gait's start (the PWM frame; 0: every step)"),
+    // Climbing touchdowns.
+    HD_BOOL(gait.climb_matching, "trots land matched on a climb steeper than climb_on_slope_rad"),
+    HD_F32(gait.climb_on_slope_rad, "rad", 0, 0.7854, "climbing touchdowns: ground climb above which they act"),
+    HD_F32(gait.climb_off_slope_rad, "rad", 0, 0.7854,
+           "climbing touchdowns: ground climb below which the configured touchdowns return"),
     // Body planner.
     HD_F32(planner.angle_rate_radps, "rad/s", 0.01, 20, "rate limit of the body roll, pitch and yaw"),
     HD_F32(planner.height_rate_mps, "m/s", 0.01, 2, "rate limit of the body height"),
@@ -315,6 +320,8 @@ int check_param_relations(const ControllerParams& p, ParamConflict* out, int max
     c.add(param("failsafe.link_hold_us"), "must be less than", param("failsafe.link_lost_us"));
   if (!(p.feedback.contact_off_score < p.feedback.contact_on_score))
     c.add(param("feedback.contact_off_score"), "must be less than", param("feedback.contact_on_score"));
+  if (!(p.gait.climb_off_slope_rad <= p.gait.climb_on_slope_rad))
+    c.add(param("gait.climb_off_slope_rad"), "must be at most", param("gait.climb_on_slope_rad"));
   // Servo channels: a sign, and the centre inside the clamp.
   for (int ch = 0; ch < kNumJoints; ++ch) {
     const ServoCalibration& s = p.servo[ch];

@@ -73,6 +73,12 @@ inline constexpr float kSwingEase = 0.0f;
 // output every step). At the servos' 20 ms PWM frame every frame carries one held output, the
 // same sequence whatever the frame's phase to the gait (only delayed by it).
 inline constexpr uint32_t kGaitFrameHold_us = 0;
+// Climbing touchdowns: on a climb steeper than the on slope (the ground estimate under the
+// stance paws) the trots land matched whatever touchdown_matching says; back to the
+// configured touchdowns below the off slope (hysteresis, so a trot's sway does not toggle it).
+inline constexpr bool kClimbMatching = true;
+inline constexpr float kClimbOnSlope_rad = 0.20943951f;   // 12 deg
+inline constexpr float kClimbOffSlope_rad = 0.15707963f;  // 9 deg
 
 // Body planner rate limits (sticks and per-message steps become smooth motions).
 inline constexpr float kPoseAngleRate_radps = 2.0f;
@@ -280,6 +286,12 @@ struct GaitParams {
   // Frame hold: while a cyclic gait runs or stops, the gait is evaluated at t0 + k x this only
   // and its output held in between (controller/README.md, "Gait frame hold").
   uint32_t frame_hold_us = kGaitFrameHold_us;
+  // Climbing touchdowns (kClimbMatching above): a linear swing still moves forward at its
+  // full speed when it lands, and on a steep climb that kick drives the body down the ramp
+  // while the stance paws already push near the friction limit, so they slide.
+  bool climb_matching = kClimbMatching;
+  float climb_on_slope_rad = kClimbOnSlope_rad;    // climb steeper than this: matched touchdowns
+  float climb_off_slope_rad = kClimbOffSlope_rad;  // climb below this: the configured touchdowns
 };
 
 /// Body planner constants.
