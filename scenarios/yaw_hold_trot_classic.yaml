@@ -18,7 +18,7 @@ controller:
   params: {yaw_hold.enabled: true}
 expect:
   - no_fall: {}
-  - distance: {min_m: 1.0, max_m: 2.0, direction_deg: 0}
+  - distance: {min_m: 1.0, max_m: 2.75, direction_deg: 0}   # 40 % stick for 10 s commands 2.5 m; at most 10 % beyond it
   - heading_drift: {max_deg: 10, from_s: 2.0, to_s: 15.0}
   - max_tilt: {max_deg: 14}
   - event: {event: stopped, within_s: 1.5, after: 13.0}

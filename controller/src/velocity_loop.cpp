@@ -163,7 +163,7 @@ void velocity_step(const ControllerParams& p, VelocityState& s, const VelocityIn
   if (!run) {
     s.running = false;
     s.trim_x_mps = s.trim_y_mps = s.turn_i_radps = 0.0f;
-    s.ref_x_mps = s.ref_y_mps = 0.0f;
+    s.ref_x_mps = s.ref_y_mps = s.ref_yaw_rate_radps = 0.0f;
     s.heading_ref_rad = s.odom.yaw_rad;
     s.turning = false;
     return;
@@ -185,26 +185,40 @@ void velocity_step(const ControllerParams& p, VelocityState& s, const VelocityIn
   const float a = v.odom_filter_tau_s > 0.0f ? std::min(in.dt_s / v.odom_filter_tau_s, 1.0f) : 1.0f;
   s.ref_x_mps += a * (ref.vx_mps - s.ref_x_mps);
   s.ref_y_mps += a * (ref.vy_mps - s.ref_y_mps);
+  s.ref_yaw_rate_radps += a * (ref.yaw_rate_radps - s.ref_yaw_rate_radps);
   const float err_ref_x = v.speed_ref_filtered ? s.ref_x_mps : ref.vx_mps;
   const float err_ref_y = v.speed_ref_filtered ? s.ref_y_mps : ref.vy_mps;
 
-  // Speed: fore-aft always, sideways unless the sideways stride turns the body.
-  const float max_x_m =
-      walk ? (ref.vx_mps >= 0.0f ? p.gait.walk_max_step_fwd_m : p.gait.walk_max_step_back_m) : v.max_step_x_m;
-  gc.step_x_m =
-      trim_axis(v, ref.vx_mps, err_ref_x, settled ? s.odom.vx_mps : err_ref_x, t_s, max_x_m, dt_s, s.trim_x_mps);
-  if (!gc.side_rotation) {
-    const float max_y_m = walk ? p.gait.walk_max_step_y_m : v.max_step_y_m;
-    gc.step_y_m =
-        trim_axis(v, ref.vy_mps, err_ref_y, settled ? s.odom.vy_mps : err_ref_y, t_s, max_y_m, dt_s, s.trim_y_mps);
+  // Speed: fore-aft always, sideways unless the sideways stride turns the body; in the trots,
+  // and in the walk only with walk_speed. The walk renews its stride one leg at a time, a
+  // stride reaches every leg only after a whole cycle (2.5 s), and it leans the body over
+  // its paws by design (up to 0.3 m/s sideways): a PI on the odometry chases the lean with
+  // sideways strides and swings the fore-aft stride between 0 and its bound.
+  if (!walk || v.walk_speed) {
+    const float max_x_m =
+        walk ? (ref.vx_mps >= 0.0f ? p.gait.walk_max_step_fwd_m : p.gait.walk_max_step_back_m) : v.max_step_x_m;
+    gc.step_x_m =
+        trim_axis(v, ref.vx_mps, err_ref_x, settled ? s.odom.vx_mps : err_ref_x, t_s, max_x_m, dt_s, s.trim_x_mps);
+    if (!gc.side_rotation) {
+      const float max_y_m = walk ? p.gait.walk_max_step_y_m : v.max_step_y_m;
+      gc.step_y_m =
+          trim_axis(v, ref.vy_mps, err_ref_y, settled ? s.odom.vy_mps : err_ref_y, t_s, max_y_m, dt_s, s.trim_y_mps);
+    }
+  } else {
+    s.trim_x_mps = s.trim_y_mps = 0.0f;
   }
 
   // Heading: a commanded turn moves the reference at the commanded rate; when the turn
   // command returns to zero the heading of that moment is held. PI on the heading error,
   // the error bounded so a turn the legs cannot follow winds nothing up.
+  // With the filtered reference the turn's reference rate takes the odometry's low-pass too:
+  // the gait takes a new turn at each segment start, so the body follows a turn command's
+  // ramp a stride late, and a reference moving at the commanded rate from the first step
+  // winds up an error the loop then turns off with extra stride turn (paw slip).
   const bool turning = ref.yaw_rate_radps != 0.0f;
+  const float ref_rate_radps = v.speed_ref_filtered ? s.ref_yaw_rate_radps : ref.yaw_rate_radps;
   if (turning) {
-    s.heading_ref_rad = wrap_pi(s.heading_ref_rad + ref.yaw_rate_radps * in.dt_s);
+    s.heading_ref_rad = wrap_pi(s.heading_ref_rad + ref_rate_radps * in.dt_s);
   } else if (s.turning) {
     s.heading_ref_rad = s.odom.yaw_rad;
   }

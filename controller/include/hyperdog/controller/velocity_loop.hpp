@@ -34,6 +34,7 @@ struct VelocityState {
   uint64_t running_since_us = 0;         // when it started acting [us]
   float trim_x_mps = 0, trim_y_mps = 0;  // integral parts of the velocity correction [m/s]
   float ref_x_mps = 0, ref_y_mps = 0;    // commanded velocity through the odometry's low-pass [m/s]
+  float ref_yaw_rate_radps = 0;          // commanded yaw rate through the same low-pass [rad/s]
   float turn_i_radps = 0;                // integral part of the heading correction [rad/s]
   float heading_ref_rad = 0;             // heading held or tracked [rad]
   bool turning = false;                  // a yaw rate was commanded at the previous step
