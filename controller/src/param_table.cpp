@@ -165,6 +165,8 @@ const ParamDesc kParamTable[] = {
             "speed loop: the error takes the command through the odometry's low-pass (off: the command itself)"),
     HD_F32(velocity.speed_ki_per_s, "1/s", 0, 20, "speed loop: integral gain"),
     HD_BOOL(velocity.walk_speed, "speed loop: trims the walk gait's strides too (off: the trots only)"),
+    HD_BOOL(velocity.yield_reach,
+            "speed loop: while the levelling is cut at the legs' reach, no stride longer than the stick's"),
     HD_F32(velocity.max_trim_ratio, "", 0, 2, "speed loop: largest trim as a part of the commanded speed"),
     HD_F32(velocity.max_trim_mps, "m/s", 0, 0.5, "speed loop: largest trim on top of the ratio (zero command)"),
     HD_F32(velocity.max_step_x_m, "m", 0, 0.4, "speed loop: largest trimmed fore-aft stride (trots; leg reach)"),

@@ -194,13 +194,19 @@ void velocity_step(const ControllerParams& p, VelocityState& s, const VelocityIn
   // stride reaches every leg only after a whole cycle (2.5 s), and it leans the body over
   // its paws by design (up to 0.3 m/s sideways): a PI on the odometry chases the lean with
   // sideways strides and swings the fore-aft stride between 0 and its bound.
+  // While the reach-aware levelling is cut (a climb where the legs cannot reach both the
+  // levelled stance and the stride), the stride yields: at most the stick's, so the trim does
+  // not take the reach the levelling needs (the body would pitch with the slope).
+  const bool yield = v.yield_reach && in.reach_limited;
   if (!walk || v.walk_speed) {
-    const float max_x_m =
+    float max_x_m =
         walk ? (ref.vx_mps >= 0.0f ? p.gait.walk_max_step_fwd_m : p.gait.walk_max_step_back_m) : v.max_step_x_m;
+    if (yield) max_x_m = std::min(max_x_m, std::fabs(ref.vx_mps) * t_s);
     gc.step_x_m =
         trim_axis(v, ref.vx_mps, err_ref_x, settled ? s.odom.vx_mps : err_ref_x, t_s, max_x_m, dt_s, s.trim_x_mps);
     if (!gc.side_rotation) {
-      const float max_y_m = walk ? p.gait.walk_max_step_y_m : v.max_step_y_m;
+      float max_y_m = walk ? p.gait.walk_max_step_y_m : v.max_step_y_m;
+      if (yield) max_y_m = std::min(max_y_m, std::fabs(ref.vy_mps) * t_s);
       gc.step_y_m =
           trim_axis(v, ref.vy_mps, err_ref_y, settled ? s.odom.vy_mps : err_ref_y, t_s, max_y_m, dt_s, s.trim_y_mps);
     }

@@ -213,5 +213,84 @@ TEST(VelocityLoop, ResetsWhenStoppedOnLinkHoldAndWhenSwitchedOff) {
   EXPECT_EQ(c.turn_rad, 0.0f);
 }
 
+// The levelling cut at the legs' reach: a loop that reads too
+// slow lengthens no stride beyond the stick's, and may still shorten it; with `yield_reach`
+// off it lengthens it as anywhere else.
+TEST(VelocityLoop, AtTheLegsReachTheStrideYieldsToTheStick) {
+  Rig r;
+  GaitCommand stick;
+  stick.step_x_m = 0.1f;
+  r.in.reach_limited = true;
+  EXPECT_LE(r.run(3000, stick, 0.1f).step_x_m, 0.1f + 1e-6f) << "too slow: held at the stick's stride";
+  EXPECT_LT(r.run(3000, stick, 0.4f).step_x_m, 0.1f) << "too fast: still shortened";
+  Rig off;
+  off.p.velocity.yield_reach = false;
+  off.in.reach_limited = true;
+  EXPECT_GT(off.run(3000, stick, 0.1f).step_x_m, 0.11f);
+}
+
+// The walk renews its stride one leg at a time and leans by design: the speed loop leaves
+// its strides alone (a measured speed far off the command changes nothing) unless
+// `walk_speed` is on; the heading part still turns it.
+TEST(VelocityLoop, TheWalkKeepsTheStickStridesUnlessWalkSpeedIsOn) {
+  Rig r;
+  r.p.velocity.settle_us = 0;
+  r.in.gait_type = GaitType::kWalk;
+  GaitCommand stick;
+  stick.step_x_m = 0.1f;
+  stick.step_y_m = 0.02f;
+  auto run_walk = [](Rig& w, const GaitCommand& c, int steps) {
+    GaitCommand gc;
+    for (int k = 0; k < steps; ++k) {
+      w.t_us += 1000;
+      w.in.time_us = w.t_us;
+      gc = c;
+      const std::array<std::array<float, 2>, kNumLegs> n{};
+      velocity_step(w.p, w.s, w.in, commanded_velocity(w.p.gait, GaitType::kWalk, true, c, n), gc);
+      w.s.odom.vx_mps = 0.0f;  // far too slow
+      w.s.odom.vy_mps = 0.2f;  // leaning left fast
+    }
+    return gc;
+  };
+  const GaitCommand kept = run_walk(r, stick, 2000);
+  EXPECT_EQ(kept.step_x_m, 0.1f);
+  EXPECT_EQ(kept.step_y_m, 0.02f);
+  EXPECT_EQ(r.s.trim_x_mps, 0.0f);
+  r.in.imu_yaw_rad = 0.1f;  // turned left after the heading was latched at 0
+  EXPECT_LT(run_walk(r, stick, 10).turn_rad, 0.0f) << "the heading part acts in the walk";
+  Rig w;
+  w.p.velocity.settle_us = 0;
+  w.p.velocity.walk_speed = true;
+  w.in.gait_type = GaitType::kWalk;
+  const GaitCommand trimmed = run_walk(w, stick, 2000);
+  EXPECT_GT(trimmed.step_x_m, 0.1f);
+  EXPECT_LT(trimmed.step_y_m, 0.02f);
+}
+
+// With the filtered reference a commanded turn moves the held heading at the commanded rate
+// through the odometry's low-pass: after one time constant it has turned by about
+// rate x tau / e (1 - e^-1 of the way to rate x (t - tau)); with the raw command, rate x t.
+float heading_ref_after_turn_s(bool ref_filtered, float t_s) {
+  Rig r;
+  r.p.velocity.speed_ref_filtered = ref_filtered;
+  VelocityCommand ref;
+  ref.yaw_rate_radps = 0.5f;
+  const int steps = static_cast<int>(t_s * 1000.0f + 0.5f);
+  for (int k = 0; k < steps; ++k) {
+    r.t_us += 1000;
+    r.in.time_us = r.t_us;
+    GaitCommand gc;
+    gc.side_rotation = true;
+    velocity_step(r.p, r.s, r.in, ref, gc);
+  }
+  return r.s.heading_ref_rad;
+}
+
+TEST(VelocityLoop, TheFilteredReferenceEasesTheTurnReferenceIn) {
+  const float tau_s = test::model_params().velocity.odom_filter_tau_s;
+  EXPECT_NEAR(heading_ref_after_turn_s(false, tau_s), 0.5f * tau_s, 1e-3f);
+  EXPECT_NEAR(heading_ref_after_turn_s(true, tau_s), 0.5f * tau_s * std::exp(-1.0f), 5e-3f);
+}
+
 }  // namespace
 }  // namespace hyperdog::controller

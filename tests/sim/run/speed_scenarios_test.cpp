@@ -70,5 +70,45 @@ TEST(SpeedScenarios, InPlaceWithoutTouchdownMatchingTheBodyCreeps) {
   EXPECT_TRUE(test::failed(off, "creep"));
 }
 
+// The velocity loop in the walk (`velocity.walk_speed`, off by default): the walk renews its
+// stride one leg at a time over its 2.5 s cycle and leans by design; a loop trimming it
+// chases the lean with sideways strides and swings the fore-aft stride between 0 and its
+// bound, and the stance paws slide (94 mm at walk_forward's seed, bound 45 mm).
+TEST(SpeedScenarios, InTheWalkTheSpeedLoopChasesTheLeanAndThePawsSlide) {
+  const RunResult trots_only = run_bundled_with("walk_forward",
+                                                {{"params.velocity.enabled", "true"},
+                                                 {"params.velocity.speed_ref_filtered", "true"},
+                                                 {"params.velocity.walk_speed", "false"}},
+                                                "trots_only");
+  EXPECT_TRUE(trots_only.passed);
+  const RunResult walk = run_bundled_with("walk_forward",
+                                          {{"params.velocity.enabled", "true"},
+                                           {"params.velocity.speed_ref_filtered", "true"},
+                                           {"params.velocity.walk_speed", "true"}},
+                                          "walk_speed");
+  EXPECT_FALSE(walk.passed);
+  EXPECT_TRUE(test::failed(walk, "max_stance_slip"));
+}
+
+// The stride yields to the levelling at the legs' reach (`velocity.yield_reach`): up the
+// levelled 20 deg ramp with 2 kg the loop, reading slow where the ramp begins, would lengthen
+// the stride, the reach-aware levelling is then cut and the body pitches with the slope
+// (-22.5 deg at the file's seed, bound -20; yielding: -14).
+TEST(SpeedScenarios, OnALevelledClimbWithoutTheReachYieldTheBodyPitchesWithTheSlope) {
+  const RunResult yield = run_bundled_with("slope_level_20_up_2kg",
+                                           {{"params.velocity.enabled", "true"},
+                                            {"params.velocity.speed_ref_filtered", "true"},
+                                            {"params.velocity.yield_reach", "true"}},
+                                           "yield");
+  EXPECT_TRUE(yield.passed);
+  const RunResult no_yield = run_bundled_with("slope_level_20_up_2kg",
+                                              {{"params.velocity.enabled", "true"},
+                                               {"params.velocity.speed_ref_filtered", "true"},
+                                               {"params.velocity.yield_reach", "false"}},
+                                              "no_yield");
+  EXPECT_FALSE(no_yield.passed);
+  EXPECT_TRUE(test::failed(no_yield, "levelled_min"));
+}
+
 }  // namespace
 }  // namespace hyperdog::sim

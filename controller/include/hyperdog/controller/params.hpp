@@ -141,6 +141,8 @@ inline constexpr float kSpeedKp = 0.3f;                 // stride trim per speed
 inline constexpr bool kSpeedRefFiltered = false;        // on: the error compares the odometry with the command
                                                         // through the same low-pass
 inline constexpr bool kWalkSpeedLoop = false;           // on: the speed loop trims the walk's strides too
+inline constexpr bool kYieldReach = true;               // on: no stride beyond the stick's while the levelling
+                                                        // is cut at the legs' reach
 inline constexpr float kSpeedKi_per_s = 1.0f;           // integral gain on the speed error
 inline constexpr float kMaxTrimRatio = 0.6f;            // trim at most this part of the command ...
 inline constexpr float kMaxTrim_mps = 0.03f;            // ... plus this much
@@ -350,6 +352,7 @@ struct VelocityParams {
   bool speed_ref_filtered = kSpeedRefFiltered;            // error against the low-passed command (off: the command)
   float speed_ki_per_s = kSpeedKi_per_s;                  // integral gain [1/s]
   bool walk_speed = kWalkSpeedLoop;                       // speed loop in the walk gait (off: trots only)
+  bool yield_reach = kYieldReach;                         // reach-cut levelling: the stride at most the stick's
   float max_trim_ratio = kMaxTrimRatio;                   // |trim| <= ratio x |command| + max_trim_mps
   float max_trim_mps = kMaxTrim_mps;                      // [m/s]
   float max_step_x_m = kVelocityMaxStepX_m;               // trimmed stride limits (trot gaits) [m]

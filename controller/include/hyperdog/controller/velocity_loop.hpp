@@ -51,6 +51,7 @@ struct VelocityInput {
   bool walking = false;                                // the gait runs a cyclic gait
   bool normal = false;                                 // link normal (no failsafe)
   GaitType gait_type = GaitType::kTrot;                // gait in use
+  bool reach_limited = false;                          // the levelling was cut at the legs' reach (previous step)
   float dt_s = 0;                                      // time since the previous step [s]
   uint64_t time_us = 0;
 };
