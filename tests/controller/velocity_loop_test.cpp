@@ -220,6 +220,7 @@ TEST(VelocityLoop, AtTheLegsReachTheStrideYieldsToTheStick) {
   Rig r;
   GaitCommand stick;
   stick.step_x_m = 0.1f;
+  r.p.velocity.yield_reach = true;
   r.in.reach_limited = true;
   EXPECT_LE(r.run(3000, stick, 0.1f).step_x_m, 0.1f + 1e-6f) << "too slow: held at the stick's stride";
   EXPECT_LT(r.run(3000, stick, 0.4f).step_x_m, 0.1f) << "too fast: still shortened";

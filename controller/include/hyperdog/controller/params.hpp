@@ -141,7 +141,7 @@ inline constexpr float kSpeedKp = 0.3f;                 // stride trim per speed
 inline constexpr bool kSpeedRefFiltered = false;        // on: the error compares the odometry with the command
                                                         // through the same low-pass
 inline constexpr bool kWalkSpeedLoop = false;           // on: the speed loop trims the walk's strides too
-inline constexpr bool kYieldReach = true;               // on: no stride beyond the stick's while the levelling
+inline constexpr bool kYieldReach = false;              // on: no stride beyond the stick's while the levelling
                                                         // is cut at the legs' reach
 inline constexpr float kSpeedKi_per_s = 1.0f;           // integral gain on the speed error
 inline constexpr float kMaxTrimRatio = 0.6f;            // trim at most this part of the command ...
