@@ -23,10 +23,22 @@ namespace hyperdog::test {
 /// dotted name (`params.faults.enabled`).
 using ControllerSetting = std::pair<std::string, std::string>;
 
-/// The bundled scenario `name` with `settings` applied, run to the end (outputs in a temporary
-/// folder named after `tag`). A parameter the file already sets (as a dotted key or in its
-/// group's map) is replaced in place; one it does not set is added to the group's map when the
-/// file has one, else as a dotted key. `seed`, when given, replaces the file's seed.
+/// The output folder of one variant run: the scenario, the tag and the running test's name, so
+/// two tests that run the same scenario under the same tag at once (ctest -j) never share it.
+inline std::string variant_folder_name(const std::string& name, const std::string& tag) {
+  std::string test = "no_test";
+  if (const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info())
+    test = std::string(info->test_suite_name()) + "." + info->name();
+  std::string folder = "hyperdog_variant_" + name + "_" + tag + "_" + test;
+  for (char& c : folder)
+    if (c == '/') c = '_';
+  return folder;
+}
+
+/// The bundled scenario `name` (or `open/NAME`) with `settings` applied, run to the end (outputs
+/// in a temporary folder, `variant_folder_name`). A parameter the file already sets (as a dotted
+/// key or in its group's map) is replaced in place; one it does not set is added to the group's
+/// map when the file has one, else as a dotted key. `seed`, when given, replaces the file's seed.
 inline sim::RunResult run_bundled_with(const std::string& name, const std::vector<ControllerSetting>& settings,
                                        const std::string& tag, std::optional<uint64_t> seed = std::nullopt) {
   const std::string path = std::string(HYPERDOG_SCENARIO_DIR) + "/" + name + ".yaml";
@@ -55,7 +67,7 @@ inline sim::RunResult run_bundled_with(const std::string& name, const std::vecto
   out << root;
   const sim::Scenario s = sim::parse_scenario(out.c_str(), path);
   sim::RunOptions o;
-  o.out_dir = (std::filesystem::temp_directory_path() / ("hyperdog_variant_" + name + "_" + tag)).string();
+  o.out_dir = (std::filesystem::temp_directory_path() / variant_folder_name(name, tag)).string();
   return sim::run_scenario(s, sim::load_model(s.model_path), o);
 }
 
