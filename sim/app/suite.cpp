@@ -276,6 +276,22 @@ void read_summary(const fs::path& path, int code, SuiteRow& row) {
   }
 }
 
+// Why the firmware in the loop cannot run this scenario (empty: it can).
+std::string firmware_skip_reason(const Item& item) {
+  // The firmware runs the controller drive only.
+  if (item.drive != "controller")
+    return "the firmware runs only the controller drive (a gamepad section); this scenario's is " + item.drive;
+  // A drifting IMU drifts the twin's board attitude estimate, its gyro and accelerometer stay
+  // true; the firmware runs its own filter on the emulated MPU-9250's readings.
+  if (item.imu_drift)
+    return "an IMU drift fault drifts the twin's board attitude estimate (gyro and accelerometer stay true); the "
+           "firmware in the loop runs its own attitude filter on the emulated MPU-9250";
+  // A scenario that draws its PWM phase: the firmware in the loop has its own frame.
+  if (item.pwm_phase)
+    return "the scenario draws its PWM frame's phase (randomize.pwm_phase_ms); the firmware in the loop sets its own";
+  return "";
+}
+
 // One run in a child process: `hyperdog run FILE --out OUT/<name>` as a fork of this process
 // (no exec: starting the binary again, its 19 shared libraries loaded and relocated, costs
 // about 11 ms of CPU per run, sim/README.md "What a run loads"),
@@ -508,36 +524,12 @@ int suite_command(const SuiteArgs& args) {
           print_progress(++done, report.rows.size(), name_width, report, row);
           continue;
         }
-        // The firmware runs the controller drive only: a hold scenario is skipped, its folder
-        // left without an earlier run's outputs.
-        if (args.firmware && item.drive != "controller") {
+        // What the firmware in the loop cannot run is skipped, its folder left without an
+        // earlier run's outputs.
+        if (const std::string why = args.firmware ? firmware_skip_reason(item) : ""; !why.empty()) {
           row.outcome = Outcome::kSkipped;
           row.drive = item.drive;
-          row.error = "skipped: the firmware runs only the controller drive (a gamepad section); this scenario's is " +
-                      item.drive;
-          remove_stale_outputs(run_dir(row));
-          print_progress(++done, report.rows.size(), name_width, report, row);
-          continue;
-        }
-        // A drifting IMU drifts the twin's board attitude estimate, its gyro and accelerometer
-        // stay true; the firmware runs its own filter on the emulated MPU-9250's readings.
-        if (args.firmware && item.imu_drift) {
-          row.outcome = Outcome::kSkipped;
-          row.drive = item.drive;
-          row.error =
-              "skipped: an IMU drift fault drifts the twin's board attitude estimate (gyro and accelerometer stay "
-              "true); the firmware in the loop runs its own attitude filter on the emulated MPU-9250";
-          remove_stale_outputs(run_dir(row));
-          print_progress(++done, report.rows.size(), name_width, report, row);
-          continue;
-        }
-        // A scenario that draws its PWM phase: the firmware in the loop has its own frame.
-        if (args.firmware && item.pwm_phase) {
-          row.outcome = Outcome::kSkipped;
-          row.drive = item.drive;
-          row.error =
-              "skipped: the scenario draws its PWM frame's phase (randomize.pwm_phase_ms); the firmware in the loop "
-              "sets its own";
+          row.error = "skipped: " + why;
           remove_stale_outputs(run_dir(row));
           print_progress(++done, report.rows.size(), name_width, report, row);
           continue;
