@@ -393,6 +393,7 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   out.gait_step_y_m = gc.step_y_m;
   out.gait_turn_rad = gc.turn_rad;
   out.yaw_hold_rad = yaw_hold_rad;
+  out.climbing = s.climbing;
   s.last = out;
 }
 

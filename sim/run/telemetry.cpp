@@ -70,11 +70,12 @@ TelemetryLayout::TelemetryLayout(const ScenarioSim& sim) {
           "odom_vy_mps",      "odom_wz_radps",  "gait_step_x_m",  "gait_step_y_m",  "gait_turn_rad", "servo_dead_mask",
           "servo_stuck_mask", "servo_weak_mask"})
       columns_.push_back(c);
-  // The controller's IMU plausibility (fault bits, controller/README.md), reach limit and
-  // levelling correction (roll, pitch added to the commanded body attitude).
+  // The controller's IMU plausibility (fault bits, controller/README.md), reach limit,
+  // levelling correction (roll, pitch added to the commanded body attitude), ground estimate,
+  // climbing touchdowns and the yaw hold's body yaw over the paws.
   if (sim.controller_output())
-    for (const char* c :
-         {"imu_faults", "level_scale", "level_roll_rad", "level_pitch_rad", "ground_roll_rad", "ground_pitch_rad"})
+    for (const char* c : {"imu_faults", "level_scale", "level_roll_rad", "level_pitch_rad", "ground_roll_rad",
+                          "ground_pitch_rad", "climbing", "yaw_hold_rad"})
       columns_.push_back(c);
   // An external controller's protections (the firmware in the loop): cut-off channels as a
   // bit mask (bit = servo channel), rejected commands and watchdog expiries so far, and the
@@ -152,6 +153,8 @@ void TelemetryLayout::write(const ScenarioSim& sim, CsvWriter& csv) const {
     csv.add(o->pitch_correction_rad);
     csv.add(o->ground_roll_rad);
     csv.add(o->ground_pitch_rad);
+    csv.add(o->climbing);
+    csv.add(o->yaw_hold_rad);
   }
   if (const ExternalController* ext = sim.external_controller()) {
     const ProtectionStatus p = ext->protection();

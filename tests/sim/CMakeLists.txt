@@ -63,6 +63,7 @@ hyperdog_sim_test(bundled_scenarios_test run/bundled_scenarios_test.cpp)
 hyperdog_sim_test(level_scenarios_test run/level_scenarios_test.cpp)
 hyperdog_sim_test(speed_scenarios_test run/speed_scenarios_test.cpp)
 hyperdog_sim_test(yaw_hold_scenarios_test run/yaw_hold_scenarios_test.cpp)
+hyperdog_sim_test(controller_columns_test run/controller_columns_test.cpp)
 hyperdog_sim_test(frame_hold_scenarios_test run/frame_hold_scenarios_test.cpp)
 # The whole bundled suite passes through the CLI, two runs at a time, with a JUnit report.
 add_test(NAME sim.BundledSuite COMMAND hyperdog suite ${HYPERDOG_SCENARIO_DIR} --jobs 2 --force
