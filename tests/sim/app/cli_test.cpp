@@ -12,8 +12,11 @@
 #include <string>
 #include <vector>
 #include "tests/common/run_command.hpp"
+#include "tests/common/test_files.hpp"
 
 namespace {
+
+using hyperdog::test::read_file;
 
 namespace fs = std::filesystem;
 
@@ -24,17 +27,7 @@ Result run(const std::string& args) {
 }
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("hyperdog_cli_test_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return hyperdog::test::fresh_temp_dir("hyperdog_cli_test_" + name);
 }
 
 TEST(Cli, HelpOnEverySubcommand) {
@@ -68,7 +61,7 @@ TEST(Cli, BenchSoakPrintsMemoryPerSampleAndItsGrowth) {
   EXPECT_NE(r.output.find("bound 1000000 KiB: ok"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("pass no_fall"), std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(d / "out" / "summary.json"));
-  EXPECT_EQ(read(d / "out" / "telemetry.csv").empty(), false);
+  EXPECT_EQ(read_file(d / "out" / "telemetry.csv").empty(), false);
 
   const Result too_short = run("bench --soak " + (d / "short.yaml").string() + out + " --sample-s 1");
   EXPECT_EQ(too_short.code, 2);
@@ -111,7 +104,7 @@ TEST(Cli, RunWritesSummaryAndTelemetry) {
                        " --telemetry-rate 50");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find((d / "out" / "summary.json").string()), std::string::npos) << r.output;
-  const std::string summary = read(d / "out" / "summary.json");
+  const std::string summary = read_file(d / "out" / "summary.json");
   for (const char* key :
        {"\"scenario\": \"stand_hold\"", "\"status\": \"completed\"", "\"sim_time_s\": 6", "\"wall_time_s\"",
         "\"steps\": 6000", "\"steps_per_second\"", "\"final_base_pose\"", "\"position_m\""})
@@ -143,7 +136,7 @@ TEST(Cli, ARunThatDivergesExitsThreeWithItsSummaryAndTelemetryUpToThatStep) {
             std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("FAIL no_fall                  " + reason), std::string::npos) << r.output;
-  const std::string summary = read(d / "out" / "summary.json");
+  const std::string summary = read_file(d / "out" / "summary.json");
   for (const std::string& key : std::vector<std::string>{
            "\"status\": \"diverged\"", "\"passed\": false", "\"step\": 524", "\"quantity\": \"energy_jump_J\"",
            "\"reason\": \"" + reason + "\"", "\"steps\": 524,", "\"telemetry_rows\": 54,"})
@@ -164,12 +157,12 @@ TEST(Cli, RunsAreBitIdentical) {
   const fs::path d = temp_dir("determinism");
   for (const char* out : {"a", "b"})
     ASSERT_EQ(run(std::string("run ") + HYPERDOG_SCENARIO_DIR "/stand_hold.yaml --out " + (d / out).string()).code, 0);
-  EXPECT_EQ(read(d / "a" / "telemetry.csv"), read(d / "b" / "telemetry.csv"));
+  EXPECT_EQ(read_file(d / "a" / "telemetry.csv"), read_file(d / "b" / "telemetry.csv"));
 }
 
 // "seed": N of a run's summary.json.
 std::string seed_line(const fs::path& out) {
-  const std::string s = read(out / "summary.json");
+  const std::string s = read_file(out / "summary.json");
   const size_t at = s.find("\"seed\": ");
   return at == std::string::npos ? "" : s.substr(at, s.find(',', at) - at);
 }
@@ -184,7 +177,7 @@ TEST(Cli, SeedOverridesTheScenariosSeed) {
   const auto run_with = [&](const std::string& out, const std::string& seed) {
     const Result r = run("run " + f.string() + " --out " + (d / out).string() + seed);
     EXPECT_EQ(r.code, 0) << out << r.output;
-    return read(d / out / "telemetry.csv");
+    return read_file(d / out / "telemetry.csv");
   };
   const std::string own = run_with("own", ""), four = run_with("four", " --seed 4"),
                     seven = run_with("seven", " --seed 7"), seven_again = run_with("seven_again", " --seed=7");
@@ -208,7 +201,7 @@ TEST(Cli, SeedOverridesTheScenariosSeed) {
       const fs::path out = d / ("rough" + std::to_string(k));
       const Result r = run("run " + g.string() + " --out " + out.string() + " --seed " + std::to_string(k + 1));
       ASSERT_EQ(r.code, 0) << r.output;
-      t[k] = read(out / "telemetry.csv");
+      t[k] = read_file(out / "telemetry.csv");
     }
     if (*own_seed == '\0')
       EXPECT_NE(t[0], t[1]) << "rough ground without its own seed";
@@ -296,9 +289,9 @@ TEST(Cli, FirmwareInTheLoopRunsAndNeedsTheGamepad) {
                    << "\nduration_s: 1.0\ngamepad:\n  events:\n    - {t: 0.2, tap: start}\n";
   const Result ok = run("run " + f.string() + " --firmware --out " + (d / "out").string());
   ASSERT_EQ(ok.code, 0) << ok.output;
-  EXPECT_NE(read(d / "out" / "summary.json").find("\"firmware_in_loop\": true"), std::string::npos);
+  EXPECT_NE(read_file(d / "out" / "summary.json").find("\"firmware_in_loop\": true"), std::string::npos);
   ASSERT_EQ(run("run " + f.string() + " --out " + (d / "ref").string()).code, 0);
-  EXPECT_NE(read(d / "ref" / "summary.json").find("\"firmware_in_loop\": false"), std::string::npos);
+  EXPECT_NE(read_file(d / "ref" / "summary.json").find("\"firmware_in_loop\": false"), std::string::npos);
 }
 
 // A shell command's standard output, its trailing newline removed; "" if it fails.
@@ -320,7 +313,7 @@ std::string sha256sum(const fs::path& f) {
 }
 
 nlohmann::json provenance_of(const fs::path& summary) {
-  return nlohmann::json::parse(read(summary)).at("provenance");
+  return nlohmann::json::parse(read_file(summary)).at("provenance");
 }
 
 TEST(Cli, SummaryRecordsTheBuildTheModelTheDriveAndTheSeed) {
@@ -419,8 +412,8 @@ TEST(Cli, FramesShowTheScenarioTerrain) {
                   (d / n / "png").string() + " --camera side --width 160 --height 120")
                   .code,
               0);
-  const std::string flat = read(d / "flat" / "png" / "frame_000000.png");
-  const std::string box = read(d / "box" / "png" / "frame_000000.png");
+  const std::string flat = read_file(d / "flat" / "png" / "frame_000000.png");
+  const std::string box = read_file(d / "box" / "png" / "frame_000000.png");
   ASSERT_FALSE(flat.empty());
   EXPECT_NE(flat, box);
 }

@@ -18,7 +18,11 @@
 #include <sstream>
 #include <string>
 
+#include "tests/common/test_files.hpp"
+
 namespace {
+
+using hyperdog::test::read_file;
 namespace fs = std::filesystem;
 
 const std::string kScenarios = HYPERDOG_COMPARE_SCENARIOS;
@@ -28,13 +32,6 @@ struct Result {
   int code = -1;
   std::string out, err;
 };
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // A shell command, stdout and stderr apart.
 Result shell(const std::string& cmd) {
@@ -49,7 +46,7 @@ Result shell(const std::string& cmd) {
   while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
   const int status = pclose(p);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = read(err);
+  r.err = read_file(err);
   fs::remove(err);
   return r;
 }
@@ -125,7 +122,7 @@ TEST(Compare, ARegressedCandidateExitsOneWithTheNewlyFailingScenarioFirst) {
 TEST(Compare, CompareJsonHoldsTheVerdictsDirectionsAndPairing) {
   const Result r = compare("base", "cand", "cmp_json");
   ASSERT_EQ(r.code, 1) << r.err;
-  const nlohmann::json j = nlohmann::json::parse(read(kWork / "cmp_json" / "compare.json"));
+  const nlohmann::json j = nlohmann::json::parse(read_file(kWork / "cmp_json" / "compare.json"));
   EXPECT_EQ(j["format"], "hyperdog-compare-1");
   EXPECT_EQ(j["exit_code"], 1);
   EXPECT_EQ(j["counts"]["newly_failing"], 1);
@@ -166,28 +163,29 @@ TEST(Compare, TheSameSuiteTwiceExitsZero) {
   const Result r = compare("base", "base", "cmp_bb");
   EXPECT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("0 newly failing, 0 worse, 0 better, 0 changed, 2 same"), std::string::npos) << r.out;
-  EXPECT_NE(read(kWork / "cmp_bb" / "summary.md").find("No scenario newly fails"), std::string::npos);
+  EXPECT_NE(read_file(kWork / "cmp_bb" / "summary.md").find("No scenario newly fails"), std::string::npos);
 }
 
 TEST(Compare, SuitesWithoutACommonSeedAreComparedUnpairedAndSaySo) {
   const Result r = compare("base", "other_seeds", "cmp_unpaired");
   EXPECT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("unpaired: no seed in both suites"), std::string::npos) << r.out;
-  const nlohmann::json j = nlohmann::json::parse(read(kWork / "cmp_unpaired" / "compare.json"));
+  const nlohmann::json j = nlohmann::json::parse(read_file(kWork / "cmp_unpaired" / "compare.json"));
   const nlohmann::json d = metric(scenario(j, "trot_c"), "distance");
   EXPECT_EQ(d["paired"], false);
   EXPECT_EQ(d["n_pairs"], 0);
   EXPECT_EQ(d["n_baseline"], 3);
   EXPECT_EQ(d["n_candidate"], 2);
-  EXPECT_NE(read(kWork / "cmp_unpaired" / "report.html").find("baseline seed 1, candidate seed 11 (no seed in common)"),
-            std::string::npos);
+  EXPECT_NE(
+      read_file(kWork / "cmp_unpaired" / "report.html").find("baseline seed 1, candidate seed 11 (no seed in common)"),
+      std::string::npos);
 }
 
 TEST(Compare, TheReversedComparisonIsBetter) {
   // The candidate as the baseline: trot_c passes more often and moves further.
   const Result r = compare("cand", "base", "cmp_cb");
   EXPECT_EQ(r.code, 0) << r.out << r.err;
-  const nlohmann::json j = nlohmann::json::parse(read(kWork / "cmp_cb" / "compare.json"));
+  const nlohmann::json j = nlohmann::json::parse(read_file(kWork / "cmp_cb" / "compare.json"));
   EXPECT_EQ(scenario(j, "trot_c")["status"], "better");
   EXPECT_EQ(metric(scenario(j, "trot_c"), "distance")["verdict"], "better");
 }
@@ -199,17 +197,17 @@ TEST(Compare, ToleranceFileTurnsAChangeIntoARegression) {
   std::ofstream(tol) << "metrics:\n  run.final_x_m: {direction: higher, abs: 0.001}\n";
   const Result r = compare("base", "cand", "cmp_tol", "--tolerances " + tol.string());
   ASSERT_EQ(r.code, 1) << r.err;
-  const nlohmann::json j = nlohmann::json::parse(read(kWork / "cmp_tol" / "compare.json"));
+  const nlohmann::json j = nlohmann::json::parse(read_file(kWork / "cmp_tol" / "compare.json"));
   EXPECT_EQ(metric(scenario(j, "trot_c"), "run.final_x_m")["verdict"], "worse");
   std::ofstream(tol) << "metrics:\n  run.final_x_m: {direction: higher, abs: 1.0}\n";
   const Result loose = compare("base", "cand", "cmp_tol", "--tolerances " + tol.string());
-  const nlohmann::json k = nlohmann::json::parse(read(kWork / "cmp_tol" / "compare.json"));
+  const nlohmann::json k = nlohmann::json::parse(read_file(kWork / "cmp_tol" / "compare.json"));
   EXPECT_EQ(metric(scenario(k, "trot_c"), "run.final_x_m")["verdict"], "same");
 }
 
 TEST(Compare, SummaryMarkdownListsTheRegressions) {
   ASSERT_EQ(compare("base", "cand", "cmp_md").code, 1);
-  const std::string md = read(kWork / "cmp_md" / "summary.md");
+  const std::string md = read_file(kWork / "cmp_md" / "summary.md");
   EXPECT_NE(md.find("## HyperDog compare: regressions"), std::string::npos) << md;
   EXPECT_NE(md.find("**1** newly failing"), std::string::npos) << md;
   EXPECT_NE(md.find("| trot_c | newly_failing | distance |"), std::string::npos) << md;
@@ -284,7 +282,7 @@ int count_of(const std::string& text, const std::string& what) {
 
 TEST(CompareReport, IsSelfContainedWithBothSuitesPlotted) {
   ASSERT_EQ(compare("base", "cand", "cmp_html").code, 1);
-  const std::string html = read(kWork / "cmp_html" / "report.html");
+  const std::string html = read_file(kWork / "cmp_html" / "report.html");
   expect_self_contained(html);
   // Nine plots per scenario, each with the baseline's and the candidate's line.
   EXPECT_EQ(count_of(html, "<svg "), 2 * 9);
@@ -293,14 +291,14 @@ TEST(CompareReport, IsSelfContainedWithBothSuitesPlotted) {
   EXPECT_NE(html.find("Plotted: seed 1, the first seed both suites ran"), std::string::npos);
   EXPECT_NE(html.find("<tr class=\"nf\"><td><a href=\"#s-trot_c\">trot_c</a>"), std::string::npos);
   // The counts compare.json gives are the page's.
-  const nlohmann::json j = nlohmann::json::parse(read(kWork / "cmp_html" / "compare.json"));
+  const nlohmann::json j = nlohmann::json::parse(read_file(kWork / "cmp_html" / "compare.json"));
   EXPECT_EQ(j["report"]["svg"], count_of(html, "<svg "));
   EXPECT_EQ(j["report"]["paths"], count_of(html, "<path "));
   EXPECT_EQ(j["report"]["rows"], 2);
 }
 
 TEST(CompareReport, SuiteWritesItsOwnReport) {
-  const std::string html = read(suites() / "base" / "report.html");
+  const std::string html = read_file(suites() / "base" / "report.html");
   ASSERT_FALSE(html.empty()) << "no report.html in the suite's --out";
   expect_self_contained(html);
   EXPECT_NE(html.find("HyperDog suite report"), std::string::npos);
@@ -340,7 +338,7 @@ TEST(CompareReport, RendersInHeadlessChromiumWithTheExpectedElementsAndNoErrors)
   ASSERT_FALSE(m.empty()) << "the page's script did not run (no data-report-counts)";
   const std::string counts_text = std::regex_replace(m[1].str(), std::regex("&quot;"), "\"");
   const nlohmann::ordered_json seen = nlohmann::ordered_json::parse(counts_text);
-  const nlohmann::json want = nlohmann::json::parse(read(kWork / "cmp_browser" / "compare.json"))["report"];
+  const nlohmann::json want = nlohmann::json::parse(read_file(kWork / "cmp_browser" / "compare.json"))["report"];
   EXPECT_EQ(seen["svg"].get<int>(), want["svg"].get<int>());
   EXPECT_EQ(seen["paths"].get<int>(), want["paths"].get<int>());
   EXPECT_EQ(seen["rows"].get<int>(), want["rows"].get<int>());
@@ -356,7 +354,7 @@ TEST(CompareReport, RendersInHeadlessChromiumWithTheExpectedElementsAndNoErrors)
                             " file://" + html.string());
   ASSERT_EQ(shot.code, 0) << shot.err;
   ASSERT_TRUE(fs::exists(png)) << shot.err;
-  const std::string bytes = read(png);
+  const std::string bytes = read_file(png);
   ASSERT_GT(bytes.size(), 24u);
   EXPECT_EQ(bytes.substr(1, 3), "PNG");
   const auto be32 = [&](size_t at) {

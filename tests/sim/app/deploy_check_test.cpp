@@ -16,6 +16,8 @@
 #include <sstream>
 #include <string>
 
+#include "tests/common/test_files.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -61,11 +63,7 @@ Result deploy_check(const std::string& args) {
 }
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("hyperdog_deploy_check_test_" + std::to_string(getpid()) + "_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return hyperdog::test::fresh_temp_dir("hyperdog_deploy_check_test_" + std::to_string(getpid()) + "_" + name);
 }
 
 nlohmann::json read_json(const fs::path& p) {

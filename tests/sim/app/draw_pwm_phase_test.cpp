@@ -15,8 +15,11 @@
 #include "sim/run/randomize.hpp"
 #include "sim/scenario/scenario.hpp"
 #include "tests/common/run_command.hpp"
+#include "tests/common/test_files.hpp"
 
 namespace {
+
+using hyperdog::test::read_file;
 
 namespace fs = std::filesystem;
 using hyperdog::sim::ScenarioOverrides;
@@ -27,17 +30,7 @@ Result run(const std::string& args) {
 }
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("hyperdog_draw_pwm_phase_test_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return hyperdog::test::fresh_temp_dir("hyperdog_draw_pwm_phase_test_" + name);
 }
 
 // Standing up and trotting briefly on the controller; `extra` is appended (a randomize section).
@@ -50,7 +43,7 @@ std::string trot(const std::string& extra = "") {
 
 // The "pwm_phase_ms" value of a summary.json's "randomized" block (-1 if none).
 double drawn_phase_ms(const fs::path& summary) {
-  const std::string s = read(summary);
+  const std::string s = read_file(summary);
   const size_t block = s.find("\"randomized\"");
   if (block == std::string::npos) return -1.0;
   const size_t at = s.find("\"pwm_phase_ms\":", block);
@@ -109,9 +102,9 @@ TEST(DrawPwmPhase, TheSeedChoosesThePhaseAsTheScenariosOwnRangeWould) {
     ASSERT_EQ(ra.code, 0) << ra.output;
     ASSERT_EQ(rb.code, 0) << rb.output;
     const double p = drawn_phase_ms(a / "summary.json");
-    EXPECT_GE(p, 0.0) << read(a / "summary.json");
+    EXPECT_GE(p, 0.0) << read_file(a / "summary.json");
     EXPECT_DOUBLE_EQ(p, drawn_phase_ms(b / "summary.json"));
-    EXPECT_EQ(read(a / "telemetry.csv"), read(b / "telemetry.csv")) << "seed " << seed;
+    EXPECT_EQ(read_file(a / "telemetry.csv"), read_file(b / "telemetry.csv")) << "seed " << seed;
     phases.insert(p);
   }
   EXPECT_GT(phases.size(), 1u);
@@ -124,7 +117,7 @@ TEST(DrawPwmPhase, TheSeedChoosesThePhaseAsTheScenariosOwnRangeWould) {
     const Result r = run("run " + plain.string() + " --quiet --seed " + seed + " --out " + o.string());
     ASSERT_EQ(r.code, 0) << r.output;
     EXPECT_EQ(drawn_phase_ms(o / "summary.json"), -1.0);
-    EXPECT_NE(read(a / "telemetry.csv"), read(o / "telemetry.csv")) << "seed " << seed;
+    EXPECT_NE(read_file(a / "telemetry.csv"), read_file(o / "telemetry.csv")) << "seed " << seed;
     break;
   }
 }
@@ -150,7 +143,7 @@ TEST(DrawPwmPhase, TheSuitePassesItToEveryRun) {
   for (const char* seed : {"1", "2"}) {
     const fs::path run_dir = d / "out" / "trot" / (std::string("seed-") + seed);
     EXPECT_GE(drawn_phase_ms(run_dir / "summary.json"), 0.0) << seed;
-    EXPECT_NE(read(run_dir / "run.log").find("--draw-pwm-phase"), std::string::npos);
+    EXPECT_NE(read_file(run_dir / "run.log").find("--draw-pwm-phase"), std::string::npos);
   }
 }
 

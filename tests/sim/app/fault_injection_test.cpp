@@ -24,7 +24,11 @@
 #include <thread>
 #include <vector>
 
+#include "tests/common/test_files.hpp"
+
 namespace {
+
+using hyperdog::test::read_file;
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -35,22 +39,12 @@ struct Result {
   std::string err;  // stderr
 };
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 bool has(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("hyperdog_fault_test_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return hyperdog::test::fresh_temp_dir("hyperdog_fault_test_" + name + "_" + std::to_string(getpid()));
 }
 
 // `sh -c "PREFIX hyperdog ARGS"`: stdout and stderr apart; PREFIX sets limits or the environment.
@@ -67,7 +61,7 @@ Result hyperdog(const std::string& args, const std::string& prefix = "") {
   while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
   const int status = pclose(p);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = read(err);
+  r.err = read_file(err);
   fs::remove(err);
   return r;
 }
@@ -126,7 +120,7 @@ TEST(Faults, AnOutputFolderThatIsAFileIsBadOutput) {
     EXPECT_EQ(s.code, 2) << out << s.err;
     EXPECT_TRUE(has(s.err, "error: " + out.string() + ": cannot create the output folder")) << s.err;
   }
-  EXPECT_EQ(read(d / "taken"), "a file\n");  // untouched
+  EXPECT_EQ(read_file(d / "taken"), "a file\n");  // untouched
 }
 
 TEST(Faults, AReadOnlyFileSystemIsBadOutputBeforeAnyRun) {
@@ -193,7 +187,7 @@ TEST(Faults, AFullDiskUnderTheSuiteIsAnErrorPerRunAndTheReportStillFollows) {
               has(r.err, (out / "a" / "telemetry.csv").string() + ": write failed: No space left on device"))
       << r.err;
   EXPECT_TRUE(has(r.err, "[2/3] ERROR b    0.0 s in ")) << r.err;
-  EXPECT_TRUE(has(read(d / "junit.xml"), "errors=\"3\"")) << read(d / "junit.xml");
+  EXPECT_TRUE(has(read_file(d / "junit.xml"), "errors=\"3\"")) << read_file(d / "junit.xml");
   for (const char* name : {"a", "b", "c"}) EXPECT_FALSE(fs::exists(out / name / "summary.json")) << name;
   umount((d / "full").c_str());
 }

@@ -11,8 +11,11 @@
 #include <string>
 
 #include "tests/common/run_command.hpp"
+#include "tests/common/test_files.hpp"
 
 namespace {
+
+using hyperdog::test::read_file;
 
 namespace fs = std::filesystem;
 
@@ -24,17 +27,7 @@ Result run(const std::string& args) {
 }
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("hyperdog_params_cli_test_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return hyperdog::test::fresh_temp_dir("hyperdog_params_cli_test_" + name);
 }
 
 // The 64-hex hash after `prefix` in `text`, or "".
@@ -69,7 +62,7 @@ TEST(ParamsCli, DumpEditRunRoundTrip) {
   std::ofstream(d / "stand.yaml") << stand_scenario();
   const Result plain = run("run " + (d / "stand.yaml").string() + " --quiet --out " + (d / "plain").string());
   ASSERT_EQ(plain.code, 0) << plain.output;
-  const std::string plain_summary = read(d / "plain" / "summary.json");
+  const std::string plain_summary = read_file(d / "plain" / "summary.json");
   EXPECT_EQ(hash_after(plain_summary, "\"sha256\": \""), model_sha) << plain_summary;
   EXPECT_NE(plain_summary.find("\"overrides\": {}"), std::string::npos) << plain_summary;
 
@@ -82,7 +75,7 @@ TEST(ParamsCli, DumpEditRunRoundTrip) {
   const Result low = run("run " + (d / "stand.yaml").string() + " --quiet --params " + (d / "edited.yaml").string() +
                          " --out " + (d / "low").string());
   EXPECT_EQ(low.code, 1) << low.output;
-  const std::string low_summary = read(d / "low" / "summary.json");
+  const std::string low_summary = read_file(d / "low" / "summary.json");
   EXPECT_NE(low_summary.find("\"overrides\": {\n      \"teleop.default_height_m\": 0.16\n    }"), std::string::npos)
       << low_summary;
   EXPECT_NE(low_summary.find("\"files\": [\n      \"" + (d / "edited.yaml").string() + "\"\n    ]"), std::string::npos)
@@ -90,7 +83,7 @@ TEST(ParamsCli, DumpEditRunRoundTrip) {
   const std::string low_sha = hash_after(low_summary, "\"sha256\": \"");
   EXPECT_NE(low_sha, model_sha);
   EXPECT_FALSE(low_sha.empty());
-  EXPECT_NE(read(d / "low" / "telemetry.csv"), read(d / "plain" / "telemetry.csv"));
+  EXPECT_NE(read_file(d / "low" / "telemetry.csv"), read_file(d / "plain" / "telemetry.csv"));
   // The dump of that set has the run's hash.
   EXPECT_EQ(hash_after(run("params --dump --params " + (d / "edited.yaml").string()).output, "# sha256 of this set: "),
             low_sha);
@@ -144,12 +137,12 @@ TEST(ParamsCli, ScenarioParamsInlineOrAFileAndTheCommandLineWins) {
   for (const char* s : {"inline.yaml", "path.yaml"}) {
     const Result r = run("run " + (d / s).string() + " --quiet --out " + (d / "out").string());
     EXPECT_EQ(r.code, 1) << s << r.output;
-    EXPECT_NE(read(d / "out" / "summary.json").find("\"teleop.default_height_m\": 0.16"), std::string::npos) << s;
+    EXPECT_NE(read_file(d / "out" / "summary.json").find("\"teleop.default_height_m\": 0.16"), std::string::npos) << s;
     // --params over the scenario's: back at 220 mm, nothing differs from the model.
     const Result cli = run("run " + (d / s).string() + " --quiet --params " + (d / "high.yaml").string() + " --out " +
                            (d / "cli").string());
     EXPECT_EQ(cli.code, 0) << s << cli.output;
-    EXPECT_NE(read(d / "cli" / "summary.json").find("\"overrides\": {}"), std::string::npos) << s;
+    EXPECT_NE(read_file(d / "cli" / "summary.json").find("\"overrides\": {}"), std::string::npos) << s;
   }
 }
 
@@ -164,8 +157,10 @@ TEST(ParamsCli, SuitePassesTheFileToEveryRunAndChecksItFirst) {
   const Result low = run("suite " + (d / "scenarios").string() + " --jobs 1 --params " + (d / "low.yaml").string() +
                          " --out " + (d / "low").string());
   EXPECT_EQ(low.code, 1) << low.output;
-  EXPECT_NE(read(d / "low" / "stand" / "run.log").find(" --params " + (d / "low.yaml").string()), std::string::npos);
-  EXPECT_NE(read(d / "low" / "stand" / "summary.json").find("\"teleop.default_height_m\": 0.16"), std::string::npos);
+  EXPECT_NE(read_file(d / "low" / "stand" / "run.log").find(" --params " + (d / "low.yaml").string()),
+            std::string::npos);
+  EXPECT_NE(read_file(d / "low" / "stand" / "summary.json").find("\"teleop.default_height_m\": 0.16"),
+            std::string::npos);
   const Result bad = run("suite " + (d / "scenarios").string() + " --params " + (d / "bad.yaml").string() + " --out " +
                          (d / "bad").string());
   EXPECT_EQ(bad.code, 2) << bad.output;
@@ -201,7 +196,7 @@ TEST(ParamsCli, FirmwareInTheLoopRunsTheResolvedSet) {
   const Result low = run("run " + (d / "stand.yaml").string() + " --quiet --firmware --params " +
                          (d / "low.yaml").string() + " --out " + (d / "low").string());
   EXPECT_EQ(low.code, 1) << low.output;
-  const std::string summary = read(d / "low" / "summary.json");
+  const std::string summary = read_file(d / "low" / "summary.json");
   EXPECT_NE(summary.find("\"firmware_in_loop\": true"), std::string::npos);
   EXPECT_EQ(hash_after(summary, "\"sha256\": \""),
             hash_after(run("params --check " + (d / "low.yaml").string()).output, "sha256 "));
@@ -215,7 +210,7 @@ TEST(ParamsCli, GeneratedHeaderCarriesTheValuesAndTheHash) {
   ASSERT_EQ(run_command(gen + (d / "model.hpp").string()).code, 0);
   const Result tuned = run_command(gen + (d / "tuned.hpp").string() + " --params " + (d / "tuned.yaml").string());
   ASSERT_EQ(tuned.code, 0) << tuned.output;
-  const std::string model = read(d / "model.hpp"), header = read(d / "tuned.hpp");
+  const std::string model = read_file(d / "model.hpp"), header = read_file(d / "tuned.hpp");
   EXPECT_EQ(hash_after(model, "#define HYPERDOG_PARAMS_SHA256 \""),
             hash_after(run("params --dump").output, "# sha256 of this set: "));
   EXPECT_EQ(hash_after(header, "#define HYPERDOG_PARAMS_SHA256 \""),

@@ -12,8 +12,11 @@
 #include <sstream>
 #include <string>
 #include "tests/common/run_command.hpp"
+#include "tests/common/test_files.hpp"
 
 namespace {
+
+using hyperdog::test::read_file;
 
 namespace fs = std::filesystem;
 
@@ -24,22 +27,12 @@ Result run(const std::string& args) {
 }
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("hyperdog_randomize_cli_test_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return hyperdog::test::fresh_temp_dir("hyperdog_randomize_cli_test_" + name);
 }
 
 // summary.json without the lines that measure the wall clock.
 std::string summary_without_wall_time(const fs::path& p) {
-  std::istringstream in(read(p));
+  std::istringstream in(read_file(p));
   std::string out, line;
   while (std::getline(in, line))
     if (line.find("wall_time_s") == std::string::npos && line.find("steps_per_second") == std::string::npos &&
@@ -50,7 +43,7 @@ std::string summary_without_wall_time(const fs::path& p) {
 
 // The "randomized": {...} block of a summary.json ("" if none).
 std::string randomized_block(const fs::path& p) {
-  const std::string s = read(p);
+  const std::string s = read_file(p);
   const size_t at = s.find("\"randomized\"");
   return at == std::string::npos ? "" : s.substr(at, s.find('}', at) - at + 1);
 }
@@ -75,7 +68,7 @@ TEST(RandomizeCli, SameSeedSameRunBitForBitOtherSeedOtherDraws) {
     ASSERT_EQ(r.code, 0) << r.output;
     EXPECT_NE(r.output.find("  randomized: ground_friction 0."), std::string::npos) << r.output;
     EXPECT_NE(r.output.find(" yaw_deg "), std::string::npos) << r.output;
-    telemetry[k] = read(d / "out" / "telemetry.csv");
+    telemetry[k] = read_file(d / "out" / "telemetry.csv");
     summary[k] = summary_without_wall_time(d / "out" / "summary.json");
   }
   EXPECT_EQ(telemetry[0], telemetry[1]);
@@ -88,12 +81,12 @@ TEST(RandomizeCli, SameSeedSameRunBitForBitOtherSeedOtherDraws) {
   // Another seed: other draws, another run.
   ASSERT_EQ(run("run " + f.string() + " --seed 4 --out " + (d / "four").string()).code, 0);
   EXPECT_NE(randomized_block(d / "four" / "summary.json"), three);
-  EXPECT_NE(read(d / "four" / "telemetry.csv"), telemetry[0]);
+  EXPECT_NE(read_file(d / "four" / "telemetry.csv"), telemetry[0]);
   // A scenario without the section has no "randomized" key.
   const fs::path plain = d / "plain.yaml";
   std::ofstream(plain) << "model: " << HYPERDOG_MODEL << "\nduration_s: 0.05\n";
   ASSERT_EQ(run("run " + plain.string() + " --out " + (d / "plain").string()).code, 0);
-  EXPECT_EQ(read(d / "plain" / "summary.json").find("randomized"), std::string::npos);
+  EXPECT_EQ(read_file(d / "plain" / "summary.json").find("randomized"), std::string::npos);
 }
 
 TEST(RandomizeCli, BadRangesExitTwoNamingFileLineAndKey) {

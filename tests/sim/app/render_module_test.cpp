@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "tests/common/run_command.hpp"
+#include "tests/common/test_files.hpp"
 
 namespace {
 
@@ -29,10 +30,7 @@ Result hyperdog(const std::string& env, const std::string& args) {
 }
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("hyperdog_render_module_test_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return hyperdog::test::fresh_temp_dir("hyperdog_render_module_test_" + name);
 }
 
 // The dynamic loader's report (LD_DEBUG=libs) names every library it initialises.

@@ -3,6 +3,7 @@
 // reading: a missing or wrongly typed field is an error naming the file and the field.
 
 #include "sim/app/suite_report.hpp"
+#include "tests/common/test_files.hpp"
 
 #include <gtest/gtest.h>
 
@@ -18,6 +19,8 @@
 namespace hyperdog::sim {
 namespace {
 
+using hyperdog::test::read_file;
+
 namespace fs = std::filesystem;
 
 // Every control character JSON must escape, quotes, backslashes, a slash, UTF-8.
@@ -25,17 +28,7 @@ const std::string kNasty = std::string("line 1\nline 2\ttab\r\b\f\x01\x1f\x7f \"
                            "\xc3\xa9 \xe2\x82\xac " + std::string(1, '\0') + " end";
 
 fs::path temp_dir(const std::string& tag) {
-  const fs::path d = fs::temp_directory_path() / ("hyperdog_suite_report_test_" + tag);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return hyperdog::test::fresh_temp_dir("hyperdog_suite_report_test_" + tag);
 }
 
 SuiteReport report_with(const std::string& text) {
@@ -139,7 +132,7 @@ TEST(SuiteJson, RoundTripsStringsWithControlCharacters) {
   expect_equal(read_suite_json(path), r);
   // Written again from what was read: the same bytes.
   write_suite_json(read_suite_json(path), (d / "again.json").string());
-  EXPECT_EQ(read(d / "again.json"), read(path));
+  EXPECT_EQ(read_file(d / "again.json"), read_file(path));
   // An independent parser: Python's json module reads it and writes it back as ASCII-only
   // JSON (\u escapes), which reads back to the same report.
   ASSERT_EQ(std::system("python3 -c pass >/dev/null 2>&1"), 0) << "no python3 (tools/install-deps.sh installs it)";
@@ -164,7 +157,7 @@ TEST(SuiteJson, NumbersAndLayout) {
   const fs::path d = temp_dir("layout");
   const std::string path = (d / "suite.json").string();
   write_suite_json(report_with("x"), path);
-  const std::string text = read(path);
+  const std::string text = read_file(path);
   const std::string start =
       "{\n  \"format\": \"hyperdog-suite-3\",\n  \"shard\": {\n    \"index\": 2,\n    \"count\": 3\n"
       "  },\n  \"selection_size\": 7,\n  \"jobs\": 2,\n  \"shards_merged\": 0,\n"
@@ -222,7 +215,7 @@ TEST(SuiteJson, DivergedInterruptedAndNotRunAreOutcomesOfTheirOwn) {
   SuiteReport r = report_with_stops();
   write_suite_json(r, path);
   expect_equal(read_suite_json(path), r);
-  const std::string text = read(path);
+  const std::string text = read_file(path);
   for (const char* line : {"\"result\": \"diverged\",", "\"result\": \"interrupted\",", "\"result\": \"not_run\",",
                            "\"errors\": 0,\n    \"diverged\": 1,\n    \"interrupted\": 1,\n    \"not_run\": 1,"})
     EXPECT_NE(text.find(line), std::string::npos) << line << "\n" << text;
@@ -272,7 +265,7 @@ std::string error_with(const std::string& key, const std::string& value) {
   const fs::path d = temp_dir("strict");
   const std::string path = (d / "suite.json").string();
   write_suite_json(report_with("x"), path);
-  nlohmann::ordered_json j = nlohmann::ordered_json::parse(read(path));
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(read_file(path));
   if (value.empty())
     j["results"][0].erase(key);
   else
@@ -378,8 +371,8 @@ TEST(SuiteJson, SweepRowsKeepTheirSeedsAndValuesAndEachScenarioItsStatistics) {
   write_suite_json(r, path);
   expect_equal(read_suite_json(path), r);
   write_suite_json(read_suite_json(path), (d / "again.json").string());
-  EXPECT_EQ(read(d / "again.json"), read(path));
-  const nlohmann::json j = nlohmann::json::parse(read(path));
+  EXPECT_EQ(read_file(d / "again.json"), read_file(path));
+  const nlohmann::json j = nlohmann::json::parse(read_file(path));
   EXPECT_EQ(j["seeds"], nlohmann::json::parse(R"({"count": 3, "base": 7})"));
   EXPECT_EQ(j["results"][1]["seed"], 8);
   EXPECT_TRUE(j["results"][1]["metrics"][1]["value"].is_null());
@@ -423,7 +416,7 @@ TEST(SuiteJson, AFileOfTheFormatBeforeSweepsStillReads) {
   const fs::path d = temp_dir("format1");
   const std::string path = (d / "suite.json").string();
   write_suite_json(report_with("x"), path);
-  nlohmann::ordered_json j = nlohmann::ordered_json::parse(read(path));
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(read_file(path));
   j["format"] = "hyperdog-suite-1";
   j.erase("seeds");
   j.erase("scenarios");
@@ -453,7 +446,7 @@ TEST(SuiteJson, AFileOfTheFormatBeforeProvenanceStillReads) {
   const fs::path d = temp_dir("format2");
   const std::string path = (d / "suite.json").string();
   write_suite_json(report_with("x"), path);
-  nlohmann::ordered_json j = nlohmann::ordered_json::parse(read(path));
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(read_file(path));
   j["format"] = "hyperdog-suite-2";
   j.erase("provenance");
   for (auto& row : j["results"]) {
@@ -515,7 +508,7 @@ std::string sweep_error(Edit edit) {
   const fs::path d = temp_dir("sweep_strict");
   const std::string path = (d / "suite.json").string();
   write_suite_json(sweep_report(), path);
-  nlohmann::ordered_json j = nlohmann::ordered_json::parse(read(path));
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(read_file(path));
   edit(j);
   std::ofstream(path, std::ios::trunc) << j.dump(2);
   try {

@@ -23,7 +23,11 @@
 #include <thread>
 #include <vector>
 
+#include "tests/common/test_files.hpp"
+
 namespace {
+
+using hyperdog::test::read_file;
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -35,13 +39,6 @@ struct Result {
   std::string out;  // stdout
   std::string err;  // stderr
 };
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // The built hyperdog with `args`, stdout and stderr apart.
 Result hyperdog(const std::string& args) {
@@ -57,16 +54,13 @@ Result hyperdog(const std::string& args) {
   while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
   const int status = pclose(p);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = read(err);
+  r.err = read_file(err);
   fs::remove(err);
   return r;
 }
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("hyperdog_suite_test_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return hyperdog::test::fresh_temp_dir("hyperdog_suite_test_" + name);
 }
 
 bool has(const std::string& text, const std::string& part) {
@@ -76,7 +70,7 @@ bool has(const std::string& text, const std::string& part) {
 // FNV-1a, 64 bit, of a file's bytes.
 uint64_t hash_of(const fs::path& p) {
   uint64_t h = 14695981039346656037ull;
-  for (unsigned char c : read(p)) h = (h ^ c) * 1099511628211ull;
+  for (unsigned char c : read_file(p)) h = (h ^ c) * 1099511628211ull;
   return h;
 }
 
@@ -141,7 +135,7 @@ std::vector<pid_t> children_of(pid_t parent) {
     const std::string n = e.path().filename().string();
     if (n.find_first_not_of("0123456789") != std::string::npos) continue;
     // "pid (comm) state ppid ...": the fields after the last ')'.
-    const std::string stat = read(e.path() / "stat");
+    const std::string stat = read_file(e.path() / "stat");
     const size_t paren = stat.rfind(')');
     if (paren == std::string::npos) continue;
     std::istringstream rest(stat.substr(paren + 1));
@@ -245,13 +239,13 @@ TEST_F(SuiteRuns, PassingSuiteExitsZeroWithProgressAndTable) {
   for (const std::string& n : kNames)
     for (const char* f : {"summary.json", "telemetry.csv", "run.log"})
       EXPECT_TRUE(fs::exists(dir() / "jobs2" / n / f)) << n << "/" << f;
-  EXPECT_TRUE(has(read(dir() / "jobs2" / "suite.json"), "\"passed\": 3"));
+  EXPECT_TRUE(has(read_file(dir() / "jobs2" / "suite.json"), "\"passed\": 3"));
 }
 
 TEST_F(SuiteRuns, JunitHasOneTestcasePerScenario) {
   ASSERT_EQ(suite("jobs2").code, 0);
   const Junit j = read_junit(dir() / "jobs2.xml");
-  ASSERT_TRUE(j.parsed) << read(dir() / "jobs2.xml");
+  ASSERT_TRUE(j.parsed) << read_file(dir() / "jobs2.xml");
   EXPECT_EQ(j.tests, 3);
   EXPECT_EQ(j.failures, 0);
   EXPECT_EQ(j.errors, 0);
@@ -297,7 +291,7 @@ TEST_F(SuiteRuns, ShardsTakeEveryNthItemAndMergeToTheSingleRun) {
   for (const std::string& order : {d + "/s1 " + d + "/s2", d + "/s2 " + d + "/s1/suite.json"}) {
     const Result m = hyperdog("merge " + order + " --junit " + d + "/merged.xml --out " + d + "/merged");
     ASSERT_EQ(m.code, 0) << m.out << m.err;
-    EXPECT_EQ(without_times(read(dir() / "merged.xml")), without_times(read(dir() / "jobs2.xml")));
+    EXPECT_EQ(without_times(read_file(dir() / "merged.xml")), without_times(read_file(dir() / "jobs2.xml")));
     EXPECT_TRUE(std::regex_search(
         m.out, std::regex("3 passed, 0 failed, 0 errors of 3; 4\\.00 s simulated in [0-9.]+ s "
                           "wall summed over 2 shards \\(longest [0-9.]+ s\\): [0-9.]+x real time\\n")))
@@ -307,14 +301,14 @@ TEST_F(SuiteRuns, ShardsTakeEveryNthItemAndMergeToTheSingleRun) {
   // The merged suite.json merges again, alone, to the same JUnit.
   const Result again = hyperdog("merge " + d + "/merged --junit " + d + "/merged2.xml");
   ASSERT_EQ(again.code, 0) << again.err;
-  EXPECT_EQ(without_times(read(dir() / "merged2.xml")), without_times(read(dir() / "jobs2.xml")));
+  EXPECT_EQ(without_times(read_file(dir() / "merged2.xml")), without_times(read_file(dir() / "jobs2.xml")));
 }
 
 TEST_F(SuiteRuns, MergeRejectsMissingDuplicatedForeignOrCorruptShards) {
   for (const char* run : {"jobs2", "s1", "s2"}) ASSERT_EQ(suite(run).code, 0) << run << suite(run).err;
   const std::string d = dir().string();
   fs::create_directories(dir() / "corrupt");
-  const std::string s2 = read(dir() / "s2" / "suite.json");
+  const std::string s2 = read_file(dir() / "s2" / "suite.json");
   std::ofstream(dir() / "corrupt" / "suite.json") << s2.substr(0, s2.size() / 2);
   fs::create_directories(dir() / "empty");
   const std::pair<std::string, std::string> cases[] = {
@@ -392,11 +386,12 @@ TEST_F(SeedSweep, EveryScenarioRunsWithEachSeedIntoItsOwnFolder) {
       for (const char* f : {"summary.json", "telemetry.csv", "run.log"})
         EXPECT_TRUE(fs::exists(dir() / "sweep" / n / ("seed-" + std::to_string(seed)) / f)) << n << seed << f;
   // Each summary has the seed it ran with, whatever the file says (drop_seed2's is 2).
-  const nlohmann::json s3 = nlohmann::json::parse(read(dir() / "sweep" / "drop_seed2" / "seed-3" / "summary.json"));
+  const nlohmann::json s3 =
+      nlohmann::json::parse(read_file(dir() / "sweep" / "drop_seed2" / "seed-3" / "summary.json"));
   EXPECT_EQ(s3["seed"], 3);
-  EXPECT_TRUE(has(read(dir() / "sweep" / "drop_seed2" / "seed-3" / "run.log"), " --seed 3\n"));
+  EXPECT_TRUE(has(read_file(dir() / "sweep" / "drop_seed2" / "seed-3" / "run.log"), " --seed 3\n"));
   // suite.json: every run with its seed and values, and each scenario's statistics.
-  const nlohmann::json j = nlohmann::json::parse(read(dir() / "sweep" / "suite.json"));
+  const nlohmann::json j = nlohmann::json::parse(read_file(dir() / "sweep" / "suite.json"));
   EXPECT_EQ(j["seeds"]["count"], 3);
   EXPECT_EQ(j["seeds"]["base"], 1);
   ASSERT_EQ(j["results"].size(), 9u);
@@ -417,8 +412,8 @@ TEST_F(SeedSweep, EveryScenarioRunsWithEachSeedIntoItsOwnFolder) {
   EXPECT_DOUBLE_EQ(tilt["pass_rate"].get<double>(), 2.0 / 3.0);
   double yaw[3];
   for (int seed = 1; seed <= 3; ++seed) {
-    const nlohmann::json s =
-        nlohmann::json::parse(read(dir() / "sweep" / "stand_tilt" / ("seed-" + std::to_string(seed)) / "summary.json"));
+    const nlohmann::json s = nlohmann::json::parse(
+        read_file(dir() / "sweep" / "stand_tilt" / ("seed-" + std::to_string(seed)) / "summary.json"));
     yaw[seed - 1] = s["expectations"][1]["value"].get<double>();
     EXPECT_EQ(s["expectations"][1]["passed"], seed != 2) << seed;
   }
@@ -452,11 +447,11 @@ TEST_F(SeedSweep, SameSeedsSameBitsAndAggregatesAnotherSeedOtherTelemetry) {
   ASSERT_EQ(h.size(), 9u);
   EXPECT_EQ(hashes(dir() / "again"), h);
   // The same aggregates, number for number (the JSON text of every scenario's statistics).
-  const nlohmann::json a = nlohmann::json::parse(read(dir() / "sweep" / "suite.json"));
-  const nlohmann::json b = nlohmann::json::parse(read(dir() / "again" / "suite.json"));
+  const nlohmann::json a = nlohmann::json::parse(read_file(dir() / "sweep" / "suite.json"));
+  const nlohmann::json b = nlohmann::json::parse(read_file(dir() / "again" / "suite.json"));
   EXPECT_EQ(a["scenarios"].dump(), b["scenarios"].dump());
   EXPECT_FALSE(a["scenarios"][1]["metrics"].empty());
-  EXPECT_EQ(without_times(read(dir() / "sweep.xml")), without_times(read(dir() / "again.xml")));
+  EXPECT_EQ(without_times(read_file(dir() / "sweep.xml")), without_times(read_file(dir() / "again.xml")));
   // Another seed, other noise: other telemetry; a run's own seed gives the unswept run's bits.
   EXPECT_NE(h.at("trot_short/seed-1"), h.at("trot_short/seed-2"));
   EXPECT_NE(h.at("stand_tilt/seed-1"), h.at("stand_tilt/seed-3"));
@@ -480,9 +475,9 @@ TEST_F(SeedSweep, ShardsSplitTheRunsAndMergeToTheSweep) {
   const std::string d = dir().string();
   const Result m = hyperdog("merge " + d + "/s2 " + d + "/s1 --junit " + d + "/merged.xml --out " + d + "/merged");
   ASSERT_EQ(m.code, 1) << m.out << m.err;
-  EXPECT_EQ(without_times(read(dir() / "merged.xml")), without_times(read(dir() / "sweep.xml")));
-  const nlohmann::json merged = nlohmann::json::parse(read(dir() / "merged" / "suite.json"));
-  const nlohmann::json single = nlohmann::json::parse(read(dir() / "sweep" / "suite.json"));
+  EXPECT_EQ(without_times(read_file(dir() / "merged.xml")), without_times(read_file(dir() / "sweep.xml")));
+  const nlohmann::json merged = nlohmann::json::parse(read_file(dir() / "merged" / "suite.json"));
+  const nlohmann::json single = nlohmann::json::parse(read_file(dir() / "sweep" / "suite.json"));
   EXPECT_EQ(merged["scenarios"].dump(), single["scenarios"].dump());
   EXPECT_TRUE(has(m.out, "per scenario, seeds 1..3")) << m.out;
   // A shard of the sweep with a shard of an unswept suite, or of other seeds: refused.
@@ -491,7 +486,7 @@ TEST_F(SeedSweep, ShardsSplitTheRunsAndMergeToTheSweep) {
   const Result mixed = hyperdog("merge " + d + "/s1 " + d + "/plain");
   EXPECT_EQ(mixed.code, 2);
   EXPECT_TRUE(has(mixed.err, "are not shards of the same suite")) << mixed.err;
-  nlohmann::json other = nlohmann::json::parse(read(dir() / "s2" / "suite.json"));
+  nlohmann::json other = nlohmann::json::parse(read_file(dir() / "s2" / "suite.json"));
   other["seeds"]["base"] = 2;
   for (auto& row : other["results"]) row["seed"] = row["seed"].get<int>() + 1;
   fs::create_directories(dir() / "other");
@@ -605,7 +600,7 @@ TEST(Suite, BadScenariosAreErrorsAndTheOthersStillRun) {
   EXPECT_EQ(j.cases[1].result, "error");
   EXPECT_TRUE(has(j.cases[1].message, "telemetry rate")) << j.cases[1].message;
   EXPECT_TRUE(has(j.cases[1].body, "error: ")) << j.cases[1].body;  // run.log's last lines
-  EXPECT_TRUE(has(read(d / "out" / "rate" / "run.log"), j.cases[1].message));
+  EXPECT_TRUE(has(read_file(d / "out" / "rate" / "run.log"), j.cases[1].message));
   EXPECT_EQ(j.cases[2].name, "typo");
   EXPECT_TRUE(has(j.cases[2].message, "typo.yaml:4: ")) << j.cases[2].message;
 }
@@ -635,7 +630,7 @@ TEST_P(SuiteChildDies, AsAnErrorForThatScenarioOnlyWithItsLogTail) {
   kill(kids[0], signal);
   int status = 0;
   ASSERT_EQ(waitpid(suite, &status, 0), suite);
-  const std::string log = read(d / "log.txt");
+  const std::string log = read_file(d / "log.txt");
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << status << log;
   const std::string crashed = "crashed: signal " + std::to_string(signal) + " (" + strsignal(signal) + ")";
   EXPECT_TRUE(std::regex_search(log, std::regex("b_long +ERROR .*"))) << log;
@@ -643,7 +638,7 @@ TEST_P(SuiteChildDies, AsAnErrorForThatScenarioOnlyWithItsLogTail) {
   EXPECT_TRUE(has(log, "2 passed, 0 failed, 1 error of 3")) << log;
   EXPECT_TRUE(fs::exists(out / "c_short" / "telemetry.csv"));  // the suite went on
   // The row in suite.json: the reason and the tail of the run's log.
-  const nlohmann::json j = nlohmann::json::parse(read(out / "suite.json"));
+  const nlohmann::json j = nlohmann::json::parse(read_file(out / "suite.json"));
   const nlohmann::json& row = j.at("results").at(1);
   EXPECT_EQ(row.at("name"), "b_long");
   EXPECT_EQ(row.at("result"), "error");
@@ -677,17 +672,17 @@ TEST(Suite, InterruptStopsEveryRunAndReportsTheOnesNotStarted) {
     kids = children_of(suite);
     return kids.size() == 2 && fs::exists(out / "long_a" / "telemetry.csv.partial") &&
            fs::exists(out / "long_b" / "telemetry.csv.partial");
-  })) << read(d / "log.txt");
+  })) << read_file(d / "log.txt");
   kill(suite, SIGINT);
   int status = 0;
   ASSERT_EQ(waitpid(suite, &status, 0), suite);
-  const std::string log = read(d / "log.txt");
+  const std::string log = read_file(d / "log.txt");
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 128 + SIGINT) << status << log;
   for (pid_t k : kids) EXPECT_TRUE(kill(k, 0) == -1 && errno == ESRCH) << k << " still runs";
   EXPECT_TRUE(has(log, "interrupted (Interrupt): stopped 2 running scenarios, 0 of 4 finished before")) << log;
   // The long runs got the signal, stopped after a step and wrote their summaries.
   for (const char* name : {"long_a", "long_b"}) {
-    const std::string summary = read(out / name / "summary.json");
+    const std::string summary = read_file(out / name / "summary.json");
     EXPECT_TRUE(has(summary, "\"status\": \"interrupted\"")) << name << summary;
     EXPECT_TRUE(has(summary, "\"signal\": 2,")) << name << summary;
   }
@@ -696,12 +691,12 @@ TEST(Suite, InterruptStopsEveryRunAndReportsTheOnesNotStarted) {
   EXPECT_TRUE(std::regex_search(log, std::regex("long_a +INTERRUPTED .* run interrupted at t = [0-9.]+ s \\(step "
                                                 "[0-9]+\\) by signal 2 \\(Interrupt\\)")))
       << log;
-  const std::string suite_json = read(out / "suite.json");
+  const std::string suite_json = read_file(out / "suite.json");
   for (const char* part :
        {"\"name\": \"a_short\",\n      \"file\"", "\"interrupted\": 2,", "\"not_run\": 2,", "\"exit_code\": 130,"})
     EXPECT_TRUE(has(suite_json, part)) << part << "\n" << suite_json;
   const Junit j = read_junit(d / "junit.xml");
-  ASSERT_TRUE(j.parsed) << read(d / "junit.xml");
+  ASSERT_TRUE(j.parsed) << read_file(d / "junit.xml");
   EXPECT_EQ(j.tests, 4);
   EXPECT_EQ(j.errors, 2);
   EXPECT_EQ(j.skipped, 2);
@@ -735,18 +730,18 @@ TEST(Run, InterruptFinishesTheStepWritesTheSummaryAndExits130) {
   ASSERT_GT(run, 0);
   // Started (telemetry open), and a progress line printed (--progress: stderr is a file here).
   ASSERT_TRUE(wait_until([&] {
-    return fs::exists(out / "telemetry.csv.partial") && has(read(d / "stderr.txt"), "ETA");
-  })) << read(d / "stderr.txt");
+    return fs::exists(out / "telemetry.csv.partial") && has(read_file(d / "stderr.txt"), "ETA");
+  })) << read_file(d / "stderr.txt");
   kill(run, SIGINT);
   int status = 0;
   ASSERT_EQ(waitpid(run, &status, 0), run);
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 128 + SIGINT) << status << read(d / "stderr.txt");
-  const std::string err = read(d / "stderr.txt");
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 128 + SIGINT) << status << read_file(d / "stderr.txt");
+  const std::string err = read_file(d / "stderr.txt");
   EXPECT_TRUE(std::regex_search(err, std::regex("long: [0-9.]+ of 600\\.0 s simulated, [0-9.]+x real time, ETA "
                                                 "[0-9.]+ s\\n")))
       << err;
   // The summary: interrupted at a step; the telemetry's rows end at that step.
-  const nlohmann::json s = nlohmann::json::parse(read(out / "summary.json"));
+  const nlohmann::json s = nlohmann::json::parse(read_file(out / "summary.json"));
   EXPECT_EQ(s.at("status"), "interrupted");
   EXPECT_EQ(s.at("passed"), false);
   const nlohmann::json& stop = s.at("interruption");
@@ -761,7 +756,7 @@ TEST(Run, InterruptFinishesTheStepWritesTheSummaryAndExits130) {
   EXPECT_EQ(t.back(), stop.at("t_s").get<double>());
   EXPECT_NEAR(t.back(), static_cast<double>(step) * 0.001, 1e-9);
   EXPECT_EQ(s.at("telemetry_rows").get<size_t>(), t.size());
-  EXPECT_TRUE(has(read(d / "stdout.txt"), "INTERRUPTED: run interrupted at t = ")) << read(d / "stdout.txt");
+  EXPECT_TRUE(has(read_file(d / "stdout.txt"), "INTERRUPTED: run interrupted at t = ")) << read_file(d / "stdout.txt");
   for (const auto& e : s.at("expectations")) EXPECT_EQ(e.at("passed"), false);
 }
 
@@ -781,8 +776,8 @@ TEST(Run, QuietPrintsNoProgress) {
   int status = 0;
   ASSERT_EQ(waitpid(run, &status, 0), run);
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 128 + SIGTERM) << status;
-  EXPECT_EQ(read(d / "stdout.txt") + read(d / "stderr.txt"), "");
-  EXPECT_TRUE(has(read(out / "summary.json"), "\"signal\": 15,"));
+  EXPECT_EQ(read_file(d / "stdout.txt") + read_file(d / "stderr.txt"), "");
+  EXPECT_TRUE(has(read_file(out / "summary.json"), "\"signal\": 15,"));
 }
 
 TEST(Suite, ADivergedScenarioIsItsOwnOutcomeAndMergeKeepsIt) {
@@ -801,12 +796,12 @@ TEST(Suite, ADivergedScenarioIsItsOwnOutcomeAndMergeKeepsIt) {
   EXPECT_TRUE(std::regex_search(r.err, std::regex("DIVERGED boom +0\\.2 s in [0-9.]+ s  " + reason_re))) << r.err;
   EXPECT_TRUE(std::regex_search(r.out, std::regex("boom +DIVERGED +0\\.22 +[0-9.]+ +[0-9.]+  " + reason_re))) << r.out;
   EXPECT_TRUE(has(r.out, "1 passed, 0 failed, 0 errors, 1 diverged of 2; 0.72 s simulated")) << r.out;
-  const std::string suite_json = read(out / "suite.json");
+  const std::string suite_json = read_file(out / "suite.json");
   EXPECT_TRUE(has(suite_json, "\"result\": \"diverged\",")) << suite_json;
   EXPECT_TRUE(has(suite_json, "\"diverged\": 1,")) << suite_json;
   // JUnit: an <error type="diverged"> with the reason; its body is the run's last lines.
   const Junit j = read_junit(d / "junit.xml");
-  ASSERT_TRUE(j.parsed) << read(d / "junit.xml");
+  ASSERT_TRUE(j.parsed) << read_file(d / "junit.xml");
   EXPECT_EQ(j.tests, 2);
   EXPECT_EQ(j.failures, 0);
   EXPECT_EQ(j.errors, 1);
@@ -821,9 +816,10 @@ TEST(Suite, ADivergedScenarioIsItsOwnOutcomeAndMergeKeepsIt) {
   const Result m = hyperdog("merge " + out.string() + " --junit " + (d / "merged.xml").string() + " --out " +
                             (d / "merged").string());
   EXPECT_EQ(m.code, 3) << m.out << m.err;
-  EXPECT_EQ(without_times(read(d / "merged.xml")), without_times(read(d / "junit.xml")));
+  EXPECT_EQ(without_times(read_file(d / "merged.xml")), without_times(read_file(d / "junit.xml")));
   EXPECT_TRUE(has(m.out, "1 passed, 0 failed, 0 errors, 1 diverged of 2")) << m.out;
-  EXPECT_TRUE(has(read(d / "merged" / "suite.json"), "\"result\": \"diverged\",")) << read(d / "merged" / "suite.json");
+  EXPECT_TRUE(has(read_file(d / "merged" / "suite.json"), "\"result\": \"diverged\","))
+      << read_file(d / "merged" / "suite.json");
 }
 
 TEST(Suite, VideoPerScenarioOnRequest) {
@@ -833,7 +829,8 @@ TEST(Suite, VideoPerScenarioOnRequest) {
                             " --video --camera side --fps 10 --width 160 --height 120");
   ASSERT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_GT(fs::file_size(d / "out" / "clip" / "video.mp4"), 500u);
-  EXPECT_TRUE(has(read(d / "out" / "clip" / "run.log"), "(5 frames)")) << read(d / "out" / "clip" / "run.log");
+  EXPECT_TRUE(has(read_file(d / "out" / "clip" / "run.log"), "(5 frames)"))
+      << read_file(d / "out" / "clip" / "run.log");
 }
 
 TEST(Suite, FailedExpectationsFailTheSuiteWithTheirReasons) {
@@ -843,7 +840,7 @@ TEST(Suite, FailedExpectationsFailTheSuiteWithTheirReasons) {
   EXPECT_EQ(r.code, 1) << r.out << r.err;
   EXPECT_TRUE(has(r.out, "1 passed, 1 failed, 0 errors of 2")) << r.out;
   // The failure's reason is the one in the run's summary.json.
-  const std::string summary = read(d / "out" / "hold_must_walk" / "summary.json");
+  const std::string summary = read_file(d / "out" / "hold_must_walk" / "summary.json");
   const Junit j = read_junit(d / "junit.xml");
   ASSERT_TRUE(j.parsed);
   EXPECT_EQ(j.failures, 1);
@@ -869,7 +866,7 @@ std::map<std::string, std::string> properties_of(const tinyxml2::XMLElement* e) 
 }
 
 nlohmann::json read_json(const fs::path& p) {
-  return nlohmann::json::parse(read(p));
+  return nlohmann::json::parse(read_file(p));
 }
 
 // The controller parameter set of each run: its hash and the values unlike the model's, from
@@ -958,7 +955,7 @@ TEST(Suite, SuiteJsonAndJunitRecordProvenanceAndEveryExpectationsValue) {
   const Result m = hyperdog("merge " + (d / "out").string() + " --junit " + (d / "merged.xml").string() + " --out " +
                             (d / "merged").string());
   EXPECT_EQ(m.code, 1) << m.err;
-  EXPECT_EQ(without_times(read(d / "merged.xml")), without_times(read(d / "junit.xml")));
+  EXPECT_EQ(without_times(read_file(d / "merged.xml")), without_times(read_file(d / "junit.xml")));
   EXPECT_EQ(read_json(d / "merged" / "suite.json").at("provenance"), pv);
 }
 
@@ -967,7 +964,7 @@ TEST(Suite, ForceIsNeededToWriteWhereAnotherRunsResultsAre) {
   write_scenario(d / "a.yaml", 0.2);
   const fs::path out = d / "out";
   ASSERT_EQ(hyperdog("suite " + (d / "a.yaml").string() + " --out " + out.string()).code, 0);
-  const std::string suite_json = read(out / "suite.json"), summary = read(out / "a" / "summary.json");
+  const std::string suite_json = read_file(out / "suite.json"), summary = read_file(out / "a" / "summary.json");
   const auto mtime = fs::last_write_time(out / "a" / "telemetry.csv");
   // Again into the same folder: refused before anything is touched.
   const Result again = hyperdog("suite " + (d / "a.yaml").string() + " --out " + out.string() + " --junit " +
@@ -978,8 +975,8 @@ TEST(Suite, ForceIsNeededToWriteWhereAnotherRunsResultsAre) {
                                  " and 1 run summary (" + (out / "a" / "summary.json").string() + ")"))
       << again.err;
   EXPECT_TRUE(has(again.err, "give --force")) << again.err;
-  EXPECT_EQ(read(out / "suite.json"), suite_json);
-  EXPECT_EQ(read(out / "a" / "summary.json"), summary);
+  EXPECT_EQ(read_file(out / "suite.json"), suite_json);
+  EXPECT_EQ(read_file(out / "a" / "summary.json"), summary);
   EXPECT_EQ(fs::last_write_time(out / "a" / "telemetry.csv"), mtime);
   EXPECT_FALSE(fs::exists(out / "report.xml"));
   // A folder with only a run's summary (`hyperdog run --out OUT/x`, a seed sweep's) is refused too.
@@ -997,7 +994,7 @@ TEST(Suite, ForceIsNeededToWriteWhereAnotherRunsResultsAre) {
   // With --force it runs and replaces them.
   const Result forced = hyperdog("suite " + (d / "a.yaml").string() + " --force --out " + out.string());
   EXPECT_EQ(forced.code, 0) << forced.err;
-  EXPECT_NE(read(out / "suite.json"), suite_json);  // another wall time
+  EXPECT_NE(read_file(out / "suite.json"), suite_json);  // another wall time
   // An empty or fresh folder needs nothing.
   fs::create_directories(d / "empty");
   EXPECT_EQ(hyperdog("suite " + (d / "a.yaml").string() + " --out " + (d / "empty").string()).code, 0);
@@ -1021,11 +1018,11 @@ TEST(Suite, FirmwareRunsEveryControllerScenarioAndSkipsTheHoldOnes) {
   EXPECT_FALSE(fs::exists(out / "hold_short" / "summary.json"));
   // The others ran with the firmware: `run --firmware`, and their summaries say so.
   for (const char* n : {"stand_up", "trot_short"}) {
-    EXPECT_TRUE(has(read(out / n / "run.log"), " --firmware")) << n;
+    EXPECT_TRUE(has(read_file(out / n / "run.log"), " --firmware")) << n;
     const nlohmann::json summary = read_json(out / n / "summary.json");
     EXPECT_EQ(summary.at("provenance").at("drive"), "firmware") << n;
     EXPECT_EQ(summary.at("provenance").at("firmware_sha256").get<std::string>().size(), 64u) << n;
-    const std::string header = read(out / n / "telemetry.csv").substr(0, 20000);
+    const std::string header = read_file(out / n / "telemetry.csv").substr(0, 20000);
     EXPECT_TRUE(has(header.substr(0, header.find('\n')), ",fw_current_latched,")) << n;
   }
   // suite.json and JUnit state the drive; the hold scenario is <skipped> with the reason.
@@ -1121,7 +1118,7 @@ TEST(Merge, CarriesFailuresAndErrorsEscaped) {
       hyperdog("merge " + (d / "b").string() + " " + (d / "a").string() + " --junit " + (d / "j.xml").string());
   EXPECT_EQ(r.code, 2) << r.out << r.err;
   const Junit j = read_junit(d / "j.xml");
-  ASSERT_TRUE(j.parsed) << read(d / "j.xml");
+  ASSERT_TRUE(j.parsed) << read_file(d / "j.xml");
   EXPECT_EQ(j.tests, 3);
   EXPECT_EQ(j.failures, 1);
   EXPECT_EQ(j.errors, 1);

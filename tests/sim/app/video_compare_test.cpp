@@ -17,6 +17,7 @@
 #include "sim/app/commands.hpp"
 #include "sim/app/video_compare.hpp"
 #include "tests/common/run_command.hpp"
+#include "tests/common/test_files.hpp"
 
 namespace hyperdog::sim {
 namespace {
@@ -24,11 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("hyperdog_video_compare_test_" + std::to_string(getpid()) + "_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return hyperdog::test::fresh_temp_dir("hyperdog_video_compare_test_" + std::to_string(getpid()) + "_" + name);
 }
 
 // Frame k of a test video: smooth patterns that move with k (so frames differ) and differ

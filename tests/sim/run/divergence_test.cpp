@@ -18,9 +18,12 @@
 #include <sstream>
 
 #include "sim/run/runner.hpp"
+#include "tests/common/test_files.hpp"
 
 namespace hyperdog::sim {
 namespace {
+
+using hyperdog::test::read_file;
 
 namespace fs = std::filesystem;
 
@@ -304,13 +307,6 @@ Scenario pushed(double force_N) {
   return s;
 }
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // The telemetry's rows: the t_s column.
 std::vector<std::string> times_of(const fs::path& csv) {
   std::ifstream in(csv);
@@ -350,7 +346,7 @@ void expect_stopped_at_the_push(const RunResult& r, const std::string& quantity)
     EXPECT_EQ(e.reason, r.divergence->reason());
     EXPECT_TRUE(std::isnan(e.value));
   }
-  const nlohmann::json j = nlohmann::json::parse(read(r.summary_path));
+  const nlohmann::json j = nlohmann::json::parse(read_file(r.summary_path));
   EXPECT_EQ(j.at("status"), "diverged");
   EXPECT_EQ(j.at("passed"), false);
   EXPECT_EQ(j.at("divergence").at("step"), 1001);
@@ -364,7 +360,7 @@ TEST(DivergenceRun, A1e308NewtonPushIsNonFiniteAtThePushStep) {
   const RunResult r = run(pushed(1e308), "nan");
   expect_stopped_at_the_push(r, "base_x_m");
   EXPECT_TRUE(std::isnan(r.divergence->value));
-  EXPECT_EQ(nlohmann::json::parse(read(r.summary_path)).at("divergence").at("value"), "nan");
+  EXPECT_EQ(nlohmann::json::parse(read_file(r.summary_path)).at("divergence").at("value"), "nan");
 }
 
 TEST(DivergenceRun, A1e9NewtonPushIsTooFastAtThePushStep) {
@@ -378,8 +374,8 @@ TEST(DivergenceRun, AHardButPhysicalPushCompletes) {
   const RunResult r = run(pushed(1000), "hard");
   EXPECT_EQ(r.status, RunStatus::kCompleted) << r.stop_reason;
   EXPECT_EQ(r.steps, 3000);
-  EXPECT_EQ(nlohmann::json::parse(read(r.summary_path)).at("status"), "completed");
-  EXPECT_FALSE(nlohmann::json::parse(read(r.summary_path)).contains("divergence"));
+  EXPECT_EQ(nlohmann::json::parse(read_file(r.summary_path)).at("status"), "completed");
+  EXPECT_FALSE(nlohmann::json::parse(read_file(r.summary_path)).contains("divergence"));
 }
 
 TEST(DivergenceRun, APushWithinTheFormatsRangeThatNoRobotSurvivesDiverges) {
@@ -428,7 +424,7 @@ TEST(DivergenceRun, ADropTripsALowPenetrationLimitAtItsLandingAndNotTheDefault) 
   EXPECT_LT(r.divergence->t_s, 0.26);
   EXPECT_GT(r.divergence->value, 2e-5);
   EXPECT_EQ(r.divergence->limit, 2e-5);
-  const nlohmann::json j = nlohmann::json::parse(read(r.summary_path));
+  const nlohmann::json j = nlohmann::json::parse(read_file(r.summary_path));
   EXPECT_EQ(j.at("status"), "diverged");
   EXPECT_EQ(j.at("divergence").at("quantity"), q);
   EXPECT_EQ(j.at("divergence").at("unit"), "m");
@@ -473,7 +469,7 @@ TEST(DivergenceRun, ATrotTripsALowEnergyToleranceAndNotWhenTheCheckIsOff) {
   ASSERT_TRUE(r.divergence);
   EXPECT_EQ(r.divergence->quantity, "energy_jump_J");
   EXPECT_GT(r.divergence->value, 1e-3);
-  EXPECT_EQ(nlohmann::json::parse(read(r.summary_path)).at("divergence").at("quantity"), "energy_jump_J");
+  EXPECT_EQ(nlohmann::json::parse(read_file(r.summary_path)).at("divergence").at("quantity"), "energy_jump_J");
   DivergenceLimits off;
   off.max_energy_jump_J = kInf;
   EXPECT_EQ(run(trot, "trot_off", off).status, RunStatus::kCompleted);

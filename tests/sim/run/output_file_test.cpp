@@ -3,6 +3,7 @@
 // naming the file at the write that failed.
 
 #include "sim/run/output_file.hpp"
+#include "tests/common/test_files.hpp"
 
 #include <gtest/gtest.h>
 #include <sched.h>
@@ -20,20 +21,12 @@
 namespace hyperdog::sim {
 namespace {
 
+using hyperdog::test::read_file;
+
 namespace fs = std::filesystem;
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("hyperdog_output_file_test_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return hyperdog::test::fresh_temp_dir("hyperdog_output_file_test_" + name + "_" + std::to_string(getpid()));
 }
 
 // The message of the OutputError that `f` throws; empty if it throws none.
@@ -54,9 +47,9 @@ TEST(OutputFile, NothingUnderTheFinalNameBeforeCommit) {
   f.write("{\"a\": 1}\n");
   f.flush();
   EXPECT_FALSE(fs::exists(path));
-  EXPECT_EQ(read(path + ".partial"), "{\"a\": 1}\n");
+  EXPECT_EQ(read_file(path + ".partial"), "{\"a\": 1}\n");
   f.commit();
-  EXPECT_EQ(read(path), "{\"a\": 1}\n");
+  EXPECT_EQ(read_file(path), "{\"a\": 1}\n");
   EXPECT_FALSE(fs::exists(path + ".partial"));
   EXPECT_FALSE(f.is_open());
 }
@@ -67,9 +60,9 @@ TEST(OutputFile, AnEarlierFileIsReplacedOnlyAtCommit) {
   std::ofstream(path) << "old";
   OutputFile f(path);
   f.write(std::string(200'000, 'x'));  // past the buffer: on the disk already
-  EXPECT_EQ(read(path), "old");
+  EXPECT_EQ(read_file(path), "old");
   f.commit();
-  EXPECT_EQ(read(path), std::string(200'000, 'x'));
+  EXPECT_EQ(read_file(path), std::string(200'000, 'x'));
 }
 
 TEST(OutputFile, WithoutCommitThePartialFileKeepsEveryByte) {
@@ -85,7 +78,7 @@ TEST(OutputFile, WithoutCommitThePartialFileKeepsEveryByte) {
     }
   }  // as when an exception leaves the run
   EXPECT_FALSE(fs::exists(path));
-  EXPECT_EQ(read(path + ".partial"), expected);
+  EXPECT_EQ(read_file(path + ".partial"), expected);
 }
 
 TEST(OutputFile, DiscardRemovesThePartialFile) {

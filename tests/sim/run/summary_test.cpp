@@ -3,6 +3,7 @@
 // independent parser (Python's json module).
 
 #include "sim/run/summary.hpp"
+#include "tests/common/test_files.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,24 +17,16 @@
 namespace hyperdog::sim {
 namespace {
 
+using hyperdog::test::read_file;
+
 namespace fs = std::filesystem;
 
 // Every control character JSON must escape, quotes, backslashes, a slash, UTF-8.
 const std::string kNasty = std::string("line 1\nline 2\ttab\r\b\f\x01\x1f\x7f \"quoted\" back\\slash / ") +
                            "\xc3\xa9 \xe2\x82\xac " + std::string(1, '\0') + " end";
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 fs::path temp_dir(const std::string& tag) {
-  const fs::path d = fs::temp_directory_path() / ("hyperdog_summary_test_" + tag);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return hyperdog::test::fresh_temp_dir("hyperdog_summary_test_" + tag);
 }
 
 // Python's json module reads `in` and writes it back as ASCII-only JSON (\u escapes) to
@@ -94,9 +87,9 @@ TEST(Summary, StringsRoundTripThroughTwoParsers) {
   const fs::path d = temp_dir("strings");
   const std::string path = (d / "summary.json").string();
   write_summary(path, result_with(kNasty), scenario_with(kNasty), {"controller", false, 100.0});
-  expect_strings(nlohmann::json::parse(read(path)), kNasty, "nlohmann");
+  expect_strings(nlohmann::json::parse(read_file(path)), kNasty, "nlohmann");
   ASSERT_TRUE(python_reencode(path, d / "python.json")) << "no python3 (tools/install-deps.sh installs it)";
-  expect_strings(nlohmann::json::parse(read(d / "python.json")), kNasty, "python3");
+  expect_strings(nlohmann::json::parse(read_file(d / "python.json")), kNasty, "python3");
 }
 
 TEST(Summary, KeyOrderAndNumberForms) {
@@ -106,7 +99,7 @@ TEST(Summary, KeyOrderAndNumberForms) {
   r.has_battery = true;
   r.energy_J = 120.0;
   write_summary(path, r, scenario_with("s"), {"servo hold", true, 100.0});
-  const std::string text = read(path);
+  const std::string text = read_file(path);
   // The file's start, exactly: keys in the order written, two-space indentation.
   const std::string start =
       "{\n  \"scenario\": \"s\",\n  \"scenario_file\": \"s.yaml\",\n  \"model\": \"s.urdf\",\n"
@@ -173,7 +166,7 @@ TEST(Summary, ProvenanceAndProtectionEvents) {
               {4.5, 4500, "link_hold", "", -1, "no gamepad message"}};
   r.events_dropped = 3;
   write_summary(path, r, scenario_with("s"), {"controller", true, 100.0});
-  const nlohmann::json j = nlohmann::json::parse(read(path));
+  const nlohmann::json j = nlohmann::json::parse(read_file(path));
   EXPECT_EQ(j.at("provenance"), nlohmann::json::parse(R"({"git_commit": "0123456789abcdef0123456789abcdef01234567",
       "git_tree": "clean", "model_sha256": ")" + std::string(64, 'a') +
                                                       R"(", "drive": "firmware",
@@ -189,7 +182,7 @@ TEST(Summary, ProvenanceAndProtectionEvents) {
   // Without the firmware there is no firmware hash.
   r.provenance.firmware_sha256.clear();
   write_summary(path, r, scenario_with("s"), {"controller", false, 100.0});
-  EXPECT_TRUE(nlohmann::json::parse(read(path)).at("provenance").at("firmware_sha256").is_null());
+  EXPECT_TRUE(nlohmann::json::parse(read_file(path)).at("provenance").at("firmware_sha256").is_null());
 }
 
 // The keys of a summary, in order.
@@ -208,7 +201,7 @@ TEST(Summary, ADivergedRunSaysWhereAndWhat) {
   r.divergence = Divergence{1001, 1.001, "base_x_m", -std::nan(""), std::nan(""), "m"};
   r.stop_reason = r.divergence->reason();
   write_summary(path, r, scenario_with("s"), {"controller", false, 100.0});
-  const std::string text = read(path);
+  const std::string text = read_file(path);
   EXPECT_NE(text.find("  \"status\": \"diverged\",\n  \"divergence\": {\n    \"step\": 1001,\n    \"t_s\": 1.001,\n"
                       "    \"quantity\": \"base_x_m\",\n    \"value\": \"nan\",\n    \"limit\": null,\n"
                       "    \"unit\": \"m\",\n    \"reason\": \"run diverged at t = 1.001 s (step 1001): base_x_m = nan "
@@ -220,7 +213,7 @@ TEST(Summary, ADivergedRunSaysWhereAndWhat) {
   // A speed: value and limit as numbers.
   r.divergence = Divergence{7, 0.007, "base_speed_mps", 1729.5, 50.0, "m/s"};
   write_summary(path, r, scenario_with("s"), {"controller", false, 100.0});
-  const nlohmann::json j = nlohmann::json::parse(read(path));
+  const nlohmann::json j = nlohmann::json::parse(read_file(path));
   EXPECT_EQ(j.at("divergence").at("value"), 1729.5);
   EXPECT_EQ(j.at("divergence").at("limit"), 50);
 }
@@ -233,7 +226,7 @@ TEST(Summary, AnInterruptedRunSaysWhenAndBySignal) {
   r.stop_signal = 2;
   r.stop_reason = "run interrupted at t = 6.000 s (step 6000) by signal 2 (Interrupt)";
   write_summary(path, r, scenario_with("s"), {"controller", false, 100.0});
-  const std::string text = read(path);
+  const std::string text = read_file(path);
   EXPECT_NE(text.find("  \"status\": \"interrupted\",\n  \"interruption\": {\n    \"step\": 6000,\n    \"t_s\": 6,\n"
                       "    \"signal\": 2,\n    \"reason\": \"run interrupted at t = 6.000 s (step 6000) by signal 2 "
                       "(Interrupt)\"\n  },\n  \"passed\": false,"),

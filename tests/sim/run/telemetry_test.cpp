@@ -2,6 +2,7 @@
 // same text whether or not the column's value repeats, and a row of the wrong width refused.
 
 #include "sim/run/telemetry.hpp"
+#include "tests/common/test_files.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,18 +21,13 @@
 namespace hyperdog::sim {
 namespace {
 
+using hyperdog::test::read_file;
+
 namespace fs = std::filesystem;
 
 std::string chars(double v) {
   char buf[64];
   return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 // Writes `rows` (each `width` values) and returns the file's text.
@@ -46,7 +42,7 @@ std::string write_csv(const std::string& name, const std::vector<std::vector<dou
     csv.end_row();
   }
   csv.commit();
-  const std::string text = read(path);
+  const std::string text = read_file(path);
   fs::remove(path);
   return text;
 }

@@ -14,6 +14,7 @@
 #include "sim/model/loaded_model.hpp"
 #include "sim/scenario/scenario.hpp"
 #include "sim/twin/controller_params.hpp"
+#include "tests/common/test_files.hpp"
 
 #ifndef HYPERDOG_MODEL
 #error "HYPERDOG_MODEL must name models/hyperdog.urdf"
@@ -48,10 +49,7 @@ std::string error_of(const std::string& yaml) {
 }
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("hyperdog_params_yaml_test_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return hyperdog::test::fresh_temp_dir("hyperdog_params_yaml_test_" + name);
 }
 
 TEST(ParamsYaml, DumpReadsBackAsTheSameSetWithTheSameHash) {
