@@ -281,6 +281,8 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   s.climbing = imu_usable ? climb_matching_step(p.gait, s.ground, s.climbing) : (s.climbing && p.gait.climb_matching);
   GaitParams gait_params = p.gait;
   if (s.climbing && s.gait.gait_type != GaitType::kWalk) gait_params.touchdown_matching = true;
+  // Climbing swings: from a gentler climb on, the linear swings land with the body's speed.
+  if (s.gait.gait_type != GaitType::kWalk) gait_params.swing_ease = climb_swing_ease(p.gait, s.ground);
 
   GaitOutput gait;
   gait_step(gait_params, s.gait, gc, neutral_xy_m, t_us, gait);

@@ -180,4 +180,9 @@ bool climb_matching_step(const GaitParams& p, const GroundState& g, bool climbin
   return climbing;
 }
 
+float climb_swing_ease(const GaitParams& p, const GroundState& g) {
+  if (!g.valid || -ground_pitch_rad(g) <= p.climb_ease_slope_rad) return p.swing_ease;
+  return std::fmax(p.swing_ease, p.climb_ease);
+}
+
 }  // namespace hyperdog::controller

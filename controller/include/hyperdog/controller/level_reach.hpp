@@ -88,4 +88,9 @@ void ground_shift(const FeedbackParams& f, const GroundState& g, BodyPose& pose)
 /// always false with gait.climb_matching off or no valid estimate.
 bool climb_matching_step(const GaitParams& p, const GroundState& g, bool climbing);
 
+/// Climbing swings: the swing_ease the linear swings use on this step: at least gait.climb_ease
+/// while the ground estimate climbs (pitch < 0) more than gait.climb_ease_slope_rad, else
+/// gait.swing_ease (so also with no valid estimate or climb_ease 0).
+float climb_swing_ease(const GaitParams& p, const GroundState& g);
+
 }  // namespace hyperdog::controller

@@ -79,6 +79,12 @@ inline constexpr uint32_t kGaitFrameHold_us = 0;
 inline constexpr bool kClimbMatching = true;
 inline constexpr float kClimbOnSlope_rad = 0.20943951f;   // 12 deg
 inline constexpr float kClimbOffSlope_rad = 0.15707963f;  // 9 deg
+// Climbing swings: on a climb steeper than the ease slope (the same ground estimate) the linear
+// swings are eased at least this much (swing_ease): a paw lands with the body's speed instead of
+// the swing's, so the ramp's foot, below the matched touchdowns' on slope, is not lost to the
+// landing kick. 0: the configured swing_ease everywhere.
+inline constexpr float kClimbEase = 1.0f;
+inline constexpr float kClimbEaseSlope_rad = 0.06981317f;  // 4 deg
 
 // Body planner rate limits (sticks and per-message steps become smooth motions).
 inline constexpr float kPoseAngleRate_radps = 2.0f;
@@ -295,6 +301,9 @@ struct GaitParams {
   bool climb_matching = kClimbMatching;
   float climb_on_slope_rad = kClimbOnSlope_rad;    // climb steeper than this: matched touchdowns
   float climb_off_slope_rad = kClimbOffSlope_rad;  // climb below this: the configured touchdowns
+  // Climbing swings (kClimbEase above): the linear swings' least ease on a climb.
+  float climb_ease = kClimbEase;                     // least swing_ease on a climb, 0..1
+  float climb_ease_slope_rad = kClimbEaseSlope_rad;  // climb steeper than this: eased swings
 };
 
 /// Body planner constants.
