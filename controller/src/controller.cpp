@@ -72,7 +72,7 @@ void solve_legs(const ControllerParams& p, const BodyPose& pose, const GaitOutpu
     for (int k = 0; k < 3; ++k) out.joint_angle_rad[3 * i + k] = ik.joint_rad[k];
   }
   out.servo_angle_rad = servo_from_joint(out.joint_angle_rad);
-  if (load_N && p.planner.compliance_compensation) compensate_compliance(p, *load_N, out);
+  if (load_N) compensate_compliance(p, *load_N, out);
   for (int c = 0; c < kNumJoints; ++c) {
     out.pulse_us[c] = pulse_us_from_servo_angle(p.servo[c], out.servo_angle_rad[c]);
   }
@@ -280,7 +280,11 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   // matched, so a landing swing does not kick the body down the ramp.
   s.climbing = imu_usable ? climb_matching_step(p.gait, s.ground, s.climbing) : (s.climbing && p.gait.climb_matching);
   GaitParams gait_params = p.gait;
-  if (s.climbing && s.gait.gait_type != GaitType::kWalk) gait_params.touchdown_matching = true;
+  const bool climbing_trot = s.climbing && s.gait.gait_type != GaitType::kWalk;
+  if (climbing_trot) {
+    gait_params.touchdown_matching = true;
+    if (p.gait.climb_touchdown_from_contact) gait_params.touchdown_from_contact = true;
+  }
   // Climbing swings: from a gentler climb on, the linear swings land with the body's speed.
   if (s.gait.gait_type != GaitType::kWalk) gait_params.swing_ease = climb_swing_ease(p.gait, s.ground);
 
@@ -354,7 +358,9 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
     ground_shift(p.feedback, s.ground, out.body_pose);
   }
   leg_load_step(p, gait.in_swing, dt_s, s.leg_load_N);
-  solve_legs(p, out.body_pose, gait, out, &s.leg_load_N);
+  // The compliance compensation: configured, or while the climbing touchdowns act.
+  const bool compensate = p.planner.compliance_compensation || (climbing_trot && p.gait.climb_compliance);
+  solve_legs(p, out.body_pose, gait, out, compensate ? &s.leg_load_N : nullptr);
 
   // Last line of defence: never a non-finite servo command (hold the previous one).
   if (!all_finite(out.servo_angle_rad) || !all_finite(out.pulse_us)) {

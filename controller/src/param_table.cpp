@@ -108,6 +108,8 @@ const ParamDesc kParamTable[] = {
            "climbing touchdowns: ground climb below which the configured touchdowns return"),
     HD_F32(gait.climb_ease, "", 0, 1, "climbing swings: least swing_ease of the linear swings on a climb (0: off)"),
     HD_F32(gait.climb_ease_slope_rad, "rad", 0, 0.7854, "climbing swings: ground climb above which they are eased"),
+    HD_BOOL(gait.climb_touchdown_from_contact, "climbing touchdowns: a contact in the swing's descent ends the swing"),
+    HD_BOOL(gait.climb_compliance, "climbing touchdowns: servo commands add the stance legs' deflection"),
     // Body planner.
     HD_F32(planner.angle_rate_radps, "rad/s", 0.01, 20, "rate limit of the body roll, pitch and yaw"),
     HD_F32(planner.height_rate_mps, "m/s", 0.01, 2, "rate limit of the body height"),

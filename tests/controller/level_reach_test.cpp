@@ -274,5 +274,105 @@ TEST(LevelReach, ATrotOnASteepClimbLandsMatched) {
   }
 }
 
+// Climbing swings: eased to at least climb_ease above their slope on a climb; the configured
+// ease on gentler ground, on a descent, without an estimate or with climb_ease 0; a larger
+// configured ease is kept.
+TEST(LevelReach, ClimbingSwingsAreEasedAboveTheirSlope) {
+  ControllerParams p = test::model_params();
+  GroundState g;
+  g.valid = true;
+  const auto climb = [&](float deg) { g.tan_pitch = std::tan(-deg * kDeg); };
+  p.gait.swing_ease = 0.0f;
+  climb(3.0f);
+  EXPECT_EQ(climb_swing_ease(p.gait, g), 0.0f);
+  climb(5.0f);
+  EXPECT_EQ(climb_swing_ease(p.gait, g), p.gait.climb_ease);
+  EXPECT_EQ(p.gait.climb_ease, 1.0f);
+  climb(-20.0f);  // a descent
+  EXPECT_EQ(climb_swing_ease(p.gait, g), 0.0f);
+  climb(20.0f);
+  g.valid = false;
+  EXPECT_EQ(climb_swing_ease(p.gait, g), 0.0f);
+  g.valid = true;
+  p.gait.climb_ease = 0.3f;
+  p.gait.swing_ease = 0.5f;
+  EXPECT_EQ(climb_swing_ease(p.gait, g), 0.5f) << "a larger configured ease is kept";
+  p.gait.swing_ease = 0.0f;
+  EXPECT_EQ(climb_swing_ease(p.gait, g), 0.3f);
+  p.gait.climb_ease = 0.0f;
+  EXPECT_EQ(climb_swing_ease(p.gait, g), 0.0f) << "climb_ease 0: off";
+}
+
+// A trot driven for 1 s with its ground estimate held (IMU unusable) at `climb_deg`: the
+// largest ease a swing started with, and the servo commands of the last step.
+struct ClimbRun {
+  float max_ease = 0.0f;
+  std::array<float, kNumJoints> servo_rad{};
+  bool matched = false;
+  bool landed_early = false;  // a swing ended at a contact
+};
+// `contact`: every paw's contact estimate held on (a swing meets the ground early).
+ClimbRun climb_trot(const ControllerParams& p, float climb_deg, bool climbing, bool contact = false) {
+  test::Driver d(p);
+  d.start_walking(kButtonB);
+  d.pad.axes[kAxisRightY] = 0.4f;
+  d.state.ground.valid = true;
+  d.state.ground.tan_pitch = std::tan(-climb_deg * kDeg);
+  d.state.climbing = climbing;
+  d.echo_sensors = false;
+  ClimbRun r;
+  for (int i = 0; i < 1000; ++i) {
+    d.in.sensors.servo_angle_rad = d.out.servo_angle_rad;
+    d.in.sensors.imu.valid = false;
+    if (contact) d.state.contact.contact = {true, true, true, true};
+    d.step_once();
+    for (const GaitLegState& l : d.state.gait.leg) {
+      r.max_ease = std::fmax(r.max_ease, l.in_swing ? l.ease : 0.0f);
+      r.landed_early = r.landed_early || l.landed_early;
+    }
+  }
+  r.servo_rad = d.out.servo_angle_rad;
+  r.matched = d.state.gait.leg[0].matched;
+  return r;
+}
+
+// Through the controller: on a 6 deg climb (below the matched touchdowns' 12 deg) the linear
+// swings are eased; on the flat, or with climb_ease 0, they stay linear.
+TEST(LevelReach, ATrotOnAGentleClimbEasesItsSwings) {
+  ControllerParams p = test::model_params();
+  EXPECT_EQ(climb_trot(p, 6.0f, false).max_ease, 1.0f);
+  EXPECT_EQ(climb_trot(p, 0.0f, false).max_ease, 0.0f);
+  p.gait.climb_ease = 0.0f;
+  EXPECT_EQ(climb_trot(p, 6.0f, false).max_ease, 0.0f);
+}
+
+// Through the controller: while the climbing touchdowns act, the servo commands carry the
+// stance legs' deflection (they differ from the same run with climb_compliance off); on the
+// flat the switch changes nothing.
+TEST(LevelReach, ClimbingTouchdownsCompensateTheServosCompliance) {
+  ControllerParams on = test::model_params();
+  ControllerParams off = on;
+  off.gait.climb_compliance = false;
+  const ClimbRun a = climb_trot(on, 20.0f, true), b = climb_trot(off, 20.0f, true);
+  ASSERT_TRUE(a.matched);
+  float largest_rad = 0.0f;
+  for (int c = 0; c < kNumJoints; ++c) largest_rad = std::fmax(largest_rad, std::fabs(a.servo_rad[c] - b.servo_rad[c]));
+  EXPECT_GT(largest_rad, 1e-3f) << "the stance legs' deflection is added";
+  const ClimbRun flat_a = climb_trot(on, 0.0f, false), flat_b = climb_trot(off, 0.0f, false);
+  EXPECT_EQ(flat_a.servo_rad, flat_b.servo_rad);
+}
+
+// Through the controller: while the climbing touchdowns act, a contact in a swing's descent
+// ends the swing there; with climb_touchdown_from_contact off (and touchdown_from_contact off,
+// the default) the swings run to their end.
+TEST(LevelReach, ClimbingTouchdownsEndASwingAtItsContact) {
+  ControllerParams p = test::model_params();
+  ASSERT_FALSE(p.gait.touchdown_from_contact);
+  EXPECT_TRUE(climb_trot(p, 20.0f, true, true).landed_early);
+  EXPECT_FALSE(climb_trot(p, 0.0f, false, true).landed_early) << "not climbing: linear swings";
+  p.gait.climb_touchdown_from_contact = false;
+  EXPECT_FALSE(climb_trot(p, 20.0f, true, true).landed_early);
+}
+
 }  // namespace
 }  // namespace hyperdog::controller

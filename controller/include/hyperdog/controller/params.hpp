@@ -85,6 +85,12 @@ inline constexpr float kClimbOffSlope_rad = 0.15707963f;  // 9 deg
 // landing kick. 0: the configured swing_ease everywhere.
 inline constexpr float kClimbEase = 1.0f;
 inline constexpr float kClimbEaseSlope_rad = 0.06981317f;  // 4 deg
+// Climbing touchdowns, with a load: while they act, a contact in the swing's descent ends the
+// swing (touchdown_from_contact), so a rear paw that meets the ramp early is not driven on into
+// it, and the servo commands add the stance legs' deflection (compliance_compensation), so the
+// loaded rear legs do not sag and pitch the body up over the diagonal.
+inline constexpr bool kClimbTouchdownFromContact = true;
+inline constexpr bool kClimbCompliance = true;
 
 // Body planner rate limits (sticks and per-message steps become smooth motions).
 inline constexpr float kPoseAngleRate_radps = 2.0f;
@@ -304,6 +310,9 @@ struct GaitParams {
   // Climbing swings (kClimbEase above): the linear swings' least ease on a climb.
   float climb_ease = kClimbEase;                     // least swing_ease on a climb, 0..1
   float climb_ease_slope_rad = kClimbEaseSlope_rad;  // climb steeper than this: eased swings
+  // While the climbing touchdowns act (kClimbTouchdownFromContact, kClimbCompliance above).
+  bool climb_touchdown_from_contact = kClimbTouchdownFromContact;  // early touchdowns on a contact
+  bool climb_compliance = kClimbCompliance;                        // servo compliance compensation
 };
 
 /// Body planner constants.
