@@ -82,12 +82,13 @@ struct Case {
 
 class PwmFrameScenario : public ::testing::TestWithParam<Case> {};
 
-// With the climbing touchdowns (matched landings above a 12 deg climb) these climbs keep their
-// bounds even with mixed frames; the linear landings are the ones the frames' timing matters to.
+// With the climbing touchdowns (matched landings above a 12 deg climb) or the climbing swings
+// (eased above 4 deg) these climbs keep their bounds even with mixed frames; the linear landings
+// are the ones the frames' timing matters to.
 TEST_P(PwmFrameScenario, PassesWithOneStepPerFrameAndNotWithMixedFrames) {
   const Case c = GetParam();
   test::expect_firmware_feature_needed(c.scenario, c.expectation, with_snapshot(true), with_snapshot(false),
-                                       "mixed frames", "pwm_frame", "gait: {climb_matching: false}\n");
+                                       "mixed frames", "pwm_frame", "gait: {climb_matching: false, climb_ease: 0}\n");
 }
 
 INSTANTIATE_TEST_SUITE_P(FirmwarePwmFrame, PwmFrameScenario,

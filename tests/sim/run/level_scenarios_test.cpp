@@ -1,5 +1,5 @@
-// The IMU plausibility check, the reach-aware and the ground-following levelling, the eased swing and the climbing
-// touchdowns, through their bundled scenarios:
+// The IMU plausibility check, the reach-aware and the ground-following levelling, the eased swing, the climbing
+// touchdowns and swings, through their bundled scenarios:
 // with the feature switched off (a controller parameter set to false), the expectation that
 // watches it fails.
 
@@ -81,7 +81,26 @@ TEST(LevelScenarios, WithoutClimbingTouchdownsTheSteepClimbIsSlow) {
 }
 
 TEST(LevelScenarios, WithoutClimbingTouchdownsTheSlowerClimbFallsShortToo) {
-  const RunResult r = run_with_param_off("slope_level_18_up_slow", "gait.climb_matching");
+  // The climbing swings alone keep this slower climb above its bound (0.84 of the command):
+  // both off, the old linear landings.
+  const RunResult r = test::run_bundled_with(
+      "slope_level_18_up_slow", {{"params.gait.climb_matching", "false"}, {"params.gait.climb_ease", "0"}}, "off");
+  EXPECT_FALSE(r.passed);
+  EXPECT_TRUE(failed(r, "speed"));
+}
+
+TEST(LevelScenarios, WithoutClimbingSwingsTheSteepClimbLosesTheRampsFoot) {
+  // Below the matched touchdowns' 12 deg, at the ramp's foot, linear swings land moving forward
+  // and strike the ramp: the body is pushed back and the rear paws slide on the flat.
+  const RunResult r = test::run_bundled_with("slope_level_20_up", {{"params.gait.climb_ease", "0"}}, "linear_swing");
+  EXPECT_FALSE(r.passed);
+  EXPECT_TRUE(failed(r, "speed"));
+}
+
+TEST(LevelScenarios, WithoutClimbingComplianceTheLoadedClimbIsSlow) {
+  // The loaded rear legs sag over each diagonal, the body pitches up and the rear swings meet
+  // the ramp early: the stance paws slide back.
+  const RunResult r = run_with_param_off("slope_level_20_up_2kg", "gait.climb_compliance");
   EXPECT_FALSE(r.passed);
   EXPECT_TRUE(failed(r, "speed"));
 }
