@@ -2,9 +2,9 @@
 # the legs' stride within reach; the speed bound is a fraction of the commanded 0.167 m/s
 # (stick 0.4: 0.1 m stride over the 0.6 s stance) over [4, 11] s on the ramp.
 # The climbing touchdowns (gait.climb_matching, on by default) land the swings matched on the ramp;
-# seeds 1..20: 0.80-0.86.
+# with the climbing swings and compliance (gait.climb_ease, gait.climb_compliance) seeds 1..20: 0.87-0.92.
 name: slope_level_15_up_2kg
-description: Short-swing trot up a 15 deg ramp with the IMU levelling on, a 2 kg payload on the body; at least 78 % of the commanded speed on the ramp.
+description: Short-swing trot up a 15 deg ramp with the IMU levelling on, a 2 kg payload on the body; at least 80 % of the commanded speed on the ramp.
 model: ../models/hyperdog.urdf
 seed: 11
 duration_s: 12.0
@@ -24,7 +24,7 @@ disturbances:
   - payload: {mass_kg: 2.0, offset_m: [-0.03, 0.0, 0.06]}
 expect:
   - no_fall: {}
-  - distance: {min_m: 0.910, direction_deg: 0, from_s: 4.0, to_s: 11.0, name: speed}  # 0.78 x 0.1667 m/s x 7 s
+  - distance: {min_m: 0.933, direction_deg: 0, from_s: 4.0, to_s: 11.0, name: speed}  # 0.8 x 0.1667 m/s x 7 s
   - signal: {signal: pitch_deg, stat: max, max: 13, from_s: 4.0, to_s: 11.0, name: levelled_max}
   - signal: {signal: pitch_deg, stat: min, min: -13, from_s: 4.0, to_s: 11.0, name: levelled_min}
   - heading_change: {min_deg: -15, max_deg: 15}
