@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hyperdog/controller/descent_touchdown.hpp"
 #include "hyperdog/controller/level_reach.hpp"
 #include "hyperdog/controller/velocity_loop.hpp"
 
@@ -281,6 +282,11 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   s.climbing = imu_usable ? climb_matching_step(p.gait, s.ground, s.climbing) : (s.climbing && p.gait.climb_matching);
   GaitParams gait_params = p.gait;
   if (s.climbing && s.gait.gait_type != GaitType::kWalk) gait_params.touchdown_matching = true;
+  // Descending touchdowns: likewise on a steep descent, so a landing does not kick the body over
+  // its downhill paws and a swing at the ramp's foot does not drag over the flat.
+  s.descending =
+      imu_usable ? descent_matching_step(p.gait, s.ground, s.descending) : (s.descending && p.gait.descent_matching);
+  if (s.descending && s.gait.gait_type != GaitType::kWalk) gait_params.touchdown_matching = true;
 
   GaitOutput gait;
   gait_step(gait_params, s.gait, gc, neutral_xy_m, t_us, gait);

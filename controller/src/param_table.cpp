@@ -106,6 +106,10 @@ const ParamDesc kParamTable[] = {
     HD_F32(gait.climb_on_slope_rad, "rad", 0, 0.7854, "climbing touchdowns: ground climb above which they act"),
     HD_F32(gait.climb_off_slope_rad, "rad", 0, 0.7854,
            "climbing touchdowns: ground climb below which the configured touchdowns return"),
+    HD_BOOL(gait.descent_matching, "trots land matched on a descent steeper than descent_on_slope_rad"),
+    HD_F32(gait.descent_on_slope_rad, "rad", 0, 0.7854, "descending touchdowns: ground descent above which they act"),
+    HD_F32(gait.descent_off_slope_rad, "rad", 0, 0.7854,
+           "descending touchdowns: ground descent below which the configured touchdowns return"),
     // Body planner.
     HD_F32(planner.angle_rate_radps, "rad/s", 0.01, 20, "rate limit of the body roll, pitch and yaw"),
     HD_F32(planner.height_rate_mps, "m/s", 0.01, 2, "rate limit of the body height"),
@@ -325,6 +329,8 @@ int check_param_relations(const ControllerParams& p, ParamConflict* out, int max
     c.add(param("feedback.contact_off_score"), "must be less than", param("feedback.contact_on_score"));
   if (!(p.gait.climb_off_slope_rad <= p.gait.climb_on_slope_rad))
     c.add(param("gait.climb_off_slope_rad"), "must be at most", param("gait.climb_on_slope_rad"));
+  if (!(p.gait.descent_off_slope_rad <= p.gait.descent_on_slope_rad))
+    c.add(param("gait.descent_off_slope_rad"), "must be at most", param("gait.descent_on_slope_rad"));
   // Servo channels: a sign, and the centre inside the clamp.
   for (int ch = 0; ch < kNumJoints; ++ch) {
     const ServoCalibration& s = p.servo[ch];

@@ -79,6 +79,12 @@ inline constexpr uint32_t kGaitFrameHold_us = 0;
 inline constexpr bool kClimbMatching = true;
 inline constexpr float kClimbOnSlope_rad = 0.20943951f;   // 12 deg
 inline constexpr float kClimbOffSlope_rad = 0.15707963f;  // 9 deg
+// Descending touchdowns: on a descent steeper than the on slope (the ground estimate falling
+// away ahead) the trots land matched whatever touchdown_matching says; back to the configured
+// touchdowns below the off slope (controller/README.md, "Descending touchdowns").
+inline constexpr bool kDescentMatching = true;
+inline constexpr float kDescentOnSlope_rad = 0.20943951f;   // 12 deg
+inline constexpr float kDescentOffSlope_rad = 0.06981317f;  // 4 deg: on until the rear paws leave the ramp
 
 // Body planner rate limits (sticks and per-message steps become smooth motions).
 inline constexpr float kPoseAngleRate_radps = 2.0f;
@@ -295,6 +301,12 @@ struct GaitParams {
   bool climb_matching = kClimbMatching;
   float climb_on_slope_rad = kClimbOnSlope_rad;    // climb steeper than this: matched touchdowns
   float climb_off_slope_rad = kClimbOffSlope_rad;  // climb below this: the configured touchdowns
+  // Descending touchdowns (kDescentMatching above): a linear swing's landing kick, sampled
+  // by the PWM frame, pitches the body over its downhill paws, and at a descent's foot the
+  // swing drags its paw over the flat that rises above the ramp's plane.
+  bool descent_matching = kDescentMatching;
+  float descent_on_slope_rad = kDescentOnSlope_rad;    // descent steeper than this: matched touchdowns
+  float descent_off_slope_rad = kDescentOffSlope_rad;  // descent below this: the configured touchdowns
 };
 
 /// Body planner constants.
