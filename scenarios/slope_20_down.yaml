@@ -1,12 +1,14 @@
 # Short-swing trot from a plateau down a 20 deg ramp onto flat ground, with the ground-following
 # levelling: the correction follows the slope under the paws and is handed back to the IMU
 # integrator as the slope ends at the ramp's foot (without it the correction still holds the
-# ramp's pose there: the front knees stall and the body rolls past the tilt bound).
+# ramp's pose there: the front knees stall and the body rolls past the tilt bound). The stick is
+# held to 11 s: at the commanded 0.167 m/s, the descending touchdowns' pace, the body reaches
+# the flat by then (linear landings slid down at 155 % of the command).
 name: slope_20_down
 description: Short-swing trot from a plateau down a 20 deg ramp onto flat ground.
 model: ../models/hyperdog.urdf
 seed: 2
-duration_s: 12.0
+duration_s: 13.0
 initial:
   drop_m: 0.002
 terrain:
@@ -18,8 +20,8 @@ gamepad:
     - {t: 1.0, tap: y}
     - {t: 1.5, tap: back}
     - {t: 2.0, axis: right_y, ramp_to: 0.4, over: 0.5}
-    - {t: 10.0, axis: right_y, ramp_to: 0.0, over: 0.5}
-    - {t: 11.0, tap: back}
+    - {t: 11.0, axis: right_y, ramp_to: 0.0, over: 0.5}
+    - {t: 12.0, tap: back}
 controller:
   params: {feedback.level_ground_enabled: true}
 expect:

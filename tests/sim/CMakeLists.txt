@@ -56,6 +56,9 @@ target_link_libraries(firmware_attitude_test PRIVATE hyperdog_app)
 # levelled climbs that fall short when one frame mixes four steps.
 hyperdog_sim_test(firmware_pwm_frame_test app/firmware_pwm_frame_test.cpp)
 target_link_libraries(firmware_pwm_frame_test PRIVATE hyperdog_app)
+# The 20 deg descents in the loop with the descending touchdowns, and failing with linear landings.
+hyperdog_sim_test(firmware_descent_test app/firmware_descent_test.cpp)
+target_link_libraries(firmware_descent_test PRIVATE hyperdog_app)
 hyperdog_sim_test(trot_test run/trot_test.cpp)
 hyperdog_sim_test(stance_slip_test run/stance_slip_test.cpp)
 hyperdog_sim_test(external_controller_test run/external_controller_test.cpp)

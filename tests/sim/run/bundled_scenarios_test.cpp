@@ -46,7 +46,10 @@ TEST(BundledScenarios, WithoutTheAttitudeFeedbackTheSlopesFail) {
   const RunResult up = run_bundled_with("slope_10_up", {{"attitude_feedback", "false"}}, "no_levelling");
   EXPECT_FALSE(up.passed);
   EXPECT_TRUE(failed(up, "body_kept_level"));
-  const RunResult down = run_bundled_with("slope_20_down", {{"attitude_feedback", "false"}}, "no_levelling");
+  // With linear landings (the descending touchdowns off): matched, the descent passes without
+  // levelling too.
+  const RunResult down = run_bundled_with(
+      "slope_20_down", {{"attitude_feedback", "false"}, {"params.gait.descent_matching", "false"}}, "no_levelling");
   EXPECT_FALSE(down.passed);
   // Without levelling the descent fails: the robot pitches over, stalls short of the bottom,
   // or the FR knee stalls under the load, the servo fault monitor takes it for stuck and the
@@ -139,7 +142,11 @@ TEST(BundledScenarios, WithTheStuckRulesAngleBandAloneTheLoadedDescentsSitDown) 
   // 2 kg descents, is taken for jammed: the robot sits down short of the commanded speed.
   for (const char* name : {"slope_level_10_down_2kg", "slope_level_15_down_2kg"}) {
     SCOPED_TRACE(name);
-    const RunResult r = run_bundled_with(name, {{"params.faults.stuck_flat_current", "false"}}, "no_flat_current");
+    // With linear landings (the descending touchdowns off); matched, the knee is not loaded so
+    // near stall on 15 deg.
+    const RunResult r = run_bundled_with(
+        name, {{"params.faults.stuck_flat_current", "false"}, {"params.gait.descent_matching", "false"}},
+        "no_flat_current");
     EXPECT_FALSE(r.passed);
     EXPECT_TRUE(failed(r, "speed"));
   }

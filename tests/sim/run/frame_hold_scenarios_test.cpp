@@ -14,10 +14,14 @@ namespace {
 using test::failed;
 
 TEST(FrameHoldScenarios, AtADrawnPwmPhaseTheDescentHoldsItsTiltOnlyWithTheHold) {
-  const RunResult on = test::run_bundled_with("open/slope_20_down_any_pwm_phase", {}, "on");
+  // With linear landings (the descending touchdowns off): matched, the descent holds its tilt
+  // at this phase without the hold too.
+  const RunResult on =
+      test::run_bundled_with("open/slope_20_down_any_pwm_phase", {{"params.gait.descent_matching", "false"}}, "on");
   EXPECT_TRUE(on.passed);
   const RunResult off =
-      test::run_bundled_with("open/slope_20_down_any_pwm_phase", {{"params.gait.frame_hold_us", "0"}}, "off");
+      test::run_bundled_with("open/slope_20_down_any_pwm_phase",
+                             {{"params.gait.descent_matching", "false"}, {"params.gait.frame_hold_us", "0"}}, "off");
   EXPECT_FALSE(off.passed);
   EXPECT_TRUE(failed(off, "max_tilt"));
 }

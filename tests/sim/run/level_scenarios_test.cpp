@@ -49,14 +49,23 @@ TEST(LevelScenarios, WithoutTheReachLimitLinkLossLeavesTheBodyPitched) {
   EXPECT_TRUE(failed(r, "level_to_gravity"));
 }
 
+// The ground-following descents with linear landings (gait.descent_matching false): with the
+// descending touchdowns they also pass without the ground-following (controller/README.md,
+// "Descending touchdowns"), so its own effect shows with linear landings.
+RunResult run_linear_descent_with(const std::string& name, const std::string& key, const std::string& value,
+                                  const std::string& tag) {
+  return test::run_bundled_with(name, {{"params.gait.descent_matching", "false"}, {"params." + key, value}}, tag);
+}
+
 TEST(LevelScenarios, WithoutGroundFollowingTheLoadedDescentPitchesOver) {
-  const RunResult r = run_with_param_off("slope_level_20_down_2kg", "feedback.level_ground_enabled");
+  const RunResult r =
+      run_linear_descent_with("slope_level_20_down_2kg", "feedback.level_ground_enabled", "false", "off");
   EXPECT_FALSE(r.passed);
   EXPECT_TRUE(failed(r, "no_fall")) << "the overloaded front knees give way on the ramp";
 }
 
 TEST(LevelScenarios, WithoutGroundFollowingTheDescentTiltsAtTheRampsFoot) {
-  const RunResult r = run_with_param_off("slope_20_down", "feedback.level_ground_enabled");
+  const RunResult r = run_linear_descent_with("slope_20_down", "feedback.level_ground_enabled", "false", "off");
   EXPECT_FALSE(r.passed);
   EXPECT_TRUE(failed(r, "max_tilt")) << "the ramp's pose held on the flat: front knees stall, the body rolls";
 }
@@ -65,7 +74,8 @@ TEST(LevelScenarios, WithAHardGroundHandOverTheDescentTiltsAtTheRampsFoot) {
   // The window let go at the min slope (full slope = min slope, no margin on gentle ground):
   // the released correction winds up again on the flat.
   const RunResult r = test::run_bundled_with("slope_20_down",
-                                             {{"params.feedback.level_ground_full_slope_rad", "0.12217305"},
+                                             {{"params.gait.descent_matching", "false"},
+                                              {"params.feedback.level_ground_full_slope_rad", "0.12217305"},
                                               {"params.feedback.level_ground_gentle_margin_rad", "0.7854"}},
                                              "hard_hand_over");
   EXPECT_FALSE(r.passed);
