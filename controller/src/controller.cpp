@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hyperdog/controller/descent_touchdown.hpp"
 #include "hyperdog/controller/level_reach.hpp"
 #include "hyperdog/controller/velocity_loop.hpp"
 
@@ -287,6 +288,11 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   }
   // Climbing swings: from a gentler climb on, the linear swings land with the body's speed.
   if (s.gait.gait_type != GaitType::kWalk) gait_params.swing_ease = climb_swing_ease(p.gait, s.ground);
+  // Descending touchdowns: likewise on a steep descent, so a landing does not kick the body over
+  // its downhill paws and a swing at the ramp's foot does not drag over the flat.
+  s.descending =
+      imu_usable ? descent_matching_step(p.gait, s.ground, s.descending) : (s.descending && p.gait.descent_matching);
+  if (s.descending && s.gait.gait_type != GaitType::kWalk) gait_params.touchdown_matching = true;
 
   GaitOutput gait;
   gait_step(gait_params, s.gait, gc, neutral_xy_m, t_us, gait);
@@ -402,6 +408,7 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   out.gait_turn_rad = gc.turn_rad;
   out.yaw_hold_rad = yaw_hold_rad;
   out.climbing = s.climbing;
+  out.descending = s.descending;
   s.last = out;
 }
 

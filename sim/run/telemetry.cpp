@@ -72,10 +72,10 @@ TelemetryLayout::TelemetryLayout(const ScenarioSim& sim) {
       columns_.push_back(c);
   // The controller's IMU plausibility (fault bits, controller/README.md), reach limit,
   // levelling correction (roll, pitch added to the commanded body attitude), ground estimate,
-  // climbing touchdowns and the yaw hold's body yaw over the paws.
+  // climbing and descending touchdowns and the yaw hold's body yaw over the paws.
   if (sim.controller_output())
     for (const char* c : {"imu_faults", "level_scale", "level_roll_rad", "level_pitch_rad", "ground_roll_rad",
-                          "ground_pitch_rad", "climbing", "yaw_hold_rad"})
+                          "ground_pitch_rad", "climbing", "descending", "yaw_hold_rad"})
       columns_.push_back(c);
   // An external controller's protections (the firmware in the loop): cut-off channels as a
   // bit mask (bit = servo channel), rejected commands and watchdog expiries so far, and the
@@ -154,6 +154,7 @@ void TelemetryLayout::write(const ScenarioSim& sim, CsvWriter& csv) const {
     csv.add(o->ground_roll_rad);
     csv.add(o->ground_pitch_rad);
     csv.add(o->climbing);
+    csv.add(o->descending);
     csv.add(o->yaw_hold_rad);
   }
   if (const ExternalController* ext = sim.external_controller()) {

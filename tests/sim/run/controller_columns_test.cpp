@@ -1,6 +1,7 @@
 // The controller's state columns of telemetry.csv: `climbing` is 1 while the trots land with
 // climbing touchdowns (scenarios/slope_level_20_up.yaml: on once the ramp is under the paws,
-// never with `gait.climb_matching: false`), and `yaw_hold_rad` carries the yaw hold's body yaw
+// never with `gait.climb_matching: false`), `descending` likewise with the descending touchdowns
+// (scenarios/slope_level_20_down.yaml, `gait.descent_matching`), and `yaw_hold_rad` carries the yaw hold's body yaw
 // over the paws (scenarios/yaw_hold_trot_classic.yaml: non-zero with the hold on, 0 throughout
 // with it off).
 
@@ -58,6 +59,20 @@ TEST(ControllerColumns, ClimbingIsSetOnTheRampAndNeverWithClimbingTouchdownsOff)
   const std::vector<double> c_off = column(off.telemetry_path, "climbing");
   ASSERT_EQ(c_off.size(), off.telemetry_rows);
   EXPECT_EQ(max_abs(c_off), 0.0);
+}
+
+TEST(ControllerColumns, DescendingIsSetOnTheRampAndNeverWithDescendingTouchdownsOff) {
+  const RunResult on = run_bundled_with("slope_level_20_down", {}, "descending_on");
+  const std::vector<double> d = column(on.telemetry_path, "descending");
+  ASSERT_EQ(d.size(), on.telemetry_rows);
+  EXPECT_EQ(d.front(), 0.0);
+  EXPECT_EQ(max_abs(d), 1.0);
+
+  const RunResult off =
+      run_bundled_with("slope_level_20_down", {{"params.gait.descent_matching", "false"}}, "descending_off");
+  const std::vector<double> d_off = column(off.telemetry_path, "descending");
+  ASSERT_EQ(d_off.size(), off.telemetry_rows);
+  EXPECT_EQ(max_abs(d_off), 0.0);
 }
 
 TEST(ControllerColumns, YawHoldCarriesTheHoldsCorrectionAndIsZeroWithTheHoldOff) {
