@@ -302,9 +302,18 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
     if (p.feedback.level_reach_enabled && p.feedback.attitude_enabled && imu_usable) {
       const float roll_c = s.pose.roll_rad + s.attitude.roll_correction_rad - imu.roll_rad;
       const float pitch_c = s.pose.pitch_rad + s.attitude.pitch_correction_rad - imu.pitch_rad;
-      target.height_m = level_reach_height_m(p, target, cmd.height_m, p.teleop.height_max_m, roll_c, pitch_c, gait);
+      // The height search is a step function of the tilt: fed the raw IMU, a body rocking on
+      // its lowered stance moved its own height and kept rocking; a low-pass breaks that loop.
+      const float tau_s = p.failsafe.level_tilt_tau_s;
+      const float a = !s.failsafe_tilt_valid ? 1.0f : (tau_s > 0.0f ? std::fmin(dt_s / tau_s, 1.0f) : 1.0f);
+      s.failsafe_roll_c_rad += a * (roll_c - s.failsafe_roll_c_rad);
+      s.failsafe_pitch_c_rad += a * (pitch_c - s.failsafe_pitch_c_rad);
+      s.failsafe_tilt_valid = true;
+      target.height_m = level_reach_height_m(p, target, cmd.height_m, p.teleop.height_max_m, s.failsafe_roll_c_rad,
+                                             s.failsafe_pitch_c_rad, gait);
     }
   }
+  if (s.failsafe != FailsafeState::kLinkLost && s.failsafe != FailsafeState::kServoFault) s.failsafe_tilt_valid = false;
   pose_follow(p.planner, s.pose, target, dt_s);
 
   // Feedback: paw contact from the servos, IMU levelling toward the commanded attitude.

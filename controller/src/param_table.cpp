@@ -163,6 +163,8 @@ const ParamDesc kParamTable[] = {
     HD_F32(failsafe.link_lost_height_m, "m", 0.05, 0.30, "body height after link loss"),
     HD_F32(failsafe.fall_tilt_rad, "rad", 0.17, kHalfPi, "tilt counting as a fall"),
     HD_U32(failsafe.fall_time_us, "us", 0, 10000000, "tilt held this long: outputs frozen, servos off"),
+    HD_F32(failsafe.level_tilt_tau_s, "s", 0, 5,
+           "lowered failsafe pose: low-pass time constant of the tilt its height search levels against"),
     // Velocity loop.
     HD_BOOL(velocity.enabled, "velocity loop on or off (off: the gait gets the stick's strides)"),
     HD_F32(velocity.odom_filter_tau_s, "s", 0, 5, "leg odometry: low-pass time constant"),
@@ -184,6 +186,8 @@ const ParamDesc kParamTable[] = {
     HD_F32(velocity.max_turn_radps, "rad/s", 0, 2, "heading loop: largest correcting turn rate"),
     HD_F32(velocity.max_heading_error_rad, "rad", 0.01, kPi, "heading loop: heading error bound"),
     HD_U32(velocity.settle_us, "us", 0, 10000000, "walking this long before the loop's integrals run"),
+    HD_U32(velocity.odom_touchdown_skip_us, "us", 0, 1000000,
+           "leg odometry: a stance leg counts only from this long after its touchdown (the paw slides while loading)"),
     // Yaw hold.
     HD_BOOL(yaw_hold.enabled, "yaw hold on or off: the body yawed over its paws against the IMU's heading error"),
     HD_F32(yaw_hold.kp, "rad/rad", 0, 0.95, "yaw hold: body yaw per heading error"),

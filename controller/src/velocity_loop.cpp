@@ -50,6 +50,8 @@ void odometry_step(const ControllerParams& p, OdometryState& o, const VelocityIn
   if (o.have_prev && in.dt_s > 0.0f) {
     for (int i = 0; i < kNumLegs; ++i) {
       if (!(stance[i] && o.stance_prev[i])) continue;
+      // A paw taking up its load after the touchdown still slides: not counted yet.
+      if (in.time_us - o.stance_since_us[i] < p.velocity.odom_touchdown_skip_us) continue;
       const float lower_radps = (in.servo_measured_rad[3 * i + 2] - o.lower_prev_rad[i]) / in.dt_s;
       const float roll_radps = wy + p.leg[i].pitch_axis_sign * lower_radps;
       ux[n] = -(paw[i][0] - o.paw_prev_m[i][0]) / in.dt_s + roll_radps * r_m - wy * paw[i][2];
@@ -58,6 +60,9 @@ void odometry_step(const ControllerParams& p, OdometryState& o, const VelocityIn
       py[n] = paw[i][1];
       ++n;
     }
+  }
+  for (int i = 0; i < kNumLegs; ++i) {
+    if (stance[i] && !(o.have_prev && o.stance_prev[i])) o.stance_since_us[i] = in.time_us;
   }
   o.paw_prev_m = paw;
   for (int i = 0; i < kNumLegs; ++i) o.lower_prev_rad[i] = in.servo_measured_rad[3 * i + 2];

@@ -106,6 +106,9 @@ struct ControllerState {
   VelocityState velocity{};
   YawHoldState yaw_hold{};
   FailsafeState failsafe = FailsafeState::kNormal;
+  // Lowered failsafe pose: the low-passed tilt its height search levels against.
+  bool failsafe_tilt_valid = false;
+  float failsafe_roll_c_rad = 0, failsafe_pitch_c_rad = 0;
   bool tilted = false;  // tilt above the fall threshold
   uint64_t tilted_since_us = 0;
   bool fallen = false;

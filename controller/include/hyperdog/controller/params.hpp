@@ -142,6 +142,10 @@ inline constexpr uint32_t kLinkLost_us = 2000000;   // no gamepad message: lower
 inline constexpr float kLinkLostHeight_m = 0.100f;  // body height after link loss
 inline constexpr float kFallTilt_rad = 60.0f * kDegToRad;
 inline constexpr uint32_t kFallTime_us = 300000;
+// Lowered failsafe pose (link lost, servo fault): the tilt its height search levels against is
+// low-passed with this time constant; the raw IMU let a rocking body move its own height in
+// height-search steps and so keep rocking.
+inline constexpr float kFailsafeLevelTau_s = 0.5f;
 inline constexpr uint32_t kControlPeriod_us = 1000;
 
 // Velocity loop (leg odometry + IMU heading -> stride trim; controller/README.md).
@@ -163,6 +167,11 @@ inline constexpr float kHeadingKi_per_stride2 = 0.40f;  // integral gain, per st
 inline constexpr float kMaxTurn_radps = 0.8f;           // largest heading correction rate
 inline constexpr float kMaxHeadingError_rad = 0.35f;    // heading error bound (turn reference follows)
 inline constexpr uint32_t kVelocitySettle_us = 800000;  // walking this long before the integrals run
+
+// Leg odometry: a paw slides on the ground while it takes up its load after a touchdown
+// (short-swing trot at 60 % stick: 0.07-0.35 m/s in its first 160 ms of stance, about
+// 0.02 m/s after), so the odometry counts a stance leg only from this long after its touchdown.
+inline constexpr uint32_t kOdomTouchdownSkip_us = 160000;
 
 // Yaw hold (yaw_hold.hpp): the body yawed over its paws against the IMU's heading error and
 // yaw rate, so a touchdown's yaw kick is turned back inside the stance.
@@ -360,6 +369,7 @@ struct FailsafeParams {
   float link_lost_height_m = kLinkLostHeight_m;
   float fall_tilt_rad = kFallTilt_rad;
   uint32_t fall_time_us = kFallTime_us;
+  float level_tilt_tau_s = kFailsafeLevelTau_s;  // lowered pose: low-pass of the tilt its height levels against [s]
 };
 
 /// Velocity loop constants: leg odometry and the stride / heading trim.
@@ -381,6 +391,8 @@ struct VelocityParams {
   float max_turn_radps = kMaxTurn_radps;                  // largest heading correction [rad/s]
   float max_heading_error_rad = kMaxHeadingError_rad;     // [rad]
   uint32_t settle_us = kVelocitySettle_us;                // integrals start this long after the gait [us]
+  uint32_t odom_touchdown_skip_us =
+      kOdomTouchdownSkip_us;  // odometry: a stance leg counts from this long after its touchdown [us]
 };
 
 /// Yaw hold constants (yaw_hold.hpp).

@@ -20,11 +20,12 @@ struct OdometryState {
   std::array<Vec3f, kNumLegs> paw_prev_m{};      // measured paw positions at the previous step [m]
   std::array<float, kNumLegs> lower_prev_rad{};  // measured lower-leg angles (servo space) at the previous step [rad]
   std::array<bool, kNumLegs> stance_prev{};      // the leg was a stance leg at the previous step
-  bool have_prev = false;                        // paw_prev_m holds a measurement
-  float vx_mps = 0, vy_mps = 0;                  // filtered body velocity [m/s]
-  float yaw_rate_radps = 0;                      // filtered yaw rate from the legs [rad/s]
-  float yaw_rad = 0;                             // heading: the IMU's, or integrated when it is invalid [rad]
-  bool yaw_valid = false;                        // yaw_rad has been set
+  std::array<uint64_t, kNumLegs> stance_since_us{};  // when the leg's current stance began [us]
+  bool have_prev = false;                            // paw_prev_m holds a measurement
+  float vx_mps = 0, vy_mps = 0;                      // filtered body velocity [m/s]
+  float yaw_rate_radps = 0;                          // filtered yaw rate from the legs [rad/s]
+  float yaw_rad = 0;                                 // heading: the IMU's, or integrated when it is invalid [rad]
+  bool yaw_valid = false;                            // yaw_rad has been set
 };
 
 /// Loop memory.
