@@ -257,6 +257,7 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   vin.normal = normal;
   vin.gait_type = s.gait.gait_type;
   vin.reach_limited = s.last.level_scale < 1.0f;
+  vin.ground_pitch_rad = s.ground.valid && imu_usable ? ground_pitch_rad(s.ground) : 0.0f;
   vin.dt_s = dt_s;
   vin.time_us = t_us;
   const VelocityCommand stick_velocity =

@@ -186,8 +186,8 @@ const ParamDesc kParamTable[] = {
     HD_F32(velocity.max_turn_radps, "rad/s", 0, 2, "heading loop: largest correcting turn rate"),
     HD_F32(velocity.max_heading_error_rad, "rad", 0.01, kPi, "heading loop: heading error bound"),
     HD_U32(velocity.settle_us, "us", 0, 10000000, "walking this long before the loop's integrals run"),
-    HD_U32(velocity.odom_touchdown_skip_us, "us", 0, 1000000,
-           "leg odometry: a stance leg counts only from this long after its touchdown (the paw slides while loading)"),
+    HD_F32(velocity.slope_yield_rad, "rad", 0, kHalfPi,
+           "speed loop: ground sloped more than this fore-aft: no stride longer than the stick's"),
     // Yaw hold.
     HD_BOOL(yaw_hold.enabled, "yaw hold on or off: the body yawed over its paws against the IMU's heading error"),
     HD_F32(yaw_hold.kp, "rad/rad", 0, 0.95, "yaw hold: body yaw per heading error"),

@@ -50,8 +50,6 @@ void odometry_step(const ControllerParams& p, OdometryState& o, const VelocityIn
   if (o.have_prev && in.dt_s > 0.0f) {
     for (int i = 0; i < kNumLegs; ++i) {
       if (!(stance[i] && o.stance_prev[i])) continue;
-      // A paw taking up its load after the touchdown still slides: not counted yet.
-      if (in.time_us - o.stance_since_us[i] < p.velocity.odom_touchdown_skip_us) continue;
       const float lower_radps = (in.servo_measured_rad[3 * i + 2] - o.lower_prev_rad[i]) / in.dt_s;
       const float roll_radps = wy + p.leg[i].pitch_axis_sign * lower_radps;
       ux[n] = -(paw[i][0] - o.paw_prev_m[i][0]) / in.dt_s + roll_radps * r_m - wy * paw[i][2];
@@ -60,9 +58,6 @@ void odometry_step(const ControllerParams& p, OdometryState& o, const VelocityIn
       py[n] = paw[i][1];
       ++n;
     }
-  }
-  for (int i = 0; i < kNumLegs; ++i) {
-    if (stance[i] && !(o.have_prev && o.stance_prev[i])) o.stance_since_us[i] = in.time_us;
   }
   o.paw_prev_m = paw;
   for (int i = 0; i < kNumLegs; ++i) o.lower_prev_rad[i] = in.servo_measured_rad[3 * i + 2];
@@ -202,7 +197,11 @@ void velocity_step(const ControllerParams& p, VelocityState& s, const VelocityIn
   // While the reach-aware levelling is cut (a climb where the legs cannot reach both the
   // levelled stance and the stride), the stride yields: at most the stick's, so the trim does
   // not take the reach the levelling needs (the body would pitch with the slope).
-  const bool yield = v.yield_reach && in.reach_limited;
+  // On a slope steeper than slope_yield_rad the stride yields too: down a ramp the stance paws
+  // slide downhill (the odometry reads about half the body's speed) and up one the levelling
+  // needs the legs' reach, so a lengthened stride tilts the body with the slope.
+  const bool on_slope = std::fabs(in.ground_pitch_rad) > v.slope_yield_rad;
+  const bool yield = (v.yield_reach && in.reach_limited) || on_slope;
   if (!walk || v.walk_speed) {
     float max_x_m =
         walk ? (ref.vx_mps >= 0.0f ? p.gait.walk_max_step_fwd_m : p.gait.walk_max_step_back_m) : v.max_step_x_m;

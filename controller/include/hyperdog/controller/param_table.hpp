@@ -28,7 +28,7 @@ struct ParamDesc {
 
 /// Tunables: control period 1, teleop 18, gait 19 + touchdown 6 + trot shift 1 + swing ease 1 + frame hold 1
 /// + climbing touchdowns 3, planner 3 + compliance 4, feedback 19 + ground-following hand-over 2, IMU check 13,
-/// failsafe 5 + lowered-pose tilt filter 1, velocity loop 15 + walk and reach 2 + odometry touchdown skip 1, yaw hold
+/// failsafe 5 + lowered-pose tilt filter 1, velocity loop 15 + walk and reach 2 + slope yield 1, yaw hold
 /// 7, servo faults 18, servo calibration 6 per channel.
 inline constexpr int kNumParams =
     1 + 18 + 19 + 6 + 1 + 1 + 1 + 3 + 3 + 4 + 19 + 2 + 13 + 5 + 1 + 15 + 2 + 1 + 7 + 18 + 6 * kNumJoints;

@@ -168,10 +168,10 @@ inline constexpr float kMaxTurn_radps = 0.8f;           // largest heading corre
 inline constexpr float kMaxHeadingError_rad = 0.35f;    // heading error bound (turn reference follows)
 inline constexpr uint32_t kVelocitySettle_us = 800000;  // walking this long before the integrals run
 
-// Leg odometry: a paw slides on the ground while it takes up its load after a touchdown
-// (short-swing trot at 60 % stick: 0.07-0.35 m/s in its first 160 ms of stance, about
-// 0.02 m/s after), so the odometry counts a stance leg only from this long after its touchdown.
-inline constexpr uint32_t kOdomTouchdownSkip_us = 160000;
+// Slope yield: while the ground under the stance paws slopes more than this fore-aft, the
+// trimmed stride is at most the stick's (on a descent the paws slide downhill and the leg
+// odometry reads slow; on a climb the levelling needs the legs' reach).
+inline constexpr float kSlopeYield_rad = 4.0f * kDegToRad;
 
 // Yaw hold (yaw_hold.hpp): the body yawed over its paws against the IMU's heading error and
 // yaw rate, so a touchdown's yaw kick is turned back inside the stance.
@@ -391,8 +391,8 @@ struct VelocityParams {
   float max_turn_radps = kMaxTurn_radps;                  // largest heading correction [rad/s]
   float max_heading_error_rad = kMaxHeadingError_rad;     // [rad]
   uint32_t settle_us = kVelocitySettle_us;                // integrals start this long after the gait [us]
-  uint32_t odom_touchdown_skip_us =
-      kOdomTouchdownSkip_us;  // odometry: a stance leg counts from this long after its touchdown [us]
+  float slope_yield_rad =
+      kSlopeYield_rad;  // ground steeper than this fore-aft: no stride longer than the stick's [rad]
 };
 
 /// Yaw hold constants (yaw_hold.hpp).

@@ -20,12 +20,11 @@ struct OdometryState {
   std::array<Vec3f, kNumLegs> paw_prev_m{};      // measured paw positions at the previous step [m]
   std::array<float, kNumLegs> lower_prev_rad{};  // measured lower-leg angles (servo space) at the previous step [rad]
   std::array<bool, kNumLegs> stance_prev{};      // the leg was a stance leg at the previous step
-  std::array<uint64_t, kNumLegs> stance_since_us{};  // when the leg's current stance began [us]
-  bool have_prev = false;                            // paw_prev_m holds a measurement
-  float vx_mps = 0, vy_mps = 0;                      // filtered body velocity [m/s]
-  float yaw_rate_radps = 0;                          // filtered yaw rate from the legs [rad/s]
-  float yaw_rad = 0;                                 // heading: the IMU's, or integrated when it is invalid [rad]
-  bool yaw_valid = false;                            // yaw_rad has been set
+  bool have_prev = false;                        // paw_prev_m holds a measurement
+  float vx_mps = 0, vy_mps = 0;                  // filtered body velocity [m/s]
+  float yaw_rate_radps = 0;                      // filtered yaw rate from the legs [rad/s]
+  float yaw_rad = 0;                             // heading: the IMU's, or integrated when it is invalid [rad]
+  bool yaw_valid = false;                        // yaw_rad has been set
 };
 
 /// Loop memory.
@@ -53,6 +52,7 @@ struct VelocityInput {
   bool normal = false;                                 // link normal (no failsafe)
   GaitType gait_type = GaitType::kTrot;                // gait in use
   bool reach_limited = false;                          // the levelling was cut at the legs' reach (previous step)
+  float ground_pitch_rad = 0;                          // fore-aft slope under the stance paws (0 if unknown) [rad]
   float dt_s = 0;                                      // time since the previous step [s]
   uint64_t time_us = 0;
 };
