@@ -21,6 +21,6 @@ telemetry:
 expect:
   - no_fall: {}
   - event: {event: servo_fault, servo: 0, fault: dead, within_s: 0.3, after: 4.0, name: fault_detected}
-  - event: {event: stopped, within_s: 1.5, after: 4.0}
+  - event: {event: stopped, within_s: 1.5, after: 4.0, name: stopped}
   - max_tilt: {max_deg: 20}
   - height: {max_m: 0.16, from_s: 6.5, name: lowered}

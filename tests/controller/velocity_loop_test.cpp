@@ -230,6 +230,23 @@ TEST(VelocityLoop, AtTheLegsReachTheStrideYieldsToTheStick) {
   EXPECT_GT(off.run(3000, stick, 0.1f).step_x_m, 0.11f);
 }
 
+// On ground sloped more than `slope_yield_rad` fore-aft, up or down (the ground estimate
+// under the stance paws), a loop that reads too slow lengthens no stride beyond the stick's
+// and may still shorten it; on gentler ground it lengthens it as anywhere else.
+TEST(VelocityLoop, OnASlopeTheStrideYieldsToTheStick) {
+  GaitCommand stick;
+  stick.step_x_m = 0.1f;
+  for (const float sign : {1.0f, -1.0f}) {
+    Rig r;
+    r.in.ground_pitch_rad = sign * 1.5f * r.p.velocity.slope_yield_rad;
+    EXPECT_LE(r.run(3000, stick, 0.1f).step_x_m, 0.1f + 1e-6f) << "too slow: held at the stick's stride";
+    EXPECT_LT(r.run(3000, stick, 0.4f).step_x_m, 0.1f) << "too fast: still shortened";
+  }
+  Rig gentle;
+  gentle.in.ground_pitch_rad = 0.5f * gentle.p.velocity.slope_yield_rad;
+  EXPECT_GT(gentle.run(3000, stick, 0.1f).step_x_m, 0.11f);
+}
+
 // The walk renews its stride one leg at a time and leans by design: the speed loop leaves
 // its strides alone (a measured speed far off the command changes nothing) unless
 // `walk_speed` is on; the heading part still turns it.

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include "sim/run/runner.hpp"
 #include "tests/common/scenario_variant.hpp"
 
@@ -95,7 +97,8 @@ TEST(SpeedScenarios, InTheWalkTheSpeedLoopChasesTheLeanAndThePawsSlide) {
 // The stride yields to the levelling at the legs' reach (`velocity.yield_reach`): up the
 // levelled 20 deg ramp with 2 kg the loop, reading slow where the ramp begins, would lengthen
 // the stride, the reach-aware levelling is then cut and the body pitches with the slope
-// (-22.5 deg at the file's seed, bound -20; yielding: -14).
+// (-22.5 deg at the file's seed, bound -20; yielding: -14). The slope yield (on the ramp
+// itself) is switched off in that variant too (`velocity.slope_yield_rad` 1.57).
 TEST(SpeedScenarios, OnALevelledClimbWithoutTheReachYieldTheBodyPitchesWithTheSlope) {
   const RunResult yield = run_bundled_with("slope_level_20_up_2kg",
                                            {{"params.velocity.enabled", "true"},
@@ -106,10 +109,51 @@ TEST(SpeedScenarios, OnALevelledClimbWithoutTheReachYieldTheBodyPitchesWithTheSl
   const RunResult no_yield = run_bundled_with("slope_level_20_up_2kg",
                                               {{"params.velocity.enabled", "true"},
                                                {"params.velocity.speed_ref_filtered", "true"},
-                                               {"params.velocity.yield_reach", "false"}},
+                                               {"params.velocity.yield_reach", "false"},
+                                               {"params.velocity.slope_yield_rad", "1.57"}},
                                               "no_yield");
   EXPECT_FALSE(no_yield.passed);
   EXPECT_TRUE(test::failed(no_yield, "levelled_min"));
+}
+
+// On ground sloped more than `velocity.slope_yield_rad` (4 deg) the trimmed stride is at most
+// the stick's. With the loop on and that yield off (1.57 rad) the loop, reading slow on the
+// ramp, lengthens the stride: down 20 deg the paws slide downhill (tilt 10.23 deg, bound 10),
+// up 10 deg the body pitches at the ramp's foot (-5.27 deg, bound -5).
+TEST(SpeedScenarios, OnTheSlopesWithoutTheSlopeYieldTheLoopTiltsTheBody) {
+  const std::pair<const char*, const char*> cases[] = {{"slope_20_down", "max_tilt"},
+                                                       {"slope_10_up", "body_kept_level"}};
+  for (const auto& [name, expectation] : cases) {
+    SCOPED_TRACE(name);
+    const RunResult yield = run_bundled_with(
+        name, {{"params.velocity.enabled", "true"}, {"params.velocity.speed_ref_filtered", "true"}}, "slope_yield");
+    EXPECT_TRUE(yield.passed);
+    const RunResult no_yield = run_bundled_with(name,
+                                                {{"params.velocity.enabled", "true"},
+                                                 {"params.velocity.speed_ref_filtered", "true"},
+                                                 {"params.velocity.slope_yield_rad", "1.57"}},
+                                                "no_slope_yield");
+    EXPECT_FALSE(no_yield.passed);
+    EXPECT_TRUE(test::failed(no_yield, expectation));
+  }
+}
+
+// The lowered failsafe pose levels against the tilt low-passed (`failsafe.level_tilt_tau_s`,
+// 0.5 s). With the loop on the dead-hip trot's strides are longer when the fault stops it, the
+// lowered stance's height search is at the legs' reach and, fed the raw IMU (tau 0), the
+// rocking body moves its own height and never comes to rest.
+TEST(SpeedScenarios, WithTheLoopOnTheFaultedTrotStopsOnlyWithTheFilteredLoweredTilt) {
+  const RunResult filtered = run_bundled_with(
+      "servo_dead_hip_trot", {{"params.velocity.enabled", "true"}, {"params.velocity.speed_ref_filtered", "true"}},
+      "tilt_filtered");
+  EXPECT_TRUE(filtered.passed);
+  const RunResult raw = run_bundled_with("servo_dead_hip_trot",
+                                         {{"params.velocity.enabled", "true"},
+                                          {"params.velocity.speed_ref_filtered", "true"},
+                                          {"params.failsafe.level_tilt_tau_s", "0"}},
+                                         "tilt_raw");
+  EXPECT_FALSE(raw.passed);
+  EXPECT_TRUE(test::failed(raw, "stopped"));
 }
 
 }  // namespace

@@ -149,6 +149,7 @@ inline constexpr float kFailsafeLevelTau_s = 0.5f;
 inline constexpr uint32_t kControlPeriod_us = 1000;
 
 // Velocity loop (leg odometry + IMU heading -> stride trim; controller/README.md).
+inline constexpr bool kVelocityLoopEnabled = false;     // on: the strides are trimmed toward the commanded velocity
 inline constexpr float kOdomFilterTau_s = 0.4f;         // odometry low-pass time constant
 inline constexpr float kPawRadius_m = 0.020f;           // model: the paw link's collision sphere
 inline constexpr float kSpeedKp = 0.3f;                 // stride trim per speed error [(m/s)/(m/s)]
@@ -374,7 +375,7 @@ struct FailsafeParams {
 
 /// Velocity loop constants: leg odometry and the stride / heading trim.
 struct VelocityParams {
-  bool enabled = false;                                   // loop on/off (off: the gait gets the stick's strides)
+  bool enabled = kVelocityLoopEnabled;                    // loop on/off (off: the gait gets the stick's strides)
   float odom_filter_tau_s = kOdomFilterTau_s;             // odometry low-pass time constant [s]
   float paw_radius_m = kPawRadius_m;                      // the paw rolls on it (model-derived) [m]
   float speed_kp = kSpeedKp;                              // proportional gain [(m/s)/(m/s)]
