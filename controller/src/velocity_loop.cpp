@@ -197,7 +197,11 @@ void velocity_step(const ControllerParams& p, VelocityState& s, const VelocityIn
   // While the reach-aware levelling is cut (a climb where the legs cannot reach both the
   // levelled stance and the stride), the stride yields: at most the stick's, so the trim does
   // not take the reach the levelling needs (the body would pitch with the slope).
-  const bool yield = v.yield_reach && in.reach_limited;
+  // On a slope steeper than slope_yield_rad the stride yields too: down a ramp the stance paws
+  // slide downhill (the odometry reads about half the body's speed) and up one the levelling
+  // needs the legs' reach, so a lengthened stride tilts the body with the slope.
+  const bool on_slope = std::fabs(in.ground_pitch_rad) > v.slope_yield_rad;
+  const bool yield = (v.yield_reach && in.reach_limited) || on_slope;
   if (!walk || v.walk_speed) {
     float max_x_m =
         walk ? (ref.vx_mps >= 0.0f ? p.gait.walk_max_step_fwd_m : p.gait.walk_max_step_back_m) : v.max_step_x_m;

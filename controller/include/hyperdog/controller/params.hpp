@@ -160,9 +160,14 @@ inline constexpr uint32_t kLinkLost_us = 2000000;   // no gamepad message: lower
 inline constexpr float kLinkLostHeight_m = 0.100f;  // body height after link loss
 inline constexpr float kFallTilt_rad = 60.0f * kDegToRad;
 inline constexpr uint32_t kFallTime_us = 300000;
+// Lowered failsafe pose (link lost, servo fault): the tilt its height search levels against is
+// low-passed with this time constant; the raw IMU let a rocking body move its own height in
+// height-search steps and so keep rocking.
+inline constexpr float kFailsafeLevelTau_s = 0.5f;
 inline constexpr uint32_t kControlPeriod_us = 1000;
 
 // Velocity loop (leg odometry + IMU heading -> stride trim; controller/README.md).
+inline constexpr bool kVelocityLoopEnabled = false;     // on: the strides are trimmed toward the commanded velocity
 inline constexpr float kOdomFilterTau_s = 0.4f;         // odometry low-pass time constant
 inline constexpr float kPawRadius_m = 0.020f;           // model: the paw link's collision sphere
 inline constexpr float kSpeedKp = 0.3f;                 // stride trim per speed error [(m/s)/(m/s)]
@@ -181,6 +186,11 @@ inline constexpr float kHeadingKi_per_stride2 = 0.40f;  // integral gain, per st
 inline constexpr float kMaxTurn_radps = 0.8f;           // largest heading correction rate
 inline constexpr float kMaxHeadingError_rad = 0.35f;    // heading error bound (turn reference follows)
 inline constexpr uint32_t kVelocitySettle_us = 800000;  // walking this long before the integrals run
+
+// Slope yield: while the ground under the stance paws slopes more than this fore-aft, the
+// trimmed stride is at most the stick's (on a descent the paws slide downhill and the leg
+// odometry reads slow; on a climb the levelling needs the legs' reach).
+inline constexpr float kSlopeYield_rad = 4.0f * kDegToRad;
 
 // Yaw hold (yaw_hold.hpp): the body yawed over its paws against the IMU's heading error and
 // yaw rate, so a touchdown's yaw kick is turned back inside the stance.
@@ -390,11 +400,12 @@ struct FailsafeParams {
   float link_lost_height_m = kLinkLostHeight_m;
   float fall_tilt_rad = kFallTilt_rad;
   uint32_t fall_time_us = kFallTime_us;
+  float level_tilt_tau_s = kFailsafeLevelTau_s;  // lowered pose: low-pass of the tilt its height levels against [s]
 };
 
 /// Velocity loop constants: leg odometry and the stride / heading trim.
 struct VelocityParams {
-  bool enabled = false;                                   // loop on/off (off: the gait gets the stick's strides)
+  bool enabled = kVelocityLoopEnabled;                    // loop on/off (off: the gait gets the stick's strides)
   float odom_filter_tau_s = kOdomFilterTau_s;             // odometry low-pass time constant [s]
   float paw_radius_m = kPawRadius_m;                      // the paw rolls on it (model-derived) [m]
   float speed_kp = kSpeedKp;                              // proportional gain [(m/s)/(m/s)]
@@ -411,6 +422,8 @@ struct VelocityParams {
   float max_turn_radps = kMaxTurn_radps;                  // largest heading correction [rad/s]
   float max_heading_error_rad = kMaxHeadingError_rad;     // [rad]
   uint32_t settle_us = kVelocitySettle_us;                // integrals start this long after the gait [us]
+  float slope_yield_rad =
+      kSlopeYield_rad;  // ground steeper than this fore-aft: no stride longer than the stick's [rad]
 };
 
 /// Yaw hold constants (yaw_hold.hpp).

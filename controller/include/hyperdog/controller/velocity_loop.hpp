@@ -52,6 +52,7 @@ struct VelocityInput {
   bool normal = false;                                 // link normal (no failsafe)
   GaitType gait_type = GaitType::kTrot;                // gait in use
   bool reach_limited = false;                          // the levelling was cut at the legs' reach (previous step)
+  float ground_pitch_rad = 0;                          // fore-aft slope under the stance paws (0 if unknown) [rad]
   float dt_s = 0;                                      // time since the previous step [s]
   uint64_t time_us = 0;
 };
