@@ -299,6 +299,20 @@ GaitSchedule gait_schedule(const GaitParams& p, GaitType type) {
   return sch;
 }
 
+bool gait_at_rest(const GaitParams& p, const GaitCommand& stick) {
+  const bool trot = stick.gait_type == GaitType::kTrot || stick.gait_type == GaitType::kShortTrot;
+  return p.rest_touchdowns && stick.walk && trot && std::fabs(stick.step_x_m) <= p.rest_max_stride_m &&
+         std::fabs(stick.step_y_m) <= p.rest_max_stride_m;
+}
+
+GaitParams rest_gait_params(const GaitParams& p) {
+  GaitParams r = p;
+  r.touchdown_matching = true;
+  r.touchdown_settle_us = p.rest_settle_us;
+  r.trot_balance_shift = std::max(p.trot_balance_shift, p.rest_balance_shift);
+  return r;
+}
+
 void gait_init(GaitState& s) {
   s = GaitState{};
 }

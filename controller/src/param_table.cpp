@@ -106,6 +106,13 @@ const ParamDesc kParamTable[] = {
     HD_F32(gait.climb_on_slope_rad, "rad", 0, 0.7854, "climbing touchdowns: ground climb above which they act"),
     HD_F32(gait.climb_off_slope_rad, "rad", 0, 0.7854,
            "climbing touchdowns: ground climb below which the configured touchdowns return"),
+    // Trotting in place.
+    HD_BOOL(gait.rest_touchdowns,
+            "trots with the stick centred land matched, slowly, the centre of mass on the diagonal"),
+    HD_F32(gait.rest_max_stride_m, "m", 0, 0.05,
+           "trotting in place: stick strides up to this count as the stick centred"),
+    HD_U32(gait.rest_settle_us, "us", 0, 1000000, "trotting in place: matched settle time (at most half the swing)"),
+    HD_F32(gait.rest_balance_shift, "", 0, 1, "trotting in place: least fraction of balance_shift_x_m held"),
     // Body planner.
     HD_F32(planner.angle_rate_radps, "rad/s", 0.01, 20, "rate limit of the body roll, pitch and yaw"),
     HD_F32(planner.height_rate_mps, "m/s", 0.01, 2, "rate limit of the body height"),

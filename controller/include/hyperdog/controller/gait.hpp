@@ -82,6 +82,14 @@ struct GaitSchedule {
 /// Schedule of gait type `type` (trot, walk, short trot).
 GaitSchedule gait_schedule(const GaitParams& p, GaitType type);
 
+/// Trotting in place: gait.rest_touchdowns is on, a trot (type 1 or 3) is commanded and the
+/// stick's strides (`stick`, before any velocity trim) are within gait.rest_max_stride_m.
+bool gait_at_rest(const GaitParams& p, const GaitCommand& stick);
+
+/// The parameters a trot in place runs with: `p` with matched touchdowns, the rest settle
+/// time and at least the rest fraction of the balance shift.
+GaitParams rest_gait_params(const GaitParams& p);
+
 /// Reset: stopped, every paw at its neutral point.
 void gait_init(GaitState& s);
 

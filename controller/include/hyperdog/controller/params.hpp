@@ -79,6 +79,15 @@ inline constexpr uint32_t kGaitFrameHold_us = 0;
 inline constexpr bool kClimbMatching = true;
 inline constexpr float kClimbOnSlope_rad = 0.20943951f;   // 12 deg
 inline constexpr float kClimbOffSlope_rad = 0.15707963f;  // 9 deg
+// Trotting in place: while a trot runs with the stick's strides within the rest stride (the
+// stick centred), it lands matched with the rest settle and holds at least the rest fraction
+// of the balance shift: the centre of mass over the stance diagonal and the swing paws set
+// down slowly, so the body neither tips onto a swinging front paw nor is kicked by a
+// landing (controller/README.md, "Trotting in place").
+inline constexpr bool kRestTouchdowns = true;
+inline constexpr float kRestMaxStride_m = 0.01f;    // stick strides up to this count as rest
+inline constexpr uint32_t kRestSettle_us = 150000;  // matched settle at rest (at most half the swing)
+inline constexpr float kRestBalanceShift = 1.0f;    // fraction of balance_shift_x_m held at rest
 
 // Body planner rate limits (sticks and per-message steps become smooth motions).
 inline constexpr float kPoseAngleRate_radps = 2.0f;
@@ -295,6 +304,11 @@ struct GaitParams {
   bool climb_matching = kClimbMatching;
   float climb_on_slope_rad = kClimbOnSlope_rad;    // climb steeper than this: matched touchdowns
   float climb_off_slope_rad = kClimbOffSlope_rad;  // climb below this: the configured touchdowns
+  // Trotting in place (kRestTouchdowns above).
+  bool rest_touchdowns = kRestTouchdowns;
+  float rest_max_stride_m = kRestMaxStride_m;    // stick strides (x, y or turn) within this: at rest [m]
+  uint32_t rest_settle_us = kRestSettle_us;      // matched settle while at rest [us]
+  float rest_balance_shift = kRestBalanceShift;  // least fraction of balance_shift_x_m at rest
 };
 
 /// Body planner constants.
