@@ -281,9 +281,9 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   s.climbing = imu_usable ? climb_matching_step(p.gait, s.ground, s.climbing) : (s.climbing && p.gait.climb_matching);
   GaitParams gait_params = p.gait;
   if (s.climbing && s.gait.gait_type != GaitType::kWalk) gait_params.touchdown_matching = true;
-  // Trotting in place: with the stick centred the trots land matched and slowly, the centre of
-  // mass over the stance diagonal (a stride command brings the configured touchdowns back).
-  if (gait_at_rest(p.gait, stick)) gait_params = rest_gait_params(gait_params);
+  // Trotting in place: with the stick centred for a while the trots land matched and slowly, the
+  // centre of mass over the stance diagonal (a stride brings the configured touchdowns back).
+  if (gait_rest_step(p.gait, s.rest, stick, t_us)) gait_params = rest_gait_params(gait_params);
 
   GaitOutput gait;
   gait_step(gait_params, s.gait, gc, neutral_xy_m, t_us, gait);

@@ -299,10 +299,13 @@ GaitSchedule gait_schedule(const GaitParams& p, GaitType type) {
   return sch;
 }
 
-bool gait_at_rest(const GaitParams& p, const GaitCommand& stick) {
+bool gait_rest_step(const GaitParams& p, GaitRestState& s, const GaitCommand& stick, uint64_t time_us) {
   const bool trot = stick.gait_type == GaitType::kTrot || stick.gait_type == GaitType::kShortTrot;
-  return p.rest_touchdowns && stick.walk && trot && std::fabs(stick.step_x_m) <= p.rest_max_stride_m &&
-         std::fabs(stick.step_y_m) <= p.rest_max_stride_m;
+  const bool centred = p.rest_touchdowns && stick.walk && trot && std::fabs(stick.step_x_m) <= p.rest_max_stride_m &&
+                       std::fabs(stick.step_y_m) <= p.rest_max_stride_m;
+  if (centred && !s.centred) s.since_us = time_us;
+  s.centred = centred;
+  return centred && time_us - s.since_us >= p.rest_delay_us;
 }
 
 GaitParams rest_gait_params(const GaitParams& p) {

@@ -111,6 +111,7 @@ const ParamDesc kParamTable[] = {
             "trots with the stick centred land matched, slowly, the centre of mass on the diagonal"),
     HD_F32(gait.rest_max_stride_m, "m", 0, 0.05,
            "trotting in place: stick strides up to this count as the stick centred"),
+    HD_U32(gait.rest_delay_us, "us", 0, 10000000, "trotting in place: the stick centred this long before it acts"),
     HD_U32(gait.rest_settle_us, "us", 0, 1000000, "trotting in place: matched settle time (at most half the swing)"),
     HD_F32(gait.rest_balance_shift, "", 0, 1, "trotting in place: least fraction of balance_shift_x_m held"),
     // Body planner.

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -356,6 +357,7 @@ TEST(Gait, TrotHoldsTheBalanceShiftOnlyWhenSwitchedOn) {
     SCOPED_TRACE(fraction);
     ControllerParams p = test::model_params();
     p.gait.trot_balance_shift = fraction;
+    p.gait.rest_touchdowns = false;  // trotting in place holds the whole shift
     Driver d(p);
     d.start_walking(kButtonB);
     d.run_ms(2000);
@@ -437,3 +439,108 @@ TEST(Gait, GiveHand) {
 
 }  // namespace
 }  // namespace hyperdog::controller
+
+// Trotting in place: the stick's strides within gait.rest_max_stride_m for gait.rest_delay_us
+// count as rest, in the trots only and only with gait.rest_touchdowns on; a stride ends it at once.
+TEST(Gait, RestIsATrotWithTheStickCentredForTheDelay) {
+  GaitParams p = test::model_params().gait;
+  const uint64_t d_us = p.rest_delay_us;
+  ASSERT_GT(d_us, 0u);
+  const auto at_rest_after = [&](const GaitCommand& c, uint64_t t_us) {
+    GaitRestState s;
+    gait_rest_step(p, s, c, 1000);
+    return gait_rest_step(p, s, c, 1000 + t_us);
+  };
+  GaitCommand c;
+  c.walk = true;
+  for (GaitType t : {GaitType::kTrot, GaitType::kShortTrot}) {
+    c.gait_type = t;
+    c.step_x_m = c.step_y_m = 0.0f;
+    EXPECT_FALSE(at_rest_after(c, d_us - 1));
+    EXPECT_TRUE(at_rest_after(c, d_us));
+    c.step_x_m = 0.9f * p.rest_max_stride_m;
+    c.step_y_m = -0.9f * p.rest_max_stride_m;
+    EXPECT_TRUE(at_rest_after(c, d_us));
+    c.step_x_m = 1.1f * p.rest_max_stride_m;
+    EXPECT_FALSE(at_rest_after(c, d_us));
+    c.step_x_m = 0.0f;
+    c.step_y_m = -1.1f * p.rest_max_stride_m;
+    EXPECT_FALSE(at_rest_after(c, d_us));
+  }
+  c.step_x_m = c.step_y_m = 0.0f;
+  c.gait_type = GaitType::kWalk;
+  EXPECT_FALSE(at_rest_after(c, d_us));
+  c.gait_type = GaitType::kGiveHand;
+  EXPECT_FALSE(at_rest_after(c, d_us));
+  c.gait_type = GaitType::kTrot;
+  c.walk = false;
+  EXPECT_FALSE(at_rest_after(c, d_us));
+  c.walk = true;
+
+  // A stride ends it at once, and the delay starts again once the stick is centred.
+  GaitRestState s;
+  EXPECT_FALSE(gait_rest_step(p, s, c, 0));
+  EXPECT_TRUE(gait_rest_step(p, s, c, d_us));
+  GaitCommand moving = c;
+  moving.step_x_m = 0.05f;
+  EXPECT_FALSE(gait_rest_step(p, s, moving, d_us + 1));
+  EXPECT_FALSE(gait_rest_step(p, s, c, d_us + 2));
+  EXPECT_TRUE(gait_rest_step(p, s, c, 2 * d_us + 2));
+  p.rest_touchdowns = false;
+  EXPECT_FALSE(at_rest_after(c, d_us));
+  p.rest_touchdowns = true;
+
+  // At rest: matched touchdowns with the rest settle, at least the rest balance shift.
+  p.trot_balance_shift = 0.25f;
+  const GaitParams r = rest_gait_params(p);
+  EXPECT_TRUE(r.touchdown_matching);
+  EXPECT_EQ(r.touchdown_settle_us, p.rest_settle_us);
+  EXPECT_EQ(r.trot_balance_shift, p.rest_balance_shift);
+  p.rest_balance_shift = 0.1f;
+  EXPECT_EQ(rest_gait_params(p).trot_balance_shift, 0.25f);
+}
+
+// Trotting in place through the controller, both trots: with the stick centred the swings are
+// matched with the rest settle (at most half the swing) once the rest delay is over and the
+// body holds the whole balance shift; with a stride the configured linear touchdowns and no shift come back, and with
+// gait.rest_touchdowns off the trot in place is the linear one without a shift.
+TEST(Gait, TrotInPlaceLandsSlowlyWithTheCentreOfMassOnTheDiagonal) {
+  for (int button : {kButtonB, kButtonY}) {
+    for (bool rest : {true, false}) {
+      SCOPED_TRACE(::testing::Message() << "button " << button << " rest " << rest);
+      ControllerParams p = test::model_params();
+      p.gait.rest_touchdowns = rest;
+      Driver d(p);
+      d.start_walking(button);
+      d.run_ms(static_cast<int>(p.gait.rest_delay_us / 1000));
+      bool swung = false, all_matched = true, any_matched = false;
+      uint32_t settle_us = 0;
+      d.run_ms(2000, [&](const ControllerOutput&) {
+        for (const GaitLegState& l : d.state.gait.leg) {
+          if (!l.in_swing) continue;
+          swung = true;
+          all_matched = all_matched && l.matched;
+          any_matched = any_matched || l.matched;
+          settle_us = std::max(settle_us, l.settle_us);
+        }
+      });
+      ASSERT_TRUE(d.out.walking);
+      ASSERT_TRUE(swung);
+      ASSERT_NE(p.gait.balance_shift_x_m, 0.0f);
+      const GaitSchedule sch = gait_schedule(p.gait, d.state.gait.gait_type);
+      if (rest) {
+        EXPECT_NEAR(d.out.shift_x_m, p.gait.balance_shift_x_m, 1e-5f);
+        EXPECT_EQ(settle_us, std::min(p.gait.rest_settle_us, sch.swing_us / 2));
+        EXPECT_TRUE(all_matched);
+      } else {
+        EXPECT_EQ(d.out.shift_x_m, 0.0f);
+        EXPECT_FALSE(any_matched);
+      }
+      // A stride: the linear touchdowns and the trots' own shift (none) come back.
+      d.pad.axes[kAxisRightY] = 0.6f;
+      d.run_ms(2000);
+      EXPECT_EQ(d.out.shift_x_m, 0.0f);
+      for (const GaitLegState& l : d.state.gait.leg) EXPECT_FALSE(l.matched && l.in_swing);
+    }
+  }
+}

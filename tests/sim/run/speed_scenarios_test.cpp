@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "sim/run/runner.hpp"
 #include "tests/common/scenario_variant.hpp"
 
@@ -70,6 +72,27 @@ TEST(SpeedScenarios, InPlaceWithoutTouchdownMatchingTheBodyCreeps) {
       run_bundled_with("trot_in_place_no_creep", {{"params.gait.touchdown_matching", "false"}}, "off");
   EXPECT_FALSE(off.passed);
   EXPECT_TRUE(test::failed(off, "creep"));
+}
+
+// The classic trot in place (scenarios/speed_trot_classic_in_place.yaml), with the velocity loop
+// on (the file) and off: trotting in place (`gait.rest_touchdowns`) holds the body within 3 cm
+// over 6 s. Without it the body tips about the stance diagonal onto the swinging front paw,
+// the stance paws slide and the body creeps (loop off 8.9 cm; loop on 21 cm: the sliding paws
+// read as forward motion to the leg odometry and the loop strides backward).
+TEST(SpeedScenarios, InPlaceWithoutTrottingInPlaceTheClassicTrotCreeps) {
+  for (const char* loop : {"true", "false"}) {
+    SCOPED_TRACE(std::string("velocity loop ") + loop);
+    const std::string tag = std::string("loop_") + loop;
+    const RunResult on =
+        run_bundled_with("speed_trot_classic_in_place",
+                         {{"params.velocity.enabled", loop}, {"params.gait.rest_touchdowns", "true"}}, tag + "_on");
+    EXPECT_TRUE(on.passed);
+    const RunResult off =
+        run_bundled_with("speed_trot_classic_in_place",
+                         {{"params.velocity.enabled", loop}, {"params.gait.rest_touchdowns", "false"}}, tag + "_off");
+    EXPECT_FALSE(off.passed);
+    EXPECT_TRUE(test::failed(off, "creep"));
+  }
 }
 
 // The velocity loop in the walk (`velocity.walk_speed`, off by default): the walk renews its

@@ -102,6 +102,7 @@ struct ControllerState {
   AttitudeState attitude{};
   GroundState ground{};   // slope under the stance paws
   bool climbing = false;  // climbing touchdowns on (climb_matching_step)
+  GaitRestState rest{};   // trotting in place (gait_rest_step)
   ImuCheckState imu_check{};
   VelocityState velocity{};
   YawHoldState yaw_hold{};

@@ -82,9 +82,16 @@ struct GaitSchedule {
 /// Schedule of gait type `type` (trot, walk, short trot).
 GaitSchedule gait_schedule(const GaitParams& p, GaitType type);
 
+/// Trotting in place: how long the stick has been centred in a trot.
+struct GaitRestState {
+  bool centred = false;   // the last step's stick was centred in a trot
+  uint64_t since_us = 0;  // since when [us]
+};
+
 /// Trotting in place: gait.rest_touchdowns is on, a trot (type 1 or 3) is commanded and the
-/// stick's strides (`stick`, before any velocity trim) are within gait.rest_max_stride_m.
-bool gait_at_rest(const GaitParams& p, const GaitCommand& stick);
+/// stick's strides (`stick`, before any velocity trim) have been within gait.rest_max_stride_m
+/// for gait.rest_delay_us; a stride ends it at once.
+bool gait_rest_step(const GaitParams& p, GaitRestState& s, const GaitCommand& stick, uint64_t time_us);
 
 /// The parameters a trot in place runs with: `p` with matched touchdowns, the rest settle
 /// time and at least the rest fraction of the balance shift.

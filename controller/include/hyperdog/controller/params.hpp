@@ -79,13 +79,15 @@ inline constexpr uint32_t kGaitFrameHold_us = 0;
 inline constexpr bool kClimbMatching = true;
 inline constexpr float kClimbOnSlope_rad = 0.20943951f;   // 12 deg
 inline constexpr float kClimbOffSlope_rad = 0.15707963f;  // 9 deg
-// Trotting in place: while a trot runs with the stick's strides within the rest stride (the
-// stick centred), it lands matched with the rest settle and holds at least the rest fraction
-// of the balance shift: the centre of mass over the stance diagonal and the swing paws set
-// down slowly, so the body neither tips onto a swinging front paw nor is kicked by a
-// landing (controller/README.md, "Trotting in place").
-inline constexpr bool kRestTouchdowns = true;
+// Trotting in place: once a trot has run with the stick's strides within the rest stride (the
+// stick centred) for the rest delay (a stride or a stop soon after is left alone), it lands
+// matched with the rest settle and holds at least the rest fraction of the balance shift: the
+// centre of mass over the stance diagonal and the swing paws set down slowly, so the body
+// neither tips onto a swinging front paw nor is kicked by a landing (controller/README.md,
+// "Trotting in place").
+inline constexpr bool kRestTouchdowns = false;
 inline constexpr float kRestMaxStride_m = 0.01f;    // stick strides up to this count as rest
+inline constexpr uint32_t kRestDelay_us = 0;        // centred this long before the rest touchdowns act
 inline constexpr uint32_t kRestSettle_us = 150000;  // matched settle at rest (at most half the swing)
 inline constexpr float kRestBalanceShift = 1.0f;    // fraction of balance_shift_x_m held at rest
 
@@ -307,6 +309,7 @@ struct GaitParams {
   // Trotting in place (kRestTouchdowns above).
   bool rest_touchdowns = kRestTouchdowns;
   float rest_max_stride_m = kRestMaxStride_m;    // stick strides (x, y or turn) within this: at rest [m]
+  uint32_t rest_delay_us = kRestDelay_us;        // centred this long before it acts [us]
   uint32_t rest_settle_us = kRestSettle_us;      // matched settle while at rest [us]
   float rest_balance_shift = kRestBalanceShift;  // least fraction of balance_shift_x_m at rest
 };

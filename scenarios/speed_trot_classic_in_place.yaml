@@ -1,7 +1,7 @@
 # Trot (gait 1, 50 % duty) in place (stick centred) for 7 s: no creep (under 5 mm/s), heading held.
 name: speed_trot_classic_in_place
 description: Trot gait type 1 (50 % duty) with the stick centred for 7 s; the velocity loop holds the body in place (creep under 5 mm/s) and its heading.
-model: ../../models/hyperdog.urdf
+model: ../models/hyperdog.urdf
 seed: 23
 duration_s: 10.0
 initial:
@@ -12,7 +12,7 @@ gamepad:
     - {t: 1.0, tap: b}
     - {t: 1.5, tap: back}
 controller:
-  params: {velocity.enabled: true}
+  params: {velocity.enabled: true, gait.rest_touchdowns: true}
 expect:
   - no_fall: {}
   - distance: {name: creep, max_m: 0.03, from_s: 3.0, to_s: 9.0}
