@@ -437,15 +437,13 @@ TEST(Gait, GiveHand) {
   EXPECT_NEAR(d.out.paw_target_body_m[kLegFR][2], -d.out.body_pose.height_m, 1e-5f);
 }
 
-}  // namespace
-}  // namespace hyperdog::controller
-
 // Trotting in place: the stick's strides within gait.rest_max_stride_m for gait.rest_delay_us
 // count as rest, in the trots only and only with gait.rest_touchdowns on; a stride ends it at once.
 TEST(Gait, RestIsATrotWithTheStickCentredForTheDelay) {
   GaitParams p = test::model_params().gait;
+  p.rest_touchdowns = true;
+  p.rest_delay_us = 1000000;
   const uint64_t d_us = p.rest_delay_us;
-  ASSERT_GT(d_us, 0u);
   const auto at_rest_after = [&](const GaitCommand& c, uint64_t t_us) {
     GaitRestState s;
     gait_rest_step(p, s, c, 1000);
@@ -544,3 +542,6 @@ TEST(Gait, TrotInPlaceLandsSlowlyWithTheCentreOfMassOnTheDiagonal) {
     }
   }
 }
+
+}  // namespace
+}  // namespace hyperdog::controller
