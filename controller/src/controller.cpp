@@ -294,6 +294,9 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   s.descending =
       imu_usable ? descent_matching_step(p.gait, s.ground, s.descending) : (s.descending && p.gait.descent_matching);
   if (s.descending && s.gait.gait_type != GaitType::kWalk) gait_params.touchdown_matching = true;
+  // Trotting in place: with the stick centred for a while the trots land matched and slowly, the
+  // centre of mass over the stance diagonal (a stride brings the configured touchdowns back).
+  if (gait_rest_step(p.gait, s.rest, stick, t_us)) gait_params = rest_gait_params(gait_params);
 
   GaitOutput gait;
   gait_step(gait_params, s.gait, gc, neutral_xy_m, t_us, gait);
