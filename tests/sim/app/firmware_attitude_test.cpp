@@ -4,7 +4,7 @@
 // the per-sample angle blend it replaced (AttitudeMode::kComplementary), the body's
 // accelerations leak into the gravity direction: the estimate is further off and that
 // scenario fails. (With one controller step per PWM frame the levelled climbs pass with
-// either estimate: slope_level_20_up_2kg makes 0.767 m with the blend, 0.760 m without.)
+// either estimate.)
 
 #include <gtest/gtest.h>
 
@@ -89,6 +89,7 @@ TEST(FirmwareAttitude, FollowsTheTrueAttitudeWhileTrottingAndOnARamp) {
 struct Case {
   const char* scenario;
   const char* expectation;  // the one the angle blend fails
+  const char* params;       // controller parameters of both runs
 };
 
 class AttitudeScenario : public ::testing::TestWithParam<Case> {};
@@ -97,10 +98,14 @@ TEST_P(AttitudeScenario, PassesWithTheWeightedFilterAndNotWithTheAngleBlend) {
   const Case c = GetParam();
   test::expect_firmware_feature_needed(
       c.scenario, c.expectation, with_attitude(firmware::AttitudeMode::kGravityWeighted),
-      with_attitude(firmware::AttitudeMode::kComplementary), "the angle blend", "attitude");
+      with_attitude(firmware::AttitudeMode::kComplementary), "the angle blend", "attitude", c.params);
 }
 
-INSTANTIATE_TEST_SUITE_P(FirmwareAttitude, AttitudeScenario, ::testing::Values(Case{"servo_weak_knee_trot", "event_2"}),
+// The lowered failsafe pose levelling against the raw tilt (`failsafe.level_tilt_tau_s: 0`): its
+// low-passed tilt (0.5 s, the default) also rides out the angle blend's errors.
+INSTANTIATE_TEST_SUITE_P(FirmwareAttitude, AttitudeScenario,
+                         ::testing::Values(Case{"servo_weak_knee_trot", "event_2",
+                                                "failsafe: {level_tilt_tau_s: 0}\n"}),
                          [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.scenario); });
 
 }  // namespace

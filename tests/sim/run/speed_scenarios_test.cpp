@@ -141,18 +141,26 @@ TEST(SpeedScenarios, OnALevelledClimbWithoutTheReachYieldTheBodyPitchesWithTheSl
 // On ground sloped more than `velocity.slope_yield_rad` (4 deg) the trimmed stride is at most
 // the stick's. With the loop on and that yield off (1.57 rad) the loop, reading slow on the
 // ramp, lengthens the stride: down 20 deg the paws slide downhill (tilt 10.23 deg, bound 10),
-// up 10 deg the body pitches at the ramp's foot (-5.27 deg, bound -5).
+// up 10 deg the body pitches at the ramp's foot (-5.27 deg, bound -5). Both with linear landings
+// (`gait.descent_matching: false`, `gait.climb_ease: 0`): the descending touchdowns and the
+// climbing swings keep these two within their bounds without the yield too.
 TEST(SpeedScenarios, OnTheSlopesWithoutTheSlopeYieldTheLoopTiltsTheBody) {
   const std::pair<const char*, const char*> cases[] = {{"slope_20_down", "max_tilt"},
                                                        {"slope_10_up", "body_kept_level"}};
   for (const auto& [name, expectation] : cases) {
     SCOPED_TRACE(name);
-    const RunResult yield = run_bundled_with(
-        name, {{"params.velocity.enabled", "true"}, {"params.velocity.speed_ref_filtered", "true"}}, "slope_yield");
+    const RunResult yield = run_bundled_with(name,
+                                             {{"params.velocity.enabled", "true"},
+                                              {"params.velocity.speed_ref_filtered", "true"},
+                                              {"params.gait.descent_matching", "false"},
+                                              {"params.gait.climb_ease", "0"}},
+                                             "slope_yield");
     EXPECT_TRUE(yield.passed);
     const RunResult no_yield = run_bundled_with(name,
                                                 {{"params.velocity.enabled", "true"},
                                                  {"params.velocity.speed_ref_filtered", "true"},
+                                                 {"params.gait.descent_matching", "false"},
+                                                 {"params.gait.climb_ease", "0"},
                                                  {"params.velocity.slope_yield_rad", "1.57"}},
                                                 "no_slope_yield");
     EXPECT_FALSE(no_yield.passed);
