@@ -16,7 +16,6 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 add_library(hyperdog_controller STATIC
   src/body_planner.cpp
   src/controller.cpp
-  src/descent_touchdown.cpp
   src/feedback.cpp
   src/gait.cpp
   src/ik.cpp

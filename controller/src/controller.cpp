@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "hyperdog/controller/descent_touchdown.hpp"
 #include "hyperdog/controller/level_reach.hpp"
+#include "hyperdog/controller/scalar.hpp"
 #include "hyperdog/controller/velocity_loop.hpp"
 
 namespace hyperdog::controller {
@@ -55,7 +55,7 @@ void leg_load_step(const ControllerParams& p, const std::array<bool, kNumLegs>& 
   int stance = 0;
   for (bool sw : in_swing) stance += sw ? 0 : 1;
   const float tau_s = static_cast<float>(p.planner.compliance_load_filter_us) * 1e-6f;
-  const float a = tau_s > 0.0f ? std::min(dt_s / tau_s, 1.0f) : 1.0f;
+  const float a = lowpass_gain(dt_s, tau_s);
   for (int i = 0; i < kNumLegs; ++i) {
     const float target_N = (in_swing[i] || stance == 0) ? 0.0f : p.planner.compliance_weight_N / stance;
     load_N[i] += a * (target_N - load_N[i]);
@@ -100,6 +100,34 @@ BodyPose levelled(const BodyPose& pose, const AttitudeState& a) {
   b.roll_rad += a.roll_correction_rad;
   b.pitch_rad += a.pitch_correction_rad;
   return b;
+}
+
+// The gait's parameters on this step: the configured ones, with the touchdowns and swings the
+// ground and the stick ask for (the walk keeps its own). Steps the switches in `s` that choose them.
+GaitParams slope_and_rest_gait_params(const ControllerParams& p, ControllerState& s, bool imu_usable,
+                                      const GaitCommand& stick, uint64_t t_us) {
+  // The slope switches run on the previous steps' ground estimate; held while the IMU is unusable.
+  s.climbing = imu_usable ? climb_matching_step(p.gait, s.ground, s.climbing) : (s.climbing && p.gait.climb_matching);
+  s.descending =
+      imu_usable ? descent_matching_step(p.gait, s.ground, s.descending) : (s.descending && p.gait.descent_matching);
+  GaitParams g = p.gait;
+  if (s.gait.gait_type != GaitType::kWalk) {
+    // Climbing touchdowns: on a steep climb the trots land matched, so a landing swing does not
+    // kick the body down the ramp.
+    if (s.climbing) {
+      g.touchdown_matching = true;
+      if (p.gait.climb_touchdown_from_contact) g.touchdown_from_contact = true;
+    }
+    // Climbing swings: from a gentler climb on, the linear swings land with the body's speed.
+    g.swing_ease = climb_swing_ease(p.gait, s.ground);
+    // Descending touchdowns: likewise on a steep descent, so a landing does not kick the body over
+    // its downhill paws and a swing at the ramp's foot does not drag over the flat.
+    if (s.descending) g.touchdown_matching = true;
+  }
+  // Trotting in place: with the stick centred for a while the trots land matched and slowly, the
+  // centre of mass over the stance diagonal (a stride brings the configured touchdowns back).
+  if (gait_rest_step(p.gait, s.rest, stick, t_us)) g = rest_gait_params(g);
+  return g;
 }
 
 }  // namespace
@@ -278,26 +306,8 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   // heading, so it unwinds before it reaches its bound.
   if (s.yaw_hold.active) gc.turn_rad += p.yaw_hold.turn_per_stride * yaw_hold_rad;
 
-  // Climbing touchdowns: on a steep climb (the previous steps' ground estimate) the trots land
-  // matched, so a landing swing does not kick the body down the ramp.
-  s.climbing = imu_usable ? climb_matching_step(p.gait, s.ground, s.climbing) : (s.climbing && p.gait.climb_matching);
-  GaitParams gait_params = p.gait;
-  const bool climbing_trot = s.climbing && s.gait.gait_type != GaitType::kWalk;
-  if (climbing_trot) {
-    gait_params.touchdown_matching = true;
-    if (p.gait.climb_touchdown_from_contact) gait_params.touchdown_from_contact = true;
-  }
-  // Climbing swings: from a gentler climb on, the linear swings land with the body's speed.
-  if (s.gait.gait_type != GaitType::kWalk) gait_params.swing_ease = climb_swing_ease(p.gait, s.ground);
-  // Descending touchdowns: likewise on a steep descent, so a landing does not kick the body over
-  // its downhill paws and a swing at the ramp's foot does not drag over the flat.
-  s.descending =
-      imu_usable ? descent_matching_step(p.gait, s.ground, s.descending) : (s.descending && p.gait.descent_matching);
-  if (s.descending && s.gait.gait_type != GaitType::kWalk) gait_params.touchdown_matching = true;
-  // Trotting in place: with the stick centred for a while the trots land matched and slowly, the
-  // centre of mass over the stance diagonal (a stride brings the configured touchdowns back).
-  if (gait_rest_step(p.gait, s.rest, stick, t_us)) gait_params = rest_gait_params(gait_params);
-
+  const GaitParams gait_params = slope_and_rest_gait_params(p, s, imu_usable, stick, t_us);
+  const bool climbing_trot = s.climbing && s.gait.gait_type != GaitType::kWalk;  // before the gait may switch
   GaitOutput gait;
   gait_step(gait_params, s.gait, gc, neutral_xy_m, t_us, gait);
   if (p.velocity.enabled) {
@@ -320,8 +330,7 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
       const float pitch_c = s.pose.pitch_rad + s.attitude.pitch_correction_rad - imu.pitch_rad;
       // The height search is a step function of the tilt: fed the raw IMU, a body rocking on
       // its lowered stance moved its own height and kept rocking; a low-pass breaks that loop.
-      const float tau_s = p.failsafe.level_tilt_tau_s;
-      const float a = !s.failsafe_tilt_valid ? 1.0f : (tau_s > 0.0f ? std::fmin(dt_s / tau_s, 1.0f) : 1.0f);
+      const float a = s.failsafe_tilt_valid ? lowpass_gain(dt_s, p.failsafe.level_tilt_tau_s) : 1.0f;
       s.failsafe_roll_c_rad += a * (roll_c - s.failsafe_roll_c_rad);
       s.failsafe_pitch_c_rad += a * (pitch_c - s.failsafe_pitch_c_rad);
       s.failsafe_tilt_valid = true;

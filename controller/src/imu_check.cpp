@@ -20,8 +20,7 @@ Vec3f cross(const Vec3f& a, const Vec3f& b) {
 
 // First-order low-pass step toward `x` with time constant tau_s.
 float low_pass(float y, float x, float dt_s, float tau_s) {
-  const float a = dt_s >= tau_s ? 1.0f : dt_s / tau_s;
-  return y + a * (x - y);
+  return y + lowpass_gain(dt_s, tau_s) * (x - y);
 }
 
 // The reading as one array: roll, pitch, yaw, gyro xyz, accel xyz.

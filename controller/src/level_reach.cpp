@@ -5,6 +5,8 @@
 #include <array>
 #include <cmath>
 
+#include "hyperdog/controller/scalar.hpp"
+
 namespace hyperdog::controller {
 namespace {
 
@@ -118,7 +120,7 @@ void ground_step(const FeedbackParams& f, GroundState& g, const std::array<Vec3f
     const float y = cr * b[1] - sr * b[2], z = sr * b[1] + cr * b[2];
     w[i] = {cp * b[0] + sp * z, y, -sp * b[0] + cp * z};
   }
-  const float rate = f.level_ground_tau_s > 0.0f ? std::fmin(dt_s / f.level_ground_tau_s, 1.0f) : 1.0f;
+  const float rate = lowpass_gain(dt_s, f.level_ground_tau_s);
   for (int i = 0; i < kNumLegs; ++i) {
     for (int j = i + 1; j < kNumLegs; ++j) {
       if (!stance[i] || !stance[j]) continue;
@@ -172,12 +174,26 @@ void ground_shift(const FeedbackParams& f, const GroundState& g, BodyPose& pose)
   pose.slant_y_m += wy * f.level_ground_shift * pose.height_m * g.tan_roll;
 }
 
+namespace {
+
+// A switch with hysteresis on the ground's slope: on above `on_rad`, off below `off_rad`,
+// else as it was; off while disabled or without a valid estimate.
+bool slope_latch(bool enabled, const GroundState& g, float slope_rad, float on_rad, float off_rad, bool was_on) {
+  if (!enabled || !g.valid) return false;
+  if (slope_rad > on_rad) return true;
+  if (slope_rad < off_rad) return false;
+  return was_on;
+}
+
+}  // namespace
+
 bool climb_matching_step(const GaitParams& p, const GroundState& g, bool climbing) {
-  if (!p.climb_matching || !g.valid) return false;
-  const float climb_rad = -ground_pitch_rad(g);
-  if (climb_rad > p.climb_on_slope_rad) return true;
-  if (climb_rad < p.climb_off_slope_rad) return false;
-  return climbing;
+  return slope_latch(p.climb_matching, g, -ground_pitch_rad(g), p.climb_on_slope_rad, p.climb_off_slope_rad, climbing);
+}
+
+bool descent_matching_step(const GaitParams& p, const GroundState& g, bool descending) {
+  return slope_latch(p.descent_matching, g, ground_pitch_rad(g), p.descent_on_slope_rad, p.descent_off_slope_rad,
+                     descending);
 }
 
 float climb_swing_ease(const GaitParams& p, const GroundState& g) {

@@ -83,7 +83,7 @@ void odometry_step(const ControllerParams& p, OdometryState& o, const VelocityIn
   }
 
   // Filter (first order, time constant tau_s) the samples; hold without stance legs.
-  const float a = tau_s > 0.0f ? std::min(in.dt_s / tau_s, 1.0f) : 1.0f;
+  const float a = lowpass_gain(in.dt_s, tau_s);
   if (n >= 1) {
     const float vx = mux + wz_radps * my;  // v = u - w x p at the mean paw
     const float vy = muy - wz_radps * mx;
@@ -182,7 +182,7 @@ void velocity_step(const ControllerParams& p, VelocityState& s, const VelocityIn
   // The command through the odometry's low-pass: while the stick ramps the odometry lags
   // the command by the filter (0.4 s) and the body's own speed-up, and an error against the
   // command itself winds the trim up to its bound (the full-stick trot then overreaches).
-  const float a = v.odom_filter_tau_s > 0.0f ? std::min(in.dt_s / v.odom_filter_tau_s, 1.0f) : 1.0f;
+  const float a = lowpass_gain(in.dt_s, v.odom_filter_tau_s);
   s.ref_x_mps += a * (ref.vx_mps - s.ref_x_mps);
   s.ref_y_mps += a * (ref.vy_mps - s.ref_y_mps);
   s.ref_yaw_rate_radps += a * (ref.yaw_rate_radps - s.ref_yaw_rate_radps);

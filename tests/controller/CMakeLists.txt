@@ -23,7 +23,8 @@ set(controller_tests
   velocity_loop_test
   velocity_heading_test
   yaw_hold_test
-  compliance_test)
+  compliance_test
+  scalar_test)
 # The allocation guard is not built under the sanitizers (tests/common): nor is alloc_test.
 if(NOT TARGET hyperdog_test_alloc)
   list(REMOVE_ITEM controller_tests alloc_test)

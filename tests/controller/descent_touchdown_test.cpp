@@ -1,6 +1,6 @@
 // Descending touchdowns: the choice's hysteresis, and through the controller a trot on a steep
 // descent running matched segments (linear with the feature off).
-#include "hyperdog/controller/descent_touchdown.hpp"
+#include "hyperdog/controller/level_reach.hpp"
 
 #include <gtest/gtest.h>
 

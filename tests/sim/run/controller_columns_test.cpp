@@ -47,45 +47,43 @@ double max_abs(const std::vector<double>& v) {
   return m;
 }
 
-TEST(ControllerColumns, ClimbingIsSetOnTheRampAndNeverWithClimbingTouchdownsOff) {
-  const RunResult on = run_bundled_with("slope_level_20_up", {}, "climbing_on");
-  const std::vector<double> c = column(on.telemetry_path, "climbing");
-  ASSERT_EQ(c.size(), on.telemetry_rows);
-  EXPECT_EQ(c.front(), 0.0);  // standing on the flat
-  EXPECT_EQ(max_abs(c), 1.0);
+// Column NAME of the bundled SCENARIO run with SETTINGS; fails the test unless it has a value
+// for every telemetry row.
+std::vector<double> run_column(const std::string& scenario, const std::vector<test::ControllerSetting>& settings,
+                               const std::string& tag, const std::string& name) {
+  const RunResult r = run_bundled_with(scenario, settings, tag);
+  std::vector<double> values = column(r.telemetry_path, name);
+  EXPECT_EQ(values.size(), r.telemetry_rows) << scenario << " (" << tag << "): column " << name;
+  if (values.empty()) values.push_back(std::nan(""));  // no column: the checks below fail too
+  return values;
+}
 
-  const RunResult off =
-      run_bundled_with("slope_level_20_up", {{"params.gait.climb_matching", "false"}}, "climbing_off");
-  const std::vector<double> c_off = column(off.telemetry_path, "climbing");
-  ASSERT_EQ(c_off.size(), off.telemetry_rows);
-  EXPECT_EQ(max_abs(c_off), 0.0);
+TEST(ControllerColumns, ClimbingIsSetOnTheRampAndNeverWithClimbingTouchdownsOff) {
+  const std::vector<double> on = run_column("slope_level_20_up", {}, "climbing_on", "climbing");
+  EXPECT_EQ(on.front(), 0.0);  // standing on the flat
+  EXPECT_EQ(max_abs(on), 1.0);
+  const std::vector<double> off =
+      run_column("slope_level_20_up", {{"params.gait.climb_matching", "false"}}, "climbing_off", "climbing");
+  EXPECT_EQ(max_abs(off), 0.0);
 }
 
 TEST(ControllerColumns, DescendingIsSetOnTheRampAndNeverWithDescendingTouchdownsOff) {
-  const RunResult on = run_bundled_with("slope_level_20_down", {}, "descending_on");
-  const std::vector<double> d = column(on.telemetry_path, "descending");
-  ASSERT_EQ(d.size(), on.telemetry_rows);
-  EXPECT_EQ(d.front(), 0.0);
-  EXPECT_EQ(max_abs(d), 1.0);
-
-  const RunResult off =
-      run_bundled_with("slope_level_20_down", {{"params.gait.descent_matching", "false"}}, "descending_off");
-  const std::vector<double> d_off = column(off.telemetry_path, "descending");
-  ASSERT_EQ(d_off.size(), off.telemetry_rows);
-  EXPECT_EQ(max_abs(d_off), 0.0);
+  const std::vector<double> on = run_column("slope_level_20_down", {}, "descending_on", "descending");
+  EXPECT_EQ(on.front(), 0.0);
+  EXPECT_EQ(max_abs(on), 1.0);
+  const std::vector<double> off =
+      run_column("slope_level_20_down", {{"params.gait.descent_matching", "false"}}, "descending_off", "descending");
+  EXPECT_EQ(max_abs(off), 0.0);
 }
 
 TEST(ControllerColumns, YawHoldCarriesTheHoldsCorrectionAndIsZeroWithTheHoldOff) {
-  const RunResult on = run_bundled_with("yaw_hold_trot_classic", {{"params.yaw_hold.enabled", "true"}}, "hold_on");
-  const std::vector<double> y = column(on.telemetry_path, "yaw_hold_rad");
-  ASSERT_EQ(y.size(), on.telemetry_rows);
-  EXPECT_GT(max_abs(y), 0.001);
-  EXPECT_LE(max_abs(y), 0.5);  // within any bound the hold's parameters allow
-
-  const RunResult off = run_bundled_with("yaw_hold_trot_classic", {{"params.yaw_hold.enabled", "false"}}, "hold_off");
-  const std::vector<double> y_off = column(off.telemetry_path, "yaw_hold_rad");
-  ASSERT_EQ(y_off.size(), off.telemetry_rows);
-  EXPECT_EQ(max_abs(y_off), 0.0);
+  const std::vector<double> on =
+      run_column("yaw_hold_trot_classic", {{"params.yaw_hold.enabled", "true"}}, "hold_on", "yaw_hold_rad");
+  EXPECT_GT(max_abs(on), 0.001);
+  EXPECT_LE(max_abs(on), 0.5);  // within any bound the hold's parameters allow
+  const std::vector<double> off =
+      run_column("yaw_hold_trot_classic", {{"params.yaw_hold.enabled", "false"}}, "hold_off", "yaw_hold_rad");
+  EXPECT_EQ(max_abs(off), 0.0);
 }
 
 }  // namespace

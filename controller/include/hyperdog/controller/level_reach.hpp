@@ -88,6 +88,11 @@ void ground_shift(const FeedbackParams& f, const GroundState& g, BodyPose& pose)
 /// always false with gait.climb_matching off or no valid estimate.
 bool climb_matching_step(const GaitParams& p, const GroundState& g, bool climbing);
 
+/// Descending touchdowns: likewise, on once the ground falls away ahead (pitch > 0) more than
+/// gait.descent_on_slope_rad, off again once it falls less than gait.descent_off_slope_rad;
+/// always false with gait.descent_matching off or no valid estimate.
+bool descent_matching_step(const GaitParams& p, const GroundState& g, bool descending);
+
 /// Climbing swings: the swing_ease the linear swings use on this step: at least gait.climb_ease
 /// while the ground estimate climbs (pitch < 0) more than gait.climb_ease_slope_rad, else
 /// gait.swing_ease (so also with no valid estimate or climb_ease 0).
