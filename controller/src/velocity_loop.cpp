@@ -26,6 +26,47 @@ float mean_paw_radius_m(const std::array<std::array<float, 2>, kNumLegs>& n) {
   return r_m / kNumLegs;
 }
 
+// Paw position and lower-leg angle of leg `i` at the step's time from its reading `paw_m`,
+// `lower_rad`. A reading that changed is a new sample. A reading that did not change is a held
+// sample as long as the leg's last two samples are at most `gap_us` apart and the last one at
+// most `gap_us` old, and at least two steps (`period_us`) apart: then the leg moves on along
+// the line through its last two samples (a reading that repeats between readings at every
+// step is a leg that moved less than the sensor's resolution, and the slope of two samples a
+// step apart is mostly their noise). On
+// readings that are held between samples (the firmware reads one leg per tick), the steps'
+// differences otherwise telescope to the motion between the samples before the stance's ends,
+// not between its ends: a held reading at touchdown carries the end of the swing into the
+// stance (the paw moving forward) and one at lift-off leaves the last of the stance out; both
+// read the body's speed low.
+void sampled_paw(const OdometryState& o, int i, uint32_t gap_us, uint32_t period_us, uint64_t t_us, Vec3f& paw_m,
+                 float& lower_rad) {
+  if (gap_us == 0 || o.samples[i] < 2) return;
+  const uint64_t span_us = o.sample_us[i] - o.sample_prev_us[i];
+  const uint64_t age_us = t_us - o.sample_us[i];
+  if (age_us == 0 || span_us < 2ull * period_us || span_us == 0 || span_us > gap_us || age_us > gap_us) return;
+  const float f = static_cast<float>(age_us) / static_cast<float>(span_us);
+  for (int k = 0; k < 3; ++k) paw_m[k] = o.sample_paw_m[i][k] + f * (o.sample_paw_m[i][k] - o.sample_paw_prev_m[i][k]);
+  lower_rad = o.sample_lower_rad[i] + f * (o.sample_lower_rad[i] - o.sample_lower_prev_rad[i]);
+}
+
+// Records the legs whose readings changed as new samples.
+void record_samples(OdometryState& o, const std::array<float, kNumJoints>& reading_rad,
+                    const std::array<Vec3f, kNumLegs>& paw_m, uint64_t t_us) {
+  for (int i = 0; i < kNumLegs; ++i) {
+    bool changed = o.samples[i] == 0;
+    for (int k = 3 * i; k < 3 * i + 3; ++k) changed = changed || reading_rad[k] != o.reading_prev_rad[k];
+    if (!changed) continue;
+    o.sample_paw_prev_m[i] = o.sample_paw_m[i];
+    o.sample_lower_prev_rad[i] = o.sample_lower_rad[i];
+    o.sample_prev_us[i] = o.sample_us[i];
+    o.sample_paw_m[i] = paw_m[i];
+    o.sample_lower_rad[i] = reading_rad[3 * i + 2];
+    o.sample_us[i] = t_us;
+    if (o.samples[i] < 2) ++o.samples[i];
+  }
+  o.reading_prev_rad = reading_rad;
+}
+
 // Leg odometry: velocity of the body origin and yaw rate from the stance paws' motion in
 // the body frame. A paw rolling on the ground without slipping has its centre moving at
 // w_lower x (r z) in the world: the body moves at v = -dp/dt - w x p + w_lower x (r z), with
@@ -41,6 +82,12 @@ void odometry_step(const ControllerParams& p, OdometryState& o, const VelocityIn
     stance[i] = in.contact[i] && !in.in_swing[i];
   }
   if (!finite) return;
+  record_samples(o, in.servo_measured_rad, paw, in.time_us);
+  std::array<float, kNumLegs> lower{};
+  for (int i = 0; i < kNumLegs; ++i) {
+    lower[i] = in.servo_measured_rad[3 * i + 2];
+    sampled_paw(o, i, p.velocity.odom_sample_gap_us, p.control_period_us, in.time_us, paw[i], lower[i]);
+  }
 
   // Paw velocities of the legs in stance now and at the previous step.
   float ux[kNumLegs], uy[kNumLegs], px[kNumLegs], py[kNumLegs];
@@ -50,7 +97,7 @@ void odometry_step(const ControllerParams& p, OdometryState& o, const VelocityIn
   if (o.have_prev && in.dt_s > 0.0f) {
     for (int i = 0; i < kNumLegs; ++i) {
       if (!(stance[i] && o.stance_prev[i])) continue;
-      const float lower_radps = (in.servo_measured_rad[3 * i + 2] - o.lower_prev_rad[i]) / in.dt_s;
+      const float lower_radps = (lower[i] - o.lower_prev_rad[i]) / in.dt_s;
       const float roll_radps = wy + p.leg[i].pitch_axis_sign * lower_radps;
       ux[n] = -(paw[i][0] - o.paw_prev_m[i][0]) / in.dt_s + roll_radps * r_m - wy * paw[i][2];
       uy[n] = -(paw[i][1] - o.paw_prev_m[i][1]) / in.dt_s - wx * r_m + wx * paw[i][2];
@@ -60,7 +107,7 @@ void odometry_step(const ControllerParams& p, OdometryState& o, const VelocityIn
     }
   }
   o.paw_prev_m = paw;
-  for (int i = 0; i < kNumLegs; ++i) o.lower_prev_rad[i] = in.servo_measured_rad[3 * i + 2];
+  o.lower_prev_rad = lower;
   o.stance_prev = stance;
   o.have_prev = true;
 

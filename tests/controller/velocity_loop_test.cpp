@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "hyperdog/controller/body_planner.hpp"
 #include "hyperdog/controller/ik.hpp"
@@ -78,6 +79,67 @@ TEST(VelocityLoop, OdometryRecoversARigidBodyMotionOverFixedPaws) {
   EXPECT_NEAR(s.odom.vx_mps, bx, 0.02f);
   EXPECT_NEAR(s.odom.vy_mps, by, 0.02f);
   EXPECT_NEAR(s.odom.yaw_rad, wz * 0.1f, 0.002f) << "integrated without the IMU";
+}
+
+// A trot of diagonal pairs (0.4 s stance, 0.4 s swing) with the body at 0.25 m/s: the stance
+// paws sweep back at the body's speed, the swing paws forward at the same speed. Returns the
+// odometry's mean (unfiltered) over 20 strides, with every leg read at every step, or each leg
+// read as the firmware reads it (one leg per tick in ticks 4..19 of its 20 ms frame, the
+// readings held in between).
+float trot_odometry_mean(const ControllerParams& p, bool held) {
+  constexpr float kV = 0.25f;
+  constexpr int kHalf = 400;  // stance and swing [steps]
+  std::array<Vec3f, kNumLegs> neutral{};
+  for (int i = 0; i < kNumLegs; ++i) neutral[i] = neutral_paw_m(p, i, 0.2f);
+  VelocityState s;
+  velocity_init(s);
+  VelocityInput in;
+  in.imu_ok = true;
+  in.dt_s = 0.001f;
+  std::array<float, kNumJoints> reading{};
+  GaitCommand gc;
+  double sum = 0;
+  int n = 0;
+  for (int k = 0; k < 40 * kHalf; ++k) {
+    const int phase = k % (2 * kHalf);
+    std::array<Vec3f, kNumLegs> paw = neutral;
+    for (int i = 0; i < kNumLegs; ++i) {
+      // Legs FR and BL (0, 3) stance first, FL and BR (1, 2) swing first.
+      const int own = (i == 0 || i == 3) ? phase : (phase + kHalf) % (2 * kHalf);
+      const bool stance = own < kHalf;
+      const float t = 0.001f * static_cast<float>(stance ? own : own - kHalf);
+      paw[i][0] += stance ? 0.05f - kV * t : -0.05f + kV * t;
+      in.contact[i] = stance;
+      in.in_swing[i] = !stance;
+    }
+    const std::array<float, kNumJoints> now = servo_for(p, paw);
+    const int slot = (k + 1) % 20;
+    for (int i = 0; i < kNumLegs; ++i)
+      if (!held || k == 0 || (slot >= 4 && slot % 4 == i))
+        for (int j = 3 * i; j < 3 * i + 3; ++j) reading[j] = now[j];
+    in.servo_measured_rad = reading;
+    in.time_us = static_cast<uint64_t>(k) * 1000u;
+    velocity_step(p, s, in, VelocityCommand{}, gc);
+    if (k >= 4 * kHalf) sum += s.odom.vx_mps, ++n;
+  }
+  return static_cast<float>(sum / n);
+}
+
+// Held readings (the firmware's one leg per tick): the odometry extrapolates a leg's last two
+// samples and reads the speed it reads from readings at every step; without that it reads low.
+TEST(VelocityLoop, OdometryOnHeldReadingsReadsTheSpeedOfEveryStepReadings) {
+  ControllerParams p = test::model_params();
+  p.velocity.paw_radius_m = 0.0f;
+  p.velocity.odom_filter_tau_s = 0.0f;
+  const float every = trot_odometry_mean(p, false);
+  EXPECT_NEAR(every, 0.25f, 0.0025f);
+  const float held = trot_odometry_mean(p, true);
+  EXPECT_NEAR(held, every, 0.001f);
+  p.velocity.odom_sample_gap_us = 0;
+  EXPECT_NEAR(trot_odometry_mean(p, false), every, 1e-6f) << "readings at every step: the same either way";
+  const float raw = trot_odometry_mean(p, true);
+  EXPECT_LT(raw, every - 0.002f) << "held readings taken as they are";
+  std::printf("odometry mean: every step %.4f m/s, held %.4f, held raw %.4f\n", every, held, raw);
 }
 
 // A loop running on a trot with a fixed measured velocity.

@@ -56,6 +56,10 @@ target_link_libraries(firmware_attitude_test PRIVATE hyperdog_app)
 # levelled climbs that fall short when one frame mixes four steps.
 hyperdog_sim_test(firmware_pwm_frame_test app/firmware_pwm_frame_test.cpp)
 target_link_libraries(firmware_pwm_frame_test PRIVATE hyperdog_app)
+# The leg odometry on the firmware's held potentiometer readings: the classic trot's speed on
+# friction 0.5, held with the extrapolation and overspeeding without it.
+hyperdog_sim_test(firmware_odometry_test app/firmware_odometry_test.cpp)
+target_link_libraries(firmware_odometry_test PRIVATE hyperdog_app)
 # The 20 deg descents in the loop with the descending touchdowns, and failing with linear landings.
 hyperdog_sim_test(firmware_descent_test app/firmware_descent_test.cpp)
 target_link_libraries(firmware_descent_test PRIVATE hyperdog_app)

@@ -197,6 +197,9 @@ inline constexpr float kHeadingKi_per_stride2 = 0.40f;  // integral gain, per st
 inline constexpr float kMaxTurn_radps = 0.8f;           // largest heading correction rate
 inline constexpr float kMaxHeadingError_rad = 0.35f;    // heading error bound (turn reference follows)
 inline constexpr uint32_t kVelocitySettle_us = 800000;  // walking this long before the integrals run
+// A leg's readings unchanged for up to this long are a held sample (the firmware reads each leg
+// every 4 ms, 8 ms across its PWM burst): the leg odometry extrapolates its last two samples.
+inline constexpr uint32_t kOdomSampleGap_us = 10000;
 
 // Slope yield: while the ground under the stance paws slopes more than this fore-aft, the
 // trimmed stride is at most the stick's (on a descent the paws slide downhill and the leg
@@ -425,6 +428,7 @@ struct VelocityParams {
   bool enabled = kVelocityLoopEnabled;                    // loop on/off (off: the gait gets the stick's strides)
   float odom_filter_tau_s = kOdomFilterTau_s;             // odometry low-pass time constant [s]
   float paw_radius_m = kPawRadius_m;                      // the paw rolls on it (model-derived) [m]
+  uint32_t odom_sample_gap_us = kOdomSampleGap_us;        // held readings extrapolated this long (0: raw) [us]
   float speed_kp = kSpeedKp;                              // proportional gain [(m/s)/(m/s)]
   bool speed_ref_filtered = kSpeedRefFiltered;            // error against the low-passed command (off: the command)
   float speed_ki_per_s = kSpeedKi_per_s;                  // integral gain [1/s]

@@ -1,0 +1,60 @@
+// Firmware-in-the-loop: the firmware reads one leg's potentiometers per tick (each leg every
+// 4 ms, 8 ms across the PWM burst) and the controller gets each leg's reading held in between.
+// The leg odometry extrapolates a leg's last two samples (velocity.odom_sample_gap_us); taking
+// the held readings as they are it reads the trot's speed about 2.5 % low, the velocity loop
+// lengthens the stride to make up for it and the classic trot on friction 0.5 overspeeds.
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "sim/app/firmware_loop.hpp"
+#include "sim/run/runner.hpp"
+#include "sim/scenario/params_yaml.hpp"
+#include "tests/common/expectation_lookup.hpp"
+
+#ifndef HYPERDOG_SCENARIO_DIR
+#error "HYPERDOG_SCENARIO_DIR must name scenarios/"
+#endif
+
+namespace hyperdog::sim {
+namespace {
+
+// speed_trot_classic_mu05 in the loop with seed `seed` and `params_yaml` over its parameters.
+RunResult run_mu05(uint64_t seed, const std::string& params_yaml, const std::string& tag) {
+  const std::string name = "speed_trot_classic_mu05";
+  Scenario s = load_scenario(std::string(HYPERDOG_SCENARIO_DIR) + "/" + name + ".yaml");
+  s.seed = seed;
+  if (!params_yaml.empty()) s.controller_params.append(parse_params_text(params_yaml, name + " (test)"));
+  RunOptions o;
+  o.out_dir =
+      (std::filesystem::temp_directory_path() / ("hyperdog_firmware_odometry_" + tag + "_" + std::to_string(seed)))
+          .string();
+  std::filesystem::remove_all(o.out_dir);
+  o.telemetry_rate_Hz = 50.0;
+  o.external_controller = firmware_in_loop();
+  return run_scenario(s, load_model(s.model_path), o);
+}
+
+class HeldReadings : public ::testing::TestWithParam<uint64_t> {};
+
+// Seeds whose run overspeeds without the extrapolation (speed ratio 1.115 and 1.115 against
+// the bound 1.1; with it 1.074 and 1.073).
+TEST_P(HeldReadings, TheClassicTrotOnFriction05HoldsItsSpeedOnlyWithTheExtrapolation) {
+  const uint64_t seed = GetParam();
+  const RunResult with = run_mu05(seed, "", "on");
+  EXPECT_TRUE(with.passed);
+  for (const ExpectationResult& e : with.expectations) EXPECT_TRUE(e.passed) << e.reason;
+  const RunResult without = run_mu05(seed, "velocity: {odom_sample_gap_us: 0}\n", "off");
+  EXPECT_TRUE(test::failed(without, "speed_ratio")) << "speed held with the readings taken as they are";
+}
+
+INSTANTIATE_TEST_SUITE_P(FirmwareOdometry, HeldReadings, ::testing::Values(14u, 17u),
+                         [](const ::testing::TestParamInfo<uint64_t>& info) {
+                           return "seed" + std::to_string(info.param);
+                         });
+
+}  // namespace
+}  // namespace hyperdog::sim
