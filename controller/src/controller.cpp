@@ -277,6 +277,7 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   const GaitCommand stick = gc;
   VelocityInput vin;
   vin.servo_measured_rad = in.sensors.servo_angle_rad;
+  vin.angle_read_us = in.sensors.angle_read_us;
   vin.contact = s.contact.contact;
   vin.in_swing = s.last.in_swing;
   vin.imu_ok = imu_ok;

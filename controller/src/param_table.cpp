@@ -186,7 +186,8 @@ const ParamDesc kParamTable[] = {
     HD_F32(velocity.odom_filter_tau_s, "s", 0, 5, "leg odometry: low-pass time constant"),
     HD_F32(velocity.paw_radius_m, "m", 0, 0.05, "leg odometry: paw radius, the paw rolls on it (model: paw sphere)"),
     HD_U32(velocity.odom_sample_gap_us, "us", 0, 100000,
-           "leg odometry: a leg's readings unchanged this long are extrapolated from its last two samples (0: raw)"),
+           "leg odometry: a leg's readings held this long (older than the step, `Sensors::angle_read_us`) are "
+           "extrapolated from its last two samples (0: taken as they are)"),
     HD_F32(velocity.speed_kp, "", 0, 5, "speed loop: proportional gain (m/s of trim per m/s of error)"),
     HD_BOOL(velocity.speed_ref_filtered,
             "speed loop: the error takes the command through the odometry's low-pass (off: the command itself)"),

@@ -26,45 +26,37 @@ float mean_paw_radius_m(const std::array<std::array<float, 2>, kNumLegs>& n) {
   return r_m / kNumLegs;
 }
 
-// Paw position and lower-leg angle of leg `i` at the step's time from its reading `paw_m`,
-// `lower_rad`. A reading that changed is a new sample. A reading that did not change is a held
-// sample as long as the leg's last two samples are at most `gap_us` apart and the last one at
-// most `gap_us` old, and at least two steps (`period_us`) apart: then the leg moves on along
-// the line through its last two samples (a reading that repeats between readings at every
-// step is a leg that moved less than the sensor's resolution, and the slope of two samples a
-// step apart is mostly their noise). On
-// readings that are held between samples (the firmware reads one leg per tick), the steps'
-// differences otherwise telescope to the motion between the samples before the stance's ends,
-// not between its ends: a held reading at touchdown carries the end of the swing into the
-// stance (the paw moving forward) and one at lift-off leaves the last of the stance out; both
-// read the body's speed low.
-void sampled_paw(const OdometryState& o, int i, uint32_t gap_us, uint32_t period_us, uint64_t t_us, Vec3f& paw_m,
-                 float& lower_rad) {
-  if (gap_us == 0 || o.samples[i] < 2) return;
+// Paw position and lower-leg angle of leg `i` at the step's time `t_us` from its reading `paw_m`,
+// `lower_rad`. A reading taken at an earlier step (the firmware reads one leg per tick and
+// holds the others' readings) moves on along the line through the leg's last two samples, as
+// long as they are at most `gap_us` apart and the last one at most `gap_us` old. Held readings
+// taken as they are make the steps' differences telescope to the motion between the samples
+// before the stance's ends, not between its ends: a held reading at touchdown carries the end
+// of the swing into the stance (the paw moving forward) and one at lift-off leaves the last of
+// the stance out; both read the body's speed low.
+void sampled_paw(const OdometryState& o, int i, uint32_t gap_us, uint64_t t_us, Vec3f& paw_m, float& lower_rad) {
+  if (gap_us == 0 || o.samples[i] < 2 || o.sample_us[i] >= t_us || o.sample_prev_us[i] >= o.sample_us[i]) return;
   const uint64_t span_us = o.sample_us[i] - o.sample_prev_us[i];
   const uint64_t age_us = t_us - o.sample_us[i];
-  if (age_us == 0 || span_us < 2ull * period_us || span_us == 0 || span_us > gap_us || age_us > gap_us) return;
+  if (span_us > gap_us || age_us > gap_us) return;
   const float f = static_cast<float>(age_us) / static_cast<float>(span_us);
   for (int k = 0; k < 3; ++k) paw_m[k] = o.sample_paw_m[i][k] + f * (o.sample_paw_m[i][k] - o.sample_paw_prev_m[i][k]);
   lower_rad = o.sample_lower_rad[i] + f * (o.sample_lower_rad[i] - o.sample_lower_prev_rad[i]);
 }
 
-// Records the legs whose readings changed as new samples.
-void record_samples(OdometryState& o, const std::array<float, kNumJoints>& reading_rad,
-                    const std::array<Vec3f, kNumLegs>& paw_m, uint64_t t_us) {
+// Records the legs read at a new time (0: at this step) as new samples.
+void record_samples(OdometryState& o, const VelocityInput& in, const std::array<Vec3f, kNumLegs>& paw_m) {
   for (int i = 0; i < kNumLegs; ++i) {
-    bool changed = o.samples[i] == 0;
-    for (int k = 3 * i; k < 3 * i + 3; ++k) changed = changed || reading_rad[k] != o.reading_prev_rad[k];
-    if (!changed) continue;
+    const uint64_t read_us = in.angle_read_us[i] != 0 ? in.angle_read_us[i] : in.time_us;
+    if (o.samples[i] != 0 && read_us == o.sample_us[i]) continue;
     o.sample_paw_prev_m[i] = o.sample_paw_m[i];
     o.sample_lower_prev_rad[i] = o.sample_lower_rad[i];
     o.sample_prev_us[i] = o.sample_us[i];
     o.sample_paw_m[i] = paw_m[i];
-    o.sample_lower_rad[i] = reading_rad[3 * i + 2];
-    o.sample_us[i] = t_us;
+    o.sample_lower_rad[i] = in.servo_measured_rad[3 * i + 2];
+    o.sample_us[i] = read_us;
     if (o.samples[i] < 2) ++o.samples[i];
   }
-  o.reading_prev_rad = reading_rad;
 }
 
 // Leg odometry: velocity of the body origin and yaw rate from the stance paws' motion in
@@ -82,11 +74,11 @@ void odometry_step(const ControllerParams& p, OdometryState& o, const VelocityIn
     stance[i] = in.contact[i] && !in.in_swing[i];
   }
   if (!finite) return;
-  record_samples(o, in.servo_measured_rad, paw, in.time_us);
+  record_samples(o, in, paw);
   std::array<float, kNumLegs> lower{};
   for (int i = 0; i < kNumLegs; ++i) {
     lower[i] = in.servo_measured_rad[3 * i + 2];
-    sampled_paw(o, i, p.velocity.odom_sample_gap_us, p.control_period_us, in.time_us, paw[i], lower[i]);
+    sampled_paw(o, i, p.velocity.odom_sample_gap_us, in.time_us, paw[i], lower[i]);
   }
 
   // Paw velocities of the legs in stance now and at the previous step.

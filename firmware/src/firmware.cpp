@@ -108,8 +108,12 @@ void Firmware::read_sensors(uint64_t now_us) {
   // Servo angles: one leg per tick in the slots the PWM refresh leaves free (its bus time and
   // the IMU burst's stay inside the tick), so each channel every pwm_refresh_ticks / 4 ticks.
   const uint32_t slot = t % config_.pwm_refresh_ticks;
-  if (status_.angle_sense && slot >= static_cast<uint32_t>(kLegs))
-    status_.i2c_errors += static_cast<uint32_t>(angles_.read_leg(static_cast<int>(slot % kLegs)));
+  if (status_.angle_sense && slot >= static_cast<uint32_t>(kLegs)) {
+    const int leg = static_cast<int>(slot % kLegs);
+    const int failed = angles_.read_leg(leg);
+    status_.i2c_errors += static_cast<uint32_t>(failed);
+    if (failed == 0) angle_read_us_[leg] = now_us;  // the controller's odometry dates the reading
+  }
   // Controller sensors: currents, IMU, and the angles the potentiometers give (the last
   // command without their ADCs).
   controller::Sensors& s = in_.sensors;
@@ -117,8 +121,10 @@ void Firmware::read_sensors(uint64_t now_us) {
   if (status_.angle_sense) {
     for (int ch = 0; ch < kNumServos; ++ch)
       s.servo_angle_rad[ch] = angle_from_code(config_.pot_sense, config_.calibration[ch], angles_.code(ch));
+    s.angle_read_us = angle_read_us_;
   } else {
     s.servo_angle_rad = out_.servo_angle_rad;
+    s.angle_read_us = {};  // the commands, as of this step
   }
   s.imu.valid = imu_fresh_;
   s.imu.roll_rad = attitude_.roll_rad;

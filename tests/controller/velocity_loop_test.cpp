@@ -85,8 +85,8 @@ TEST(VelocityLoop, OdometryRecoversARigidBodyMotionOverFixedPaws) {
 // paws sweep back at the body's speed, the swing paws forward at the same speed. Returns the
 // odometry's mean (unfiltered) over 20 strides, with every leg read at every step, or each leg
 // read as the firmware reads it (one leg per tick in ticks 4..19 of its 20 ms frame, the
-// readings held in between).
-float trot_odometry_mean(const ControllerParams& p, bool held) {
+// readings held in between and dated with their read times unless `dated` is false).
+float trot_odometry_mean(const ControllerParams& p, bool held, bool dated = true) {
   constexpr float kV = 0.25f;
   constexpr int kHalf = 400;  // stance and swing [steps]
   std::array<Vec3f, kNumLegs> neutral{};
@@ -114,11 +114,13 @@ float trot_odometry_mean(const ControllerParams& p, bool held) {
     }
     const std::array<float, kNumJoints> now = servo_for(p, paw);
     const int slot = (k + 1) % 20;
+    in.time_us = static_cast<uint64_t>(k + 1) * 1000u;
     for (int i = 0; i < kNumLegs; ++i)
-      if (!held || k == 0 || (slot >= 4 && slot % 4 == i))
+      if (!held || k == 0 || (slot >= 4 && slot % 4 == i)) {
         for (int j = 3 * i; j < 3 * i + 3; ++j) reading[j] = now[j];
+        if (held && dated) in.angle_read_us[i] = in.time_us;  // dated as the firmware dates them
+      }
     in.servo_measured_rad = reading;
-    in.time_us = static_cast<uint64_t>(k) * 1000u;
     velocity_step(p, s, in, VelocityCommand{}, gc);
     if (k >= 4 * kHalf) sum += s.odom.vx_mps, ++n;
   }
@@ -135,6 +137,8 @@ TEST(VelocityLoop, OdometryOnHeldReadingsReadsTheSpeedOfEveryStepReadings) {
   EXPECT_NEAR(every, 0.25f, 0.0025f);
   const float held = trot_odometry_mean(p, true);
   EXPECT_NEAR(held, every, 0.001f);
+  const float undated = trot_odometry_mean(p, true, false);
+  EXPECT_LT(undated, every - 0.002f) << "held readings without their times are taken as read at every step";
   p.velocity.odom_sample_gap_us = 0;
   EXPECT_NEAR(trot_odometry_mean(p, false), every, 1e-6f) << "readings at every step: the same either way";
   const float raw = trot_odometry_mean(p, true);

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include <cmath>
 
 #include "host/host_hal.hpp"
@@ -117,6 +119,47 @@ TEST(AngleSense, FirmwareFeedsTheControllerMeasuredAngles) {
     const uint32_t read_slot = (slot + static_cast<uint32_t>(seen_after)) % config.pwm_refresh_ticks;
     EXPECT_GE(read_slot, 4u);
     EXPECT_EQ(read_slot % 4, 1u);
+  }
+}
+
+// Each leg's reading is dated with the tick its ADC conversions ran in (the controller's leg
+// odometry extrapolates readings held since): over one PWM frame each leg's date moves on in
+// its own slots only, four ticks apart; without the ADCs the dates stay 0 (this step's commands).
+TEST(AngleSense, FirmwareDatesEachLegsReading) {
+  for (bool with_adcs : {true, false}) {
+    host::HostBoard board(true, 25.0e6f, with_adcs);
+    const FirmwareConfig config = default_firmware_config(model::controller_params());
+    Firmware fw(board.hal, config);
+    board.clock.set_us(1000);
+    fw.init();
+    for (int k = 0; k < 40; ++k) {
+      board.clock.advance_us(1000);
+      fw.tick();
+    }
+    std::array<int, controller::kNumLegs> updates{};
+    for (int k = 0; k < static_cast<int>(config.pwm_refresh_ticks); ++k) {
+      const auto before = fw.input().sensors.angle_read_us;
+      board.clock.advance_us(1000);
+      fw.tick();
+      const auto& after = fw.input().sensors.angle_read_us;
+      int moved = 0;
+      for (int leg = 0; leg < controller::kNumLegs; ++leg) {
+        if (!with_adcs) {
+          EXPECT_EQ(after[leg], 0u) << "leg " << leg;
+          continue;
+        }
+        EXPECT_LE(after[leg], board.clock.now_us()) << "leg " << leg;
+        EXPECT_LE(board.clock.now_us() - after[leg], 8000u) << "leg " << leg << ": read every 4 ms, 8 across the burst";
+        if (after[leg] != before[leg]) {
+          EXPECT_EQ(after[leg], board.clock.now_us()) << "leg " << leg << ": dated with its tick";
+          ++updates[leg];
+          ++moved;
+        }
+      }
+      EXPECT_LE(moved, 1) << "one leg per tick";
+    }
+    for (int leg = 0; leg < controller::kNumLegs; ++leg)
+      EXPECT_EQ(updates[leg], with_adcs ? 4 : 0) << "leg " << leg << ": four slots a frame";
   }
 }
 

@@ -16,11 +16,6 @@ namespace {
 
 using test::run_bundled_with;
 
-// The runs below check another feature on seeds whose outcome the in-process odometry's
-// rounding decides: they take the potentiometer readings as they are (the extrapolation of
-// held readings, `velocity.odom_sample_gap_us`, changes those seeds' runs: off-runs that pass).
-const test::ControllerSetting kRawReadings{"params.velocity.odom_sample_gap_us", "0"};
-
 TEST(SpeedScenarios, WithTheLoopOnTheyPass) {
   for (const char* name : {"speed_trot_backward_mu05", "speed_trot_classic_mu05"}) {
     SCOPED_TRACE(name);
@@ -60,11 +55,11 @@ TEST(SpeedScenarios, WithoutTheHeadingGainsTheTrotsYawAway) {
 // some seeds the trot never recovers (seed 18: speed ratio 0.64); the filtered reference
 // (`velocity.speed_ref_filtered`, on in scenarios/speed_trot_full_stick.yaml) does not wind up.
 TEST(SpeedScenarios, AtFullStickWithoutTheFilteredReferenceTheRampWindsTheStrideUp) {
-  const RunResult on = run_bundled_with(
-      "speed_trot_full_stick", {{"params.velocity.speed_ref_filtered", "true"}, kRawReadings}, "ref_filtered", 18);
+  const RunResult on =
+      run_bundled_with("speed_trot_full_stick", {{"params.velocity.speed_ref_filtered", "true"}}, "ref_filtered", 18);
   EXPECT_TRUE(on.passed);
-  const RunResult off = run_bundled_with(
-      "speed_trot_full_stick", {{"params.velocity.speed_ref_filtered", "false"}, kRawReadings}, "ref_raw", 18);
+  const RunResult off =
+      run_bundled_with("speed_trot_full_stick", {{"params.velocity.speed_ref_filtered", "false"}}, "ref_raw", 18);
   EXPECT_TRUE(test::failed(off, "speed_ratio"));
 }
 
@@ -158,8 +153,7 @@ TEST(SpeedScenarios, OnTheSlopesWithoutTheSlopeYieldTheLoopTiltsTheBody) {
                                              {{"params.velocity.enabled", "true"},
                                               {"params.velocity.speed_ref_filtered", "true"},
                                               {"params.gait.descent_matching", "false"},
-                                              {"params.gait.climb_ease", "0"},
-                                              kRawReadings},
+                                              {"params.gait.climb_ease", "0"}},
                                              "slope_yield");
     EXPECT_TRUE(yield.passed);
     const RunResult no_yield = run_bundled_with(name,
@@ -167,8 +161,7 @@ TEST(SpeedScenarios, OnTheSlopesWithoutTheSlopeYieldTheLoopTiltsTheBody) {
                                                  {"params.velocity.speed_ref_filtered", "true"},
                                                  {"params.gait.descent_matching", "false"},
                                                  {"params.gait.climb_ease", "0"},
-                                                 {"params.velocity.slope_yield_rad", "1.57"},
-                                                 kRawReadings},
+                                                 {"params.velocity.slope_yield_rad", "1.57"}},
                                                 "no_slope_yield");
     EXPECT_FALSE(no_yield.passed);
     EXPECT_TRUE(test::failed(no_yield, expectation));

@@ -17,11 +17,6 @@ namespace {
 using test::failed;
 using test::run_bundled_with;
 
-// The runs below check another feature on seeds whose outcome the in-process odometry's
-// rounding decides: they take the potentiometer readings as they are (the extrapolation of
-// held readings, `velocity.odom_sample_gap_us`, changes those seeds' runs: off-runs that pass).
-const test::ControllerSetting kRawReadings{"params.velocity.odom_sample_gap_us", "0"};
-
 TEST(YawHoldScenarios, WithTheHoldOnTheClassicTrotKeepsItsHeading) {
   for (const char* name : {"yaw_hold_trot_classic", "trot_classic_forward", "speed_trot_classic_mu05"}) {
     SCOPED_TRACE(name);
@@ -42,9 +37,9 @@ TEST(YawHoldScenarios, WithoutTheHoldTheClassicTrotYawsAway) {
 TEST(YawHoldScenarios, WithTheVelocityLoopOnFriction1TheHoldKeepsTheHeading) {
   for (const char* name : {"speed_trot_sideways", "speed_trot_classic", "speed_trot_backward"}) {
     SCOPED_TRACE(name);
-    const RunResult on = run_bundled_with(name, {{"params.yaw_hold.enabled", "true"}, kRawReadings}, "speed_on");
+    const RunResult on = run_bundled_with(name, {{"params.yaw_hold.enabled", "true"}}, "speed_on");
     EXPECT_TRUE(on.passed);
-    const RunResult off = run_bundled_with(name, {{"params.yaw_hold.enabled", "false"}, kRawReadings}, "speed_off");
+    const RunResult off = run_bundled_with(name, {{"params.yaw_hold.enabled", "false"}}, "speed_off");
     EXPECT_FALSE(off.passed);
     EXPECT_TRUE(failed(off, "heading_drift"));
   }

@@ -41,6 +41,9 @@ struct Imu {
 /// Sensor feedback.
 struct Sensors {
   std::array<float, kNumJoints> servo_angle_rad{};  // measured, servo space
+  // When each leg's angles were read [us]; 0: at this step (a reader that reads every leg every
+  // step leaves it 0; the firmware reads one leg per tick and holds the others' readings).
+  std::array<uint64_t, kNumLegs> angle_read_us{};
   std::array<float, kNumJoints> servo_current_A{};  // per servo
   Imu imu{};
 };

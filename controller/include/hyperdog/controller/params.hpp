@@ -197,8 +197,9 @@ inline constexpr float kHeadingKi_per_stride2 = 0.40f;  // integral gain, per st
 inline constexpr float kMaxTurn_radps = 0.8f;           // largest heading correction rate
 inline constexpr float kMaxHeadingError_rad = 0.35f;    // heading error bound (turn reference follows)
 inline constexpr uint32_t kVelocitySettle_us = 800000;  // walking this long before the integrals run
-// A leg's readings unchanged for up to this long are a held sample (the firmware reads each leg
-// every 4 ms, 8 ms across its PWM burst): the leg odometry extrapolates its last two samples.
+// A leg's readings held (dated before the step) for up to this long: the leg odometry
+// extrapolates its last two samples (the firmware reads each leg every 4 ms, 8 ms across its
+// PWM burst).
 inline constexpr uint32_t kOdomSampleGap_us = 10000;
 
 // Slope yield: while the ground under the stance paws slopes more than this fore-aft, the

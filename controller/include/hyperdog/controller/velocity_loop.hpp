@@ -21,8 +21,7 @@ struct OdometryState {
   std::array<float, kNumLegs> lower_prev_rad{};  // measured lower-leg angles (servo space) at the previous step [rad]
   std::array<bool, kNumLegs> stance_prev{};      // the leg was a stance leg at the previous step
   bool have_prev = false;                        // paw_prev_m holds a measurement
-  // Samples: a leg's reading is a new sample when any of its servo readings changed.
-  std::array<float, kNumJoints> reading_prev_rad{};     // servo readings at the previous step [rad]
+  // Samples: a leg's reading is a new sample when it was read at a new time (angle_read_us).
   std::array<Vec3f, kNumLegs> sample_paw_m{};           // paw at the leg's last sample [m]
   std::array<Vec3f, kNumLegs> sample_paw_prev_m{};      // ... and at the one before [m]
   std::array<float, kNumLegs> sample_lower_rad{};       // lower-leg angle (servo space) at the last sample [rad]
@@ -52,6 +51,7 @@ struct VelocityState {
 /// What the loop reads besides its parameters.
 struct VelocityInput {
   std::array<float, kNumJoints> servo_measured_rad{};  // servo space (potentiometers)
+  std::array<uint64_t, kNumLegs> angle_read_us{};      // when each leg's angles were read (0: this step) [us]
   std::array<bool, kNumLegs> contact{};                // contact estimate
   std::array<bool, kNumLegs> in_swing{};               // gait's swing flags at the previous step
   bool imu_ok = false;                                 // IMU valid and finite

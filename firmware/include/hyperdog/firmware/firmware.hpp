@@ -108,6 +108,8 @@ class Firmware {
   Pca9685 pca_;
   Imu imu_;
   AngleSense angles_;
+  std::array<uint64_t, controller::kNumLegs>
+      angle_read_us_{};  // when each leg's angles were last read [us] (0: not yet)
   ServoOutput servo_out_;
   ServoProtection protection_;
   FrameDecoder decoder_;
