@@ -41,7 +41,7 @@ RunResult run_mu05(uint64_t seed, const std::string& params_yaml, const std::str
 class HeldReadings : public ::testing::TestWithParam<uint64_t> {};
 
 // Seeds whose run overspeeds without the extrapolation (speed ratio 1.115 and 1.115 against
-// the bound 1.1; with it 1.074 and 1.073).
+// the bound 1.1; with it 1.053 and 1.059).
 TEST_P(HeldReadings, TheClassicTrotOnFriction05HoldsItsSpeedOnlyWithTheExtrapolation) {
   const uint64_t seed = GetParam();
   const RunResult with = run_mu05(seed, "", "on");
