@@ -42,6 +42,15 @@ BodyPose with_correction(const BodyPose& pose, float s, float roll_c_rad, float 
   return b;
 }
 
+// A switch with hysteresis on the ground's slope: on above `on_rad`, off below `off_rad`,
+// else as it was; off while disabled or without a valid estimate.
+bool slope_latch(bool enabled, const GroundState& g, float slope_rad, float on_rad, float off_rad, bool was_on) {
+  if (!enabled || !g.valid) return false;
+  if (slope_rad > on_rad) return true;
+  if (slope_rad < off_rad) return false;
+  return was_on;
+}
+
 }  // namespace
 
 float reach_margin_m(const ControllerParams& p, const BodyPose& pose, const GaitOutput& gait,
@@ -173,19 +182,6 @@ void ground_shift(const FeedbackParams& f, const GroundState& g, BodyPose& pose)
   pose.slant_x_m -= wx * f.level_ground_shift * pose.height_m * g.tan_pitch;
   pose.slant_y_m += wy * f.level_ground_shift * pose.height_m * g.tan_roll;
 }
-
-namespace {
-
-// A switch with hysteresis on the ground's slope: on above `on_rad`, off below `off_rad`,
-// else as it was; off while disabled or without a valid estimate.
-bool slope_latch(bool enabled, const GroundState& g, float slope_rad, float on_rad, float off_rad, bool was_on) {
-  if (!enabled || !g.valid) return false;
-  if (slope_rad > on_rad) return true;
-  if (slope_rad < off_rad) return false;
-  return was_on;
-}
-
-}  // namespace
 
 bool climb_matching_step(const GaitParams& p, const GroundState& g, bool climbing) {
   return slope_latch(p.climb_matching, g, -ground_pitch_rad(g), p.climb_on_slope_rad, p.climb_off_slope_rad, climbing);
