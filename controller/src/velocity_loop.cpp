@@ -35,26 +35,24 @@ float mean_paw_radius_m(const std::array<std::array<float, 2>, kNumLegs>& n) {
 // of the swing into the stance (the paw moving forward) and one at lift-off leaves the last of
 // the stance out; both read the body's speed low.
 void sampled_paw(const OdometryState& o, int i, uint32_t gap_us, uint64_t t_us, Vec3f& paw_m, float& lower_rad) {
-  if (gap_us == 0 || o.samples[i] < 2 || o.sample_us[i] >= t_us || o.sample_prev_us[i] >= o.sample_us[i]) return;
-  const uint64_t span_us = o.sample_us[i] - o.sample_prev_us[i];
-  const uint64_t age_us = t_us - o.sample_us[i];
+  const OdometryState::Sample& last = o.sample[i];
+  const OdometryState::Sample& prev = o.sample_prev[i];
+  if (gap_us == 0 || o.samples[i] < 2 || last.time_us >= t_us || prev.time_us >= last.time_us) return;
+  const uint64_t span_us = last.time_us - prev.time_us;
+  const uint64_t age_us = t_us - last.time_us;
   if (span_us > gap_us || age_us > gap_us) return;
   const float f = static_cast<float>(age_us) / static_cast<float>(span_us);
-  for (int k = 0; k < 3; ++k) paw_m[k] = o.sample_paw_m[i][k] + f * (o.sample_paw_m[i][k] - o.sample_paw_prev_m[i][k]);
-  lower_rad = o.sample_lower_rad[i] + f * (o.sample_lower_rad[i] - o.sample_lower_prev_rad[i]);
+  for (int k = 0; k < 3; ++k) paw_m[k] = last.paw_m[k] + f * (last.paw_m[k] - prev.paw_m[k]);
+  lower_rad = last.lower_rad + f * (last.lower_rad - prev.lower_rad);
 }
 
 // Records the legs read at a new time (0: at this step) as new samples.
 void record_samples(OdometryState& o, const VelocityInput& in, const std::array<Vec3f, kNumLegs>& paw_m) {
   for (int i = 0; i < kNumLegs; ++i) {
     const uint64_t read_us = in.angle_read_us[i] != 0 ? in.angle_read_us[i] : in.time_us;
-    if (o.samples[i] != 0 && read_us == o.sample_us[i]) continue;
-    o.sample_paw_prev_m[i] = o.sample_paw_m[i];
-    o.sample_lower_prev_rad[i] = o.sample_lower_rad[i];
-    o.sample_prev_us[i] = o.sample_us[i];
-    o.sample_paw_m[i] = paw_m[i];
-    o.sample_lower_rad[i] = in.servo_measured_rad[3 * i + 2];
-    o.sample_us[i] = read_us;
+    if (o.samples[i] != 0 && read_us == o.sample[i].time_us) continue;
+    o.sample_prev[i] = o.sample[i];
+    o.sample[i] = {paw_m[i], in.servo_measured_rad[3 * i + 2], read_us};
     if (o.samples[i] < 2) ++o.samples[i];
   }
 }

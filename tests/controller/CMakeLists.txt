@@ -14,7 +14,7 @@ set(controller_tests
   feedback_test
   imu_check_test
   level_reach_test
-  descent_touchdown_test
+  slope_touchdown_test
   failsafe_test
   alloc_test
   long_run_test

@@ -224,56 +224,6 @@ TEST(LevelGround, WhereTheSlopeEndsTheCorrectionIsHandedBackGradually) {
   EXPECT_LT(released, -15 * kDeg) << "released at 7 deg, the integrator winds it up";
 }
 
-// Climbing touchdowns: on above the on slope, held between the two slopes, off below the off
-// slope; never on a descent, without an estimate or switched off.
-TEST(LevelReach, ClimbingTouchdownsTurnOnAndOffWithHysteresis) {
-  ControllerParams p = test::model_params();
-  GroundState g;
-  g.valid = true;
-  const auto climb = [&](float deg) { g.tan_pitch = std::tan(-deg * kDeg); };
-  climb(5.0f);
-  EXPECT_FALSE(climb_matching_step(p.gait, g, false));
-  climb(13.0f);
-  EXPECT_TRUE(climb_matching_step(p.gait, g, false));
-  climb(10.0f);
-  EXPECT_TRUE(climb_matching_step(p.gait, g, true)) << "between the slopes it stays on";
-  EXPECT_FALSE(climb_matching_step(p.gait, g, false)) << "between the slopes it stays off";
-  climb(8.0f);
-  EXPECT_FALSE(climb_matching_step(p.gait, g, true));
-  climb(-20.0f);  // a descent
-  EXPECT_FALSE(climb_matching_step(p.gait, g, true));
-  climb(20.0f);
-  g.valid = false;
-  EXPECT_FALSE(climb_matching_step(p.gait, g, false));
-  g.valid = true;
-  p.gait.climb_matching = false;
-  EXPECT_FALSE(climb_matching_step(p.gait, g, true));
-}
-
-// Through the controller: a trot that has found a 20 deg climb (the estimate held while the
-// IMU is unusable, as the estimate itself is) runs matched segments on every leg; with the
-// feature off they stay linear.
-TEST(LevelReach, ATrotOnASteepClimbLandsMatched) {
-  for (const bool enabled : {true, false}) {
-    ControllerParams p = test::model_params();
-    p.gait.climb_matching = enabled;
-    test::Driver d(p);
-    d.start_walking(kButtonB);
-    d.pad.axes[kAxisRightY] = 0.4f;
-    d.state.ground.valid = true;
-    d.state.ground.tan_pitch = std::tan(-20.0f * kDeg);
-    d.state.climbing = true;
-    d.echo_sensors = false;
-    for (int i = 0; i < 1000; ++i) {
-      d.in.sensors.servo_angle_rad = d.out.servo_angle_rad;
-      d.in.sensors.imu.valid = false;
-      d.step_once();
-    }
-    ASSERT_TRUE(d.out.walking);
-    for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_EQ(d.state.gait.leg[leg].matched, enabled) << "leg " << leg;
-  }
-}
-
 // Climbing swings: eased to at least climb_ease above their slope on a climb; the configured
 // ease on gentler ground, on a descent, without an estimate or with climb_ease 0; a larger
 // configured ease is kept.

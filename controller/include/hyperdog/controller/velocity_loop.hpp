@@ -22,17 +22,18 @@ struct OdometryState {
   std::array<bool, kNumLegs> stance_prev{};      // the leg was a stance leg at the previous step
   bool have_prev = false;                        // paw_prev_m holds a measurement
   // Samples: a leg's reading is a new sample when it was read at a new time (angle_read_us).
-  std::array<Vec3f, kNumLegs> sample_paw_m{};           // paw at the leg's last sample [m]
-  std::array<Vec3f, kNumLegs> sample_paw_prev_m{};      // ... and at the one before [m]
-  std::array<float, kNumLegs> sample_lower_rad{};       // lower-leg angle (servo space) at the last sample [rad]
-  std::array<float, kNumLegs> sample_lower_prev_rad{};  // ... and at the one before [rad]
-  std::array<uint64_t, kNumLegs> sample_us{};           // time of the last sample [us]
-  std::array<uint64_t, kNumLegs> sample_prev_us{};      // time of the one before [us]
-  std::array<uint8_t, kNumLegs> samples{};              // samples held (0, 1 or 2)
-  float vx_mps = 0, vy_mps = 0;                         // filtered body velocity [m/s]
-  float yaw_rate_radps = 0;                             // filtered yaw rate from the legs [rad/s]
-  float yaw_rad = 0;                                    // heading: the IMU's, or integrated when it is invalid [rad]
-  bool yaw_valid = false;                               // yaw_rad has been set
+  struct Sample {
+    Vec3f paw_m{};         // paw position [m]
+    float lower_rad = 0;   // lower-leg angle (servo space) [rad]
+    uint64_t time_us = 0;  // when the leg was read [us]
+  };
+  std::array<Sample, kNumLegs> sample{};       // each leg's last sample
+  std::array<Sample, kNumLegs> sample_prev{};  // ... and the one before
+  std::array<uint8_t, kNumLegs> samples{};     // samples held (0, 1 or 2)
+  float vx_mps = 0, vy_mps = 0;                // filtered body velocity [m/s]
+  float yaw_rate_radps = 0;                    // filtered yaw rate from the legs [rad/s]
+  float yaw_rad = 0;                           // heading: the IMU's, or integrated when it is invalid [rad]
+  bool yaw_valid = false;                      // yaw_rad has been set
 };
 
 /// Loop memory.
