@@ -52,7 +52,9 @@ const SlopeSwitch kDescent{"Descent",
                            kButtonY};
 
 // Names the direction in test listings instead of dumping the struct's bytes.
-void PrintTo(const SlopeSwitch& s, std::ostream* os) { *os << s.name; }
+void PrintTo(const SlopeSwitch& s, std::ostream* os) {
+  *os << s.name;
+}
 
 class SlopeTouchdown : public ::testing::TestWithParam<SlopeSwitch> {};
 
