@@ -37,7 +37,7 @@ float mean_paw_radius_m(const std::array<std::array<float, 2>, kNumLegs>& n) {
 void sampled_paw(const OdometryState& o, int i, uint32_t gap_us, uint64_t t_us, Vec3f& paw_m, float& lower_rad) {
   const OdometryState::Sample& last = o.sample[i];
   const OdometryState::Sample& prev = o.sample_prev[i];
-  if (gap_us == 0 || o.samples[i] < 2 || last.time_us >= t_us || prev.time_us >= last.time_us) return;
+  if (gap_us == 0 || o.sample_count[i] < 2 || last.time_us >= t_us || prev.time_us >= last.time_us) return;
   const uint64_t span_us = last.time_us - prev.time_us;
   const uint64_t age_us = t_us - last.time_us;
   if (span_us > gap_us || age_us > gap_us) return;
@@ -50,10 +50,10 @@ void sampled_paw(const OdometryState& o, int i, uint32_t gap_us, uint64_t t_us, 
 void record_samples(OdometryState& o, const VelocityInput& in, const std::array<Vec3f, kNumLegs>& paw_m) {
   for (int i = 0; i < kNumLegs; ++i) {
     const uint64_t read_us = in.angle_read_us[i] != 0 ? in.angle_read_us[i] : in.time_us;
-    if (o.samples[i] != 0 && read_us == o.sample[i].time_us) continue;
+    if (o.sample_count[i] != 0 && read_us == o.sample[i].time_us) continue;
     o.sample_prev[i] = o.sample[i];
     o.sample[i] = {paw_m[i], in.servo_measured_rad[3 * i + 2], read_us};
-    if (o.samples[i] < 2) ++o.samples[i];
+    if (o.sample_count[i] < 2) ++o.sample_count[i];
   }
 }
 

@@ -78,9 +78,9 @@ TEST_P(SlopeTouchdown, TurnsOnAndOffWithHysteresis) {
   EXPECT_FALSE(step(false)) << "between the slopes it stays off";
   slope(off_rad - kDeg);
   EXPECT_FALSE(step(true));
-  slope(-20 * kDeg);  // the other direction
+  slope(-(on_rad + kDeg));  // the other direction
   EXPECT_FALSE(step(true));
-  slope(20 * kDeg);
+  slope(on_rad + kDeg);
   EXPECT_TRUE(step(false));
   g.valid = false;
   EXPECT_FALSE(step(true));

@@ -27,13 +27,13 @@ struct OdometryState {
     float lower_rad = 0;   // lower-leg angle (servo space) [rad]
     uint64_t time_us = 0;  // when the leg was read [us]
   };
-  std::array<Sample, kNumLegs> sample{};       // each leg's last sample
-  std::array<Sample, kNumLegs> sample_prev{};  // ... and the one before
-  std::array<uint8_t, kNumLegs> samples{};     // samples held (0, 1 or 2)
-  float vx_mps = 0, vy_mps = 0;                // filtered body velocity [m/s]
-  float yaw_rate_radps = 0;                    // filtered yaw rate from the legs [rad/s]
-  float yaw_rad = 0;                           // heading: the IMU's, or integrated when it is invalid [rad]
-  bool yaw_valid = false;                      // yaw_rad has been set
+  std::array<Sample, kNumLegs> sample{};         // each leg's last sample
+  std::array<Sample, kNumLegs> sample_prev{};    // ... and the one before
+  std::array<uint8_t, kNumLegs> sample_count{};  // samples held (0, 1 or 2)
+  float vx_mps = 0, vy_mps = 0;                  // filtered body velocity [m/s]
+  float yaw_rate_radps = 0;                      // filtered yaw rate from the legs [rad/s]
+  float yaw_rad = 0;                             // heading: the IMU's, or integrated when it is invalid [rad]
+  bool yaw_valid = false;                        // yaw_rad has been set
 };
 
 /// Loop memory.
