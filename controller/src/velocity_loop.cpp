@@ -47,12 +47,13 @@ void sampled_paw(const OdometryState& o, int i, uint32_t gap_us, uint64_t t_us, 
 }
 
 // Records the legs read at a new time (0: at this step) as new samples.
-void record_samples(OdometryState& o, const VelocityInput& in, const std::array<Vec3f, kNumLegs>& paw_m) {
+void record_samples(OdometryState& o, const VelocityInput& in, const std::array<Vec3f, kNumLegs>& paw_m,
+                    const std::array<float, kNumLegs>& lower_rad) {
   for (int i = 0; i < kNumLegs; ++i) {
     const uint64_t read_us = in.angle_read_us[i] != 0 ? in.angle_read_us[i] : in.time_us;
     if (o.sample_count[i] != 0 && read_us == o.sample[i].time_us) continue;
     o.sample_prev[i] = o.sample[i];
-    o.sample[i] = {paw_m[i], in.servo_measured_rad[3 * i + 2], read_us};
+    o.sample[i] = {paw_m[i], lower_rad[i], read_us};
     if (o.sample_count[i] < 2) ++o.sample_count[i];
   }
 }
@@ -72,12 +73,10 @@ void odometry_step(const ControllerParams& p, OdometryState& o, const VelocityIn
     stance[i] = in.contact[i] && !in.in_swing[i];
   }
   if (!finite) return;
-  record_samples(o, in, paw);
   std::array<float, kNumLegs> lower{};
-  for (int i = 0; i < kNumLegs; ++i) {
-    lower[i] = in.servo_measured_rad[3 * i + 2];
-    sampled_paw(o, i, p.velocity.odom_sample_gap_us, in.time_us, paw[i], lower[i]);
-  }
+  for (int i = 0; i < kNumLegs; ++i) lower[i] = in.servo_measured_rad[3 * i + 2];
+  record_samples(o, in, paw, lower);
+  for (int i = 0; i < kNumLegs; ++i) sampled_paw(o, i, p.velocity.odom_sample_gap_us, in.time_us, paw[i], lower[i]);
 
   // Paw velocities of the legs in stance now and at the previous step.
   float ux[kNumLegs], uy[kNumLegs], px[kNumLegs], py[kNumLegs];

@@ -2,7 +2,9 @@
 // on an emulated board carrying the parts `FirmwareLoopOptions` names.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "sim/app/firmware_loop.hpp"
@@ -14,10 +16,13 @@ namespace hyperdog::test {
 
 /// The bundled scenario `name` through the run loop with the firmware in the loop, to the end;
 /// outputs (telemetry at 50 Hz) in a fresh temporary folder named after `name` and `tag`.
-/// `params_yaml`: controller parameters over the scenario's (a parameter file's text).
+/// `params_yaml`: controller parameters over the scenario's (a parameter file's text); `seed`,
+/// when given, replaces the file's seed.
 inline sim::RunResult run_bundled_in_firmware(const std::string& name, const sim::FirmwareLoopOptions& options,
-                                              const std::string& tag, const std::string& params_yaml = "") {
+                                              const std::string& tag, const std::string& params_yaml = "",
+                                              std::optional<uint64_t> seed = std::nullopt) {
   sim::Scenario s = sim::load_scenario(std::string(HYPERDOG_SCENARIO_DIR) + "/" + name + ".yaml");
+  if (seed) s.seed = *seed;
   if (!params_yaml.empty()) s.controller_params.append(sim::parse_params_text(params_yaml, name + " (test)"));
   sim::RunOptions o;
   o.out_dir = (std::filesystem::temp_directory_path() / ("hyperdog_firmware_" + name + "_" + tag)).string();

@@ -7,13 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
-#include <filesystem>
 #include <string>
 
-#include "sim/app/firmware_loop.hpp"
-#include "sim/run/runner.hpp"
-#include "sim/scenario/params_yaml.hpp"
-#include "tests/common/expectation_lookup.hpp"
+#include "tests/common/firmware_run.hpp"
 
 #ifndef HYPERDOG_SCENARIO_DIR
 #error "HYPERDOG_SCENARIO_DIR must name scenarios/"
@@ -24,18 +20,8 @@ namespace {
 
 // speed_trot_classic_mu05 in the loop with seed `seed` and `params_yaml` over its parameters.
 RunResult run_mu05(uint64_t seed, const std::string& params_yaml, const std::string& tag) {
-  const std::string name = "speed_trot_classic_mu05";
-  Scenario s = load_scenario(std::string(HYPERDOG_SCENARIO_DIR) + "/" + name + ".yaml");
-  s.seed = seed;
-  if (!params_yaml.empty()) s.controller_params.append(parse_params_text(params_yaml, name + " (test)"));
-  RunOptions o;
-  o.out_dir =
-      (std::filesystem::temp_directory_path() / ("hyperdog_firmware_odometry_" + tag + "_" + std::to_string(seed)))
-          .string();
-  std::filesystem::remove_all(o.out_dir);
-  o.telemetry_rate_Hz = 50.0;
-  o.external_controller = firmware_in_loop();
-  return run_scenario(s, load_model(s.model_path), o);
+  return test::run_bundled_in_firmware("speed_trot_classic_mu05", FirmwareLoopOptions{},
+                                       tag + "_" + std::to_string(seed), params_yaml, seed);
 }
 
 class HeldReadings : public ::testing::TestWithParam<uint64_t> {};
