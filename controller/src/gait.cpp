@@ -184,8 +184,12 @@ void step_matched_legs(const GaitParams& p, GaitState& s, const GaitCommand& cmd
       }
     }
 
+    // A linear swing under way when the touchdowns turn matched ends as it began (restarted
+    // mid-air, it would rise again and land in what is left of the swing); a linear stance
+    // goes on as a matched one from where its paw is.
     const bool in_swing_window = l.in_swing || l.landed_early;
-    if (!l.moving || !l.matched || want_swing != in_swing_window) {
+    const bool linear_swing = l.moving && !l.matched && l.in_swing;
+    if (!l.moving || (!l.matched && !linear_swing) || want_swing != in_swing_window) {
       // A new segment from where the paw is.
       const uint32_t left_us = want_swing ? sch.swing_us - rel_us : sch.cycle_us - rel_us;
       l.in_swing = want_swing;
@@ -201,7 +205,7 @@ void step_matched_legs(const GaitParams& p, GaitState& s, const GaitCommand& cmd
       l.lift_m = cmd.swing_height_m;
       l.settle_us = want_swing ? std::min(p.touchdown_settle_us, left_us / 2) : 0;
       l.settle_lift = p.touchdown_settle_lift;
-    } else if (l.in_swing && p.touchdown_from_contact && cmd.contact[i] && l.end_us > l.begin_us &&
+    } else if (l.in_swing && l.matched && p.touchdown_from_contact && cmd.contact[i] && l.end_us > l.begin_us &&
                static_cast<float>(time_us - l.begin_us) >=
                    p.touchdown_min_swing * static_cast<float>(l.end_us - l.begin_us)) {
       // Early touchdown: a stance from here until the scheduled lift-off.

@@ -350,6 +350,52 @@ TEST(Gait, TouchdownsSwitchedWhileTrottingContinueWithoutJumps) {
   }
 }
 
+// Touchdowns switched to matched late in a linear swing (trotting in place, a slope switch):
+// the swing ends as it began, on the path and at the time of a swing never switched, and the
+// paw lands on a matched stance. Restarted mid-air, it rose again and came down in what was
+// left of the swing.
+TEST(Gait, LinearSwingUnderWayWhenTouchdownsTurnMatchedEndsAsItBegan) {
+  for (int button : {kButtonB, kButtonY}) {
+    SCOPED_TRACE(::testing::Message() << "button " << button);
+    ControllerParams p = test::model_params();
+    Driver switched(p), reference(p);
+    for (Driver* d : {&switched, &reference}) {
+      d->start_walking(button);
+      d->pad.axes[kAxisRightY] = 0.4f;
+      d->run_ms(2000);
+    }
+    // On to 70 % of a front-right swing.
+    const auto late_in_swing = [](const GaitLegState& l, uint64_t t_us) {
+      return l.in_swing && !l.matched && t_us >= l.begin_us + 7 * (l.end_us - l.begin_us) / 10;
+    };
+    int guard = 0;
+    while (!late_in_swing(switched.state.gait.leg[kLegFR], switched.t_us) && guard++ < 2000) {
+      switched.step_once();
+      reference.step_once();
+    }
+    ASSERT_TRUE(late_in_swing(switched.state.gait.leg[kLegFR], switched.t_us));
+    const uint64_t end_us = switched.state.gait.leg[kLegFR].end_us;
+    switched.params.gait.touchdown_matching = true;
+    float max_off_path_m = 0.0f;
+    while (switched.t_us < end_us) {
+      switched.step_once();
+      reference.step_once();
+      if (!reference.state.gait.leg[kLegFR].in_swing) break;
+      ASSERT_TRUE(switched.state.gait.leg[kLegFR].in_swing);
+      EXPECT_FALSE(switched.state.gait.leg[kLegFR].matched);
+      for (int a = 0; a < 3; ++a) {
+        const float off_m =
+            std::fabs(switched.state.gait.leg[kLegFR].offset_m[a] - reference.state.gait.leg[kLegFR].offset_m[a]);
+        max_off_path_m = std::max(max_off_path_m, off_m);
+      }
+    }
+    EXPECT_LT(max_off_path_m, 1e-6f);
+    switched.run_ms(5);
+    EXPECT_FALSE(switched.state.gait.leg[kLegFR].in_swing);
+    EXPECT_TRUE(switched.state.gait.leg[kLegFR].matched);
+  }
+}
+
 // Trot balance shift: a trot holds gait.trot_balance_shift x balance_shift_x_m once the shift
 // has ramped in, and none without it.
 TEST(Gait, TrotHoldsTheBalanceShiftOnlyWhenSwitchedOn) {

@@ -96,6 +96,17 @@ TEST(SpeedScenarios, InPlaceWithoutTrottingInPlaceTheClassicTrotCreeps) {
   }
 }
 
+// The stick centred while the short-swing trot runs forward (scenarios/trot_to_rest.yaml):
+// trotting in place takes over with swings in the air, which land as they began, and holds the
+// body within 2 cm over 4 s. Without it the linear trot in place creeps 8-12 cm.
+TEST(SpeedScenarios, TrotToRestHoldsTheBodyOnlyWithTrottingInPlace) {
+  const RunResult on = run_bundled_with("trot_to_rest", {{"params.gait.rest_touchdowns", "true"}}, "on");
+  EXPECT_TRUE(on.passed);
+  const RunResult off = run_bundled_with("trot_to_rest", {{"params.gait.rest_touchdowns", "false"}}, "off");
+  EXPECT_FALSE(off.passed);
+  EXPECT_TRUE(test::failed(off, "creep"));
+}
+
 // The velocity loop in the walk (`velocity.walk_speed`, off by default): the walk renews its
 // stride one leg at a time over its 2.5 s cycle and leans by design; a loop trimming it
 // chases the lean with sideways strides and swings the fore-aft stride between 0 and its
