@@ -20,6 +20,6 @@ controller:
 expect:
   - no_fall: {}
   - max_tilt: {max_deg: 8}
-  - max_servo_current: {max_A: 9.0}   # seeds 1..20: 7.7-8.0 A; restarting the swings in the air: 10.0-10.7 A
-  - max_stance_slip: {max_m: 0.045}   # seeds 1..20: 30-38 mm; restarted swings: 44-56 mm
-  - distance: {name: creep, max_m: 0.02, from_s: 7.5, to_s: 11.5}   # 5 mm/s; seeds 1..20: 2.2-7.8 mm
+  - max_servo_current: {max_A: 9.0}   # seeds 1..20: 7.4-8.0 A; restarting the swings in the air: 10.0-10.7 A
+  - max_stance_slip: {max_m: 0.045}   # seeds 1..20: 31-39 mm; restarted swings: 44-56 mm
+  - distance: {name: creep, max_m: 0.02, from_s: 7.5, to_s: 11.5}   # 5 mm/s; seeds 1..20: 2.8-8.5 mm

@@ -126,7 +126,7 @@ GaitParams slope_and_rest_gait_params(const ControllerParams& p, ControllerState
   }
   // Trotting in place: with the stick centred for a while the trots land matched and slowly, the
   // centre of mass over the stance diagonal (a stride brings the configured touchdowns back).
-  if (gait_rest_step(p.gait, s.rest, stick, t_us)) g = rest_gait_params(g);
+  if (gait_rest_step(p.gait, s.rest, stick, t_us)) g = rest_gait_params(g, stick.gait_type);
   return g;
 }
 

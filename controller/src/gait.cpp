@@ -312,10 +312,11 @@ bool gait_rest_step(const GaitParams& p, GaitRestState& s, const GaitCommand& st
   return centred && time_us - s.since_us >= p.rest_delay_us;
 }
 
-GaitParams rest_gait_params(const GaitParams& p) {
+GaitParams rest_gait_params(const GaitParams& p, GaitType type) {
   GaitParams r = p;
   r.touchdown_matching = true;
-  r.touchdown_settle_us = p.rest_settle_us;
+  const float swing_us = static_cast<float>(gait_schedule(p, type).swing_us);
+  r.touchdown_settle_us = static_cast<uint32_t>(p.rest_settle * swing_us + 0.5f);
   r.trot_balance_shift = std::max(p.trot_balance_shift, p.rest_balance_shift);
   return r;
 }

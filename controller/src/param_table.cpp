@@ -120,7 +120,7 @@ const ParamDesc kParamTable[] = {
     HD_F32(gait.rest_max_stride_m, "m", 0, 0.05,
            "trotting in place: stick strides up to this count as the stick centred"),
     HD_U32(gait.rest_delay_us, "us", 0, 10000000, "trotting in place: the stick centred this long before it acts"),
-    HD_U32(gait.rest_settle_us, "us", 0, 1000000, "trotting in place: matched settle time (at most half the swing)"),
+    HD_F32(gait.rest_settle, "", 0, 0.5, "trotting in place: matched settle, fraction of the swing"),
     HD_F32(gait.rest_balance_shift, "", 0, 1, "trotting in place: least fraction of balance_shift_x_m held"),
     // Body planner.
     HD_F32(planner.angle_rate_radps, "rad/s", 0.01, 20, "rate limit of the body roll, pitch and yaw"),

@@ -534,18 +534,24 @@ TEST(Gait, RestIsATrotWithTheStickCentredForTheDelay) {
   EXPECT_FALSE(at_rest_after(c, d_us));
   p.rest_touchdowns = true;
 
-  // At rest: matched touchdowns with the rest settle, at least the rest balance shift.
+  // At rest: matched touchdowns with the rest settle (its fraction of each trot's swing: 150 of
+  // the trot's 400 ms, 75 of the short-swing trot's 200 ms), at least the rest balance shift.
   p.trot_balance_shift = 0.25f;
-  const GaitParams r = rest_gait_params(p);
-  EXPECT_TRUE(r.touchdown_matching);
-  EXPECT_EQ(r.touchdown_settle_us, p.rest_settle_us);
-  EXPECT_EQ(r.trot_balance_shift, p.rest_balance_shift);
+  for (GaitType t : {GaitType::kTrot, GaitType::kShortTrot}) {
+    const GaitParams r = rest_gait_params(p, t);
+    EXPECT_TRUE(r.touchdown_matching);
+    const uint32_t swing_us = t == GaitType::kTrot ? p.trot_swing_us : p.short_trot_swing_us;
+    EXPECT_EQ(r.touchdown_settle_us, static_cast<uint32_t>(p.rest_settle * static_cast<float>(swing_us) + 0.5f));
+    EXPECT_EQ(r.trot_balance_shift, p.rest_balance_shift);
+  }
+  EXPECT_EQ(rest_gait_params(p, GaitType::kTrot).touchdown_settle_us, 150000u);
+  EXPECT_EQ(rest_gait_params(p, GaitType::kShortTrot).touchdown_settle_us, 75000u);
   p.rest_balance_shift = 0.1f;
-  EXPECT_EQ(rest_gait_params(p).trot_balance_shift, 0.25f);
+  EXPECT_EQ(rest_gait_params(p, GaitType::kTrot).trot_balance_shift, 0.25f);
 }
 
 // Trotting in place through the controller, both trots: with the stick centred the swings are
-// matched with the rest settle (at most half the swing) once the rest delay is over and the
+// matched with the rest settle (its fraction of the swing) once the rest delay is over and the
 // body holds the whole balance shift; with a stride the configured linear touchdowns and no shift come back, and with
 // gait.rest_touchdowns off the trot in place is the linear one without a shift.
 TEST(Gait, TrotInPlaceLandsSlowlyWithTheCentreOfMassOnTheDiagonal) {
@@ -574,7 +580,7 @@ TEST(Gait, TrotInPlaceLandsSlowlyWithTheCentreOfMassOnTheDiagonal) {
       const GaitSchedule sch = gait_schedule(p.gait, d.state.gait.gait_type);
       if (rest) {
         EXPECT_NEAR(d.out.shift_x_m, p.gait.balance_shift_x_m, 1e-5f);
-        EXPECT_EQ(settle_us, std::min(p.gait.rest_settle_us, sch.swing_us / 2));
+        EXPECT_EQ(settle_us, static_cast<uint32_t>(p.gait.rest_settle * static_cast<float>(sch.swing_us) + 0.5f));
         EXPECT_TRUE(all_matched);
       } else {
         EXPECT_EQ(d.out.shift_x_m, 0.0f);

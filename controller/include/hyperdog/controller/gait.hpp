@@ -93,9 +93,10 @@ struct GaitRestState {
 /// for gait.rest_delay_us; a stride ends it at once.
 bool gait_rest_step(const GaitParams& p, GaitRestState& s, const GaitCommand& stick, uint64_t time_us);
 
-/// The parameters a trot in place runs with: `p` with matched touchdowns, the rest settle
-/// time and at least the rest fraction of the balance shift.
-GaitParams rest_gait_params(const GaitParams& p);
+/// The parameters a trot in place of gait `type` runs with: `p` with matched touchdowns, the
+/// rest settle (its fraction of the type's swing) and at least the rest fraction of the
+/// balance shift.
+GaitParams rest_gait_params(const GaitParams& p, GaitType type);
 
 /// Reset: stopped, every paw at its neutral point.
 void gait_init(GaitState& s);

@@ -104,10 +104,10 @@ inline constexpr float kDescentOffSlope_rad = 0.06981317f;  // 4 deg: on until t
 // neither tips onto a swinging front paw nor is kicked by a landing (controller/README.md,
 // "Trotting in place").
 inline constexpr bool kRestTouchdowns = false;
-inline constexpr float kRestMaxStride_m = 0.01f;    // stick strides up to this count as rest
-inline constexpr uint32_t kRestDelay_us = 0;        // centred this long before the rest touchdowns act
-inline constexpr uint32_t kRestSettle_us = 150000;  // matched settle at rest (at most half the swing)
-inline constexpr float kRestBalanceShift = 1.0f;    // fraction of balance_shift_x_m held at rest
+inline constexpr float kRestMaxStride_m = 0.01f;  // stick strides up to this count as rest
+inline constexpr uint32_t kRestDelay_us = 0;      // centred this long before the rest touchdowns act
+inline constexpr float kRestSettle = 0.375f;      // matched settle at rest, fraction of the swing
+inline constexpr float kRestBalanceShift = 1.0f;  // fraction of balance_shift_x_m held at rest
 
 // Body planner rate limits (sticks and per-message steps become smooth motions).
 inline constexpr float kPoseAngleRate_radps = 2.0f;
@@ -354,7 +354,7 @@ struct GaitParams {
   bool rest_touchdowns = kRestTouchdowns;
   float rest_max_stride_m = kRestMaxStride_m;    // stick strides (x, y or turn) within this: at rest [m]
   uint32_t rest_delay_us = kRestDelay_us;        // centred this long before it acts [us]
-  uint32_t rest_settle_us = kRestSettle_us;      // matched settle while at rest [us]
+  float rest_settle = kRestSettle;               // matched settle while at rest, fraction of the swing
   float rest_balance_shift = kRestBalanceShift;  // least fraction of balance_shift_x_m at rest
 };
 
