@@ -22,6 +22,7 @@ add_library(hyperdog_controller STATIC
   src/imu_check.cpp
   src/level_reach.cpp
   src/param_table.cpp
+  src/placement.cpp
   src/servo_faults.cpp
   src/teleop.cpp
   src/velocity_loop.cpp

@@ -267,6 +267,13 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   gc.swing_height_m = cmd.swing_height_m;
   gc.side_rotation = cmd.side_rotation;
   gc.contact = s.contact.contact;  // the previous step's estimate: a touchdown ends a swing early
+  PlacementInput pin;
+  pin.trotting = s.gait.gait_type == GaitType::kTrot || s.gait.gait_type == GaitType::kShortTrot;
+  pin.imu_usable = imu_usable;
+  pin.gyro_x_radps = imu.gyro_radps[0];
+  pin.height_m = cmd.height_m;
+  pin.dt_s = dt_s;
+  gc.placement_y_m = placement_step(p.placement, s.placement, pin);
   std::array<std::array<float, 2>, kNumLegs> neutral_xy_m{};
   for (int i = 0; i < kNumLegs; ++i) {
     const Vec3f n = neutral_paw_m(p, i, cmd.height_m);

@@ -143,6 +143,14 @@ void step_linear_legs(const GaitParams& p, GaitState& s, const GaitCommand& cmd,
       l.lift_m = cmd.swing_height_m;
       l.ease = want_swing ? p.swing_ease : 0.0f;
     }
+    // A linear swing's landing point follows the placement (a matched swing lands as planned);
+    // the stance after it starts from where the paw landed.
+    if (l.in_swing && !l.matched) {
+      l.target_m[1] += cmd.placement_y_m - l.placed_y_m;
+      l.placed_y_m = cmd.placement_y_m;
+    } else {
+      l.placed_y_m = 0.0f;
+    }
     l.offset_m = eval_segment(l, time_us);
   }
 }

@@ -23,6 +23,7 @@ set(controller_tests
   velocity_loop_test
   velocity_heading_test
   yaw_hold_test
+  placement_test
   compliance_test
   scalar_test)
 # The allocation guard is not built under the sanitizers (tests/common): nor is alloc_test.

@@ -1,7 +1,9 @@
 // The bundled speed scenarios: on friction 0.5 (scenarios/speed_trot_*_mu05.yaml) the
 // velocity loop switched off (`velocity.enabled: false`) does not hold the speed, on friction
-// 1.0 the heading loop's gains at zero do not hold the heading, and at full stick the raw
-// command as the speed reference winds the stride up.
+// 1.0 the heading loop's gains at zero do not hold the heading, at full stick the raw
+// command as the speed reference winds the stride up, and after trotting in place the full
+// stick trot slows without the roll foot placement; trotting in place holds the body only
+// when switched on.
 
 #include <gtest/gtest.h>
 
@@ -60,6 +62,18 @@ TEST(SpeedScenarios, AtFullStickWithoutTheFilteredReferenceTheRampWindsTheStride
   EXPECT_TRUE(on.passed);
   const RunResult off =
       run_bundled_with("speed_trot_full_stick", {{"params.velocity.speed_ref_filtered", "false"}}, "ref_raw", 18);
+  EXPECT_TRUE(test::failed(off, "speed_ratio"));
+}
+
+// The full-stick trot started after 2.5 s of trotting in place
+// (scenarios/speed_trot_full_stick_late.yaml): with the roll foot placement (`placement.enabled`,
+// on in the file) it keeps its speed; without it the diagonal pairs rock into the slow mode at
+// the file's seed (the body rolls 15-20 deg, a swing paw on the low side stays on the ground).
+TEST(SpeedScenarios, AtFullStickAfterTrottingInPlaceWithoutTheRollPlacementTheTrotSlows) {
+  const RunResult on = run_bundled_with("speed_trot_full_stick_late", {{"params.placement.enabled", "true"}}, "on");
+  EXPECT_TRUE(on.passed);
+  const RunResult off = run_bundled_with("speed_trot_full_stick_late", {{"params.placement.enabled", "false"}}, "off");
+  EXPECT_FALSE(off.passed);
   EXPECT_TRUE(test::failed(off, "speed_ratio"));
 }
 

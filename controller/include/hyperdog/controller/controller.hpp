@@ -13,6 +13,7 @@
 #include "hyperdog/controller/imu_check.hpp"
 #include "hyperdog/controller/level_reach.hpp"
 #include "hyperdog/controller/params.hpp"
+#include "hyperdog/controller/placement.hpp"
 #include "hyperdog/controller/servo_faults.hpp"
 #include "hyperdog/controller/servo_map.hpp"
 #include "hyperdog/controller/teleop.hpp"
@@ -112,6 +113,7 @@ struct ControllerState {
   ImuCheckState imu_check{};
   VelocityState velocity{};
   YawHoldState yaw_hold{};
+  PlacementState placement{};
   FailsafeState failsafe = FailsafeState::kNormal;
   // Lowered failsafe pose: the low-passed tilt its height search levels against.
   bool failsafe_tilt_valid = false;

@@ -28,6 +28,7 @@ struct GaitCommand {
   bool side_rotation = false;            // step_y turns the body instead of moving it sideways
   float turn_rad = 0;                    // extra turn per stride about the body origin (velocity loop) [rad]
   std::array<bool, kNumLegs> contact{};  // paw contact estimate (feedback), for early touchdown
+  float placement_y_m = 0;               // sideways offset of the linear swings' landings (placement.hpp) [m]
 };
 
 /// One leg's current motion segment (a swing or a stance), linear in time.
@@ -38,6 +39,7 @@ struct GaitLegState {
   std::array<float, 2> start_m{};     // x, y offset at the segment begin [m]
   std::array<float, 2> target_m{};    // x, y offset at the segment end [m]
   float lift_m = 0;                   // swing height latched at lift-off [m]
+  float placed_y_m = 0;               // linear swing: the placement its target holds [m]
   Vec3f offset_m{};                   // current offset (x, y, z up) from the neutral point [m]
   // Touchdown matching (GaitParams::touchdown_matching).
   bool matched = false;          // this segment runs matched (latched at its start)

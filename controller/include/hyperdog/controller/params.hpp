@@ -207,6 +207,15 @@ inline constexpr uint32_t kOdomSampleGap_us = 10000;
 // odometry reads slow; on a climb the levelling needs the legs' reach).
 inline constexpr float kSlopeYield_rad = 4.0f * kDegToRad;
 
+// Roll foot placement (placement.hpp): the trots' swings land sideways against the body's
+// roll rate. Off by default; placement time, filter, deadband and bound from sweeps of the
+// full-stick trot (controller/README.md, "Roll foot placement").
+inline constexpr bool kPlacementEnabled = false;
+inline constexpr float kPlacementTime_s = 0.03f;         // landing offset per sideways speed [s]
+inline constexpr float kPlacementFilter_s = 0.01f;       // roll rate low-pass time constant [s]
+inline constexpr float kPlacementDeadband_radps = 0.0f;  // roll rates within this place nothing [rad/s]
+inline constexpr float kPlacementMax_m = 0.01f;          // largest sideways offset [m]
+
 // Yaw hold (yaw_hold.hpp): the body yawed over its paws against the IMU's heading error and
 // yaw rate, so a touchdown's yaw kick is turned back inside the stance.
 inline constexpr bool kYawHoldEnabled = false;
@@ -448,6 +457,15 @@ struct VelocityParams {
       kSlopeYield_rad;  // ground steeper than this fore-aft: no stride longer than the stick's [rad]
 };
 
+/// Roll foot placement constants (placement.hpp).
+struct PlacementParams {
+  bool enabled = kPlacementEnabled;                 // placement on/off (off: the swings land as planned)
+  float time_s = kPlacementTime_s;                  // landing offset per sideways speed [s]
+  float filter_s = kPlacementFilter_s;              // roll rate low-pass time constant [s]
+  float deadband_radps = kPlacementDeadband_radps;  // roll rates within this place nothing [rad/s]
+  float max_m = kPlacementMax_m;                    // largest sideways offset [m]
+};
+
 /// Yaw hold constants (yaw_hold.hpp).
 struct YawHoldParams {
   bool enabled = kYawHoldEnabled;                        // hold on/off (off: no body yaw added)
@@ -498,6 +516,7 @@ struct ControllerParams {
   FailsafeParams failsafe{};
   VelocityParams velocity{};
   YawHoldParams yaw_hold{};
+  PlacementParams placement{};
   ServoFaultParams faults{};
 };
 
