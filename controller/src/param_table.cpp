@@ -207,13 +207,14 @@ const ParamDesc kParamTable[] = {
     HD_U32(velocity.settle_us, "us", 0, 10000000, "walking this long before the loop's integrals run"),
     HD_F32(velocity.slope_yield_rad, "rad", 0, kHalfPi,
            "speed loop: ground sloped more than this fore-aft: no stride longer than the stick's"),
-    // Yaw hold.
+    // Roll foot placement.
     HD_BOOL(placement.enabled, "roll foot placement on or off: the trots' swings land sideways against the roll rate"),
     HD_F32(placement.time_s, "s", 0, 0.2,
            "roll foot placement: landing offset per sideways speed (height x roll rate)"),
     HD_F32(placement.filter_s, "s", 0, 0.2, "roll foot placement: low-pass time constant of the roll rate"),
     HD_F32(placement.deadband_radps, "rad/s", 0, 5, "roll foot placement: roll rates within this place nothing"),
     HD_F32(placement.max_m, "m", 0, 0.05, "roll foot placement: largest sideways offset"),
+    // Yaw hold.
     HD_BOOL(yaw_hold.enabled, "yaw hold on or off: the body yawed over its paws against the IMU's heading error"),
     HD_F32(yaw_hold.kp, "rad/rad", 0, 0.95, "yaw hold: body yaw per heading error"),
     HD_F32(yaw_hold.ki_per_s, "1/s", 0, 50, "yaw hold: integral gain on the heading error"),
