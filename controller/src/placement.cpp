@@ -7,11 +7,14 @@
 namespace hyperdog::controller {
 
 float placement_step(const PlacementParams& p, PlacementState& s, const PlacementInput& in) {
-  if (!p.enabled || !in.imu_usable) {
+  if (!p.enabled) {
     s.roll_rate_radps = 0.0f;
     return 0.0f;
   }
-  s.roll_rate_radps += lowpass_gain(in.dt_s, p.filter_s) * (in.gyro_x_radps - s.roll_rate_radps);
+  // Without a usable IMU the filtered rate decays to 0, so a landing point moved by the
+  // placement goes back over the filter time, not in one step.
+  const float w_radps = in.imu_usable ? in.gyro_x_radps : 0.0f;
+  s.roll_rate_radps += lowpass_gain(in.dt_s, p.filter_s) * (w_radps - s.roll_rate_radps);
   if (!in.trotting) return 0.0f;
   const float w = s.roll_rate_radps;
   const float beyond_radps = w - clampf(w, -p.deadband_radps, p.deadband_radps);

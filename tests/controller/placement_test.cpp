@@ -66,7 +66,8 @@ TEST(Placement, TheRollRateIsLowPassed) {
 }
 
 // Nothing is placed switched off, outside a trot or without a usable IMU; the filter runs
-// outside a trot and is reset without the IMU.
+// outside a trot, and without the IMU it decays to 0 (the placement goes back over the filter
+// time, not in one step).
 TEST(Placement, NothingIsPlacedOffOutsideATrotOrWithoutTheImu) {
   PlacementParams p = on_params();
   PlacementState s;
@@ -78,6 +79,15 @@ TEST(Placement, NothingIsPlacedOffOutsideATrotOrWithoutTheImu) {
   in.imu_usable = false;
   EXPECT_EQ(placement_step(p, s, in), 0.0f);
   EXPECT_EQ(s.roll_rate_radps, 0.0f);
+  p.filter_s = 0.01f;
+  p.deadband_radps = 0.0f;
+  p.max_m = 1.0f;
+  for (int i = 0; i < 100; ++i) placement_step(p, s, trotting(2.0f));
+  const float before_m = placement_step(p, s, trotting(2.0f));
+  const float first_m = placement_step(p, s, in);
+  EXPECT_NEAR(first_m, 0.9f * before_m, 1e-6f);
+  for (int i = 0; i < 100; ++i) placement_step(p, s, in);
+  EXPECT_NEAR(placement_step(p, s, in), 0.0f, 1e-6f);
   p.enabled = false;
   EXPECT_EQ(placement_step(p, s, trotting(2.0f)), 0.0f);
   EXPECT_EQ(s.roll_rate_radps, 0.0f);

@@ -24,9 +24,9 @@ struct PlacementInput {
   float dt_s = 0;           // time since the previous step [s]
 };
 
-/// One step: the roll rate is low-passed (filter_s) while the IMU is usable, else reset to 0;
-/// while `in.trotting` with `p.enabled` and a usable IMU, returns the sideways placement of
-/// the swings' landing points (body y, left positive) [m], else 0.
+/// One step: the IMU's roll rate is low-passed (filter_s); without a usable IMU the filter
+/// decays to 0 (a 0 rate in). While `in.trotting` with `p.enabled`, returns the sideways
+/// placement of the swings' landing points (body y, left positive) [m], else 0.
 float placement_step(const PlacementParams& p, PlacementState& s, const PlacementInput& in);
 
 }  // namespace hyperdog::controller
