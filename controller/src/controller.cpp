@@ -268,7 +268,7 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   gc.side_rotation = cmd.side_rotation;
   gc.contact = s.contact.contact;  // the previous step's estimate: a touchdown ends a swing early
   PlacementInput pin;
-  pin.trotting = s.gait.gait_type == GaitType::kTrot || s.gait.gait_type == GaitType::kShortTrot;
+  pin.trotting = is_trot(s.gait.gait_type);
   pin.imu_usable = imu_usable;
   pin.gyro_x_radps = imu.gyro_radps[0];
   pin.height_m = cmd.height_m;

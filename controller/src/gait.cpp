@@ -196,8 +196,8 @@ void step_matched_legs(const GaitParams& p, GaitState& s, const GaitCommand& cmd
     // mid-air, it would rise again and land in what is left of the swing); a linear stance
     // goes on as a matched one from where its paw is.
     const bool in_swing_window = l.in_swing || l.landed_early;
-    const bool linear_swing = l.moving && !l.matched && l.in_swing;
-    if (!l.moving || (!l.matched && !linear_swing) || want_swing != in_swing_window) {
+    const bool linear_stance = !l.matched && !l.in_swing;
+    if (!l.moving || linear_stance || want_swing != in_swing_window) {
       // A new segment from where the paw is.
       const uint32_t left_us = want_swing ? sch.swing_us - rel_us : sch.cycle_us - rel_us;
       l.in_swing = want_swing;
@@ -312,8 +312,8 @@ GaitSchedule gait_schedule(const GaitParams& p, GaitType type) {
 }
 
 bool gait_rest_step(const GaitParams& p, GaitRestState& s, const GaitCommand& stick, uint64_t time_us) {
-  const bool trot = stick.gait_type == GaitType::kTrot || stick.gait_type == GaitType::kShortTrot;
-  const bool centred = p.rest_touchdowns && stick.walk && trot && std::fabs(stick.step_x_m) <= p.rest_max_stride_m &&
+  const bool centred = p.rest_touchdowns && stick.walk && is_trot(stick.gait_type) &&
+                       std::fabs(stick.step_x_m) <= p.rest_max_stride_m &&
                        std::fabs(stick.step_y_m) <= p.rest_max_stride_m;
   if (centred && !s.centred) s.since_us = time_us;
   s.centred = centred;

@@ -84,6 +84,11 @@ struct GaitSchedule {
 /// Schedule of gait type `type` (trot, walk, short trot).
 GaitSchedule gait_schedule(const GaitParams& p, GaitType type);
 
+/// The trots: type 1 (the classic trot) and type 3 (the short-swing trot).
+inline bool is_trot(GaitType t) {
+  return t == GaitType::kTrot || t == GaitType::kShortTrot;
+}
+
 /// Trotting in place: how long the stick has been centred in a trot.
 struct GaitRestState {
   bool centred = false;   // the last step's stick was centred in a trot
