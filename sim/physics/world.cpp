@@ -386,15 +386,27 @@ struct Robot::Impl {
     mb->compTreeLinkVelocities(scratch_omega.data(), scratch_vel.data());
     velocities_current = true;
   }
-  // Link frames are computed on the first query after a step, not on every step.
+  // A link body's COM frame. Every body has a collider, and Bullet sets the colliders' frames
+  // from the positions after each step's integration with the same arithmetic as its forward
+  // kinematics (set_base_pose and set_joint_position set them too), so from then on they are
+  // read, not recomputed. Before that (a robot just built) forward kinematics computes the
+  // frames, once until the state changes.
+  mutable bool colliders_current = false;
   mutable bool links_current = false;
-  Eigen::Isometry3d body_com_pose(int body) const {
-    if (body == 0) return eig(mb->getBaseWorldTransform());
+  const btTransform& link_frame(int link) const {
+    const btMultibodyLink& l = mb->getLink(link);
+    if (colliders_current && l.m_collider) {
+      return l.m_collider->getWorldTransform();
+    }
     if (!links_current) {
       mb->forwardKinematics(scratch_q, scratch_m);
       links_current = true;
     }
-    return eig(mb->getLink(body - 1).m_cachedWorldTransform);
+    return l.m_cachedWorldTransform;
+  }
+  Eigen::Isometry3d body_com_pose(int body) const {
+    if (body == 0) return eig(mb->getBaseWorldTransform());
+    return eig(link_frame(body - 1));
   }
 };
 
@@ -833,6 +845,7 @@ void World::step() {
       r.contact_force[s.body] += r.compliant_force[s.body];
       if (r.compliant_contact[s.body]) r.contact[s.body] = 1;
     }
+    r.colliders_current = true;
     r.links_current = false;
     r.velocities_current = false;
   }
@@ -857,6 +870,7 @@ void Robot::set_joint_position(int joint, double q) {
   impl_->mb->forwardKinematics(impl_->scratch_q, impl_->scratch_m);
   impl_->mb->updateCollisionObjectWorldTransforms(impl_->scratch_q, impl_->scratch_m);
   impl_->links_current = true;
+  impl_->colliders_current = true;
 }
 
 void Robot::add_joint_torque(int joint, double tau) {
@@ -911,6 +925,7 @@ void Robot::set_base_pose(const Eigen::Isometry3d& pose) {
   impl_->mb->forwardKinematics(impl_->scratch_q, impl_->scratch_m);
   impl_->mb->updateCollisionObjectWorldTransforms(impl_->scratch_q, impl_->scratch_m);
   impl_->links_current = true;
+  impl_->colliders_current = true;
 }
 
 void Robot::set_base_velocity(const Eigen::Vector3d& v, const Eigen::Vector3d& w) {
@@ -974,12 +989,7 @@ double Robot::potential_energy_J() const {
   btMultiBody& mb = *r.mb;
   const btVector3 g = r.world->getGravity();
   double e = -mb.getBaseMass() * g.dot(mb.getBaseWorldTransform().getOrigin());
-  if (!r.links_current) {
-    mb.forwardKinematics(r.scratch_q, r.scratch_m);
-    r.links_current = true;
-  }
-  for (int li = 0; li < mb.getNumLinks(); ++li)
-    e -= mb.getLinkMass(li) * g.dot(mb.getLink(li).m_cachedWorldTransform.getOrigin());
+  for (int li = 0; li < mb.getNumLinks(); ++li) e -= mb.getLinkMass(li) * g.dot(r.link_frame(li).getOrigin());
   return e;
 }
 
