@@ -124,6 +124,9 @@ GaitParams slope_and_rest_gait_params(const ControllerParams& p, ControllerState
     // its downhill paws and a swing at the ramp's foot does not drag over the flat.
     if (s.descending) g.touchdown_matching = true;
   }
+  // Classic-trot touchdowns: the classic trot lands matched at the shorter strides.
+  s.trot_matched = trot_matching_step(p.gait, stick, s.trot_matched);
+  if (s.trot_matched && s.gait.gait_type == GaitType::kTrot) g.touchdown_matching = true;
   // Trotting in place: with the stick centred for a while the trots land matched and slowly, the
   // centre of mass over the stance diagonal (a stride brings the configured touchdowns back).
   if (gait_rest_step(p.gait, s.rest, stick, t_us)) g = rest_gait_params(g, stick.gait_type);

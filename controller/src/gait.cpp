@@ -320,6 +320,12 @@ bool gait_rest_step(const GaitParams& p, GaitRestState& s, const GaitCommand& st
   return centred && time_us - s.since_us >= p.rest_delay_us;
 }
 
+bool trot_matching_step(const GaitParams& p, const GaitCommand& stick, bool on) {
+  if (!p.trot_matching || !stick.walk || stick.gait_type != GaitType::kTrot) return false;
+  const float stride_m = std::max(std::fabs(stick.step_x_m), std::fabs(stick.step_y_m));
+  return stride_m <= (on ? p.trot_matching_off_stride_m : p.trot_matching_on_stride_m);
+}
+
 GaitParams rest_gait_params(const GaitParams& p, GaitType type) {
   GaitParams r = p;
   r.touchdown_matching = true;

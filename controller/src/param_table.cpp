@@ -114,6 +114,12 @@ const ParamDesc kParamTable[] = {
     HD_F32(gait.descent_on_slope_rad, "rad", 0, 0.7854, "descending touchdowns: ground descent above which they act"),
     HD_F32(gait.descent_off_slope_rad, "rad", 0, 0.7854,
            "descending touchdowns: ground descent below which the configured touchdowns return"),
+    // Classic-trot touchdowns.
+    HD_BOOL(gait.trot_matching, "the classic trot lands matched while the stick's strides are short"),
+    HD_F32(gait.trot_matching_on_stride_m, "m", 0, 0.5,
+           "classic-trot touchdowns: stick strides up to this land matched"),
+    HD_F32(gait.trot_matching_off_stride_m, "m", 0, 0.5,
+           "classic-trot touchdowns: stick strides beyond this land with linear segments again"),
     // Trotting in place.
     HD_BOOL(gait.rest_touchdowns,
             "trots with the stick centred land matched, slowly, the centre of mass on the diagonal"),
@@ -357,6 +363,8 @@ int check_param_relations(const ControllerParams& p, ParamConflict* out, int max
     c.add(param("gait.climb_off_slope_rad"), "must be at most", param("gait.climb_on_slope_rad"));
   if (!(p.gait.descent_off_slope_rad <= p.gait.descent_on_slope_rad))
     c.add(param("gait.descent_off_slope_rad"), "must be at most", param("gait.descent_on_slope_rad"));
+  if (!(p.gait.trot_matching_off_stride_m >= p.gait.trot_matching_on_stride_m))
+    c.add(param("gait.trot_matching_off_stride_m"), "must be at least", param("gait.trot_matching_on_stride_m"));
   // Servo channels: a sign, and the centre inside the clamp.
   for (int ch = 0; ch < kNumJoints; ++ch) {
     const ServoCalibration& s = p.servo[ch];

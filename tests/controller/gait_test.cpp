@@ -315,6 +315,7 @@ TEST(Gait, MatchedStanceStaysWithinTheStrideWhenTheStickReverses) {
 // a matched segment.
 TEST(Gait, TouchdownsSwitchedWhileTrottingContinueWithoutJumps) {
   ControllerParams p = test::model_params();
+  p.gait.trot_matching = false;  // the classic trot's linear touchdowns, not its default matched ones
   p.gait.touchdown_matching = true;
   Driver d(p);
   d.start_walking(kButtonB);
@@ -358,6 +359,7 @@ TEST(Gait, LinearSwingUnderWayWhenTouchdownsTurnMatchedEndsAsItBegan) {
   for (int button : {kButtonB, kButtonY}) {
     SCOPED_TRACE(::testing::Message() << "button " << button);
     ControllerParams p = test::model_params();
+    p.gait.trot_matching = false;  // the classic trot's linear touchdowns, not its default matched ones
     Driver switched(p), reference(p);
     for (Driver* d : {&switched, &reference}) {
       d->start_walking(button);
@@ -422,6 +424,7 @@ TEST(Gait, EasedSwingLiftsBeforeItMovesForward) {
   for (float ease : {0.0f, 1.0f}) {
     SCOPED_TRACE(ease);
     ControllerParams p = test::model_params();
+    p.gait.trot_matching = false;  // the classic trot's linear touchdowns, not its default matched ones
     p.gait.swing_ease = ease;
     Driver d(p);
     d.start_walking(kButtonB);
@@ -481,6 +484,48 @@ TEST(Gait, GiveHand) {
   EXPECT_FALSE(d.out.in_swing[kLegFR]);
   EXPECT_NEAR(d.out.shift_y_m, 0.0f, 1e-6f);
   EXPECT_NEAR(d.out.paw_target_body_m[kLegFR][2], -d.out.body_pose.height_m, 1e-5f);
+}
+
+// Classic-trot touchdowns: matched in the classic trot while the stick's strides are within the
+// on stride, kept up to the off stride (hysteresis), never in the other gaits or with the switch off.
+TEST(Gait, TheClassicTrotLandsMatchedAtShortStridesWithHysteresis) {
+  GaitParams p = test::model_params().gait;
+  ASSERT_TRUE(p.trot_matching);
+  ASSERT_LT(p.trot_matching_on_stride_m, p.trot_matching_off_stride_m);
+  const float on_m = p.trot_matching_on_stride_m, off_m = p.trot_matching_off_stride_m;
+  GaitCommand c;
+  c.walk = true;
+  c.gait_type = GaitType::kTrot;
+  EXPECT_TRUE(trot_matching_step(p, c, false));
+  c.step_x_m = on_m;
+  EXPECT_TRUE(trot_matching_step(p, c, false));
+  c.step_x_m = -on_m;
+  EXPECT_TRUE(trot_matching_step(p, c, false));
+  // Between the two strides the last answer holds.
+  c.step_x_m = 0.5f * (on_m + off_m);
+  EXPECT_FALSE(trot_matching_step(p, c, false));
+  EXPECT_TRUE(trot_matching_step(p, c, true));
+  c.step_x_m = off_m;
+  EXPECT_TRUE(trot_matching_step(p, c, true));
+  c.step_x_m = 1.01f * off_m;
+  EXPECT_FALSE(trot_matching_step(p, c, true));
+  // The sideways stride counts as well.
+  c.step_x_m = 0.0f;
+  c.step_y_m = -1.01f * off_m;
+  EXPECT_FALSE(trot_matching_step(p, c, true));
+  c.step_y_m = 0.5f * on_m;
+  EXPECT_TRUE(trot_matching_step(p, c, false));
+  // Not in the other gaits, not without a gait, not switched off.
+  for (GaitType t : {GaitType::kShortTrot, GaitType::kWalk, GaitType::kGiveHand}) {
+    c.gait_type = t;
+    EXPECT_FALSE(trot_matching_step(p, c, true));
+  }
+  c.gait_type = GaitType::kTrot;
+  c.walk = false;
+  EXPECT_FALSE(trot_matching_step(p, c, true));
+  c.walk = true;
+  p.trot_matching = false;
+  EXPECT_FALSE(trot_matching_step(p, c, true));
 }
 
 // Trotting in place: the stick's strides within gait.rest_max_stride_m for gait.rest_delay_us
@@ -559,6 +604,7 @@ TEST(Gait, TrotInPlaceLandsSlowlyWithTheCentreOfMassOnTheDiagonal) {
     for (bool rest : {true, false}) {
       SCOPED_TRACE(::testing::Message() << "button " << button << " rest " << rest);
       ControllerParams p = test::model_params();
+      p.gait.trot_matching = false;  // the classic trot's linear touchdowns, not its default matched ones
       p.gait.rest_touchdowns = rest;
       Driver d(p);
       d.start_walking(button);

@@ -290,6 +290,7 @@ ClimbRun climb_trot(const ControllerParams& p, float climb_deg, bool climbing, b
 // swings are eased; on the flat, or with climb_ease 0, they stay linear.
 TEST(LevelReach, ATrotOnAGentleClimbEasesItsSwings) {
   ControllerParams p = test::model_params();
+  p.gait.trot_matching = false;  // the classic trot's linear touchdowns, not its default matched ones
   EXPECT_EQ(climb_trot(p, 6.0f, false).max_ease, 1.0f);
   EXPECT_EQ(climb_trot(p, 0.0f, false).max_ease, 0.0f);
   p.gait.climb_ease = 0.0f;

@@ -169,6 +169,7 @@ TEST(ParamTable, EveryRuleBetweenFieldsTrips) {
       {"failsafe.link_hold_us", 2000000, "failsafe.link_hold_us", "failsafe.link_lost_us"},
       {"feedback.contact_off_score", 1.0, "feedback.contact_off_score", "feedback.contact_on_score"},
       {"gait.climb_off_slope_rad", 0.3, "gait.climb_off_slope_rad", "gait.climb_on_slope_rad"},
+      {"gait.trot_matching_off_stride_m", 0.15, "gait.trot_matching_off_stride_m", "gait.trot_matching_on_stride_m"},
       {"servo.BL_knee.direction", 0.5, "servo.BL_knee.direction", nullptr},
       {"servo.FR_hip.min_us", 2500, "servo.FR_hip.min_us", "servo.FR_hip.max_us"},
       {"servo.FL_upper.center_us", 2600, "servo.FL_upper.center_us", "servo.FL_upper.max_us"},

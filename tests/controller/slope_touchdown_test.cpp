@@ -109,6 +109,7 @@ TEST_P(SlopeTouchdown, ATrotOnASteepSlopeLandsMatched) {
   const SlopeSwitch& s = GetParam();
   for (const bool enabled : {true, false}) {
     ControllerParams p = test::model_params();
+    p.gait.trot_matching = false;  // the classic trot's linear touchdowns, not its default matched ones
     p.gait.*s.enabled = enabled;
     test::Driver d(p);
     d.start_walking(s.gait_button);

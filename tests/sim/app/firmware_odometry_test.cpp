@@ -27,13 +27,14 @@ RunResult run_mu05(uint64_t seed, const std::string& params_yaml, const std::str
 class HeldReadings : public ::testing::TestWithParam<uint64_t> {};
 
 // Seeds whose run overspeeds without the extrapolation (speed ratio 1.115 and 1.115 against
-// the bound 1.1; with it 1.053 and 1.059).
+// the bound 1.1; with it 1.053 and 1.059), on the classic trot's linear touchdowns (with its
+// default matched ones it holds 0.97-1.02 of the command without the velocity loop at all).
 TEST_P(HeldReadings, TheClassicTrotOnFriction05HoldsItsSpeedOnlyWithTheExtrapolation) {
   const uint64_t seed = GetParam();
-  const RunResult with = run_mu05(seed, "", "on");
+  const RunResult with = run_mu05(seed, "gait: {trot_matching: false}\n", "on");
   EXPECT_TRUE(with.passed);
   for (const ExpectationResult& e : with.expectations) EXPECT_TRUE(e.passed) << e.reason;
-  const RunResult without = run_mu05(seed, "velocity: {odom_sample_gap_us: 0}\n", "off");
+  const RunResult without = run_mu05(seed, "gait: {trot_matching: false}\nvelocity: {odom_sample_gap_us: 0}\n", "off");
   EXPECT_TRUE(test::failed(without, "speed_ratio")) << "speed held with the readings taken as they are";
 }
 

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <set>
+#include <string>
+#include <vector>
 
 #include "sim/run/runner.hpp"
 #include "tests/common/scenario_variant.hpp"
@@ -65,14 +67,16 @@ TEST(BundledScenarios, WithoutTheBodyLeanTheWalkFails) {
   EXPECT_TRUE(failed(r, "max_stance_slip"));
 }
 
-// Touchdown matching: the slip scenarios (their controller section switches it on) pass with
-// it and their slip bounds fail without it (linear swings that land moving forward, stances
-// not tied to the body command).
+// Touchdown matching: the slip scenarios (their controller section switches it on; the classic
+// trot's lands matched at its stride by default, gait.trot_matching) pass with it and their slip
+// bounds fail without it (linear swings that land moving forward, stances not tied to the body
+// command).
 TEST(BundledScenarios, WithoutTouchdownMatchingThePawsSlip) {
   for (const char* name :
        {"slip_short_trot_forward", "slip_trot_backward", "slip_walk_forward", "slip_trot_classic_forward"}) {
     SCOPED_TRACE(name);
-    const RunResult r = run_bundled_with(name, {{"params.gait.touchdown_matching", "false"}}, "no_matching");
+    const RunResult r = run_bundled_with(
+        name, {{"params.gait.touchdown_matching", "false"}, {"params.gait.trot_matching", "false"}}, "no_matching");
     EXPECT_FALSE(r.passed);
     EXPECT_TRUE(failed(r, "mean_stance_slip"));
   }
@@ -112,14 +116,20 @@ TEST(BundledScenarios, WithTheFastLeanTheWalkSlips) {
 
 TEST(BundledScenarios, WithoutTheVelocityLoopSpeedAndHeadingAreLost) {
   // Full stick, the classic trot, sideways and backward: too slow without the loop; full
-  // stick also yaws away (sideways too with the yaw hold off, YawHoldScenarios).
+  // stick also yaws away (sideways too with the yaw hold off, YawHoldScenarios). The classic
+  // trot's two on its linear touchdowns: with its default matched ones at 40 % stick it holds
+  // 0.96-0.99 of the command without the loop (seeds 1..20), and the full stick, which starts
+  // matched on the stick's ramp, 0.93-0.95 on 17 of 20 seeds but its heading on 8.
   for (const char* name :
        {"speed_trot_full_stick", "speed_trot_sideways", "speed_trot_backward", "speed_trot_classic"}) {
     SCOPED_TRACE(name);
-    const RunResult r = run_bundled_with(name, {{"params.velocity.enabled", "false"}}, "no_velocity_loop");
+    const std::string n = name;
+    std::vector<test::ControllerSetting> off = {{"params.velocity.enabled", "false"}};
+    if (n == "speed_trot_full_stick" || n == "speed_trot_classic")
+      off.push_back({"params.gait.trot_matching", "false"});
+    const RunResult r = run_bundled_with(name, off, "no_velocity_loop");
     EXPECT_FALSE(r.passed);
     EXPECT_TRUE(failed(r, "speed_ratio"));
-    const std::string n = name;
     if (n == "speed_trot_full_stick") {
       EXPECT_TRUE(failed(r, "heading_drift"));
     }

@@ -9,6 +9,7 @@
 
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "sim/run/runner.hpp"
 #include "tests/common/scenario_variant.hpp"
@@ -26,10 +27,13 @@ TEST(SpeedScenarios, WithTheLoopOnTheyPass) {
   }
 }
 
+// The classic trot on its linear touchdowns: with its default matched ones it holds its speed
+// on friction 0.5 without the loop.
 TEST(SpeedScenarios, WithoutTheVelocityLoopTheSpeedIsLost) {
   for (const char* name : {"speed_trot_backward_mu05", "speed_trot_classic_mu05"}) {
     SCOPED_TRACE(name);
-    const RunResult r = run_bundled_with(name, {{"params.velocity.enabled", "false"}}, "off");
+    const RunResult r =
+        run_bundled_with(name, {{"params.velocity.enabled", "false"}, {"params.gait.trot_matching", "false"}}, "off");
     EXPECT_FALSE(r.passed);
     EXPECT_TRUE(test::failed(r, "speed_ratio"));
   }
@@ -37,7 +41,8 @@ TEST(SpeedScenarios, WithoutTheVelocityLoopTheSpeedIsLost) {
 
 // On friction 1.0 the diagonal pairs yaw the body: with the heading gains at 0 (and the yaw
 // hold, on in these files, off) the classic, the backward and the sideways trot lose their
-// heading (31, 29 and 64 deg at their seeds).
+// heading (31, 29 and 64 deg at their seeds; the classic trot on its linear touchdowns, with
+// its default matched ones it holds its heading by itself).
 TEST(SpeedScenarios, WithoutTheHeadingGainsTheTrotsYawAway) {
   for (const char* name : {"speed_trot_classic", "speed_trot_backward", "speed_trot_sideways"}) {
     SCOPED_TRACE(name);
@@ -45,7 +50,8 @@ TEST(SpeedScenarios, WithoutTheHeadingGainsTheTrotsYawAway) {
                                          {{"params.velocity.enabled", "true"},
                                           {"params.yaw_hold.enabled", "false"},
                                           {"params.velocity.heading_kp_per_stride", "0"},
-                                          {"params.velocity.heading_ki_per_stride2", "0"}},
+                                          {"params.velocity.heading_ki_per_stride2", "0"},
+                                          {"params.gait.trot_matching", "false"}},
                                          "no_heading");
     EXPECT_FALSE(r.passed);
     EXPECT_TRUE(test::failed(r, "heading_drift"));
@@ -56,12 +62,15 @@ TEST(SpeedScenarios, WithoutTheHeadingGainsTheTrotsYawAway) {
 // odometry's lag reads as "too slow", the trim winds the stride up to its reach bound and on
 // some seeds the trot never recovers (seed 18: speed ratio 0.64); the filtered reference
 // (`velocity.speed_ref_filtered`, on in scenarios/speed_trot_full_stick.yaml) does not wind up.
+// On the classic trot's linear touchdowns: with its default ones the ramp starts matched.
 TEST(SpeedScenarios, AtFullStickWithoutTheFilteredReferenceTheRampWindsTheStrideUp) {
-  const RunResult on =
-      run_bundled_with("speed_trot_full_stick", {{"params.velocity.speed_ref_filtered", "true"}}, "ref_filtered", 18);
+  const RunResult on = run_bundled_with(
+      "speed_trot_full_stick", {{"params.velocity.speed_ref_filtered", "true"}, {"params.gait.trot_matching", "false"}},
+      "ref_filtered", 18);
   EXPECT_TRUE(on.passed);
-  const RunResult off =
-      run_bundled_with("speed_trot_full_stick", {{"params.velocity.speed_ref_filtered", "false"}}, "ref_raw", 18);
+  const RunResult off = run_bundled_with(
+      "speed_trot_full_stick",
+      {{"params.velocity.speed_ref_filtered", "false"}, {"params.gait.trot_matching", "false"}}, "ref_raw", 18);
   EXPECT_TRUE(test::failed(off, "speed_ratio"));
 }
 
@@ -69,10 +78,16 @@ TEST(SpeedScenarios, AtFullStickWithoutTheFilteredReferenceTheRampWindsTheStride
 // (scenarios/speed_trot_full_stick_late.yaml): with the roll foot placement (`placement.enabled`,
 // on in the file) it keeps its speed; without it the diagonal pairs rock into the slow mode at
 // the file's seed (the body rolls 15-20 deg, a swing paw on the low side stays on the ground).
+// On the classic trot's linear touchdowns: with its default ones the trot in place and the
+// stick's ramp run matched.
 TEST(SpeedScenarios, AtFullStickAfterTrottingInPlaceWithoutTheRollPlacementTheTrotSlows) {
-  const RunResult on = run_bundled_with("speed_trot_full_stick_late", {{"params.placement.enabled", "true"}}, "on");
+  const RunResult on =
+      run_bundled_with("speed_trot_full_stick_late",
+                       {{"params.placement.enabled", "true"}, {"params.gait.trot_matching", "false"}}, "on");
   EXPECT_TRUE(on.passed);
-  const RunResult off = run_bundled_with("speed_trot_full_stick_late", {{"params.placement.enabled", "false"}}, "off");
+  const RunResult off =
+      run_bundled_with("speed_trot_full_stick_late",
+                       {{"params.placement.enabled", "false"}, {"params.gait.trot_matching", "false"}}, "off");
   EXPECT_FALSE(off.passed);
   EXPECT_TRUE(test::failed(off, "speed_ratio"));
 }
@@ -108,6 +123,19 @@ TEST(SpeedScenarios, InPlaceWithoutTrottingInPlaceTheClassicTrotCreeps) {
     EXPECT_FALSE(off.passed);
     EXPECT_TRUE(test::failed(off, "creep"));
   }
+}
+
+// The classic trot at 60 % stick with the controller's defaults (scenarios/speed_trot_classic_60.yaml):
+// its touchdowns matched (gait.trot_matching) it makes 0.98-1.02 of the command over seeds 1..20.
+// With linear touchdowns it sways over, slows (0.71-0.93, below 0.85 on 15 of the 20) and yaws
+// away (6-30 deg, over the 7.5 deg bound on 19).
+TEST(SpeedScenarios, TheClassicTrotAt60PercentHoldsItsSpeedAndHeadingOnlyWithMatchedTouchdowns) {
+  const RunResult on = run_bundled_with("speed_trot_classic_60", {{"params.gait.trot_matching", "true"}}, "on");
+  EXPECT_TRUE(on.passed);
+  const RunResult off = run_bundled_with("speed_trot_classic_60", {{"params.gait.trot_matching", "false"}}, "off");
+  EXPECT_FALSE(off.passed);
+  EXPECT_TRUE(test::failed(off, "speed_ratio"));
+  EXPECT_TRUE(test::failed(off, "heading_drift"));
 }
 
 // The stick centred while the short-swing trot runs forward (scenarios/trot_to_rest.yaml):

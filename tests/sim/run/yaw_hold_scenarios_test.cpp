@@ -1,12 +1,18 @@
 // The bundled yaw hold scenarios: with the yaw hold on (their own `controller: params:`) the
 // classic trot keeps its heading; switched off (`yaw_hold.enabled: false`) the same runs lose
-// it (scenarios/yaw_hold_trot_classic.yaml: 22 deg at its seed against 5.5 deg;
-// speed_trot_classic_mu05.yaml, velocity loop on: 5.6 deg against 3.7, bound 5). With the
-// velocity loop on friction 1.0 (speed_trot_sideways, speed_trot_classic, speed_trot_backward:
-// the hold with its integral at 5/s and gyro damping) the same holds: at the files' seeds
-// 10.7, 10.7 and 7.7 deg off against 4.2, 4.1 and 4.4 deg on (bounds 8, 7.5 and 7 deg).
+// it. The classic trot with its default matched touchdowns (gait.trot_matching) holds its
+// heading at 40 % stick by itself (yaw_hold_trot_classic: 2.6 deg with the hold off), so there
+// the hold is shown on the trot with linear touchdowns (gait.trot_matching off:
+// scenarios/yaw_hold_trot_classic.yaml 22 deg off against 5.5 deg on). speed_trot_classic_mu05.yaml,
+// velocity loop on, friction 0.5, needs the hold with the matched touchdowns too (6.0 deg off,
+// bound 5). With the velocity loop on friction 1.0 (speed_trot_sideways and speed_trot_backward,
+// the short-swing trot, and speed_trot_classic with linear touchdowns: the hold with its
+// integral at 5/s and gyro damping) the same holds: at the files' seeds 10.7, 7.7 and 10.7 deg
+// off against 4.2, 4.4 and 4.1 deg on (bounds 8, 7 and 7.5 deg).
 
 #include <gtest/gtest.h>
+
+#include <vector>
 
 #include "sim/run/runner.hpp"
 #include "tests/common/scenario_variant.hpp"
@@ -14,35 +20,56 @@
 namespace hyperdog::sim {
 namespace {
 
+using test::ControllerSetting;
 using test::failed;
 using test::run_bundled_with;
 
+// The touchdowns each case runs with: the file's (the defaults) or the classic trot's linear ones.
+struct HoldCase {
+  const char* name;
+  bool linear_touchdowns;
+};
+
+std::vector<ControllerSetting> hold_settings(const HoldCase& c, bool hold) {
+  std::vector<ControllerSetting> s = {{"params.yaw_hold.enabled", hold ? "true" : "false"}};
+  if (c.linear_touchdowns) s.push_back({"params.gait.trot_matching", "false"});
+  return s;
+}
+
 TEST(YawHoldScenarios, WithTheHoldOnTheClassicTrotKeepsItsHeading) {
-  for (const char* name : {"yaw_hold_trot_classic", "trot_classic_forward", "speed_trot_classic_mu05"}) {
-    SCOPED_TRACE(name);
-    const RunResult r = run_bundled_with(name, {{"params.yaw_hold.enabled", "true"}}, "on");
+  for (const HoldCase c : {HoldCase{"yaw_hold_trot_classic", true}, HoldCase{"trot_classic_forward", false},
+                           HoldCase{"speed_trot_classic_mu05", false}}) {
+    SCOPED_TRACE(c.name);
+    const RunResult r = run_bundled_with(c.name, hold_settings(c, true), "on");
     EXPECT_TRUE(r.passed);
   }
 }
 
 TEST(YawHoldScenarios, WithoutTheHoldTheClassicTrotYawsAway) {
-  for (const char* name : {"yaw_hold_trot_classic", "speed_trot_classic_mu05"}) {
-    SCOPED_TRACE(name);
-    const RunResult r = run_bundled_with(name, {{"params.yaw_hold.enabled", "false"}}, "off");
+  for (const HoldCase c : {HoldCase{"yaw_hold_trot_classic", true}, HoldCase{"speed_trot_classic_mu05", false}}) {
+    SCOPED_TRACE(c.name);
+    const RunResult r = run_bundled_with(c.name, hold_settings(c, false), "off");
     EXPECT_FALSE(r.passed);
     EXPECT_TRUE(failed(r, "heading_drift"));
   }
 }
 
 TEST(YawHoldScenarios, WithTheVelocityLoopOnFriction1TheHoldKeepsTheHeading) {
-  for (const char* name : {"speed_trot_sideways", "speed_trot_classic", "speed_trot_backward"}) {
-    SCOPED_TRACE(name);
-    const RunResult on = run_bundled_with(name, {{"params.yaw_hold.enabled", "true"}}, "speed_on");
+  for (const HoldCase c : {HoldCase{"speed_trot_sideways", false}, HoldCase{"speed_trot_classic", true},
+                           HoldCase{"speed_trot_backward", false}}) {
+    SCOPED_TRACE(c.name);
+    const RunResult on = run_bundled_with(c.name, hold_settings(c, true), "speed_on");
     EXPECT_TRUE(on.passed);
-    const RunResult off = run_bundled_with(name, {{"params.yaw_hold.enabled", "false"}}, "speed_off");
+    const RunResult off = run_bundled_with(c.name, hold_settings(c, false), "speed_off");
     EXPECT_FALSE(off.passed);
     EXPECT_TRUE(failed(off, "heading_drift"));
   }
+}
+
+// The classic trot's own touchdowns hold its heading at 40 % stick without the hold.
+TEST(YawHoldScenarios, WithMatchedTouchdownsTheClassicTrotHoldsItsHeadingWithoutTheHold) {
+  const RunResult r = run_bundled_with("yaw_hold_trot_classic", {{"params.yaw_hold.enabled", "false"}}, "matched");
+  EXPECT_TRUE(r.passed);
 }
 
 }  // namespace

@@ -106,10 +106,11 @@ struct ControllerState {
   BodyPose pose{};  // rate-limited commanded pose
   ContactState contact{};
   AttitudeState attitude{};
-  GroundState ground{};     // slope under the stance paws
-  bool climbing = false;    // climbing touchdowns on (climb_matching_step)
-  bool descending = false;  // descending touchdowns on (descent_matching_step)
-  GaitRestState rest{};     // trotting in place (gait_rest_step)
+  GroundState ground{};       // slope under the stance paws
+  bool climbing = false;      // climbing touchdowns on (climb_matching_step)
+  bool descending = false;    // descending touchdowns on (descent_matching_step)
+  bool trot_matched = false;  // classic-trot touchdowns on (trot_matching_step)
+  GaitRestState rest{};       // trotting in place (gait_rest_step)
   ImuCheckState imu_check{};
   VelocityState velocity{};
   YawHoldState yaw_hold{};

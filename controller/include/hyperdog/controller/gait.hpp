@@ -89,6 +89,12 @@ inline bool is_trot(GaitType t) {
   return t == GaitType::kTrot || t == GaitType::kShortTrot;
 }
 
+/// Classic-trot touchdowns: whether the classic trot lands matched (`on`: the last answer).
+/// gait.trot_matching is on, the classic trot is commanded and the stick's strides (`stick`,
+/// before any velocity trim) are within gait.trot_matching_on_stride_m; it stays on up to
+/// gait.trot_matching_off_stride_m.
+bool trot_matching_step(const GaitParams& p, const GaitCommand& stick, bool on);
+
 /// Trotting in place: how long the stick has been centred in a trot.
 struct GaitRestState {
   bool centred = false;   // the last step's stick was centred in a trot

@@ -97,6 +97,14 @@ inline constexpr bool kClimbCompliance = true;
 inline constexpr bool kDescentMatching = true;
 inline constexpr float kDescentOnSlope_rad = 0.20943951f;   // 12 deg
 inline constexpr float kDescentOffSlope_rad = 0.06981317f;  // 4 deg: on until the rear paws leave the ramp
+// Classic-trot touchdowns: the classic trot (type 1) lands matched while the stick's strides
+// (before any velocity trim) are at most the on stride, and with linear segments again above
+// the off stride (hysteresis). Matched, its paws land without the kick that starts its roll
+// and pitch sway; at long strides a matched swing cannot cover its stride (controller/README.md,
+// "Classic-trot touchdowns").
+inline constexpr bool kTrotMatching = true;
+inline constexpr float kTrotMatchingOnStride_m = 0.175f;    // 70 % of the full fore-aft stride
+inline constexpr float kTrotMatchingOffStride_m = 0.1875f;  // 75 %
 // Trotting in place: once a trot has run with the stick's strides within the rest stride (the
 // stick centred) for the rest delay (a stride or a stop soon after is left alone), it lands
 // matched with the rest settle and holds at least the rest fraction of the balance shift: the
@@ -338,6 +346,10 @@ struct GaitParams {
   // (1): it lifts before moving forward and lands nearly vertically (a riser in front of a
   // lift-off point or just past a landing point is not struck).
   float swing_ease = kSwingEase;
+  // Classic-trot touchdowns: matched up to the on stride, linear above the off stride.
+  bool trot_matching = kTrotMatching;
+  float trot_matching_on_stride_m = kTrotMatchingOnStride_m;    // [m]
+  float trot_matching_off_stride_m = kTrotMatchingOffStride_m;  // [m]
   // Frame hold: while a cyclic gait runs or stops, the gait is evaluated at t0 + k x this only
   // and its output held in between (controller/README.md, "Gait frame hold").
   uint32_t frame_hold_us = kGaitFrameHold_us;
