@@ -441,6 +441,7 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   out.gait_turn_rad = gc.turn_rad;
   out.yaw_hold_rad = yaw_hold_rad;
   out.climbing = s.climbing;
+  out.trot_matched = s.trot_matched && s.gait.gait_type == GaitType::kTrot;
   out.descending = s.descending;
   s.last = out;
 }

@@ -72,10 +72,11 @@ TelemetryLayout::TelemetryLayout(const ScenarioSim& sim) {
       columns_.push_back(c);
   // The controller's IMU plausibility (fault bits, controller/README.md), reach limit,
   // levelling correction (roll, pitch added to the commanded body attitude), ground estimate,
-  // climbing and descending touchdowns and the yaw hold's body yaw over the paws.
+  // climbing and descending touchdowns, the yaw hold's body yaw over the paws and the classic
+  // trot's matched touchdowns.
   if (sim.controller_output())
     for (const char* c : {"imu_faults", "level_scale", "level_roll_rad", "level_pitch_rad", "ground_roll_rad",
-                          "ground_pitch_rad", "climbing", "descending", "yaw_hold_rad"})
+                          "ground_pitch_rad", "climbing", "descending", "yaw_hold_rad", "trot_matched"})
       columns_.push_back(c);
   // An external controller's protections (the firmware in the loop): cut-off channels as a
   // bit mask (bit = servo channel), rejected commands and watchdog expiries so far, and the
@@ -156,6 +157,7 @@ void TelemetryLayout::write(const ScenarioSim& sim, CsvWriter& csv) const {
     csv.add(o->climbing);
     csv.add(o->descending);
     csv.add(o->yaw_hold_rad);
+    csv.add(o->trot_matched);
   }
   if (const ExternalController* ext = sim.external_controller()) {
     const ProtectionStatus p = ext->protection();

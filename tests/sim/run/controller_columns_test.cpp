@@ -3,10 +3,12 @@
 // never with `gait.climb_matching: false`), `descending` likewise with the descending touchdowns
 // (scenarios/slope_level_20_down.yaml, `gait.descent_matching`), and `yaw_hold_rad` carries the yaw hold's body yaw
 // over the paws (scenarios/yaw_hold_trot_classic.yaml: non-zero with the hold on, 0 throughout
-// with it off).
+// with it off), and `trot_matched` is 1 while the classic trot lands with its matched touchdowns
+// (scenarios/speed_trot_full_stick.yaml: on the stick's ramp, not at full stick).
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -83,6 +85,19 @@ TEST(ControllerColumns, YawHoldCarriesTheHoldsCorrectionAndIsZeroWithTheHoldOff)
   EXPECT_LE(max_abs(on), 0.5);  // within any bound the hold's parameters allow
   const std::vector<double> off =
       run_column("yaw_hold_trot_classic", {{"params.yaw_hold.enabled", "false"}}, "hold_off", "yaw_hold_rad");
+  EXPECT_EQ(max_abs(off), 0.0);
+}
+
+// The full-stick classic trot: matched from the start through the stick's ramp, linear once
+// the stride passes gait.trot_matching_off_stride_m; never with the classic-trot touchdowns off.
+TEST(ControllerColumns, TrotMatchedIsSetOnTheRampAndClearedAtFullStick) {
+  const std::vector<double> on = run_column("speed_trot_full_stick", {}, "trot_matched_on", "trot_matched");
+  EXPECT_EQ(on.front(), 0.0);  // standing, no gait yet
+  const auto first = std::find(on.begin(), on.end(), 1.0);
+  ASSERT_NE(first, on.end());
+  EXPECT_NE(std::find(first, on.end(), 0.0), on.end());  // linear at full stick
+  const std::vector<double> off =
+      run_column("speed_trot_full_stick", {{"params.gait.trot_matching", "false"}}, "trot_matched_off", "trot_matched");
   EXPECT_EQ(max_abs(off), 0.0);
 }
 

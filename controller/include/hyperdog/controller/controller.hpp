@@ -87,8 +87,9 @@ struct ControllerOutput {
   float level_scale = 1.0f;   // fraction of the levelling correction the legs' reach allows
   // Ground-following levelling: the slope under the stance paws (gravity frame).
   float ground_roll_rad = 0, ground_pitch_rad = 0;
-  bool climbing = false;    // climbing touchdowns on (gait.climb_matching)
-  bool descending = false;  // descending touchdowns on (gait.descent_matching)
+  bool climbing = false;      // climbing touchdowns on (gait.climb_matching)
+  bool descending = false;    // descending touchdowns on (gait.descent_matching)
+  bool trot_matched = false;  // the classic trot lands with its matched touchdowns (gait.trot_matching)
   // Velocity loop: leg odometry (body frame) and the strides the gait received.
   float odom_vx_mps = 0, odom_vy_mps = 0, odom_yaw_rate_radps = 0;  // estimate [m/s], [rad/s]
   float gait_step_x_m = 0, gait_step_y_m = 0, gait_turn_rad = 0;    // trimmed stride command [m], [rad]
