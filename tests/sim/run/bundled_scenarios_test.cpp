@@ -119,7 +119,7 @@ TEST(BundledScenarios, WithoutTheVelocityLoopSpeedAndHeadingAreLost) {
   // stick also yaws away (sideways too with the yaw hold off, YawHoldScenarios). The classic
   // trot's two on its linear touchdowns: with its default matched ones at 40 % stick it holds
   // 0.96-0.99 of the command without the loop (seeds 1..20), and the full stick, which starts
-  // matched on the stick's ramp, 0.93-0.95 on 17 of 20 seeds but its heading on 8.
+  // matched on the stick's ramp, 0.93-0.95 on 17 of 20 seeds (its heading over 13 deg on 12).
   for (const char* name :
        {"speed_trot_full_stick", "speed_trot_sideways", "speed_trot_backward", "speed_trot_classic"}) {
     SCOPED_TRACE(name);

@@ -100,8 +100,8 @@ inline constexpr float kDescentOffSlope_rad = 0.06981317f;  // 4 deg: on until t
 // Classic-trot touchdowns: the classic trot (type 1) lands matched while the stick's strides
 // (before any velocity trim) are at most the on stride, and with linear segments again above
 // the off stride (hysteresis). Matched, its paws land without the kick that starts its roll
-// and pitch sway; at long strides a matched swing cannot cover its stride (controller/README.md,
-// "Classic-trot touchdowns").
+// and pitch sway; at 80 % of the full stride the matched trot loses its heading instead
+// (controller/README.md, "Classic-trot touchdowns").
 inline constexpr bool kTrotMatching = true;
 inline constexpr float kTrotMatchingOnStride_m = 0.175f;    // 70 % of the full fore-aft stride
 inline constexpr float kTrotMatchingOffStride_m = 0.1875f;  // 75 %
