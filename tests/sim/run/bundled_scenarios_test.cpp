@@ -75,8 +75,8 @@ TEST(BundledScenarios, WithoutTouchdownMatchingThePawsSlip) {
   for (const char* name :
        {"slip_short_trot_forward", "slip_trot_backward", "slip_walk_forward", "slip_trot_classic_forward"}) {
     SCOPED_TRACE(name);
-    const RunResult r = run_bundled_with(
-        name, {{"params.gait.touchdown_matching", "false"}, {"params.gait.trot_matching", "false"}}, "no_matching");
+    const RunResult r =
+        run_bundled_with(name, {{"params.gait.touchdown_matching", "false"}, test::kLinearClassicTrot}, "no_matching");
     EXPECT_FALSE(r.passed);
     EXPECT_TRUE(failed(r, "mean_stance_slip"));
   }
@@ -125,8 +125,7 @@ TEST(BundledScenarios, WithoutTheVelocityLoopSpeedAndHeadingAreLost) {
     SCOPED_TRACE(name);
     const std::string n = name;
     std::vector<test::ControllerSetting> off = {{"params.velocity.enabled", "false"}};
-    if (n == "speed_trot_full_stick" || n == "speed_trot_classic")
-      off.push_back({"params.gait.trot_matching", "false"});
+    if (n == "speed_trot_full_stick" || n == "speed_trot_classic") off.push_back(test::kLinearClassicTrot);
     const RunResult r = run_bundled_with(name, off, "no_velocity_loop");
     EXPECT_FALSE(r.passed);
     EXPECT_TRUE(failed(r, "speed_ratio"));

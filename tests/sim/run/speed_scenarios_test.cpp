@@ -32,8 +32,7 @@ TEST(SpeedScenarios, WithTheLoopOnTheyPass) {
 TEST(SpeedScenarios, WithoutTheVelocityLoopTheSpeedIsLost) {
   for (const char* name : {"speed_trot_backward_mu05", "speed_trot_classic_mu05"}) {
     SCOPED_TRACE(name);
-    const RunResult r =
-        run_bundled_with(name, {{"params.velocity.enabled", "false"}, {"params.gait.trot_matching", "false"}}, "off");
+    const RunResult r = run_bundled_with(name, {{"params.velocity.enabled", "false"}, test::kLinearClassicTrot}, "off");
     EXPECT_FALSE(r.passed);
     EXPECT_TRUE(test::failed(r, "speed_ratio"));
   }
@@ -51,7 +50,7 @@ TEST(SpeedScenarios, WithoutTheHeadingGainsTheTrotsYawAway) {
                                           {"params.yaw_hold.enabled", "false"},
                                           {"params.velocity.heading_kp_per_stride", "0"},
                                           {"params.velocity.heading_ki_per_stride2", "0"},
-                                          {"params.gait.trot_matching", "false"}},
+                                          test::kLinearClassicTrot},
                                          "no_heading");
     EXPECT_FALSE(r.passed);
     EXPECT_TRUE(test::failed(r, "heading_drift"));
@@ -64,13 +63,13 @@ TEST(SpeedScenarios, WithoutTheHeadingGainsTheTrotsYawAway) {
 // (`velocity.speed_ref_filtered`, on in scenarios/speed_trot_full_stick.yaml) does not wind up.
 // On the classic trot's linear touchdowns: with its default ones the ramp starts matched.
 TEST(SpeedScenarios, AtFullStickWithoutTheFilteredReferenceTheRampWindsTheStrideUp) {
-  const RunResult on = run_bundled_with(
-      "speed_trot_full_stick", {{"params.velocity.speed_ref_filtered", "true"}, {"params.gait.trot_matching", "false"}},
-      "ref_filtered", 18);
+  const RunResult on =
+      run_bundled_with("speed_trot_full_stick",
+                       {{"params.velocity.speed_ref_filtered", "true"}, test::kLinearClassicTrot}, "ref_filtered", 18);
   EXPECT_TRUE(on.passed);
-  const RunResult off = run_bundled_with(
-      "speed_trot_full_stick",
-      {{"params.velocity.speed_ref_filtered", "false"}, {"params.gait.trot_matching", "false"}}, "ref_raw", 18);
+  const RunResult off =
+      run_bundled_with("speed_trot_full_stick",
+                       {{"params.velocity.speed_ref_filtered", "false"}, test::kLinearClassicTrot}, "ref_raw", 18);
   EXPECT_TRUE(test::failed(off, "speed_ratio"));
 }
 
@@ -81,13 +80,11 @@ TEST(SpeedScenarios, AtFullStickWithoutTheFilteredReferenceTheRampWindsTheStride
 // On the classic trot's linear touchdowns: with its default ones the trot in place and the
 // stick's ramp run matched.
 TEST(SpeedScenarios, AtFullStickAfterTrottingInPlaceWithoutTheRollPlacementTheTrotSlows) {
-  const RunResult on =
-      run_bundled_with("speed_trot_full_stick_late",
-                       {{"params.placement.enabled", "true"}, {"params.gait.trot_matching", "false"}}, "on");
+  const RunResult on = run_bundled_with("speed_trot_full_stick_late",
+                                        {{"params.placement.enabled", "true"}, test::kLinearClassicTrot}, "on");
   EXPECT_TRUE(on.passed);
-  const RunResult off =
-      run_bundled_with("speed_trot_full_stick_late",
-                       {{"params.placement.enabled", "false"}, {"params.gait.trot_matching", "false"}}, "off");
+  const RunResult off = run_bundled_with("speed_trot_full_stick_late",
+                                         {{"params.placement.enabled", "false"}, test::kLinearClassicTrot}, "off");
   EXPECT_FALSE(off.passed);
   EXPECT_TRUE(test::failed(off, "speed_ratio"));
 }

@@ -32,7 +32,7 @@ struct HoldCase {
 
 std::vector<ControllerSetting> hold_settings(const HoldCase& c, bool hold) {
   std::vector<ControllerSetting> s = {{"params.yaw_hold.enabled", hold ? "true" : "false"}};
-  if (c.linear_touchdowns) s.push_back({"params.gait.trot_matching", "false"});
+  if (c.linear_touchdowns) s.push_back(test::kLinearClassicTrot);
   return s;
 }
 
