@@ -16,5 +16,5 @@ controller:
 expect:
   - no_fall: {}
   - distance: {name: creep, max_m: 0.03, from_s: 3.0, to_s: 9.0}
-  - heading_drift: {max_deg: 15, from_s: 2.0, to_s: 9.0}
+  - heading_drift: {max_deg: 5, from_s: 2.0, to_s: 9.0}
   - max_tilt: {max_deg: 12}

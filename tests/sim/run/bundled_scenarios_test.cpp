@@ -119,7 +119,8 @@ TEST(BundledScenarios, WithoutTheVelocityLoopSpeedAndHeadingAreLost) {
   // stick also yaws away (sideways too with the yaw hold off, YawHoldScenarios). The classic
   // trot's two on its linear touchdowns: with its default matched ones at 40 % stick it holds
   // 0.96-0.99 of the command without the loop (seeds 1..20), and the full stick, which starts
-  // matched on the stick's ramp, 0.93-0.95 on 17 of 20 seeds (its heading over 13 deg on 12).
+  // matched on the stick's ramp and holds its heading with the yaw hold, 0.91-0.92 on 18 of 20
+  // seeds (0.80 and 0.64, with 8-9 deg of heading drift, on the other two).
   for (const char* name :
        {"speed_trot_full_stick", "speed_trot_sideways", "speed_trot_backward", "speed_trot_classic"}) {
     SCOPED_TRACE(name);

@@ -61,15 +61,19 @@ TEST(SpeedScenarios, WithoutTheHeadingGainsTheTrotsYawAway) {
 // odometry's lag reads as "too slow", the trim winds the stride up to its reach bound and on
 // some seeds the trot never recovers (seed 18: speed ratio 0.64); the filtered reference
 // (`velocity.speed_ref_filtered`, on in scenarios/speed_trot_full_stick.yaml) does not wind up.
-// On the classic trot's linear touchdowns: with its default ones the ramp starts matched.
+// On the classic trot's linear touchdowns (with its default ones the ramp starts matched) and
+// with the yaw hold off: with the hold on, as in the file, the raw reference does not wind the
+// trot into the slow mode either (seeds 1-20, in-process and in the loop), and without it the
+// heading fails the file's 5 deg, so only the speed is compared.
 TEST(SpeedScenarios, AtFullStickWithoutTheFilteredReferenceTheRampWindsTheStrideUp) {
-  const RunResult on =
-      run_bundled_with("speed_trot_full_stick",
-                       {{"params.velocity.speed_ref_filtered", "true"}, test::kLinearClassicTrot}, "ref_filtered", 18);
-  EXPECT_TRUE(on.passed);
-  const RunResult off =
-      run_bundled_with("speed_trot_full_stick",
-                       {{"params.velocity.speed_ref_filtered", "false"}, test::kLinearClassicTrot}, "ref_raw", 18);
+  const test::ControllerSetting no_hold{"params.yaw_hold.enabled", "false"};
+  const RunResult on = run_bundled_with(
+      "speed_trot_full_stick", {{"params.velocity.speed_ref_filtered", "true"}, test::kLinearClassicTrot, no_hold},
+      "ref_filtered", 18);
+  EXPECT_FALSE(test::failed(on, "speed_ratio"));
+  const RunResult off = run_bundled_with(
+      "speed_trot_full_stick", {{"params.velocity.speed_ref_filtered", "false"}, test::kLinearClassicTrot, no_hold},
+      "ref_raw", 18);
   EXPECT_TRUE(test::failed(off, "speed_ratio"));
 }
 
@@ -77,14 +81,18 @@ TEST(SpeedScenarios, AtFullStickWithoutTheFilteredReferenceTheRampWindsTheStride
 // (scenarios/speed_trot_full_stick_late.yaml): with the roll foot placement (`placement.enabled`,
 // on in the file) it keeps its speed; without it the diagonal pairs rock into the slow mode at
 // the file's seed (the body rolls 15-20 deg, a swing paw on the low side stays on the ground).
-// On the classic trot's linear touchdowns: with its default ones the trot in place and the
-// stick's ramp run matched.
+// On the classic trot's linear touchdowns (with its default ones the trot in place and the
+// stick's ramp run matched) and with the yaw hold off (on in the file, it keeps the trot out of
+// the slow mode too, YawHoldScenarios): the speed is the placement's alone; the heading, 5 deg in
+// the file, needs the hold.
 TEST(SpeedScenarios, AtFullStickAfterTrottingInPlaceWithoutTheRollPlacementTheTrotSlows) {
-  const RunResult on = run_bundled_with("speed_trot_full_stick_late",
-                                        {{"params.placement.enabled", "true"}, test::kLinearClassicTrot}, "on");
-  EXPECT_TRUE(on.passed);
-  const RunResult off = run_bundled_with("speed_trot_full_stick_late",
-                                         {{"params.placement.enabled", "false"}, test::kLinearClassicTrot}, "off");
+  const test::ControllerSetting no_hold{"params.yaw_hold.enabled", "false"};
+  const RunResult on = run_bundled_with(
+      "speed_trot_full_stick_late", {{"params.placement.enabled", "true"}, test::kLinearClassicTrot, no_hold}, "on");
+  EXPECT_FALSE(test::failed(on, "speed_ratio"));
+  EXPECT_FALSE(test::failed(on, "no_fall"));
+  const RunResult off = run_bundled_with(
+      "speed_trot_full_stick_late", {{"params.placement.enabled", "false"}, test::kLinearClassicTrot, no_hold}, "off");
   EXPECT_FALSE(off.passed);
   EXPECT_TRUE(test::failed(off, "speed_ratio"));
 }

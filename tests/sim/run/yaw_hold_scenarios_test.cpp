@@ -8,7 +8,10 @@
 // bound 5). With the velocity loop on friction 1.0 (speed_trot_sideways and speed_trot_backward,
 // the short-swing trot, and speed_trot_classic with linear touchdowns: the hold with its
 // integral at 5/s and gyro damping) the same holds: at the files' seeds 10.7, 7.7 and 10.7 deg
-// off against 4.2, 4.4 and 4.1 deg on (bounds 8, 7 and 7.5 deg).
+// off against 4.2, 4.4 and 4.1 deg on (bounds 8, 7 and 5 deg). At full stick
+// (speed_trot_full_stick.yaml, the classic trot as it runs by default) the hold keeps the heading
+// within 5 deg and the trot out of its slow mode: seeds 1-20, 2.4-3.7 deg on against 5.7-15.7
+// off, and off two seeds roll into the slow mode (speed ratio 0.45 at seed 3, 0.50 at seed 10).
 
 #include <gtest/gtest.h>
 
@@ -64,6 +67,21 @@ TEST(YawHoldScenarios, WithTheVelocityLoopOnFriction1TheHoldKeepsTheHeading) {
     EXPECT_FALSE(off.passed);
     EXPECT_TRUE(failed(off, "heading_drift"));
   }
+}
+
+TEST(YawHoldScenarios, AtFullStickWithoutTheHoldTheTrotYawsAwayAndSlows) {
+  const RunResult on = run_bundled_with("speed_trot_full_stick", {{"params.yaw_hold.enabled", "true"}}, "full_on");
+  EXPECT_TRUE(on.passed);
+  const RunResult off = run_bundled_with("speed_trot_full_stick", {{"params.yaw_hold.enabled", "false"}}, "full_off");
+  EXPECT_FALSE(off.passed);
+  EXPECT_TRUE(failed(off, "heading_drift"));
+  // Seed 3: the slow mode, which the hold keeps the trot out of.
+  const RunResult on3 =
+      run_bundled_with("speed_trot_full_stick", {{"params.yaw_hold.enabled", "true"}}, "full_on_seed3", 3);
+  EXPECT_TRUE(on3.passed);
+  const RunResult off3 =
+      run_bundled_with("speed_trot_full_stick", {{"params.yaw_hold.enabled", "false"}}, "full_off_seed3", 3);
+  EXPECT_TRUE(failed(off3, "speed_ratio"));
 }
 
 // The classic trot's own touchdowns hold its heading at 40 % stick without the hold.
