@@ -16,7 +16,7 @@ gamepad:
     - {t: 8.5, axis: right_y, ramp_to: 0.0, over: 0.5}
     - {t: 9.5, tap: back}
 controller:
-  params: {velocity.enabled: true, yaw_hold.enabled: true, yaw_hold.ki_per_s: 5, yaw_hold.kd_s: 0.02}
+  params: {velocity.enabled: true, yaw_hold.enabled: true, yaw_hold.all_gaits: true, yaw_hold.ki_per_s: 5, yaw_hold.kd_s: 0.02}
 expect:
   - no_fall: {}
   - speed_ratio: {min: 0.9, max: 1.1, from_s: 4.5, to_s: 8.5}

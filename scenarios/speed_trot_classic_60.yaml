@@ -19,6 +19,6 @@ gamepad:
 expect:
   - no_fall: {}
   - speed_ratio: {min: 0.85, max: 1.2, from_s: 4.5, to_s: 8.5}
-  - heading_drift: {max_deg: 7.5, from_s: 2.0, to_s: 9.0}
+  - heading_drift: {max_deg: 4, from_s: 2.0, to_s: 9.0}
   - max_tilt: {max_deg: 12}
   - event: {event: stopped, within_s: 1.5, after: 9.5}

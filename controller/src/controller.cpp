@@ -308,6 +308,7 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   // paws against the IMU's heading error (a touchdown's yaw kick turned back in the stance).
   YawHoldInput yin;
   yin.hold = gait_running && normal && s.gait.gait_type != GaitType::kGiveHand && stick_velocity.yaw_rate_radps == 0.0f;
+  yin.classic_trot = s.gait.gait_type == GaitType::kTrot;
   yin.imu_usable = imu_usable;
   yin.imu_yaw_rad = imu.yaw_rad;
   yin.gyro_z_radps = imu.gyro_radps[2];

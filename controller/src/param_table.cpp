@@ -222,6 +222,7 @@ const ParamDesc kParamTable[] = {
     HD_F32(placement.max_m, "m", 0, 0.05, "roll foot placement: largest sideways offset"),
     // Yaw hold.
     HD_BOOL(yaw_hold.enabled, "yaw hold on or off: the body yawed over its paws against the IMU's heading error"),
+    HD_BOOL(yaw_hold.all_gaits, "yaw hold: in every cyclic gait (off: in the classic trot alone)"),
     HD_F32(yaw_hold.kp, "rad/rad", 0, 0.95, "yaw hold: body yaw per heading error"),
     HD_F32(yaw_hold.ki_per_s, "1/s", 0, 50, "yaw hold: integral gain on the heading error"),
     HD_F32(yaw_hold.kd_s, "s", 0, 0.5, "yaw hold: body yaw per IMU yaw rate"),

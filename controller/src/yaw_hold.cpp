@@ -12,7 +12,8 @@ void yaw_hold_init(YawHoldState& s) {
 float yaw_hold_step(const YawHoldParams& p, YawHoldState& s, const YawHoldInput& in) {
   const float max_step_rad = p.max_rate_radps * in.dt_s;
   float target_rad = 0.0f;
-  if (p.enabled && in.hold && in.imu_usable) {
+  const bool gait_held = p.all_gaits || in.classic_trot;
+  if (p.enabled && gait_held && in.hold && in.imu_usable) {
     // The heading of the moment the hold begins is held; the integral starts from the
     // correction still applied, so a hold taken up again does not jump.
     if (!s.active) {

@@ -1,6 +1,7 @@
 // Yaw hold: the body's yaw over its paws against the IMU's heading error, checked against
 // hand computations of its PI-D law, its bound and rate limit, and that it does nothing
-// while switched off, not holding or without a usable IMU. Through the whole controller step:
+// while switched off, not holding, without a usable IMU, or (by default) in a gait other than
+// the classic trot. Through the whole controller step:
 // the correction reaches the paw targets as a body yaw about the body origin.
 
 #include <gtest/gtest.h>
@@ -19,6 +20,7 @@ namespace {
 YawHoldParams on_params() {
   YawHoldParams p;
   p.enabled = true;
+  p.all_gaits = true;  // the input's gait does not matter unless a test says so
   p.kp = 0.5f;
   p.ki_per_s = 10.0f;
   p.kd_s = 0.02f;
@@ -99,17 +101,51 @@ TEST(YawHold, OffNotHoldingOrWithoutTheImuItReturnsToZero) {
   }
 }
 
+TEST(YawHold, ByDefaultOnlyTheClassicTrotIsHeld) {
+  const YawHoldParams p = YawHoldParams{};  // the defaults: on, the classic trot alone
+  ASSERT_TRUE(p.enabled);
+  ASSERT_FALSE(p.all_gaits);
+  for (bool classic : {false, true}) {
+    SCOPED_TRACE(classic);
+    YawHoldState s;
+    yaw_hold_init(s);
+    YawHoldInput in = holding(0.0f);
+    in.classic_trot = classic;
+    yaw_hold_step(p, s, in);
+    in.imu_yaw_rad = 0.1f;
+    float c = 0.0f;
+    for (int k = 0; k < 100; ++k) c = yaw_hold_step(p, s, in);
+    EXPECT_EQ(s.active, classic);
+    if (classic) {
+      EXPECT_LT(c, -0.01f);
+    } else {
+      EXPECT_FLOAT_EQ(c, 0.0f);
+    }
+  }
+}
+
+// The paws' heading turned 0.05 rad left while a gait runs in place (the IMU reads the body's
+// yaw over the paws plus 0.05). Where the hold acts the body pose is yawed back by 0.05 rad,
+// elsewhere it carries no yaw at all: the defaults hold the classic trot (B) and not the
+// short-swing trot (Y), `all_gaits` holds both, `enabled` off neither.
 TEST(YawHold, TheControllerYawsTheBodyBackOverItsPaws) {
-  // Trotting in place, the paws' heading turned 0.05 rad left (the IMU reads the body's yaw
-  // over the paws plus 0.05): with the hold on the body pose is yawed back by 0.05 rad,
-  // with it off (the default) the body pose carries no yaw at all.
-  for (bool enabled : {false, true}) {
-    SCOPED_TRACE(enabled);
+  struct Case {
+    bool enabled;
+    bool all_gaits;
+    int button;
+    bool held;
+  };
+  for (const Case c :
+       {Case{true, false, kButtonB, true}, Case{true, false, kButtonY, false}, Case{true, true, kButtonY, true},
+        Case{false, true, kButtonB, false}, Case{false, true, kButtonY, false}}) {
+    SCOPED_TRACE(testing::Message() << "enabled " << c.enabled << ", all gaits " << c.all_gaits << ", button "
+                                    << c.button);
     ControllerParams p = test::model_params();
-    p.yaw_hold.enabled = enabled;
+    p.yaw_hold.enabled = c.enabled;
+    p.yaw_hold.all_gaits = c.all_gaits;
     p.imu_check.enabled = false;  // the echoed IMU reading is constant (it would read as frozen)
     test::Driver d(p);
-    d.start_walking(kButtonB);
+    d.start_walking(c.button);
     ASSERT_TRUE(d.out.walking);
     d.echo_sensors = false;
     d.in.sensors.imu.valid = true;
@@ -122,7 +158,7 @@ TEST(YawHold, TheControllerYawsTheBodyBackOverItsPaws) {
       EXPECT_FLOAT_EQ(d.out.body_pose.yaw_rad, d.state.pose.yaw_rad + d.out.yaw_hold_rad);
     }
     ASSERT_TRUE(d.out.walking);
-    if (enabled) {
+    if (c.held) {
       EXPECT_NEAR(d.out.yaw_hold_rad, -0.05f, 0.005f);
     } else {
       EXPECT_EQ(max_abs_rad, 0.0f);

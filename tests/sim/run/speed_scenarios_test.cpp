@@ -131,9 +131,9 @@ TEST(SpeedScenarios, InPlaceWithoutTrottingInPlaceTheClassicTrotCreeps) {
 }
 
 // The classic trot at 60 % stick with the controller's defaults (scenarios/speed_trot_classic_60.yaml):
-// its touchdowns matched (gait.trot_matching) it makes 0.98-1.02 of the command over seeds 1..20.
-// With linear touchdowns it sways over, slows (0.71-0.93, below 0.85 on 15 of the 20) and yaws
-// away (6-30 deg, over the 7.5 deg bound on 19).
+// its touchdowns matched (gait.trot_matching) it makes 1.03-1.04 of the command over seeds 1..20.
+// With linear touchdowns it sways over, slows (0.63-0.88, below 0.85 on 19 of the 20) and yaws
+// (2.5-6.2 deg with the yaw hold, over the 4 deg bound on 15).
 TEST(SpeedScenarios, TheClassicTrotAt60PercentHoldsItsSpeedAndHeadingOnlyWithMatchedTouchdowns) {
   const RunResult on = run_bundled_with("speed_trot_classic_60", {{"params.gait.trot_matching", "true"}}, "on");
   EXPECT_TRUE(on.passed);

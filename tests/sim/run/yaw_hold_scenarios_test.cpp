@@ -84,6 +84,18 @@ TEST(YawHoldScenarios, AtFullStickWithoutTheHoldTheTrotYawsAwayAndSlows) {
   EXPECT_TRUE(failed(off3, "speed_ratio"));
 }
 
+// The hold is on by default in the classic trot (`yaw_hold.all_gaits` off): the 60 % trot with
+// the controller's defaults (speed_trot_classic_60.yaml, heading bound 4 deg; seeds 1-20 2.3-3.4
+// deg, in the loop 2.3-3.1) drifts 3.4-5.4 deg with it off (15 of 20 over the bound; 5.4 at seed 15).
+TEST(YawHoldScenarios, ByDefaultTheClassicTrotHoldsItsHeadingAndWithTheHoldOffItYawsAway) {
+  const RunResult on = run_bundled_with("speed_trot_classic_60", {}, "default_on", 15);
+  EXPECT_TRUE(on.passed);
+  const RunResult off =
+      run_bundled_with("speed_trot_classic_60", {{"params.yaw_hold.enabled", "false"}}, "default_off", 15);
+  EXPECT_FALSE(off.passed);
+  EXPECT_TRUE(failed(off, "heading_drift"));
+}
+
 // The classic trot's own touchdowns hold its heading at 40 % stick without the hold.
 TEST(YawHoldScenarios, WithMatchedTouchdownsTheClassicTrotHoldsItsHeadingWithoutTheHold) {
   const RunResult r = run_bundled_with("yaw_hold_trot_classic", {{"params.yaw_hold.enabled", "false"}}, "matched");

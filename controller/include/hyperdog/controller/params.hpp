@@ -225,8 +225,10 @@ inline constexpr float kPlacementDeadband_radps = 0.0f;  // roll rates within th
 inline constexpr float kPlacementMax_m = 0.01f;          // largest sideways offset [m]
 
 // Yaw hold (yaw_hold.hpp): the body yawed over its paws against the IMU's heading error and
-// yaw rate, so a touchdown's yaw kick is turned back inside the stance.
-inline constexpr bool kYawHoldEnabled = false;
+// yaw rate, so a touchdown's yaw kick is turned back inside the stance. On by default for the
+// classic trot (gait 1) alone; the short-swing trot and the walk take it with `all_gaits`.
+inline constexpr bool kYawHoldEnabled = true;
+inline constexpr bool kYawHoldAllGaits = false;
 inline constexpr float kYawHoldKp = 0.5f;                             // body yaw per heading error [rad/rad]
 inline constexpr float kYawHoldKi_per_s = 10.0f;                      // integral gain [1/s]
 inline constexpr float kYawHoldKd_s = 0.0f;                           // body yaw per yaw rate [rad/(rad/s)]
@@ -481,6 +483,7 @@ struct PlacementParams {
 /// Yaw hold constants (yaw_hold.hpp).
 struct YawHoldParams {
   bool enabled = kYawHoldEnabled;                        // hold on/off (off: no body yaw added)
+  bool all_gaits = kYawHoldAllGaits;                     // every cyclic gait (off: the classic trot alone)
   float kp = kYawHoldKp;                                 // body yaw per heading error [rad/rad]
   float ki_per_s = kYawHoldKi_per_s;                     // integral gain [1/s]
   float kd_s = kYawHoldKd_s;                             // body yaw per yaw rate [rad/(rad/s)]

@@ -18,17 +18,19 @@ struct YawHoldState {
 
 /// What the hold reads.
 struct YawHoldInput {
-  bool hold = false;        // a cyclic gait runs on a normal link with no turn commanded
-  bool imu_usable = false;  // IMU valid, finite and plausible
-  float imu_yaw_rad = 0;    // IMU heading [rad]
-  float gyro_z_radps = 0;   // IMU yaw rate (body z) [rad/s]
-  float dt_s = 0;           // time since the previous step [s]
+  bool hold = false;          // a cyclic gait runs on a normal link with no turn commanded
+  bool classic_trot = false;  // that gait is the classic trot (GaitType::kTrot)
+  bool imu_usable = false;    // IMU valid, finite and plausible
+  float imu_yaw_rad = 0;      // IMU heading [rad]
+  float gyro_z_radps = 0;     // IMU yaw rate (body z) [rad/s]
+  float dt_s = 0;             // time since the previous step [s]
 };
 
 /// Reset: no correction.
 void yaw_hold_init(YawHoldState& s);
 
-/// One step: while `in.hold` with a usable IMU, correction = -(kp e + ki integral of e +
+/// One step: while `in.hold` with a usable IMU (and the gait the classic trot unless
+/// `all_gaits`), correction = -(kp e + ki integral of e +
 /// kd yaw rate), e the heading error against the heading held since the hold began, bounded
 /// by `max_correction_rad` and moved at most `max_rate_radps`; otherwise the correction
 /// returns to 0 at that rate and the held heading follows the IMU. Returns the correction [rad].
