@@ -3,9 +3,12 @@
 # (stick 0.4: 0.1 m stride over the 0.6 s stance) over [4, 11] s on the ramp.
 # The climbing touchdowns (gait.climb_matching, on by default) land the swings matched on the ramp, end a
 # swing at its contact and add the stance legs' compliance (gait.climb_touchdown_from_contact,
-# gait.climb_compliance): seeds 1..20: 0.75-0.80 (mean 0.78; 0.62-0.69 without them and the climbing swings).
+# gait.climb_compliance). The velocity loop trims the stride up to 45 % over the stick's, yielding
+# to the levelling's reach (velocity.yield_reach) and not to the slope itself
+# (velocity.slope_yield_up off; controller/README.md, "Velocity loop"): seeds 1..20 0.83-0.91
+# (without the loop 0.75-0.80).
 name: slope_level_20_up_2kg
-description: Short-swing trot up a 20 deg ramp with the IMU levelling on, a 2 kg payload on the body; at least 72 % of the commanded speed on the ramp.
+description: Short-swing trot up a 20 deg ramp with the IMU levelling on and the velocity loop, a 2 kg payload on the body; at least 80 % of the commanded speed on the ramp.
 model: ../models/hyperdog.urdf
 seed: 11
 duration_s: 12.0
@@ -23,9 +26,11 @@ gamepad:
     - {t: 11.0, axis: right_y, ramp_to: 0.0, over: 0.5}
 disturbances:
   - payload: {mass_kg: 2.0, offset_m: [-0.03, 0.0, 0.06]}
+controller:
+  params: {velocity.enabled: true, velocity.yield_reach: true, velocity.slope_yield_up: false, velocity.max_trim_ratio: 0.45}
 expect:
   - no_fall: {}
-  - distance: {min_m: 0.840, direction_deg: 0, from_s: 4.0, to_s: 11.0, name: speed}  # 0.72 x 0.1667 m/s x 7 s
+  - distance: {min_m: 0.933, direction_deg: 0, from_s: 4.0, to_s: 11.0, name: speed}  # 0.8 x 0.1667 m/s x 7 s
   - signal: {signal: pitch_deg, stat: max, max: 20, from_s: 4.0, to_s: 11.0, name: levelled_max}
   - signal: {signal: pitch_deg, stat: min, min: -20, from_s: 4.0, to_s: 11.0, name: levelled_min}
   - heading_change: {min_deg: -15, max_deg: 15}

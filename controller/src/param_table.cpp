@@ -213,6 +213,7 @@ const ParamDesc kParamTable[] = {
     HD_U32(velocity.settle_us, "us", 0, 10000000, "walking this long before the loop's integrals run"),
     HD_F32(velocity.slope_yield_rad, "rad", 0, kHalfPi,
            "speed loop: ground sloped more than this fore-aft: no stride longer than the stick's"),
+    HD_BOOL(velocity.slope_yield_up, "speed loop: the slope yield on climbs too (off: descents alone)"),
     // Roll foot placement.
     HD_BOOL(placement.enabled, "roll foot placement on or off: the trots' swings land sideways against the roll rate"),
     HD_F32(placement.time_s, "s", 0, 0.2,

@@ -235,8 +235,11 @@ void velocity_step(const ControllerParams& p, VelocityState& s, const VelocityIn
   // not take the reach the levelling needs (the body would pitch with the slope).
   // On a slope steeper than slope_yield_rad the stride yields too: down a ramp the stance paws
   // slide downhill (the odometry reads about half the body's speed) and up one the levelling
-  // needs the legs' reach, so a lengthened stride tilts the body with the slope.
-  const bool on_slope = std::fabs(in.ground_pitch_rad) > v.slope_yield_rad;
+  // needs the legs' reach, so a lengthened stride tilts the body with the slope. With
+  // slope_yield_up off a climb (the ground rising in the commanded direction) does not yield
+  // to the slope; the reach yield then keeps the reach the levelling needs.
+  const bool climbing = -in.ground_pitch_rad * ref.vx_mps > 0.0f;
+  const bool on_slope = std::fabs(in.ground_pitch_rad) > v.slope_yield_rad && (v.slope_yield_up || !climbing);
   const bool yield = (v.yield_reach && in.reach_limited) || on_slope;
   if (!walk || v.walk_speed) {
     float max_x_m =

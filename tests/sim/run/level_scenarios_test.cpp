@@ -101,8 +101,10 @@ TEST(LevelScenarios, WithoutClimbingTouchdownsTheSlowerClimbFallsShortToo) {
 
 TEST(LevelScenarios, WithoutClimbingSwingsTheSteepClimbLosesTheRampsFoot) {
   // Below the matched touchdowns' 12 deg, at the ramp's foot, linear swings land moving forward
-  // and strike the ramp: the body is pushed back and the rear paws slide on the flat.
-  const RunResult r = test::run_bundled_with("slope_level_20_up", {{"params.gait.climb_ease", "0"}}, "linear_swing");
+  // and strike the ramp: the body is pushed back and the rear paws slide on the flat. With the
+  // velocity loop off: the file's loop lengthens the stride there and makes the loss up at its seed.
+  const RunResult r = test::run_bundled_with(
+      "slope_level_20_up", {{"params.gait.climb_ease", "0"}, {"params.velocity.enabled", "false"}}, "linear_swing");
   EXPECT_FALSE(r.passed);
   EXPECT_TRUE(failed(r, "speed"));
 }

@@ -196,6 +196,32 @@ TEST(SpeedScenarios, OnALevelledClimbWithoutTheReachYieldTheBodyPitchesWithTheSl
   EXPECT_TRUE(test::failed(no_yield, "levelled_min"));
 }
 
+// The levelled 20 deg climbs (scenarios/slope_level_20_up[_2kg].yaml) reach 80 % of the command
+// with the loop trimming the stride over the stick's where the ramp slows the body, yielding to
+// the levelling's reach and not to the slope (`velocity.slope_yield_up` off in the files).
+// Seeds 1-20: 0.82-0.87 and 0.83-0.91 of the command; with the slope yield uphill 0.71-0.83
+// (19 of 20 below 0.8 without the payload), without the loop 0.70-0.83 and 0.75-0.80.
+TEST(SpeedScenarios, OnTheLevelledSteepClimbsTheLoopReachesTheSpeedWithoutTheSlopeYieldUphill) {
+  const RunResult on = run_bundled_with("slope_level_20_up", {}, "climb_loop", 6);
+  EXPECT_TRUE(on.passed);
+  const RunResult yield_up =
+      run_bundled_with("slope_level_20_up", {{"params.velocity.slope_yield_up", "true"}}, "climb_yield_up", 6);
+  EXPECT_FALSE(yield_up.passed);
+  EXPECT_TRUE(test::failed(yield_up, "speed"));
+  const RunResult no_loop_on = run_bundled_with("slope_level_20_up", {}, "climb_loop_13", 13);
+  EXPECT_TRUE(no_loop_on.passed);
+  const RunResult no_loop =
+      run_bundled_with("slope_level_20_up", {{"params.velocity.enabled", "false"}}, "climb_no_loop", 13);
+  EXPECT_FALSE(no_loop.passed);
+  EXPECT_TRUE(test::failed(no_loop, "speed"));
+  const RunResult loaded = run_bundled_with("slope_level_20_up_2kg", {}, "climb_2kg_loop");
+  EXPECT_TRUE(loaded.passed);
+  const RunResult loaded_no_loop =
+      run_bundled_with("slope_level_20_up_2kg", {{"params.velocity.enabled", "false"}}, "climb_2kg_no_loop");
+  EXPECT_FALSE(loaded_no_loop.passed);
+  EXPECT_TRUE(test::failed(loaded_no_loop, "speed"));
+}
+
 // On ground sloped more than `velocity.slope_yield_rad` (4 deg) the trimmed stride is at most
 // the stick's. With the loop on and that yield off (1.57 rad) the loop, reading slow on the
 // ramp, lengthens the stride: down 20 deg the paws slide downhill (tilt 10.23 deg, bound 10),

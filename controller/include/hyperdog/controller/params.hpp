@@ -468,7 +468,8 @@ struct VelocityParams {
   float max_heading_error_rad = kMaxHeadingError_rad;     // [rad]
   uint32_t settle_us = kVelocitySettle_us;                // integrals start this long after the gait [us]
   float slope_yield_rad =
-      kSlopeYield_rad;  // ground steeper than this fore-aft: no stride longer than the stick's [rad]
+      kSlopeYield_rad;         // ground steeper than this fore-aft: no stride longer than the stick's [rad]
+  bool slope_yield_up = true;  // the slope yield on climbs too (off: descents alone)
 };
 
 /// Roll foot placement constants (placement.hpp).
