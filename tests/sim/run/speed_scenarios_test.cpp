@@ -3,10 +3,12 @@
 // 1.0 the heading loop's gains at zero do not hold the heading, at full stick the raw
 // command as the speed reference winds the stride up, and after trotting in place the full
 // stick trot slows without the roll foot placement; trotting in place holds the body only
-// when switched on.
+// when switched on; the levelled 20 deg climbs reach their speed only with the loop and
+// without the slope yield uphill.
 
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -202,24 +204,20 @@ TEST(SpeedScenarios, OnALevelledClimbWithoutTheReachYieldTheBodyPitchesWithTheSl
 // Seeds 1-20: 0.82-0.87 and 0.83-0.91 of the command; with the slope yield uphill 0.71-0.83
 // (19 of 20 below 0.8 without the payload), without the loop 0.70-0.83 and 0.75-0.80.
 TEST(SpeedScenarios, OnTheLevelledSteepClimbsTheLoopReachesTheSpeedWithoutTheSlopeYieldUphill) {
-  const RunResult on = run_bundled_with("slope_level_20_up", {}, "climb_loop", 6);
-  EXPECT_TRUE(on.passed);
-  const RunResult yield_up =
-      run_bundled_with("slope_level_20_up", {{"params.velocity.slope_yield_up", "true"}}, "climb_yield_up", 6);
-  EXPECT_FALSE(yield_up.passed);
-  EXPECT_TRUE(test::failed(yield_up, "speed"));
-  const RunResult no_loop_on = run_bundled_with("slope_level_20_up", {}, "climb_loop_13", 13);
-  EXPECT_TRUE(no_loop_on.passed);
-  const RunResult no_loop =
-      run_bundled_with("slope_level_20_up", {{"params.velocity.enabled", "false"}}, "climb_no_loop", 13);
-  EXPECT_FALSE(no_loop.passed);
-  EXPECT_TRUE(test::failed(no_loop, "speed"));
-  const RunResult loaded = run_bundled_with("slope_level_20_up_2kg", {}, "climb_2kg_loop");
-  EXPECT_TRUE(loaded.passed);
-  const RunResult loaded_no_loop =
-      run_bundled_with("slope_level_20_up_2kg", {{"params.velocity.enabled", "false"}}, "climb_2kg_no_loop");
-  EXPECT_FALSE(loaded_no_loop.passed);
-  EXPECT_TRUE(test::failed(loaded_no_loop, "speed"));
+  struct Case {
+    const char* name;
+    test::ControllerSetting off;  // the change that makes the climb slow
+    std::optional<uint64_t> seed;
+  };
+  for (const Case& c : {Case{"slope_level_20_up", {"params.velocity.slope_yield_up", "true"}, 6},
+                        Case{"slope_level_20_up", {"params.velocity.enabled", "false"}, 13},
+                        Case{"slope_level_20_up_2kg", {"params.velocity.enabled", "false"}, std::nullopt}}) {
+    SCOPED_TRACE(std::string(c.name) + " " + c.off.first);
+    EXPECT_TRUE(run_bundled_with(c.name, {}, "climb_on", c.seed).passed);
+    const RunResult off = run_bundled_with(c.name, {c.off}, "climb_off", c.seed);
+    EXPECT_FALSE(off.passed);
+    EXPECT_TRUE(test::failed(off, "speed"));
+  }
 }
 
 // On ground sloped more than `velocity.slope_yield_rad` (4 deg) the trimmed stride is at most
