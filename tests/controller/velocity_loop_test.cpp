@@ -313,6 +313,34 @@ TEST(VelocityLoop, OnASlopeTheStrideYieldsToTheStick) {
   EXPECT_GT(gentle.run(3000, stick, 0.1f).step_x_m, 0.11f);
 }
 
+// With `slope_yield_up` off only a descent yields to the slope: the ground rising in the
+// commanded direction (forward up a ramp, ground pitch negative) lets a loop that reads too
+// slow lengthen the stride; forward down one, and backward with the ground rising ahead of the
+// body (backing down it), the stride still yields.
+TEST(VelocityLoop, WithoutTheSlopeYieldUphillOnlyDescentsYield) {
+  struct Case {
+    float stride_m;    // the stick's fore-aft stride
+    float pitch_sign;  // of the ground pitch, -1: rising ahead of the body
+    bool climbing;
+  };
+  for (const Case c :
+       {Case{0.1f, -1.0f, true}, Case{0.1f, 1.0f, false}, Case{-0.1f, -1.0f, false}, Case{-0.1f, 1.0f, true}}) {
+    SCOPED_TRACE(testing::Message() << "stride " << c.stride_m << ", pitch sign " << c.pitch_sign);
+    Rig r;
+    r.p.velocity.slope_yield_up = false;
+    r.in.ground_pitch_rad = c.pitch_sign * 1.5f * r.p.velocity.slope_yield_rad;
+    GaitCommand stick;
+    stick.step_x_m = c.stride_m;
+    const float slow_mps = 0.4f * c.stride_m;  // too slow, either way
+    const float stride_m = std::fabs(r.run(3000, stick, slow_mps).step_x_m);
+    if (c.climbing) {
+      EXPECT_GT(stride_m, 0.11f) << "a climb: lengthened";
+    } else {
+      EXPECT_LE(stride_m, 0.1f + 1e-6f) << "a descent: held at the stick's stride";
+    }
+  }
+}
+
 // The walk renews its stride one leg at a time and leans by design: the speed loop leaves
 // its strides alone (a measured speed far off the command changes nothing) unless
 // `walk_speed` is on; the heading part still turns it.
