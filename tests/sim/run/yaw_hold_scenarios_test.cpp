@@ -70,17 +70,16 @@ TEST(YawHoldScenarios, WithTheVelocityLoopOnFriction1TheHoldKeepsTheHeading) {
 }
 
 TEST(YawHoldScenarios, AtFullStickWithoutTheHoldTheTrotYawsAwayAndSlows) {
-  const RunResult on = run_bundled_with("speed_trot_full_stick", {{"params.yaw_hold.enabled", "true"}}, "full_on");
+  const HoldCase c{"speed_trot_full_stick", false};
+  const RunResult on = run_bundled_with(c.name, hold_settings(c, true), "full_on");
   EXPECT_TRUE(on.passed);
-  const RunResult off = run_bundled_with("speed_trot_full_stick", {{"params.yaw_hold.enabled", "false"}}, "full_off");
+  const RunResult off = run_bundled_with(c.name, hold_settings(c, false), "full_off");
   EXPECT_FALSE(off.passed);
   EXPECT_TRUE(failed(off, "heading_drift"));
   // Seed 3: the slow mode, which the hold keeps the trot out of.
-  const RunResult on3 =
-      run_bundled_with("speed_trot_full_stick", {{"params.yaw_hold.enabled", "true"}}, "full_on_seed3", 3);
+  const RunResult on3 = run_bundled_with(c.name, hold_settings(c, true), "full_on_seed3", 3);
   EXPECT_TRUE(on3.passed);
-  const RunResult off3 =
-      run_bundled_with("speed_trot_full_stick", {{"params.yaw_hold.enabled", "false"}}, "full_off_seed3", 3);
+  const RunResult off3 = run_bundled_with(c.name, hold_settings(c, false), "full_off_seed3", 3);
   EXPECT_TRUE(failed(off3, "speed_ratio"));
 }
 
@@ -90,8 +89,8 @@ TEST(YawHoldScenarios, AtFullStickWithoutTheHoldTheTrotYawsAwayAndSlows) {
 TEST(YawHoldScenarios, ByDefaultTheClassicTrotHoldsItsHeadingAndWithTheHoldOffItYawsAway) {
   const RunResult on = run_bundled_with("speed_trot_classic_60", {}, "default_on", 15);
   EXPECT_TRUE(on.passed);
-  const RunResult off =
-      run_bundled_with("speed_trot_classic_60", {{"params.yaw_hold.enabled", "false"}}, "default_off", 15);
+  const RunResult off = run_bundled_with("speed_trot_classic_60",
+                                         hold_settings({"speed_trot_classic_60", false}, false), "default_off", 15);
   EXPECT_FALSE(off.passed);
   EXPECT_TRUE(failed(off, "heading_drift"));
 }

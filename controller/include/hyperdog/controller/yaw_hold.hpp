@@ -30,10 +30,10 @@ struct YawHoldInput {
 void yaw_hold_init(YawHoldState& s);
 
 /// One step: while `in.hold` with a usable IMU (and the gait the classic trot unless
-/// `all_gaits`), correction = -(kp e + ki integral of e +
-/// kd yaw rate), e the heading error against the heading held since the hold began, bounded
-/// by `max_correction_rad` and moved at most `max_rate_radps`; otherwise the correction
-/// returns to 0 at that rate and the held heading follows the IMU. Returns the correction [rad].
+/// `all_gaits`), correction = -(kp e + ki integral of e + kd yaw rate), e the heading error
+/// against the heading held since the hold began, bounded by `max_correction_rad` and moved at
+/// most `max_rate_radps`; otherwise the correction returns to 0 at that rate and the held
+/// heading follows the IMU. Returns the correction [rad].
 float yaw_hold_step(const YawHoldParams& p, YawHoldState& s, const YawHoldInput& in);
 
 }  // namespace hyperdog::controller
