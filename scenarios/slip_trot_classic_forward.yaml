@@ -1,6 +1,8 @@
-# Paws that stay put: the classic trot (B) forward, slip per stance.
+# Paws that stay put: the classic trot (B) forward, slip per stance, at the controller's defaults
+# (matched touchdowns, 0.75 of the balance shift, 30 mm swings: controller/README.md,
+# "Classic-trot touchdowns").
 name: slip_trot_classic_forward
-description: Classic trot (0.8 s cycle, 0.4 s swings, 50 % duty) forward at 40 % stick on friction 1.0 for 6 s, 30 mm swings; slip per controller stance (touchdown to lift-off).
+description: Classic trot (0.8 s cycle, 0.4 s swings, 50 % duty) forward at 40 % stick on friction 1.0 for 6 s at the controller's defaults; slip per controller stance (touchdown to lift-off).
 model: ../models/hyperdog.urdf
 seed: 12
 duration_s: 10.0
@@ -16,8 +18,6 @@ gamepad:
     - {t: 9.0, tap: back}
 # The swing clearance is not judged: the rear swing paws touch down 120-170 ms before their
 # swings end (controller/README.md, "Classic trot").
-controller:
-  params: {gait: {touchdown_matching: true, trot_balance_shift: 0.75}, teleop: {default_swing_height_m: 0.03}}
 expect:
   - no_fall: {}
   - distance: {min_m: 0.6, direction_deg: 0}

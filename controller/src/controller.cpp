@@ -126,7 +126,10 @@ GaitParams slope_and_rest_gait_params(const ControllerParams& p, ControllerState
   }
   // Classic-trot touchdowns: the classic trot lands matched at the shorter strides.
   s.trot_matched = trot_matching_step(p.gait, stick, s.trot_matched);
-  if (s.trot_matched && s.gait.gait_type == GaitType::kTrot) g.touchdown_matching = true;
+  if (s.trot_matched && s.gait.gait_type == GaitType::kTrot) {
+    g.touchdown_matching = true;
+    g.trot_balance_shift = std::max(g.trot_balance_shift, p.gait.trot_matching_balance_shift);
+  }
   // Trotting in place: with the stick centred for a while the trots land matched and slowly, the
   // centre of mass over the stance diagonal (a stride brings the configured touchdowns back).
   if (gait_rest_step(p.gait, s.rest, stick, t_us)) g = rest_gait_params(g, stick.gait_type);
@@ -319,6 +322,10 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   if (s.yaw_hold.active) gc.turn_rad += p.yaw_hold.turn_per_stride * yaw_hold_rad;
 
   const GaitParams gait_params = slope_and_rest_gait_params(p, s, imu_usable, stick, t_us);
+  // The matched classic trot lifts its swings at most its own swing height (a swing in the air
+  // keeps the lift it began with).
+  if (s.trot_matched && s.gait.gait_type == GaitType::kTrot && p.gait.trot_matching_swing_height_m > 0.0f)
+    gc.swing_height_m = std::min(gc.swing_height_m, p.gait.trot_matching_swing_height_m);
   const bool climbing_trot = s.climbing && s.gait.gait_type != GaitType::kWalk;  // before the gait may switch
   GaitOutput gait;
   gait_step(gait_params, s.gait, gc, neutral_xy_m, t_us, gait);

@@ -120,6 +120,10 @@ const ParamDesc kParamTable[] = {
            "classic-trot touchdowns: stick strides up to this land matched"),
     HD_F32(gait.trot_matching_off_stride_m, "m", 0, 0.5,
            "classic-trot touchdowns: stick strides beyond this land with linear segments again"),
+    HD_F32(gait.trot_matching_balance_shift, "", 0, 1,
+           "classic-trot touchdowns: least fraction of balance_shift_x_m held while landing matched"),
+    HD_F32(gait.trot_matching_swing_height_m, "m", 0, 0.15,
+           "classic-trot touchdowns: highest swing lift while landing matched (0: the command's)"),
     // Trotting in place.
     HD_BOOL(gait.rest_touchdowns,
             "trots with the stick centred land matched, slowly, the centre of mass on the diagonal"),

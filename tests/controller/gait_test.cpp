@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "test_driver.hpp"
@@ -399,20 +400,23 @@ TEST(Gait, LinearSwingUnderWayWhenTouchdownsTurnMatchedEndsAsItBegan) {
 }
 
 // Trot balance shift: a trot holds gait.trot_balance_shift x balance_shift_x_m once the shift
-// has ramped in, and none without it.
+// has ramped in, and none without it (the matched classic trot's own share of the shift off).
 TEST(Gait, TrotHoldsTheBalanceShiftOnlyWhenSwitchedOn) {
-  for (float fraction : {0.0f, 0.5f, 1.0f}) {
-    SCOPED_TRACE(fraction);
-    ControllerParams p = test::model_params();
-    p.gait.trot_balance_shift = fraction;
-    p.gait.rest_touchdowns = false;  // trotting in place holds the whole shift
-    Driver d(p);
-    d.start_walking(kButtonB);
-    d.run_ms(2000);
-    ASSERT_TRUE(d.out.walking);
-    ASSERT_NE(p.gait.balance_shift_x_m, 0.0f);
-    EXPECT_NEAR(d.out.shift_x_m, fraction * p.gait.balance_shift_x_m, 1e-5f);
-    EXPECT_EQ(d.out.shift_y_m, 0.0f);
+  for (const int button : {kButtonB, kButtonY}) {
+    for (float fraction : {0.0f, 0.5f, 1.0f}) {
+      SCOPED_TRACE(std::to_string(button) + " " + std::to_string(fraction));
+      ControllerParams p = test::model_params();
+      p.gait.trot_balance_shift = fraction;
+      p.gait.trot_matching_balance_shift = 0.0f;
+      p.gait.rest_touchdowns = false;  // trotting in place holds the whole shift
+      Driver d(p);
+      d.start_walking(button);
+      d.run_ms(2000);
+      ASSERT_TRUE(d.out.walking);
+      ASSERT_NE(p.gait.balance_shift_x_m, 0.0f);
+      EXPECT_NEAR(d.out.shift_x_m, fraction * p.gait.balance_shift_x_m, 1e-5f);
+      EXPECT_EQ(d.out.shift_y_m, 0.0f);
+    }
   }
 }
 
@@ -526,6 +530,51 @@ TEST(Gait, TheClassicTrotLandsMatchedAtShortStridesWithHysteresis) {
   c.walk = true;
   p.trot_matching = false;
   EXPECT_FALSE(trot_matching_step(p, c, true));
+}
+
+// Landing matched, the classic trot also holds gait.trot_matching_balance_shift of the balance
+// shift and lifts its swings at most gait.trot_matching_swing_height_m; at the long strides
+// (linear touchdowns) the shift goes back to the configured one and the swings to the command's
+// height. Both off (0): the shift stays 0 and the swings lift to the command.
+TEST(Gait, TheMatchedClassicTrotHoldsItsBalanceShiftAndLowerSwings) {
+  struct Window {
+    float shift_x_m = 0.0f, max_lift_m = 0.0f;
+  };
+  const auto window = [](Driver& d, int ms) {
+    Window w;
+    d.run_ms(ms, [&](const ControllerOutput& o) {
+      for (int leg = 0; leg < kNumLegs; ++leg)
+        w.max_lift_m = std::max(w.max_lift_m, o.paw_target_body_m[leg][2] + o.body_pose.height_m);
+      w.shift_x_m = o.shift_x_m;
+    });
+    return w;
+  };
+  for (const bool caps : {true, false}) {
+    SCOPED_TRACE(caps ? "the matched trot's shift and swing cap" : "both off");
+    ControllerParams p = test::model_params();
+    ASSERT_EQ(p.gait.trot_balance_shift, 0.0f);
+    if (!caps) {
+      p.gait.trot_matching_balance_shift = 0.0f;
+      p.gait.trot_matching_swing_height_m = 0.0f;
+    }
+    const float command_lift_m = p.teleop.default_swing_height_m;
+    ASSERT_GT(command_lift_m, p.gait.trot_matching_swing_height_m + 0.01f);
+    Driver d(p);
+    d.start_walking(kButtonB);
+    d.pad.axes[kAxisRightY] = 0.4f;  // 100 mm strides: matched
+    d.run_ms(3000);
+    ASSERT_TRUE(d.out.trot_matched);
+    const Window matched = window(d, 1600);
+    const float shift_m = caps ? p.gait.trot_matching_balance_shift * p.gait.balance_shift_x_m : 0.0f;
+    EXPECT_NEAR(matched.shift_x_m, shift_m, 1e-5f);
+    EXPECT_NEAR(matched.max_lift_m, caps ? p.gait.trot_matching_swing_height_m : command_lift_m, 1e-3f);
+    d.pad.axes[kAxisRightY] = 1.0f;  // 250 mm strides: linear touchdowns
+    d.run_ms(2000);
+    ASSERT_FALSE(d.out.trot_matched);
+    const Window linear = window(d, 1600);
+    EXPECT_NEAR(linear.shift_x_m, 0.0f, 1e-6f);
+    EXPECT_NEAR(linear.max_lift_m, command_lift_m, 1e-3f);
+  }
 }
 
 // Trotting in place: the stick's strides within gait.rest_max_stride_m for gait.rest_delay_us

@@ -84,15 +84,31 @@ TEST(BundledScenarios, WithoutTouchdownMatchingThePawsSlip) {
 
 // Trot balance shift: the two short-swing trot slip scenarios pass with it and their slip
 // bounds fail without it (the centre of mass ahead of the stance diagonal tips the body
-// toward the swinging front paw, which lands early and is dragged).
+// toward the swinging front paw, which lands early and is dragged). The classic trot holds
+// its own share of the shift while it lands matched (gait.trot_matching_balance_shift), at
+// the controller's defaults.
 TEST(BundledScenarios, WithoutTheTrotBalanceShiftTheTrotsSlip) {
   for (const char* name : {"slip_short_trot_forward", "slip_trot_backward", "slip_trot_classic_forward"}) {
     SCOPED_TRACE(name);
-    const RunResult r = run_bundled_with(name, {{"params.gait.trot_balance_shift", "0.0"}}, "no_trot_shift");
+    const RunResult r = run_bundled_with(
+        name, {{"params.gait.trot_balance_shift", "0.0"}, {"params.gait.trot_matching_balance_shift", "0.0"}},
+        "no_trot_shift");
     EXPECT_FALSE(r.passed);
     EXPECT_TRUE(failed(r, "mean_stance_slip"));
     EXPECT_TRUE(failed(r, "max_stance_slip"));
   }
+}
+
+// The matched classic trot's swing cap (gait.trot_matching_swing_height_m, 30 mm): the classic
+// trot's slip scenario runs at the controller's defaults and passes; lifting its swings to the
+// command's 50 mm fails its slip bounds (the body tips further about the stance diagonal over
+// the higher swings, the rear swing paws touch down early and are dragged).
+TEST(BundledScenarios, WithoutTheClassicTrotSwingCapThePawsSlip) {
+  const RunResult r = run_bundled_with("slip_trot_classic_forward",
+                                       {{"params.gait.trot_matching_swing_height_m", "0.0"}}, "no_swing_cap");
+  EXPECT_FALSE(r.passed);
+  EXPECT_TRUE(failed(r, "mean_stance_slip"));
+  EXPECT_TRUE(failed(r, "max_stance_slip"));
 }
 
 // Servo compliance compensation: the walk's slip scenario passes with it and its mean slip

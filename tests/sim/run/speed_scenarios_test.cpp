@@ -112,10 +112,10 @@ TEST(SpeedScenarios, InPlaceWithoutTouchdownMatchingTheBodyCreeps) {
 }
 
 // The classic trot in place (scenarios/speed_trot_classic_in_place.yaml), with the velocity loop
-// on (the file) and off: trotting in place (`gait.rest_touchdowns`) holds the body within 3 cm
-// over 6 s. Without it the body tips about the stance diagonal onto the swinging front paw,
-// the stance paws slide and the body creeps (loop off 8.9 cm; loop on 21 cm: the sliding paws
-// read as forward motion to the leg odometry and the loop strides backward).
+// on (the file) and off: trotting in place (`gait.rest_touchdowns`, the slow settle and the
+// whole balance shift) holds the body within 2 cm over 6 s (at the file's seed 1.2 and 0.3 cm).
+// Without it the classic trot lands on its own matched touchdowns with 0.75 of the shift and
+// the landings' kicks move the body 2.5 and 2.9 cm (seeds 1..20, loop on: 0.6-4.2 cm).
 TEST(SpeedScenarios, InPlaceWithoutTrottingInPlaceTheClassicTrotCreeps) {
   for (const char* loop : {"true", "false"}) {
     SCOPED_TRACE(std::string("velocity loop ") + loop);

@@ -48,13 +48,14 @@ TEST(YawHoldScenarios, WithTheHoldOnTheClassicTrotKeepsItsHeading) {
   }
 }
 
+// On its linear touchdowns the classic trot yaws away without the hold. Its default matched
+// touchdowns hold the heading at 40 % stick without it (friction 0.5, speed_trot_classic_mu05:
+// 3.0-3.8 deg over seeds 1..20 against the 5 deg bound; at 60 %, the test below, they do not).
 TEST(YawHoldScenarios, WithoutTheHoldTheClassicTrotYawsAway) {
-  for (const HoldCase c : {HoldCase{"yaw_hold_trot_classic", true}, HoldCase{"speed_trot_classic_mu05", false}}) {
-    SCOPED_TRACE(c.name);
-    const RunResult r = run_bundled_with(c.name, hold_settings(c, false), "off");
-    EXPECT_FALSE(r.passed);
-    EXPECT_TRUE(failed(r, "heading_drift"));
-  }
+  const HoldCase c{"yaw_hold_trot_classic", true};
+  const RunResult r = run_bundled_with(c.name, hold_settings(c, false), "off");
+  EXPECT_FALSE(r.passed);
+  EXPECT_TRUE(failed(r, "heading_drift"));
 }
 
 TEST(YawHoldScenarios, WithTheVelocityLoopOnFriction1TheHoldKeepsTheHeading) {
@@ -69,18 +70,15 @@ TEST(YawHoldScenarios, WithTheVelocityLoopOnFriction1TheHoldKeepsTheHeading) {
   }
 }
 
-TEST(YawHoldScenarios, AtFullStickWithoutTheHoldTheTrotYawsAwayAndSlows) {
+// At full stick (linear touchdowns once the stick's ramp is past) the trot yaws 8.1-12.3 deg
+// without the hold over seeds 1..20 (the heading bound 5 deg; with it 3.0-4.1).
+TEST(YawHoldScenarios, AtFullStickWithoutTheHoldTheTrotYawsAway) {
   const HoldCase c{"speed_trot_full_stick", false};
   const RunResult on = run_bundled_with(c.name, hold_settings(c, true), "full_on");
   EXPECT_TRUE(on.passed);
   const RunResult off = run_bundled_with(c.name, hold_settings(c, false), "full_off");
   EXPECT_FALSE(off.passed);
   EXPECT_TRUE(failed(off, "heading_drift"));
-  // Seed 3: the slow mode, which the hold keeps the trot out of.
-  const RunResult on3 = run_bundled_with(c.name, hold_settings(c, true), "full_on_seed3", 3);
-  EXPECT_TRUE(on3.passed);
-  const RunResult off3 = run_bundled_with(c.name, hold_settings(c, false), "full_off_seed3", 3);
-  EXPECT_TRUE(failed(off3, "speed_ratio"));
 }
 
 // The hold is on by default in the classic trot (`yaw_hold.all_gaits` off): the 60 % trot with

@@ -105,6 +105,13 @@ inline constexpr float kDescentOffSlope_rad = 0.06981317f;  // 4 deg: on until t
 inline constexpr bool kTrotMatching = true;
 inline constexpr float kTrotMatchingOnStride_m = 0.175f;    // 70 % of the full fore-aft stride
 inline constexpr float kTrotMatchingOffStride_m = 0.1875f;  // 75 %
+// While it lands matched the classic trot also holds at least this fraction of the balance
+// shift (the centre of mass over the stance diagonal) and lifts its swings at most this high:
+// over its 0.4 s swings the body tips about the stance diagonal toward the rear swinging paw,
+// which touches down early and is dragged; the shift and the lower swing keep the body over
+// the diagonal (controller/README.md, "Classic-trot touchdowns").
+inline constexpr float kTrotMatchingBalanceShift = 0.75f;
+inline constexpr float kTrotMatchingSwingHeight_m = 0.03f;
 // Trotting in place: once a trot has run with the stick's strides within the rest stride (the
 // stick centred) for the rest delay (a stride or a stop soon after is left alone), it lands
 // matched with the rest settle and holds at least the rest fraction of the balance shift: the
@@ -350,8 +357,10 @@ struct GaitParams {
   float swing_ease = kSwingEase;
   // Classic-trot touchdowns: matched up to the on stride, linear above the off stride.
   bool trot_matching = kTrotMatching;
-  float trot_matching_on_stride_m = kTrotMatchingOnStride_m;    // [m]
-  float trot_matching_off_stride_m = kTrotMatchingOffStride_m;  // [m]
+  float trot_matching_on_stride_m = kTrotMatchingOnStride_m;        // [m]
+  float trot_matching_off_stride_m = kTrotMatchingOffStride_m;      // [m]
+  float trot_matching_balance_shift = kTrotMatchingBalanceShift;    // least trot_balance_shift while matched
+  float trot_matching_swing_height_m = kTrotMatchingSwingHeight_m;  // [m] highest swing lift while matched (0: none)
   // Frame hold: while a cyclic gait runs or stops, the gait is evaluated at t0 + k x this only
   // and its output held in between (controller/README.md, "Gait frame hold").
   uint32_t frame_hold_us = kGaitFrameHold_us;
