@@ -1,6 +1,8 @@
-# Paws that stay put: the walk (X) forward, slip per stance and swing clearance.
+# Paws that stay put: the walk (X) forward, slip per stance and swing clearance, with the walk's
+# default matched touchdowns and compliance compensation and its lean limited to 0.15 m/s
+# (controller/README.md, "Walk touchdowns").
 name: slip_walk_forward
-description: Walk gait (X) forward at 40 % stick on friction 1.0 for 10 s; slip per controller stance (touchdown to lift-off) and the swing paws' clearance.
+description: Walk gait (X) forward at 40 % stick on friction 1.0 for 10 s, the lean limited to 0.15 m/s; slip per controller stance (touchdown to lift-off) and the swing paws' clearance.
 model: ../models/hyperdog.urdf
 seed: 14
 duration_s: 15.0
@@ -15,7 +17,7 @@ gamepad:
     - {t: 12.0, axis: right_y, ramp_to: 0.0, over: 0.5}
     - {t: 13.0, tap: back}
 controller:
-  params: {gait: {touchdown_matching: true, walk_lean_rate_mps: 0.15}, planner: {compliance_compensation: true}}
+  params: {gait: {walk_lean_rate_mps: 0.15}}
 expect:
   - no_fall: {}
   - distance: {min_m: 0.3, direction_deg: 0}

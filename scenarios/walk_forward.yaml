@@ -21,4 +21,4 @@ expect:
   - max_tilt: {max_deg: 4}
   - signal: {signal: y_m, stat: max, min: 0.035, name: leans_left}
   - signal: {signal: y_m, stat: min, max: -0.035, name: leans_right}
-  - max_stance_slip: {max_m: 0.045}   # per controller stance: seeds 1..20 reach 0.039; without the lean 0.069
+  - max_stance_slip: {max_m: 0.032}   # per controller stance: seeds 1..20 reach 0.0262 (in the loop 0.0278); the old walk 0.039

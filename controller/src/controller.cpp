@@ -124,6 +124,8 @@ GaitParams slope_and_rest_gait_params(const ControllerParams& p, ControllerState
     // its downhill paws and a swing at the ramp's foot does not drag over the flat.
     if (s.descending) g.touchdown_matching = true;
   }
+  // Walk touchdowns: the walk lands matched.
+  if (p.gait.walk_matching && s.gait.gait_type == GaitType::kWalk) g.touchdown_matching = true;
   // Classic-trot touchdowns: the classic trot lands matched at the shorter strides.
   s.trot_matched = trot_matching_step(p.gait, stick, s.trot_matched);
   if (s.trot_matched && s.gait.gait_type == GaitType::kTrot) {
@@ -405,8 +407,11 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
     ground_shift(p.feedback, s.ground, out.body_pose);
   }
   leg_load_step(p, gait.in_swing, dt_s, s.leg_load_N);
-  // The compliance compensation: configured, or while the climbing touchdowns act.
-  const bool compensate = p.planner.compliance_compensation || (climbing_trot && p.gait.climb_compliance);
+  // The compliance compensation: configured, while the climbing touchdowns act, or in the walk.
+  const bool walking_walk =
+      s.gait.gait_type == GaitType::kWalk && (s.gait.mode == GaitMode::kWalking || s.gait.mode == GaitMode::kStopping);
+  const bool compensate = p.planner.compliance_compensation || (climbing_trot && p.gait.climb_compliance) ||
+                          (walking_walk && p.gait.walk_compliance);
   solve_legs(p, out.body_pose, gait, out, compensate ? &s.leg_load_N : nullptr);
 
   // Last line of defence: never a non-finite servo command (hold the previous one).

@@ -132,6 +132,9 @@ const ParamDesc kParamTable[] = {
     HD_U32(gait.rest_delay_us, "us", 0, 10000000, "trotting in place: the stick centred this long before it acts"),
     HD_F32(gait.rest_settle, "", 0, 0.5, "trotting in place: matched settle, fraction of the swing"),
     HD_F32(gait.rest_balance_shift, "", 0, 1, "trotting in place: least fraction of balance_shift_x_m held"),
+    // Walk touchdowns.
+    HD_BOOL(gait.walk_matching, "the walk lands matched whatever touchdown_matching says"),
+    HD_BOOL(gait.walk_compliance, "the walk's servo commands add the stance legs' deflection"),
     // Body planner.
     HD_F32(planner.angle_rate_radps, "rad/s", 0.01, 20, "rate limit of the body roll, pitch and yaw"),
     HD_F32(planner.height_rate_mps, "m/s", 0.01, 2, "rate limit of the body height"),

@@ -56,5 +56,52 @@ TEST(ComplianceCompensation, StandingEachLegHoldsAQuarterOfTheWeight) {
   }
 }
 
+// By default the walk alone compensates (gait.walk_compliance) and lands matched
+// (gait.walk_matching): standing and in the short-swing trot the servo commands are the IK
+// solution's and the trot's touchdowns linear; walking, the commands carry the deflection and
+// every leg runs matched segments. Both switched off, the walk is as the trot.
+TEST(ComplianceCompensation, ByDefaultTheWalkAloneCompensatesAndLandsMatched) {
+  const auto offset_rad = [](const ControllerOutput& o) {
+    const std::array<float, kNumJoints> ik = servo_from_joint(o.joint_angle_rad);
+    float worst = 0.0f;
+    for (int c = 0; c < kNumJoints; ++c) worst = std::fmax(worst, std::fabs(o.servo_angle_rad[c] - ik[c]));
+    return worst;
+  };
+  const auto all_matched = [](const Driver& d) {
+    bool all = true;
+    for (const GaitLegState& l : d.state.gait.leg) all = all && l.matched;
+    return all;
+  };
+  for (const bool walk_features : {true, false}) {
+    SCOPED_TRACE(walk_features ? "defaults" : "walk_matching and walk_compliance off");
+    ControllerParams p = test::model_params();
+    ASSERT_FALSE(p.planner.compliance_compensation);
+    ASSERT_FALSE(p.gait.touchdown_matching);
+    p.gait.walk_matching = p.gait.walk_compliance = walk_features;
+    Driver stand(p);
+    stand.run_ms(500);
+    EXPECT_EQ(offset_rad(stand.out), 0.0f);
+    Driver trot(p);
+    trot.start_walking(kButtonY);
+    trot.pad.axes[kAxisRightY] = 0.4f;
+    trot.run_ms(2000);
+    ASSERT_TRUE(trot.out.walking);
+    EXPECT_EQ(offset_rad(trot.out), 0.0f);
+    EXPECT_FALSE(all_matched(trot));
+    Driver walk(p);
+    walk.start_walking(kButtonX);
+    walk.pad.axes[kAxisRightY] = 0.4f;
+    walk.run_ms(3000);
+    ASSERT_TRUE(walk.out.walking);
+    if (walk_features) {
+      EXPECT_GT(offset_rad(walk.out), 0.005f);  // the deflection under a share of 49 N
+      EXPECT_TRUE(all_matched(walk));
+    } else {
+      EXPECT_EQ(offset_rad(walk.out), 0.0f);
+      EXPECT_FALSE(all_matched(walk));
+    }
+  }
+}
+
 }  // namespace
 }  // namespace hyperdog::controller

@@ -75,8 +75,10 @@ TEST(BundledScenarios, WithoutTouchdownMatchingThePawsSlip) {
   for (const char* name :
        {"slip_short_trot_forward", "slip_trot_backward", "slip_walk_forward", "slip_trot_classic_forward"}) {
     SCOPED_TRACE(name);
-    const RunResult r =
-        run_bundled_with(name, {{"params.gait.touchdown_matching", "false"}, test::kLinearClassicTrot}, "no_matching");
+    const RunResult r = run_bundled_with(
+        name,
+        {{"params.gait.touchdown_matching", "false"}, test::kLinearClassicTrot, {"params.gait.walk_matching", "false"}},
+        "no_matching");
     EXPECT_FALSE(r.passed);
     EXPECT_TRUE(failed(r, "mean_stance_slip"));
   }
@@ -111,11 +113,13 @@ TEST(BundledScenarios, WithoutTheClassicTrotSwingCapThePawsSlip) {
   EXPECT_TRUE(failed(r, "max_stance_slip"));
 }
 
-// Servo compliance compensation: the walk's slip scenario passes with it and its mean slip
-// bound fails without it (the legs' deflection under load squeezes the stance paws).
+// Servo compliance compensation (in the walk by default, gait.walk_compliance): the walk's slip
+// scenario passes with it and its mean slip bound fails without it (the legs' deflection under
+// load squeezes the stance paws).
 TEST(BundledScenarios, WithoutComplianceCompensationTheWalkSlips) {
-  const RunResult r =
-      run_bundled_with("slip_walk_forward", {{"params.planner.compliance_compensation", "false"}}, "no_compliance");
+  const RunResult r = run_bundled_with(
+      "slip_walk_forward",
+      {{"params.planner.compliance_compensation", "false"}, {"params.gait.walk_compliance", "false"}}, "no_compliance");
   EXPECT_FALSE(r.passed);
   EXPECT_TRUE(failed(r, "mean_stance_slip"));
 }

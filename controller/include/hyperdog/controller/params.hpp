@@ -112,6 +112,12 @@ inline constexpr float kTrotMatchingOffStride_m = 0.1875f;  // 75 %
 // the diagonal (controller/README.md, "Classic-trot touchdowns").
 inline constexpr float kTrotMatchingBalanceShift = 0.75f;
 inline constexpr float kTrotMatchingSwingHeight_m = 0.03f;
+// Walk touchdowns: the walk lands matched whatever touchdown_matching says, and its servo
+// commands add the stance legs' deflection under their weight shares (compliance_compensation
+// in the walk alone): its stance paws slip 14 mm per step against 24-25 mm on linear
+// touchdowns without the compensation (controller/README.md, "Walk touchdowns").
+inline constexpr bool kWalkMatching = true;
+inline constexpr bool kWalkCompliance = true;
 // Trotting in place: once a trot has run with the stick's strides within the rest stride (the
 // stick centred) for the rest delay (a stride or a stop soon after is left alone), it lands
 // matched with the rest settle and holds at least the rest fraction of the balance shift: the
@@ -388,6 +394,9 @@ struct GaitParams {
   uint32_t rest_delay_us = kRestDelay_us;        // centred this long before it acts [us]
   float rest_settle = kRestSettle;               // matched settle while at rest, fraction of the swing
   float rest_balance_shift = kRestBalanceShift;  // least fraction of balance_shift_x_m at rest
+  // Walk touchdowns (kWalkMatching above).
+  bool walk_matching = kWalkMatching;      // the walk lands matched
+  bool walk_compliance = kWalkCompliance;  // servo compliance compensation while walking
 };
 
 /// Body planner constants.
