@@ -102,6 +102,12 @@ BodyPose levelled(const BodyPose& pose, const AttitudeState& a) {
   return b;
 }
 
+// The classic trot runs on its matched touchdowns (gait.trot_matching, stepped in
+// slope_and_rest_gait_params).
+bool classic_trot_matched(const ControllerState& s) {
+  return s.trot_matched && s.gait.gait_type == GaitType::kTrot;
+}
+
 // The gait's parameters on this step: the configured ones, with the touchdowns and swings the
 // ground and the stick ask for (the walk keeps its own). Steps the switches in `s` that choose them.
 GaitParams slope_and_rest_gait_params(const ControllerParams& p, ControllerState& s, bool imu_usable,
@@ -128,7 +134,7 @@ GaitParams slope_and_rest_gait_params(const ControllerParams& p, ControllerState
   if (p.gait.walk_matching && s.gait.gait_type == GaitType::kWalk) g.touchdown_matching = true;
   // Classic-trot touchdowns: the classic trot lands matched at the shorter strides.
   s.trot_matched = trot_matching_step(p.gait, stick, s.trot_matched);
-  if (s.trot_matched && s.gait.gait_type == GaitType::kTrot) {
+  if (classic_trot_matched(s)) {
     g.touchdown_matching = true;
     g.trot_balance_shift = std::max(g.trot_balance_shift, p.gait.trot_matching_balance_shift);
   }
@@ -326,7 +332,7 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   const GaitParams gait_params = slope_and_rest_gait_params(p, s, imu_usable, stick, t_us);
   // The matched classic trot lifts its swings at most its own swing height (a swing in the air
   // keeps the lift it began with).
-  if (s.trot_matched && s.gait.gait_type == GaitType::kTrot && p.gait.trot_matching_swing_height_m > 0.0f)
+  if (classic_trot_matched(s) && p.gait.trot_matching_swing_height_m > 0.0f)
     gc.swing_height_m = std::min(gc.swing_height_m, p.gait.trot_matching_swing_height_m);
   const bool climbing_trot = s.climbing && s.gait.gait_type != GaitType::kWalk;  // before the gait may switch
   GaitOutput gait;
@@ -454,7 +460,7 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   out.gait_turn_rad = gc.turn_rad;
   out.yaw_hold_rad = yaw_hold_rad;
   out.climbing = s.climbing;
-  out.trot_matched = s.trot_matched && s.gait.gait_type == GaitType::kTrot;
+  out.trot_matched = classic_trot_matched(s);
   out.descending = s.descending;
   s.last = out;
 }

@@ -227,6 +227,9 @@ inline constexpr uint32_t kOdomSampleGap_us = 10000;
 // trimmed stride is at most the stick's (on a descent the paws slide downhill and the leg
 // odometry reads slow; on a climb the levelling needs the legs' reach).
 inline constexpr float kSlopeYield_rad = 4.0f * kDegToRad;
+// On a climb too (the ground rising in the commanded direction); off, a climb yields only to
+// the levelling's reach (velocity.yield_reach).
+inline constexpr bool kSlopeYieldUp = true;
 
 // Roll foot placement (placement.hpp): the trots' swings land sideways against the body's
 // roll rate. Off by default; placement time, filter, deadband and bound from sweeps of the
@@ -485,9 +488,8 @@ struct VelocityParams {
   float max_turn_radps = kMaxTurn_radps;                  // largest heading correction [rad/s]
   float max_heading_error_rad = kMaxHeadingError_rad;     // [rad]
   uint32_t settle_us = kVelocitySettle_us;                // integrals start this long after the gait [us]
-  float slope_yield_rad =
-      kSlopeYield_rad;         // ground steeper than this fore-aft: no stride longer than the stick's [rad]
-  bool slope_yield_up = true;  // the slope yield on climbs too (off: descents alone)
+  float slope_yield_rad = kSlopeYield_rad;                // fore-aft slope beyond it: stride at most the stick's [rad]
+  bool slope_yield_up = kSlopeYieldUp;                    // the slope yield on climbs too (off: descents alone)
 };
 
 /// Roll foot placement constants (placement.hpp).
