@@ -1,4 +1,6 @@
 # Short-swing trot backward at 60 % stick on friction 0.5: speed within 10 % of the command, heading held.
+# The trot lands matched with the centre of mass over the stance diagonal (controller/README.md,
+# "Short-swing-trot touchdowns"); on its linear touchdowns the paws slip and the heading wanders.
 name: speed_trot_backward_mu05
 description: Short-swing trot backward at 60 % stick (0.25 m/s commanded) on friction 0.5 for 6 s; speed and heading held by the velocity loop.
 model:
@@ -17,9 +19,9 @@ gamepad:
     - {t: 8.5, axis: right_y, ramp_to: 0.0, over: 0.5}
     - {t: 9.5, tap: back}
 controller:
-  params: {velocity.enabled: true}
+  params: {gait.short_trot_matching: true, velocity.enabled: true}
 expect:
   - no_fall: {}
   - speed_ratio: {min: 0.9, max: 1.1, from_s: 4.5, to_s: 8.5}
-  - heading_drift: {max_deg: 12, from_s: 2.0, to_s: 9.0}
+  - heading_drift: {max_deg: 5, from_s: 2.0, to_s: 9.0}
   - max_tilt: {max_deg: 12}

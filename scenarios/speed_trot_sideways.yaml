@@ -1,6 +1,10 @@
 # Short-swing trot sideways to the left at 60 % stick: speed and heading held, the speed error
 # taken against the command low-passed like the odometry (controller/README.md, "Velocity loop"), the
 # heading also by the yaw hold (its integral at 5/s with gyro damping; controller/README.md, "Yaw hold").
+# The trot lands matched with the centre of mass over the stance diagonal (controller/README.md,
+# "Short-swing-trot touchdowns"); on its linear touchdowns the paws slip and the heading wanders.
+# The odometry counts the paws' sideways roll (velocity.odom_sideways_roll; controller/README.md,
+# "Velocity loop"): without it it reads the speed 8 % low and the loop overshoots the command.
 name: speed_trot_sideways
 description: Short-swing trot sideways to the left (side-walk linear mode) at 60 % stick (0.15 m/s commanded) for 6 s; speed and heading held by the velocity loop and the yaw hold.
 model: ../models/hyperdog.urdf
@@ -17,10 +21,10 @@ gamepad:
     - {t: 8.5, axis: right_x, ramp_to: 0.0, over: 0.5}
     - {t: 9.5, tap: back}
 controller:
-  params: {velocity.enabled: true, velocity.speed_ref_filtered: true, yaw_hold.enabled: true, yaw_hold.all_gaits: true, yaw_hold.ki_per_s: 5, yaw_hold.kd_s: 0.02}
+  params: {gait.short_trot_matching: true, velocity.enabled: true, velocity.odom_sideways_roll: true, velocity.speed_ref_filtered: true, yaw_hold.enabled: true, yaw_hold.all_gaits: true, yaw_hold.ki_per_s: 5, yaw_hold.kd_s: 0.02}
 expect:
   - no_fall: {}
   - speed_ratio: {min: 0.9, max: 1.1, from_s: 4.5, to_s: 8.5}
-  - heading_drift: {max_deg: 8, from_s: 2.0, to_s: 9.0}
+  - heading_drift: {max_deg: 5, from_s: 2.0, to_s: 9.0}
   - max_tilt: {max_deg: 10}
   - event: {event: stopped, within_s: 1.5, after: 9.5}

@@ -138,6 +138,14 @@ GaitParams slope_and_rest_gait_params(const ControllerParams& p, ControllerState
     g.touchdown_matching = true;
     g.trot_balance_shift = std::max(g.trot_balance_shift, p.gait.trot_matching_balance_shift);
   }
+  // Short-swing-trot touchdowns: the short-swing trot lands matched, the centre of mass over the
+  // stance diagonal, unless its linear swings are eased (configured, or the climbing swings'):
+  // those lift before they move forward, so they clear a riser ahead.
+  s.short_trot_matched = p.gait.short_trot_matching && s.gait.gait_type == GaitType::kShortTrot && g.swing_ease == 0.0f;
+  if (s.short_trot_matched) {
+    g.touchdown_matching = true;
+    g.trot_balance_shift = std::max(g.trot_balance_shift, p.gait.short_trot_matching_balance_shift);
+  }
   // Trotting in place: with the stick centred for a while the trots land matched and slowly, the
   // centre of mass over the stance diagonal (a stride brings the configured touchdowns back).
   if (gait_rest_step(p.gait, s.rest, stick, t_us)) g = rest_gait_params(g, stick.gait_type);
@@ -461,6 +469,7 @@ void step(const ControllerParams& p, ControllerState& s, const ControllerInput& 
   out.yaw_hold_rad = yaw_hold_rad;
   out.climbing = s.climbing;
   out.trot_matched = classic_trot_matched(s);
+  out.short_trot_matched = s.short_trot_matched;
   out.descending = s.descending;
   s.last = out;
 }

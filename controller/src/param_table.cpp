@@ -135,6 +135,10 @@ const ParamDesc kParamTable[] = {
     // Walk touchdowns.
     HD_BOOL(gait.walk_matching, "the walk lands matched whatever touchdown_matching says"),
     HD_BOOL(gait.walk_compliance, "the walk's servo commands add the stance legs' deflection"),
+    // Short-swing-trot touchdowns.
+    HD_BOOL(gait.short_trot_matching, "the short-swing trot lands matched unless its linear swings are eased"),
+    HD_F32(gait.short_trot_matching_balance_shift, "", 0, 1,
+           "short-swing-trot touchdowns: least fraction of balance_shift_x_m held while landing matched"),
     // Body planner.
     HD_F32(planner.angle_rate_radps, "rad/s", 0.01, 20, "rate limit of the body roll, pitch and yaw"),
     HD_F32(planner.height_rate_mps, "m/s", 0.01, 2, "rate limit of the body height"),
@@ -201,6 +205,8 @@ const ParamDesc kParamTable[] = {
     HD_U32(velocity.odom_sample_gap_us, "us", 0, 100000,
            "leg odometry: a leg's readings held this long (older than the step, `Sensors::angle_read_us`) are "
            "extrapolated from its last two samples (0: taken as they are)"),
+    HD_BOOL(velocity.odom_sideways_roll,
+            "leg odometry: the paws' roll as the hips turn the legs sideways counted (off: their fore-aft roll alone)"),
     HD_F32(velocity.speed_kp, "", 0, 5, "speed loop: proportional gain (m/s of trim per m/s of error)"),
     HD_BOOL(velocity.speed_ref_filtered,
             "speed loop: the error takes the command through the odometry's low-pass (off: the command itself)"),
@@ -247,6 +253,8 @@ const ParamDesc kParamTable[] = {
     HD_F32(faults.dead_current_max_A, "A", 0, 5, "servo faults: dead below this current"),
     HD_F32(faults.dead_error_min_rad, "rad", 0, kHalfPi, "servo faults: dead above this tracking error"),
     HD_U32(faults.dead_time_us, "us", 0, 10000000, "servo faults: dead condition held this long"),
+    HD_U32(faults.dead_quiet_time_us, "us", 0, 10000000,
+           "servo faults: dead once the current stays below dead_current_max_A this long, whatever the error (0: off)"),
     HD_F32(faults.stuck_error_min_rad, "rad", 0, kHalfPi, "servo faults: stuck above this tracking error"),
     HD_F32(faults.stuck_motion_max_rad, "rad", 0, kHalfPi, "servo faults: stuck while the angle stays within this"),
     HD_F32(faults.stuck_current_ratio_min, "", 0, 2, "servo faults: stuck at this fraction of full drive and above"),

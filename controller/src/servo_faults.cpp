@@ -25,7 +25,7 @@ bool servo_faults_step(const ServoFaultParams& p, ServoFaultState& s, bool drive
   if (!p.enabled || !driven) {
     s.primed = false;
     for (ServoChannelMonitor& m : s.channel) {
-      m.dead_on = m.stuck_on = m.weak_on = false;
+      m.dead_on = m.stuck_on = m.weak_on = m.quiet_on = false;
       m.error_rad = 0.0f;
     }
     return false;
@@ -80,7 +80,8 @@ bool servo_faults_step(const ServoFaultParams& p, ServoFaultState& s, bool drive
     const float current = std::abs(m.current_A);
 
     // The three conditions, each held for its time.
-    const bool dead = current < p.dead_current_max_A && m.error_rad > p.dead_error_min_rad;
+    const bool quiet = current < p.dead_current_max_A;
+    const bool dead = quiet && m.error_rad > p.dead_error_min_rad;
     // Stuck: the angle stays within a band around where it was when the condition began (a
     // jam rocks within its compliance; a leg blocked by the ground keeps closing in), and the
     // current stays flat: beyond the full-drive error the drive is saturated, so a jammed
@@ -98,7 +99,10 @@ bool servo_faults_step(const ServoFaultParams& p, ServoFaultState& s, bool drive
       stuck = stuck && m.stuck_current_hi_A - m.stuck_current_lo_A <= p.stuck_current_spread_max_A;
     const bool weak = m.error_rad > p.weak_error_min_rad && full_drive_A >= p.weak_full_drive_min_A &&
                       current >= p.dead_current_max_A && current < p.weak_current_ratio_max * full_drive_A;
-    const bool dead_held = held(dead, m.dead_on, m.dead_since_us, t_us, p.dead_time_us);
+    // Dead also when the current stays below idle however well the angle follows.
+    const bool quiet_held = held(quiet, m.quiet_on, m.quiet_since_us, t_us, p.dead_quiet_time_us);
+    const bool dead_held =
+        held(dead, m.dead_on, m.dead_since_us, t_us, p.dead_time_us) || (p.dead_quiet_time_us > 0 && quiet_held);
     const bool stuck_held = held(stuck, m.stuck_on, m.stuck_since_us, t_us, p.stuck_time_us);
     const bool weak_held = held(weak, m.weak_on, m.weak_since_us, t_us, p.weak_time_us);
     if (m.kind != ServoFaultKind::kNone) continue;

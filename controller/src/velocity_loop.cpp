@@ -26,15 +26,16 @@ float mean_paw_radius_m(const std::array<std::array<float, 2>, kNumLegs>& n) {
   return r_m / kNumLegs;
 }
 
-// Paw position and lower-leg angle of leg `i` at the step's time `t_us` from its reading `paw_m`,
-// `lower_rad`. A reading taken at an earlier step (the firmware reads one leg per tick and
+// Paw position, lower-leg angle and hip angle of leg `i` at the step's time `t_us` from its reading
+// `paw_m`, `lower_rad`, `hip_rad`. A reading taken at an earlier step (the firmware reads one leg per tick and
 // holds the others' readings) moves on along the line through the leg's last two samples, as
 // long as they are at most `gap_us` apart and the last one at most `gap_us` old. Held readings
 // taken as they are make the steps' differences telescope to the motion between the samples
 // before the stance's ends, not between its ends: a held reading at touchdown carries the end
 // of the swing into the stance (the paw moving forward) and one at lift-off leaves the last of
 // the stance out; both read the body's speed low.
-void sampled_paw(const OdometryState& o, int i, uint32_t gap_us, uint64_t t_us, Vec3f& paw_m, float& lower_rad) {
+void sampled_paw(const OdometryState& o, int i, uint32_t gap_us, uint64_t t_us, Vec3f& paw_m, float& lower_rad,
+                 float& hip_rad) {
   const OdometryState::Sample& last = o.sample[i];
   const OdometryState::Sample& prev = o.sample_prev[i];
   if (gap_us == 0 || o.sample_count[i] < 2 || last.time_us >= t_us || prev.time_us >= last.time_us) return;
@@ -44,16 +45,17 @@ void sampled_paw(const OdometryState& o, int i, uint32_t gap_us, uint64_t t_us, 
   const float f = static_cast<float>(age_us) / static_cast<float>(span_us);
   for (int k = 0; k < 3; ++k) paw_m[k] = last.paw_m[k] + f * (last.paw_m[k] - prev.paw_m[k]);
   lower_rad = last.lower_rad + f * (last.lower_rad - prev.lower_rad);
+  hip_rad = last.hip_rad + f * (last.hip_rad - prev.hip_rad);
 }
 
 // Records the legs read at a new time (0: at this step) as new samples.
 void record_samples(OdometryState& o, const VelocityInput& in, const std::array<Vec3f, kNumLegs>& paw_m,
-                    const std::array<float, kNumLegs>& lower_rad) {
+                    const std::array<float, kNumLegs>& lower_rad, const std::array<float, kNumLegs>& hip_rad) {
   for (int i = 0; i < kNumLegs; ++i) {
     const uint64_t read_us = in.angle_read_us[i] != 0 ? in.angle_read_us[i] : in.time_us;
     if (o.sample_count[i] != 0 && read_us == o.sample[i].time_us) continue;
     o.sample_prev[i] = o.sample[i];
-    o.sample[i] = {paw_m[i], lower_rad[i], read_us};
+    o.sample[i] = {paw_m[i], lower_rad[i], hip_rad[i], read_us};
     if (o.sample_count[i] < 2) ++o.sample_count[i];
   }
 }
@@ -61,7 +63,9 @@ void record_samples(OdometryState& o, const VelocityInput& in, const std::array<
 // Leg odometry: velocity of the body origin and yaw rate from the stance paws' motion in
 // the body frame. A paw rolling on the ground without slipping has its centre moving at
 // w_lower x (r z) in the world: the body moves at v = -dp/dt - w x p + w_lower x (r z), with
-// w_lower = w + sigma * d(upper + knee)/dt y (the lower leg's angle in servo space).
+// w_lower = w + d(hip)/dt x + sigma * d(upper + knee)/dt y (the lower leg's angle in servo space;
+// the hip turns the leg about x, the upper and knee axes about y): fore-aft the paw rolls with
+// the lower leg's pitch, sideways with the hip's abduction.
 void odometry_step(const ControllerParams& p, OdometryState& o, const VelocityInput& in, float tau_s) {
   const std::array<float, kNumJoints> q = joint_from_servo(in.servo_measured_rad);
   std::array<Vec3f, kNumLegs> paw{};
@@ -73,10 +77,15 @@ void odometry_step(const ControllerParams& p, OdometryState& o, const VelocityIn
     stance[i] = in.contact[i] && !in.in_swing[i];
   }
   if (!finite) return;
-  std::array<float, kNumLegs> lower{};
-  for (int i = 0; i < kNumLegs; ++i) lower[i] = in.servo_measured_rad[3 * i + 2];
-  record_samples(o, in, paw, lower);
-  for (int i = 0; i < kNumLegs; ++i) sampled_paw(o, i, p.velocity.odom_sample_gap_us, in.time_us, paw[i], lower[i]);
+  std::array<float, kNumLegs> lower{}, hip{};
+  for (int i = 0; i < kNumLegs; ++i) {
+    lower[i] = in.servo_measured_rad[3 * i + 2];
+    hip[i] = q[3 * i];
+  }
+  record_samples(o, in, paw, lower, hip);
+  for (int i = 0; i < kNumLegs; ++i) {
+    sampled_paw(o, i, p.velocity.odom_sample_gap_us, in.time_us, paw[i], lower[i], hip[i]);
+  }
 
   // Paw velocities of the legs in stance now and at the previous step.
   float ux[kNumLegs], uy[kNumLegs], px[kNumLegs], py[kNumLegs];
@@ -87,9 +96,11 @@ void odometry_step(const ControllerParams& p, OdometryState& o, const VelocityIn
     for (int i = 0; i < kNumLegs; ++i) {
       if (!(stance[i] && o.stance_prev[i])) continue;
       const float lower_radps = (lower[i] - o.lower_prev_rad[i]) / in.dt_s;
-      const float roll_radps = wy + p.leg[i].pitch_axis_sign * lower_radps;
-      ux[n] = -(paw[i][0] - o.paw_prev_m[i][0]) / in.dt_s + roll_radps * r_m - wy * paw[i][2];
-      uy[n] = -(paw[i][1] - o.paw_prev_m[i][1]) / in.dt_s - wx * r_m + wx * paw[i][2];
+      const float hip_radps = p.velocity.odom_sideways_roll ? (hip[i] - o.hip_prev_rad[i]) / in.dt_s : 0.0f;
+      const float pitch_radps = wy + p.leg[i].pitch_axis_sign * lower_radps;  // the lower leg's, about y
+      const float roll_radps = wx + hip_radps;                                // ... and about x
+      ux[n] = -(paw[i][0] - o.paw_prev_m[i][0]) / in.dt_s + pitch_radps * r_m - wy * paw[i][2];
+      uy[n] = -(paw[i][1] - o.paw_prev_m[i][1]) / in.dt_s - roll_radps * r_m + wx * paw[i][2];
       px[n] = paw[i][0];
       py[n] = paw[i][1];
       ++n;
@@ -97,6 +108,7 @@ void odometry_step(const ControllerParams& p, OdometryState& o, const VelocityIn
   }
   o.paw_prev_m = paw;
   o.lower_prev_rad = lower;
+  o.hip_prev_rad = hip;
   o.stance_prev = stance;
   o.have_prev = true;
 

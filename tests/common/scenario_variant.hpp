@@ -28,6 +28,11 @@ using ControllerSetting = std::pair<std::string, std::string>;
 /// the linear classic trot (the velocity loop, the yaw hold, the roll placement, ...).
 inline const ControllerSetting kLinearClassicTrot{"params.gait.trot_matching", "false"};
 
+/// The short-swing trot on its linear touchdowns: its default matched touchdowns off
+/// (controller/README.md, "Short-swing-trot touchdowns"). For the tests of features that act on
+/// the linear short-swing trot.
+inline const ControllerSetting kLinearShortTrot{"params.gait.short_trot_matching", "false"};
+
 /// The output folder of one variant run: the scenario, the tag and the running test's name, so
 /// two tests that run the same scenario under the same tag at once (ctest -j) never share it.
 inline std::string variant_folder_name(const std::string& name, const std::string& tag) {

@@ -577,6 +577,34 @@ TEST(Gait, TheMatchedClassicTrotHoldsItsBalanceShiftAndLowerSwings) {
   }
 }
 
+// Short-swing-trot touchdowns (gait.short_trot_matching): switched on, the short-swing trot lands
+// matched and holds the whole balance shift; with eased linear swings configured (they clear a
+// riser) or the switch off (the default) it keeps its linear touchdowns and no shift.
+TEST(Gait, TheShortSwingTrotLandsMatchedWithTheShiftOnlyWhenSwitchedOnAndNotEased) {
+  struct Case {
+    const char* name;
+    bool on;
+    float ease;
+    bool matched;
+  };
+  for (const Case& c : {Case{"on", true, 0.0f, true}, Case{"on, eased swings", true, 1.0f, false},
+                        Case{"off (the default)", false, 0.0f, false}}) {
+    SCOPED_TRACE(c.name);
+    ControllerParams p = test::model_params();
+    ASSERT_FALSE(p.gait.short_trot_matching);
+    ASSERT_EQ(p.gait.trot_balance_shift, 0.0f);
+    p.gait.short_trot_matching = c.on;
+    p.gait.swing_ease = c.ease;
+    Driver d(p);
+    d.start_walking(kButtonY);
+    d.pad.axes[kAxisRightY] = 0.4f;
+    d.run_ms(3000);
+    EXPECT_EQ(d.out.short_trot_matched, c.matched);
+    const float shift_m = c.matched ? p.gait.short_trot_matching_balance_shift * p.gait.balance_shift_x_m : 0.0f;
+    EXPECT_NEAR(d.out.shift_x_m, shift_m, 1e-5f);
+  }
+}
+
 // Trotting in place: the stick's strides within gait.rest_max_stride_m for gait.rest_delay_us
 // count as rest, in the trots only and only with gait.rest_touchdowns on; a stride ends it at once.
 TEST(Gait, RestIsATrotWithTheStickCentredForTheDelay) {

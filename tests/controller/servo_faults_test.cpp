@@ -56,6 +56,33 @@ TEST(ServoFaults, DeadChannelFoundWithinItsHoldTime) {
   }
 }
 
+// A dead servo whose joint the other legs carry along its command: no tracking error, no
+// current. The quiet rule (dead_quiet_time_us at 150 ms) finds it once the filtered current has
+// stayed below 0.05 A that long; with the rule off (0, the default) nothing is found.
+TEST(ServoFaults, DeadChannelThatFollowsItsCommandFoundByItsMissingCurrent) {
+  for (const bool quiet_rule : {true, false}) {
+    SCOPED_TRACE(quiet_rule);
+    Bench b;
+    ASSERT_EQ(b.p.dead_quiet_time_us, 0u);
+    if (quiet_rule) b.p.dead_quiet_time_us = 150000;
+    for (int k = 0; k < 100; ++k) b.step();
+    const uint64_t onset_us = b.t_us;
+    b.i[kCh] = 0.0f;
+    for (int k = 0; k < 400 && b.kind() == ServoFaultKind::kNone; ++k) {
+      b.cmd[kCh] -= 0.002f;
+      b.q[kCh] = b.cmd[kCh];
+      b.step();
+    }
+    if (quiet_rule) {
+      EXPECT_EQ(b.kind(), ServoFaultKind::kDead);
+      EXPECT_GE(b.found_us - onset_us, b.p.dead_quiet_time_us);
+      EXPECT_LT(b.found_us - onset_us, b.p.dead_quiet_time_us + 100000u);
+    } else {
+      EXPECT_EQ(b.kind(), ServoFaultKind::kNone);
+    }
+  }
+}
+
 TEST(ServoFaults, StuckChannelFoundAndNotTakenForDead) {
   // Jammed: the angle stays while the command moves away; the stalled motor draws 5.6 A.
   Bench b;

@@ -81,6 +81,48 @@ TEST(VelocityLoop, OdometryRecoversARigidBodyMotionOverFixedPaws) {
   EXPECT_NEAR(s.odom.yaw_rad, wz * 0.1f, 0.002f) << "integrated without the IMU";
 }
 
+// Sideways the paw spheres roll as the hip turns the legs about x: a stance paw's centre moves
+// by -r x its hip angle's change while its contact point stays. Body at 0.15 m/s to the left over
+// four such paws (the paw centres solved with the hip angles they give): the odometry reads the
+// body's speed with velocity.odom_sideways_roll on; off (the fore-aft roll alone) it reads it
+// about 8 % low.
+float sideways_rolling_odometry(bool sideways_roll) {
+  constexpr float kR = 0.02f, kVy = 0.15f;
+  ControllerParams p = test::model_params();
+  p.velocity.paw_radius_m = kR;
+  p.velocity.odom_sideways_roll = sideways_roll;
+  p.velocity.odom_filter_tau_s = 0.0f;
+  std::array<Vec3f, kNumLegs> c0{};
+  for (int i = 0; i < kNumLegs; ++i) c0[i] = neutral_paw_m(p, i, 0.2f);
+  const std::array<float, kNumJoints> q_start = servo_for(p, c0);
+  VelocityState s;
+  velocity_init(s);
+  VelocityInput in;
+  in.contact = {true, true, true, true};
+  in.dt_s = 0.001f;
+  GaitCommand gc;
+  std::array<float, kNumJoints> q = q_start;
+  for (int k = 0; k <= 100; ++k) {
+    const float t = 0.001f * static_cast<float>(k);
+    std::array<Vec3f, kNumLegs> paw{};
+    for (int it = 0; it < 4; ++it) {  // centre from the hip angle, the hip angle from the centre
+      for (int i = 0; i < kNumLegs; ++i)
+        paw[i] = {c0[i][0], c0[i][1] - kR * (q[3 * i] - q_start[3 * i]) - kVy * t, c0[i][2]};
+      q = servo_for(p, paw);
+    }
+    in.servo_measured_rad = q;
+    in.time_us = static_cast<uint64_t>(k) * 1000u;
+    velocity_step(p, s, in, VelocityCommand{}, gc);
+  }
+  EXPECT_NEAR(s.odom.vx_mps, 0.0f, 0.002f);
+  return s.odom.vy_mps;
+}
+
+TEST(VelocityLoop, OdometryCountsThePawsRollingSideways) {
+  EXPECT_NEAR(sideways_rolling_odometry(true), 0.15f, 0.002f);
+  EXPECT_LT(sideways_rolling_odometry(false), 0.15f * 0.95f) << "the paws' sideways roll left out";
+}
+
 // A trot of diagonal pairs (0.4 s stance, 0.4 s swing) with the body at 0.25 m/s: the stance
 // paws sweep back at the body's speed, the swing paws forward at the same speed. Returns the
 // odometry's mean (unfiltered) over 20 strides, with every leg read at every step, or each leg

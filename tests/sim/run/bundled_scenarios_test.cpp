@@ -140,13 +140,16 @@ TEST(BundledScenarios, WithoutTheVelocityLoopSpeedAndHeadingAreLost) {
   // trot's two on its linear touchdowns: with its default matched ones at 40 % stick it holds
   // 0.96-0.99 of the command without the loop (seeds 1..20), and the full stick, which starts
   // matched on the stick's ramp and holds its heading with the yaw hold, 0.91-0.92 on 18 of 20
-  // seeds (0.80 and 0.64, with 8-9 deg of heading drift, on the other two).
+  // seeds (0.80 and 0.64, with 8-9 deg of heading drift, on the other two). The sideways and
+  // the backward trot on their linear touchdowns too: with the matched ones of their files the
+  // open-loop trot keeps within 10 % of the command.
   for (const char* name :
        {"speed_trot_full_stick", "speed_trot_sideways", "speed_trot_backward", "speed_trot_classic"}) {
     SCOPED_TRACE(name);
     const std::string n = name;
     std::vector<test::ControllerSetting> off = {{"params.velocity.enabled", "false"}};
     if (n == "speed_trot_full_stick" || n == "speed_trot_classic") off.push_back(test::kLinearClassicTrot);
+    if (n == "speed_trot_sideways" || n == "speed_trot_backward") off.push_back(test::kLinearShortTrot);
     const RunResult r = run_bundled_with(name, off, "no_velocity_loop");
     EXPECT_FALSE(r.passed);
     EXPECT_TRUE(failed(r, "speed_ratio"));

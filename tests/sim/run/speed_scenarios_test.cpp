@@ -29,21 +29,40 @@ TEST(SpeedScenarios, WithTheLoopOnTheyPass) {
   }
 }
 
-// The classic trot on its linear touchdowns: with its default matched ones it holds its speed
-// on friction 0.5 without the loop.
+// The trots on their linear touchdowns: with its default matched ones the classic trot holds
+// its speed on friction 0.5 without the loop, and so does the short-swing trot with its own.
 TEST(SpeedScenarios, WithoutTheVelocityLoopTheSpeedIsLost) {
   for (const char* name : {"speed_trot_backward_mu05", "speed_trot_classic_mu05"}) {
     SCOPED_TRACE(name);
-    const RunResult r = run_bundled_with(name, {{"params.velocity.enabled", "false"}, test::kLinearClassicTrot}, "off");
+    const RunResult r = run_bundled_with(
+        name, {{"params.velocity.enabled", "false"}, test::kLinearClassicTrot, test::kLinearShortTrot}, "off");
     EXPECT_FALSE(r.passed);
     EXPECT_TRUE(test::failed(r, "speed_ratio"));
   }
 }
 
+// Short-swing-trot touchdowns (on in the short-swing speed files): on their linear touchdowns
+// the backward trots lose their heading (4.3 deg at seed 12 against a 4 deg bound, 8.0 deg on
+// friction 0.5 against 5) and the sideways trot its speed (0.89 of the command: its slipping
+// paws read as the body's motion in the leg odometry).
+TEST(SpeedScenarios, WithoutShortSwingTrotMatchingTheShortTrotsLoseHeadingOrSpeed) {
+  const std::pair<const char*, const char*> cases[] = {{"speed_trot_backward", "heading_drift"},
+                                                       {"speed_trot_backward_mu05", "heading_drift"},
+                                                       {"speed_trot_sideways", "speed_ratio"}};
+  for (const auto& [name, metric] : cases) {
+    SCOPED_TRACE(name);
+    EXPECT_TRUE(run_bundled_with(name, {}, "on").passed);
+    const RunResult r = run_bundled_with(name, {test::kLinearShortTrot}, "off");
+    EXPECT_FALSE(r.passed);
+    EXPECT_TRUE(test::failed(r, metric));
+  }
+}
+
 // On friction 1.0 the diagonal pairs yaw the body: with the heading gains at 0 (and the yaw
 // hold, on in these files, off) the classic, the backward and the sideways trot lose their
-// heading (31, 29 and 64 deg at their seeds; the classic trot on its linear touchdowns, with
-// its default matched ones it holds its heading by itself).
+// heading (31, 29 and 64 deg at their seeds; the trots on their linear touchdowns: the classic
+// trot with its default matched ones and the short-swing trots with theirs, on in their files,
+// hold their heading by themselves).
 TEST(SpeedScenarios, WithoutTheHeadingGainsTheTrotsYawAway) {
   for (const char* name : {"speed_trot_classic", "speed_trot_backward", "speed_trot_sideways"}) {
     SCOPED_TRACE(name);
@@ -52,7 +71,8 @@ TEST(SpeedScenarios, WithoutTheHeadingGainsTheTrotsYawAway) {
                                           {"params.yaw_hold.enabled", "false"},
                                           {"params.velocity.heading_kp_per_stride", "0"},
                                           {"params.velocity.heading_ki_per_stride2", "0"},
-                                          test::kLinearClassicTrot},
+                                          test::kLinearClassicTrot,
+                                          test::kLinearShortTrot},
                                          "no_heading");
     EXPECT_FALSE(r.passed);
     EXPECT_TRUE(test::failed(r, "heading_drift"));

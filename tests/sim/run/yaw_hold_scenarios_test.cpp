@@ -58,9 +58,11 @@ TEST(YawHoldScenarios, WithoutTheHoldTheClassicTrotYawsAway) {
   EXPECT_TRUE(failed(r, "heading_drift"));
 }
 
+// The short-swing speed files (sideways, backward) land matched and keep their heading within
+// 3.3-4.2 deg without the hold too (seeds 1..20; with it 1.4-1.9); on their linear touchdowns
+// they lose it (SpeedScenarios.WithoutShortSwingTrotMatchingTheShortTrotsLoseHeadingOrSpeed).
 TEST(YawHoldScenarios, WithTheVelocityLoopOnFriction1TheHoldKeepsTheHeading) {
-  for (const HoldCase c : {HoldCase{"speed_trot_sideways", false}, HoldCase{"speed_trot_classic", true},
-                           HoldCase{"speed_trot_backward", false}}) {
+  for (const HoldCase c : {HoldCase{"speed_trot_classic", true}}) {
     SCOPED_TRACE(c.name);
     const RunResult on = run_bundled_with(c.name, hold_settings(c, true), "speed_on");
     EXPECT_TRUE(on.passed);

@@ -87,9 +87,10 @@ struct ControllerOutput {
   float level_scale = 1.0f;   // fraction of the levelling correction the legs' reach allows
   // Ground-following levelling: the slope under the stance paws (gravity frame).
   float ground_roll_rad = 0, ground_pitch_rad = 0;
-  bool climbing = false;      // climbing touchdowns on (gait.climb_matching)
-  bool descending = false;    // descending touchdowns on (gait.descent_matching)
-  bool trot_matched = false;  // the classic trot lands with its matched touchdowns (gait.trot_matching)
+  bool climbing = false;            // climbing touchdowns on (gait.climb_matching)
+  bool descending = false;          // descending touchdowns on (gait.descent_matching)
+  bool trot_matched = false;        // the classic trot lands with its matched touchdowns (gait.trot_matching)
+  bool short_trot_matched = false;  // the short-swing trot lands matched (gait.short_trot_matching)
   // Velocity loop: leg odometry (body frame) and the strides the gait received.
   float odom_vx_mps = 0, odom_vy_mps = 0, odom_yaw_rate_radps = 0;  // estimate [m/s], [rad/s]
   float gait_step_x_m = 0, gait_step_y_m = 0, gait_turn_rad = 0;    // trimmed stride command [m], [rad]
@@ -107,11 +108,12 @@ struct ControllerState {
   BodyPose pose{};  // rate-limited commanded pose
   ContactState contact{};
   AttitudeState attitude{};
-  GroundState ground{};       // slope under the stance paws
-  bool climbing = false;      // climbing touchdowns on (climb_matching_step)
-  bool descending = false;    // descending touchdowns on (descent_matching_step)
-  bool trot_matched = false;  // classic-trot touchdowns on (trot_matching_step)
-  GaitRestState rest{};       // trotting in place (gait_rest_step)
+  GroundState ground{};             // slope under the stance paws
+  bool climbing = false;            // climbing touchdowns on (climb_matching_step)
+  bool descending = false;          // descending touchdowns on (descent_matching_step)
+  bool trot_matched = false;        // classic-trot touchdowns on (trot_matching_step)
+  bool short_trot_matched = false;  // short-swing-trot touchdowns on (slope_and_rest_gait_params)
+  GaitRestState rest{};             // trotting in place (gait_rest_step)
   ImuCheckState imu_check{};
   VelocityState velocity{};
   YawHoldState yaw_hold{};

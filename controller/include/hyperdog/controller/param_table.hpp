@@ -28,12 +28,12 @@ struct ParamDesc {
 
 /// Tunables: control period 1, teleop 18, gait 19 + touchdown 6 + trot shift 1 + swing ease 1 + frame hold 1
 /// + climbing touchdowns 3 + swings 2 + contact and compliance 2 + descending touchdowns 3 + classic-trot touchdowns 5
-/// + trotting in place 5 + walk touchdowns 2,
+/// + trotting in place 5 + walk touchdowns 2 + short-swing-trot touchdowns 2,
 /// planner 3 + compliance 4, feedback 19 + ground-following hand-over 2, IMU check 13, failsafe 5 + lowered-pose tilt
-/// filter 1, velocity loop 15 + walk and reach 2 + slope yield 2 + held samples 1, roll foot placement 5, yaw hold 8,
-/// servo faults 18, servo calibration 6 per channel.
-inline constexpr int kNumParams = 1 + 18 + 19 + 6 + 1 + 1 + 1 + 3 + 2 + 2 + 3 + 5 + 5 + 2 + 3 + 4 + 19 + 2 + 13 + 5 +
-                                  1 + 15 + 2 + 2 + 1 + 5 + 8 + 18 + 6 * kNumJoints;
+/// filter 1, velocity loop 15 + walk and reach 2 + slope yield 2 + held samples 1 + sideways roll 1, roll foot
+/// placement 5, yaw hold 8, servo faults 19, servo calibration 6 per channel.
+inline constexpr int kNumParams = 1 + 18 + 19 + 6 + 1 + 1 + 1 + 3 + 2 + 2 + 3 + 5 + 5 + 2 + 2 + 3 + 4 + 19 + 2 + 13 +
+                                  5 + 1 + 15 + 2 + 2 + 1 + 1 + 5 + 8 + 19 + 6 * kNumJoints;
 /// Index of servo channel 0's first entry; channel c's six follow at kServoParamBase + 6 c:
 /// center_us, us_per_rad, center_rad, direction, min_us, max_us.
 inline constexpr int kServoParamBase = kNumParams - 6 * kNumJoints;

@@ -118,6 +118,17 @@ inline constexpr float kTrotMatchingSwingHeight_m = 0.03f;
 // touchdowns without the compensation (controller/README.md, "Walk touchdowns").
 inline constexpr bool kWalkMatching = true;
 inline constexpr bool kWalkCompliance = true;
+// Short-swing-trot touchdowns: the short-swing trot (type 3) lands matched and holds this
+// fraction of the balance shift (the centre of mass over the stance diagonal) unless its linear
+// swings are eased (swing_ease configured, or the climbing swings on a climb): those lift
+// before they move forward and clear a riser ahead, where the matched swing, moving forward
+// as it rises, strikes it. Its linear touchdowns kick the landing paw forward and, the centre
+// of mass ahead of the stance diagonal, the body tips onto the swinging front paw: the stance
+// paws slip 34-40 mm per step forward and 55-61 mm backward against 5-6 mm matched with the
+// shift. Off by default until the loop's steep climbs and the weak-servo rule keep up with it
+// (controller/README.md, "Short-swing-trot touchdowns").
+inline constexpr bool kShortTrotMatching = false;
+inline constexpr float kShortTrotMatchingBalanceShift = 1.0f;
 // Trotting in place: once a trot has run with the stick's strides within the rest stride (the
 // stick centred) for the rest delay (a stride or a stop soon after is left alone), it lands
 // matched with the rest settle and holds at least the rest fraction of the balance shift: the
@@ -222,6 +233,11 @@ inline constexpr uint32_t kVelocitySettle_us = 800000;  // walking this long bef
 // extrapolates its last two samples (the firmware reads each leg every 4 ms, 8 ms across its
 // PWM burst).
 inline constexpr uint32_t kOdomSampleGap_us = 10000;
+// Sideways the paw spheres roll as the hips turn the legs about x, which moves their centres
+// by the paw radius per radian: counted, the odometry reads a sideways trot's speed, left out
+// about 8 % low. Off by default: the loop's feature tests and scenario bounds are set on the
+// fore-aft roll alone (controller/README.md, "Velocity loop").
+inline constexpr bool kOdomSidewaysRoll = false;
 
 // Slope yield: while the ground under the stance paws slopes more than this fore-aft, the
 // trimmed stride is at most the stick's (on a descent the paws slide downhill and the leg
@@ -261,6 +277,12 @@ inline constexpr float kFaultNoLoadSpeed_radps = 6.98f;            // full drive
 inline constexpr float kFaultDeadCurrentMax_A = 0.05f;             // below the 0.15 A idle: unpowered
 inline constexpr float kFaultDeadErrorMin_rad = 1.5f * kDegToRad;  // deadband 0.3 + pulse step 0.66 deg, with margin
 inline constexpr uint32_t kFaultDeadTime_us = 100000;
+// A powered servo draws its idle current or more; a healthy one's filtered current crosses
+// below dead_current_max_A only as it turns from driving to braking, for at most 50 ms over the
+// bundled scenarios. Held dead_quiet_time_us (150 ms separates them) it is dead whatever the
+// error: a dead servo whose leg the others carry along its commanded path shows no tracking
+// error. Off (0) by default: a board or a test bench that reads no servo current reads 0 A.
+inline constexpr uint32_t kFaultDeadQuietTime_us = 0;
 inline constexpr float kFaultStuckErrorMin_rad = 12.0f * kDegToRad;
 inline constexpr float kFaultStuckMotionMax_rad = 4.0f * kDegToRad;  // a jam rocks ~2.5 deg at touchdowns
 inline constexpr float kFaultStuckCurrentRatioMin = 0.6f;            // of the full-drive current
@@ -400,6 +422,9 @@ struct GaitParams {
   // Walk touchdowns (kWalkMatching above).
   bool walk_matching = kWalkMatching;      // the walk lands matched
   bool walk_compliance = kWalkCompliance;  // servo compliance compensation while walking
+  // Short-swing-trot touchdowns (kShortTrotMatching above).
+  bool short_trot_matching = kShortTrotMatching;
+  float short_trot_matching_balance_shift = kShortTrotMatchingBalanceShift;  // least trot_balance_shift while matched
 };
 
 /// Body planner constants.
@@ -474,6 +499,7 @@ struct VelocityParams {
   float odom_filter_tau_s = kOdomFilterTau_s;             // odometry low-pass time constant [s]
   float paw_radius_m = kPawRadius_m;                      // the paw rolls on it (model-derived) [m]
   uint32_t odom_sample_gap_us = kOdomSampleGap_us;        // held readings extrapolated this long (0: raw) [us]
+  bool odom_sideways_roll = kOdomSidewaysRoll;            // the paws' roll with the hips counted
   float speed_kp = kSpeedKp;                              // proportional gain [(m/s)/(m/s)]
   bool speed_ref_filtered = kSpeedRefFiltered;            // error against the low-passed command (off: the command)
   float speed_ki_per_s = kSpeedKi_per_s;                  // integral gain [1/s]
@@ -523,6 +549,7 @@ struct ServoFaultParams {
   float dead_current_max_A = kFaultDeadCurrentMax_A;           // dead: current below this [A] ...
   float dead_error_min_rad = kFaultDeadErrorMin_rad;           // ... with a tracking error above this [rad]
   uint32_t dead_time_us = kFaultDeadTime_us;                   // ... held this long [us]
+  uint32_t dead_quiet_time_us = kFaultDeadQuietTime_us;        // dead: current below the above this long (0: off) [us]
   float stuck_error_min_rad = kFaultStuckErrorMin_rad;         // stuck: error above this [rad] ...
   float stuck_motion_max_rad = kFaultStuckMotionMax_rad;       // ... the angle within this of its onset value [rad] ...
   float stuck_current_ratio_min = kFaultStuckCurrentRatioMin;  // ... current at least this x full drive ...

@@ -30,6 +30,8 @@ struct ServoChannelMonitor {
   float error_rad = 0;    // tracking error: distance of the measured angle outside the window's commands [rad]
   uint64_t dead_since_us = 0, stuck_since_us = 0, weak_since_us = 0;  // each condition holds since [us]
   bool dead_on = false, stuck_on = false, weak_on = false;            // each condition holds now
+  uint64_t quiet_since_us = 0;                           // the current is below dead_current_max_A since [us] ...
+  bool quiet_on = false;                                 // ... and is now
   float stuck_anchor_rad = 0;                            // measured angle when the stuck condition began [rad]
   float stuck_current_lo_A = 0, stuck_current_hi_A = 0;  // filtered current's extremes since then [A]
   ServoFaultKind kind = ServoFaultKind::kNone;           // latched classification

@@ -19,12 +19,14 @@ Vec3f leg_fk(const LegGeometry& geom, const Vec3f& joint_rad);
 struct OdometryState {
   std::array<Vec3f, kNumLegs> paw_prev_m{};      // measured paw positions at the previous step [m]
   std::array<float, kNumLegs> lower_prev_rad{};  // measured lower-leg angles (servo space) at the previous step [rad]
+  std::array<float, kNumLegs> hip_prev_rad{};    // measured hip (abduction) joint angles at the previous step [rad]
   std::array<bool, kNumLegs> stance_prev{};      // the leg was a stance leg at the previous step
   bool have_prev = false;                        // paw_prev_m holds a measurement
   // Samples: a leg's reading is a new sample when it was read at a new time (angle_read_us).
   struct Sample {
     Vec3f paw_m{};         // paw position [m]
     float lower_rad = 0;   // lower-leg angle (servo space) [rad]
+    float hip_rad = 0;     // hip (abduction) joint angle [rad]
     uint64_t time_us = 0;  // when the leg was read [us]
   };
   std::array<Sample, kNumLegs> sample{};         // each leg's last sample
